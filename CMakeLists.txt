@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.16)
+project(GeodesicPatterns VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GEOPAT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GEOPAT_PYTHON "Build the pybind11 module and the workbench folder" ON)
+option(GEOPAT_TESTS "Build the GoogleTest suite" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(GEOPAT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(OpenCASCADE REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(cpp_core)
+if(GEOPAT_PYTHON)
+  add_subdirectory(bindings)
+endif()
+if(GEOPAT_TESTS)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()
+add_subdirectory(bench)

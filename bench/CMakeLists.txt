@@ -1,0 +1,2 @@
+add_executable(geopat_bench bench_trace.cpp)
+target_link_libraries(geopat_bench PRIVATE geopat_core)

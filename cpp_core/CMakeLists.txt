@@ -1,0 +1,21 @@
+# The OpenCASCADE part is its own library so that no OCC header meets OpenMesh or pybind11.
+add_library(geopat_occ STATIC
+  src/occ/tessellate.cpp
+)
+target_include_directories(geopat_occ PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(geopat_occ SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(geopat_occ PUBLIC Eigen3::Eigen
+  PRIVATE TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKMesh)
+
+add_library(geopat_core STATIC
+  src/mesh/surface_mesh.cpp
+  src/mesh/curvature.cpp
+  src/mesh/mesh_io.cpp
+  src/mesh/occ_mesh.cpp
+  src/mesh/primitives.cpp
+  src/geodesic/trace.cpp
+)
+target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)
+target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore)
+target_compile_options(geopat_core PRIVATE -Wall -Wextra)

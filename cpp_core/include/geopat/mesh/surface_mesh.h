@@ -1,0 +1,133 @@
+// SurfaceMesh: a validated, consistently oriented, manifold triangle mesh with the flat
+// per-face data that geodesic algorithms use, optional surface parameters (u, v) and an
+// optional exact surface behind it. OpenMesh lives behind this class; no other layer includes it.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geopat/occ/exact_surface.h"
+
+namespace geopat {
+
+/// A point on the surface: a face and barycentric coordinates (w0, w1, w2) of its corners.
+struct SurfacePoint {
+  int face = -1;
+  Eigen::Vector3d bary = Eigen::Vector3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
+};
+
+/// Per-face intrinsic layout used by the tracers: corner 0 at the origin, corner 1 on the x
+/// axis, corner 2 in the upper half plane. Edge k runs from corner k to corner k+1 (mod 3).
+struct FaceLayout {
+  Eigen::Vector2d p[3];     ///< corner positions in the face's 2D frame
+  Eigen::Vector3d origin;   ///< 3D position of corner 0
+  Eigen::Vector3d ex, ey;   ///< 3D unit axes of the 2D frame (ey = n x ex)
+};
+
+class SurfaceMesh {
+ public:
+  /// Builds and validates a mesh. Throws InvalidInput naming the first offending element:
+  /// empty input, non-finite coordinates, indices out of range, repeated indices in a face,
+  /// zero-area faces, non-manifold edges or vertices, inconsistent orientation.
+  /// Several connected components are allowed; unreferenced vertices are allowed.
+  SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
+  ~SurfaceMesh();
+  SurfaceMesh(const SurfaceMesh&);
+  SurfaceMesh& operator=(const SurfaceMesh&);
+  SurfaceMesh(SurfaceMesh&&) noexcept;
+  SurfaceMesh& operator=(SurfaceMesh&&) noexcept;
+
+  // --- sizes and arrays
+  int numVertices() const { return static_cast<int>(V_.rows()); }
+  int numFaces() const { return static_cast<int>(F_.rows()); }
+  int numEdges() const { return numEdges_; }
+  int numComponents() const { return numComponents_; }
+  const Eigen::MatrixX3d& vertices() const { return V_; }
+  const Eigen::MatrixX3i& faces() const { return F_; }
+
+  // --- topology (flat arrays, O(1))
+  /// The face across edge k of face f, or -1 on the boundary.
+  int neighbor(int f, int k) const { return adj_[3 * f + k]; }
+  /// The local index of the same edge in neighbor(f, k) (that edge runs the other way).
+  int neighborEdge(int f, int k) const { return adjEdge_[3 * f + k]; }
+  /// Rotation (cos, sin) that carries a tangent vector from the 2D frame of face f to the 2D
+  /// frame of neighbor(f, k) when the two faces are unfolded about their shared edge k: the
+  /// exact Levi-Civita transport of the piecewise-flat metric across that edge.
+  const Eigen::Vector2d& edgeTransport(int f, int k) const { return transport_[3 * f + k]; }
+  bool isBoundaryVertex(int v) const { return boundaryVertex_[v] != 0; }
+  /// Component index of face f, in [0, numComponents()).
+  int componentOfFace(int f) const { return faceComponent_[f]; }
+  /// One face incident to vertex v and the corner of v in it (-1, -1 if v is unreferenced).
+  /// For a boundary vertex it is the first face of its fan in counter-clockwise order.
+  std::pair<int, int> vertexFace(int v) const { return {vertexFace_[2 * v], vertexFace_[2 * v + 1]}; }
+  /// Boundary loops as vertex indices, each oriented with the surface on its left.
+  std::vector<std::vector<int>> boundaryLoops() const;
+
+  // --- geometry
+  const FaceLayout& layout(int f) const { return layout_[f]; }
+  /// Unit face normals (right-hand rule on the face's vertex order).
+  const Eigen::MatrixX3d& faceNormals() const { return faceNormals_; }
+  Eigen::VectorXd faceAreas() const;
+  /// Corner angles, F x 3, the angle at corner k of face f.
+  const Eigen::MatrixX3d& cornerAngles() const { return cornerAngles_; }
+  /// Total angle around each vertex (sum of incident corner angles).
+  const Eigen::VectorXd& angleSums() const { return angleSums_; }
+  /// Area-weighted (by corner angle) vertex normals.
+  Eigen::MatrixX3d vertexNormals() const;
+  /// Mixed Voronoi vertex areas (Meyer et al. 2003); they sum to the total area.
+  Eigen::VectorXd vertexAreas() const;
+  double totalArea() const;
+  /// Length of the bounding box diagonal.
+  double boundingBoxDiagonal() const;
+  double meanEdgeLength() const;
+
+  // --- surface points
+  Eigen::Vector3d position(const SurfacePoint& p) const;
+  /// The surface point closest to q (exact closest point over all faces).
+  SurfacePoint closestPoint(const Eigen::Vector3d& q) const;
+  /// Throws InvalidInput unless p names an existing face with finite barycentric
+  /// coordinates that are non-negative (within 1e-9) and sum to 1 (within 1e-9).
+  void checkSurfacePoint(const SurfacePoint& p, const char* what) const;
+
+  // --- surface parameters and the exact surface
+  bool hasParameters() const { return cornerUV_.rows() == F_.rows() && F_.rows() > 0; }
+  bool hasExactSurface() const { return static_cast<bool>(exact_); }
+  /// Sets per-corner (u, v) parameters (F x 6: u0 v0 u1 v1 u2 v2), so that seams where a
+  /// periodic parameter jumps stay correct, and the exact surface they belong to (may be null).
+  void setParameters(const Eigen::MatrixXd& cornerUV, std::shared_ptr<const ExactSurface> exact);
+  /// Per-vertex (u, v): the parameters of the vertex in the first face that uses it.
+  Eigen::MatrixX2d vertexParameters() const;
+  const Eigen::MatrixXd& cornerParameters() const { return cornerUV_; }
+  const ExactSurface* exactSurface() const { return exact_.get(); }
+  /// (u, v) of a surface point: interpolated, then refined by Newton projection onto the
+  /// exact surface when there is one. Throws InvalidInput when the mesh has no parameters.
+  Eigen::Vector2d parameters(const SurfacePoint& p) const;
+  /// The exact-surface point of a surface point (its position on the mesh when there is no
+  /// exact surface).
+  Eigen::Vector3d exactPosition(const SurfacePoint& p) const;
+
+ private:
+  friend struct SurfaceMeshAccess;
+  struct OM;  // OpenMesh half-edge structure, hidden
+  void buildTopology();
+  void buildGeometry();
+
+  Eigen::MatrixX3d V_;
+  Eigen::MatrixX3i F_;
+  std::unique_ptr<OM> om_;
+  int numEdges_ = 0;
+  int numComponents_ = 0;
+  std::vector<int> adj_, adjEdge_, faceComponent_, vertexFace_;
+  std::vector<char> boundaryVertex_;
+  std::vector<FaceLayout> layout_;
+  std::vector<Eigen::Vector2d> transport_;
+  Eigen::MatrixX3d faceNormals_;
+  Eigen::MatrixX3d cornerAngles_;
+  Eigen::VectorXd angleSums_;
+  Eigen::MatrixXd cornerUV_;
+  std::shared_ptr<const ExactSurface> exact_;
+};
+
+}  // namespace geopat

@@ -1,0 +1,23 @@
+// The exact (CAD) surface behind a mesh, seen through a plain interface: no OpenCASCADE types
+// here, so that any translation unit may include it.
+#pragma once
+#include <Eigen/Core>
+
+namespace geopat {
+
+/// A parametric surface S(u, v) with derivatives and point projection.
+class ExactSurface {
+ public:
+  virtual ~ExactSurface() = default;
+  /// S(u, v).
+  virtual Eigen::Vector3d point(double u, double v) const = 0;
+  /// S, S_u, S_v at (u, v), returned as columns 0, 1, 2.
+  virtual Eigen::Matrix3d firstDerivatives(double u, double v) const = 0;
+  /// The parameters of the surface point closest to p, by Newton iteration started at uv0
+  /// (a local projection: uv0 must lie near the answer, as interpolated mesh parameters do).
+  virtual Eigen::Vector2d project(const Eigen::Vector3d& p, const Eigen::Vector2d& uv0) const = 0;
+  /// The parameter rectangle (u0, u1, v0, v1) of the face.
+  virtual Eigen::Vector4d bounds() const = 0;
+};
+
+}  // namespace geopat

@@ -1,0 +1,439 @@
+#include "geopat/mesh/surface_mesh.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+#include "geopat/core/error.h"
+#include "openmesh_types.h"
+
+namespace geopat {
+namespace {
+
+std::string faceStr(const Eigen::MatrixX3i& F, int f) {
+  std::ostringstream s;
+  s << "face " << f << " (" << F(f, 0) << ", " << F(f, 1) << ", " << F(f, 2) << ")";
+  return s.str();
+}
+
+std::uint64_t edgeKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+SurfaceMesh::~SurfaceMesh() = default;
+SurfaceMesh::SurfaceMesh(SurfaceMesh&&) noexcept = default;
+SurfaceMesh& SurfaceMesh::operator=(SurfaceMesh&&) noexcept = default;
+SurfaceMesh::SurfaceMesh(const SurfaceMesh& o)
+    : V_(o.V_), F_(o.F_), om_(std::make_unique<OM>(*o.om_)), numEdges_(o.numEdges_),
+      numComponents_(o.numComponents_), adj_(o.adj_), adjEdge_(o.adjEdge_),
+      faceComponent_(o.faceComponent_), vertexFace_(o.vertexFace_),
+      boundaryVertex_(o.boundaryVertex_), layout_(o.layout_), transport_(o.transport_), faceNormals_(o.faceNormals_),
+      cornerAngles_(o.cornerAngles_), angleSums_(o.angleSums_), cornerUV_(o.cornerUV_),
+      exact_(o.exact_) {}
+SurfaceMesh& SurfaceMesh::operator=(const SurfaceMesh& o) {
+  if (this != &o) *this = SurfaceMesh(o);
+  return *this;
+}
+
+SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) : V_(V), F_(F) {
+  const int nv = static_cast<int>(V.rows()), nf = static_cast<int>(F.rows());
+  if (nv == 0) throw InvalidInput("empty mesh: no vertices were given; pass an N x 3 array of points");
+  if (nf == 0) throw InvalidInput("empty mesh: no triangles were given; pass an M x 3 array of vertex indices");
+  for (int v = 0; v < nv; ++v)
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(V(v, c))) {
+        std::ostringstream s;
+        s << "vertex " << v << " has a non-finite coordinate (" << V(v, 0) << ", " << V(v, 1) << ", "
+          << V(v, 2) << "): fix or remove it";
+        throw InvalidInput(s.str());
+      }
+  for (int f = 0; f < nf; ++f)
+    for (int c = 0; c < 3; ++c)
+      if (F(f, c) < 0 || F(f, c) >= nv) {
+        std::ostringstream s;
+        s << faceStr(F, f) << " refers to vertex " << F(f, c) << ", but vertex indices must lie in [0, "
+          << nv - 1 << "]";
+        throw InvalidInput(s.str());
+      }
+  for (int f = 0; f < nf; ++f)
+    if (F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 0) == F(f, 2))
+      throw InvalidInput(faceStr(F, f) + " repeats a vertex: a triangle needs three distinct vertices; remove it");
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
+    const double twiceArea = (b - a).cross(c - a).norm();
+    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (!(twiceArea > 1e-12 * longest))
+      throw InvalidInput(faceStr(F, f) + " has zero area (its vertices are collinear or coincide): remove it or merge its vertices");
+  }
+  // Undirected edge use: more than two faces on an edge is non-manifold.
+  {
+    std::unordered_map<std::uint64_t, int> uses;
+    uses.reserve(3 * nf);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int a = F(f, k), b = F(f, (k + 1) % 3);
+        if (++uses[edgeKey(std::min(a, b), std::max(a, b))] > 2) {
+          std::ostringstream s;
+          s << "edge (" << std::min(a, b) << ", " << std::max(a, b) << ") is shared by more than two faces ("
+            << faceStr(F, f) << " is the third): the mesh is non-manifold there; split the edge or remove "
+            << "the extra faces";
+          throw InvalidInput(s.str());
+        }
+      }
+  }
+  // Directed edges: two faces running along an edge the same way have opposite orientations.
+  std::unordered_map<std::uint64_t, int> directed;
+  directed.reserve(3 * nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      auto [it, fresh] = directed.emplace(edgeKey(a, b), f);
+      if (!fresh) {
+        std::ostringstream s;
+        s << "faces " << it->second << " and " << f << " both run along edge (" << a << ", " << b
+          << ") in the same direction: the orientation is inconsistent; flip one of them "
+          << "(reverse its vertex order) so that neighbours agree";
+        throw InvalidInput(s.str());
+      }
+    }
+  adj_.assign(3 * nf, -1);
+  adjEdge_.assign(3 * nf, -1);
+  numEdges_ = 0;
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      auto it = directed.find(edgeKey(b, a));
+      if (it != directed.end()) {
+        const int g = it->second;
+        int kk = 0;
+        while (!(F(g, kk) == b && F(g, (kk + 1) % 3) == a)) ++kk;
+        adj_[3 * f + k] = g;
+        adjEdge_[3 * f + k] = kk;
+        if (a < b) ++numEdges_;
+      } else {
+        ++numEdges_;
+      }
+    }
+  // Non-manifold vertices: the faces around a vertex must form one fan.
+  std::vector<int> fanCount(nv, 0), vertexFaceCount(nv, 0);
+  vertexFace_.assign(2 * nv, -1);
+  boundaryVertex_.assign(nv, 0);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) ++vertexFaceCount[F(f, k)];
+  // Walk each fan clockwise to its start (boundary) or around (closed), count faces reached.
+  std::vector<char> seenCorner(3 * nf, 0);
+  for (int f0 = 0; f0 < nf; ++f0)
+    for (int c0 = 0; c0 < 3; ++c0) {
+      if (seenCorner[3 * f0 + c0]) continue;
+      const int v = F(f0, c0);
+      // Rewind clockwise: the previous face (clockwise) is across edge c (v -> v_{c+1}).
+      int f = f0, c = c0;
+      bool closed = false;
+      for (;;) {
+        const int g = adj_[3 * f + c];
+        if (g < 0) break;
+        const int gc = (adjEdge_[3 * f + c] + 1) % 3;  // corner of v in g
+        f = g;
+        c = gc;
+        if (f == f0) { closed = true; break; }
+      }
+      // Walk counter-clockwise from (f, c), marking the fan.
+      const int startF = f, startC = c;
+      int count = 0;
+      for (;;) {
+        seenCorner[3 * f + c] = 1;
+        ++count;
+        const int e = (c + 2) % 3;  // edge v_{c+2} -> v
+        const int g = adj_[3 * f + e];
+        if (g < 0) break;
+        const int gc = adjEdge_[3 * f + e];  // in g this edge runs v -> v_{c+2}, so v is its start
+        f = g;
+        c = gc;
+        if (f == startF && c == startC) break;
+      }
+      ++fanCount[v];
+      if (fanCount[v] > 1) {
+        std::ostringstream s;
+        s << "vertex " << v << " is non-manifold: its faces form more than one fan (the surface touches itself "
+          << "there); duplicate the vertex for each fan or remove faces";
+        throw InvalidInput(s.str());
+      }
+      vertexFace_[2 * v] = startF;
+      vertexFace_[2 * v + 1] = startC;
+      if (!closed) boundaryVertex_[v] = 1;
+      (void)count;
+    }
+  buildTopology();
+  buildGeometry();
+}
+
+void SurfaceMesh::buildTopology() {
+  const int nf = numFaces(), nv = numVertices();
+  UnionFind uf(nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (adj_[3 * f + k] >= 0) uf.unite(f, adj_[3 * f + k]);
+  faceComponent_.assign(nf, -1);
+  std::unordered_map<int, int> ids;
+  for (int f = 0; f < nf; ++f) {
+    auto [it, fresh] = ids.emplace(uf.find(f), static_cast<int>(ids.size()));
+    faceComponent_[f] = it->second;
+  }
+  numComponents_ = static_cast<int>(ids.size());
+  om_ = std::make_unique<OM>();
+  auto& m = om_->mesh;
+  m.reserve(nv, numEdges_, nf);
+  std::vector<OMMesh::VertexHandle> vh(nv);
+  for (int v = 0; v < nv; ++v) vh[v] = m.add_vertex(OMMesh::Point(V_(v, 0), V_(v, 1), V_(v, 2)));
+  for (int f = 0; f < nf; ++f) {
+    auto fh = m.add_face(vh[F_(f, 0)], vh[F_(f, 1)], vh[F_(f, 2)]);
+    if (!fh.is_valid()) throw Error("internal: OpenMesh rejected a validated face " + faceStr(F_, f));
+  }
+}
+
+void SurfaceMesh::buildGeometry() {
+  const int nf = numFaces(), nv = numVertices();
+  layout_.resize(nf);
+  faceNormals_.resize(nf, 3);
+  cornerAngles_.resize(nf, 3);
+  angleSums_ = Eigen::VectorXd::Zero(nv);
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
+    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    faceNormals_.row(f) = n;
+    FaceLayout& L = layout_[f];
+    L.origin = a;
+    L.ex = (b - a).normalized();
+    L.ey = n.cross(L.ex);
+    L.p[0] = Eigen::Vector2d::Zero();
+    L.p[1] = Eigen::Vector2d((b - a).norm(), 0.0);
+    L.p[2] = Eigen::Vector2d((c - a).dot(L.ex), (c - a).dot(L.ey));
+    const Eigen::Vector3d P[3] = {a, b, c};
+    for (int k = 0; k < 3; ++k) {
+      const double ang = angleBetween(P[(k + 1) % 3] - P[k], P[(k + 2) % 3] - P[k]);
+      cornerAngles_(f, k) = ang;
+      angleSums_[F_(f, k)] += ang;
+    }
+  }
+  transport_.assign(3 * nf, Eigen::Vector2d(1.0, 0.0));
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = adj_[3 * f + k];
+      if (g < 0) continue;
+      const int kk = adjEdge_[3 * f + k];
+      const auto& Lf = layout_[f].p;
+      const auto& Lg = layout_[g].p;
+      const Eigen::Vector2d ef = (Lf[(k + 1) % 3] - Lf[k]).normalized();
+      const Eigen::Vector2d eg = (Lg[kk] - Lg[(kk + 1) % 3]).normalized();  // same edge, same sense
+      transport_[3 * f + k] = Eigen::Vector2d(ef.dot(eg), ef.x() * eg.y() - ef.y() * eg.x());
+    }
+}
+
+Eigen::VectorXd SurfaceMesh::faceAreas() const {
+  Eigen::VectorXd A(numFaces());
+  for (int f = 0; f < numFaces(); ++f) {
+    const auto& p = layout_[f].p;
+    A[f] = 0.5 * p[1].x() * p[2].y();
+  }
+  return A;
+}
+
+double SurfaceMesh::totalArea() const { return faceAreas().sum(); }
+
+Eigen::MatrixX3d SurfaceMesh::vertexNormals() const {
+  Eigen::MatrixX3d N = Eigen::MatrixX3d::Zero(numVertices(), 3);
+  for (int f = 0; f < numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) N.row(F_(f, k)) += cornerAngles_(f, k) * faceNormals_.row(f);
+  for (int v = 0; v < numVertices(); ++v) {
+    const double n = N.row(v).norm();
+    if (n > 0) N.row(v) /= n;
+  }
+  return N;
+}
+
+Eigen::VectorXd SurfaceMesh::vertexAreas() const {
+  Eigen::VectorXd A = Eigen::VectorXd::Zero(numVertices());
+  const Eigen::VectorXd FA = faceAreas();
+  for (int f = 0; f < numFaces(); ++f) {
+    const double area = FA[f];
+    const auto& ang = cornerAngles_.row(f);
+    const int obtuse = ang[0] > M_PI / 2 ? 0 : ang[1] > M_PI / 2 ? 1 : ang[2] > M_PI / 2 ? 2 : -1;
+    if (obtuse >= 0) {
+      for (int k = 0; k < 3; ++k) A[F_(f, k)] += (k == obtuse ? 0.5 : 0.25) * area;
+      continue;
+    }
+    for (int k = 0; k < 3; ++k) {
+      // Voronoi part at corner k: (|e_k|^2 cot(angle at k+2) + |e_{k+2}|^2 cot(angle at k+1)) / 8
+      const Eigen::Vector3d P0 = V_.row(F_(f, k)), P1 = V_.row(F_(f, (k + 1) % 3)), P2 = V_.row(F_(f, (k + 2) % 3));
+      A[F_(f, k)] += ((P1 - P0).squaredNorm() / std::tan(ang[(k + 2) % 3]) +
+                      (P2 - P0).squaredNorm() / std::tan(ang[(k + 1) % 3])) / 8.0;
+    }
+  }
+  return A;
+}
+
+double SurfaceMesh::boundingBoxDiagonal() const {
+  return (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm();
+}
+
+double SurfaceMesh::meanEdgeLength() const {
+  double sum = 0;
+  long n = 0;
+  for (int f = 0; f < numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = adj_[3 * f + k];
+      if (g >= 0 && g < f) continue;  // count interior edges once
+      sum += (V_.row(F_(f, k)) - V_.row(F_(f, (k + 1) % 3))).norm();
+      ++n;
+    }
+  return n ? sum / n : 0.0;
+}
+
+std::vector<std::vector<int>> SurfaceMesh::boundaryLoops() const {
+  const auto& m = om_->mesh;
+  std::vector<std::vector<int>> loops;
+  std::vector<char> seen(m.n_halfedges(), 0);
+  for (auto h : m.halfedges()) {
+    if (!m.is_boundary(h) || seen[h.idx()]) continue;
+    // OpenMesh boundary halfedges have the hole on their left; walk them and reverse so that
+    // the surface lies on the left of the loop.
+    std::vector<int> loop;
+    auto cur = h;
+    do {
+      seen[cur.idx()] = 1;
+      loop.push_back(m.from_vertex_handle(cur).idx());
+      cur = m.next_halfedge_handle(cur);
+    } while (cur != h);
+    std::reverse(loop.begin(), loop.end());
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+Eigen::Vector3d SurfaceMesh::position(const SurfacePoint& p) const {
+  return p.bary[0] * V_.row(F_(p.face, 0)).transpose() + p.bary[1] * V_.row(F_(p.face, 1)).transpose() +
+         p.bary[2] * V_.row(F_(p.face, 2)).transpose();
+}
+
+void SurfaceMesh::checkSurfacePoint(const SurfacePoint& p, const char* what) const {
+  std::ostringstream s;
+  if (p.face < 0 || p.face >= numFaces()) {
+    s << what << ": face index " << p.face << " is out of range [0, " << numFaces() - 1 << "]";
+    throw InvalidInput(s.str());
+  }
+  const double sum = p.bary.sum();
+  if (!p.bary.allFinite() || p.bary.minCoeff() < -1e-9 || std::abs(sum - 1.0) > 1e-9) {
+    s << what << ": barycentric coordinates (" << p.bary[0] << ", " << p.bary[1] << ", " << p.bary[2]
+      << ") must be non-negative and sum to 1";
+    throw InvalidInput(s.str());
+  }
+}
+
+namespace {
+// Closest point on triangle (Ericson, Real-Time Collision Detection 5.1.5), as barycentrics.
+Eigen::Vector3d closestBary(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                            const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double v = d1 / (d1 - d3);
+    return {1 - v, v, 0};
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double w = d2 / (d2 - d6);
+    return {1 - w, 0, w};
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return {0, 1 - w, w};
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return {1 - v - w, v, w};
+}
+}  // namespace
+
+SurfacePoint SurfaceMesh::closestPoint(const Eigen::Vector3d& q) const {
+  if (!q.allFinite()) throw InvalidInput("closestPoint: the query point has a non-finite coordinate");
+  SurfacePoint best;
+  double bestD = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < numFaces(); ++f) {
+    const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
+    const Eigen::Vector3d w = closestBary(q, a, b, c);
+    const double d = (w[0] * a + w[1] * b + w[2] * c - q).squaredNorm();
+    if (d < bestD) {
+      bestD = d;
+      best.face = f;
+      best.bary = w;
+    }
+  }
+  return best;
+}
+
+void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV, std::shared_ptr<const ExactSurface> exact) {
+  if (cornerUV.rows() != F_.rows() || cornerUV.cols() != 6) {
+    std::ostringstream s;
+    s << "surface parameters must be an F x 6 array (u0 v0 u1 v1 u2 v2 per face); got " << cornerUV.rows()
+      << " x " << cornerUV.cols() << " for " << F_.rows() << " faces";
+    throw InvalidInput(s.str());
+  }
+  if (!cornerUV.allFinite()) throw InvalidInput("surface parameters contain non-finite values");
+  cornerUV_ = cornerUV;
+  exact_ = std::move(exact);
+}
+
+Eigen::MatrixX2d SurfaceMesh::vertexParameters() const {
+  if (!hasParameters()) throw InvalidInput("this mesh has no surface parameters (it was not made from a CAD face)");
+  Eigen::MatrixX2d UV = Eigen::MatrixX2d::Constant(numVertices(), 2, std::numeric_limits<double>::quiet_NaN());
+  for (int f = numFaces() - 1; f >= 0; --f)
+    for (int k = 0; k < 3; ++k) UV.row(F_(f, k)) << cornerUV_(f, 2 * k), cornerUV_(f, 2 * k + 1);
+  return UV;
+}
+
+Eigen::Vector2d SurfaceMesh::parameters(const SurfacePoint& p) const {
+  if (!hasParameters()) throw InvalidInput("this mesh has no surface parameters (it was not made from a CAD face)");
+  checkSurfacePoint(p, "parameters");
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 3; ++k) uv += p.bary[k] * Eigen::Vector2d(cornerUV_(p.face, 2 * k), cornerUV_(p.face, 2 * k + 1));
+  if (exact_) uv = exact_->project(position(p), uv);
+  return uv;
+}
+
+Eigen::Vector3d SurfaceMesh::exactPosition(const SurfacePoint& p) const {
+  if (!exact_) return position(p);
+  const Eigen::Vector2d uv = parameters(p);
+  return exact_->point(uv[0], uv[1]);
+}
+
+}  // namespace geopat

@@ -1,0 +1,144 @@
+// Tessellation of OCC faces and back-projection to the exact surface. OCC headers are used
+// here only to build analytic faces; no OpenMesh header is included.
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepTools.hxx>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "geopat/core/error.h"
+#include "geopat/mesh/occ_mesh.h"
+
+using namespace geopat;
+
+namespace {
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+std::string roofBrep() { return readFile(std::string(GEOPAT_RESOURCES) + "/examples/roof.brep"); }
+std::string toBrep(const TopoDS_Shape& s) {
+  std::ostringstream out;
+  BRepTools::Write(s, out);
+  return out.str();
+}
+// Fraction of triangles whose three angles are all at least `deg` degrees.
+double fractionWellShaped(const SurfaceMesh& m, double deg) {
+  int good = 0;
+  for (int f = 0; f < m.numFaces(); ++f) good += m.cornerAngles().row(f).minCoeff() >= deg * M_PI / 180;
+  return double(good) / m.numFaces();
+}
+}  // namespace
+
+TEST(Tessellation, RoofIsWellShapedWithParameters) {
+  TessellationOptions opt;
+  opt.maxEdgeLength = 500;
+  const FaceTessellation t = tessellateBrepFace(roofBrep(), opt);
+  EXPECT_EQ(t.method, "grid");
+  SurfaceMesh m(t.V, t.F);
+  m.setParameters(t.cornerUV, t.surface);
+  EXPECT_GE(fractionWellShaped(m, 20), 0.99);
+  EXPECT_EQ(m.numComponents(), 1);
+  EXPECT_EQ(m.boundaryLoops().size(), 1u);
+  // edge lengths close to the request
+  EXPECT_LE(m.meanEdgeLength(), 500 * 1.2);
+  EXPECT_GE(m.meanEdgeLength(), 500 * 0.6);
+  // Surface points map back to the exact surface: the exact point is near the mesh point, the
+  // mesh vertices are on the surface, and the projection is the closest point (orthogonal).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(0, 1);
+  const double h = opt.maxEdgeLength;
+  for (int i = 0; i < 200; ++i) {
+    SurfacePoint p;
+    p.face = int(U(rng) * m.numFaces());
+    double a = U(rng), b = U(rng);
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    p.bary = Eigen::Vector3d(1 - a - b, a, b);
+    const Eigen::Vector3d x = m.position(p), y = m.exactPosition(p);
+    EXPECT_LT((x - y).norm(), 0.05 * h);
+    const Eigen::Vector2d uv = m.parameters(p);
+    const Eigen::Matrix3d D = m.exactSurface()->firstDerivatives(uv[0], uv[1]);
+    EXPECT_LT(std::abs((y - x).dot(D.col(1).normalized())), 1e-6 * h);
+    EXPECT_LT(std::abs((y - x).dot(D.col(2).normalized())), 1e-6 * h);
+  }
+  for (int f = 0; f < m.numFaces(); f += 37)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d P = m.vertices().row(m.faces()(f, k));
+      const Eigen::Vector3d Q = t.surface->point(t.cornerUV(f, 2 * k), t.cornerUV(f, 2 * k + 1));
+      EXPECT_LT((P - Q).norm(), 1e-9 * h);
+    }
+}
+
+TEST(Tessellation, DeflectionRefinesCurvedRegions) {
+  TessellationOptions coarse;
+  coarse.maxEdgeLength = 2000;
+  TessellationOptions fine = coarse;
+  fine.deflection = 5;
+  const SurfaceMesh a = meshFromBrep(roofBrep(), coarse), b = meshFromBrep(roofBrep(), fine);
+  EXPECT_GT(b.numFaces(), a.numFaces());
+  EXPECT_GE(fractionWellShaped(b, 20), 0.99);
+}
+
+TEST(Tessellation, SphereFaceWeldsSeamAndPoles) {
+  const double R = 10;
+  const std::string brep = toBrep(BRepPrimAPI_MakeSphere(R).Shape());
+  EXPECT_EQ(countBrepFaces(brep), 1);
+  TessellationOptions opt;
+  opt.maxEdgeLength = 0.5;
+  SurfaceMesh m = meshFromBrep(brep, opt);
+  EXPECT_EQ(m.boundaryLoops().size(), 0u);  // closed: seam and poles welded
+  EXPECT_EQ(m.numVertices() - m.numEdges() + m.numFaces(), 2);
+  EXPECT_NEAR(m.totalArea(), 4 * M_PI * R * R, 0.01 * 4 * M_PI * R * R);
+  for (int f = 0; f < m.numFaces(); f += 11) {
+    const Eigen::Vector3d c = m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) +
+                              m.vertices().row(m.faces()(f, 2));
+    EXPECT_GT(m.faceNormals().row(f).dot(c), 0);  // oriented outward, like the face
+    const Eigen::Vector3d y = m.exactPosition(SurfacePoint{f, Eigen::Vector3d(0.2, 0.3, 0.5)});
+    EXPECT_NEAR(y.norm(), R, 1e-9 * R);
+  }
+}
+
+TEST(Tessellation, CylinderLateralFace) {
+  const std::string brep = toBrep(BRepPrimAPI_MakeCylinder(2.0, 5.0).Shape());
+  EXPECT_EQ(countBrepFaces(brep), 3);
+  TessellationOptions opt;
+  opt.maxEdgeLength = 0.2;
+  opt.faceIndex = 0;  // the lateral face
+  SurfaceMesh m = meshFromBrep(brep, opt);
+  EXPECT_EQ(m.boundaryLoops().size(), 2u);  // seam welded, two rims
+  EXPECT_GE(fractionWellShaped(m, 20), 0.99);
+}
+
+TEST(Tessellation, PlanarDiskIsTrimmedAndUsesBRepMesh) {
+  const std::string brep = toBrep(BRepPrimAPI_MakeCylinder(2.0, 5.0).Shape());
+  TessellationOptions opt;
+  opt.maxEdgeLength = 0.2;
+  opt.faceIndex = 1;  // a cap: a plane trimmed by a circle
+  const FaceTessellation t = tessellateBrepFace(brep, opt);
+  EXPECT_EQ(t.method, "brepmesh");
+  SurfaceMesh m(t.V, t.F);
+  EXPECT_NEAR(m.totalArea(), M_PI * 4, 0.01 * M_PI * 4);
+}
+
+TEST(Tessellation, BadInput) {
+  EXPECT_THROW(countBrepFaces("not a brep"), InvalidInput);
+  TessellationOptions opt;
+  opt.faceIndex = 5;
+  try {
+    tessellateBrepFace(roofBrep(), opt);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("the shape has 1 face"), std::string::npos);
+  }
+  opt.faceIndex = 0;
+  opt.maxEdgeLength = 1e-3;
+  EXPECT_THROW(tessellateBrepFace(roofBrep(), opt), InvalidInput);  // too many vertices
+  opt.maxEdgeLength = -1;
+  EXPECT_THROW(tessellateBrepFace(roofBrep(), opt), InvalidInput);
+}

@@ -1,0 +1,182 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geopat/core/error.h"
+#include "geopat/mesh/curvature.h"
+#include "geopat/mesh/mesh_io.h"
+#include "geopat/mesh/primitives.h"
+#include "geopat/mesh/surface_mesh.h"
+
+using namespace geopat;
+
+namespace {
+Eigen::MatrixX3d quadV() {
+  Eigen::MatrixX3d V(4, 3);
+  V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  return V;
+}
+std::string errorOf(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
+  try {
+    SurfaceMesh m(V, F);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Validation, EmptyInput) {
+  EXPECT_NE(errorOf(Eigen::MatrixX3d(0, 3), Eigen::MatrixX3i(0, 3)).find("no vertices"), std::string::npos);
+  EXPECT_NE(errorOf(quadV(), Eigen::MatrixX3i(0, 3)).find("no triangles"), std::string::npos);
+}
+
+TEST(Validation, NonFinite) {
+  Eigen::MatrixX3d V = quadV();
+  V(2, 1) = NAN;
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  EXPECT_NE(errorOf(V, F).find("vertex 2 has a non-finite"), std::string::npos);
+  V(2, 1) = INFINITY;
+  EXPECT_NE(errorOf(V, F).find("vertex 2"), std::string::npos);
+}
+
+TEST(Validation, IndexOutOfRange) {
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 0, 2, 7;
+  EXPECT_NE(errorOf(quadV(), F).find("face 1 (0, 2, 7) refers to vertex 7"), std::string::npos);
+  F << 0, 1, 2, -1, 2, 3;
+  EXPECT_NE(errorOf(quadV(), F).find("face 1"), std::string::npos);
+}
+
+TEST(Validation, RepeatedIndex) {
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 0, 3, 3;
+  EXPECT_NE(errorOf(quadV(), F).find("face 1 (0, 3, 3) repeats a vertex"), std::string::npos);
+}
+
+TEST(Validation, ZeroArea) {
+  Eigen::MatrixX3d V(4, 3);
+  V << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0, 1, 0;
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 3, 0, 1, 2;
+  EXPECT_NE(errorOf(V, F).find("face 1 (0, 1, 2) has zero area"), std::string::npos);
+}
+
+TEST(Validation, NonManifoldEdge) {
+  Eigen::MatrixX3d V(5, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1;
+  Eigen::MatrixX3i F(3, 3);
+  F << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  EXPECT_NE(errorOf(V, F).find("edge (0, 1) is shared by more than two faces"), std::string::npos);
+}
+
+TEST(Validation, NonManifoldVertex) {
+  // Two triangles touching at vertex 0 only (a bow tie).
+  Eigen::MatrixX3d V(5, 3);
+  V << 0, 0, 0, 1, 0, 0, 1, 1, 0, -1, 0, 0, -1, -1, 0;
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 0, 3, 4;
+  EXPECT_NE(errorOf(V, F).find("vertex 0 is non-manifold"), std::string::npos);
+}
+
+TEST(Validation, InconsistentOrientation) {
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 0, 3, 2;
+  EXPECT_NE(errorOf(quadV(), F).find("orientation is inconsistent"), std::string::npos);
+}
+
+TEST(SurfaceMesh, SeveralComponentsAndUnreferencedVertices) {
+  Eigen::MatrixX3d V(7, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0, 9, 9, 9;
+  Eigen::MatrixX3i F(2, 3);
+  F << 0, 1, 2, 3, 4, 5;
+  SurfaceMesh m(V, F);
+  EXPECT_EQ(m.numComponents(), 2);
+  EXPECT_EQ(m.boundaryLoops().size(), 2u);
+  EXPECT_EQ(m.numEdges(), 6);
+}
+
+TEST(SurfaceMesh, GridTopologyAndAreas) {
+  SurfaceMesh m = makeGrid(4, 3, 2.0, 1.5);
+  EXPECT_EQ(m.numVertices(), 20);
+  EXPECT_EQ(m.numFaces(), 24);
+  EXPECT_EQ(m.numEdges(), 20 + 24 - 1);  // Euler: V - E + F = 1 for a disk
+  auto loops = m.boundaryLoops();
+  ASSERT_EQ(loops.size(), 1u);
+  EXPECT_EQ(loops[0].size(), 14u);
+  EXPECT_NEAR(m.totalArea(), 3.0, 1e-12);
+  EXPECT_NEAR(m.vertexAreas().sum(), 3.0, 1e-12);
+  for (int v = 0; v < m.numVertices(); ++v)
+    if (!m.isBoundaryVertex(v)) {
+      EXPECT_NEAR(m.angleSums()[v], 2 * M_PI, 1e-12);
+    }
+  // the loop runs with the surface on its left: counter-clockwise seen from +z
+  double signedArea = 0;
+  const auto& V = m.vertices();
+  for (size_t i = 0; i < loops[0].size(); ++i) {
+    const int a = loops[0][i], b = loops[0][(i + 1) % loops[0].size()];
+    signedArea += 0.5 * (V(a, 0) * V(b, 1) - V(b, 0) * V(a, 1));
+  }
+  EXPECT_NEAR(signedArea, 3.0, 1e-12);
+}
+
+TEST(Curvature, SphereGaussBonnetAndEstimators) {
+  const double R = 2.0;
+  SurfaceMesh m = makeIcosphere(R, 4);
+  double defect = 0;
+  for (int v = 0; v < m.numVertices(); ++v) defect += 2 * M_PI - m.angleSums()[v];
+  EXPECT_NEAR(defect, 4 * M_PI, 1e-9);
+  const CurvatureResult c = computeCurvature(m);
+  const Eigen::MatrixX3d N = m.vertexNormals();
+  for (int v = 0; v < m.numVertices(); ++v) {
+    EXPECT_NEAR(c.gaussian[v], 1 / (R * R), 0.05 / (R * R));
+    EXPECT_NEAR(c.mean[v], 1 / R, 0.02 / R);
+    EXPECT_NEAR(c.k1[v], 1 / R, 0.05 / R);
+    EXPECT_NEAR(c.k2[v], 1 / R, 0.05 / R);
+    EXPECT_GT(N.row(v).dot(m.vertices().row(v)), 0.99 * R);  // outward
+  }
+}
+
+TEST(Curvature, CylinderPrincipalDirections) {
+  const double r = 1.5;
+  SurfaceMesh m = makeCylinder(r, 4.0, 96, 40);
+  const CurvatureResult c = computeCurvature(m);
+  for (int v = 0; v < m.numVertices(); ++v) {
+    if (m.isBoundaryVertex(v)) continue;
+    EXPECT_NEAR(c.k1[v], 1 / r, 0.01 / r);
+    EXPECT_NEAR(c.k2[v], 0.0, 0.01 / r);
+    EXPECT_NEAR(c.gaussian[v], 0.0, 1e-9);
+    EXPECT_NEAR(std::abs(c.d2(v, 2)), 1.0, 1e-3);  // minimal curvature along the axis
+    EXPECT_NEAR(c.d1(v, 2), 0.0, 1e-3);
+  }
+}
+
+TEST(SurfaceMesh, ClosestPoint) {
+  SurfaceMesh m = makeIcosphere(1.0, 3);
+  const Eigen::Vector3d q(0.3, -2.0, 0.5);
+  const SurfacePoint p = m.closestPoint(q);
+  const Eigen::Vector3d x = m.position(p);
+  EXPECT_NEAR(x.norm(), 1.0, 0.01);
+  EXPECT_GT(x.normalized().dot(q.normalized()), 0.999);
+  EXPECT_THROW(m.checkSurfacePoint(SurfacePoint{m.numFaces(), {1, 0, 0}}, "x"), InvalidInput);
+  EXPECT_THROW(m.checkSurfacePoint(SurfacePoint{0, {0.5, 0.6, 0}}, "x"), InvalidInput);
+}
+
+TEST(MeshIO, CuttyLoadsAsOneDisk) {
+  SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off");
+  EXPECT_EQ(m.numVertices(), 1272);
+  EXPECT_EQ(m.numComponents(), 1);
+  EXPECT_EQ(m.boundaryLoops().size(), 1u);
+  EXPECT_EQ(m.numVertices() - m.numEdges() + m.numFaces(), 1);
+}
+
+TEST(MeshIO, RoundTripAndErrors) {
+  SurfaceMesh m = makeTorus(3, 1, 12, 8);
+  const std::string path = testing::TempDir() + "/torus.obj";
+  writeMesh(m, path);
+  SurfaceMesh r = readMesh(path);
+  EXPECT_EQ(r.numFaces(), m.numFaces());
+  EXPECT_NEAR(r.totalArea(), m.totalArea(), 1e-4 * m.totalArea());
+  EXPECT_THROW(readMesh("/nonexistent/file.off"), InvalidInput);
+}
