@@ -1,1 +1,18 @@
+# The Python module for /usr/bin/python3, the interpreter FreeCAD embeds.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python FreeCAD embeds")
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+set(PYBIND11_PYTHON_VERSION ${Python3_VERSION})
+find_package(pybind11 CONFIG REQUIRED)
 
+set(GEOPAT_MOD_DIR ${CMAKE_BINARY_DIR}/Mod/GeodesicPatterns)
+pybind11_add_module(geopat module.cpp)
+target_link_libraries(geopat PRIVATE geopat_core)
+set_target_properties(geopat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GEOPAT_MOD_DIR})
+
+# The ready workbench folder: the same content the install copies.
+add_custom_target(workbench ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/Workbench ${GEOPAT_MOD_DIR}
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/Resources
+          ${GEOPAT_MOD_DIR}/freecad/geodesic_patterns/Resources
+  COMMENT "Assembling the workbench folder Mod/GeodesicPatterns"
+  VERBATIM)

@@ -36,10 +36,6 @@ inline Eigen::Vector3d baryOf(const FaceLayout& L, const Eigen::Vector2d& q) {
   return {1.0 - w1 - w2, w1, w2};
 }
 
-inline Eigen::Vector3d toWorld(const FaceLayout& L, const Eigen::Vector2d& q) {
-  return L.origin + q.x() * L.ex + q.y() * L.ey;
-}
-
 // The tracer's state: in face f at 2D position p with unit direction d. The curve entered the
 // face through edge `entry` (-1: none) or leaves from its corner `corner` (-1: none).
 struct State {
@@ -147,7 +143,7 @@ class Tracer {
         Eigen::Vector3d w = Eigen::Vector3d::Zero();
         w[exitCorner] = 1.0;
         const int v = F(s.f, exitCorner);
-        record(mesh_.vertices().row(v).transpose(), s.f, w, v);
+        record(L.toWorld(L.p[exitCorner]), s.f, w, v);
         s.p = L.p[exitCorner];
         if (!passVertex(s, exitCorner)) {
           s.corner = exitCorner;
@@ -160,17 +156,16 @@ class Tracer {
       Eigen::Vector3d w = Eigen::Vector3d::Zero();
       w[k] = 1.0 - bestT;
       w[(k + 1) % 3] = bestT;
-      const auto& V = mesh_.vertices();
-      record((1.0 - bestT) * V.row(F(s.f, k)).transpose() + bestT * V.row(F(s.f, (k + 1) % 3)).transpose(), s.f, w,
-             -1);
-      const int g = mesh_.neighbor(s.f, k);
+      const Eigen::Vector2d x = L.p[k] + bestT * (L.p[(k + 1) % 3] - L.p[k]);
+      record(L.toWorld(x), s.f, w, -1);
+      const int g = L.adj[k];
       if (g < 0) {
-        s.p = L.p[k] + bestT * (L.p[(k + 1) % 3] - L.p[k]);
+        s.p = x;
         finish(s, TraceStop::Boundary, false);
         return;
       }
-      const int kk = mesh_.neighborEdge(s.f, k);
-      s.d = rotate(s.d, mesh_.edgeTransport(s.f, k));
+      const int kk = L.adj[k] >= 0 ? L.adjEdge[k] : 0;
+      s.d = rotate(s.d, L.transport[k]);
       const FaceLayout& Lg = mesh_.layout(g);
       s.p = Lg.p[kk] + (1.0 - bestT) * (Lg.p[(kk + 1) % 3] - Lg.p[kk]);
       s.f = g;
@@ -182,7 +177,7 @@ class Tracer {
   void finish(const State& s, TraceStop why, bool recordEnd = true) {
     const FaceLayout& L = mesh_.layout(s.f);
     const Eigen::Vector3d w = baryOf(L, s.p);
-    if (recordEnd) record(toWorld(L, s.p), s.f, w, -1);
+    if (recordEnd) record(L.toWorld(s.p), s.f, w, -1);
     res_.finalPoint = SurfacePoint{s.f, w};
     res_.finalDirection = (s.d.x() * L.ex + s.d.y() * L.ey).normalized();
     res_.stop = why;

@@ -48,7 +48,7 @@ SurfaceMesh::SurfaceMesh(const SurfaceMesh& o)
     : V_(o.V_), F_(o.F_), om_(std::make_unique<OM>(*o.om_)), numEdges_(o.numEdges_),
       numComponents_(o.numComponents_), adj_(o.adj_), adjEdge_(o.adjEdge_),
       faceComponent_(o.faceComponent_), vertexFace_(o.vertexFace_),
-      boundaryVertex_(o.boundaryVertex_), layout_(o.layout_), transport_(o.transport_), faceNormals_(o.faceNormals_),
+      boundaryVertex_(o.boundaryVertex_), layout_(o.layout_), faceNormals_(o.faceNormals_),
       cornerAngles_(o.cornerAngles_), angleSums_(o.angleSums_), cornerUV_(o.cornerUV_),
       exact_(o.exact_) {}
 SurfaceMesh& SurfaceMesh::operator=(const SurfaceMesh& o) {
@@ -236,17 +236,20 @@ void SurfaceMesh::buildGeometry() {
       angleSums_[F_(f, k)] += ang;
     }
   }
-  transport_.assign(3 * nf, Eigen::Vector2d(1.0, 0.0));
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
+      FaceLayout& L = layout_[f];
       const int g = adj_[3 * f + k];
+      L.adj[k] = g;
+      L.adjEdge[k] = static_cast<signed char>(adjEdge_[3 * f + k]);
+      L.transport[k] = Eigen::Vector2d(1.0, 0.0);
       if (g < 0) continue;
       const int kk = adjEdge_[3 * f + k];
       const auto& Lf = layout_[f].p;
       const auto& Lg = layout_[g].p;
       const Eigen::Vector2d ef = (Lf[(k + 1) % 3] - Lf[k]).normalized();
       const Eigen::Vector2d eg = (Lg[kk] - Lg[(kk + 1) % 3]).normalized();  // same edge, same sense
-      transport_[3 * f + k] = Eigen::Vector2d(ef.dot(eg), ef.x() * eg.y() - ef.y() * eg.x());
+      L.transport[k] = Eigen::Vector2d(ef.dot(eg), ef.x() * eg.y() - ef.y() * eg.x());
     }
 }
 

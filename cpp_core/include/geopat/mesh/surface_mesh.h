@@ -18,12 +18,18 @@ struct SurfacePoint {
   Eigen::Vector3d bary = Eigen::Vector3d(1.0 / 3, 1.0 / 3, 1.0 / 3);
 };
 
-/// Per-face intrinsic layout used by the tracers: corner 0 at the origin, corner 1 on the x
-/// axis, corner 2 in the upper half plane. Edge k runs from corner k to corner k+1 (mod 3).
-struct FaceLayout {
-  Eigen::Vector2d p[3];     ///< corner positions in the face's 2D frame
-  Eigen::Vector3d origin;   ///< 3D position of corner 0
-  Eigen::Vector3d ex, ey;   ///< 3D unit axes of the 2D frame (ey = n x ex)
+/// Per-face data used by the tracers, packed in one record so that a crossing touches one
+/// contiguous block of memory. The face's 2D frame has corner 0 at the origin, corner 1 on
+/// the x axis, corner 2 in the upper half plane. Edge k runs from corner k to corner k+1.
+struct alignas(64) FaceLayout {
+  Eigen::Vector2d p[3];          ///< corner positions in the face's 2D frame
+  Eigen::Vector3d origin;        ///< 3D position of corner 0
+  Eigen::Vector3d ex, ey;        ///< 3D unit axes of the 2D frame (ey = n x ex)
+  Eigen::Vector2d transport[3];  ///< see SurfaceMesh::edgeTransport
+  int adj[3];                    ///< face across edge k, -1 on the boundary
+  signed char adjEdge[3];        ///< index of that edge in the neighbouring face
+  /// 3D position of a point given in the face's 2D frame.
+  Eigen::Vector3d toWorld(const Eigen::Vector2d& q) const { return origin + q.x() * ex + q.y() * ey; }
 };
 
 class SurfaceMesh {
@@ -49,13 +55,13 @@ class SurfaceMesh {
 
   // --- topology (flat arrays, O(1))
   /// The face across edge k of face f, or -1 on the boundary.
-  int neighbor(int f, int k) const { return adj_[3 * f + k]; }
+  int neighbor(int f, int k) const { return layout_[f].adj[k]; }
   /// The local index of the same edge in neighbor(f, k) (that edge runs the other way).
-  int neighborEdge(int f, int k) const { return adjEdge_[3 * f + k]; }
+  int neighborEdge(int f, int k) const { return layout_[f].adjEdge[k]; }
   /// Rotation (cos, sin) that carries a tangent vector from the 2D frame of face f to the 2D
   /// frame of neighbor(f, k) when the two faces are unfolded about their shared edge k: the
   /// exact Levi-Civita transport of the piecewise-flat metric across that edge.
-  const Eigen::Vector2d& edgeTransport(int f, int k) const { return transport_[3 * f + k]; }
+  const Eigen::Vector2d& edgeTransport(int f, int k) const { return layout_[f].transport[k]; }
   bool isBoundaryVertex(int v) const { return boundaryVertex_[v] != 0; }
   /// Component index of face f, in [0, numComponents()).
   int componentOfFace(int f) const { return faceComponent_[f]; }
@@ -122,7 +128,6 @@ class SurfaceMesh {
   std::vector<int> adj_, adjEdge_, faceComponent_, vertexFace_;
   std::vector<char> boundaryVertex_;
   std::vector<FaceLayout> layout_;
-  std::vector<Eigen::Vector2d> transport_;
   Eigen::MatrixX3d faceNormals_;
   Eigen::MatrixX3d cornerAngles_;
   Eigen::VectorXd angleSums_;

@@ -1,0 +1,285 @@
+// pybind11 bindings: the only place that knows Python. numpy arrays in and out.
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "geopat/core/error.h"
+#include "geopat/geodesic/trace.h"
+#include "geopat/mesh/curvature.h"
+#include "geopat/mesh/mesh_io.h"
+#include "geopat/mesh/occ_mesh.h"
+#include "geopat/mesh/primitives.h"
+
+namespace py = pybind11;
+using namespace geopat;
+
+namespace {
+
+using RowMatX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using RowMatX3i = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+struct PyTrace {
+  RowMatX3d points;
+  Eigen::VectorXi faces;
+  RowMatX3d barycentric;
+  Eigen::VectorXi vertices;
+  double length;
+  int finalFace;
+  Eigen::Vector3d finalBary, finalDirection;
+  std::string stop;
+  long crossings;
+};
+
+PyTrace toPy(const TraceResult& r) {
+  PyTrace p;
+  const Eigen::Index n = static_cast<Eigen::Index>(r.points.size());
+  p.points.resize(n, 3);
+  p.faces.resize(n);
+  p.barycentric.resize(n, 3);
+  p.vertices.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    p.points.row(i) = r.points[i];
+    p.faces[i] = r.surfacePoints[i].face;
+    p.barycentric.row(i) = r.surfacePoints[i].bary;
+    p.vertices[i] = r.vertices[i];
+  }
+  p.length = r.length;
+  p.finalFace = r.finalPoint.face;
+  p.finalBary = r.finalPoint.bary;
+  p.finalDirection = r.finalDirection;
+  p.stop = toString(r.stop);
+  p.crossings = r.crossings;
+  return p;
+}
+
+// A start given as (face, barycentric) or as a 3D point (snapped to the closest surface point).
+SurfacePoint toSurfacePoint(const SurfaceMesh& m, const py::object& start) {
+  if (py::isinstance<py::tuple>(start) && py::len(start) == 2) {
+    auto t = start.cast<py::tuple>();
+    SurfacePoint p{t[0].cast<int>(), t[1].cast<Eigen::Vector3d>()};
+    m.checkSurfacePoint(p, "start");
+    return p;
+  }
+  Eigen::Vector3d x;
+  try {
+    x = start.cast<Eigen::Vector3d>();
+  } catch (const py::cast_error&) {
+    throw InvalidInput("start must be a 3D point or a (face, (w0, w1, w2)) tuple");
+  }
+  return m.closestPoint(x);
+}
+
+std::vector<SurfacePoint> toSurfacePoints(const SurfaceMesh& m, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+  if (faces.size() != bary.rows())
+    throw InvalidInput("faces and barycentric coordinates must have the same length");
+  std::vector<SurfacePoint> pts(faces.size());
+  for (Eigen::Index i = 0; i < faces.size(); ++i) {
+    pts[i] = SurfacePoint{faces[i], bary.row(i).transpose()};
+    m.checkSurfacePoint(pts[i], "surface point");
+  }
+  return pts;
+}
+
+TraceOptions traceOptions(double length, long maxSteps, double vertexTolerance) {
+  TraceOptions o;
+  o.length = length;
+  o.maxSteps = maxSteps;
+  o.vertexTolerance = vertexTolerance;
+  return o;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(geopat, m) {
+  m.doc() = "Geodesic Patterns core: surface meshes, straightest geodesics (C++ with Eigen, OpenMesh, OpenCASCADE).";
+
+  static py::exception<Cancelled> cancelled(m, "Cancelled", PyExc_RuntimeError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Cancelled& e) {
+      cancelled(e.what());
+    } catch (const InvalidInput& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const Error& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+
+  py::class_<SurfaceMesh, std::shared_ptr<SurfaceMesh>>(m, "SurfaceMesh",
+      "A validated, consistently oriented, manifold triangle mesh.\n\n"
+      "Build it from arrays with SurfaceMesh(V, F), from a file with SurfaceMesh.from_file(path), or\n"
+      "from an OpenCASCADE face with SurfaceMesh.from_brep(brep_string, ...). Invalid input raises\n"
+      "ValueError naming the first offending element.")
+      .def(py::init([](const RowMatX3d& V, const RowMatX3i& F) {
+             return std::make_shared<SurfaceMesh>(Eigen::MatrixX3d(V), Eigen::MatrixX3i(F));
+           }),
+           py::arg("V"), py::arg("F"), "Mesh from an N x 3 float array of points and an M x 3 int array of triangles.")
+      .def_static("from_file", [](const std::string& path) {
+             py::gil_scoped_release nogil;
+             return std::make_shared<SurfaceMesh>(readMesh(path));
+           }, py::arg("path"), "Reads an .off, .obj or .stl file.")
+      .def_static("from_brep", [](const std::string& brep, double maxEdgeLength, double deflection, int faceIndex,
+                                  int maxVertices) {
+             TessellationOptions o;
+             o.maxEdgeLength = maxEdgeLength;
+             o.deflection = deflection;
+             o.faceIndex = faceIndex;
+             o.maxVertices = maxVertices;
+             py::gil_scoped_release nogil;
+             return std::make_shared<SurfaceMesh>(meshFromBrep(brep, o));
+           },
+           py::arg("brep"), py::arg("max_edge_length") = 0.0, py::arg("deflection") = 0.0, py::arg("face_index") = 0,
+           py::arg("max_vertices") = 4000000,
+           "Tessellates face `face_index` of a BREP string (shape.exportBrepToString()).\n\n"
+           "max_edge_length: longest triangle edge (0: the face's diagonal / 50); deflection: largest\n"
+           "chord error (0: no limit). Untrimmed faces get an arc-length adapted parameter grid of\n"
+           "well-shaped triangles; trimmed faces are meshed by OpenCASCADE's BRepMesh. The mesh keeps\n"
+           "(u, v) per triangle corner and the exact surface.")
+      .def("write", &writeMesh, py::arg("path"), "Writes the mesh as .off, .obj or .stl.")
+      .def_property_readonly("n_vertices", &SurfaceMesh::numVertices)
+      .def_property_readonly("n_faces", &SurfaceMesh::numFaces)
+      .def_property_readonly("n_edges", &SurfaceMesh::numEdges)
+      .def_property_readonly("n_components", &SurfaceMesh::numComponents)
+      .def_property_readonly("vertices", [](const SurfaceMesh& s) { return RowMatX3d(s.vertices()); }, "N x 3 points.")
+      .def_property_readonly("faces", [](const SurfaceMesh& s) { return RowMatX3i(s.faces()); }, "M x 3 triangles.")
+      .def("face_normals", [](const SurfaceMesh& s) { return RowMatX3d(s.faceNormals()); }, "Unit face normals, M x 3.")
+      .def("vertex_normals", [](const SurfaceMesh& s) { return RowMatX3d(s.vertexNormals()); },
+           "Angle-weighted unit vertex normals, N x 3.")
+      .def("face_areas", &SurfaceMesh::faceAreas)
+      .def("vertex_areas", &SurfaceMesh::vertexAreas, "Mixed Voronoi vertex areas.")
+      .def("corner_angles", [](const SurfaceMesh& s) { return RowMatX3d(s.cornerAngles()); },
+           "M x 3 corner angles (radians).")
+      .def("angle_sums", [](const SurfaceMesh& s) { return Eigen::VectorXd(s.angleSums()); },
+           "Total angle around each vertex (2*pi at a flat interior vertex).")
+      .def("total_area", &SurfaceMesh::totalArea)
+      .def("mean_edge_length", &SurfaceMesh::meanEdgeLength)
+      .def("boundary_loops", &SurfaceMesh::boundaryLoops, "Boundary loops as vertex lists, surface on their left.")
+      .def("is_boundary_vertex", &SurfaceMesh::isBoundaryVertex, py::arg("v"))
+      .def("curvature", [](const SurfaceMesh& s, int passes) {
+             CurvatureOptions o;
+             o.smoothingPasses = passes;
+             CurvatureResult r;
+             {
+               py::gil_scoped_release nogil;
+               r = computeCurvature(s, o);
+             }
+             py::dict d;
+             d["gaussian"] = r.gaussian;
+             d["mean"] = r.mean;
+             d["k1"] = r.k1;
+             d["k2"] = r.k2;
+             d["d1"] = RowMatX3d(r.d1);
+             d["d2"] = RowMatX3d(r.d2);
+             return d;
+           },
+           py::arg("smoothing_passes") = 0,
+           "Vertex curvatures as a dict: gaussian (angle defect / area), mean (cotangent Laplacian),\n"
+           "k1 >= k2 and unit directions d1, d2 (least-squares fit of the shape operator).")
+      .def("closest_point", [](const SurfaceMesh& s, const Eigen::Vector3d& q) {
+             SurfacePoint p = s.closestPoint(q);
+             return py::make_tuple(p.face, p.bary);
+           }, py::arg("point"), "The closest surface point to a 3D point, as (face, barycentric).")
+      .def("position", [](const SurfaceMesh& s, int f, const Eigen::Vector3d& w) {
+             SurfacePoint p{f, w};
+             s.checkSurfacePoint(p, "position");
+             return Eigen::Vector3d(s.position(p));
+           }, py::arg("face"), py::arg("barycentric"))
+      .def_property_readonly("has_parameters", &SurfaceMesh::hasParameters,
+                             "True when the mesh was made from a CAD face and keeps (u, v).")
+      .def_property_readonly("has_exact_surface", &SurfaceMesh::hasExactSurface)
+      .def("vertex_parameters", &SurfaceMesh::vertexParameters, "N x 2 (u, v) per vertex.")
+      .def("corner_parameters", &SurfaceMesh::cornerParameters, "M x 6 (u, v) per triangle corner.")
+      .def("parameters", [](const SurfaceMesh& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+             const auto pts = toSurfacePoints(s, faces, bary);
+             Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uv(pts.size(), 2);
+             {
+               py::gil_scoped_release nogil;
+               for (size_t i = 0; i < pts.size(); ++i) uv.row(i) = s.parameters(pts[i]).transpose();
+             }
+             return uv;
+           }, py::arg("faces"), py::arg("barycentric"),
+           "(u, v) of surface points, refined by Newton projection onto the exact surface.")
+      .def("exact_positions", [](const SurfaceMesh& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+             const auto pts = toSurfacePoints(s, faces, bary);
+             RowMatX3d X(pts.size(), 3);
+             {
+               py::gil_scoped_release nogil;
+               for (size_t i = 0; i < pts.size(); ++i) X.row(i) = s.exactPosition(pts[i]).transpose();
+             }
+             return X;
+           }, py::arg("faces"), py::arg("barycentric"),
+           "Points on the exact surface for surface points (their mesh positions if there is none).")
+      .def("__repr__", [](const SurfaceMesh& s) {
+        return "<geopat.SurfaceMesh " + std::to_string(s.numVertices()) + " vertices, " +
+               std::to_string(s.numFaces()) + " faces, " + std::to_string(s.numComponents()) + " component(s)>";
+      });
+
+  py::class_<PyTrace>(m, "Trace", "A traced straightest geodesic.")
+      .def_readonly("points", &PyTrace::points, "N x 3 polyline: start, every edge or vertex crossing, end.")
+      .def_readonly("faces", &PyTrace::faces, "Face of each polyline point's surface point.")
+      .def_readonly("barycentric", &PyTrace::barycentric, "N x 3 barycentric coordinates in those faces.")
+      .def_readonly("vertices", &PyTrace::vertices, "Mesh vertex passed at each point, or -1.")
+      .def_readonly("length", &PyTrace::length)
+      .def_readonly("final_face", &PyTrace::finalFace)
+      .def_readonly("final_barycentric", &PyTrace::finalBary)
+      .def_readonly("final_direction", &PyTrace::finalDirection, "Unit tangent at the end.")
+      .def_readonly("stop", &PyTrace::stop, "'length', 'boundary' or 'step_limit'.")
+      .def_readonly("crossings", &PyTrace::crossings, "Number of edges and vertices crossed.")
+      .def("__repr__", [](const PyTrace& t) {
+        return "<geopat.Trace " + std::to_string(t.points.rows()) + " points, length " + std::to_string(t.length) +
+               ", stop " + t.stop + ">";
+      });
+
+  m.def("trace_geodesic", [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction,
+                             double length, long maxSteps, double vertexTolerance) {
+          const SurfacePoint s = toSurfacePoint(mesh, start);
+          const TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
+          TraceResult r;
+          {
+            py::gil_scoped_release nogil;
+            r = traceGeodesic(mesh, s, direction, o);
+          }
+          return toPy(r);
+        },
+        py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("length") = std::numeric_limits<double>::infinity(),
+        py::arg("max_steps") = 10000000L, py::arg("vertex_tolerance") = 1e-9,
+        "Traces a straightest geodesic (Polthier and Schmies 1998).\n\n"
+        "start: a 3D point (snapped to the closest surface point) or (face, barycentric).\n"
+        "direction: a 3D tangent vector (projected onto the surface). The trace stops at the\n"
+        "boundary, at `length`, or after `max_steps` face crossings, and says which in `stop`.");
+
+  m.def("trace_geodesics", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
+                              const RowMatX3d& directions, double length, long maxSteps, double vertexTolerance,
+                              int threads) {
+          const auto starts = toSurfacePoints(mesh, faces, bary);
+          std::vector<Eigen::Vector3d> dirs(directions.rows());
+          for (Eigen::Index i = 0; i < directions.rows(); ++i) dirs[i] = directions.row(i).transpose();
+          const TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
+          std::vector<TraceResult> rs;
+          {
+            py::gil_scoped_release nogil;
+            rs = traceGeodesics(mesh, starts, dirs, o, threads);
+          }
+          std::vector<PyTrace> out;
+          out.reserve(rs.size());
+          for (const auto& r : rs) out.push_back(toPy(r));
+          return out;
+        },
+        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("directions"),
+        py::arg("length") = std::numeric_limits<double>::infinity(), py::arg("max_steps") = 10000000L,
+        py::arg("vertex_tolerance") = 1e-9, py::arg("threads") = 0,
+        "Many traces at once on `threads` threads (0: all cores), without the GIL.");
+
+  m.def("brep_face_count", &countBrepFaces, py::arg("brep"), "Number of faces in a BREP string.");
+  m.def("make_grid", &makeGrid, py::arg("nx"), py::arg("ny"), py::arg("sx"), py::arg("sy"), "Planar grid mesh.");
+  m.def("make_cylinder", &makeCylinder, py::arg("r"), py::arg("h"), py::arg("n"), py::arg("m"), "Open cylinder mesh.");
+  m.def("make_cone", &makeCone, py::arg("r0"), py::arg("r1"), py::arg("h"), py::arg("n"), py::arg("m"),
+        "Truncated cone mesh.");
+  m.def("make_icosphere", &makeIcosphere, py::arg("r"), py::arg("level"), "Subdivided icosahedron on a sphere.");
+  m.def("make_torus", &makeTorus, py::arg("R"), py::arg("r"), py::arg("n"), py::arg("m"), "Torus mesh.");
+  m.def("make_saddle", &makeSaddle, py::arg("a"), py::arg("c"), py::arg("n"),
+        "Hyperbolic paraboloid z = (x^2 - y^2) / (2c) over [-a, a]^2.");
+  m.attr("__version__") = "0.1.0";
+}
