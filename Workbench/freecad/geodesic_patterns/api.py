@@ -1,0 +1,185 @@
+"""Python API of the Geodesic Patterns workbench (headless: no GUI needed).
+
+Typical use in the FreeCAD console or a script::
+
+    from freecad.geodesic_patterns import api
+    obj = api.make_geodesic(doc.getObject("Roof"), "Face1", uv=(0.5, 0.5), angle=30, length=20000)
+    doc.recompute()
+    obj.Shape            # a B-spline edge lying on the exact surface
+    obj.TracedLength, obj.StopReason
+
+Lower level, without document objects::
+
+    mesh = api.mesh_from_face(face, max_edge_length=500)
+    result = api.trace_on_face(face, (0.5, 0.5), angle=30, length=20000, mesh=mesh)
+    result.edge, result.points, result.stop
+"""
+
+import math
+
+import geopat
+
+__all__ = [
+    "GeodesicResult",
+    "mesh_from_face",
+    "mesh_from_mesh_object",
+    "direction_at",
+    "trace_on_face",
+    "edge_on_face",
+    "make_geodesic",
+    "make_example_roof",
+]
+
+
+def _face_of(shape_or_face):
+    import Part
+
+    if isinstance(shape_or_face, Part.Face):
+        return shape_or_face
+    faces = getattr(shape_or_face, "Faces", [])
+    if len(faces) != 1:
+        raise ValueError(
+            "expected one face, got a shape with %d faces: pick one face (for example obj.Shape.Face1)" % len(faces)
+        )
+    return faces[0]
+
+
+def mesh_from_face(face, max_edge_length=0.0, deflection=0.0):
+    """Tessellates a Part face in the core and returns a ``geopat.SurfaceMesh``.
+
+    The mesh keeps (u, v) per triangle corner and the exact surface, so every surface point
+    maps back onto the face. ``max_edge_length`` (mm, 0: the face's diagonal / 50) and
+    ``deflection`` (mm, 0: no chord limit) control the size of the triangles.
+    """
+    face = _face_of(face)
+    if max_edge_length < 0 or deflection < 0:
+        raise ValueError("max_edge_length and deflection must be >= 0 (0 chooses automatically)")
+    return geopat.SurfaceMesh.from_brep(face.exportBrepToString(), max_edge_length=float(max_edge_length),
+                                       deflection=float(deflection))
+
+
+def mesh_from_mesh_object(mesh):
+    """A ``geopat.SurfaceMesh`` from a FreeCAD Mesh (a ``Mesh.Mesh`` or a Mesh::Feature)."""
+    import numpy as np
+
+    mesh = getattr(mesh, "Mesh", mesh)
+    points, facets = mesh.Topology
+    V = np.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
+    F = np.array(facets, dtype=np.int32).reshape(-1, 3)
+    return geopat.SurfaceMesh(V, F)
+
+
+def direction_at(face, uv, angle):
+    """The unit tangent at (u, v) at ``angle`` degrees from the face's u direction.
+
+    The angle turns counter-clockwise about the face's outward normal.
+    """
+    import numpy as np
+
+    face = _face_of(face)
+    tu, _tv = face.tangentAt(uv[0], uv[1])
+    n = face.normalAt(uv[0], uv[1])
+    tu = np.array([tu.x, tu.y, tu.z])
+    n = np.array([n.x, n.y, n.z])
+    tu = tu - n * np.dot(tu, n)
+    tu /= np.linalg.norm(tu)
+    side = np.cross(n, tu)
+    a = math.radians(angle)
+    return math.cos(a) * tu + math.sin(a) * side
+
+
+class GeodesicResult:
+    """A traced geodesic: the core's trace, its points on the exact surface and its edge."""
+
+    def __init__(self, trace, uv, points, edge):
+        self.trace = trace
+        self.uv = uv              # N x 2 surface parameters of the polyline points
+        self.points = points      # N x 3 points on the exact surface
+        self.edge = edge          # Part.Edge: B-spline lying on the face's surface
+        self.length = trace.length
+        self.stop = trace.stop
+        self.crossings = trace.crossings
+
+    def __repr__(self):
+        return "<GeodesicResult length %.6g, %d points, stop %s>" % (self.length, len(self.points), self.stop)
+
+
+def edge_on_face(face, uv, tolerance=1e-3):
+    """A B-spline edge through the parameter points ``uv`` (N x 2), lying on the face's surface.
+
+    The curve is a 2D B-spline in the face's parameter space (so the edge lies on the exact
+    surface), fitted to the points within about ``tolerance`` mm.
+    """
+    import numpy as np
+    import Part
+    from FreeCAD import Base
+
+    face = _face_of(face)
+    uv = np.asarray(uv, dtype=float)
+    keep = [0]
+    for i in range(1, len(uv)):
+        if np.linalg.norm(uv[i] - uv[keep[-1]]) > 1e-12:
+            keep.append(i)
+    uv = uv[keep]
+    if len(uv) < 2:
+        raise ValueError("the geodesic is too short to make an edge: give a longer length")
+    surface = face.Surface
+    # parameter-space tolerance from the surface's metric at the curve's middle
+    mid = uv[len(uv) // 2]
+    du, dv = face.derivative1At(float(mid[0]), float(mid[1]))
+    scale = max(du.Length, dv.Length, 1e-300)
+    curve = Part.Geom2d.BSplineCurve2d()
+    pts = [Base.Vector2d(float(u), float(v)) for u, v in uv]
+    if len(pts) == 2:
+        curve.buildFromPoles(pts)
+    else:
+        curve.approximate(Points=pts, DegMin=3, DegMax=5, Tolerance=tolerance / scale)
+    return curve.toShape(surface, curve.FirstParameter, curve.LastParameter)
+
+
+def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, deflection=0.0, tolerance=1e-3):
+    """Traces the straightest geodesic on a face from parameters ``uv`` at ``angle`` degrees
+    from the u direction, for ``length`` mm (it stops earlier at the face's boundary).
+
+    Returns a GeodesicResult with the edge on the exact surface. Pass ``mesh`` (from
+    mesh_from_face) to reuse a tessellation across calls.
+    """
+    face = _face_of(face)
+    if not length > 0:
+        raise ValueError("length must be positive (got %r)" % (length,))
+    if mesh is None:
+        mesh = mesh_from_face(face, max_edge_length, deflection)
+    u, v = float(uv[0]), float(uv[1])
+    u0, u1, v0, v1 = face.ParameterRange
+    if not (u0 - 1e-9 <= u <= u1 + 1e-9 and v0 - 1e-9 <= v <= v1 + 1e-9):
+        raise ValueError("start parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
+                         % (u, v, u0, u1, v0, v1))
+    p = face.valueAt(u, v)
+    direction = direction_at(face, (u, v), angle)
+    trace = geopat.trace_geodesic(mesh, (p.x, p.y, p.z), direction, length=float(length))
+    uvs = mesh.parameters(trace.faces, trace.barycentric)
+    points = mesh.exact_positions(trace.faces, trace.barycentric)
+    edge = edge_on_face(face, uvs, tolerance)
+    return GeodesicResult(trace, uvs, points, edge)
+
+
+def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, doc=None, name="Geodesic"):
+    """Creates a parametric Geodesic object on face ``sub_name`` of object ``base``.
+
+    Give the start either as face parameters ``uv`` or as a 3D ``point`` on the face
+    (projected onto it); by default the middle of the face's parameter range. ``angle`` is in
+    degrees from the face's u direction, ``length`` in mm (default: the face's diagonal).
+    Returns the new object; call doc.recompute() to compute it.
+    """
+    from .features.geodesic import create_geodesic
+
+    return create_geodesic(base, sub_name, uv=uv, angle=angle, length=length, point=point, doc=doc, name=name)
+
+
+def make_example_roof(doc, name="Roof"):
+    """Adds the bundled example surface (a doubly curved B-spline roof) as a Part::Feature."""
+    from . import examples
+
+    obj = doc.addObject("Part::Feature", name)
+    obj.Shape = examples.roof_face()
+    return obj

@@ -1,0 +1,1 @@
+"""Parametric document objects (Part::FeaturePython proxies) of the workbench."""

@@ -1,0 +1,138 @@
+"""The parametric Geodesic object: a straightest geodesic on a face, as a B-spline edge."""
+
+import hashlib
+
+import FreeCAD as App
+
+from .. import icon
+from .base import PersistentProxy, add_property, linked_face
+
+GROUP = "Geodesic"
+RESULT = "Result"
+
+
+class GeodesicFeature(PersistentProxy):
+    """Traces a straightest geodesic on the linked face; the shape is the edge on the surface."""
+
+    TYPE = "GeodesicPatterns::Geodesic"
+
+    def __init__(self, obj):
+        obj.Proxy = self
+        self.setup(obj)
+
+    @staticmethod
+    def setup(obj):
+        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to trace on")
+        add_property(obj, "App::PropertyFloat", "StartU", GROUP, "Surface parameter u of the start point")
+        add_property(obj, "App::PropertyFloat", "StartV", GROUP, "Surface parameter v of the start point")
+        add_property(obj, "App::PropertyAngle", "Angle", GROUP,
+                     "Start direction, from the face's u direction about its normal", 0.0)
+        add_property(obj, "App::PropertyLength", "Length", GROUP,
+                     "Length to trace; the geodesic stops earlier at the face's boundary", 1000.0)
+        add_property(obj, "App::PropertyLength", "MaxEdgeLength", "Mesh",
+                     "Longest triangle edge of the tessellation (0: the face's diagonal / 50)", 0.0)
+        add_property(obj, "App::PropertyLength", "Deflection", "Mesh",
+                     "Largest chord error of the tessellation (0: no limit)", 0.0)
+        add_property(obj, "App::PropertyLength", "Tolerance", "Mesh",
+                     "Fitting tolerance of the B-spline edge", 0.001)
+        add_property(obj, "App::PropertyLength", "TracedLength", RESULT, "Length actually traced", read_only=True)
+        add_property(obj, "App::PropertyString", "StopReason", RESULT,
+                     "Why the trace stopped: length, boundary or step_limit", read_only=True)
+        add_property(obj, "App::PropertyInteger", "Crossings", RESULT, "Mesh edges and vertices crossed",
+                     read_only=True)
+        add_property(obj, "App::PropertyInteger", "MeshTriangles", RESULT, "Triangles of the tessellation",
+                     read_only=True)
+
+    def onDocumentRestored(self, obj):
+        self.setup(obj)
+
+    def _mesh(self, face, obj):
+        from .. import api
+
+        brep = face.exportBrepToString()
+        key = (hashlib.sha1(brep.encode()).hexdigest(), float(obj.MaxEdgeLength.Value), float(obj.Deflection.Value))
+        cache = getattr(self, "_mesh_cache", None)
+        if cache is None or cache[0] != key:
+            cache = (key, api.mesh_from_face(face, key[1], key[2]))
+            self._mesh_cache = cache  # not persisted: __getstate__ returns only the type
+        return cache[1]
+
+    def execute(self, obj):
+        from .. import api
+
+        face = linked_face(obj.Face)
+        mesh = self._mesh(face, obj)
+        result = api.trace_on_face(face, (obj.StartU, obj.StartV), obj.Angle.Value, obj.Length.Value, mesh=mesh,
+                                   tolerance=max(obj.Tolerance.Value, 1e-9))
+        obj.Shape = result.edge
+        obj.TracedLength = result.length
+        obj.StopReason = result.stop
+        obj.Crossings = int(result.crossings)
+        obj.MeshTriangles = mesh.n_faces
+
+
+class ViewProviderGeodesic(PersistentProxy):
+    TYPE = "GeodesicPatterns::ViewProviderGeodesic"
+
+    def __init__(self, vobj):
+        vobj.Proxy = self
+        vobj.LineColor = (0.85, 0.25, 0.1)
+        vobj.LineWidth = 3.0
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+
+    def getIcon(self):
+        return icon("Geodesic")
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0:
+            return None
+        import FreeCADGui as Gui
+
+        from ..gui.geodesic_panel import GeodesicTaskPanel
+
+        Gui.Control.showDialog(GeodesicTaskPanel(vobj.Object, created=False))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        import FreeCADGui as Gui
+
+        Gui.Control.closeDialog()
+        return True
+
+    def doubleClicked(self, vobj):
+        import FreeCADGui as Gui
+
+        Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+    # ViewProvider state must not hold document objects either
+    def __getstate__(self):
+        return {"type": self.TYPE, "version": self.VERSION}
+
+
+def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, doc=None, name="Geodesic"):
+    """See api.make_geodesic."""
+    if base is None or not hasattr(base, "Shape"):
+        raise ValueError("base must be a Part or PartDesign object with a shape")
+    face = linked_face((base, [sub_name]))
+    if point is not None and uv is not None:
+        raise ValueError("give the start as uv or as point, not both")
+    if point is not None:
+        uv = face.Surface.parameter(App.Vector(*point))
+    if uv is None:
+        u0, u1, v0, v1 = face.ParameterRange
+        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    if length is None:
+        length = face.BoundBox.DiagonalLength
+    doc = doc or base.Document
+    obj = doc.addObject("Part::FeaturePython", name)
+    GeodesicFeature(obj)
+    obj.Face = (base, [sub_name])
+    obj.StartU, obj.StartV = float(uv[0]), float(uv[1])
+    obj.Angle = float(angle)
+    obj.Length = float(length)
+    if App.GuiUp:
+        ViewProviderGeodesic(obj.ViewObject)
+    return obj

@@ -1,0 +1,90 @@
+"""Toolbar and menu commands. Each opens a transaction (undo works) and runs its action
+through FreeCADGui.doCommand, so the equivalent Python appears in the console."""
+
+import FreeCAD as App
+import FreeCADGui as Gui
+
+from .. import icon
+
+
+def _selected_face():
+    """(object, sub-element name, picked point or None) of the first selected face."""
+    for sel in Gui.Selection.getSelectionEx():
+        for i, sub in enumerate(sel.SubElementNames):
+            if sub.startswith("Face"):
+                pts = sel.PickedPoints
+                return sel.Object, sub, (pts[i] if i < len(pts) else None)
+    return None
+
+
+class ExampleRoofCommand:
+    def GetResources(self):
+        return {"Pixmap": icon("ExampleRoof"), "MenuText": "Example roof",
+                "ToolTip": "Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m"}
+
+    def IsActive(self):
+        return True
+
+    def Activated(self):
+        if App.ActiveDocument is None:
+            App.newDocument()
+        doc = App.ActiveDocument
+        doc.openTransaction("Example roof")
+        Gui.doCommand("from freecad.geodesic_patterns import api")
+        Gui.doCommand("api.make_example_roof(App.ActiveDocument)")
+        Gui.doCommand("App.ActiveDocument.recompute()")
+        doc.commitTransaction()
+        Gui.SendMsgToActiveView("ViewFit")
+
+
+class GeodesicCommand:
+    def GetResources(self):
+        return {"Pixmap": icon("Geodesic"), "MenuText": "Geodesic",
+                "ToolTip": "Straightest geodesic on a face: select a face (the click point is the start), "
+                           "then set the direction and length"}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_face() is not None
+
+    def Activated(self):
+        picked = _selected_face()
+        if picked is None:
+            App.Console.PrintError("Geodesic: select a face of a Part or PartDesign object first\n")
+            return
+        obj, sub, point = picked
+        doc = obj.Document
+        face = obj.Shape.getElement(sub)
+        length = face.BoundBox.DiagonalLength
+        start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
+        before = set(o.Name for o in doc.Objects)
+        doc.openTransaction("Geodesic")
+        try:
+            Gui.doCommand("from freecad.geodesic_patterns import api")
+            Gui.doCommand("_geo = api.make_geodesic(App.getDocument(%r).getObject(%r), %r%s, angle=0.0, length=%r)"
+                          % (doc.Name, obj.Name, sub, start, length))
+            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
+        except Exception as e:  # keep the document intact: undo the half-made object
+            doc.abortTransaction()
+            App.Console.PrintError("Geodesic: %s\n" % e)
+            return
+        new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
+        if not new:
+            doc.abortTransaction()
+            return
+        geo = new[-1]
+        from .geodesic_panel import GeodesicTaskPanel
+
+        Gui.Control.showDialog(GeodesicTaskPanel(geo, created=True))
+
+
+COMMANDS = {
+    "GeodesicPatterns_ExampleRoof": ExampleRoofCommand(),
+    "GeodesicPatterns_Geodesic": GeodesicCommand(),
+}
+TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic"]
+MENU = TOOLBAR
+
+
+def register():
+    for name, cmd in COMMANDS.items():
+        Gui.addCommand(name, cmd)

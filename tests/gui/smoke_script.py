@@ -1,0 +1,86 @@
+"""Runs inside a real FreeCAD window (under Xvfb): activates the workbench, runs the Geodesic
+command on the example roof, accepts its task panel, and writes what it saw to
+$GEOPAT_GUI_OUT/result.json with a screenshot of the 3D view. Launched by test_gui_smoke.py."""
+
+import json
+import os
+import traceback
+
+import FreeCAD as App
+import FreeCADGui as Gui
+from PySide import QtCore, QtGui
+
+OUT = os.environ.get("GEOPAT_GUI_OUT", "/tmp/geopat-gui")
+result = {"steps": [], "ok": False}
+
+
+def report_text():
+    mw = Gui.getMainWindow()
+    for w in mw.findChildren(QtGui.QTextEdit):
+        if w.objectName() == "Report view":
+            return w.toPlainText()
+    return ""
+
+
+def run():
+    try:
+        os.makedirs(OUT, exist_ok=True)
+        Gui.activateWorkbench("GeodesicPatternsWorkbench")
+        result["workbench"] = Gui.activeWorkbench().name()
+        result["steps"].append("workbench activated")
+        mw = Gui.getMainWindow()
+        result["toolbar"] = any(tb.windowTitle() == "Geodesic Patterns" for tb in mw.findChildren(QtGui.QToolBar))
+        result["menu"] = any(a.text() == "Geodesic Patterns" for a in mw.menuBar().actions())
+        doc = App.newDocument("Smoke")
+        doc.UndoMode = 1
+        Gui.runCommand("GeodesicPatterns_ExampleRoof")
+        roof = doc.getObject("Roof")
+        result["roof"] = roof is not None
+        face = roof.Shape.Face1
+        p = face.valueAt(0.2, 0.5)
+        Gui.Selection.clearSelection()
+        Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", p.x, p.y, p.z)
+        Gui.runCommand("GeodesicPatterns_Geodesic")
+        panel = Gui.Control.activeDialog()
+        result["task_panel"] = bool(panel)
+        geos = [o for o in doc.Objects if o.TypeId == "Part::FeaturePython"]
+        result["geodesics"] = len(geos)
+        geo = geos[0]
+        geo.Angle = 15.0
+        doc.recompute()
+        # accept the task panel the way the OK button does
+        Gui.Control.closeDialog()
+        doc.commitTransaction()
+        result["state"] = list(geo.State)
+        result["traced_length"] = geo.TracedLength.Value
+        result["stop"] = geo.StopReason
+        result["edge_count"] = len(geo.Shape.Edges)
+        result["distance_to_face"] = max(
+            face.distToShape(Part_vertex(geo.Shape.Edges[0], k / 20.0))[0] for k in range(21))
+        Gui.SendMsgToActiveView("ViewFit")
+        Gui.ActiveDocument.ActiveView.viewIsometric()
+        Gui.SendMsgToActiveView("ViewFit")
+        Gui.updateGui()
+        shot = os.path.join(OUT, "geodesic_view.png")
+        Gui.ActiveDocument.ActiveView.saveImage(shot, 1200, 800, "White")
+        result["screenshot"] = shot if os.path.exists(shot) else None
+        doc.undo()
+        result["after_undo"] = len([o for o in doc.Objects if o.TypeId == "Part::FeaturePython"])
+        result["report"] = report_text()
+        result["ok"] = True
+    except Exception:
+        result["error"] = traceback.format_exc()
+        result["report"] = report_text()
+    with open(os.path.join(OUT, "result.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    os._exit(0)
+
+
+def Part_vertex(edge, t):
+    import Part
+
+    a, b = edge.FirstParameter, edge.LastParameter
+    return Part.Vertex(edge.valueAt(a + t * (b - a)))
+
+
+QtCore.QTimer.singleShot(500, run)

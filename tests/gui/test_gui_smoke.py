@@ -1,0 +1,67 @@
+"""GUI smoke test: a real FreeCAD window under Xvfb loads the workbench from a user Mod
+folder, runs the Geodesic command on the example roof and saves a screenshot."""
+
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+
+import pytest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+MOD = os.environ.get("GEOPAT_MOD", os.path.join(ROOT, "build", "Mod", "GeodesicPatterns"))
+OUT = os.environ.get("GEOPAT_TEST_OUT", os.path.join(ROOT, "out", "test"))
+
+
+@pytest.fixture(scope="module")
+def gui_result():
+    if shutil.which("xvfb-run") is None or shutil.which("freecad") is None:
+        pytest.fail("xvfb-run and freecad are needed: run scripts/install-deps.sh")
+    home = tempfile.mkdtemp(prefix="geopat-gui-home-")
+    os.makedirs(os.path.join(home, "Mod"))
+    os.symlink(MOD, os.path.join(home, "Mod", "GeodesicPatterns"))
+    out = os.path.join(OUT, "gui")
+    shutil.rmtree(out, ignore_errors=True)
+    env = dict(os.environ, FREECAD_USER_HOME=home, GEOPAT_GUI_OUT=out, QTWEBENGINE_DISABLE_SANDBOX="1",
+               QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox", QT_QPA_PLATFORM="xcb")
+    proc = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad",
+                           os.path.join(HERE, "smoke_script.py")],
+                          env=env, capture_output=True, text=True, timeout=300)
+    path = os.path.join(out, "result.json")
+    assert os.path.exists(path), "FreeCAD wrote no result (exit %s):\n%s\n%s" % (
+        proc.returncode, proc.stdout[-3000:], proc.stderr[-3000:])
+    with open(path) as f:
+        return json.load(f)
+
+
+def test_workbench_loads(gui_result):
+    assert gui_result.get("error") is None, gui_result.get("error")
+    assert gui_result["workbench"] == "GeodesicPatternsWorkbench"
+    assert gui_result["toolbar"] and gui_result["menu"]
+
+
+def test_geodesic_command_makes_an_edge_on_the_face(gui_result):
+    assert gui_result["ok"], gui_result.get("error")
+    assert gui_result["task_panel"]
+    assert gui_result["geodesics"] == 1
+    assert gui_result["state"] == ["Up-to-date"] or gui_result["state"] == []
+    assert gui_result["edge_count"] == 1
+    assert gui_result["traced_length"] > 1000.0
+    assert gui_result["distance_to_face"] < 1e-3
+
+
+def test_report_view_has_no_error(gui_result):
+    text = gui_result["report"]
+    for bad in ("Traceback", "Error", "Exception"):
+        assert bad not in text, text
+
+
+def test_undo_removes_the_geodesic(gui_result):
+    assert gui_result["after_undo"] == 0
+
+
+def test_screenshot_saved(gui_result):
+    shot = gui_result["screenshot"]
+    assert shot and os.path.getsize(shot) > 10000
