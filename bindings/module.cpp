@@ -181,6 +181,16 @@ PYBIND11_MODULE(geopat, m) {
              SurfacePoint p = s.closestPoint(q);
              return py::make_tuple(p.face, p.bary);
            }, py::arg("point"), "The closest surface point to a 3D point, as (face, barycentric).")
+      .def("point_with_exact_position", [](const SurfaceMesh& s, const Eigen::Vector3d& x) {
+             SurfacePoint p;
+             {
+               py::gil_scoped_release nogil;
+               p = s.pointWithExactPosition(x);
+             }
+             return py::make_tuple(p.face, p.bary);
+           }, py::arg("point"),
+           "The surface point (face, barycentric) whose exact-surface position is `point` (the inverse\n"
+           "of exact_positions); the closest point when the mesh has no exact surface.")
       .def("position", [](const SurfaceMesh& s, int f, const Eigen::Vector3d& w) {
              SurfacePoint p{f, w};
              s.checkSurfacePoint(p, "position");

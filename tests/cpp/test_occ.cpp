@@ -67,6 +67,16 @@ TEST(Tessellation, RoofIsWellShapedWithParameters) {
     EXPECT_LT(std::abs((y - x).dot(D.col(1).normalized())), 1e-6 * h);
     EXPECT_LT(std::abs((y - x).dot(D.col(2).normalized())), 1e-6 * h);
   }
+  // The inverse map: the surface point whose exact position is a given surface point.
+  for (double u : {0.13, 0.5, 0.91})
+    for (double v : {0.07, 0.42, 0.8}) {
+      const Eigen::Vector3d x = t.surface->point(u, v);
+      const SurfacePoint p = m.pointWithExactPosition(x);
+      EXPECT_LT((m.exactPosition(p) - x).norm(), 1e-9 * h);
+      const Eigen::Vector2d uv = m.parameters(p);
+      EXPECT_NEAR(uv[0], u, 1e-9);
+      EXPECT_NEAR(uv[1], v, 1e-9);
+    }
   for (int f = 0; f < m.numFaces(); f += 37)
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d P = m.vertices().row(m.faces()(f, k));

@@ -104,11 +104,13 @@ class GeodesicResult:
         return "<GeodesicResult length %.6g, %d points, stop %s>" % (self.length, len(self.points), self.stop)
 
 
-def edge_on_face(face, uv, tolerance=1e-3):
+def edge_on_face(face, uv, max_samples=400):
     """A B-spline edge through the parameter points ``uv`` (N x 2), lying on the face's surface.
 
-    The curve is a 2D B-spline in the face's parameter space (so the edge lies on the exact
-    surface), fitted to the points within about ``tolerance`` mm.
+    The curve is a cubic B-spline in the face's parameter space, so the edge lies on the exact
+    surface. It interpolates the polyline resampled at equal 3D arc length (at most
+    ``max_samples`` stations, never more than the points given), parametrised by arc length,
+    which keeps it free of the wiggles that clustered crossings near mesh vertices would cause.
     """
     import numpy as np
     import Part
@@ -116,34 +118,36 @@ def edge_on_face(face, uv, tolerance=1e-3):
 
     face = _face_of(face)
     uv = np.asarray(uv, dtype=float)
-    keep = [0]
-    for i in range(1, len(uv)):
-        if np.linalg.norm(uv[i] - uv[keep[-1]]) > 1e-12:
-            keep.append(i)
-    uv = uv[keep]
+    xyz = np.array([tuple(face.valueAt(float(u), float(v))) for u, v in uv])
+    seg = np.linalg.norm(np.diff(xyz, axis=0), axis=1)
+    keep = np.concatenate([[True], seg > 1e-9 * max(seg.max(initial=0.0), 1e-300)])
+    uv, xyz = uv[keep], xyz[keep]
     if len(uv) < 2:
         raise ValueError("the geodesic is too short to make an edge: give a longer length")
-    surface = face.Surface
-    # parameter-space tolerance from the surface's metric at the curve's middle
-    mid = uv[len(uv) // 2]
-    du, dv = face.derivative1At(float(mid[0]), float(mid[1]))
-    scale = max(du.Length, dv.Length, 1e-300)
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xyz, axis=0), axis=1))])
+    n = int(min(len(uv), max(2, max_samples)))
+    stations = np.linspace(0.0, s[-1], n)
+    su = np.interp(stations, s, uv[:, 0])
+    sv = np.interp(stations, s, uv[:, 1])
+    pts = [Base.Vector2d(float(a), float(b)) for a, b in zip(su, sv)]
     curve = Part.Geom2d.BSplineCurve2d()
-    pts = [Base.Vector2d(float(u), float(v)) for u, v in uv]
-    if len(pts) == 2:
+    if n == 2:
         curve.buildFromPoles(pts)
     else:
-        curve.approximate(Points=pts, DegMin=3, DegMax=5, Tolerance=tolerance / scale)
-    return curve.toShape(surface, curve.FirstParameter, curve.LastParameter)
+        curve.interpolate(Points=pts, Parameters=[float(t) for t in stations])
+    return curve.toShape(face.Surface, curve.FirstParameter, curve.LastParameter)
 
 
-def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, deflection=0.0, tolerance=1e-3):
+def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, deflection=0.0, both_ways=False):
     """Traces the straightest geodesic on a face from parameters ``uv`` at ``angle`` degrees
-    from the u direction, for ``length`` mm (it stops earlier at the face's boundary).
+    from the u direction, for ``length`` mm (it stops earlier at the face's boundary). With
+    ``both_ways`` it is also traced backwards for ``length`` and the two halves are joined.
 
     Returns a GeodesicResult with the edge on the exact surface. Pass ``mesh`` (from
     mesh_from_face) to reuse a tessellation across calls.
     """
+    import numpy as np
+
     face = _face_of(face)
     if not length > 0:
         raise ValueError("length must be positive (got %r)" % (length,))
@@ -156,24 +160,44 @@ def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, defle
                          % (u, v, u0, u1, v0, v1))
     p = face.valueAt(u, v)
     direction = direction_at(face, (u, v), angle)
-    trace = geopat.trace_geodesic(mesh, (p.x, p.y, p.z), direction, length=float(length))
+    start = mesh.point_with_exact_position((p.x, p.y, p.z))
+    trace = geopat.trace_geodesic(mesh, start, direction, length=float(length))
     uvs = mesh.parameters(trace.faces, trace.barycentric)
     points = mesh.exact_positions(trace.faces, trace.barycentric)
-    edge = edge_on_face(face, uvs, tolerance)
+    if both_ways:
+        back = geopat.trace_geodesic(mesh, start, -direction, length=float(length))
+        buv = mesh.parameters(back.faces, back.barycentric)
+        bpts = mesh.exact_positions(back.faces, back.barycentric)
+        uvs = np.vstack([buv[::-1], uvs[1:]])
+        points = np.vstack([bpts[::-1], points[1:]])
+        trace = _JoinedTrace(back, trace)
+    edge = edge_on_face(face, uvs)
     return GeodesicResult(trace, uvs, points, edge)
 
 
-def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, doc=None, name="Geodesic"):
+class _JoinedTrace:
+    """Two traces from one start, backwards and forwards, seen as one."""
+
+    def __init__(self, back, forward):
+        self.length = back.length + forward.length
+        self.crossings = back.crossings + forward.crossings
+        self.stop = back.stop if back.stop == forward.stop else "%s/%s" % (back.stop, forward.stop)
+        self.back, self.forward = back, forward
+
+
+def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,
+                  name="Geodesic"):
     """Creates a parametric Geodesic object on face ``sub_name`` of object ``base``.
 
     Give the start either as face parameters ``uv`` or as a 3D ``point`` on the face
     (projected onto it); by default the middle of the face's parameter range. ``angle`` is in
-    degrees from the face's u direction, ``length`` in mm (default: the face's diagonal).
-    Returns the new object; call doc.recompute() to compute it.
+    degrees from the face's u direction, ``length`` in mm (default: the face's diagonal);
+    ``both_ways`` traces backwards too. Returns the new object; call doc.recompute().
     """
     from .features.geodesic import create_geodesic
 
-    return create_geodesic(base, sub_name, uv=uv, angle=angle, length=length, point=point, doc=doc, name=name)
+    return create_geodesic(base, sub_name, uv=uv, angle=angle, length=length, point=point, both_ways=both_ways,
+                           doc=doc, name=name)
 
 
 def make_example_roof(doc, name="Roof"):

@@ -439,4 +439,16 @@ Eigen::Vector3d SurfaceMesh::exactPosition(const SurfacePoint& p) const {
   return exact_->point(uv[0], uv[1]);
 }
 
+SurfacePoint SurfaceMesh::pointWithExactPosition(const Eigen::Vector3d& x) const {
+  SurfacePoint s = closestPoint(x);
+  if (!exact_) return s;
+  const double tol = 1e-13 * boundingBoxDiagonal();
+  for (int it = 0; it < 10; ++it) {
+    const Eigen::Vector3d d = x - exactPosition(s);
+    if (d.norm() <= tol) break;
+    s = closestPoint(position(s) + d);
+  }
+  return s;
+}
+
 }  // namespace geopat

@@ -213,14 +213,14 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
     }
     maxLv = std::max(maxLv, acc);
   }
-  const int nu = std::max(2, static_cast<int>(std::ceil(maxLu / h)));
-  const int nvv = std::max(2, static_cast<int>(std::ceil(maxLv / h)));
-  if (static_cast<double>(nu + 1) * (nvv + 1) > opt.maxVertices) {
+  const double nuD = std::max(2.0, std::ceil(maxLu / h)), nvD = std::max(2.0, std::ceil(maxLv / h));
+  if ((nuD + 1) * (nvD + 1) > opt.maxVertices) {
     std::ostringstream s;
-    s << "tessellation would need " << (nu + 1) * (nvv + 1) << " vertices (more than maxVertices = "
+    s << "tessellation would need about " << (nuD + 1) * (nvD + 1) << " vertices (more than maxVertices = "
       << opt.maxVertices << "): increase maxEdgeLength or deflection";
     throw InvalidInput(s.str());
   }
+  const int nu = static_cast<int>(nuD), nvv = static_cast<int>(nvD);
   const std::vector<double> ug = equalArcLength(us, cu, nu), vg = equalArcLength(vs, cv, nvv);
   RawMesh m;
   m.P.reserve((nu + 1) * (nvv + 1));

@@ -29,15 +29,15 @@ class GeodesicFeature(PersistentProxy):
                      "Start direction, from the face's u direction about its normal", 0.0)
         add_property(obj, "App::PropertyLength", "Length", GROUP,
                      "Length to trace; the geodesic stops earlier at the face's boundary", 1000.0)
+        add_property(obj, "App::PropertyBool", "BothWays", GROUP,
+                     "Trace backwards from the start too, and join the halves", False)
         add_property(obj, "App::PropertyLength", "MaxEdgeLength", "Mesh",
                      "Longest triangle edge of the tessellation (0: the face's diagonal / 50)", 0.0)
         add_property(obj, "App::PropertyLength", "Deflection", "Mesh",
                      "Largest chord error of the tessellation (0: no limit)", 0.0)
-        add_property(obj, "App::PropertyLength", "Tolerance", "Mesh",
-                     "Fitting tolerance of the B-spline edge", 0.001)
         add_property(obj, "App::PropertyLength", "TracedLength", RESULT, "Length actually traced", read_only=True)
         add_property(obj, "App::PropertyString", "StopReason", RESULT,
-                     "Why the trace stopped: length, boundary or step_limit", read_only=True)
+                     "Why the trace stopped: length, boundary or step_limit (backward/forward when both ways differ)", read_only=True)
         add_property(obj, "App::PropertyInteger", "Crossings", RESULT, "Mesh edges and vertices crossed",
                      read_only=True)
         add_property(obj, "App::PropertyInteger", "MeshTriangles", RESULT, "Triangles of the tessellation",
@@ -63,7 +63,7 @@ class GeodesicFeature(PersistentProxy):
         face = linked_face(obj.Face)
         mesh = self._mesh(face, obj)
         result = api.trace_on_face(face, (obj.StartU, obj.StartV), obj.Angle.Value, obj.Length.Value, mesh=mesh,
-                                   tolerance=max(obj.Tolerance.Value, 1e-9))
+                                   both_ways=obj.BothWays)
         obj.Shape = result.edge
         obj.TracedLength = result.length
         obj.StopReason = result.stop
@@ -112,7 +112,8 @@ class ViewProviderGeodesic(PersistentProxy):
         return {"type": self.TYPE, "version": self.VERSION}
 
 
-def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, doc=None, name="Geodesic"):
+def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,
+                    name="Geodesic"):
     """See api.make_geodesic."""
     if base is None or not hasattr(base, "Shape"):
         raise ValueError("base must be a Part or PartDesign object with a shape")
@@ -133,6 +134,7 @@ def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, poi
     obj.StartU, obj.StartV = float(uv[0]), float(uv[1])
     obj.Angle = float(angle)
     obj.Length = float(length)
+    obj.BothWays = bool(both_ways)
     if App.GuiUp:
         ViewProviderGeodesic(obj.ViewObject)
     return obj

@@ -113,6 +113,10 @@ class SurfaceMesh {
   /// The exact-surface point of a surface point (its position on the mesh when there is no
   /// exact surface).
   Eigen::Vector3d exactPosition(const SurfacePoint& p) const;
+  /// The inverse of exactPosition: the surface point whose exact position is x (a point on the
+  /// exact surface), by fixed-point iteration from the closest mesh point. Without an exact
+  /// surface, the closest point.
+  SurfacePoint pointWithExactPosition(const Eigen::Vector3d& x) const;
 
  private:
   friend struct SurfaceMeshAccess;

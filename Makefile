@@ -1,0 +1,69 @@
+# Geodesic Patterns: the two commands are `make demo` and `make test`.
+SHELL := /bin/bash
+BUILD ?= build
+BUILD_ASAN ?= build-asan
+JOBS ?= $(shell nproc)
+PYTHON := /usr/bin/python3
+FREECAD_MOD ?= $(HOME)/.local/share/FreeCAD/Mod
+MODDIR := $(BUILD)/Mod/GeodesicPatterns
+OUT ?= out
+export GEOPAT_MOD := $(CURDIR)/$(MODDIR)
+
+.PHONY: all deps configure build install demo test test-cpp test-asan test-python test-gui bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release -DGEOPAT_PYTHON=ON > $(BUILD).configure.log 2>&1 \
+	  || (cat $(BUILD).configure.log; exit 1)
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+# Copies the ready workbench folder into FreeCAD's user Mod directory.
+install: build
+	@mkdir -p $(FREECAD_MOD)
+	@rm -rf $(FREECAD_MOD)/GeodesicPatterns
+	@cp -r $(MODDIR) $(FREECAD_MOD)/GeodesicPatterns
+	@echo "installed the workbench into $(FREECAD_MOD)/GeodesicPatterns"
+
+demo: install
+	@mkdir -p $(OUT)/demo
+	@freecadcmd scripts/demo.py 2>&1 | grep -v -E "^(FreeCAD|\(c\)|  #|$$)" ; test -f $(OUT)/demo/demo.FCStd
+
+test-cpp: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The C++ tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+test-asan: deps
+	@cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGEOPAT_SANITIZE=ON -DGEOPAT_PYTHON=OFF \
+	  > $(BUILD_ASAN).configure.log 2>&1 || (cat $(BUILD_ASAN).configure.log; exit 1)
+	@cmake --build $(BUILD_ASAN) -j $(JOBS) --target geopat_tests
+	@cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+test-python: install
+	@mkdir -p $(OUT)/test
+	@$(PYTHON) -m pytest -q tests/python
+
+test-gui: install
+	@mkdir -p $(OUT)/test
+	@$(PYTHON) -m pytest -q tests/gui
+
+test: install
+	@$(MAKE) --no-print-directory test-cpp test-asan
+	@mkdir -p $(OUT)/test
+	@$(PYTHON) -m pytest -q tests/python tests/gui
+
+bench: build
+	@echo "== core tracer (C++) =="
+	@$(BUILD)/bench/geopat_bench
+	@echo "== against geometry-central (potpourri3d), same mesh, same run =="
+	@bash bench/compare.sh
+
+clean:
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD).configure.log $(BUILD_ASAN).configure.log $(OUT)

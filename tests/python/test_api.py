@@ -1,0 +1,184 @@
+"""The workbench's Python API headless: parametric Geodesic objects on exact surfaces."""
+
+import math
+import os
+import tempfile
+
+import numpy as np
+import pytest
+
+import FreeCAD as App
+import Part
+from freecad.geodesic_patterns import api
+
+
+@pytest.fixture
+def doc():
+    d = App.newDocument("GeoTest")
+    name = d.Name
+    yield d
+    if name in App.listDocuments():
+        App.closeDocument(name)
+
+
+def sample(edge, n=40):
+    a, b = edge.FirstParameter, edge.LastParameter
+    return [edge.valueAt(a + (b - a) * k / n) for k in range(n + 1)]
+
+
+def max_distance(face, points):
+    return max(face.distToShape(Part.Vertex(p))[0] for p in points)
+
+
+def test_geodesic_on_roof_lies_on_surface_and_recomputes(doc):
+    roof = api.make_example_roof(doc)
+    g = api.make_geodesic(roof, "Face1", uv=(0.2, 0.5), angle=10.0, length=60000.0)
+    doc.recompute()
+    assert "Invalid" not in g.State
+    assert g.StopReason == "boundary"
+    assert len(g.Shape.Edges) == 1
+    edge = g.Shape.Edges[0]
+    assert max_distance(roof.Shape.Face1, sample(edge)) < 1e-4
+    assert edge.Length == pytest.approx(g.TracedLength.Value, rel=1e-3)
+    start = roof.Shape.Face1.valueAt(0.2, 0.5)
+    assert min(edge.Vertexes[0].Point.distanceToPoint(start), edge.Vertexes[-1].Point.distanceToPoint(start)) < 1e-3
+    before = edge.Vertexes[-1].Point
+    g.Angle = 40.0
+    doc.recompute()
+    assert g.Shape.Edges[0].Vertexes[-1].Point.distanceToPoint(before) > 100.0
+    # changing the face recomputes the geodesic
+    roof.Placement.Base = App.Vector(0, 0, 1000)
+    doc.recompute()
+    assert max_distance(roof.Shape.Face1, sample(g.Shape.Edges[0])) < 1e-4
+
+
+def test_plane_geodesic_is_the_straight_segment(doc):
+    box = doc.addObject("Part::Box", "Box")
+    box.Length, box.Width, box.Height = 1000, 600, 100
+    doc.recompute()
+    top = None
+    for i, f in enumerate(box.Shape.Faces):
+        if abs(f.normalAt(0.5, 0.5).z - 1) < 1e-9:
+            top = "Face%d" % (i + 1)
+    g = api.make_geodesic(box, top, point=(100, 100, 100), angle=0.0, length=500.0)
+    doc.recompute()
+    edge = g.Shape.Edges[0]
+    assert g.StopReason == "length"
+    assert edge.Length == pytest.approx(500.0, rel=1e-9)
+    p0, p1 = edge.Vertexes[0].Point, edge.Vertexes[-1].Point
+    assert p0.distanceToPoint(App.Vector(100, 100, 100)) < 1e-6
+    assert abs(p1.z - 100) < 1e-9 and abs(abs(p1.x - p0.x) + abs(p1.y - p0.y) - 500.0) < 1e-6
+
+
+def test_cylinder_geodesic_is_a_helix(doc):
+    r, h = 500.0, 3000.0
+    cyl = doc.addObject("Part::Cylinder", "Cyl")
+    cyl.Radius, cyl.Height = r, h
+    doc.recompute()
+    face = cyl.Shape.Face1
+    v_start = 0.5 * (face.ParameterRange[2] + face.ParameterRange[3])
+    g = api.make_geodesic(cyl, "Face1", uv=(0.3, v_start), angle=30.0, length=2500.0)
+    g.MaxEdgeLength = 20.0
+    doc.recompute()
+    face = cyl.Shape.Face1
+    res = api.trace_on_face(face, (0.3, v_start), 30.0, 2500.0, max_edge_length=20.0)
+    # exact helix: u advances by s cos(a) / r, v by s sin(a) (u: angle, v: height)
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(res.points, axis=0), axis=1))])
+    a = math.radians(30.0)
+    du = res.uv[:, 0] - 0.3
+    dv = res.uv[:, 1] - v_start
+    # (the signs depend on the face's orientation; the helix's shape does not)
+    np.testing.assert_allclose(np.sign(du[-1]) * du, s * math.cos(a) / r, atol=2e-3)
+    np.testing.assert_allclose(np.sign(dv[-1]) * dv, s * math.sin(a), atol=2.0)
+    assert g.Shape.Edges[0].Length == pytest.approx(2500.0, rel=2e-3)
+
+
+def test_save_reopen_and_recompute(doc):
+    roof = api.make_example_roof(doc)
+    g = api.make_geodesic(roof, "Face1", uv=(0.5, 0.5), angle=90.0, length=10000.0)
+    doc.recompute()
+    length = g.TracedLength.Value
+    path = os.path.join(tempfile.mkdtemp(), "geo.FCStd")
+    doc.saveAs(path)
+    name = g.Name
+    App.closeDocument(doc.Name)
+    d2 = App.openDocument(path)
+    try:
+        g2 = d2.getObject(name)
+        assert g2.Proxy.__class__.__name__ == "GeodesicFeature"
+        assert g2.TracedLength.Value == pytest.approx(length)
+        g2.Length = 5000.0
+        d2.recompute()
+        assert g2.TracedLength.Value == pytest.approx(5000.0)
+        assert g2.Shape.Edges[0].Length == pytest.approx(5000.0, rel=1e-3)
+    finally:
+        App.closeDocument(d2.Name)
+
+
+def test_creation_is_one_undo_step(doc):
+    doc.UndoMode = 1
+    roof = api.make_example_roof(doc)
+    doc.recompute()
+    doc.openTransaction("Geodesic")
+    api.make_geodesic(roof, "Face1", angle=45.0)
+    doc.recompute()
+    doc.commitTransaction()
+    assert len(doc.Objects) == 2
+    doc.undo()
+    assert [o.Name for o in doc.Objects] == ["Roof"]
+    doc.redo()
+    assert len(doc.Objects) == 2
+
+
+def test_bad_input_gives_clear_errors_and_keeps_document(doc):
+    roof = api.make_example_roof(doc)
+    with pytest.raises(ValueError, match="not a face"):
+        api.make_geodesic(roof, "Edge1")
+    with pytest.raises(ValueError, match="no Face9"):
+        api.make_geodesic(roof, "Face9")
+    g = api.make_geodesic(roof, "Face1", uv=(0.5, 0.5), length=5000.0)
+    doc.recompute()
+    good = g.Shape.copy()
+    g.StartU = 7.0  # outside the face's parameter range [0, 1]
+    doc.recompute()
+    assert "Invalid" in g.State or "Error" in g.State
+    assert g.Shape.isEqual(good) or g.Shape.Length == pytest.approx(good.Length)
+    assert doc.getObject("Roof") is not None
+    g.StartU = 0.5
+    doc.recompute()
+    assert "Invalid" not in g.State
+
+
+def test_mesh_from_freecad_mesh():
+    import Mesh
+
+    m = Mesh.Mesh()
+    m.addFacet(App.Vector(0, 0, 0), App.Vector(1, 0, 0), App.Vector(0, 1, 0))
+    m.addFacet(App.Vector(1, 0, 0), App.Vector(1, 1, 0), App.Vector(0, 1, 0))
+    sm = api.mesh_from_mesh_object(m)
+    assert sm.n_faces == 2 and sm.n_vertices == 4
+    assert sm.total_area() == pytest.approx(1.0)
+
+
+def test_both_ways_joins_two_halves(doc):
+    roof = api.make_example_roof(doc)
+    one = api.make_geodesic(roof, "Face1", uv=(0.5, 0.5), angle=20.0, length=100000.0)
+    two = api.make_geodesic(roof, "Face1", uv=(0.5, 0.5), angle=20.0, length=100000.0, both_ways=True)
+    back = api.make_geodesic(roof, "Face1", uv=(0.5, 0.5), angle=200.0, length=100000.0)
+    doc.recompute()
+    assert two.StopReason == "boundary"
+    assert two.TracedLength.Value == pytest.approx(one.TracedLength.Value + back.TracedLength.Value, rel=1e-9)
+    assert two.Shape.Length == pytest.approx(one.Shape.Length + back.Shape.Length, rel=1e-4)
+    assert max_distance(roof.Shape.Face1, sample(two.Shape.Edges[0])) < 1e-4
+
+
+@pytest.mark.parametrize("angle", [0.0, 20.0, 45.0, 70.0, 110.0, 160.0, 250.0, 330.0])
+def test_edge_follows_the_traced_polyline(angle):
+    from freecad.geodesic_patterns import examples
+
+    face = examples.roof_face()
+    res = api.trace_on_face(face, (0.5, 0.5), angle, 100000.0, max_edge_length=800.0)
+    assert res.edge.Length == pytest.approx(res.length, rel=2e-3)
+    # every traced point (on the exact surface) is close to the edge
+    worst = max(res.edge.distToShape(Part.Vertex(App.Vector(*p)))[0] for p in res.points[::5])
+    assert worst < 5.0  # mm, on a 40 m roof meshed at 800 mm

@@ -1,0 +1,118 @@
+"""The compiled core from Python, without FreeCAD: arrays in and out, errors, threads."""
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+import geopat
+from conftest import DATA, RESOURCES
+
+
+def quad():
+    V = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype=float)
+    F = np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int32)
+    return V, F
+
+
+def test_mesh_from_arrays_round_trips():
+    V, F = quad()
+    m = geopat.SurfaceMesh(V, F)
+    assert (m.n_vertices, m.n_faces, m.n_edges, m.n_components) == (4, 2, 5, 1)
+    np.testing.assert_array_equal(m.vertices, V)
+    np.testing.assert_array_equal(m.faces, F)
+    assert m.total_area() == pytest.approx(1.0)
+    assert m.boundary_loops() == [[0, 1, 2, 3]] or sorted(m.boundary_loops()[0]) == [0, 1, 2, 3]
+
+
+@pytest.mark.parametrize(
+    "mutate, message",
+    [
+        (lambda V, F: (V[:0], F), "no vertices"),
+        (lambda V, F: (V, F[:0]), "no triangles"),
+        (lambda V, F: (np.where(np.arange(12).reshape(4, 3) == 4, np.nan, V), F), "vertex 1 has a non-finite"),
+        (lambda V, F: (V, np.array([[0, 1, 2], [0, 2, 9]])), "refers to vertex 9"),
+        (lambda V, F: (V, np.array([[0, 1, 2], [0, 2, 2]])), "repeats a vertex"),
+        (lambda V, F: (V, np.array([[0, 1, 2], [0, 3, 2]])), "orientation is inconsistent"),
+    ],
+)
+def test_validation_errors_are_value_errors(mutate, message):
+    V, F = mutate(*quad())
+    with pytest.raises(ValueError, match=message):
+        geopat.SurfaceMesh(V, F)
+
+
+def test_bad_calls_raise_and_do_not_crash():
+    m = geopat.make_grid(3, 3, 1.0, 1.0)
+    with pytest.raises(ValueError, match="out of range"):
+        geopat.trace_geodesic(m, (99, (1.0, 0.0, 0.0)), (1.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="normal to the surface"):
+        geopat.trace_geodesic(m, (0.5, 0.5, 0.0), (0.0, 0.0, 1.0))
+    with pytest.raises(ValueError, match="length must be positive"):
+        geopat.trace_geodesic(m, (0.5, 0.5, 0.0), (1.0, 0.0, 0.0), length=-1.0)
+    with pytest.raises(ValueError, match="3D point"):
+        geopat.trace_geodesic(m, "here", (1.0, 0.0, 0.0))
+    with pytest.raises(ValueError, match="BREP"):
+        geopat.SurfaceMesh.from_brep("not a brep")
+    with pytest.raises(ValueError, match="cannot open"):
+        geopat.SurfaceMesh.from_file("/nonexistent.off")
+    with pytest.raises(TypeError):
+        geopat.SurfaceMesh(np.zeros((4, 2)), np.zeros((1, 3), dtype=np.int32))
+    # the interpreter is still fine
+    assert geopat.trace_geodesic(m, (0.5, 0.5, 0.0), (1.0, 0.0, 0.0)).stop == "boundary"
+
+
+def test_trace_on_plane_is_straight_and_reports_stop():
+    m = geopat.make_grid(10, 10, 10.0, 10.0)
+    t = geopat.trace_geodesic(m, (1.0, 1.0, 0.0), (1.0, 1.0, 0.0))
+    assert t.stop == "boundary"
+    assert np.abs(t.points[:, 0] - t.points[:, 1]).max() < 1e-9
+    assert t.length == pytest.approx(9 * math.sqrt(2), abs=1e-9)
+    assert (t.vertices >= 0).sum() >= 9
+    t = geopat.trace_geodesic(m, (2.0, 3.0, 0.0), (1.0, 0.0, 0.0), length=4.0)
+    assert t.stop == "length" and t.length == pytest.approx(4.0)
+    np.testing.assert_allclose(t.points[-1], [6.0, 3.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(t.final_direction, [1.0, 0.0, 0.0], atol=1e-12)
+
+
+def test_batch_matches_single_and_runs_threads():
+    m = geopat.make_icosphere(5.0, 4)
+    rng = np.random.default_rng(0)
+    n = 64
+    faces = rng.integers(0, m.n_faces, n).astype(np.int32)
+    bary = np.full((n, 3), 1.0 / 3)
+    dirs = np.cross(m.face_normals()[faces], rng.normal(size=(n, 3)))
+    many = geopat.trace_geodesics(m, faces, bary, dirs, length=20.0, threads=2)
+    for i in (0, 17, 63):
+        one = geopat.trace_geodesic(m, (int(faces[i]), bary[i]), dirs[i], length=20.0)
+        np.testing.assert_allclose(many[i].points, one.points)
+    assert all(t.stop == "length" for t in many)
+    with pytest.raises(ValueError, match="same length"):
+        geopat.trace_geodesics(m, faces, bary[:3], dirs)
+
+
+def test_cutty_from_file():
+    m = geopat.SurfaceMesh.from_file(os.path.join(DATA, "cutty.off"))
+    assert m.n_vertices == 1272
+    c = m.curvature()
+    assert set(c) == {"gaussian", "mean", "k1", "k2", "d1", "d2"}
+    assert c["gaussian"].shape == (1272,)
+    assert np.all(c["k1"] >= c["k2"])
+
+
+def test_brep_mesh_maps_back_to_exact_surface():
+    brep = open(os.path.join(RESOURCES, "examples", "roof.brep")).read()
+    assert geopat.brep_face_count(brep) == 1
+    m = geopat.SurfaceMesh.from_brep(brep, max_edge_length=800.0)
+    assert m.has_parameters and m.has_exact_surface
+    angles = m.corner_angles()
+    assert (angles.min(axis=1) >= math.radians(20)).mean() >= 0.99
+    faces = np.arange(0, m.n_faces, 7, dtype=np.int32)
+    bary = np.tile([0.2, 0.3, 0.5], (len(faces), 1))
+    uv = m.parameters(faces, bary)
+    X = m.exact_positions(faces, bary)
+    P = np.array([m.position(int(f), b) for f, b in zip(faces, bary)])
+    assert np.linalg.norm(X - P, axis=1).max() < 0.05 * 800
+    assert uv.shape == (len(faces), 2)
+    assert m.vertex_parameters().shape == (m.n_vertices, 2)
