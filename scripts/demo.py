@@ -1,0 +1,77 @@
+"""The main job on the bundled example (run by `make demo` under freecadcmd).
+
+Builds the example roof (a doubly curved B-spline surface, 40 m x 30 m), tessellates it in the
+core, traces a fan of straightest geodesics through its centre as parametric Geodesic objects
+(B-spline edges on the exact surface), and writes out/demo/demo.FCStd and out/demo/report.txt.
+"""
+
+import math
+import os
+import time
+
+import FreeCAD as App
+import Part
+
+from freecad.geodesic_patterns import api
+
+OUT = os.environ.get("GEOPAT_DEMO_OUT", os.path.join(os.getcwd(), "out", "demo"))
+EDGE = 400.0  # mm, mesh edge length on the 40 m roof
+ANGLES = [15.0 * k for k in range(12)]
+
+
+def main():
+    t_start = time.perf_counter()
+    os.makedirs(OUT, exist_ok=True)
+    lines = []
+
+    def say(text):
+        print(text, flush=True)
+        lines.append(text)
+
+    doc = App.newDocument("GeodesicDemo")
+    roof = api.make_example_roof(doc)
+    face = roof.Shape.Face1
+    say("Geodesic Patterns demo: example roof %.0f m x %.0f m, area %.1f m2"
+        % (face.BoundBox.XLength / 1000, face.BoundBox.YLength / 1000, face.Area / 1e6))
+
+    t0 = time.perf_counter()
+    mesh = api.mesh_from_face(face, max_edge_length=EDGE)
+    t_mesh = time.perf_counter() - t0
+    angles = mesh.corner_angles().min(axis=1)
+    good = float((angles >= math.radians(20)).mean())
+    curv = mesh.curvature()
+    say("[1/3] tessellation: %d vertices, %d triangles, mean edge %.0f mm, %.2f%% of triangles with all "
+        "angles >= 20 deg, smallest angle %.1f deg (%.3f s)"
+        % (mesh.n_vertices, mesh.n_faces, mesh.mean_edge_length(), 100 * good, math.degrees(angles.min()), t_mesh))
+    say("      Gaussian curvature from %.3g to %.3g 1/m2 (a dome and a saddle)"
+        % (curv["gaussian"].min() * 1e6, curv["gaussian"].max() * 1e6))
+
+    t0 = time.perf_counter()
+    geos = []
+    for a in ANGLES:
+        g = api.make_geodesic(roof, "Face1", uv=(0.5, 0.5), angle=a, length=100000.0, both_ways=True,
+                              name="Geodesic%03d" % int(a))
+        g.MaxEdgeLength = EDGE
+        geos.append(g)
+    doc.recompute()
+    t_geo = time.perf_counter() - t0
+    say("[2/3] fan of %d geodesics through the centre, both ways to the boundary (%.3f s with edges)"
+        % (len(geos), t_geo))
+    say("      %-12s %8s %12s %10s %10s %14s" % ("object", "angle", "length mm", "stop", "crossings",
+                                               "off surface mm"))
+    for g in geos:
+        edge = g.Shape.Edges[0]
+        a, b = edge.FirstParameter, edge.LastParameter
+        off = max(face.distToShape(Part.Vertex(edge.valueAt(a + (b - a) * k / 40.0)))[0] for k in range(41))
+        say("      %-12s %8.1f %12.1f %10s %10d %14.2e" % (g.Name, g.Angle.Value, g.TracedLength.Value, g.StopReason,
+                                                          g.Crossings, off))
+
+    path = os.path.join(OUT, "demo.FCStd")
+    doc.saveAs(path)
+    say("[3/3] saved %s (%d objects, recomputable)" % (path, len(doc.Objects)))
+    say("total %.2f s" % (time.perf_counter() - t_start))
+    with open(os.path.join(OUT, "report.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+main()
