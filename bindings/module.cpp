@@ -19,39 +19,20 @@ namespace {
 using RowMatX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using RowMatX3i = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
+// A trace owned by Python; its arrays are read-only numpy views of the C++ vectors (no copy).
 struct PyTrace {
-  RowMatX3d points;
-  Eigen::VectorXi faces;
-  RowMatX3d barycentric;
-  Eigen::VectorXi vertices;
-  double length;
-  int finalFace;
-  Eigen::Vector3d finalBary, finalDirection;
-  std::string stop;
-  long crossings;
+  TraceResult r;
 };
 
-PyTrace toPy(const TraceResult& r) {
-  PyTrace p;
-  const Eigen::Index n = static_cast<Eigen::Index>(r.points.size());
-  p.points.resize(n, 3);
-  p.faces.resize(n);
-  p.barycentric.resize(n, 3);
-  p.vertices.resize(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    p.points.row(i) = r.points[i];
-    p.faces[i] = r.surfacePoints[i].face;
-    p.barycentric.row(i) = r.surfacePoints[i].bary;
-    p.vertices[i] = r.vertices[i];
-  }
-  p.length = r.length;
-  p.finalFace = r.finalPoint.face;
-  p.finalBary = r.finalPoint.bary;
-  p.finalDirection = r.finalDirection;
-  p.stop = toString(r.stop);
-  p.crossings = r.crossings;
-  return p;
+template <class T>
+py::array view(const py::object& owner, const T* data, std::vector<py::ssize_t> shape,
+               std::vector<py::ssize_t> strides) {
+  py::array a(py::dtype::of<T>(), std::move(shape), std::move(strides), data, owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
 }
+
+PyTrace& traceOf(const py::object& o) { return o.cast<PyTrace&>(); }
 
 // A start given as (face, barycentric) or as a 3D point (snapped to the closest surface point).
 SurfacePoint toSurfacePoint(const SurfaceMesh& m, const py::object& start) {
@@ -226,32 +207,50 @@ PYBIND11_MODULE(geopat, m) {
                std::to_string(s.numFaces()) + " faces, " + std::to_string(s.numComponents()) + " component(s)>";
       });
 
-  py::class_<PyTrace>(m, "Trace", "A traced straightest geodesic.")
-      .def_readonly("points", &PyTrace::points, "N x 3 polyline: start, every edge or vertex crossing, end.")
-      .def_readonly("faces", &PyTrace::faces, "Face of each polyline point's surface point.")
-      .def_readonly("barycentric", &PyTrace::barycentric, "N x 3 barycentric coordinates in those faces.")
-      .def_readonly("vertices", &PyTrace::vertices, "Mesh vertex passed at each point, or -1.")
-      .def_readonly("length", &PyTrace::length)
-      .def_readonly("final_face", &PyTrace::finalFace)
-      .def_readonly("final_barycentric", &PyTrace::finalBary)
-      .def_readonly("final_direction", &PyTrace::finalDirection, "Unit tangent at the end.")
-      .def_readonly("stop", &PyTrace::stop, "'length', 'boundary' or 'step_limit'.")
-      .def_readonly("crossings", &PyTrace::crossings, "Number of edges and vertices crossed.")
+  py::class_<PyTrace>(m, "Trace", "A traced straightest geodesic. Its arrays are read-only views.")
+      .def_property_readonly("points", [](const py::object& self) {
+            const auto& v = traceOf(self).r.points;
+            return view<double>(self, v.empty() ? nullptr : v[0].data(), {py::ssize_t(v.size()), 3},
+                                {py::ssize_t(sizeof(Eigen::Vector3d)), py::ssize_t(sizeof(double))});
+          }, "N x 3 polyline: start, every edge or vertex crossing, end.")
+      .def_property_readonly("faces", [](const py::object& self) {
+            const auto& v = traceOf(self).r.surfacePoints;
+            return view<int>(self, v.empty() ? nullptr : &v[0].face, {py::ssize_t(v.size())},
+                             {py::ssize_t(sizeof(SurfacePoint))});
+          }, "Face of each polyline point's surface point.")
+      .def_property_readonly("barycentric", [](const py::object& self) {
+            const auto& v = traceOf(self).r.surfacePoints;
+            return view<double>(self, v.empty() ? nullptr : v[0].bary.data(), {py::ssize_t(v.size()), 3},
+                                {py::ssize_t(sizeof(SurfacePoint)), py::ssize_t(sizeof(double))});
+          }, "N x 3 barycentric coordinates in those faces.")
+      .def_property_readonly("vertices", [](const py::object& self) {
+            const auto& v = traceOf(self).r.vertices;
+            return view<int>(self, v.data(), {py::ssize_t(v.size())}, {py::ssize_t(sizeof(int))});
+          }, "Mesh vertex passed at each point, or -1.")
+      .def_property_readonly("length", [](const PyTrace& t) { return t.r.length; })
+      .def_property_readonly("final_face", [](const PyTrace& t) { return t.r.finalPoint.face; })
+      .def_property_readonly("final_barycentric", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalPoint.bary); })
+      .def_property_readonly("final_direction", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalDirection); },
+                             "Unit tangent at the end.")
+      .def_property_readonly("stop", [](const PyTrace& t) { return std::string(toString(t.r.stop)); },
+                             "'length', 'boundary' or 'step_limit'.")
+      .def_property_readonly("crossings", [](const PyTrace& t) { return t.r.crossings; },
+                             "Number of edges and vertices crossed.")
       .def("__repr__", [](const PyTrace& t) {
-        return "<geopat.Trace " + std::to_string(t.points.rows()) + " points, length " + std::to_string(t.length) +
-               ", stop " + t.stop + ">";
+        return "<geopat.Trace " + std::to_string(t.r.points.size()) + " points, length " + std::to_string(t.r.length) +
+               ", stop " + toString(t.r.stop) + ">";
       });
 
   m.def("trace_geodesic", [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction,
                              double length, long maxSteps, double vertexTolerance) {
           const SurfacePoint s = toSurfacePoint(mesh, start);
           const TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
-          TraceResult r;
+          PyTrace t;
           {
             py::gil_scoped_release nogil;
-            r = traceGeodesic(mesh, s, direction, o);
+            t.r = traceGeodesic(mesh, s, direction, o);
           }
-          return toPy(r);
+          return t;
         },
         py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("length") = std::numeric_limits<double>::infinity(),
         py::arg("max_steps") = 10000000L, py::arg("vertex_tolerance") = 1e-9,
@@ -272,9 +271,8 @@ PYBIND11_MODULE(geopat, m) {
             py::gil_scoped_release nogil;
             rs = traceGeodesics(mesh, starts, dirs, o, threads);
           }
-          std::vector<PyTrace> out;
-          out.reserve(rs.size());
-          for (const auto& r : rs) out.push_back(toPy(r));
+          py::list out(rs.size());
+          for (size_t i = 0; i < rs.size(); ++i) out[i] = py::cast(PyTrace{std::move(rs[i])});
           return out;
         },
         py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("directions"),

@@ -55,34 +55,31 @@ class Tracer {
     res_.vertices.push_back(vertex);
   }
 
-  // Leaves vertex `c` of face s.f: from the backward direction -s.d, turn counter-clockwise by
-  // half the total angle. Returns false at a boundary vertex.
+  // Leaves vertex `c` of the face in slot s.f: from the backward direction -s.d, turn
+  // counter-clockwise by half the total angle. Returns false at a boundary vertex.
   bool passVertex(State& s, int c) {
     const auto& F = mesh_.faces();
-    const int v = F(s.f, c);
-    if (mesh_.isBoundaryVertex(v)) return false;
     const auto& ang = mesh_.cornerAngles();
-    const FaceLayout* L = &mesh_.layout(s.f);
+    const FaceLayout* L = &mesh_.slot(s.f);
+    const int v = F(L->face, c);
+    if (mesh_.isBoundaryVertex(v)) return false;
     Eigen::Vector2d e = L->p[(c + 1) % 3] - L->p[c];
     const Eigen::Vector2d b = -s.d;
     double phi = std::atan2(cross2(e, b), e.dot(b));
-    phi = std::clamp(phi, 0.0, ang(s.f, c));
+    phi = std::clamp(phi, 0.0, ang(L->face, c));
     double rem = 0.5 * mesh_.angleSums()[v];
-    int f = s.f;
     for (int guard = 0;; ++guard) {
-      const double avail = ang(f, c) - phi;
+      const double avail = ang(L->face, c) - phi;
       if (rem <= avail || guard > 1000) break;
       rem -= avail;
       const int ei = (c + 2) % 3;
-      const int g = mesh_.neighbor(f, ei);
-      c = mesh_.neighborEdge(f, ei);
-      f = g;
+      c = L->adjEdge[ei];
+      L = &mesh_.slot(L->adj[ei]);
       phi = 0;
     }
-    const double psi = std::min(phi + rem, ang(f, c));
-    L = &mesh_.layout(f);
+    const double psi = std::min(phi + rem, ang(L->face, c));
     e = (L->p[(c + 1) % 3] - L->p[c]).normalized();
-    s.f = f;
+    s.f = mesh_.slotOf(L->face);
     s.p = L->p[c];
     s.d = rotate(e, Eigen::Vector2d(std::cos(psi), std::sin(psi)));
     s.entry = -1;
@@ -99,7 +96,7 @@ class Tracer {
         finish(s, TraceStop::StepLimit);
         return;
       }
-      const FaceLayout& L = mesh_.layout(s.f);
+      const FaceLayout& L = mesh_.slot(s.f);
       // Find where the ray leaves the face.
       double best = std::numeric_limits<double>::infinity(), bestT = 0;
       int exitEdge = -1;
@@ -142,8 +139,8 @@ class Tracer {
       if (exitCorner >= 0) {
         Eigen::Vector3d w = Eigen::Vector3d::Zero();
         w[exitCorner] = 1.0;
-        const int v = F(s.f, exitCorner);
-        record(L.toWorld(L.p[exitCorner]), s.f, w, v);
+        const int v = F(L.face, exitCorner);
+        record(L.toWorld(L.p[exitCorner]), L.face, w, v);
         s.p = L.p[exitCorner];
         if (!passVertex(s, exitCorner)) {
           s.corner = exitCorner;
@@ -157,7 +154,7 @@ class Tracer {
       w[k] = 1.0 - bestT;
       w[(k + 1) % 3] = bestT;
       const Eigen::Vector2d x = L.p[k] + bestT * (L.p[(k + 1) % 3] - L.p[k]);
-      record(L.toWorld(x), s.f, w, -1);
+      record(L.toWorld(x), L.face, w, -1);
       const int g = L.adj[k];
       if (g < 0) {
         s.p = x;
@@ -166,7 +163,7 @@ class Tracer {
       }
       const int kk = L.adj[k] >= 0 ? L.adjEdge[k] : 0;
       s.d = rotate(s.d, L.transport[k]);
-      const FaceLayout& Lg = mesh_.layout(g);
+      const FaceLayout& Lg = mesh_.slot(g);
       s.p = Lg.p[kk] + (1.0 - bestT) * (Lg.p[(kk + 1) % 3] - Lg.p[kk]);
       s.f = g;
       s.entry = kk;
@@ -175,10 +172,10 @@ class Tracer {
   }
 
   void finish(const State& s, TraceStop why, bool recordEnd = true) {
-    const FaceLayout& L = mesh_.layout(s.f);
+    const FaceLayout& L = mesh_.slot(s.f);
     const Eigen::Vector3d w = baryOf(L, s.p);
-    if (recordEnd) record(L.toWorld(s.p), s.f, w, -1);
-    res_.finalPoint = SurfacePoint{s.f, w};
+    if (recordEnd) record(L.toWorld(s.p), L.face, w, -1);
+    res_.finalPoint = SurfacePoint{L.face, w};
     res_.finalDirection = (s.d.x() * L.ex + s.d.y() * L.ey).normalized();
     res_.stop = why;
   }
@@ -205,6 +202,15 @@ TraceResult traceGeodesic(const SurfaceMesh& mesh, const SurfacePoint& start, co
   if (!direction.allFinite() || direction.norm() == 0)
     throw InvalidInput("trace direction must be a finite, non-zero vector");
   TraceResult res;
+  if (options.recordPath && std::isfinite(options.length)) {
+    // About 1.5 crossings per mean edge length on well-shaped meshes; reserving avoids the
+    // copies and fresh pages of repeated growth.
+    const double perLength = 1.6 / std::max(mesh.meanEdgeLength(), 1e-300);
+    const size_t guess = static_cast<size_t>(std::min(options.length * perLength + 16.0, 1e6));
+    res.points.reserve(guess);
+    res.surfacePoints.reserve(guess);
+    res.vertices.reserve(guess);
+  }
   Tracer tracer(mesh, options, res);
   State s;
   s.f = start.face;
@@ -271,6 +277,7 @@ TraceResult traceGeodesic(const SurfaceMesh& mesh, const SurfacePoint& start, co
     if (cross2(s.d, e) > 0) {
       const int g = mesh.neighbor(s.f, k);
       if (g < 0) {
+        s.f = mesh.slotOf(s.f);
         tracer.finish(s, TraceStop::Boundary, false);
         return res;
       }
@@ -285,6 +292,7 @@ TraceResult traceGeodesic(const SurfaceMesh& mesh, const SurfacePoint& start, co
       s.entry = k;
     }
   }
+  s.f = mesh.slotOf(s.f);  // the tracer walks slots
   tracer.run(s);
   return res;
 }

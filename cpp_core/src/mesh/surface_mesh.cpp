@@ -46,9 +46,9 @@ SurfaceMesh::SurfaceMesh(SurfaceMesh&&) noexcept = default;
 SurfaceMesh& SurfaceMesh::operator=(SurfaceMesh&&) noexcept = default;
 SurfaceMesh::SurfaceMesh(const SurfaceMesh& o)
     : V_(o.V_), F_(o.F_), om_(std::make_unique<OM>(*o.om_)), numEdges_(o.numEdges_),
-      numComponents_(o.numComponents_), adj_(o.adj_), adjEdge_(o.adjEdge_),
+      numComponents_(o.numComponents_), meanEdgeLength_(o.meanEdgeLength_), adj_(o.adj_), adjEdge_(o.adjEdge_),
       faceComponent_(o.faceComponent_), vertexFace_(o.vertexFace_),
-      boundaryVertex_(o.boundaryVertex_), layout_(o.layout_), faceNormals_(o.faceNormals_),
+      boundaryVertex_(o.boundaryVertex_), layout_(o.layout_), slot_(o.slot_), faceNormals_(o.faceNormals_),
       cornerAngles_(o.cornerAngles_), angleSums_(o.angleSums_), cornerUV_(o.cornerUV_),
       exact_(o.exact_) {}
 SurfaceMesh& SurfaceMesh::operator=(const SurfaceMesh& o) {
@@ -212,8 +212,37 @@ void SurfaceMesh::buildTopology() {
   }
 }
 
+namespace {
+// Spreads the low 21 bits of x so that two zero bits separate each (for 3D Morton codes).
+std::uint64_t spread3(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+}  // namespace
+
 void SurfaceMesh::buildGeometry() {
   const int nf = numFaces(), nv = numVertices();
+  // Slots: faces sorted along a Morton curve of their centroids, so that walking across the
+  // surface walks through memory mostly forwards and within few cache lines and pages.
+  {
+    const Eigen::RowVector3d lo = V_.colwise().minCoeff(), hi = V_.colwise().maxCoeff();
+    const double ext = std::max((hi - lo).maxCoeff(), 1e-300);
+    std::vector<std::pair<std::uint64_t, int>> keys(nf);
+    for (int f = 0; f < nf; ++f) {
+      const Eigen::RowVector3d c = (V_.row(F_(f, 0)) + V_.row(F_(f, 1)) + V_.row(F_(f, 2))) / 3.0;
+      const Eigen::RowVector3d q = (c - lo) / ext * double((1 << 21) - 1);
+      keys[f] = {spread3(std::uint64_t(q[0])) | spread3(std::uint64_t(q[1])) << 1 | spread3(std::uint64_t(q[2])) << 2,
+                 f};
+    }
+    std::sort(keys.begin(), keys.end());
+    slot_.resize(nf);
+    for (int i = 0; i < nf; ++i) slot_[keys[i].second] = i;
+  }
   layout_.resize(nf);
   faceNormals_.resize(nf, 3);
   cornerAngles_.resize(nf, 3);
@@ -222,7 +251,8 @@ void SurfaceMesh::buildGeometry() {
     const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
     const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
     faceNormals_.row(f) = n;
-    FaceLayout& L = layout_[f];
+    FaceLayout& L = layout_[slot_[f]];
+    L.face = f;
     L.origin = a;
     L.ex = (b - a).normalized();
     L.ey = n.cross(L.ex);
@@ -236,17 +266,27 @@ void SurfaceMesh::buildGeometry() {
       angleSums_[F_(f, k)] += ang;
     }
   }
+  double sum = 0;
+  long count = 0;
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
-      FaceLayout& L = layout_[f];
+      if (adj_[3 * f + k] < f) {  // each interior edge once (from its higher face), boundary edges too
+        sum += (V_.row(F_(f, k)) - V_.row(F_(f, (k + 1) % 3))).norm();
+        ++count;
+      }
+    }
+  meanEdgeLength_ = count ? sum / count : 0.0;
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      FaceLayout& L = layout_[slot_[f]];
       const int g = adj_[3 * f + k];
-      L.adj[k] = g;
+      L.adj[k] = g >= 0 ? slot_[g] : -1;
       L.adjEdge[k] = static_cast<signed char>(adjEdge_[3 * f + k]);
       L.transport[k] = Eigen::Vector2d(1.0, 0.0);
       if (g < 0) continue;
       const int kk = adjEdge_[3 * f + k];
-      const auto& Lf = layout_[f].p;
-      const auto& Lg = layout_[g].p;
+      const auto& Lf = L.p;
+      const auto& Lg = layout_[slot_[g]].p;
       const Eigen::Vector2d ef = (Lf[(k + 1) % 3] - Lf[k]).normalized();
       const Eigen::Vector2d eg = (Lg[kk] - Lg[(kk + 1) % 3]).normalized();  // same edge, same sense
       L.transport[k] = Eigen::Vector2d(ef.dot(eg), ef.x() * eg.y() - ef.y() * eg.x());
@@ -255,10 +295,7 @@ void SurfaceMesh::buildGeometry() {
 
 Eigen::VectorXd SurfaceMesh::faceAreas() const {
   Eigen::VectorXd A(numFaces());
-  for (int f = 0; f < numFaces(); ++f) {
-    const auto& p = layout_[f].p;
-    A[f] = 0.5 * p[1].x() * p[2].y();
-  }
+  for (const FaceLayout& L : layout_) A[L.face] = 0.5 * L.p[1].x() * L.p[2].y();
   return A;
 }
 
@@ -298,19 +335,6 @@ Eigen::VectorXd SurfaceMesh::vertexAreas() const {
 
 double SurfaceMesh::boundingBoxDiagonal() const {
   return (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm();
-}
-
-double SurfaceMesh::meanEdgeLength() const {
-  double sum = 0;
-  long n = 0;
-  for (int f = 0; f < numFaces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int g = adj_[3 * f + k];
-      if (g >= 0 && g < f) continue;  // count interior edges once
-      sum += (V_.row(F_(f, k)) - V_.row(F_(f, (k + 1) % 3))).norm();
-      ++n;
-    }
-  return n ? sum / n : 0.0;
 }
 
 std::vector<std::vector<int>> SurfaceMesh::boundaryLoops() const {

@@ -21,12 +21,15 @@ struct SurfacePoint {
 /// Per-face data used by the tracers, packed in one record so that a crossing touches one
 /// contiguous block of memory. The face's 2D frame has corner 0 at the origin, corner 1 on
 /// the x axis, corner 2 in the upper half plane. Edge k runs from corner k to corner k+1.
+/// The records are stored in a locality-preserving order (slots: faces near each other on the
+/// surface lie near each other in memory); `adj` holds slots, `face` the face's own index.
 struct alignas(64) FaceLayout {
   Eigen::Vector2d p[3];          ///< corner positions in the face's 2D frame
   Eigen::Vector3d origin;        ///< 3D position of corner 0
   Eigen::Vector3d ex, ey;        ///< 3D unit axes of the 2D frame (ey = n x ex)
   Eigen::Vector2d transport[3];  ///< see SurfaceMesh::edgeTransport
-  int adj[3];                    ///< face across edge k, -1 on the boundary
+  int adj[3];                    ///< slot of the face across edge k, -1 on the boundary
+  int face;                      ///< index of this face in faces()
   signed char adjEdge[3];        ///< index of that edge in the neighbouring face
   /// 3D position of a point given in the face's 2D frame.
   Eigen::Vector3d toWorld(const Eigen::Vector2d& q) const { return origin + q.x() * ex + q.y() * ey; }
@@ -55,13 +58,13 @@ class SurfaceMesh {
 
   // --- topology (flat arrays, O(1))
   /// The face across edge k of face f, or -1 on the boundary.
-  int neighbor(int f, int k) const { return layout_[f].adj[k]; }
+  int neighbor(int f, int k) const { return adj_[3 * f + k]; }
   /// The local index of the same edge in neighbor(f, k) (that edge runs the other way).
-  int neighborEdge(int f, int k) const { return layout_[f].adjEdge[k]; }
+  int neighborEdge(int f, int k) const { return adjEdge_[3 * f + k]; }
   /// Rotation (cos, sin) that carries a tangent vector from the 2D frame of face f to the 2D
   /// frame of neighbor(f, k) when the two faces are unfolded about their shared edge k: the
   /// exact Levi-Civita transport of the piecewise-flat metric across that edge.
-  const Eigen::Vector2d& edgeTransport(int f, int k) const { return layout_[f].transport[k]; }
+  const Eigen::Vector2d& edgeTransport(int f, int k) const { return layout(f).transport[k]; }
   bool isBoundaryVertex(int v) const { return boundaryVertex_[v] != 0; }
   /// Component index of face f, in [0, numComponents()).
   int componentOfFace(int f) const { return faceComponent_[f]; }
@@ -72,7 +75,10 @@ class SurfaceMesh {
   std::vector<std::vector<int>> boundaryLoops() const;
 
   // --- geometry
-  const FaceLayout& layout(int f) const { return layout_[f]; }
+  const FaceLayout& layout(int f) const { return layout_[slot_[f]]; }
+  /// The slot of face f, and the record in a slot (for algorithms that walk faces).
+  int slotOf(int f) const { return slot_[f]; }
+  const FaceLayout& slot(int i) const { return layout_[i]; }
   /// Unit face normals (right-hand rule on the face's vertex order).
   const Eigen::MatrixX3d& faceNormals() const { return faceNormals_; }
   Eigen::VectorXd faceAreas() const;
@@ -87,7 +93,7 @@ class SurfaceMesh {
   double totalArea() const;
   /// Length of the bounding box diagonal.
   double boundingBoxDiagonal() const;
-  double meanEdgeLength() const;
+  double meanEdgeLength() const { return meanEdgeLength_; }
 
   // --- surface points
   Eigen::Vector3d position(const SurfacePoint& p) const;
@@ -129,9 +135,11 @@ class SurfaceMesh {
   std::unique_ptr<OM> om_;
   int numEdges_ = 0;
   int numComponents_ = 0;
+  double meanEdgeLength_ = 0;
   std::vector<int> adj_, adjEdge_, faceComponent_, vertexFace_;
   std::vector<char> boundaryVertex_;
   std::vector<FaceLayout> layout_;
+  std::vector<int> slot_;
   Eigen::MatrixX3d faceNormals_;
   Eigen::MatrixX3d cornerAngles_;
   Eigen::VectorXd angleSums_;
