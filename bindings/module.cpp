@@ -119,25 +119,25 @@ PYBIND11_MODULE(geopat, m) {
            "well-shaped triangles; trimmed faces are meshed by OpenCASCADE's BRepMesh. The mesh keeps\n"
            "(u, v) per triangle corner and the exact surface.")
       .def("write", &writeMesh, py::arg("path"), "Writes the mesh as .off, .obj or .stl.")
-      .def_property_readonly("n_vertices", &SurfaceMesh::numVertices)
-      .def_property_readonly("n_faces", &SurfaceMesh::numFaces)
-      .def_property_readonly("n_edges", &SurfaceMesh::numEdges)
-      .def_property_readonly("n_components", &SurfaceMesh::numComponents)
+      .def_property_readonly("n_vertices", &SurfaceMesh::numVertices, "Number of vertices.")
+      .def_property_readonly("n_faces", &SurfaceMesh::numFaces, "Number of triangles.")
+      .def_property_readonly("n_edges", &SurfaceMesh::numEdges, "Number of edges.")
+      .def_property_readonly("n_components", &SurfaceMesh::numComponents, "Number of connected components.")
       .def_property_readonly("vertices", [](const SurfaceMesh& s) { return RowMatX3d(s.vertices()); }, "N x 3 points.")
       .def_property_readonly("faces", [](const SurfaceMesh& s) { return RowMatX3i(s.faces()); }, "M x 3 triangles.")
       .def("face_normals", [](const SurfaceMesh& s) { return RowMatX3d(s.faceNormals()); }, "Unit face normals, M x 3.")
       .def("vertex_normals", [](const SurfaceMesh& s) { return RowMatX3d(s.vertexNormals()); },
            "Angle-weighted unit vertex normals, N x 3.")
-      .def("face_areas", &SurfaceMesh::faceAreas)
+      .def("face_areas", &SurfaceMesh::faceAreas, "Triangle areas.")
       .def("vertex_areas", &SurfaceMesh::vertexAreas, "Mixed Voronoi vertex areas.")
       .def("corner_angles", [](const SurfaceMesh& s) { return RowMatX3d(s.cornerAngles()); },
            "M x 3 corner angles (radians).")
       .def("angle_sums", [](const SurfaceMesh& s) { return Eigen::VectorXd(s.angleSums()); },
            "Total angle around each vertex (2*pi at a flat interior vertex).")
-      .def("total_area", &SurfaceMesh::totalArea)
-      .def("mean_edge_length", &SurfaceMesh::meanEdgeLength)
+      .def("total_area", &SurfaceMesh::totalArea, "Surface area.")
+      .def("mean_edge_length", &SurfaceMesh::meanEdgeLength, "Mean length of the edges.")
       .def("boundary_loops", &SurfaceMesh::boundaryLoops, "Boundary loops as vertex lists, surface on their left.")
-      .def("is_boundary_vertex", &SurfaceMesh::isBoundaryVertex, py::arg("v"))
+      .def("is_boundary_vertex", &SurfaceMesh::isBoundaryVertex, py::arg("v"), "True if vertex v lies on the boundary.")
       .def("curvature", [](const SurfaceMesh& s, int passes) {
              CurvatureOptions o;
              o.smoothingPasses = passes;
@@ -176,10 +176,11 @@ PYBIND11_MODULE(geopat, m) {
              SurfacePoint p{f, w};
              s.checkSurfacePoint(p, "position");
              return Eigen::Vector3d(s.position(p));
-           }, py::arg("face"), py::arg("barycentric"))
+           }, py::arg("face"), py::arg("barycentric"), "3D position of the surface point (face, barycentric).")
       .def_property_readonly("has_parameters", &SurfaceMesh::hasParameters,
                              "True when the mesh was made from a CAD face and keeps (u, v).")
-      .def_property_readonly("has_exact_surface", &SurfaceMesh::hasExactSurface)
+      .def_property_readonly("has_exact_surface", &SurfaceMesh::hasExactSurface,
+                             "True when surface points map onto an exact (CAD) surface.")
       .def("vertex_parameters", &SurfaceMesh::vertexParameters, "N x 2 (u, v) per vertex.")
       .def("corner_parameters", &SurfaceMesh::cornerParameters, "M x 6 (u, v) per triangle corner.")
       .def("parameters", [](const SurfaceMesh& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
@@ -227,9 +228,10 @@ PYBIND11_MODULE(geopat, m) {
             const auto& v = traceOf(self).r.vertices;
             return view<int>(self, v.data(), {py::ssize_t(v.size())}, {py::ssize_t(sizeof(int))});
           }, "Mesh vertex passed at each point, or -1.")
-      .def_property_readonly("length", [](const PyTrace& t) { return t.r.length; })
-      .def_property_readonly("final_face", [](const PyTrace& t) { return t.r.finalPoint.face; })
-      .def_property_readonly("final_barycentric", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalPoint.bary); })
+      .def_property_readonly("length", [](const PyTrace& t) { return t.r.length; }, "Arc length traced.")
+      .def_property_readonly("final_face", [](const PyTrace& t) { return t.r.finalPoint.face; }, "Face of the end point.")
+      .def_property_readonly("final_barycentric", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalPoint.bary); },
+                             "Barycentric coordinates of the end point in final_face.")
       .def_property_readonly("final_direction", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalDirection); },
                              "Unit tangent at the end.")
       .def_property_readonly("stop", [](const PyTrace& t) { return std::string(toString(t.r.stop)); },

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "geopat/core/error.h"
 #include "geopat/mesh/curvature.h"
@@ -173,10 +174,25 @@ TEST(MeshIO, CuttyLoadsAsOneDisk) {
 
 TEST(MeshIO, RoundTripAndErrors) {
   SurfaceMesh m = makeTorus(3, 1, 12, 8);
-  const std::string path = testing::TempDir() + "/torus.obj";
-  writeMesh(m, path);
-  SurfaceMesh r = readMesh(path);
-  EXPECT_EQ(r.numFaces(), m.numFaces());
-  EXPECT_NEAR(r.totalArea(), m.totalArea(), 1e-4 * m.totalArea());
+  for (const char* ext : {"obj", "off", "stl"}) {
+    const std::string path = testing::TempDir() + "/torus." + ext;
+    writeMesh(m, path);
+    SurfaceMesh r = readMesh(path);
+    EXPECT_EQ(r.numFaces(), m.numFaces()) << ext;
+    EXPECT_EQ(r.numVertices(), m.numVertices()) << ext;  // STL's loose triangles are welded
+    EXPECT_EQ(r.boundaryLoops().size(), 0u) << ext;
+    EXPECT_NEAR(r.totalArea(), m.totalArea(), 1e-4 * m.totalArea()) << ext;
+  }
   EXPECT_THROW(readMesh("/nonexistent/file.off"), InvalidInput);
+  const std::string bad = testing::TempDir() + "/bad.off";
+  {
+    std::ofstream out(bad);
+    out << "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 3 2\n";
+  }
+  try {
+    readMesh(bad);
+    FAIL() << "a flipped face must be refused";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.off"), std::string::npos);
+  }
 }

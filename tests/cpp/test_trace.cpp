@@ -13,6 +13,21 @@ using namespace geopat;
 namespace {
 SurfacePoint pointNear(const SurfaceMesh& m, const Eigen::Vector3d& x) { return m.closestPoint(x); }
 
+// The index of the angular sector (of n around the z axis) of each point along a curve that
+// starts at x0, with the azimuth unwrapped so that the curve may wind around several times.
+std::vector<double> sectors(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& x0, int n) {
+  std::vector<double> out;
+  double prev = std::atan2(x0.y(), x0.x()), turns = 0;
+  for (const auto& p : points) {
+    const double phi = std::atan2(p.y(), p.x());
+    if (phi - prev < -M_PI) turns += 2 * M_PI;
+    if (phi - prev > M_PI) turns -= 2 * M_PI;
+    prev = phi;
+    out.push_back(std::floor((phi + turns) / (2 * M_PI / n) + 1e-12));
+  }
+  return out;
+}
+
 // Largest distance of the points from the best-fit line through the first and last point.
 double lineError(const std::vector<Eigen::Vector2d>& P) {
   const Eigen::Vector2d a = P.front(), d = (P.back() - P.front()).normalized();
@@ -50,6 +65,22 @@ TEST(Trace, PlaneDiagonalThroughVertices) {
   EXPECT_NEAR(r.points.back().y(), 20.0, 1e-9);
 }
 
+TEST(Trace, StartAtAnInteriorVertex) {
+  SurfaceMesh m = makeGrid(8, 8, 8.0, 8.0);
+  const SurfacePoint s = m.closestPoint({3, 4, 0});
+  ASSERT_GT(s.bary.maxCoeff(), 1 - 1e-12);  // exactly at the vertex (3, 4)
+  for (double a : {0.0, 0.3, M_PI / 4, 2.0, 3.5, 5.9}) {
+    const Eigen::Vector3d d(std::cos(a), std::sin(a), 0);
+    const TraceResult r = traceGeodesic(m, s, d);
+    ASSERT_EQ(r.stop, TraceStop::Boundary);
+    for (const auto& p : r.points) {
+      const Eigen::Vector3d q = p - Eigen::Vector3d(3, 4, 0);
+      EXPECT_LT(std::abs(q.x() * d.y() - q.y() * d.x()), 1e-9) << a;
+      EXPECT_GE(q.dot(d), -1e-9) << a;  // forwards only
+    }
+  }
+}
+
 TEST(Trace, PlaneArbitraryDirectionIsStraight) {
   SurfaceMesh m = makeGrid(37, 23, 10.0, 7.0);
   std::mt19937 rng(1);
@@ -81,14 +112,10 @@ TEST(Trace, CylinderHelixDevelopsStraight) {
     // Develop the prism exactly: segment i between angles 2πi/n and 2π(i+1)/n unrolls to
     // [i·chord, (i+1)·chord]; unwrap the angle along the curve.
     std::vector<Eigen::Vector2d> flat;
-    double prevTheta = std::atan2(x0.y(), x0.x()), turns = 0;
-    for (const auto& p : res.points) {
-      double theta = std::atan2(p.y(), p.x());
-      if (theta - prevTheta < -M_PI) turns += 2 * M_PI;
-      if (theta - prevTheta > M_PI) turns -= 2 * M_PI;
-      prevTheta = theta;
-      const double t = (theta + turns) / (2 * M_PI / n);
-      const double i = std::floor(t + 1e-12);
+    const std::vector<double> sector = sectors(res.points, x0, n);
+    for (size_t k = 0; k < res.points.size(); ++k) {
+      const Eigen::Vector3d& p = res.points[k];
+      const double i = sector[k];
       const Eigen::Vector3d A(r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n), 0);
       const Eigen::Vector3d q(p.x(), p.y(), 0);
       flat.emplace_back(i * chord + (q - A).norm(), p.z());
@@ -159,13 +186,10 @@ TEST(Trace, ConeDevelopsStraight) {
     const Eigen::Vector3d side = n0.cross(up).normalized();
     const TraceResult res = traceGeodesic(m, s, std::cos(a) * side + std::sin(a) * up);
     std::vector<Eigen::Vector2d> flat;
-    double prevPhi = std::atan2(x0.y(), x0.x()), turns = 0;
-    for (const auto& p : res.points) {
-      double phi = std::atan2(p.y(), p.x());
-      if (phi - prevPhi < -M_PI) turns += 2 * M_PI;
-      if (phi - prevPhi > M_PI) turns -= 2 * M_PI;
-      prevPhi = phi;
-      const double i = std::floor((phi + turns) / (2 * M_PI / n) + 1e-12);
+    const std::vector<double> sector = sectors(res.points, x0, n);
+    for (size_t k = 0; k < res.points.size(); ++k) {
+      const Eigen::Vector3d& p = res.points[k];
+      const double i = sector[k];
       const Eigen::Vector3d gen = (Eigen::Vector3d(r0 * std::cos(2 * M_PI * i / n), r0 * std::sin(2 * M_PI * i / n), 0) - apex).normalized();
       const Eigen::Vector3d q = p - apex;
       const double rho = q.norm();

@@ -46,11 +46,18 @@ def run():
         geos = [o for o in doc.Objects if o.TypeId == "Part::FeaturePython"]
         result["geodesics"] = len(geos)
         geo = geos[0]
-        geo.Angle = 15.0
-        doc.recompute()
-        # accept the task panel the way the OK button does
-        Gui.Control.closeDialog()
-        doc.commitTransaction()
+        # edit the angle in the task panel, as a user would, then press OK
+        spin = [w for w in mw.findChildren(QtGui.QDoubleSpinBox) if w.objectName() == "angle"]
+        result["angle_widget"] = bool(spin)
+        spin[0].setValue(15.0)
+        Gui.updateGui()
+        result["angle_after_edit"] = geo.Angle.Value
+        ok = [b for box in mw.findChildren(QtGui.QDialogButtonBox) for b in box.buttons()
+              if box.buttonRole(b) == QtGui.QDialogButtonBox.AcceptRole]
+        result["ok_button"] = bool(ok)
+        ok[0].click()
+        Gui.updateGui()
+        result["dialog_open_after_ok"] = bool(Gui.Control.activeDialog())
         result["state"] = list(geo.State)
         result["traced_length"] = geo.TracedLength.Value
         result["stop"] = geo.StopReason

@@ -158,6 +158,8 @@ def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, defle
     if not (u0 - 1e-9 <= u <= u1 + 1e-9 and v0 - 1e-9 <= v <= v1 + 1e-9):
         raise ValueError("start parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
                          % (u, v, u0, u1, v0, v1))
+    if not face.isPartOfDomain(u, v):
+        raise ValueError("start parameters (%g, %g) lie outside the trimmed face: pick a point on the face" % (u, v))
     p = face.valueAt(u, v)
     direction = direction_at(face, (u, v), angle)
     start = mesh.point_with_exact_position((p.x, p.y, p.z))

@@ -53,14 +53,14 @@ class GeodesicTaskPanel:
     def accept(self):
         self.doc.recompute()
         self.doc.commitTransaction()
-        Gui.Control.closeDialog()
-        if not self.created:
-            Gui.ActiveDocument.resetEdit()
-        return True
+        return self._close()
 
     def reject(self):
         self.doc.abortTransaction()
         self.doc.recompute()
+        return self._close()
+
+    def _close(self):
         Gui.Control.closeDialog()
         if not self.created:
             Gui.ActiveDocument.resetEdit()
