@@ -13,6 +13,7 @@ add_library(geopat_core STATIC
   src/mesh/mesh_io.cpp
   src/mesh/occ_mesh.cpp
   src/mesh/primitives.cpp
+  src/mesh/remesh.cpp
   src/geodesic/trace.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -136,6 +136,37 @@ TEST(Tessellation, PlanarDiskIsTrimmedAndUsesBRepMesh) {
   EXPECT_NEAR(m.totalArea(), M_PI * 4, 0.01 * M_PI * 4);
 }
 
+TEST(Tessellation, TrimmedFacesAreRemeshedIsotropically) {
+  // BRepMesh alone: about a third to a half of its triangles have an angle below 20°, and its
+  // edges ignore the requested length. After remeshing on the exact surface:
+  for (const char* file : {"roof_round.brep", "roof_hole.brep"}) {
+    const std::string brep = readFile(std::string(GEOPAT_TEST_DATA) + "/" + file);
+    TessellationOptions opt;
+    opt.maxEdgeLength = 400;
+    const FaceTessellation raw = tessellateBrepFace(brep, opt);
+    ASSERT_EQ(raw.method, "brepmesh") << file;
+    SurfaceMesh before(raw.V, raw.F);
+    const SurfaceMesh m = meshFromBrep(brep, opt);
+    EXPECT_LT(fractionWellShaped(before, 20), 0.7) << file;
+    EXPECT_GE(fractionWellShaped(m, 20), 0.99) << file;
+    EXPECT_NEAR(m.meanEdgeLength(), 400, 0.1 * 400) << file;
+    EXPECT_EQ(m.boundaryLoops().size(), before.boundaryLoops().size()) << file;
+    EXPECT_NEAR(m.totalArea(), before.totalArea(), 1e-3 * before.totalArea()) << file;
+    // every vertex on the exact surface at its parameters, boundary vertices on the trimming curves
+    const Eigen::MatrixX2d UV = m.vertexParameters();
+    for (int v = 0; v < m.numVertices(); v += 7) {
+      const Eigen::Vector3d x = m.exactSurface()->point(UV(v, 0), UV(v, 1));
+      EXPECT_LT((x - m.vertices().row(v).transpose()).norm(), 1e-5) << file;  // OCC edge tolerance
+      if (m.isBoundaryVertex(v)) {
+        const Eigen::Vector2d b = m.exactSurface()->projectToBoundary(UV.row(v).transpose());
+        EXPECT_LT((b - UV.row(v).transpose()).norm(), 1e-9) << file;
+      }
+    }
+    // oriented like the face: the example roof's normals point up
+    for (int f = 0; f < m.numFaces(); f += 13) EXPECT_GT(m.faceNormals()(f, 2), 0) << file;
+  }
+}
+
 TEST(Tessellation, BadInput) {
   EXPECT_THROW(countBrepFaces("not a brep"), InvalidInput);
   TessellationOptions opt;

@@ -3,6 +3,7 @@ folder and the built workbench folder on sys.path."""
 
 import os
 import sys
+import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 MOD = os.environ.get("GEOPAT_MOD", os.path.join(ROOT, "build", "Mod", "GeodesicPatterns"))
@@ -10,6 +11,15 @@ FREECAD_LIB = os.environ.get("FREECAD_LIB", "/usr/lib/freecad-python3/lib")
 for p in (FREECAD_LIB, MOD):
     if p not in sys.path:
         sys.path.insert(0, p)
+# FreeCAD puts the user's Mod folders first on sys.path when it starts: give it an empty user
+# folder, so that the tests import the build tree, not an installed copy.
+os.environ["FREECAD_USER_HOME"] = tempfile.mkdtemp(prefix="geopat-test-home-")
 
 DATA = os.path.join(ROOT, "tests", "data")
 RESOURCES = os.path.join(ROOT, "Resources")
+
+
+def pytest_report_header(config):
+    import geopat
+
+    return "geopat from %s" % geopat.__file__

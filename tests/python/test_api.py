@@ -182,3 +182,27 @@ def test_edge_follows_the_traced_polyline(angle):
     # every traced point (on the exact surface) is close to the edge
     worst = max(res.edge.distToShape(Part.Vertex(App.Vector(*p)))[0] for p in res.points[::5])
     assert worst < 5.0  # mm, on a 40 m roof meshed at 800 mm
+
+
+def test_geodesic_on_a_trimmed_face_with_a_hole(doc):
+    """A trimmed face (the roof with a hole): the mesh follows the trim, the geodesic stops at
+    the hole's rim or the outer edge, and the edge stays on the face."""
+    roof = api.make_example_roof(doc)
+    hole = Part.makeCylinder(4000, 20000, App.Vector(20000, 15000, -5000))
+    cut = doc.addObject("Part::Feature", "Cut")
+    cut.Shape = roof.Shape.cut(hole)
+    doc.recompute()
+    face = cut.Shape.Face1
+    mesh = api.mesh_from_face(face, max_edge_length=600.0)
+    assert len(mesh.boundary_loops()) == 2
+    angles = mesh.corner_angles().min(axis=1)
+    assert (angles >= math.radians(20)).mean() >= 0.99
+    # aimed at the centre of the hole from the left edge: stops at the hole's rim (r = 4 m)
+    g = api.make_geodesic(cut, "Face1", uv=(0.05, 0.5), angle=0.0, length=100000.0)
+    doc.recompute()
+    end = g.Shape.Edges[0].Vertexes[-1].Point
+    assert g.StopReason == "boundary"
+    assert math.hypot(end.x - 20000, end.y - 15000) == pytest.approx(4000, abs=1e-3)
+    assert max_distance(face, sample(g.Shape.Edges[0])) < 1e-3
+    with pytest.raises(ValueError, match="outside the trimmed face"):
+        api.trace_on_face(face, (0.5, 0.5), 0.0, 1000.0, mesh=mesh)

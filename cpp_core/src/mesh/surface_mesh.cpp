@@ -453,7 +453,12 @@ Eigen::Vector2d SurfaceMesh::parameters(const SurfacePoint& p) const {
   checkSurfacePoint(p, "parameters");
   Eigen::Vector2d uv = Eigen::Vector2d::Zero();
   for (int k = 0; k < 3; ++k) uv += p.bary[k] * Eigen::Vector2d(cornerUV_(p.face, 2 * k), cornerUV_(p.face, 2 * k + 1));
-  if (exact_) uv = exact_->project(position(p), uv);
+  if (!exact_) return uv;
+  uv = exact_->project(position(p), uv);
+  // A point on a boundary edge of the mesh maps onto the face's boundary (its trimming curve),
+  // not onto the untrimmed surface beyond a chord.
+  for (int k = 0; k < 3; ++k)
+    if (p.bary[(k + 2) % 3] <= 1e-12 && neighbor(p.face, k) < 0) return exact_->projectToBoundary(uv);
   return uv;
 }
 

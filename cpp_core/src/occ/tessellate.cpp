@@ -2,6 +2,9 @@
 #include "geopat/occ/tessellate.h"
 
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <Geom2dAPI_ProjectPointOnCurve.hxx>
+#include <Geom2d_Curve.hxx>
+#include <TopoDS_Edge.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Builder.hxx>
@@ -18,6 +21,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 #include <vector>
@@ -32,9 +36,33 @@ Eigen::Vector3d toEigen(const gp_Vec& p) { return {p.X(), p.Y(), p.Z()}; }
 
 class OccSurface final : public ExactSurface {
  public:
-  OccSurface(Handle(Geom_Surface) s, double u0, double u1, double v0, double v1)
+  OccSurface(Handle(Geom_Surface) s, const TopoDS_Face& face, double u0, double u1, double v0, double v1)
       : s_(std::move(s)), bounds_(u0, u1, v0, v1) {
     s_->Bounds(su0_, su1_, sv0_, sv1_);
+    for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+      double f, l;
+      Handle(Geom2d_Curve) c = BRep_Tool::CurveOnSurface(TopoDS::Edge(ex.Current()), face, f, l);
+      if (!c.IsNull()) boundary_.push_back({c, f, l});
+    }
+  }
+  Eigen::Vector2d projectToBoundary(const Eigen::Vector2d& uv) const override {
+    const gp_Pnt2d q(uv[0], uv[1]);
+    Eigen::Vector2d best = uv;
+    double bestD = std::numeric_limits<double>::infinity();
+    auto consider = [&](const gp_Pnt2d& p) {
+      const double d = p.SquareDistance(q);
+      if (d < bestD) {
+        bestD = d;
+        best = Eigen::Vector2d(p.X(), p.Y());
+      }
+    };
+    for (const auto& b : boundary_) {
+      consider(b.curve->Value(b.first));
+      consider(b.curve->Value(b.last));
+      Geom2dAPI_ProjectPointOnCurve proj(q, b.curve, b.first, b.last);
+      if (proj.NbPoints() > 0) consider(proj.NearestPoint());
+    }
+    return best;
   }
   Eigen::Vector3d point(double u, double v) const override { return toEigen(s_->Value(u, v)); }
   Eigen::Matrix3d firstDerivatives(double u, double v) const override {
@@ -91,9 +119,14 @@ class OccSurface final : public ExactSurface {
     if (!s_->IsVPeriodic()) uv[1] = std::clamp(uv[1], sv0_, sv1_);
     return uv;
   }
+  struct Trim {
+    Handle(Geom2d_Curve) curve;
+    double first, last;
+  };
   Handle(Geom_Surface) s_;
   Eigen::Vector4d bounds_;
   double su0_, su1_, sv0_, sv1_;
+  std::vector<Trim> boundary_;
 };
 
 TopoDS_Shape readBrep(const std::string& brep) {
@@ -168,6 +201,7 @@ struct RawMesh {
   std::vector<Eigen::Vector3d> P;
   std::vector<Eigen::Vector2d> UV;
   std::vector<Eigen::Vector3i> T;
+  double h = 0;  // the edge length aimed at
 };
 
 RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0, double v1,
@@ -223,6 +257,7 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
   const int nu = static_cast<int>(nuD), nvv = static_cast<int>(nvD);
   const std::vector<double> ug = equalArcLength(us, cu, nu), vg = equalArcLength(vs, cv, nvv);
   RawMesh m;
+  m.h = h;
   m.P.reserve((nu + 1) * (nvv + 1));
   for (int j = 0; j <= nvv; ++j)
     for (int i = 0; i <= nu; ++i) {
@@ -263,6 +298,7 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, double 
   if (tri.IsNull() || tri->NbTriangles() == 0)
     throw InvalidInput("OpenCASCADE could not mesh this trimmed face: check that it is valid (Part > Check geometry)");
   RawMesh m;
+  m.h = h;
   const gp_Trsf trsf = loc.Transformation();
   for (int i = 1; i <= tri->NbNodes(); ++i) {
     m.P.push_back(toEigen(tri->Node(i).Transformed(trsf)));
@@ -329,8 +365,15 @@ FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationO
     for (int i = 0; i < P.rows(); ++i)
       if (rep[i] == i) newId[i] = nv++;
     out.V.resize(nv, 3);
+    out.vertexUV.resize(nv, 2);
+    out.welded = nv < P.rows();
     for (int i = 0; i < P.rows(); ++i)
-      if (rep[i] == i) out.V.row(newId[i]) = P.row(i);
+      if (rep[i] == i) {
+        out.V.row(newId[i]) = P.row(i);
+        out.vertexUV.row(newId[i]) = m.UV[i].transpose();
+      }
+    out.reversed = face.Orientation() == TopAbs_REVERSED;
+    out.targetEdgeLength = m.h;
     std::vector<Eigen::Vector3i> tris;
     std::vector<Eigen::Matrix<double, 1, 6>> uvs;
     const bool flip = face.Orientation() == TopAbs_REVERSED;
@@ -356,7 +399,7 @@ FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationO
       out.cornerUV.row(i) = uvs[i];
     }
     if (out.F.rows() == 0) throw InvalidInput("the face tessellated to no triangles: it may be degenerate");
-    out.surface = std::make_shared<OccSurface>(S, u0, u1, v0, v1);
+    out.surface = std::make_shared<OccSurface>(S, face, u0, u1, v0, v1);
     return out;
   } catch (const Standard_Failure& e) {
     throw InvalidInput(std::string("OpenCASCADE failed on this face: ") + e.GetMessageString());

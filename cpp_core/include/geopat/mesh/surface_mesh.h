@@ -114,7 +114,8 @@ class SurfaceMesh {
   const Eigen::MatrixXd& cornerParameters() const { return cornerUV_; }
   const ExactSurface* exactSurface() const { return exact_.get(); }
   /// (u, v) of a surface point: interpolated, then refined by Newton projection onto the
-  /// exact surface when there is one. Throws InvalidInput when the mesh has no parameters.
+  /// exact surface when there is one; a point on a boundary edge goes onto the face's boundary
+  /// curve. Throws InvalidInput when the mesh has no parameters.
   Eigen::Vector2d parameters(const SurfacePoint& p) const;
   /// The exact-surface point of a surface point (its position on the mesh when there is no
   /// exact surface).

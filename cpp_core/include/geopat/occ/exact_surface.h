@@ -18,6 +18,9 @@ class ExactSurface {
   virtual Eigen::Vector2d project(const Eigen::Vector3d& p, const Eigen::Vector2d& uv0) const = 0;
   /// The parameter rectangle (u0, u1, v0, v1) of the face.
   virtual Eigen::Vector4d bounds() const = 0;
+  /// The point of the face's boundary (its trimming curves in the parameter plane) nearest to
+  /// uv, in parameters; uv itself when the face has no boundary curves.
+  virtual Eigen::Vector2d projectToBoundary(const Eigen::Vector2d& uv) const = 0;
 };
 
 }  // namespace geopat

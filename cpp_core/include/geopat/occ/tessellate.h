@@ -27,8 +27,12 @@ struct FaceTessellation {
   Eigen::MatrixXd cornerUV;   ///< F x 6: (u, v) of each triangle corner
   std::shared_ptr<const ExactSurface> surface;  ///< the face's exact surface
   /// "grid": an arc-length adapted parameter grid (the face covers its parameter rectangle);
-  /// "brepmesh": OpenCASCADE's BRepMesh, used for trimmed faces.
+  /// "brepmesh": OpenCASCADE's BRepMesh, used for trimmed faces (meshFromBrep then remeshes it).
   std::string method;
+  Eigen::MatrixX2d vertexUV;      ///< (u, v) per vertex (ambiguous on welded seams)
+  bool welded = false;            ///< seam or pole vertices were merged
+  bool reversed = false;          ///< the face is reversed: F runs clockwise in (u, v)
+  double targetEdgeLength = 0;    ///< the edge length aimed at
 };
 
 /// Number of faces in a BREP string. Throws InvalidInput when the string is not a BREP shape.
