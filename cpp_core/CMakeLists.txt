@@ -16,6 +16,7 @@ add_library(geopat_core STATIC
   src/mesh/remesh.cpp
   src/geodesic/trace.cpp
   src/geodesic/shortest_path.cpp
+  src/geodesic/transport.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)

@@ -4,6 +4,7 @@ add_executable(geopat_tests
   test_occ.cpp
   test_trace.cpp
   test_shortest_path.cpp
+  test_transport.cpp
 )
 target_link_libraries(geopat_tests PRIVATE geopat_core GTest::gtest_main)
 target_compile_definitions(geopat_tests PRIVATE GEOPAT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"

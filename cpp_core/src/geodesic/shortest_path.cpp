@@ -36,20 +36,20 @@ struct Step {
   int via = -1, next = -1;
 };
 
-// Dijkstra from the corners of face a to the corners of face b, on the mesh edges plus the
-// diagonals of convex pairs of adjacent faces (measured unfolded). The diagonals make the graph
-// metric much closer to the surface's, so that the path starts on the right side of holes and
-// handles (the homotopy class that the shortening keeps).
-std::vector<Step> dijkstraPath(const SurfaceMesh& m, const SurfacePoint& a, const SurfacePoint& b) {
-  const int nv = m.numVertices();
+struct Arc {
+  int to;
+  double len;
+  int via, next;
+};
+
+// The search graph: mesh edges plus the diagonals of convex pairs of adjacent faces (measured
+// unfolded). The diagonals make the graph metric much closer to the surface's, so that the
+// initial path starts on the right side of holes and handles (the homotopy class that the
+// shortening keeps).
+std::vector<std::vector<Arc>> buildGraph(const SurfaceMesh& m) {
   const auto& V = m.vertices();
   const auto& F = m.faces();
-  struct Arc {
-    int to;
-    double len;
-    int via, next;
-  };
-  std::vector<std::vector<Arc>> adj(nv);
+  std::vector<std::vector<Arc>> adj(m.numVertices());
   for (int f = 0; f < m.numFaces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int x = F(f, k), y = F(f, (k + 1) % 3);
@@ -74,6 +74,15 @@ std::vector<Step> dijkstraPath(const SurfaceMesh& m, const SurfacePoint& a, cons
       if (!(cross2(D - C, A - C) * cross2(D - C, B - C) < 0)) continue;
       adj[F(f, (k + 2) % 3)].push_back({F(g, (kk + 2) % 3), (D - C).norm(), f, g});
     }
+  return adj;
+}
+
+// Dijkstra from the corners of face a to the corners of face b.
+std::vector<Step> dijkstraPath(const SurfaceMesh& m, const std::vector<std::vector<Arc>>& adj, const SurfacePoint& a,
+                               const SurfacePoint& b) {
+  const int nv = m.numVertices();
+  const auto& V = m.vertices();
+  const auto& F = m.faces();
   std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
   std::vector<Arc> prev(nv, Arc{-1, 0, -1, -1});
   using QE = std::pair<double, int>;
@@ -268,8 +277,22 @@ std::vector<Corner> funnel(const std::vector<Portal>& P) {
 
 }  // namespace
 
-ShortestPathResult shortestPath(const SurfaceMesh& mesh, const SurfacePoint& a0, const SurfacePoint& b0,
+struct ShortestPathSolver::Graph {
+  std::vector<std::vector<Arc>> adj;
+};
+
+ShortestPathSolver::ShortestPathSolver(const SurfaceMesh& mesh)
+    : mesh_(mesh), graph_(std::make_unique<Graph>(Graph{buildGraph(mesh)})) {}
+ShortestPathSolver::~ShortestPathSolver() = default;
+
+ShortestPathResult shortestPath(const SurfaceMesh& mesh, const SurfacePoint& a, const SurfacePoint& b,
                                 const ShortestPathOptions& options) {
+  return ShortestPathSolver(mesh).solve(a, b, options);
+}
+
+ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const SurfacePoint& b0,
+                                             const ShortestPathOptions& options) const {
+  const SurfaceMesh& mesh = mesh_;
   mesh.checkSurfacePoint(a0, "shortest path start");
   mesh.checkSurfacePoint(b0, "shortest path end");
   SurfacePoint a = a0, b = b0;
@@ -285,7 +308,7 @@ ShortestPathResult shortestPath(const SurfaceMesh& mesh, const SurfacePoint& a0,
   if (a.face == b.face) {
     strip = {a.face};
   } else {
-    const std::vector<Step> vp = dijkstraPath(mesh, a, b);
+    const std::vector<Step> vp = dijkstraPath(mesh, graph_->adj, a, b);
     if (vp.empty()) throw InvalidInput("no path joins the two points");
     std::vector<int> walk;
     int f = a.face;

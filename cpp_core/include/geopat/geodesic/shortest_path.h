@@ -3,6 +3,7 @@
 // angle on the other side is at least π (saddle vertices) or at boundary vertices.
 #pragma once
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "geopat/mesh/surface_mesh.h"
@@ -23,6 +24,23 @@ struct ShortestPathResult {
   std::vector<int> faces;                   ///< the strip of faces the path runs through, in order
   double length = 0;
   int iterations = 0;                       ///< rerouting rounds used
+};
+
+/// Prefactored solver for many queries on one mesh: builds the search graph (mesh edges and
+/// unfolded diagonals of adjacent faces) once.
+class ShortestPathSolver {
+ public:
+  explicit ShortestPathSolver(const SurfaceMesh& mesh);
+  ~ShortestPathSolver();
+  ShortestPathSolver(const ShortestPathSolver&) = delete;
+  ShortestPathSolver& operator=(const ShortestPathSolver&) = delete;
+  /// See shortestPath.
+  ShortestPathResult solve(const SurfacePoint& a, const SurfacePoint& b, const ShortestPathOptions& options = {}) const;
+
+ private:
+  struct Graph;
+  const SurfaceMesh& mesh_;
+  std::unique_ptr<Graph> graph_;
 };
 
 /// The locally shortest geodesic from a to b: a Dijkstra path on the edges gives a strip of
