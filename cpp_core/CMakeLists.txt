@@ -17,6 +17,8 @@ add_library(geopat_core STATIC
   src/geodesic/trace.cpp
   src/geodesic/shortest_path.cpp
   src/geodesic/transport.cpp
+  src/geodesic/darboux.cpp
+  src/geodesic/jacobi.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)

@@ -75,6 +75,10 @@ class OccSurface final : public ExactSurface {
     m.col(2) = toEigen(dv);
     return m;
   }
+  double gaussianCurvature(double u, double v) const override {
+    GeomLProp_SLProps props(s_, u, v, 2, 1e-12);
+    return props.IsCurvatureDefined() ? props.GaussianCurvature() : 0.0;
+  }
   Eigen::Vector2d project(const Eigen::Vector3d& q, const Eigen::Vector2d& uv0) const override {
     Eigen::Vector2d uv = uv0;
     double best = (point(uv[0], uv[1]) - q).squaredNorm();
