@@ -14,11 +14,13 @@ add_library(geopat_core STATIC
   src/mesh/occ_mesh.cpp
   src/mesh/primitives.cpp
   src/mesh/remesh.cpp
+  src/mesh/intrinsic_triangulation.cpp
   src/geodesic/trace.cpp
   src/geodesic/shortest_path.cpp
   src/geodesic/transport.cpp
   src/geodesic/darboux.cpp
   src/geodesic/jacobi.cpp
+  src/geodesic/heat_distance.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)

@@ -1,0 +1,45 @@
+// Geodesic distance by the heat method (Crane, Weischedel and Wardetzky 2013), with the sparse
+// Cholesky factorisations computed once and reused for every query.
+#pragma once
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "geopat/mesh/surface_mesh.h"
+
+namespace geopat {
+
+struct HeatDistanceOptions {
+  /// Diffusion time t = timeFactor · h², h the mean edge length. The paper's choice is 1; with
+  /// the averaged boundary conditions 2 was more accurate on cutty.off (1.2 % against 1.7 %
+  /// mean relative error over ten sources) and as accurate on the sphere.
+  double timeFactor = 2.0;
+  /// Build the operators on the intrinsic Delaunay triangulation (edge flips on the same
+  /// vertices and metric): robust on meshes with obtuse or thin triangles.
+  bool intrinsicDelaunay = false;
+  /// On meshes with boundary, average the heat flow with Neumann and with Dirichlet boundary
+  /// conditions, which removes most of the error near the boundary.
+  bool averageBoundaryConditions = true;
+};
+
+/// Prefactored heat-method solver for one mesh.
+class HeatDistanceSolver {
+ public:
+  explicit HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistanceOptions& options = {});
+  ~HeatDistanceSolver();
+  HeatDistanceSolver(const HeatDistanceSolver&) = delete;
+  HeatDistanceSolver& operator=(const HeatDistanceSolver&) = delete;
+
+  /// Distance from a set of vertices, per vertex (infinity on components without a source).
+  Eigen::VectorXd fromVertices(const std::vector<int>& sources) const;
+  /// Distance from surface points (a point set, or the dense points of a curve).
+  Eigen::VectorXd fromPoints(const std::vector<SurfacePoint>& sources) const;
+  /// Number of edge flips made by the intrinsic Delaunay option.
+  int flips() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace geopat

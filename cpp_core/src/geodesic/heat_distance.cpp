@@ -1,0 +1,175 @@
+#include "geopat/geodesic/heat_distance.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <limits>
+
+#include "geopat/core/error.h"
+#include "geopat/mesh/intrinsic_triangulation.h"
+
+namespace geopat {
+
+struct HeatDistanceSolver::Impl {
+  const SurfaceMesh& mesh;
+  IntrinsicTriangulation tr;
+  std::vector<Eigen::Vector3d> cot;  // cotangent of the angle at each corner
+  std::vector<double> area;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heatN, heatD, poisson;
+  std::vector<int> interiorIndex;  // vertex -> row of the Dirichlet system, -1 on the boundary
+  bool dirichlet = false;
+  std::vector<char> used;
+  Impl(const SurfaceMesh& m) : mesh(m) {}
+};
+
+HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistanceOptions& options)
+    : impl_(std::make_unique<Impl>(mesh)) {
+  if (!(options.timeFactor > 0)) throw InvalidInput("the heat method's time factor must be positive");
+  Impl& I = *impl_;
+  I.tr = options.intrinsicDelaunay ? intrinsicDelaunay(mesh) : intrinsicTriangulation(mesh);
+  const int nv = mesh.numVertices();
+  const size_t nt = I.tr.T.size();
+  I.cot.resize(nt);
+  I.area.resize(nt);
+  I.used.assign(nv, 0);
+  std::vector<Eigen::Triplet<double>> Lt, Mt;
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
+  for (size_t t = 0; t < nt; ++t) {
+    const Eigen::Vector3d& l = I.tr.l[t];
+    const double s = 0.5 * l.sum();
+    const double A = std::sqrt(std::max(s * (s - l[0]) * (s - l[1]) * (s - l[2]), 0.0));
+    I.area[t] = A;
+    for (int k = 0; k < 3; ++k) {
+      const double a = l[k], b = l[(k + 1) % 3], c = l[(k + 2) % 3];
+      I.cot[t][k] = (b * b + c * c - a * a) / (4 * std::max(A, 1e-300));
+    }
+    for (int k = 0; k < 3; ++k) {
+      const int i = I.tr.T[t][(k + 1) % 3], j = I.tr.T[t][(k + 2) % 3];
+      const double w = 0.5 * I.cot[t][k];
+      Lt.emplace_back(i, j, -w);
+      Lt.emplace_back(j, i, -w);
+      Lt.emplace_back(i, i, w);
+      Lt.emplace_back(j, j, w);
+      mass[I.tr.T[t][k]] += A / 3;
+      I.used[I.tr.T[t][k]] = 1;
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+    if (!I.used[v]) Lt.emplace_back(v, v, 1.0), mass[v] = 1.0;  // isolated vertices: decoupled
+  Eigen::SparseMatrix<double> L(nv, nv), M(nv, nv);
+  L.setFromTriplets(Lt.begin(), Lt.end());
+  for (int v = 0; v < nv; ++v) Mt.emplace_back(v, v, mass[v]);
+  M.setFromTriplets(Mt.begin(), Mt.end());
+  const double h = mesh.meanEdgeLength();
+  const double t = options.timeFactor * h * h;
+  const Eigen::SparseMatrix<double> H = M + t * L;
+  I.heatN.compute(H);
+  if (I.heatN.info() != Eigen::Success) throw Error("the heat method could not factor its heat operator");
+  // Poisson: L is singular (constants); a tiny mass term fixes each component's constant.
+  const double eps = 1e-10 * L.diagonal().sum() / std::max(M.diagonal().sum(), 1e-300);
+  I.poisson.compute(L + eps * M);
+  if (I.poisson.info() != Eigen::Success) throw Error("the heat method could not factor its Laplacian");
+  bool boundary = false;
+  for (int v = 0; v < nv; ++v) boundary |= mesh.isBoundaryVertex(v);
+  if (boundary && options.averageBoundaryConditions) {
+    I.interiorIndex.assign(nv, -1);
+    int n = 0;
+    for (int v = 0; v < nv; ++v)
+      if (!mesh.isBoundaryVertex(v)) I.interiorIndex[v] = n++;
+    std::vector<Eigen::Triplet<double>> Ht;
+    for (int k = 0; k < H.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(H, k); it; ++it) {
+        const int r = I.interiorIndex[it.row()], c = I.interiorIndex[it.col()];
+        if (r >= 0 && c >= 0) Ht.emplace_back(r, c, it.value());
+      }
+    Eigen::SparseMatrix<double> HD(n, n);
+    HD.setFromTriplets(Ht.begin(), Ht.end());
+    I.heatD.compute(HD);
+    I.dirichlet = I.heatD.info() == Eigen::Success && n > 0;
+  }
+}
+
+HeatDistanceSolver::~HeatDistanceSolver() = default;
+
+int HeatDistanceSolver::flips() const { return impl_->tr.flips; }
+
+Eigen::VectorXd HeatDistanceSolver::fromVertices(const std::vector<int>& sources) const {
+  std::vector<SurfacePoint> pts;
+  const SurfaceMesh& m = impl_->mesh;
+  for (int v : sources) {
+    if (v < 0 || v >= m.numVertices())
+      throw InvalidInput("source vertex " + std::to_string(v) + " is out of range [0, " +
+                         std::to_string(m.numVertices() - 1) + "]");
+    auto [f, c] = m.vertexFace(v);
+    if (f < 0) throw InvalidInput("source vertex " + std::to_string(v) + " belongs to no triangle");
+    SurfacePoint p{f, Eigen::Vector3d::Zero()};
+    p.bary[c] = 1.0;
+    pts.push_back(p);
+  }
+  return fromPoints(pts);
+}
+
+Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& sources) const {
+  const Impl& I = *impl_;
+  const SurfaceMesh& m = I.mesh;
+  if (sources.empty()) throw InvalidInput("the distance needs at least one source");
+  const int nv = m.numVertices();
+  Eigen::VectorXd u0 = Eigen::VectorXd::Zero(nv);
+  std::vector<char> sourceComponent(m.numComponents(), 0);
+  for (const auto& p : sources) {
+    m.checkSurfacePoint(p, "distance source");
+    for (int k = 0; k < 3; ++k) u0[m.faces()(p.face, k)] += p.bary[k];
+    sourceComponent[m.componentOfFace(p.face)] = 1;
+  }
+  Eigen::VectorXd u = I.heatN.solve(u0);
+  if (I.dirichlet) {
+    Eigen::VectorXd b(I.heatD.rows());
+    for (int v = 0; v < nv; ++v)
+      if (I.interiorIndex[v] >= 0) b[I.interiorIndex[v]] = u0[v];
+    const Eigen::VectorXd uD = I.heatD.solve(b);
+    for (int v = 0; v < nv; ++v) u[v] = 0.5 * (u[v] + (I.interiorIndex[v] >= 0 ? uD[I.interiorIndex[v]] : 0.0));
+  }
+  // normalised negative gradient per triangle, and its integrated divergence per vertex
+  Eigen::VectorXd div = Eigen::VectorXd::Zero(nv);
+  for (size_t t = 0; t < I.tr.T.size(); ++t) {
+    const Eigen::Vector3i& T = I.tr.T[t];
+    const Eigen::Vector3d& l = I.tr.l[t];
+    // layout: corner 0 at the origin, corner 1 on the x axis
+    const double c2 = (l[1] * l[1] + l[2] * l[2] - l[0] * l[0]) / (2 * l[2]);  // x of corner 2 (|p2| = l[1])
+    const Eigen::Vector2d P[3] = {Eigen::Vector2d(0, 0), Eigen::Vector2d(l[2], 0),
+                                  Eigen::Vector2d(c2, std::sqrt(std::max(l[1] * l[1] - c2 * c2, 0.0)))};
+    Eigen::Vector2d g = Eigen::Vector2d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d e = P[(k + 2) % 3] - P[(k + 1) % 3];  // edge opposite corner k
+      g += u[T[k]] * Eigen::Vector2d(-e.y(), e.x());
+    }
+    g /= 2 * std::max(I.area[t], 1e-300);
+    const double gn = g.norm();
+    if (!(gn > 0)) continue;
+    const Eigen::Vector2d X = -g / gn;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d e1 = P[(k + 1) % 3] - P[k], e2 = P[(k + 2) % 3] - P[k];
+      div[T[k]] += 0.5 * (I.cot[t][(k + 2) % 3] * e1.dot(X) + I.cot[t][(k + 1) % 3] * e2.dot(X));
+    }
+  }
+  // L φ = -div (L positive semi-definite)
+  Eigen::VectorXd phi = I.poisson.solve(-div);
+  // shift each component so that its sources sit at distance 0
+  std::vector<double> shift(m.numComponents(), std::numeric_limits<double>::infinity());
+  for (const auto& p : sources) {
+    double val = 0;
+    for (int k = 0; k < 3; ++k) val += p.bary[k] * phi[m.faces()(p.face, k)];
+    double& s = shift[m.componentOfFace(p.face)];
+    s = std::min(s, val);
+  }
+  std::vector<int> vertexComponent(nv, -1);
+  for (int f = 0; f < m.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) vertexComponent[m.faces()(f, k)] = m.componentOfFace(f);
+  for (int v = 0; v < nv; ++v) {
+    const int c = vertexComponent[v];
+    phi[v] = (c >= 0 && sourceComponent[c]) ? phi[v] - shift[c] : std::numeric_limits<double>::infinity();
+  }
+  return phi;
+}
+
+}  // namespace geopat
