@@ -5,6 +5,7 @@
 
 #include "geopat/core/error.h"
 #include "geopat/geodesic/shortest_path.h"
+#include "geopat/geodesic/transport.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/primitives.h"
 
@@ -24,6 +25,7 @@ double polylineLength(const std::vector<Eigen::Vector3d>& P) {
 }
 void expectConsistent(const SurfaceMesh& m, const ShortestPathResult& r) {
   ASSERT_EQ(r.points.size(), r.surfacePoints.size());
+  EXPECT_NO_THROW(transportAlong(m, r.surfacePoints, m.layout(r.surfacePoints[0].face).ex));  // neighbours
   EXPECT_NEAR(polylineLength(r.points), r.length, 1e-9 * (1 + r.length));
   for (size_t i = 0; i < r.points.size(); ++i) {
     ASSERT_NO_THROW(m.checkSurfacePoint(r.surfacePoints[i], "path"));

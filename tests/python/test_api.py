@@ -206,3 +206,61 @@ def test_geodesic_on_a_trimmed_face_with_a_hole(doc):
     assert max_distance(face, sample(g.Shape.Edges[0])) < 1e-3
     with pytest.raises(ValueError, match="outside the trimmed face"):
         api.trace_on_face(face, (0.5, 0.5), 0.0, 1000.0, mesh=mesh)
+
+
+def test_shortest_geodesic_object(doc):
+    roof = api.make_example_roof(doc)
+    face = roof.Shape.Face1
+    sg = api.make_shortest_geodesic(roof, "Face1", uv_a=(0.1, 0.2), uv_b=(0.9, 0.7))
+    doc.recompute()
+    assert "Invalid" not in sg.State
+    edge = sg.Shape.Edges[0]
+    a, b = face.valueAt(0.1, 0.2), face.valueAt(0.9, 0.7)
+    ends = [edge.Vertexes[0].Point, edge.Vertexes[-1].Point]
+    assert min(e.distanceToPoint(a) for e in ends) < 1e-6 and min(e.distanceToPoint(b) for e in ends) < 1e-6
+    assert edge.Length == pytest.approx(sg.GeodesicLength.Value, rel=2e-3)
+    assert max_distance(face, sample(edge)) < 1e-4
+    # shorter than the straightest geodesics the other way round, longer than the chord
+    assert sg.GeodesicLength.Value >= a.distanceToPoint(b)
+    sg.EndU = 0.5
+    doc.recompute()
+    assert sg.Shape.Edges[0].Length < edge.Length
+    with pytest.raises(ValueError, match="give the end point"):
+        api.make_shortest_geodesic(roof, "Face1", uv_a=(0.1, 0.2))
+
+
+def test_shortest_geodesic_on_a_plane_and_a_cylinder(doc):
+    box = doc.addObject("Part::Box", "Box")
+    box.Length, box.Width, box.Height = 1000, 600, 100
+    doc.recompute()
+    top = [i for i, f in enumerate(box.Shape.Faces) if abs(f.normalAt(0.5, 0.5).z - 1) < 1e-9][0]
+    sg = api.make_shortest_geodesic(box, "Face%d" % (top + 1), point_a=(50, 70, 100), point_b=(930, 410, 100))
+    cyl = doc.addObject("Part::Cylinder", "Cyl")
+    cyl.Radius, cyl.Height = 500, 3000
+    doc.recompute()
+    f = cyl.Shape.Face1
+    v0, v1 = f.ParameterRange[2:]
+    cg = api.make_shortest_geodesic(cyl, "Face1", uv_a=(0.2, v0 + 500), uv_b=(2.2, v0 + 2500))
+    cg.MaxEdgeLength = 25
+    doc.recompute()
+    assert sg.GeodesicLength.Value == pytest.approx(math.hypot(880, 340), rel=1e-9)
+    # on the cylinder: the developed straight line (the inscribed prism is a little shorter)
+    assert cg.GeodesicLength.Value == pytest.approx(math.hypot(500 * 2.0, 2000), rel=1e-3)
+
+
+def test_shortest_geodesic_survives_save_and_reopen(doc):
+    roof = api.make_example_roof(doc)
+    sg = api.make_shortest_geodesic(roof, "Face1", uv_a=(0.2, 0.2), uv_b=(0.8, 0.8))
+    doc.recompute()
+    length = sg.GeodesicLength.Value
+    path = os.path.join(tempfile.mkdtemp(), "sg.FCStd")
+    doc.saveAs(path)
+    App.closeDocument(doc.Name)
+    d2 = App.openDocument(path)
+    try:
+        s2 = d2.getObject("ShortestGeodesic")
+        s2.touch()
+        d2.recompute()
+        assert s2.GeodesicLength.Value == pytest.approx(length, rel=1e-9)
+    finally:
+        App.closeDocument(d2.Name)

@@ -116,3 +116,41 @@ def test_brep_mesh_maps_back_to_exact_surface():
     assert np.linalg.norm(X - P, axis=1).max() < 0.05 * 800
     assert uv.shape == (len(faces), 2)
     assert m.vertex_parameters().shape == (m.n_vertices, 2)
+
+
+def test_shortest_paths_transport_frames_jacobi_heat():
+    R = 10.0
+    m = geopat.make_icosphere(R, 4)
+    sp = geopat.ShortestPathSolver(m)
+    r = sp.solve((R, 0.0, 0.0), (0.0, R, 0.0))
+    assert r["length"] == pytest.approx(R * math.pi / 2, rel=2e-3)
+    assert r["points"].shape[1] == 3 and len(r["faces"]) == len(r["points"])
+    with pytest.raises(ValueError, match="coincide"):
+        sp.solve((R, 0.0, 0.0), (R, 0.0, 0.0))
+    # transport around a geodesic triangle (an octant, turned off the mesh's symmetry lines):
+    # the rotation once around is the enclosed area / R² = pi / 2
+    c, s_ = math.cos(0.3), math.sin(0.3)
+    rot = np.array([[c, -s_, 0], [s_, c, 0], [0, 0, 1]]) @ np.array([[1, 0, 0], [0, c, -s_], [0, s_, c]])
+    corners = [rot @ p for p in np.eye(3) * R]
+    cf = np.array([m.closest_point(p)[0] for p in corners], dtype=np.int32)
+    cb = np.array([m.closest_point(p)[1] for p in corners])
+    faces, bary = geopat.join_with_shortest_paths(m, cf, cb, closed=True)
+    normal = m.face_normals()[faces[0]]
+    v0 = np.cross(normal, [0.3, 0.5, 0.7])
+    vecs, hol, closed = geopat.transport(m, faces, bary, v0)
+    assert closed and vecs.shape == (len(faces), 3)
+    assert hol == pytest.approx(math.pi / 2, rel=0.03)
+    t = geopat.trace_geodesic(m, (R, 0.0, 0.0), (0.0, 0.6, 0.8), length=10.0)
+    fr = geopat.darboux_frame(m, t.faces, t.barycentric, spacing=1.0)
+    assert np.abs(fr["geodesic_curvature"][2:-2]).max() < 0.05 / R
+    assert fr["normal_curvature"][2:-2] == pytest.approx(1 / R, rel=0.05)
+    J = geopat.jacobi_field(m, t.faces, t.barycentric)
+    np.testing.assert_allclose(J["w1"], np.cos(J["s"] / R), atol=0.03)
+    h = geopat.HeatDistanceSolver(m)
+    d = h.from_vertices([0])
+    p0 = m.vertices[0]
+    exact = R * np.arctan2(np.linalg.norm(np.cross(p0, m.vertices), axis=1), m.vertices @ p0)
+    far = exact > 3 * m.mean_edge_length()
+    assert np.mean(np.abs(d[far] - exact[far]) / exact[far]) < 0.01
+    d2 = h.from_points(t.faces, t.barycentric)
+    assert d2.shape == (m.n_vertices,) and d2.min() == pytest.approx(0.0, abs=1e-6)

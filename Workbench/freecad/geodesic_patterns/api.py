@@ -27,6 +27,8 @@ __all__ = [
     "trace_on_face",
     "edge_on_face",
     "make_geodesic",
+    "shortest_on_face",
+    "make_shortest_geodesic",
     "make_example_roof",
 ]
 
@@ -153,13 +155,7 @@ def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, defle
         raise ValueError("length must be positive (got %r)" % (length,))
     if mesh is None:
         mesh = mesh_from_face(face, max_edge_length, deflection)
-    u, v = float(uv[0]), float(uv[1])
-    u0, u1, v0, v1 = face.ParameterRange
-    if not (u0 - 1e-9 <= u <= u1 + 1e-9 and v0 - 1e-9 <= v <= v1 + 1e-9):
-        raise ValueError("start parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
-                         % (u, v, u0, u1, v0, v1))
-    if not face.isPartOfDomain(u, v):
-        raise ValueError("start parameters (%g, %g) lie outside the trimmed face: pick a point on the face" % (u, v))
+    u, v = _check_uv(face, uv, "start")
     p = face.valueAt(u, v)
     direction = direction_at(face, (u, v), angle)
     start = mesh.point_with_exact_position((p.x, p.y, p.z))
@@ -185,6 +181,63 @@ class _JoinedTrace:
         self.crossings = back.crossings + forward.crossings
         self.stop = back.stop if back.stop == forward.stop else "%s/%s" % (back.stop, forward.stop)
         self.back, self.forward = back, forward
+
+
+def _check_uv(face, uv, what):
+    u, v = float(uv[0]), float(uv[1])
+    u0, u1, v0, v1 = face.ParameterRange
+    if not (u0 - 1e-9 <= u <= u1 + 1e-9 and v0 - 1e-9 <= v <= v1 + 1e-9):
+        raise ValueError("%s parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
+                         % (what, u, v, u0, u1, v0, v1))
+    if not face.isPartOfDomain(u, v):
+        raise ValueError("%s parameters (%g, %g) lie outside the trimmed face: pick a point on the face" % (what, u, v))
+    return u, v
+
+
+class ShortestResult:
+    """A shortest geodesic between two points of a face: the core's path and its edge."""
+
+    def __init__(self, path, uv, points, edge):
+        self.path = path          # dict from geopat.ShortestPathSolver.solve
+        self.uv = uv              # N x 2 surface parameters of the polyline points
+        self.points = points      # N x 3 points on the exact surface
+        self.edge = edge          # Part.Edge: B-spline lying on the face's surface
+        self.length = path["length"]
+        self.iterations = path["iterations"]
+
+    def __repr__(self):
+        return "<ShortestResult length %.6g, %d points>" % (self.length, len(self.points))
+
+
+def shortest_on_face(face, uv_a, uv_b, mesh=None, solver=None, max_edge_length=0.0, deflection=0.0):
+    """The locally shortest geodesic on a face between the points at parameters ``uv_a`` and
+    ``uv_b``, with its B-spline edge on the exact surface. Pass ``mesh`` (from mesh_from_face)
+    and ``solver`` (a geopat.ShortestPathSolver on it) to reuse them across calls."""
+    face = _face_of(face)
+    ua, va = _check_uv(face, uv_a, "start")
+    ub, vb = _check_uv(face, uv_b, "end")
+    if mesh is None:
+        mesh = mesh_from_face(face, max_edge_length, deflection)
+    if solver is None:
+        solver = geopat.ShortestPathSolver(mesh)
+    pa, pb = face.valueAt(ua, va), face.valueAt(ub, vb)
+    a = mesh.point_with_exact_position((pa.x, pa.y, pa.z))
+    b = mesh.point_with_exact_position((pb.x, pb.y, pb.z))
+    path = solver.solve(a, b)
+    uvs = mesh.parameters(path["faces"], path["barycentric"])
+    points = mesh.exact_positions(path["faces"], path["barycentric"])
+    return ShortestResult(path, uvs, points, edge_on_face(face, uvs))
+
+
+def make_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None,
+                           name="ShortestGeodesic"):
+    """Creates a parametric ShortestGeodesic object on face ``sub_name`` of ``base`` between two
+    points, each given as face parameters (uv_a, uv_b) or as 3D points on the face (point_a,
+    point_b, projected onto it). Returns the object; call doc.recompute() to compute it."""
+    from .features.shortest import create_shortest_geodesic
+
+    return create_shortest_geodesic(base, sub_name, uv_a=uv_a, uv_b=uv_b, point_a=point_a, point_b=point_b,
+                                    doc=doc, name=name)
 
 
 def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,

@@ -167,7 +167,8 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
     for (int k = 0; k < 3; ++k) vertexComponent[m.faces()(f, k)] = m.componentOfFace(f);
   for (int v = 0; v < nv; ++v) {
     const int c = vertexComponent[v];
-    phi[v] = (c >= 0 && sourceComponent[c]) ? phi[v] - shift[c] : std::numeric_limits<double>::infinity();
+    // (near the sources the shifted values can dip a little below zero: clamp)
+    phi[v] = (c >= 0 && sourceComponent[c]) ? std::max(phi[v] - shift[c], 0.0) : std::numeric_limits<double>::infinity();
   }
   return phi;
 }

@@ -177,6 +177,27 @@ void removeLoops(std::vector<int>& strip) {
   strip.swap(out);
 }
 
+// If p lies on the edge that face f shares with face g, p expressed in g; else false.
+bool moveAcross(const SurfaceMesh& m, SurfacePoint& p, int g) {
+  const int k = sharedEdge(m, p.face, g);
+  if (k < 0 || p.bary[(k + 2) % 3] > 1e-12) return false;
+  SurfacePoint q{g, Eigen::Vector3d::Zero()};
+  for (int c = 0; c < 3; ++c)
+    if (c != (k + 2) % 3) q.bary[cornerOf(m, g, m.faces()(p.face, c))] = p.bary[c];
+  q.bary /= q.bary.sum();
+  p = q;
+  return true;
+}
+
+// A start or end on the first or last portal makes the funnel degenerate: start the strip
+// in the face beyond that portal instead.
+void trimEnds(const SurfaceMesh& m, std::vector<int>& strip, SurfacePoint& a, SurfacePoint& b) {
+  size_t first = 0;
+  while (first + 1 < strip.size() && moveAcross(m, a, strip[first + 1])) ++first;
+  strip.erase(strip.begin(), strip.begin() + first);
+  while (strip.size() > 1 && moveAcross(m, b, strip[strip.size() - 2])) strip.pop_back();
+}
+
 struct Portal {
   Eigen::Vector2d left, right;
   int leftV = -1, rightV = -1;
@@ -334,13 +355,27 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
   const auto& ang = mesh.cornerAngles();
   Unfolding u;
   std::vector<Corner> corners;
-  for (;;) {
-    u = unfold(mesh, strip, a, b);
-    corners = funnel(u.portals);
-    if (res.iterations >= options.maxIterations) break;
-    // the corner whose other side is the smallest, if below π
-    double worst = M_PI - options.angleTolerance;
-    int q0 = -1, q1 = -1, vBad = -1;
+  auto pathLength = [](const Unfolding& uf, const std::vector<Corner>& cs) {
+    double len = 0;
+    Eigen::Vector2d prev = uf.portals.front().left;
+    for (const Corner& c : cs) {
+      const Eigen::Vector2d x = c.left ? uf.portals[c.portal].left : uf.portals[c.portal].right;
+      len += (x - prev).norm();
+      prev = x;
+    }
+    return len + (uf.portals.back().left - prev).norm();
+  };
+  trimEnds(mesh, strip, a, b);
+  u = unfold(mesh, strip, a, b);
+  corners = funnel(u.portals);
+  double length = pathLength(u, corners);
+  while (res.iterations < options.maxIterations) {
+    // corners whose other side spans less than π, most bent first
+    struct Candidate {
+      double other;
+      int r0, r1, v;
+    };
+    std::vector<Candidate> cands;
     for (size_t ci = 0; ci < corners.size(); ++ci) {
       const Corner& c = corners[ci];
       const int v = c.left ? u.portals[c.portal].leftV : u.portals[c.portal].rightV;
@@ -365,21 +400,40 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
       double alpha = angleBetween(Pp - V, W0 - V) + angleBetween(W1 - V, Pn - V);
       for (int j = r0; j < r1; ++j) alpha += ang(strip[j], cornerOf(mesh, strip[j], v));
       const double other = mesh.angleSums()[v] - alpha;
-      if (other < worst) worst = other, q0 = r0, q1 = r1, vBad = v;
+      if (other < M_PI - options.angleTolerance) cands.push_back({other, r0, r1, v});
     }
-    if (vBad < 0) break;
-    // reroute: faces strip[q0-1] .. strip[q1] touch v; go around v the other way
-    const int fin = strip[q0 - 1], fout = strip[q1];
-    const int c = cornerOf(mesh, fin, vBad);
-    const int nextOnStrip = strip[q0];
-    const int sense = mesh.neighbor(fin, (c + 2) % 3) == nextOnStrip ? -1 : +1;
-    std::vector<int> around = walkAround(mesh, vBad, fin, fout, sense);
-    if (around.empty()) break;  // cannot happen at an interior vertex
-    std::vector<int> next(strip.begin(), strip.begin() + q0 - 1);
-    next.insert(next.end(), around.begin(), around.end());
-    next.insert(next.end(), strip.begin() + q1 + 1, strip.end());
-    removeLoops(next);
-    strip.swap(next);
+    std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.other < y.other; });
+    // reroute around the first candidate that shortens the path (each accepted round strictly
+    // shortens it, so the loop ends)
+    bool improved = false;
+    for (const Candidate& cd : cands) {
+      // faces strip[r0-1] .. strip[r1] touch v; go around v the other way
+      const int fin = strip[cd.r0 - 1], fout = strip[cd.r1];
+      const int c = cornerOf(mesh, fin, cd.v);
+      const int sense = mesh.neighbor(fin, (c + 2) % 3) == strip[cd.r0] ? -1 : +1;
+      const std::vector<int> around = walkAround(mesh, cd.v, fin, fout, sense);
+      if (around.empty()) continue;
+      std::vector<int> next(strip.begin(), strip.begin() + cd.r0 - 1);
+      next.insert(next.end(), around.begin(), around.end());
+      next.insert(next.end(), strip.begin() + cd.r1 + 1, strip.end());
+      removeLoops(next);
+      SurfacePoint na = a, nb = b;
+      trimEnds(mesh, next, na, nb);
+      Unfolding un = unfold(mesh, next, na, nb);
+      std::vector<Corner> cn = funnel(un.portals);
+      const double ln = pathLength(un, cn);
+      if (ln < length * (1 - 1e-13)) {
+        strip.swap(next);
+        a = na;
+        b = nb;
+        u = std::move(un);
+        corners = std::move(cn);
+        length = ln;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved) break;
     ++res.iterations;
   }
   // The path: start, crossings of the portals, corners, end.
@@ -416,7 +470,8 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
       const double den = cross2(e, Q - P);
       double t = std::abs(den) > 0 ? cross2(P - po.right, Q - P) / den : 0.5;  // along right -> left
       t = std::clamp(t, 0.0, 1.0);
-      const int g = strip[i];
+      // the face the path leaves: then consecutive points always share a face, an edge or a vertex
+      const int g = strip[i - 1];
       SurfacePoint sp{g, Eigen::Vector3d::Zero()};
       const int cr = cornerOf(mesh, g, po.rightV), cl = cornerOf(mesh, g, po.leftV);
       sp.bary[cr] = 1.0 - t;
@@ -428,7 +483,9 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
       const int pi = pts[s + 1].second;
       const Corner& c = corners[s];
       const int v = c.left ? u.portals[pi].leftV : u.portals[pi].rightV;
-      const int g = strip[pi];
+      int r0 = pi;  // the first face of v's fan on the path: it shares an edge with the point before
+      while (r0 - 1 >= 1 && (c.left ? u.portals[r0 - 1].leftV : u.portals[r0 - 1].rightV) == v) --r0;
+      const int g = strip[r0 - 1];
       SurfacePoint sp{g, Eigen::Vector3d::Zero()};
       sp.bary[cornerOf(mesh, g, v)] = 1.0;
       add(V.row(v).transpose(), sp, v);
@@ -441,6 +498,42 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
   }
   add(xb, b, vertexAt(b));
   res.faces = strip;
+  // Consecutive points must share a face, an edge or a vertex (transportAlong relies on it): a
+  // point on a vertex is given in a face of its fan next to the point before, and an edge
+  // crossing right after a vertex in the face of that edge that holds the vertex.
+  auto& P = res.surfacePoints;
+  for (size_t k = 1; k < P.size(); ++k) {
+    const int w = vertexAt(P[k]);
+    if (w >= 0 && cornerOf(mesh, P[k - 1].face, w) < 0) {
+      auto [f0, c0] = mesh.vertexFace(w);
+      for (int f = f0, c = c0, guard = 0; f >= 0 && guard < 10000; ++guard) {
+        if (f == P[k - 1].face || sharedEdge(mesh, f, P[k - 1].face) >= 0) {
+          P[k] = SurfacePoint{f, Eigen::Vector3d::Zero()};
+          P[k].bary[c] = 1.0;
+          break;
+        }
+        const int e = (c + 2) % 3;
+        const int g = mesh.neighbor(f, e);
+        if (g < 0 || g == f0) break;
+        c = mesh.neighborEdge(f, e);
+        f = g;
+      }
+    }
+    const int wp = vertexAt(P[k - 1]);
+    if (wp >= 0 && w < 0 && cornerOf(mesh, P[k].face, wp) < 0) {
+      for (int z = 0; z < 3; ++z) {
+        if (P[k].bary[z] > 1e-15) continue;
+        const int e = (z + 1) % 3;  // the edge opposite the zero corner
+        const int g = mesh.neighbor(P[k].face, e);
+        if (g < 0 || cornerOf(mesh, g, wp) < 0) continue;
+        SurfacePoint q{g, Eigen::Vector3d::Zero()};
+        for (int c = 0; c < 3; ++c)
+          if (P[k].bary[c] > 0) q.bary[cornerOf(mesh, g, F(P[k].face, c))] = P[k].bary[c];
+        P[k] = q;
+        break;
+      }
+    }
+  }
   return res;
 }
 

@@ -66,6 +66,59 @@ Eigen::Vector2d step(const SurfaceMesh& m, int f, int g, size_t index) {
 
 }  // namespace
 
+namespace {
+
+int vertexOf(const SurfaceMesh& m, const SurfacePoint& p) {
+  for (int c = 0; c < 3; ++c)
+    if (p.bary[c] >= 1.0 - 1e-12) return m.faces()(p.face, c);
+  return -1;
+}
+
+// Rotations from the frame of point 0's face to the frame of each point's face. A passage
+// through a vertex (points on the vertex, or a step between faces that share only it) is one
+// step from the last face before it to the first face after it, carried halfway between the
+// two sides; the points on the vertex get their own face's share of that.
+std::vector<Eigen::Vector2d> frameRotations(const SurfaceMesh& mesh, const std::vector<SurfacePoint>& path) {
+  const size_t n = path.size();
+  std::vector<Eigen::Vector2d> R(n, Eigen::Vector2d(1, 0));
+  size_t i = 1;
+  while (i < n) {
+    const int f = path[i - 1].face, g = path[i].face;
+    const int v = vertexOf(mesh, path[i]);
+    bool sharesEdge = f == g;
+    for (int k = 0; k < 3 && !sharesEdge; ++k) sharesEdge = mesh.neighbor(f, k) == g;
+    if (v < 0 && sharesEdge) {
+      R[i] = compose(step(mesh, f, g, i - 1), R[i - 1]);
+      ++i;
+      continue;
+    }
+    // a passage through a vertex: points i .. j-1 lie on vertex w (maybe none), j is after it
+    int w = v;
+    if (w < 0) {  // no point on the vertex: the faces share only a vertex
+      for (int c = 0; c < 3 && w < 0; ++c)
+        if (cornerOf(mesh, g, mesh.faces()(f, c)) >= 0) w = mesh.faces()(f, c);
+    }
+    size_t j = i;
+    while (j < n && vertexOf(mesh, path[j]) == w && v >= 0) ++j;
+    const size_t after = std::min(j, n - 1);
+    const int fa = path[after].face;
+    // the passage starts in the first face that holds the vertex
+    int from = f;
+    Eigen::Vector2d before = R[i - 1];
+    if (cornerOf(mesh, f, w) < 0) {
+      before = compose(step(mesh, f, g, i - 1), before);
+      from = g;
+    }
+    const Eigen::Vector2d through = compose(step(mesh, from, fa, i - 1), before);
+    for (size_t k = i; k < j; ++k) R[k] = compose(step(mesh, fa, path[k].face, k), through);
+    if (j < n) R[j] = through;
+    i = j < n ? j + 1 : n;
+  }
+  return R;
+}
+
+}  // namespace
+
 TransportResult transportAlong(const SurfaceMesh& mesh, const std::vector<SurfacePoint>& path,
                                const Eigen::Vector3d& v0) {
   if (path.empty()) throw InvalidInput("transport needs a path of at least one point");
@@ -75,22 +128,24 @@ TransportResult transportAlong(const SurfaceMesh& mesh, const std::vector<Surfac
   if (!(v.norm() > 1e-12 * v0.norm()))
     throw InvalidInput("the vector to transport must be tangent to the surface (it is normal or zero)");
   TransportResult r;
+  const std::vector<Eigen::Vector2d> R = frameRotations(mesh, path);
   r.vectors.reserve(path.size());
-  r.vectors.push_back(v.x() * L0.ex + v.y() * L0.ey);
-  Eigen::Vector2d total(1, 0);  // rotation from the first face's frame to the current one
-  for (size_t i = 1; i < path.size(); ++i) {
-    const Eigen::Vector2d rot = step(mesh, path[i - 1].face, path[i].face, i - 1);
-    total = compose(rot, total);
-    const Eigen::Vector2d w = compose(total, v);
+  for (size_t i = 0; i < path.size(); ++i) {
+    const Eigen::Vector2d w = compose(R[i], v);
     const FaceLayout& L = mesh.layout(path[i].face);
     r.vectors.push_back(w.x() * L.ex + w.y() * L.ey);
   }
   const Eigen::Vector3d first = mesh.position(path.front()), last = mesh.position(path.back());
   r.closed = path.size() > 2 && (first - last).norm() <= 1e-9 * mesh.boundingBoxDiagonal();
   if (r.closed) {
-    // carry the final frame back into the first face and compare
-    const Eigen::Vector2d back = compose(step(mesh, path.back().face, path.front().face, path.size() - 1), total);
-    r.holonomy = wrap(angleOf(back));
+    // once around from a point off the vertices, so that no passage is split
+    size_t s0 = 0;
+    while (s0 + 1 < path.size() && vertexOf(mesh, path[s0]) >= 0) ++s0;
+    // path.back() is path.front() again (maybe in another face): keep it, skip path.front()
+    std::vector<SurfacePoint> loop(path.begin() + s0, path.end());
+    loop.insert(loop.end(), path.begin() + 1, path.begin() + s0 + 1);
+    const std::vector<Eigen::Vector2d> RL = frameRotations(mesh, loop);
+    r.holonomy = wrap(angleOf(compose(step(mesh, loop.back().face, loop.front().face, loop.size() - 1), RL.back())));
   }
   return r;
 }

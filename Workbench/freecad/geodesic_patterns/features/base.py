@@ -54,5 +54,38 @@ def linked_face(link):
         raise ValueError("%s has no %s any more: relink the Face property" % (obj.Label, sub))
 
 
-def log_error(obj, exc):
-    App.Console.PrintError("%s: %s\n" % (obj.Label, exc))
+class MeshedFaceFeature(PersistentProxy):
+    """A feature computed on the tessellation of a linked face; the tessellation is cached in
+    memory (never in the document) and rebuilt when the face or the mesh settings change."""
+
+    def face_mesh(self, face, obj):
+        import hashlib
+
+        from .. import api
+
+        brep = face.exportBrepToString()
+        key = (hashlib.sha1(brep.encode()).hexdigest(), float(obj.MaxEdgeLength.Value), float(obj.Deflection.Value))
+        cache = getattr(self, "_mesh_cache", None)
+        if cache is None or cache[0] != key:
+            cache = (key, api.mesh_from_face(face, key[1], key[2]))
+            self._mesh_cache = cache
+            self._solvers = {}
+        return cache[1]
+
+    def solver(self, kind, mesh):
+        """A solver of the core built once per tessellation (for example geopat.ShortestPathSolver)."""
+        solvers = getattr(self, "_solvers", None)
+        if solvers is None:
+            solvers = self._solvers = {}
+        if kind not in solvers:
+            solvers[kind] = kind(mesh)
+        return solvers[kind]
+
+
+def add_mesh_properties(obj):
+    add_property(obj, "App::PropertyLength", "MaxEdgeLength", "Mesh",
+                 "Longest triangle edge of the tessellation (0: the face's diagonal / 50)", 0.0)
+    add_property(obj, "App::PropertyLength", "Deflection", "Mesh",
+                 "Largest chord error of the tessellation (0: no limit)", 0.0)
+    add_property(obj, "App::PropertyInteger", "MeshTriangles", "Result", "Triangles of the tessellation",
+                 read_only=True)

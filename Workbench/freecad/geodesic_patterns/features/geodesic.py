@@ -1,17 +1,15 @@
 """The parametric Geodesic object: a straightest geodesic on a face, as a B-spline edge."""
 
-import hashlib
-
 import FreeCAD as App
 
 from .. import icon
-from .base import PersistentProxy, add_property, linked_face
+from .base import MeshedFaceFeature, PersistentProxy, add_mesh_properties, add_property, linked_face
 
 GROUP = "Geodesic"
 RESULT = "Result"
 
 
-class GeodesicFeature(PersistentProxy):
+class GeodesicFeature(MeshedFaceFeature):
     """Traces a straightest geodesic on the linked face; the shape is the edge on the surface."""
 
     TYPE = "GeodesicPatterns::Geodesic"
@@ -31,37 +29,21 @@ class GeodesicFeature(PersistentProxy):
                      "Length to trace; the geodesic stops earlier at the face's boundary", 1000.0)
         add_property(obj, "App::PropertyBool", "BothWays", GROUP,
                      "Trace backwards from the start too, and join the halves", False)
-        add_property(obj, "App::PropertyLength", "MaxEdgeLength", "Mesh",
-                     "Longest triangle edge of the tessellation (0: the face's diagonal / 50)", 0.0)
-        add_property(obj, "App::PropertyLength", "Deflection", "Mesh",
-                     "Largest chord error of the tessellation (0: no limit)", 0.0)
         add_property(obj, "App::PropertyLength", "TracedLength", RESULT, "Length actually traced", read_only=True)
         add_property(obj, "App::PropertyString", "StopReason", RESULT,
                      "Why the trace stopped: length, boundary or step_limit (backward/forward when both ways differ)", read_only=True)
         add_property(obj, "App::PropertyInteger", "Crossings", RESULT, "Mesh edges and vertices crossed",
                      read_only=True)
-        add_property(obj, "App::PropertyInteger", "MeshTriangles", RESULT, "Triangles of the tessellation",
-                     read_only=True)
+        add_mesh_properties(obj)
 
     def onDocumentRestored(self, obj):
         self.setup(obj)
-
-    def _mesh(self, face, obj):
-        from .. import api
-
-        brep = face.exportBrepToString()
-        key = (hashlib.sha1(brep.encode()).hexdigest(), float(obj.MaxEdgeLength.Value), float(obj.Deflection.Value))
-        cache = getattr(self, "_mesh_cache", None)
-        if cache is None or cache[0] != key:
-            cache = (key, api.mesh_from_face(face, key[1], key[2]))
-            self._mesh_cache = cache  # not persisted: __getstate__ returns only the type
-        return cache[1]
 
     def execute(self, obj):
         from .. import api
 
         face = linked_face(obj.Face)
-        mesh = self._mesh(face, obj)
+        mesh = self.face_mesh(face, obj)
         result = api.trace_on_face(face, (obj.StartU, obj.StartV), obj.Angle.Value, obj.Length.Value, mesh=mesh,
                                    both_ways=obj.BothWays)
         obj.Shape = result.edge
@@ -71,8 +53,11 @@ class GeodesicFeature(PersistentProxy):
         obj.MeshTriangles = mesh.n_faces
 
 
-class ViewProviderGeodesic(PersistentProxy):
-    TYPE = "GeodesicPatterns::ViewProviderGeodesic"
+class ViewProviderEdgeFeature(PersistentProxy):
+    """View provider of the workbench's edge features: colour, icon, and its task panel on edit."""
+
+    TYPE = "GeodesicPatterns::ViewProviderEdgeFeature"
+    ICON = "Geodesic"
 
     def __init__(self, vobj):
         vobj.Proxy = self
@@ -83,16 +68,19 @@ class ViewProviderGeodesic(PersistentProxy):
         self.Object = vobj.Object
 
     def getIcon(self):
-        return icon("Geodesic")
+        return icon(self.ICON)
+
+    def task_panel(self, obj):
+        from ..gui.geodesic_panel import GeodesicTaskPanel
+
+        return GeodesicTaskPanel(obj, created=False)
 
     def setEdit(self, vobj, mode=0):
         if mode != 0:
             return None
         import FreeCADGui as Gui
 
-        from ..gui.geodesic_panel import GeodesicTaskPanel
-
-        Gui.Control.showDialog(GeodesicTaskPanel(vobj.Object, created=False))
+        Gui.Control.showDialog(self.task_panel(vobj.Object))
         return True
 
     def unsetEdit(self, vobj, mode=0):
@@ -107,9 +95,9 @@ class ViewProviderGeodesic(PersistentProxy):
         Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
         return True
 
-    # ViewProvider state must not hold document objects either
-    def __getstate__(self):
-        return {"type": self.TYPE, "version": self.VERSION}
+
+class ViewProviderGeodesic(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderGeodesic"
 
 
 def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,

@@ -77,11 +77,60 @@ class GeodesicCommand:
         Gui.Control.showDialog(GeodesicTaskPanel(geo, created=True))
 
 
+class ShortestGeodesicCommand:
+    def GetResources(self):
+        return {"Pixmap": icon("ShortestGeodesic"), "MenuText": "Shortest geodesic",
+                "ToolTip": "Shortest geodesic between two points of a face: select a face (the click point "
+                           "is the start; a selected vertex, if any, is the end), then pick the end on the face"}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_face() is not None
+
+    def Activated(self):
+        picked = _selected_face()
+        if picked is None:
+            App.Console.PrintError("Shortest geodesic: select a face of a Part or PartDesign object first\n")
+            return
+        obj, sub, point = picked
+        doc = obj.Document
+        face = obj.Shape.getElement(sub)
+        u0, u1, v0, v1 = face.ParameterRange
+        start = point if point is not None else face.valueAt(0.25 * (3 * u0 + u1), 0.5 * (v0 + v1))
+        end = None
+        for sel in Gui.Selection.getSelectionEx():
+            for s, p in zip(sel.SubElementNames, sel.PickedPoints):
+                if s.startswith("Vertex"):
+                    end = sel.Object.Shape.getElement(s).Point
+        pick_end = end is None
+        if end is None:  # a provisional end, to be picked in the task panel
+            end = face.valueAt(0.25 * (u0 + 3 * u1), 0.5 * (v0 + v1))
+        before = set(o.Name for o in doc.Objects)
+        doc.openTransaction("Shortest geodesic")
+        try:
+            Gui.doCommand("from freecad.geodesic_patterns import api")
+            Gui.doCommand("_sg = api.make_shortest_geodesic(App.getDocument(%r).getObject(%r), %r, "
+                          "point_a=(%r, %r, %r), point_b=(%r, %r, %r))"
+                          % (doc.Name, obj.Name, sub, start.x, start.y, start.z, end.x, end.y, end.z))
+            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
+        except Exception as e:
+            doc.abortTransaction()
+            App.Console.PrintError("Shortest geodesic: %s\n" % e)
+            return
+        new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
+        if not new:
+            doc.abortTransaction()
+            return
+        from .shortest_panel import ShortestTaskPanel
+
+        Gui.Control.showDialog(ShortestTaskPanel(new[-1], created=True, pick_end=pick_end))
+
+
 COMMANDS = {
     "GeodesicPatterns_ExampleRoof": ExampleRoofCommand(),
     "GeodesicPatterns_Geodesic": GeodesicCommand(),
+    "GeodesicPatterns_ShortestGeodesic": ShortestGeodesicCommand(),
 }
-TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic"]
+TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic"]
 MENU = TOOLBAR
 
 

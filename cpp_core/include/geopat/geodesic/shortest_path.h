@@ -19,7 +19,9 @@ struct ShortestPathOptions {
 
 struct ShortestPathResult {
   std::vector<Eigen::Vector3d> points;      ///< start, every edge crossing and vertex corner, end
-  std::vector<SurfacePoint> surfacePoints;  ///< the surface point of every polyline point
+  /// The surface point of every polyline point. Consecutive points share a face, an edge or a
+  /// vertex (each crossing is given in the face the path leaves), as transportAlong needs.
+  std::vector<SurfacePoint> surfacePoints;
   std::vector<int> vertices;                ///< mesh vertex at each point, or -1
   std::vector<int> faces;                   ///< the strip of faces the path runs through, in order
   double length = 0;

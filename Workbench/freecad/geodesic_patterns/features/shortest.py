@@ -1,0 +1,92 @@
+"""The parametric ShortestGeodesic object: the locally shortest geodesic between two points of a
+face, as a B-spline edge on the exact surface."""
+
+import FreeCAD as App
+
+from .base import MeshedFaceFeature, add_mesh_properties, add_property, linked_face
+from .geodesic import ViewProviderEdgeFeature
+
+GROUP = "Shortest geodesic"
+RESULT = "Result"
+
+
+class ShortestGeodesicFeature(MeshedFaceFeature):
+    TYPE = "GeodesicPatterns::ShortestGeodesic"
+
+    def __init__(self, obj):
+        obj.Proxy = self
+        self.setup(obj)
+
+    @staticmethod
+    def setup(obj):
+        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to run on")
+        for name, doc in (("StartU", "Surface parameter u of the start point"),
+                          ("StartV", "Surface parameter v of the start point"),
+                          ("EndU", "Surface parameter u of the end point"),
+                          ("EndV", "Surface parameter v of the end point")):
+            add_property(obj, "App::PropertyFloat", name, GROUP, doc)
+        add_property(obj, "App::PropertyLength", "GeodesicLength", RESULT, "Length of the shortest geodesic",
+                     read_only=True)
+        add_property(obj, "App::PropertyInteger", "Iterations", RESULT, "Rerouting rounds the solver used",
+                     read_only=True)
+        add_mesh_properties(obj)
+
+    def onDocumentRestored(self, obj):
+        self.setup(obj)
+
+    def execute(self, obj):
+        import geopat
+
+        from .. import api
+
+        face = linked_face(obj.Face)
+        mesh = self.face_mesh(face, obj)
+        res = api.shortest_on_face(face, (obj.StartU, obj.StartV), (obj.EndU, obj.EndV), mesh=mesh,
+                                   solver=self.solver(geopat.ShortestPathSolver, mesh))
+        obj.Shape = res.edge
+        obj.GeodesicLength = res.length
+        obj.Iterations = int(res.iterations)
+        obj.MeshTriangles = mesh.n_faces
+
+
+class ViewProviderShortestGeodesic(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderShortestGeodesic"
+    ICON = "ShortestGeodesic"
+
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        vobj.LineColor = (0.1, 0.35, 0.8)
+
+    def task_panel(self, obj):
+        from ..gui.shortest_panel import ShortestTaskPanel
+
+        return ShortestTaskPanel(obj, created=False)
+
+
+def _uv(face, uv, point, what):
+    if point is not None and uv is not None:
+        raise ValueError("give the %s as uv or as point, not both" % what)
+    if point is not None:
+        return tuple(face.Surface.parameter(App.Vector(*point)))
+    if uv is None:
+        raise ValueError("give the %s point (uv or point)" % what)
+    return float(uv[0]), float(uv[1])
+
+
+def create_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None,
+                             name="ShortestGeodesic"):
+    """See api.make_shortest_geodesic."""
+    if base is None or not hasattr(base, "Shape"):
+        raise ValueError("base must be a Part or PartDesign object with a shape")
+    face = linked_face((base, [sub_name]))
+    a = _uv(face, uv_a, point_a, "start")
+    b = _uv(face, uv_b, point_b, "end")
+    doc = doc or base.Document
+    obj = doc.addObject("Part::FeaturePython", name)
+    ShortestGeodesicFeature(obj)
+    obj.Face = (base, [sub_name])
+    obj.StartU, obj.StartV = a
+    obj.EndU, obj.EndV = b
+    if App.GuiUp:
+        ViewProviderShortestGeodesic(obj.ViewObject)
+    return obj
