@@ -73,6 +73,29 @@ def run():
         result["screenshot"] = shot if os.path.exists(shot) else None
         doc.undo()
         result["after_undo"] = len([o for o in doc.Objects if o.TypeId == "Part::FeaturePython"])
+        # Shortest geodesic: click the start on the face, run the command, click the end
+        a, b = face.valueAt(0.15, 0.2), face.valueAt(0.85, 0.75)
+        Gui.Selection.clearSelection()
+        Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", a.x, a.y, a.z)
+        Gui.runCommand("GeodesicPatterns_ShortestGeodesic")
+        Gui.updateGui()
+        result["shortest_panel"] = bool(Gui.Control.activeDialog())
+        Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", b.x, b.y, b.z)  # the pick
+        Gui.updateGui()
+        ok = [bt for box in mw.findChildren(QtGui.QDialogButtonBox) for bt in box.buttons()
+              if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole]
+        ok[0].click()
+        Gui.updateGui()
+        sg = [o for o in doc.Objects if o.Name.startswith("ShortestGeodesic")]
+        result["shortest_count"] = len(sg)
+        edge = sg[0].Shape.Edges[0]
+        ends = [edge.Vertexes[0].Point, edge.Vertexes[-1].Point]
+        result["shortest_ends"] = [min(e.distanceToPoint(a) for e in ends), min(e.distanceToPoint(b) for e in ends)]
+        result["shortest_length"] = sg[0].GeodesicLength.Value
+        result["shortest_chord"] = a.distanceToPoint(b)
+        Gui.updateGui()
+        shot2 = os.path.join(OUT, "shortest_view.png")
+        Gui.ActiveDocument.ActiveView.saveImage(shot2, 1200, 800, "White")
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

@@ -67,3 +67,11 @@ def test_undo_removes_the_geodesic(gui_result):
 def test_screenshot_saved(gui_result):
     shot = gui_result["screenshot"]
     assert shot and os.path.getsize(shot) > 10000
+
+
+def test_shortest_geodesic_command_with_a_picked_end(gui_result):
+    assert gui_result["ok"], gui_result.get("error")
+    assert gui_result["shortest_panel"] and gui_result["shortest_count"] == 1
+    start_gap, end_gap = gui_result["shortest_ends"]
+    assert start_gap < 1e-3 and end_gap < 1e-3  # the picked end was taken
+    assert gui_result["shortest_chord"] <= gui_result["shortest_length"] < 1.1 * gui_result["shortest_chord"]
