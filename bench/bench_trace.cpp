@@ -5,6 +5,8 @@
 #include <random>
 #include <thread>
 
+#include "geopat/geodesic/heat_distance.h"
+#include "geopat/geodesic/shortest_path.h"
 #include "geopat/geodesic/trace.h"
 #include "geopat/mesh/primitives.h"
 
@@ -48,6 +50,33 @@ int main() {
       if (hw == 1) break;
     }
   }
-  std::printf("ratio: against one thread recording the path, same mesh, same run\n");
+  std::printf("ratio: against one thread recording the path, same mesh, same run\n\n");
+
+  // Heat-method distance: factorisation once, then solves; and shortest-path queries.
+  std::printf("%-12s %9s %11s %11s %11s %13s %14s\n", "mesh", "faces", "factor s", "solve s", "solve/fact",
+              "path query s", "path/solve");
+  for (int level : {5, 6, 7}) {
+    const SurfaceMesh m = makeIcosphere(10.0, level);
+    const auto t0 = std::chrono::steady_clock::now();
+    const HeatDistanceSolver heat(m);
+    const auto t1 = std::chrono::steady_clock::now();
+    const int solves = 5;
+    for (int i = 0; i < solves; ++i) heat.fromVertices({i * 7});
+    const auto t2 = std::chrono::steady_clock::now();
+    const ShortestPathSolver paths(m);
+    const int queries = 20;
+    std::mt19937 rng(1);
+    std::uniform_int_distribution<int> U(0, m.numFaces() - 1);
+    const auto t3 = std::chrono::steady_clock::now();
+    for (int i = 0; i < queries; ++i)
+      paths.solve(SurfacePoint{U(rng), Eigen::Vector3d(0.2, 0.3, 0.5)}, SurfacePoint{U(rng), Eigen::Vector3d(0.5, 0.3, 0.2)});
+    const auto t4 = std::chrono::steady_clock::now();
+    const double fact = std::chrono::duration<double>(t1 - t0).count();
+    const double solve = std::chrono::duration<double>(t2 - t1).count() / solves;
+    const double path = std::chrono::duration<double>(t4 - t3).count() / queries;
+    std::printf("icosphere-%d %9d %11.3f %11.4f %11.3f %13.4f %14.3f\n", level, m.numFaces(), fact, solve,
+                solve / fact, path, path / solve);
+  }
+  std::printf("ratios: a solve against the factorisation, a shortest path against a distance solve, same mesh\n");
   return 0;
 }
