@@ -62,7 +62,7 @@ test: install
 bench: build
 	@echo "== core tracer (C++) =="
 	@$(BUILD)/bench/geopat_bench
-	@echo "== against geometry-central (potpourri3d), same mesh, same run =="
+	@echo "== against geometry-central (potpourri3d) and exact distances (pygeodesic), same run =="
 	@bash bench/compare.sh
 
 clean:

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "geopat/core/huge_page_allocator.h"
 #include "geopat/occ/exact_surface.h"
 
 namespace geopat {
@@ -139,7 +140,7 @@ class SurfaceMesh {
   double meanEdgeLength_ = 0;
   std::vector<int> adj_, adjEdge_, faceComponent_, vertexFace_;
   std::vector<char> boundaryVertex_;
-  std::vector<FaceLayout> layout_;
+  std::vector<FaceLayout, HugePageAllocator<FaceLayout>> layout_;
   std::vector<int> slot_;
   Eigen::MatrixX3d faceNormals_;
   Eigen::MatrixX3d cornerAngles_;
