@@ -52,7 +52,7 @@ def main():
     report("cutty.off (1,272 v)", cutty, rng.choice(cutty.n_vertices, 5, replace=False), rng)
     sphere = geopat.make_icosphere(10.0, 5)
     report("icosphere (20,480 f)", sphere, rng.choice(sphere.n_vertices, 3, replace=False), rng)
-    print("relative errors of geopat's shortest paths and heat distances (t = 2 h^2, averaged boundary)")
+    print("relative errors of geopat's shortest paths and heat distances (defaults: t = h^2, one refinement)")
 
 
 if __name__ == "__main__":

@@ -354,8 +354,9 @@ PYBIND11_MODULE(geopat, m) {
   py::class_<PyHeat>(m, "HeatDistanceSolver",
       "Geodesic distance by the heat method, factorised once and reused for every query.")
       .def(py::init([](std::shared_ptr<SurfaceMesh> mesh, double timeFactor, bool intrinsicDelaunay,
-                       bool averageBoundaryConditions) {
+                       bool averageBoundaryConditions, int refinements) {
              HeatDistanceOptions o;
+             o.refinements = refinements;
              o.timeFactor = timeFactor;
              o.intrinsicDelaunay = intrinsicDelaunay;
              o.averageBoundaryConditions = averageBoundaryConditions;
@@ -364,11 +365,12 @@ PYBIND11_MODULE(geopat, m) {
              p->solver = std::make_unique<HeatDistanceSolver>(*mesh, o);
              return p;
            }),
-           py::arg("mesh"), py::arg("time_factor") = 2.0, py::arg("intrinsic_delaunay") = false,
-           py::arg("average_boundary_conditions") = true,
+           py::arg("mesh"), py::arg("time_factor") = 1.0, py::arg("intrinsic_delaunay") = false,
+           py::arg("average_boundary_conditions") = true, py::arg("refinements") = 1,
            "time_factor: t = time_factor * h^2 (h the mean edge length); intrinsic_delaunay: build the\n"
            "operators on the intrinsic Delaunay triangulation; average_boundary_conditions: average the\n"
-           "Neumann and Dirichlet heat flows on meshes with boundary.")
+           "Neumann and Dirichlet heat flows on meshes with boundary; refinements: intrinsic midpoint\n"
+           "subdivisions before solving (x4 triangles each, same surface).")
       .def("from_vertices", [](const PyHeat& s, const std::vector<int>& v) {
              py::gil_scoped_release nogil;
              return s.solver->fromVertices(v);

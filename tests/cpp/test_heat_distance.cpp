@@ -63,8 +63,7 @@ TEST(HeatDistance, CuttyAgainstShortestPaths) {
       sum += std::abs(d[v] - ref) / ref;
       ++n;
     }
-    // measured: 1.2 % (cutty is coarse: 1,272 vertices); the target of 1 % is not met yet
-    EXPECT_LT(sum / n, 0.015) << "intrinsic Delaunay " << idt;
+    EXPECT_LT(sum / n, 0.01) << "intrinsic Delaunay " << idt;
   }
 }
 
@@ -125,6 +124,30 @@ TEST(HeatDistance, IntrinsicDelaunayHelpsOnPoorTriangles) {
   const double plain = meanError(false), delaunay = meanError(true);
   EXPECT_LT(delaunay, plain);
   EXPECT_LT(delaunay, 0.03);
+}
+
+TEST(HeatDistance, RefinementReducesTheError) {
+  const double R = 10;
+  const SurfaceMesh m = makeIcosphere(R, 4);
+  auto meanError = [&](int refinements) {
+    HeatDistanceOptions o;
+    o.refinements = refinements;
+    const Eigen::VectorXd d = HeatDistanceSolver(m, o).fromVertices({3});
+    const Eigen::Vector3d p = m.vertices().row(3);
+    double sum = 0;
+    int n = 0;
+    for (int v = 0; v < m.numVertices(); ++v) {
+      const Eigen::Vector3d q = m.vertices().row(v);
+      const double exact = R * std::atan2(p.cross(q).norm(), p.dot(q));
+      if (exact < 3 * m.meanEdgeLength()) continue;
+      sum += std::abs(d[v] - exact) / exact;
+      ++n;
+    }
+    return sum / n;
+  };
+  const double e0 = meanError(0), e1 = meanError(1), e2 = meanError(2);
+  EXPECT_LT(e1, 0.8 * e0);
+  EXPECT_LT(e2, e1);
 }
 
 TEST(HeatDistance, ComponentsWithoutSourcesAreInfinitelyFar) {

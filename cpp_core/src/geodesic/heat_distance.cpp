@@ -2,8 +2,10 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "geopat/core/error.h"
 #include "geopat/mesh/intrinsic_triangulation.h"
@@ -19,19 +21,38 @@ struct HeatDistanceSolver::Impl {
   std::vector<int> interiorIndex;  // vertex -> row of the Dirichlet system, -1 on the boundary
   bool dirichlet = false;
   std::vector<char> used;
+  int nv = 0;                      // vertices of the (refined) triangulation
+  int levels = 0;                  // midpoint subdivisions (0 with the intrinsic Delaunay option)
+  std::vector<char> boundary;      // per vertex of the triangulation
   Impl(const SurfaceMesh& m) : mesh(m) {}
 };
 
 HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistanceOptions& options)
     : impl_(std::make_unique<Impl>(mesh)) {
   if (!(options.timeFactor > 0)) throw InvalidInput("the heat method's time factor must be positive");
+  if (options.refinements < 0 || options.refinements > 4)
+    throw InvalidInput("the heat method's refinements must lie in [0, 4]");
   Impl& I = *impl_;
   I.tr = options.intrinsicDelaunay ? intrinsicDelaunay(mesh) : intrinsicTriangulation(mesh);
-  const int nv = mesh.numVertices();
+  I.nv = mesh.numVertices();
+  for (int r = 0; r < options.refinements; ++r) I.tr = subdivide(I.tr, I.nv);
+  I.levels = options.intrinsicDelaunay ? 0 : options.refinements;
+  const int nv = I.nv;
   const size_t nt = I.tr.T.size();
   I.cot.resize(nt);
   I.area.resize(nt);
   I.used.assign(nv, 0);
+  {  // boundary vertices of the triangulation: ends of edges with one triangle
+    std::unordered_map<std::uint64_t, int> uses;
+    for (const auto& T : I.tr.T)
+      for (int k = 0; k < 3; ++k) {
+        const int a = T[k], b = T[(k + 1) % 3];
+        ++uses[(std::uint64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b))];
+      }
+    I.boundary.assign(nv, 0);
+    for (const auto& [key, n] : uses)
+      if (n == 1) I.boundary[key >> 32] = I.boundary[key & 0xffffffffu] = 1;
+  }
   std::vector<Eigen::Triplet<double>> Lt, Mt;
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
   for (size_t t = 0; t < nt; ++t) {
@@ -60,7 +81,7 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   L.setFromTriplets(Lt.begin(), Lt.end());
   for (int v = 0; v < nv; ++v) Mt.emplace_back(v, v, mass[v]);
   M.setFromTriplets(Mt.begin(), Mt.end());
-  const double h = mesh.meanEdgeLength();
+  const double h = mesh.meanEdgeLength();  // of the mesh as given, whatever the refinement
   const double t = options.timeFactor * h * h;
   const Eigen::SparseMatrix<double> H = M + t * L;
   I.heatN.compute(H);
@@ -70,12 +91,12 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   I.poisson.compute(L + eps * M);
   if (I.poisson.info() != Eigen::Success) throw Error("the heat method could not factor its Laplacian");
   bool boundary = false;
-  for (int v = 0; v < nv; ++v) boundary |= mesh.isBoundaryVertex(v);
+  for (int v = 0; v < nv; ++v) boundary |= I.boundary[v] != 0;
   if (boundary && options.averageBoundaryConditions) {
     I.interiorIndex.assign(nv, -1);
     int n = 0;
     for (int v = 0; v < nv; ++v)
-      if (!mesh.isBoundaryVertex(v)) I.interiorIndex[v] = n++;
+      if (!I.boundary[v]) I.interiorIndex[v] = n++;
     std::vector<Eigen::Triplet<double>> Ht;
     for (int k = 0; k < H.outerSize(); ++k)
       for (Eigen::SparseMatrix<double>::InnerIterator it(H, k); it; ++it) {
@@ -113,13 +134,31 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
   const Impl& I = *impl_;
   const SurfaceMesh& m = I.mesh;
   if (sources.empty()) throw InvalidInput("the distance needs at least one source");
-  const int nv = m.numVertices();
+  const int nv = I.nv, nMesh = m.numVertices();
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(nv);
   std::vector<char> sourceComponent(m.numComponents(), 0);
   for (const auto& p : sources) {
     m.checkSurfacePoint(p, "distance source");
-    for (int k = 0; k < 3; ++k) u0[m.faces()(p.face, k)] += p.bary[k];
     sourceComponent[m.componentOfFace(p.face)] = 1;
+    if (I.levels == 0) {
+      for (int k = 0; k < 3; ++k) u0[m.faces()(p.face, k)] += p.bary[k];
+      continue;
+    }
+    // the sub-triangle holding the point, level by level (face f splits into 4f .. 4f + 3:
+    // the corner triangles at corners 0, 1, 2, then the middle one)
+    size_t f = p.face;
+    Eigen::Vector3d w = p.bary.cwiseMax(0.0) / p.bary.cwiseMax(0.0).sum();
+    for (int l = 0; l < I.levels; ++l) {
+      int k = w[0] >= 0.5 ? 0 : (w[1] >= 0.5 ? 1 : (w[2] >= 0.5 ? 2 : 3));
+      if (k < 3) {
+        w = Eigen::Vector3d(2 * w[k] - 1, 2 * w[(k + 2) % 3], 2 * w[(k + 1) % 3]);  // (T[k], m[k+2], m[k+1])
+      } else {
+        w = Eigen::Vector3d(1 - 2 * w[0], 1 - 2 * w[1], 1 - 2 * w[2]);  // (m0, m1, m2)
+      }
+      w = w.cwiseMax(0.0) / w.cwiseMax(0.0).sum();
+      f = 4 * f + k;
+    }
+    for (int k = 0; k < 3; ++k) u0[I.tr.T[f][k]] += w[k];
   }
   Eigen::VectorXd u = I.heatN.solve(u0);
   if (I.dirichlet) {
@@ -162,15 +201,16 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
     double& s = shift[m.componentOfFace(p.face)];
     s = std::min(s, val);
   }
-  std::vector<int> vertexComponent(nv, -1);
+  std::vector<int> vertexComponent(nMesh, -1);
   for (int f = 0; f < m.numFaces(); ++f)
     for (int k = 0; k < 3; ++k) vertexComponent[m.faces()(f, k)] = m.componentOfFace(f);
-  for (int v = 0; v < nv; ++v) {
+  Eigen::VectorXd out(nMesh);
+  for (int v = 0; v < nMesh; ++v) {
     const int c = vertexComponent[v];
     // (near the sources the shifted values can dip a little below zero: clamp)
-    phi[v] = (c >= 0 && sourceComponent[c]) ? std::max(phi[v] - shift[c], 0.0) : std::numeric_limits<double>::infinity();
+    out[v] = (c >= 0 && sourceComponent[c]) ? std::max(phi[v] - shift[c], 0.0) : std::numeric_limits<double>::infinity();
   }
-  return phi;
+  return out;
 }
 
 }  // namespace geopat

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "openmesh_types.h"
 
@@ -84,6 +85,37 @@ IntrinsicTriangulation intrinsicDelaunay(const SurfaceMesh& sm) {
     tr.l.push_back(l);
   }
   return tr;
+}
+
+IntrinsicTriangulation subdivide(const IntrinsicTriangulation& t, int& numVertices) {
+  std::unordered_map<std::uint64_t, int> mid;
+  auto midpoint = [&](int a, int b) {
+    const std::uint64_t key = (std::uint64_t(std::min(a, b)) << 32) | std::uint32_t(std::max(a, b));
+    auto [it, fresh] = mid.emplace(key, numVertices);
+    if (fresh) ++numVertices;
+    return it->second;
+  };
+  IntrinsicTriangulation out;
+  out.flips = t.flips;
+  out.T.reserve(4 * t.T.size());
+  out.l.reserve(4 * t.T.size());
+  for (size_t f = 0; f < t.T.size(); ++f) {
+    const Eigen::Vector3i& T = t.T[f];
+    const Eigen::Vector3d& l = t.l[f];  // l[k]: edge opposite corner k
+    // m[k]: midpoint of the edge opposite corner k (between corners k+1 and k+2)
+    const int m[3] = {midpoint(T[1], T[2]), midpoint(T[2], T[0]), midpoint(T[0], T[1])};
+    for (int k = 0; k < 3; ++k) {
+      // corner triangle (T[k], m[k+2], m[k+1]): sides opposite: T[k] -> l[k]/2, m[k+2] -> l[k+2]/2... 
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      out.T.emplace_back(T[k], m[k2], m[k1]);
+      // opposite T[k]: segment m[k2]-m[k1], half of the side opposite k (midline); opposite m[k2]
+      // (on side k,k1): segment T[k]-m[k1], half of side k1; opposite m[k1]: T[k]-m[k2], half of k2
+      out.l.emplace_back(0.5 * l[k], 0.5 * l[k1], 0.5 * l[k2]);
+    }
+    out.T.emplace_back(m[0], m[1], m[2]);
+    out.l.emplace_back(0.5 * l[0], 0.5 * l[1], 0.5 * l[2]);
+  }
+  return out;
 }
 
 }  // namespace geopat

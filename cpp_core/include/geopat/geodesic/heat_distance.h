@@ -10,16 +10,20 @@
 namespace geopat {
 
 struct HeatDistanceOptions {
-  /// Diffusion time t = timeFactor · h², h the mean edge length. The paper's choice is 1; with
-  /// the averaged boundary conditions 2 was more accurate on cutty.off (1.2 % against 1.7 %
-  /// mean relative error over ten sources) and as accurate on the sphere.
-  double timeFactor = 2.0;
+  /// Diffusion time t = timeFactor · h², h the mean edge length of the mesh as given (the
+  /// paper's choice, 1), whatever the refinement below.
+  double timeFactor = 1.0;
   /// Build the operators on the intrinsic Delaunay triangulation (edge flips on the same
   /// vertices and metric): robust on meshes with obtuse or thin triangles.
   bool intrinsicDelaunay = false;
   /// On meshes with boundary, average the heat flow with Neumann and with Dirichlet boundary
   /// conditions, which removes most of the error near the boundary.
   bool averageBoundaryConditions = true;
+  /// Intrinsic midpoint subdivisions before solving (each multiplies the triangles by 4; the
+  /// surface is unchanged); distances are returned at the mesh's own vertices. Solving at half
+  /// the edge length for the same t roughly halves the error: against exact distances, mean
+  /// relative error 0.72 % on cutty.off with 1 (1.9 % with 0), 0.38 % on a 5,120-face sphere.
+  int refinements = 1;
 };
 
 /// Prefactored heat-method solver for one mesh.

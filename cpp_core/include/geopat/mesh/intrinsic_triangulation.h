@@ -18,6 +18,11 @@ struct IntrinsicTriangulation {
 /// The mesh's own triangles with their lengths.
 IntrinsicTriangulation intrinsicTriangulation(const SurfaceMesh& mesh);
 
+/// One step of midpoint subdivision, intrinsically: every triangle into four, a new vertex at
+/// the middle of each edge (numbered from nv on, in the order edges are met), the lengths halved.
+/// The metric is unchanged: the new triangles lie in the old ones. `numVertices` is updated.
+IntrinsicTriangulation subdivide(const IntrinsicTriangulation& t, int& numVertices);
+
 /// The intrinsic Delaunay triangulation by edge flips (Bobenko and Springborn 2007). A flip that
 /// would need two edges between the same pair of vertices is skipped.
 IntrinsicTriangulation intrinsicDelaunay(const SurfaceMesh& mesh);
