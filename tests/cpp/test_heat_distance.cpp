@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <random>
 
 #include "geopat/core/error.h"
@@ -65,6 +67,27 @@ TEST(HeatDistance, CuttyAgainstShortestPaths) {
     }
     EXPECT_LT(sum / n, 0.01) << "intrinsic Delaunay " << idt;
   }
+}
+
+TEST(HeatDistance, CuttyAgainstExactDistances) {
+  const SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off");
+  const HeatDistanceSolver solver(m);
+  std::ifstream in(std::string(GEOPAT_TEST_DATA) + "/cutty_exact_distances.csv");
+  std::string line;
+  int last = -1, n = 0;
+  Eigen::VectorXd d;
+  double sum = 0;
+  while (std::getline(in, line)) {
+    int s, t;
+    double exact;
+    if (line.empty() || line[0] == '#' || std::sscanf(line.c_str(), "%d,%d,%lf", &s, &t, &exact) != 3) continue;
+    if (s != last) d = solver.fromVertices({s}), last = s;
+    if (exact < 3 * m.meanEdgeLength()) continue;
+    sum += std::abs(d[t] - exact) / exact;
+    ++n;
+  }
+  EXPECT_GT(n, 150);
+  EXPECT_LT(sum / n, 0.01);
 }
 
 TEST(HeatDistance, DistanceToACurveOnAPlane) {
