@@ -8,20 +8,14 @@
 #include <sstream>
 
 #include "geopat/core/error.h"
+#include "helpers_occ.h"
 #include "geopat/geodesic/darboux.h"
 #include "geopat/geodesic/trace.h"
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 
 using namespace geopat;
-
-namespace {
-std::string toBrep(const TopoDS_Shape& s) {
-  std::ostringstream out;
-  BRepTools::Write(s, out);
-  return out.str();
-}
-}  // namespace
+using geopat::test::toBrep;
 
 TEST(Darboux, LatitudeCircleOnTheExactSphere) {
   const double R = 10;

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "geopat/core/error.h"
+#include "helpers.h"
 #include "geopat/geodesic/heat_distance.h"
 #include "geopat/geodesic/shortest_path.h"
 #include "geopat/geodesic/trace.h"
@@ -15,12 +16,16 @@
 
 using namespace geopat;
 
+using geopat::test::meanRelativeError;
+
 namespace {
-SurfacePoint atVertex(const SurfaceMesh& m, int v) {
-  auto [f, c] = m.vertexFace(v);
-  SurfacePoint p{f, Eigen::Vector3d::Zero()};
-  p.bary[c] = 1;
-  return p;
+// The mean relative heat-method error on a sphere of radius R from vertex src.
+double sphereError(const SurfaceMesh& m, double R, const Eigen::VectorXd& d, int src) {
+  const Eigen::Vector3d p = m.vertices().row(src);
+  return meanRelativeError(d, m.numVertices(), 3 * m.meanEdgeLength(), [&](int v) {
+    const Eigen::Vector3d q = m.vertices().row(v);
+    return R * std::atan2(p.cross(q).norm(), p.dot(q));
+  });
 }
 }  // namespace
 
@@ -29,18 +34,7 @@ TEST(HeatDistance, SphereMeanErrorBelowOnePercent) {
   const SurfaceMesh m = makeIcosphere(R, 5);
   const HeatDistanceSolver solver(m);
   for (int src : {0, 77, 5000}) {
-    const Eigen::VectorXd d = solver.fromVertices({src});
-    const Eigen::Vector3d p = m.vertices().row(src);
-    double sum = 0;
-    int n = 0;
-    for (int v = 0; v < m.numVertices(); ++v) {
-      const Eigen::Vector3d q = m.vertices().row(v);
-      const double exact = R * std::atan2(p.cross(q).norm(), p.dot(q));
-      if (exact < 3 * m.meanEdgeLength()) continue;
-      sum += std::abs(d[v] - exact) / exact;
-      ++n;
-    }
-    EXPECT_LT(sum / n, 0.01) << "source " << src;
+    EXPECT_LT(sphereError(m, R, solver.fromVertices({src}), src), 0.01) << "source " << src;
   }
 }
 
@@ -60,7 +54,7 @@ TEST(HeatDistance, CuttyAgainstShortestPaths) {
     for (int i = 0; i < 150; ++i) {
       const int v = U(rng);
       if (v == src) continue;
-      const double ref = paths.solve(atVertex(m, src), atVertex(m, v)).length;
+      const double ref = paths.solve(m.pointAtVertex(src), m.pointAtVertex(v)).length;
       if (ref < 3 * m.meanEdgeLength()) continue;
       sum += std::abs(d[v] - ref) / ref;
       ++n;
@@ -155,18 +149,7 @@ TEST(HeatDistance, RefinementReducesTheError) {
   auto meanError = [&](int refinements) {
     HeatDistanceOptions o;
     o.refinements = refinements;
-    const Eigen::VectorXd d = HeatDistanceSolver(m, o).fromVertices({3});
-    const Eigen::Vector3d p = m.vertices().row(3);
-    double sum = 0;
-    int n = 0;
-    for (int v = 0; v < m.numVertices(); ++v) {
-      const Eigen::Vector3d q = m.vertices().row(v);
-      const double exact = R * std::atan2(p.cross(q).norm(), p.dot(q));
-      if (exact < 3 * m.meanEdgeLength()) continue;
-      sum += std::abs(d[v] - exact) / exact;
-      ++n;
-    }
-    return sum / n;
+    return sphereError(m, R, HeatDistanceSolver(m, o).fromVertices({3}), 3);
   };
   const double e0 = meanError(0), e1 = meanError(1), e2 = meanError(2);
   EXPECT_LT(e1, 0.8 * e0);

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "geopat/core/error.h"
+#include "helpers_occ.h"
 #include "geopat/geodesic/jacobi.h"
 #include "geopat/geodesic/trace.h"
 #include "geopat/geodesic/transport.h"
@@ -19,13 +20,9 @@
 #include "geopat/mesh/primitives.h"
 
 using namespace geopat;
+using geopat::test::toBrep;
 
 namespace {
-std::string toBrep(const TopoDS_Shape& s) {
-  std::ostringstream out;
-  BRepTools::Write(s, out);
-  return out.str();
-}
 // z = x y / c over [-a, a]²: a bilinear patch is exactly this hyperbolic paraboloid.
 std::string saddleBrep(double a, double c) {
   TColgp_Array2OfPnt poles(1, 2, 1, 2);

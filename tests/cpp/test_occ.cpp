@@ -11,23 +11,16 @@
 #include <sstream>
 
 #include "geopat/core/error.h"
+#include "helpers.h"
+#include "helpers_occ.h"
 #include "geopat/mesh/occ_mesh.h"
 
 using namespace geopat;
+using geopat::test::readFile;
+using geopat::test::toBrep;
 
 namespace {
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 std::string roofBrep() { return readFile(std::string(GEOPAT_RESOURCES) + "/examples/roof.brep"); }
-std::string toBrep(const TopoDS_Shape& s) {
-  std::ostringstream out;
-  BRepTools::Write(s, out);
-  return out.str();
-}
 // Fraction of triangles whose three angles are all at least `deg` degrees.
 double fractionWellShaped(const SurfaceMesh& m, double deg) {
   int good = 0;

@@ -156,18 +156,12 @@ TEST(ShortestPath, CuttyMatchesExactDistances) {
   std::string line;
   int n = 0;
   double worst = 0;
-  auto at = [&](int v) {
-    auto [f, c] = m.vertexFace(v);
-    SurfacePoint p{f, Eigen::Vector3d::Zero()};
-    p.bary[c] = 1;
-    return p;
-  };
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#' || line[0] == 's') continue;
     int s, t;
     double exact;
     if (std::sscanf(line.c_str(), "%d,%d,%lf", &s, &t, &exact) != 3) continue;
-    const double len = solver.solve(at(s), at(t)).length;
+    const double len = solver.solve(m.pointAtVertex(s), m.pointAtVertex(t)).length;
     worst = std::max(worst, std::abs(len - exact) / exact);
     ++n;
   }

@@ -116,17 +116,7 @@ int HeatDistanceSolver::flips() const { return impl_->tr.flips; }
 
 Eigen::VectorXd HeatDistanceSolver::fromVertices(const std::vector<int>& sources) const {
   std::vector<SurfacePoint> pts;
-  const SurfaceMesh& m = impl_->mesh;
-  for (int v : sources) {
-    if (v < 0 || v >= m.numVertices())
-      throw InvalidInput("source vertex " + std::to_string(v) + " is out of range [0, " +
-                         std::to_string(m.numVertices() - 1) + "]");
-    auto [f, c] = m.vertexFace(v);
-    if (f < 0) throw InvalidInput("source vertex " + std::to_string(v) + " belongs to no triangle");
-    SurfacePoint p{f, Eigen::Vector3d::Zero()};
-    p.bary[c] = 1.0;
-    pts.push_back(p);
-  }
+  for (int v : sources) pts.push_back(impl_->mesh.pointAtVertex(v));
   return fromPoints(pts);
 }
 

@@ -363,6 +363,16 @@ Eigen::Vector3d SurfaceMesh::position(const SurfacePoint& p) const {
          p.bary[2] * V_.row(F_(p.face, 2)).transpose();
 }
 
+SurfacePoint SurfaceMesh::pointAtVertex(int v) const {
+  if (v < 0 || v >= numVertices())
+    throw InvalidInput("vertex " + std::to_string(v) + " is out of range [0, " + std::to_string(numVertices() - 1) + "]");
+  const int f = vertexFace_[2 * v], c = vertexFace_[2 * v + 1];
+  if (f < 0) throw InvalidInput("vertex " + std::to_string(v) + " belongs to no triangle");
+  SurfacePoint p{f, Eigen::Vector3d::Zero()};
+  p.bary[c] = 1.0;
+  return p;
+}
+
 void SurfaceMesh::checkSurfacePoint(const SurfacePoint& p, const char* what) const {
   std::ostringstream s;
   if (p.face < 0 || p.face >= numFaces()) {

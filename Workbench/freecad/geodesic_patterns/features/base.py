@@ -56,7 +56,15 @@ def linked_face(link):
 
 class MeshedFaceFeature(PersistentProxy):
     """A feature computed on the tessellation of a linked face; the tessellation is cached in
-    memory (never in the document) and rebuilt when the face or the mesh settings change."""
+    memory (never in the document) and rebuilt when the face or the mesh settings change.
+    Subclasses define setup(obj), which adds their properties (and is rerun on restore)."""
+
+    def __init__(self, obj):
+        obj.Proxy = self
+        self.setup(obj)
+
+    def onDocumentRestored(self, obj):
+        self.setup(obj)
 
     def face_mesh(self, face, obj):
         import hashlib

@@ -14,10 +14,6 @@ class GeodesicFeature(MeshedFaceFeature):
 
     TYPE = "GeodesicPatterns::Geodesic"
 
-    def __init__(self, obj):
-        obj.Proxy = self
-        self.setup(obj)
-
     @staticmethod
     def setup(obj):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to trace on")
@@ -35,9 +31,6 @@ class GeodesicFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyInteger", "Crossings", RESULT, "Mesh edges and vertices crossed",
                      read_only=True)
         add_mesh_properties(obj)
-
-    def onDocumentRestored(self, obj):
-        self.setup(obj)
 
     def execute(self, obj):
         from .. import api

@@ -13,10 +13,6 @@ RESULT = "Result"
 class ShortestGeodesicFeature(MeshedFaceFeature):
     TYPE = "GeodesicPatterns::ShortestGeodesic"
 
-    def __init__(self, obj):
-        obj.Proxy = self
-        self.setup(obj)
-
     @staticmethod
     def setup(obj):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to run on")
@@ -30,9 +26,6 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyInteger", "Iterations", RESULT, "Rerouting rounds the solver used",
                      read_only=True)
         add_mesh_properties(obj)
-
-    def onDocumentRestored(self, obj):
-        self.setup(obj)
 
     def execute(self, obj):
         import geopat

@@ -98,6 +98,9 @@ class SurfaceMesh {
 
   // --- surface points
   Eigen::Vector3d position(const SurfacePoint& p) const;
+  /// The surface point at vertex v (in one of its faces). Throws InvalidInput for an index out
+  /// of range or a vertex that belongs to no triangle.
+  SurfacePoint pointAtVertex(int v) const;
   /// The surface point closest to q (exact closest point over all faces).
   SurfacePoint closestPoint(const Eigen::Vector3d& q) const;
   /// Throws InvalidInput unless p names an existing face with finite barycentric
