@@ -21,6 +21,8 @@ add_library(geopat_core STATIC
   src/geodesic/darboux.cpp
   src/geodesic/jacobi.cpp
   src/geodesic/heat_distance.cpp
+  src/pattern/spacing.cpp
+  src/pattern/parallel_transport.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)

@@ -1,0 +1,41 @@
+// The spacing between two curves on the surface: the length of the geodesic that leaves the
+// first curve perpendicularly and meets the second, as a function of arc length.
+#pragma once
+#include <Eigen/Core>
+#include <limits>
+#include <vector>
+
+#include "geopat/mesh/surface_mesh.h"
+
+namespace geopat {
+
+/// A curve on the mesh as the tracers return it: consecutive points lie in one face or in
+/// faces sharing an edge or a vertex, and the segment ending at a point lies in that point's face.
+struct MeshCurve {
+  std::vector<SurfacePoint> points;
+};
+
+struct SpacingOptions {
+  /// Arc-length step between the stations on the first curve (0: the mesh's mean edge length).
+  double step = 0;
+  /// Longest perpendicular geodesic to try (infinity: to the boundary).
+  double maxDistance = std::numeric_limits<double>::infinity();
+  /// Which side of the first curve to look on: +1 its left (n × T), -1 its right, 0 both (the
+  /// nearer hit counts).
+  int side = 0;
+};
+
+struct SpacingProfile {
+  std::vector<double> s;      ///< arc length of the stations along the first curve
+  std::vector<double> width;  ///< perpendicular geodesic distance to the second curve (NaN: no hit)
+  int hits = 0;               ///< stations whose perpendicular met the second curve
+  double min = 0, max = 0, mean = 0;
+  double cv = 0;              ///< coefficient of variation: standard deviation / mean
+  double sMin = 0, sMax = 0;  ///< where the minimum and the maximum occur
+};
+
+/// Measures the spacing from curve a to curve b at stations along a.
+SpacingProfile measureSpacing(const SurfaceMesh& mesh, const MeshCurve& a, const MeshCurve& b,
+                              const SpacingOptions& options = {});
+
+}  // namespace geopat

@@ -1,0 +1,120 @@
+#include "geopat/pattern/parallel_transport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "geopat/core/error.h"
+#include "geopat/geodesic/trace.h"
+
+namespace geopat {
+namespace {
+
+inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+SurfacePoint inFace(const SurfaceMesh& m, int f, const Eigen::Vector3d& x) {
+  const FaceLayout& L = m.layout(f);
+  const Eigen::Vector3d d = x - L.origin;
+  const Eigen::Vector2d q(d.dot(L.ex), d.dot(L.ey));
+  const double twiceA = cross2(L.p[1] - L.p[0], L.p[2] - L.p[0]);
+  const double w1 = cross2(q - L.p[0], L.p[2] - L.p[0]) / twiceA, w2 = cross2(L.p[1] - L.p[0], q - L.p[0]) / twiceA;
+  Eigen::Vector3d w(1 - w1 - w2, w1, w2);
+  w = w.cwiseMax(0.0);
+  return SurfacePoint{f, w / w.sum()};
+}
+
+double curveLength(const SurfaceMesh& m, const MeshCurve& c) {
+  double s = 0;
+  for (size_t i = 1; i < c.points.size(); ++i) s += (m.position(c.points[i]) - m.position(c.points[i - 1])).norm();
+  return s;
+}
+
+// Point and unit tangent (3D) at arc length s along a curve.
+void pointAt(const SurfaceMesh& m, const MeshCurve& c, double s, SurfacePoint& p, Eigen::Vector3d& T) {
+  double acc = 0;
+  for (size_t i = 1; i < c.points.size(); ++i) {
+    const Eigen::Vector3d a = m.position(c.points[i - 1]), b = m.position(c.points[i]);
+    const double len = (b - a).norm();
+    if (len <= 0) continue;
+    if (acc + len >= s || i + 1 == c.points.size()) {
+      const double t = std::clamp((s - acc) / len, 0.0, 1.0);
+      p = inFace(m, c.points[i].face, a + t * (b - a));
+      T = (b - a) / len;
+      return;
+    }
+    acc += len;
+  }
+  p = c.points.back();
+  T = Eigen::Vector3d::Zero();
+}
+
+}  // namespace
+
+MeshCurve traceBothWays(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
+                        double maxLength, double* startArc) {
+  TraceOptions o;
+  o.length = maxLength;
+  const TraceResult fwd = traceGeodesic(mesh, start, direction, o);
+  const TraceResult back = traceGeodesic(mesh, start, -direction, o);
+  MeshCurve c;
+  // The backward trace reversed. Point j of the reversed part is backward point nb-1-j; the
+  // segment ending at it is the backward segment from nb-1-j to nb-j, which lies in the face of
+  // backward point nb-j: give the point in that face (the far end in its own).
+  const size_t nb = back.points.size();
+  for (size_t j = 0; j + 1 < nb; ++j) {
+    const int f = back.surfacePoints[j == 0 ? nb - 1 : nb - j].face;
+    c.points.push_back(inFace(mesh, f, back.points[nb - 1 - j]));
+  }
+  if (startArc) *startArc = back.length;
+  c.points.push_back(nb > 1 ? inFace(mesh, back.surfacePoints[1].face, fwd.points.front()) : fwd.surfacePoints.front());
+  for (size_t k = 1; k < fwd.points.size(); ++k) c.points.push_back(fwd.surfacePoints[k]);
+  return c;
+}
+
+Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
+                                 const ParallelTransportOptions& options) {
+  if (!(options.width > 0)) throw InvalidInput("the pattern width W must be positive");
+  if (!(options.maxLength > 0)) throw InvalidInput("the longest geodesic must be positive");
+  mesh.checkSurfacePoint(start, "pattern start");
+  Pattern pat;
+  double s0 = 0;
+  pat.source = traceBothWays(mesh, start, direction, options.maxLength, &s0);
+  const double L = curveLength(mesh, pat.source);
+  // stations s0 + k W inside [0, L]
+  const double kMin = std::ceil(-s0 / options.width - 1e-9), kMax = std::floor((L - s0) / options.width + 1e-9);
+  if (kMax - kMin + 1 > options.maxCurves) {
+    std::ostringstream s;
+    s << "the pattern would have " << kMax - kMin + 1 << " curves (more than maxCurves = " << options.maxCurves
+      << "): increase the width";
+    throw InvalidInput(s.str());
+  }
+  for (double k = kMin; k <= kMax; ++k) {
+    const double s = std::clamp(s0 + k * options.width, 0.0, L);
+    SurfacePoint p;
+    Eigen::Vector3d T;
+    pointAt(mesh, pat.source, s, p, T);
+    if (T.norm() == 0) continue;
+    // along a straightest geodesic, parallel transport keeps the angle to the tangent
+    const Eigen::Vector3d n = mesh.faceNormals().row(p.face);
+    const Eigen::Vector3d d = std::cos(options.angle) * T + std::sin(options.angle) * n.cross(T);
+    double sc = 0;
+    pat.curves.push_back(traceBothWays(mesh, p, d, options.maxLength, &sc));
+    pat.stations.push_back(s);
+    pat.stationOnCurve.push_back(sc);
+  }
+  if (options.measure) {
+    double strip = 0;
+    for (size_t i = 0; i + 1 < pat.curves.size(); ++i) {
+      SpacingOptions so;
+      pat.spacing.push_back(measureSpacing(mesh, pat.curves[i], pat.curves[i + 1], so));
+      const SpacingProfile& sp = pat.spacing.back();
+      const double step = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;
+      for (double w : sp.width)
+        if (!std::isnan(w)) strip += w * step;
+    }
+    pat.coverage = std::min(1.0, strip / mesh.totalArea());
+  }
+  return pat;
+}
+
+}  // namespace geopat

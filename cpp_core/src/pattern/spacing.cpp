@@ -1,0 +1,129 @@
+#include "geopat/pattern/spacing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "geopat/core/error.h"
+#include "geopat/geodesic/trace.h"
+
+namespace geopat {
+namespace {
+
+inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+inline Eigen::Vector2d local(const FaceLayout& L, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d d = x - L.origin;
+  return {d.dot(L.ex), d.dot(L.ey)};
+}
+
+// The segments of a curve, per face, in that face's 2D frame.
+struct SegmentIndex {
+  std::unordered_map<int, std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>> byFace;
+  SegmentIndex(const SurfaceMesh& m, const MeshCurve& c) {
+    for (size_t i = 1; i < c.points.size(); ++i) {
+      const int f = c.points[i].face;
+      const FaceLayout& L = m.layout(f);
+      byFace[f].push_back({local(L, m.position(c.points[i - 1])), local(L, m.position(c.points[i]))});
+    }
+  }
+};
+
+// Parameter t in [0, 1] along p->q where it meets segment a->b, or a negative value.
+double intersect(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& a,
+                 const Eigen::Vector2d& b) {
+  const Eigen::Vector2d r = q - p, s = b - a;
+  const double den = cross2(r, s);
+  if (std::abs(den) < 1e-300) return -1;
+  const double t = cross2(a - p, s) / den, u = cross2(a - p, r) / den;
+  const double eps = 1e-12;
+  return (t >= -eps && t <= 1 + eps && u >= -eps && u <= 1 + eps) ? std::clamp(t, 0.0, 1.0) : -1;
+}
+
+}  // namespace
+
+SpacingProfile measureSpacing(const SurfaceMesh& mesh, const MeshCurve& a, const MeshCurve& b,
+                              const SpacingOptions& options) {
+  if (a.points.size() < 2 || b.points.size() < 2) throw InvalidInput("spacing needs two curves of at least two points");
+  if (options.step < 0) throw InvalidInput("the spacing step must be >= 0");
+  for (const auto& p : a.points) mesh.checkSurfacePoint(p, "spacing curve");
+  for (const auto& p : b.points) mesh.checkSurfacePoint(p, "spacing curve");
+  const double step = options.step > 0 ? options.step : mesh.meanEdgeLength();
+  const SegmentIndex index(mesh, b);
+  SpacingProfile prof;
+  // walk along a, placing stations every `step`
+  double sNext = 0, sAcc = 0;
+  TraceOptions to;
+  to.length = options.maxDistance;
+  for (size_t i = 1; i < a.points.size(); ++i) {
+    const int f = a.points[i].face;
+    const FaceLayout& L = mesh.layout(f);
+    const Eigen::Vector2d p0 = local(L, mesh.position(a.points[i - 1])), p1 = local(L, mesh.position(a.points[i]));
+    const double len = (p1 - p0).norm();
+    if (len <= 0) continue;
+    const Eigen::Vector2d T = (p1 - p0) / len;
+    while (sNext <= sAcc + len + 1e-12) {
+      const Eigen::Vector2d x = p0 + (sNext - sAcc) * T;
+      // the station as a surface point of face f
+      const double twiceA = cross2(L.p[1] - L.p[0], L.p[2] - L.p[0]);
+      const double w1 = cross2(x - L.p[0], L.p[2] - L.p[0]) / twiceA, w2 = cross2(L.p[1] - L.p[0], x - L.p[0]) / twiceA;
+      Eigen::Vector3d w(1 - w1 - w2, w1, w2);
+      w = w.cwiseMax(0.0) / w.cwiseMax(0.0).sum();
+      const SurfacePoint station{f, w};
+      double best = std::numeric_limits<double>::quiet_NaN();
+      for (int side : {+1, -1}) {
+        if (options.side != 0 && side != options.side) continue;
+        const Eigen::Vector2d d2(-side * T.y(), side * T.x());  // +1: left of the curve
+        const Eigen::Vector3d d = d2.x() * L.ex + d2.y() * L.ey;
+        const TraceResult tr = traceGeodesic(mesh, station, d, to);
+        double arc = 0;
+        for (size_t k = 1; k < tr.points.size(); ++k) {
+          const double segLen = (tr.points[k] - tr.points[k - 1]).norm();
+          if (!(std::isnan(best)) && arc >= best) break;
+          auto it = index.byFace.find(tr.surfacePoints[k].face);
+          if (it != index.byFace.end()) {
+            const FaceLayout& G = mesh.layout(tr.surfacePoints[k].face);
+            const Eigen::Vector2d q0 = local(G, tr.points[k - 1]), q1 = local(G, tr.points[k]);
+            double tmin = 2;
+            for (const auto& [sa, sb] : it->second) {
+              const double t = intersect(q0, q1, sa, sb);
+              if (t >= 0 && t < tmin) tmin = t;
+            }
+            if (tmin <= 1) {
+              const double dist = arc + tmin * segLen;
+              if (dist > 1e-12 && (std::isnan(best) || dist < best)) best = dist;
+              break;
+            }
+          }
+          arc += segLen;
+        }
+      }
+      prof.s.push_back(sNext);
+      prof.width.push_back(best);
+      sNext += step;
+    }
+    sAcc += len;
+  }
+  // statistics over the hits
+  double sum = 0, sum2 = 0;
+  prof.min = std::numeric_limits<double>::infinity();
+  prof.max = -prof.min;
+  for (size_t i = 0; i < prof.s.size(); ++i) {
+    const double w = prof.width[i];
+    if (std::isnan(w)) continue;
+    ++prof.hits;
+    sum += w;
+    sum2 += w * w;
+    if (w < prof.min) prof.min = w, prof.sMin = prof.s[i];
+    if (w > prof.max) prof.max = w, prof.sMax = prof.s[i];
+  }
+  if (prof.hits) {
+    prof.mean = sum / prof.hits;
+    prof.cv = prof.mean > 0 ? std::sqrt(std::max(sum2 / prof.hits - prof.mean * prof.mean, 0.0)) / prof.mean : 0.0;
+  } else {
+    prof.min = prof.max = std::numeric_limits<double>::quiet_NaN();
+  }
+  return prof;
+}
+
+}  // namespace geopat

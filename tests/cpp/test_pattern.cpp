@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geopat/core/error.h"
+#include "geopat/geodesic/transport.h"
+#include "geopat/mesh/primitives.h"
+#include "geopat/pattern/parallel_transport.h"
+
+using namespace geopat;
+
+namespace {
+// The faces of a mesh whose centroid passes a test, as a new mesh (same vertices).
+template <class Keep>
+SurfaceMesh cut(const SurfaceMesh& m, Keep keep) {
+  std::vector<Eigen::Vector3i> F;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const Eigen::Vector3d c = (m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) +
+                               m.vertices().row(m.faces()(f, 2))) / 3.0;
+    if (keep(c)) F.push_back(m.faces().row(f));
+  }
+  Eigen::MatrixX3i FM(F.size(), 3);
+  for (size_t i = 0; i < F.size(); ++i) FM.row(i) = F[i];
+  return SurfaceMesh(m.vertices(), FM);
+}
+}  // namespace
+
+TEST(Spacing, ParallelLinesOnAPlane) {
+  const SurfaceMesh m = makeGrid(40, 40, 10.0, 10.0);
+  const MeshCurve a = traceBothWays(m, m.closestPoint({5, 3, 0}), {1, 0, 0}, 1e9);
+  const MeshCurve b = traceBothWays(m, m.closestPoint({5, 4.25, 0}), {1, 0.02, 0}, 1e9);
+  SpacingOptions o;
+  o.step = 0.5;
+  const SpacingProfile p = measureSpacing(m, a, b, o);
+  ASSERT_GT(p.hits, 10);
+  for (size_t i = 0; i < p.s.size(); ++i) {
+    if (std::isnan(p.width[i])) continue;
+    const double x = m.position(a.points.front()).x() + p.s[i];
+    EXPECT_NEAR(p.width[i], 1.25 + 0.02 * (x - 5) / std::sqrt(1.0), 0.02 * 0.02 * 10 + 1e-9);  // nearly parallel
+  }
+  EXPECT_NO_THROW(transportAlong(m, a.points, {1, 0, 0}));  // the joined curve's points are neighbours
+}
+
+TEST(ParallelTransportMethod, SphereCapWidestAtTheSource) {
+  const double R = 10, W = 1.0;
+  const SurfaceMesh cap = cut(makeIcosphere(R, 5), [&](const Eigen::Vector3d& c) { return c.z() > 0.3 * R; });
+  ParallelTransportOptions o;
+  o.width = W;
+  const Pattern p = parallelTransportPattern(cap, cap.closestPoint({0, 0, R}), {1, 0, 0}, o);
+  ASSERT_GE(p.curves.size(), 5u);
+  ASSERT_EQ(p.spacing.size(), p.curves.size() - 1);
+  for (size_t i = 0; i < p.spacing.size(); ++i) {
+    const SpacingProfile& sp = p.spacing[i];
+    ASSERT_GT(sp.hits, 3);
+    EXPECT_NEAR(sp.max, W, 0.01 * W) << i;                                 // the widest spacing is W
+    EXPECT_NEAR(sp.sMax, p.stationOnCurve[i], 2 * cap.meanEdgeLength()) << i;  // found at the source
+    EXPECT_LT(sp.min, sp.max);
+  }
+  EXPECT_GT(p.coverage, 0.5);
+}
+
+TEST(ParallelTransportMethod, SaddleNarrowestAtTheSource) {
+  const double W = 0.5;
+  const SurfaceMesh m = makeSaddle(3.0, 2.0, 120);
+  ParallelTransportOptions o;
+  o.width = W;
+  const Pattern p = parallelTransportPattern(m, m.closestPoint({0, 0, 0}), {1, 0, 0}, o);
+  ASSERT_GE(p.curves.size(), 5u);
+  for (size_t i = 0; i < p.spacing.size(); ++i) {
+    const SpacingProfile& sp = p.spacing[i];
+    ASSERT_GT(sp.hits, 3);
+    EXPECT_NEAR(sp.min, W, 0.01 * W) << i;
+    EXPECT_NEAR(sp.sMin, p.stationOnCurve[i], 2 * m.meanEdgeLength()) << i;
+    EXPECT_GT(sp.max, sp.min);
+  }
+}
+
+TEST(ParallelTransportMethod, BadInput) {
+  const SurfaceMesh m = makeGrid(4, 4, 1, 1);
+  ParallelTransportOptions o;
+  o.width = 0;
+  EXPECT_THROW(parallelTransportPattern(m, SurfacePoint{0, {0.2, 0.3, 0.5}}, {1, 0, 0}, o), InvalidInput);
+  o.width = 1e-6;
+  EXPECT_THROW(parallelTransportPattern(m, SurfacePoint{0, {0.2, 0.3, 0.5}}, {1, 0, 0}, o), InvalidInput);
+}
