@@ -26,6 +26,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 find_package(OpenCASCADE REQUIRED)
 find_package(Threads REQUIRED)
+# the C++ flavour of nlopt (target NLopt::nlopt_cxx) has its own config folder on Debian
+find_package(NLopt REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 
 add_subdirectory(cpp_core)
 if(GEOPAT_PYTHON)

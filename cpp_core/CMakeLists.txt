@@ -23,8 +23,9 @@ add_library(geopat_core STATIC
   src/geodesic/heat_distance.cpp
   src/pattern/spacing.cpp
   src/pattern/parallel_transport.cpp
+  src/pattern/evolution.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)
-target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore)
+target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore NLopt::nlopt_cxx)
 target_compile_options(geopat_core PRIVATE -Wall -Wextra)

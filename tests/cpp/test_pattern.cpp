@@ -83,3 +83,55 @@ TEST(ParallelTransportMethod, BadInput) {
   o.width = 1e-6;
   EXPECT_THROW(parallelTransportPattern(m, SurfacePoint{0, {0.2, 0.3, 0.5}}, {1, 0, 0}, o), InvalidInput);
 }
+
+#include "geopat/mesh/mesh_io.h"
+#include "geopat/pattern/evolution.h"
+
+TEST(EvolutionMethod, CylinderKeepsTheWidth) {
+  const SurfaceMesh m = makeCylinder(2.0, 8.0, 96, 60);
+  EvolutionOptions o;
+  o.width = 0.5;
+  o.maxCurves = 6;
+  const SurfacePoint s = m.closestPoint({2, 0, 4});
+  const EvolutionPattern ev = evolutionPattern(m, s, {0, 0.5, 0.866}, o);  // a helix at 60° to the rim
+  ASSERT_GE(ev.pattern.curves.size(), 5u) << ev.stopReason;
+  for (const auto& sp : ev.pattern.spacing) {
+    ASSERT_GT(sp.hits, 5);
+    EXPECT_NEAR(sp.mean, 0.5, 0.005 * 0.5);
+    EXPECT_NEAR(sp.min, 0.5, 0.005 * 0.5);
+    EXPECT_NEAR(sp.max, 0.5, 0.005 * 0.5);
+  }
+}
+
+TEST(EvolutionMethod, ConesKeepTheWidth) {
+  for (double r1 : {1.5, 2.5}) {  // apex half-angles of about 14° and 6° for h = 4
+    const SurfaceMesh m = makeCone(3.0, r1, 4.0, 96, 50);
+    EvolutionOptions o;
+    o.width = 0.4;
+    o.maxCurves = 4;
+    o.maxLength = 2.5;  // within one turn around the axis
+    const SurfacePoint s = m.closestPoint({0.5 * (3.0 + r1), 0, 2});
+    const EvolutionPattern ev = evolutionPattern(m, s, {0, 0.8, 0.6}, o);
+    ASSERT_GE(ev.pattern.curves.size(), 3u) << ev.stopReason;
+    for (const auto& sp : ev.pattern.spacing) {
+      ASSERT_GT(sp.hits, 5);
+      EXPECT_NEAR(sp.min, 0.4, 0.005 * 0.4) << r1 << " residuals " << ev.residuals[0];
+      EXPECT_NEAR(sp.max, 0.4, 0.005 * 0.4) << r1;
+    }
+  }
+}
+
+TEST(EvolutionMethod, CuttyCoversTheRoofAndSaysWhyItStopped) {
+  const SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off");
+  EvolutionOptions o;
+  o.width = 2.0;
+  const SurfacePoint s = m.closestPoint(m.vertices().colwise().mean().transpose());
+  const EvolutionPattern ev = evolutionPattern(m, s, {1, 0.2, 0}, o);
+  EXPECT_GE(ev.pattern.curves.size(), 10u);
+  EXPECT_NE(ev.stopReason.find("left: "), std::string::npos);
+  for (const auto& sp : ev.pattern.spacing) {
+    if (sp.hits < 5) continue;
+    EXPECT_NEAR(sp.mean, 2.0, 0.1 * 2.0);
+  }
+  EXPECT_GT(ev.pattern.coverage, 0.6);
+}

@@ -55,7 +55,30 @@ MeshCurve traceBothWays(const SurfaceMesh& mesh, const SurfacePoint& start, cons
   TraceOptions o;
   o.length = maxLength;
   const TraceResult fwd = traceGeodesic(mesh, start, direction, o);
-  const TraceResult back = traceGeodesic(mesh, start, -direction, o);
+  TraceResult back = traceGeodesic(mesh, start, -direction, o);
+  int v = -1;
+  for (int c = 0; c < 3; ++c)
+    if (start.bary[c] >= 1.0 - 1e-12) v = mesh.faces()(start.face, c);
+  if (v >= 0 && !mesh.isBoundaryVertex(v) && fwd.points.size() >= 2) {
+    // From a vertex, -direction in some face of its fan is not the straight continuation: come
+    // back along the first segment and let the tracer pass the vertex by the θ/2 rule.
+    const double l1 = (fwd.points[1] - fwd.points[0]).norm();
+    TraceOptions ob = o;
+    ob.length = o.length + l1;
+    const TraceResult bt = traceGeodesic(mesh, fwd.surfacePoints[1], (fwd.points[0] - fwd.points[1]) / l1, ob);
+    for (size_t k = 1; k < bt.points.size(); ++k)
+      if (bt.vertices[k] == v) {
+        TraceResult cut;
+        cut.points.assign(bt.points.begin() + k, bt.points.end());
+        cut.surfacePoints.assign(bt.surfacePoints.begin() + k, bt.surfacePoints.end());
+        cut.vertices.assign(bt.vertices.begin() + k, bt.vertices.end());
+        double arc = 0;
+        for (size_t j = 1; j <= k; ++j) arc += (bt.points[j] - bt.points[j - 1]).norm();
+        cut.length = bt.length - arc;
+        back = std::move(cut);
+        break;
+      }
+  }
   MeshCurve c;
   // The backward trace reversed. Point j of the reversed part is backward point nb-1-j; the
   // segment ending at it is the backward segment from nb-1-j to nb-j, which lies in the face of
@@ -106,6 +129,7 @@ Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& st
     double strip = 0;
     for (size_t i = 0; i + 1 < pat.curves.size(); ++i) {
       SpacingOptions so;
+      so.maxDistance = 3 * options.width;  // farther is no neighbour
       pat.spacing.push_back(measureSpacing(mesh, pat.curves[i], pat.curves[i + 1], so));
       const SpacingProfile& sp = pat.spacing.back();
       const double step = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;

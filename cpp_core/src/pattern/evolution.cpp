@@ -1,0 +1,199 @@
+#include "geopat/pattern/evolution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <nlopt.hpp>
+
+#include "geopat/core/error.h"
+#include "geopat/geodesic/jacobi.h"
+#include "geopat/geodesic/trace.h"
+#include "geopat/geodesic/transport.h"
+
+namespace geopat {
+namespace {
+
+double pointToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& P) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < P.size(); ++i) {
+    const Eigen::Vector3d e = P[i + 1] - P[i];
+    const double t = std::clamp((p - P[i]).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (P[i] + t * e - p).squaredNorm());
+  }
+  return std::sqrt(best);
+}
+
+std::vector<Eigen::Vector3d> positions(const SurfaceMesh& m, const MeshCurve& c) {
+  std::vector<Eigen::Vector3d> X;
+  X.reserve(c.points.size());
+  for (const auto& p : c.points) X.push_back(m.position(p));
+  return X;
+}
+
+// A station on a curve: its surface point, the unit tangent there and the arc length.
+struct Station {
+  SurfacePoint p;
+  Eigen::Vector3d T;
+  double s;
+};
+
+std::vector<Station> stations(const SurfaceMesh& m, const MeshCurve& c, double step) {
+  std::vector<Station> out;
+  double acc = 0, next = 0.5 * step;
+  for (size_t i = 1; i < c.points.size(); ++i) {
+    const Eigen::Vector3d a = m.position(c.points[i - 1]), b = m.position(c.points[i]);
+    const double len = (b - a).norm();
+    if (len <= 0) continue;
+    while (next <= acc + len) {
+      const Eigen::Vector3d x = a + (next - acc) / len * (b - a);
+      // the point as a surface point of the segment's face
+      const int f = c.points[i].face;
+      const FaceLayout& L = m.layout(f);
+      const Eigen::Vector3d d = x - L.origin;
+      const Eigen::Vector2d q(d.dot(L.ex), d.dot(L.ey));
+      auto cr = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+      const double A2 = cr(L.p[1] - L.p[0], L.p[2] - L.p[0]);
+      const double w1 = cr(q - L.p[0], L.p[2] - L.p[0]) / A2, w2 = cr(L.p[1] - L.p[0], q - L.p[0]) / A2;
+      Eigen::Vector3d w(1 - w1 - w2, w1, w2);
+      w = w.cwiseMax(0.0);
+      out.push_back(Station{SurfacePoint{f, w / w.sum()}, (b - a) / len, next});
+      next += step;
+    }
+    acc += len;
+  }
+  return out;
+}
+
+struct Candidate {
+  MeshCurve curve;
+  double cost = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
+EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
+                                  const EvolutionOptions& o) {
+  if (!(o.width > 0)) throw InvalidInput("the pattern width W must be positive");
+  if (o.side < -1 || o.side > 1) throw InvalidInput("side must be -1, 0 or +1");
+  mesh.checkSurfacePoint(start, "pattern start");
+  const double W = o.width;
+  const double step = o.step > 0 ? o.step : 2 * mesh.meanEdgeLength();
+  EvolutionPattern ev;
+  const MeshCurve source = traceBothWays(mesh, start, direction, o.maxLength);
+  std::vector<MeshCurve> sides[2];
+  std::string reasons[2] = {"", ""};
+  for (int si = 0; si < 2; ++si) {
+    const int side = si == 0 ? +1 : -1;
+    if (o.side != 0 && o.side != side) continue;
+    MeshCurve g = source;
+    for (int k = 0;; ++k) {
+      if (k >= o.maxCurves) {
+        reasons[si] = "max curves";
+        break;
+      }
+      // targets: points at distance W along the perpendiculars
+      const std::vector<Station> st = stations(mesh, g, step);
+      std::vector<Eigen::Vector3d> targets;
+      std::vector<size_t> reached;
+      TraceOptions perp;
+      perp.length = W;
+      for (size_t j = 0; j < st.size(); ++j) {
+        const Eigen::Vector3d n = mesh.faceNormals().row(st[j].p.face);
+        const TraceResult t = traceGeodesic(mesh, st[j].p, side * n.cross(st[j].T), perp);
+        if (t.stop == TraceStop::Length) {
+          targets.push_back(t.points.back());
+          reached.push_back(j);
+        }
+      }
+      if (st.empty() || targets.size() < std::max<size_t>(3, size_t(o.minStations * st.size()))) {
+        reasons[si] = "covered";
+        break;
+      }
+      // the middle reached station carries the start of the next geodesic
+      const Station& mid = st[reached[reached.size() / 2]];
+      // Jacobi prediction of the neighbour at distance W: w = a w1 + b w2 along g
+      std::vector<double> target(g.points.size(), W);
+      const JacobiField J = jacobiField(mesh, g.points, target);
+      size_t im = std::upper_bound(J.s.begin(), J.s.end(), mid.s) - J.s.begin();
+      im = std::clamp<size_t>(im, 1, J.s.size() - 1);
+      const double ds = std::max(J.s[im] - J.s[im - 1], 1e-12);
+      const double w0 = std::clamp(J.fit[im - 1], 0.5 * W, 1.5 * W);
+      const double dw = (J.fit[im] - J.fit[im - 1]) / ds;
+      const Eigen::Vector3d n = mesh.faceNormals().row(mid.p.face);
+      const Eigen::Vector3d perpDir = side * n.cross(mid.T);
+      auto candidate = [&](double d, double theta) {
+        TraceOptions to;
+        to.length = d;
+        const TraceResult t = traceGeodesic(mesh, mid.p, perpDir, to);
+        const Eigen::Vector3d T = transportAlong(mesh, t.surfacePoints, mid.T).vectors.back().normalized();
+        const Eigen::Vector3d nn = mesh.faceNormals().row(t.finalPoint.face);
+        const Eigen::Vector3d dir = std::cos(theta) * T + std::sin(theta) * side * nn.cross(T);
+        Candidate c;
+        c.curve = traceBothWays(mesh, t.finalPoint, dir, o.maxLength);
+        const std::vector<Eigen::Vector3d> X = positions(mesh, c.curve);
+        double sum = 0;
+        for (const auto& p : targets) {
+          const double e = pointToPolyline(p, X);
+          sum += e * e;
+        }
+        c.cost = sum / targets.size();
+        return c;
+      };
+      Candidate best;
+      nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+      opt.set_lower_bounds({0.3 * W, -0.6});
+      opt.set_upper_bounds({2.0 * W, 0.6});
+      opt.set_xtol_abs({1e-6 * W, 1e-7});
+      opt.set_maxeval(o.maxEvaluations);
+      opt.set_initial_step({0.05 * W, 0.02});
+      std::vector<double> x = {w0, std::atan(dw)};
+      double fmin = 0;
+      std::function<double(double, double)> objective = [&](double d, double th) {
+        Candidate c = candidate(d, th);
+        const double cost = c.cost;
+        if (cost < best.cost) best = std::move(c);
+        return cost;
+      };
+      opt.set_min_objective(
+          [](const std::vector<double>& xx, std::vector<double>&, void* data) {
+            return (*static_cast<std::function<double(double, double)>*>(data))(xx[0], xx[1]);
+          },
+          &objective);
+      try {
+        opt.optimize(x, fmin);
+      } catch (const std::exception&) {
+        // nlopt stops on roundoff or limits: keep the best candidate seen
+      }
+      const double rms = std::sqrt(best.cost) / W;
+      if (!(rms <= o.maxResidual)) {
+        reasons[si] = "no fit";
+        break;
+      }
+      ev.residuals.push_back(rms);
+      sides[si].push_back(best.curve);
+      g = best.curve;
+    }
+  }
+  // order across the surface: right side (far to near), source, left side
+  Pattern& pat = ev.pattern;
+  pat.source = source;
+  for (auto it = sides[1].rbegin(); it != sides[1].rend(); ++it) pat.curves.push_back(*it);
+  pat.curves.push_back(source);
+  for (const auto& c : sides[0]) pat.curves.push_back(c);
+  double strip = 0;
+  for (size_t i = 0; i + 1 < pat.curves.size(); ++i) {
+    SpacingOptions so;
+    so.maxDistance = 3 * W;  // farther is no neighbour (on closed surfaces it may be one around the back)
+    pat.spacing.push_back(measureSpacing(mesh, pat.curves[i], pat.curves[i + 1], so));
+    const SpacingProfile& sp = pat.spacing.back();
+    const double st = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;
+    for (double w : sp.width)
+      if (!std::isnan(w)) strip += w * st;
+  }
+  pat.coverage = std::min(1.0, strip / mesh.totalArea());
+  ev.stopReason = (o.side >= 0 ? "left: " + reasons[0] : std::string()) +
+                  (o.side == 0 ? "; " : "") + (o.side <= 0 ? "right: " + reasons[1] : std::string());
+  return ev;
+}
+
+}  // namespace geopat
