@@ -15,6 +15,8 @@
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
+#include "geopat/pattern/evolution.h"
+#include "geopat/pattern/parallel_transport.h"
 
 namespace py = pybind11;
 using namespace geopat;
@@ -94,6 +96,33 @@ struct PyHeat {
 };
 
 Eigen::VectorXd vec(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()); }
+
+py::dict spacingDict(const SpacingProfile& p) {
+  py::dict d;
+  d["s"] = vec(p.s);
+  d["width"] = vec(p.width);
+  d["hits"] = p.hits;
+  d["min"] = p.min;
+  d["max"] = p.max;
+  d["mean"] = p.mean;
+  d["cv"] = p.cv;
+  d["s_min"] = p.sMin;
+  d["s_max"] = p.sMax;
+  return d;
+}
+
+py::dict patternDict(const Pattern& pat) {
+  py::dict d;
+  py::list curves, spacing;
+  for (const auto& c : pat.curves) curves.append(surfacePointArrays(c.points));
+  for (const auto& sp : pat.spacing) spacing.append(spacingDict(sp));
+  d["curves"] = curves;
+  d["source"] = surfacePointArrays(pat.source.points);
+  d["spacing"] = spacing;
+  d["stations"] = vec(pat.stations);
+  d["coverage"] = pat.coverage;
+  return d;
+}
 
 TraceOptions traceOptions(double length, long maxSteps, double vertexTolerance) {
   TraceOptions o;
@@ -464,6 +493,54 @@ PYBIND11_MODULE(geopat, m) {
         py::arg("exact") = true,
         "Jacobi fields along a geodesic of surface points: w1 (w=1, w'=0), w2 (w=0, w'=1) solving\n"
         "w'' + K w = 0, and for a target width per point the least-squares fit a*w1 + b*w2.");
+
+  m.def("parallel_transport_pattern", [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction,
+                                         double width, double angle, double maxLength) {
+          const SurfacePoint s = toSurfacePoint(mesh, start);
+          ParallelTransportOptions o;
+          o.width = width;
+          o.angle = angle;
+          o.maxLength = maxLength;
+          Pattern pat;
+          {
+            py::gil_scoped_release nogil;
+            pat = parallelTransportPattern(mesh, s, direction, o);
+          }
+          return patternDict(pat);
+        },
+        py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("angle") = M_PI / 2,
+        py::arg("max_length") = std::numeric_limits<double>::infinity(),
+        "The parallel transport method: geodesics leaving the source geodesic (through start, along\n"
+        "direction) every `width` of its arc length at `angle` (radians) to it. Returns a dict: curves\n"
+        "(list of (faces, barycentric)), source, stations, spacing (per neighbour pair: s, width, min,\n"
+        "max, mean, cv, s_min, s_max, hits), coverage.");
+
+  m.def("evolution_pattern", [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction,
+                                double width, int side, double maxLength, int maxCurves, double maxResidual) {
+          const SurfacePoint s = toSurfacePoint(mesh, start);
+          EvolutionOptions o;
+          o.width = width;
+          o.side = side;
+          o.maxLength = maxLength;
+          o.maxCurves = maxCurves;
+          o.maxResidual = maxResidual;
+          EvolutionPattern ev;
+          {
+            py::gil_scoped_release nogil;
+            ev = evolutionPattern(mesh, s, direction, o);
+          }
+          py::dict d = patternDict(ev.pattern);
+          d["stop_reason"] = ev.stopReason;
+          d["residuals"] = vec(ev.residuals);
+          return d;
+        },
+        py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("side") = 0,
+        py::arg("max_length") = std::numeric_limits<double>::infinity(), py::arg("max_curves") = 1000,
+        py::arg("max_residual") = 0.1,
+        "The evolution method: from the source geodesic, each next geodesic best fits (nlopt BOBYQA,\n"
+        "from the Jacobi-field prediction) the points at distance `width` along perpendiculars from\n"
+        "the previous one; it stops when the surface is covered or no fit is within max_residual * width.\n"
+        "Returns the dict of parallel_transport_pattern plus stop_reason and residuals.");
 
   m.def("brep_face_count", &countBrepFaces, py::arg("brep"), "Number of faces in a BREP string.");
   m.def("make_grid", &makeGrid, py::arg("nx"), py::arg("ny"), py::arg("sx"), py::arg("sy"), "Planar grid mesh.");

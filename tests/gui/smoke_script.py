@@ -96,6 +96,22 @@ def run():
         Gui.updateGui()
         shot2 = os.path.join(OUT, "shortest_view.png")
         Gui.ActiveDocument.ActiveView.saveImage(shot2, 1200, 800, "White")
+        # Geodesic pattern: select the face, run the command, press OK
+        Gui.Selection.clearSelection()
+        c = face.valueAt(0.5, 0.5)
+        Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z)
+        Gui.runCommand("GeodesicPatterns_Pattern")
+        Gui.updateGui()
+        result["pattern_panel"] = bool(Gui.Control.activeDialog())
+        ok = [bt for box in mw.findChildren(QtGui.QDialogButtonBox) for bt in box.buttons()
+              if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole]
+        ok[0].click()
+        Gui.updateGui()
+        pats = [o for o in doc.Objects if o.Name.startswith("GeodesicPattern")]
+        result["pattern_curves"] = pats[0].Curves if pats else 0
+        result["pattern_state"] = list(pats[0].State) if pats else ["missing"]
+        Gui.updateGui()
+        Gui.ActiveDocument.ActiveView.saveImage(os.path.join(OUT, "pattern_view.png"), 1200, 800, "White")
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

@@ -75,3 +75,10 @@ def test_shortest_geodesic_command_with_a_picked_end(gui_result):
     start_gap, end_gap = gui_result["shortest_ends"]
     assert start_gap < 1e-3 and end_gap < 1e-3  # the picked end was taken
     assert gui_result["shortest_chord"] <= gui_result["shortest_length"] < 1.1 * gui_result["shortest_chord"]
+
+
+def test_pattern_command(gui_result):
+    assert gui_result["ok"], gui_result.get("error")
+    assert gui_result["pattern_panel"]
+    assert gui_result["pattern_curves"] >= 10
+    assert "Invalid" not in gui_result["pattern_state"]

@@ -264,3 +264,32 @@ def test_shortest_geodesic_survives_save_and_reopen(doc):
         assert s2.GeodesicLength.Value == pytest.approx(length, rel=1e-9)
     finally:
         App.closeDocument(d2.Name)
+
+
+@pytest.mark.parametrize("method", api.PATTERN_METHODS)
+def test_pattern_object_on_the_roof(doc, method):
+    roof = api.make_example_roof(doc)
+    p = api.make_pattern(roof, "Face1", width=1500.0, method=method)
+    doc.recompute()
+    assert "Invalid" not in p.State
+    assert p.Curves == len(p.Shape.Edges) >= 15
+    # the spacing stays near the width on this gently curved roof
+    assert 0.7 * 1500 < p.MinSpacing.Value <= p.MeanSpacing.Value <= p.MaxSpacing.Value < 1.3 * 1500
+    assert p.SpacingCV < 0.05 and p.Coverage > 0.9
+    face = roof.Shape.Face1
+    for e in p.Shape.Edges[::5]:
+        assert max_distance(face, sample(e, 10)) < 1e-3
+    n = p.Curves
+    p.Width = 3000.0
+    doc.recompute()
+    assert p.Curves < n
+    if method == "evolution":
+        assert "covered" in p.StopReason
+
+
+def test_pattern_bad_input(doc):
+    roof = api.make_example_roof(doc)
+    with pytest.raises(ValueError, match="unknown pattern method"):
+        api.make_pattern(roof, "Face1", method="level set")
+    with pytest.raises(ValueError, match="width must be positive"):
+        api.pattern_on_face(roof.Shape.Face1, 0.0)

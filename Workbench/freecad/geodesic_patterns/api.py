@@ -30,6 +30,9 @@ __all__ = [
     "shortest_on_face",
     "make_shortest_geodesic",
     "make_example_roof",
+    "PATTERN_METHODS",
+    "pattern_on_face",
+    "make_pattern",
 ]
 
 
@@ -238,6 +241,81 @@ def make_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a
 
     return create_shortest_geodesic(base, sub_name, uv_a=uv_a, uv_b=uv_b, point_a=point_a, point_b=point_b,
                                     doc=doc, name=name)
+
+
+PATTERN_METHODS = ("parallel transport", "evolution")
+
+
+class PatternResult:
+    """A geodesic pattern on a face: its curves as edges on the exact surface and its spacing."""
+
+    def __init__(self, raw, edges, uvs):
+        self.raw = raw              # dict from geopat.parallel_transport_pattern / evolution_pattern
+        self.edges = edges          # Part.Edge per curve, ordered across the surface
+        self.uv = uvs               # (N x 2) parameters per curve
+        self.spacing = raw["spacing"]
+        self.coverage = raw["coverage"]
+        self.stop_reason = raw.get("stop_reason", "")
+        hits = [sp for sp in self.spacing if sp["hits"] > 0]
+        self.min_spacing = min((sp["min"] for sp in hits), default=float("nan"))
+        self.max_spacing = max((sp["max"] for sp in hits), default=float("nan"))
+        self.mean_spacing = (sum(sp["mean"] for sp in hits) / len(hits)) if hits else float("nan")
+        self.mean_cv = (sum(sp["cv"] for sp in hits) / len(hits)) if hits else float("nan")
+
+    def __repr__(self):
+        return "<PatternResult %d curves, spacing %.4g..%.4g, coverage %.2f>" % (
+            len(self.edges), self.min_spacing, self.max_spacing, self.coverage)
+
+
+def pattern_on_face(face, width, method="parallel transport", uv=None, source_angle=0.0, angle=90.0, mesh=None,
+                    max_edge_length=0.0, deflection=0.0, max_curves=1000):
+    """A geodesic pattern on a face at spacing ``width`` (mm).
+
+    method: "parallel transport" (geodesics leaving the source geodesic every ``width`` of its
+    length at ``angle`` degrees to it) or "evolution" (each next geodesic fitted to the points at
+    distance ``width`` from the previous one). The source geodesic runs through the face
+    parameters ``uv`` (default: the middle of the face) at ``source_angle`` degrees from the u
+    direction. Returns a PatternResult with one B-spline edge on the exact surface per curve.
+    """
+    face = _face_of(face)
+    if method not in PATTERN_METHODS:
+        raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(PATTERN_METHODS)))
+    if not width > 0:
+        raise ValueError("the pattern width must be positive (got %r)" % (width,))
+    if mesh is None:
+        mesh = mesh_from_face(face, max_edge_length, deflection)
+    if uv is None:
+        u0, u1, v0, v1 = face.ParameterRange
+        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    u, v = _check_uv(face, uv, "source")
+    p = face.valueAt(u, v)
+    start = mesh.point_with_exact_position((p.x, p.y, p.z))
+    direction = direction_at(face, (u, v), source_angle)
+    if method == "parallel transport":
+        raw = geopat.parallel_transport_pattern(mesh, start, direction, float(width), math.radians(angle))
+    else:
+        raw = geopat.evolution_pattern(mesh, start, direction, float(width), max_curves=int(max_curves))
+    edges, uvs = [], []
+    for faces, bary in raw["curves"]:
+        if len(faces) < 2:
+            continue
+        uvc = mesh.parameters(faces, bary)
+        try:
+            edges.append(edge_on_face(face, uvc))
+            uvs.append(uvc)
+        except ValueError:  # a curve too short to make an edge
+            continue
+    return PatternResult(raw, edges, uvs)
+
+
+def make_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
+                 angle=90.0, doc=None, name="GeodesicPattern"):
+    """Creates a parametric GeodesicPattern object on face ``sub_name`` of ``base``; see
+    pattern_on_face for the parameters. Returns the object; call doc.recompute()."""
+    from .features.pattern import create_pattern
+
+    return create_pattern(base, sub_name, width=width, method=method, uv=uv, source_angle=source_angle,
+                          angle=angle, doc=doc, name=name)
 
 
 def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,

@@ -125,12 +125,57 @@ class ShortestGeodesicCommand:
         Gui.Control.showDialog(ShortestTaskPanel(new[-1], created=True, pick_end=pick_end))
 
 
+class GeodesicPatternCommand:
+    def GetResources(self):
+        return {"Pixmap": icon("GeodesicPattern"), "MenuText": "Geodesic pattern",
+                "ToolTip": "A family of geodesics at the plank width on a face: select a face (the click point "
+                           "is on the source geodesic), then choose the method and the width"}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_face() is not None
+
+    def Activated(self):
+        picked = _selected_face()
+        if picked is None:
+            App.Console.PrintError("Geodesic pattern: select a face of a Part or PartDesign object first\n")
+            return
+        obj, sub, point = picked
+        doc = obj.Document
+        face = obj.Shape.getElement(sub)
+        if point is not None:
+            u, v = face.Surface.parameter(point)
+        else:
+            u0, u1, v0, v1 = face.ParameterRange
+            u, v = 0.5 * (u0 + u1), 0.5 * (v0 + v1)
+        width = round(face.BoundBox.DiagonalLength / 30.0, 0) or 1.0
+        before = set(o.Name for o in doc.Objects)
+        doc.openTransaction("Geodesic pattern")
+        try:
+            Gui.doCommand("from freecad.geodesic_patterns import api")
+            Gui.doCommand("_gp = api.make_pattern(App.getDocument(%r).getObject(%r), %r, width=%r, uv=(%r, %r))"
+                          % (doc.Name, obj.Name, sub, width, u, v))
+            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
+        except Exception as e:
+            doc.abortTransaction()
+            App.Console.PrintError("Geodesic pattern: %s\n" % e)
+            return
+        new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
+        if not new:
+            doc.abortTransaction()
+            return
+        from .pattern_panel import PatternTaskPanel
+
+        Gui.Control.showDialog(PatternTaskPanel(new[-1], created=True))
+
+
 COMMANDS = {
     "GeodesicPatterns_ExampleRoof": ExampleRoofCommand(),
     "GeodesicPatterns_Geodesic": GeodesicCommand(),
     "GeodesicPatterns_ShortestGeodesic": ShortestGeodesicCommand(),
+    "GeodesicPatterns_Pattern": GeodesicPatternCommand(),
 }
-TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic"]
+TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic",
+           "GeodesicPatterns_Pattern"]
 MENU = TOOLBAR
 
 

@@ -1,0 +1,124 @@
+"""The parametric GeodesicPattern object: a family of geodesics at nearly constant spacing on a
+face, as B-spline edges on the exact surface, with its spacing statistics."""
+
+import FreeCAD as App
+
+from .base import MeshedFaceFeature, add_mesh_properties, add_property, linked_face
+from .geodesic import ViewProviderEdgeFeature
+
+GROUP = "Pattern"
+RESULT = "Result"
+
+
+class GeodesicPatternFeature(MeshedFaceFeature):
+    TYPE = "GeodesicPatterns::GeodesicPattern"
+
+    @staticmethod
+    def setup(obj):
+        from .. import api
+
+        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
+        if "Method" not in obj.PropertiesList:
+            obj.addProperty("App::PropertyEnumeration", "Method", GROUP, "How the curves are found")
+            obj.Method = list(api.PATTERN_METHODS)
+        add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", 1000.0)
+        add_property(obj, "App::PropertyAngle", "Angle", GROUP,
+                     "Parallel transport method: angle of the curves to the source geodesic", 90.0)
+        add_property(obj, "App::PropertyFloat", "SourceU", GROUP, "Surface parameter u of the source point")
+        add_property(obj, "App::PropertyFloat", "SourceV", GROUP, "Surface parameter v of the source point")
+        add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
+                     "Direction of the source geodesic, from the face's u direction", 0.0)
+        add_property(obj, "App::PropertyInteger", "MaxCurves", GROUP, "Evolution method: most curves to each side",
+                     200)
+        for name, doc in (("MinSpacing", "Smallest spacing between neighbours"),
+                          ("MaxSpacing", "Largest spacing between neighbours"),
+                          ("MeanSpacing", "Mean spacing between neighbours")):
+            add_property(obj, "App::PropertyLength", name, RESULT, doc, read_only=True)
+        add_property(obj, "App::PropertyFloat", "SpacingCV", RESULT,
+                     "Mean coefficient of variation of the spacing (standard deviation / mean)", read_only=True)
+        add_property(obj, "App::PropertyFloat", "Coverage", RESULT,
+                     "Fraction of the face's area inside the strips between curves", read_only=True)
+        add_property(obj, "App::PropertyInteger", "Curves", RESULT, "Number of curves", read_only=True)
+        add_property(obj, "App::PropertyString", "StopReason", RESULT, "Why the evolution stopped", read_only=True)
+        add_mesh_properties(obj)
+
+    def execute(self, obj):
+        import Part
+
+        from .. import api
+
+        face = linked_face(obj.Face)
+        mesh = self.face_mesh(face, obj)
+        res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=(obj.SourceU, obj.SourceV),
+                                  source_angle=obj.SourceAngle.Value, angle=obj.Angle.Value, mesh=mesh,
+                                  max_curves=obj.MaxCurves)
+        if not res.edges:
+            raise ValueError("the pattern has no curves: check the source point and the width")
+        obj.Shape = Part.Compound(res.edges)
+        obj.MinSpacing = res.min_spacing if res.min_spacing == res.min_spacing else 0.0
+        obj.MaxSpacing = res.max_spacing if res.max_spacing == res.max_spacing else 0.0
+        obj.MeanSpacing = res.mean_spacing if res.mean_spacing == res.mean_spacing else 0.0
+        obj.SpacingCV = res.mean_cv if res.mean_cv == res.mean_cv else 0.0
+        obj.Coverage = res.coverage
+        obj.Curves = len(res.edges)
+        obj.StopReason = res.stop_reason
+        obj.MeshTriangles = mesh.n_faces
+        # per-curve deviation of the spacing from the width, for the colours
+        self.deviation = [abs(sp["mean"] - obj.Width.Value) / obj.Width.Value if sp["hits"] else 0.0
+                          for sp in res.spacing]
+        if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
+            colour_by_deviation(obj.ViewObject, self.deviation, len(res.edges))
+
+
+def colour_by_deviation(vobj, deviation, n_edges):
+    """Edges from blue (spacing as wanted) to red (10 % off or more)."""
+    colours = []
+    for i in range(n_edges):
+        d = max([deviation[j] for j in (i - 1, i) if 0 <= j < len(deviation)] or [0.0])
+        t = min(d / 0.1, 1.0)
+        colours.append((t, 0.2 * (1 - t), 1.0 - t))
+    try:
+        vobj.LineColorArray = colours
+    except Exception:  # older view providers without per-edge colours
+        pass
+
+
+class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderGeodesicPattern"
+    ICON = "GeodesicPattern"
+
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        vobj.LineWidth = 2.0
+
+    def task_panel(self, obj):
+        from ..gui.pattern_panel import PatternTaskPanel
+
+        return PatternTaskPanel(obj, created=False)
+
+
+def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
+                   angle=90.0, doc=None, name="GeodesicPattern"):
+    """See api.make_pattern."""
+    from .. import api
+
+    if base is None or not hasattr(base, "Shape"):
+        raise ValueError("base must be a Part or PartDesign object with a shape")
+    if method not in api.PATTERN_METHODS:
+        raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(api.PATTERN_METHODS)))
+    face = linked_face((base, [sub_name]))
+    if uv is None:
+        u0, u1, v0, v1 = face.ParameterRange
+        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    doc = doc or base.Document
+    obj = doc.addObject("Part::FeaturePython", name)
+    GeodesicPatternFeature(obj)
+    obj.Face = (base, [sub_name])
+    obj.Method = method
+    obj.Width = float(width)
+    obj.Angle = float(angle)
+    obj.SourceU, obj.SourceV = float(uv[0]), float(uv[1])
+    obj.SourceAngle = float(source_angle)
+    if App.GuiUp:
+        ViewProviderGeodesicPattern(obj.ViewObject)
+    return obj

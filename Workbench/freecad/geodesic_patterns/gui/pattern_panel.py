@@ -1,0 +1,37 @@
+"""Task panel of the GeodesicPattern object: method, width, source, with a live preview."""
+
+from .panel_base import EditPanel
+
+
+class PatternTaskPanel(EditPanel):
+    UI_FILE = "pattern.ui"
+
+    def __init__(self, obj, created):
+        super().__init__(obj, created)
+        from .. import api
+
+        f = self.form
+        f.method.addItems(list(api.PATTERN_METHODS))
+        f.method.setCurrentIndex(list(api.PATTERN_METHODS).index(obj.Method))
+        for w, v in ((f.patternWidth, obj.Width.Value), (f.angle, obj.Angle.Value), (f.sourceU, obj.SourceU),
+                     (f.sourceV, obj.SourceV), (f.sourceAngle, obj.SourceAngle.Value),
+                     (f.maxEdgeLength, obj.MaxEdgeLength.Value)):
+            w.setValue(v)
+        self.connect((f.patternWidth, f.angle, f.sourceU, f.sourceV, f.sourceAngle, f.maxEdgeLength))
+        f.method.currentIndexChanged.connect(self.update)
+        self.show_result()
+
+    def write(self, obj):
+        f = self.form
+        obj.Method = f.method.currentText()
+        obj.Width = f.patternWidth.value()
+        obj.Angle = f.angle.value()
+        obj.SourceU, obj.SourceV = f.sourceU.value(), f.sourceV.value()
+        obj.SourceAngle = f.sourceAngle.value()
+        obj.MaxEdgeLength = f.maxEdgeLength.value()
+
+    def result_text(self, o):
+        text = ("%d curves, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%."
+                % (o.Curves, o.MinSpacing.Value, o.MaxSpacing.Value, o.MeanSpacing.Value, 100 * o.SpacingCV,
+                   100 * o.Coverage))
+        return text + (" Stopped: %s." % o.StopReason if o.StopReason else "")
