@@ -135,3 +135,58 @@ TEST(EvolutionMethod, CuttyCoversTheRoofAndSaysWhyItStopped) {
   }
   EXPECT_GT(ev.pattern.coverage, 0.6);
 }
+
+TEST(PiecewiseEvolutionMethod, CuttyPiecesKeepTheTolerance) {
+  const SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off");
+  const SurfacePoint s = m.closestPoint(m.vertices().colwise().mean().transpose());
+  PiecewiseEvolutionOptions o;
+  o.evolution.width = 1.0;
+  o.tolerance = 0.05;
+  const PiecewisePattern pw = piecewiseEvolutionPattern(m, s, {1, 0.2, 0}, o);
+  // where one geodesic per row stopped after 20 rows, pieces cover the roof
+  EXPECT_GE(pw.rows.size(), 30u);
+  EXPECT_EQ(pw.stopReason, "left: covered; right: covered");
+  EXPECT_GT(pw.coverage, 0.8);
+  EXPECT_GT(pw.pieces, static_cast<int>(pw.rows.size()));
+  for (const auto& row : pw.deviation)
+    for (double d : row) EXPECT_LE(d, o.tolerance + 1e-9);
+  // measured independently, along perpendiculars from each row to the next
+  int n = 0, within = 0;
+  for (const auto& sp : pw.spacing)
+    for (double w : sp.width)
+      if (!std::isnan(w)) ++n, within += std::abs(w - 1.0) <= 1.2 * o.tolerance;
+  EXPECT_GT(within, 0.9 * n);  // the rest lie at breakpoints and row ends
+}
+
+TEST(PiecewiseEvolutionMethod, AlignmentLinesUpBreakpoints) {
+  const SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off");
+  const SurfacePoint s = m.closestPoint(m.vertices().colwise().mean().transpose());
+  auto misalignment = [&](double alignment) {
+    PiecewiseEvolutionOptions o;
+    o.evolution.width = 1.0;
+    o.alignment = alignment;
+    const PiecewisePattern pw = piecewiseEvolutionPattern(m, s, {1, 0.2, 0}, o);
+    double sum = 0;
+    int n = 0;
+    for (size_t r = 1; r < pw.breakpoints.size(); ++r)
+      for (double b : pw.breakpoints[r]) {
+        double best = 1e9;
+        for (double q : pw.breakpoints[r - 1]) best = std::min(best, std::abs(b - q));
+        for (size_t r2 = r + 1; r2 < std::min(r + 2, pw.breakpoints.size()); ++r2)
+          for (double q : pw.breakpoints[r2]) best = std::min(best, std::abs(b - q));
+        if (best < 1e9) sum += std::min(best, 5.0), ++n;
+      }
+    return n ? sum / n : 0.0;
+  };
+  EXPECT_LT(misalignment(2.0), misalignment(0.0));
+}
+
+TEST(PiecewiseEvolutionMethod, DevelopableRowsNeedNoSplit) {
+  const SurfaceMesh m = makeCylinder(2.0, 8.0, 96, 60);
+  PiecewiseEvolutionOptions o;
+  o.evolution.width = 0.5;
+  o.evolution.maxCurves = 4;
+  const PiecewisePattern pw = piecewiseEvolutionPattern(m, m.closestPoint({2, 0, 4}), {0, 0.5, 0.866}, o);
+  ASSERT_GE(pw.rows.size(), 5u);
+  for (const auto& row : pw.rows) EXPECT_EQ(row.size(), 1u);
+}

@@ -197,3 +197,261 @@ EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& s
 }
 
 }  // namespace geopat
+
+namespace geopat {
+namespace {
+
+double footArc(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& P, double* dist = nullptr) {
+  double best = std::numeric_limits<double>::infinity(), arc = 0, bestArc = 0;
+  for (size_t i = 0; i + 1 < P.size(); ++i) {
+    const Eigen::Vector3d e = P[i + 1] - P[i];
+    const double len = e.norm();
+    const double t = std::clamp((p - P[i]).dot(e) / std::max(e.squaredNorm(), 1e-300), 0.0, 1.0);
+    const double d = (P[i] + t * e - p).squaredNorm();
+    if (d < best) best = d, bestArc = arc + t * len;
+    arc += len;
+  }
+  if (dist) *dist = std::sqrt(best);
+  return bestArc;
+}
+
+// The part of a curve between arc lengths a0 < a1, in the tracers' convention.
+MeshCurve trim(const SurfaceMesh& m, const MeshCurve& c, double a0, double a1) {
+  MeshCurve out;
+  double acc = 0;
+  auto at = [&](size_t i, double t) {  // point on segment i-1 -> i at fraction t, in segment's face
+    const Eigen::Vector3d x = (1 - t) * m.position(c.points[i - 1]) + t * m.position(c.points[i]);
+    const int f = c.points[i].face;
+    const FaceLayout& L = m.layout(f);
+    const Eigen::Vector3d d = x - L.origin;
+    const Eigen::Vector2d q(d.dot(L.ex), d.dot(L.ey));
+    auto cr = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
+    const double A2 = cr(L.p[1] - L.p[0], L.p[2] - L.p[0]);
+    const double w1 = cr(q - L.p[0], L.p[2] - L.p[0]) / A2, w2 = cr(L.p[1] - L.p[0], q - L.p[0]) / A2;
+    Eigen::Vector3d w(1 - w1 - w2, w1, w2);
+    w = w.cwiseMax(0.0);
+    return SurfacePoint{f, w / w.sum()};
+  };
+  for (size_t i = 1; i < c.points.size(); ++i) {
+    const double len = (m.position(c.points[i]) - m.position(c.points[i - 1])).norm();
+    const double s0 = acc, s1 = acc + len;
+    acc = s1;
+    if (len <= 0 || s1 < a0 || s0 > a1) continue;
+    if (out.points.empty()) out.points.push_back(at(i, std::clamp((a0 - s0) / len, 0.0, 1.0)));
+    if (s1 <= a1) {
+      out.points.push_back(c.points[i]);
+    } else {
+      out.points.push_back(at(i, std::clamp((a1 - s0) / len, 0.0, 1.0)));
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& start,
+                                           const Eigen::Vector3d& direction, const PiecewiseEvolutionOptions& po) {
+  const EvolutionOptions& o = po.evolution;
+  if (!(o.width > 0)) throw InvalidInput("the pattern width W must be positive");
+  if (!(po.tolerance > 0)) throw InvalidInput("the piecewise tolerance must be positive");
+  if (po.minPieceLength < 0 || po.alignment < 0) throw InvalidInput("minPieceLength and alignment must be >= 0");
+  mesh.checkSurfacePoint(start, "pattern start");
+  const double W = o.width, eps = po.tolerance * W;
+  const double step = o.step > 0 ? o.step : 2 * mesh.meanEdgeLength();
+  const double minPiece = po.minPieceLength > 0 ? po.minPieceLength : 3 * W;
+  PiecewisePattern out;
+  const MeshCurve source = traceBothWays(mesh, start, direction, o.maxLength);
+  std::vector<std::vector<MeshCurve>> sideRows[2];
+  std::vector<std::vector<double>> sideBreaks[2], sideDev[2];
+  std::string reasons[2];
+  for (int si = 0; si < 2; ++si) {
+    const int side = si == 0 ? +1 : -1;
+    if (o.side != 0 && o.side != side) continue;
+    std::vector<MeshCurve> prev{source};
+    std::vector<double> prevBreaks;
+    for (int k = 0;; ++k) {
+      if (k >= o.maxCurves) {
+        reasons[si] = "max curves";
+        break;
+      }
+      // stations along the previous row's pieces, arc length counted on across them
+      std::vector<Station> st;
+      double offset = 0;
+      for (const MeshCurve& c : prev) {
+        std::vector<Station> sc = stations(mesh, c, step);
+        for (auto& x : sc) x.s += offset, st.push_back(x);
+        double len = 0;
+        for (size_t i = 1; i < c.points.size(); ++i) len += (mesh.position(c.points[i]) - mesh.position(c.points[i - 1])).norm();
+        offset += len;
+      }
+      std::vector<Eigen::Vector3d> target(st.size());
+      std::vector<char> ok(st.size(), 0);
+      TraceOptions perp;
+      perp.length = W;
+      size_t nReached = 0;
+      for (size_t j = 0; j < st.size(); ++j) {
+        const Eigen::Vector3d n = mesh.faceNormals().row(st[j].p.face);
+        const TraceResult t = traceGeodesic(mesh, st[j].p, side * n.cross(st[j].T), perp);
+        if (t.stop == TraceStop::Length) target[j] = t.points.back(), ok[j] = 1, ++nReached;
+      }
+      if (st.empty() || nReached < std::max<size_t>(3, size_t(o.minStations * st.size()))) {
+        reasons[si] = "covered";
+        break;
+      }
+      // fit a geodesic to targets [j0, j1]: start on the perpendicular at the middle station
+      auto fit = [&](size_t j0, size_t j1, MeshCurve& curve) {
+        const Station& mid = st[(j0 + j1) / 2];
+        const Eigen::Vector3d n = mesh.faceNormals().row(mid.p.face);
+        const Eigen::Vector3d perpDir = side * n.cross(mid.T);
+        double bestCost = std::numeric_limits<double>::infinity();
+        auto evaluate = [&](double d, double theta) {
+          TraceOptions to;
+          to.length = d;
+          const TraceResult t = traceGeodesic(mesh, mid.p, perpDir, to);
+          const Eigen::Vector3d T = transportAlong(mesh, t.surfacePoints, mid.T).vectors.back().normalized();
+          const Eigen::Vector3d nn = mesh.faceNormals().row(t.finalPoint.face);
+          const Eigen::Vector3d dir = std::cos(theta) * T + std::sin(theta) * side * nn.cross(T);
+          MeshCurve c = traceBothWays(mesh, t.finalPoint, dir, o.maxLength);
+          const std::vector<Eigen::Vector3d> X = positions(mesh, c);
+          double sum = 0;
+          int cnt = 0;
+          for (size_t j = j0; j <= j1; ++j)
+            if (ok[j]) {
+              const double e = pointToPolyline(target[j], X);
+              sum += e * e;
+              ++cnt;
+            }
+          const double cost = cnt ? sum / cnt : 0.0;
+          if (cost < bestCost) bestCost = cost, curve = std::move(c);
+          return cost;
+        };
+        nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+        opt.set_lower_bounds({0.3 * W, -0.6});
+        opt.set_upper_bounds({2.0 * W, 0.6});
+        opt.set_xtol_abs({1e-6 * W, 1e-7});
+        opt.set_maxeval(o.maxEvaluations);
+        opt.set_initial_step({0.05 * W, 0.02});
+        std::function<double(double, double)> objective = evaluate;
+        opt.set_min_objective(
+            [](const std::vector<double>& x, std::vector<double>&, void* data) {
+              return (*static_cast<std::function<double(double, double)>*>(data))(x[0], x[1]);
+            },
+            &objective);
+        std::vector<double> x = {W, 0.0};
+        double fmin = 0;
+        try {
+          opt.optimize(x, fmin);
+        } catch (const std::exception&) {
+        }
+      };
+      std::vector<MeshCurve> row;
+      std::vector<double> breaks, devs;
+      size_t j = 0;
+      while (j < st.size()) {
+        while (j < st.size() && !ok[j]) ++j;
+        if (j >= st.size()) break;
+        size_t jr = j;  // the run of reached stations
+        while (jr + 1 < st.size() && ok[jr + 1]) ++jr;
+        // the longest prefix [j, e] of the run that `curve` keeps within tolerance
+        auto prefix = [&](const std::vector<Eigen::Vector3d>& X, size_t upTo) {
+          size_t e = j;
+          for (size_t i = j; i <= upTo; ++i) {
+            double d = 0;
+            footArc(target[i], X, &d);
+            if (d > eps) break;
+            e = i;
+          }
+          return e;
+        };
+        MeshCurve cand;
+        std::vector<Eigen::Vector3d> X;
+        size_t j1 = jr;
+        for (int iter = 0; iter < 4; ++iter) {
+          fit(j, j1, cand);
+          X = positions(mesh, cand);
+          const size_t e = prefix(X, jr);
+          if (e >= j1) {
+            j1 = e;  // it holds where it was fitted, maybe further
+            break;
+          }
+          if (iter == 3) {
+            j1 = e;
+            break;
+          }
+          j1 = e;  // refit on the prefix
+        }
+        // aim for the minimum piece length if a fit there stays within tolerance
+        if (j1 < jr && st[j1].s - st[j].s < minPiece) {
+          size_t m = j1;
+          while (m < jr && st[m].s - st[j].s < minPiece) ++m;
+          MeshCurve c2;
+          fit(j, m, c2);
+          const std::vector<Eigen::Vector3d> X2 = positions(mesh, c2);
+          if (prefix(X2, m) >= m) cand = std::move(c2), X = X2, j1 = prefix(X2, jr);
+        }
+        // align with the previous row's breakpoints: cut a little earlier (still within tolerance)
+        if (po.alignment > 0 && j1 < jr)
+          for (double b : prevBreaks)
+            if (b > st[j].s && b <= st[j1].s + 1e-12 && st[j1].s - b <= po.alignment * W) {
+              while (j1 > j && st[j1].s > b) --j1;
+              break;
+            }
+        double dev = 0;
+        for (size_t i = j; i <= j1; ++i) {
+          double d = 0;
+          footArc(target[i], X, &d);
+          dev = std::max(dev, d / W);
+        }
+        double a0 = footArc(target[j], X), a1 = footArc(target[j1], X);
+        if (a0 > a1) std::swap(a0, a1);
+        MeshCurve piece = trim(mesh, cand, a0 - 0.5 * step, a1 + 0.5 * step);
+        if (piece.points.size() >= 2) {
+          row.push_back(std::move(piece));
+          devs.push_back(dev);
+          if (j1 + 1 < st.size()) breaks.push_back(0.5 * (st[j1].s + st[j1 + 1].s));
+        }
+        j = j1 + 1;
+      }
+      if (row.empty()) {
+        reasons[si] = "no fit";
+        break;
+      }
+      sideRows[si].push_back(row);
+      sideBreaks[si].push_back(breaks);
+      sideDev[si].push_back(devs);
+      prev = std::move(row);
+      prevBreaks = breaks;
+    }
+  }
+  for (size_t i = sideRows[1].size(); i-- > 0;) {
+    out.rows.push_back(sideRows[1][i]);
+    out.breakpoints.push_back(sideBreaks[1][i]);
+    out.deviation.push_back(sideDev[1][i]);
+  }
+  out.rows.push_back({source});
+  out.breakpoints.push_back({});
+  out.deviation.push_back({0.0});
+  for (size_t i = 0; i < sideRows[0].size(); ++i) {
+    out.rows.push_back(sideRows[0][i]);
+    out.breakpoints.push_back(sideBreaks[0][i]);
+    out.deviation.push_back(sideDev[0][i]);
+  }
+  double strip = 0;
+  for (size_t i = 0; i + 1 < out.rows.size(); ++i) {
+    SpacingOptions so;
+    so.maxDistance = 3 * W;
+    out.spacing.push_back(measureSpacing(mesh, out.rows[i], out.rows[i + 1], so));
+    const SpacingProfile& sp = out.spacing.back();
+    const double ds = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;
+    for (double w : sp.width)
+      if (!std::isnan(w)) strip += w * ds;
+  }
+  for (const auto& r : out.rows) out.pieces += static_cast<int>(r.size());
+  out.coverage = std::min(1.0, strip / mesh.totalArea());
+  out.stopReason = (o.side >= 0 ? "left: " + reasons[0] : std::string()) + (o.side == 0 ? "; " : "") +
+                   (o.side <= 0 ? "right: " + reasons[1] : std::string());
+  return out;
+}
+
+}  // namespace geopat

@@ -20,12 +20,13 @@ inline Eigen::Vector2d local(const FaceLayout& L, const Eigen::Vector3d& x) {
 // The segments of a curve, per face, in that face's 2D frame.
 struct SegmentIndex {
   std::unordered_map<int, std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>> byFace;
-  SegmentIndex(const SurfaceMesh& m, const MeshCurve& c) {
-    for (size_t i = 1; i < c.points.size(); ++i) {
-      const int f = c.points[i].face;
-      const FaceLayout& L = m.layout(f);
-      byFace[f].push_back({local(L, m.position(c.points[i - 1])), local(L, m.position(c.points[i]))});
-    }
+  SegmentIndex(const SurfaceMesh& m, const std::vector<MeshCurve>& cs) {
+    for (const MeshCurve& c : cs)
+      for (size_t i = 1; i < c.points.size(); ++i) {
+        const int f = c.points[i].face;
+        const FaceLayout& L = m.layout(f);
+        byFace[f].push_back({local(L, m.position(c.points[i - 1])), local(L, m.position(c.points[i]))});
+      }
   }
 };
 
@@ -44,17 +45,28 @@ double intersect(const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen
 
 SpacingProfile measureSpacing(const SurfaceMesh& mesh, const MeshCurve& a, const MeshCurve& b,
                               const SpacingOptions& options) {
-  if (a.points.size() < 2 || b.points.size() < 2) throw InvalidInput("spacing needs two curves of at least two points");
+  return measureSpacing(mesh, std::vector<MeshCurve>{a}, std::vector<MeshCurve>{b}, options);
+}
+
+SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCurve>& rowA,
+                              const std::vector<MeshCurve>& rowB, const SpacingOptions& options) {
   if (options.step < 0) throw InvalidInput("the spacing step must be >= 0");
-  for (const auto& p : a.points) mesh.checkSurfacePoint(p, "spacing curve");
-  for (const auto& p : b.points) mesh.checkSurfacePoint(p, "spacing curve");
+  for (const auto* row : {&rowA, &rowB}) {
+    bool any = false;
+    for (const MeshCurve& c : *row) {
+      any |= c.points.size() >= 2;
+      for (const auto& p : c.points) mesh.checkSurfacePoint(p, "spacing curve");
+    }
+    if (!any) throw InvalidInput("spacing needs two curves of at least two points");
+  }
   const double step = options.step > 0 ? options.step : mesh.meanEdgeLength();
-  const SegmentIndex index(mesh, b);
+  const SegmentIndex index(mesh, rowB);
   SpacingProfile prof;
   // walk along a, placing stations every `step`
   double sNext = 0, sAcc = 0;
   TraceOptions to;
   to.length = options.maxDistance;
+  for (const MeshCurve& a : rowA)
   for (size_t i = 1; i < a.points.size(); ++i) {
     const int f = a.points[i].face;
     const FaceLayout& L = mesh.layout(f);

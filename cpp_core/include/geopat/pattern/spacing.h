@@ -38,4 +38,9 @@ struct SpacingProfile {
 SpacingProfile measureSpacing(const SurfaceMesh& mesh, const MeshCurve& a, const MeshCurve& b,
                               const SpacingOptions& options = {});
 
+/// The same between two rows of pieces (piecewise curves): stations along the pieces of `a` in
+/// order (arc length counted on across them), hits on any piece of `b`.
+SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCurve>& a, const std::vector<MeshCurve>& b,
+                              const SpacingOptions& options = {});
+
 }  // namespace geopat
