@@ -542,6 +542,52 @@ PYBIND11_MODULE(geopat, m) {
         "the previous one; it stops when the surface is covered or no fit is within max_residual * width.\n"
         "Returns the dict of parallel_transport_pattern plus stop_reason and residuals.");
 
+  m.def("piecewise_evolution_pattern", [](const SurfaceMesh& mesh, const py::object& start,
+                                          const Eigen::Vector3d& direction, double width, double tolerance,
+                                          double minPieceLength, double alignment, int side, double maxLength,
+                                          int maxRows) {
+          const SurfacePoint s = toSurfacePoint(mesh, start);
+          PiecewiseEvolutionOptions o;
+          o.evolution.width = width;
+          o.evolution.side = side;
+          o.evolution.maxLength = maxLength;
+          o.evolution.maxCurves = maxRows;
+          o.tolerance = tolerance;
+          o.minPieceLength = minPieceLength;
+          o.alignment = alignment;
+          PiecewisePattern pw;
+          {
+            py::gil_scoped_release nogil;
+            pw = piecewiseEvolutionPattern(mesh, s, direction, o);
+          }
+          py::dict d;
+          py::list rows, spacing, breaks, devs;
+          for (size_t i = 0; i < pw.rows.size(); ++i) {
+            py::list pieces;
+            for (const auto& c : pw.rows[i]) pieces.append(surfacePointArrays(c.points));
+            rows.append(pieces);
+            breaks.append(vec(pw.breakpoints[i]));
+            devs.append(vec(pw.deviation[i]));
+          }
+          for (const auto& sp : pw.spacing) spacing.append(spacingDict(sp));
+          d["rows"] = rows;
+          d["breakpoints"] = breaks;
+          d["deviation"] = devs;
+          d["spacing"] = spacing;
+          d["coverage"] = pw.coverage;
+          d["pieces"] = pw.pieces;
+          d["stop_reason"] = pw.stopReason;
+          return d;
+        },
+        py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = 0.05,
+        py::arg("min_piece_length") = 0.0, py::arg("alignment") = 1.0, py::arg("side") = 0,
+        py::arg("max_length") = std::numeric_limits<double>::infinity(), py::arg("max_rows") = 1000,
+        "The piecewise evolution method: rows of geodesic pieces, each keeping the points at distance\n"
+        "`width` from the previous row within tolerance * width; rows split where one geodesic cannot.\n"
+        "min_piece_length (0: 3 * width) is aimed at; alignment * width is how far a breakpoint moves to\n"
+        "line up with the previous row's. Returns a dict: rows (list of lists of (faces, barycentric)),\n"
+        "breakpoints, deviation (per piece, / width), spacing (per row pair), coverage, pieces, stop_reason.");
+
   m.def("brep_face_count", &countBrepFaces, py::arg("brep"), "Number of faces in a BREP string.");
   m.def("make_grid", &makeGrid, py::arg("nx"), py::arg("ny"), py::arg("sx"), py::arg("sy"), "Planar grid mesh.");
   m.def("make_cylinder", &makeCylinder, py::arg("r"), py::arg("h"), py::arg("n"), py::arg("m"), "Open cylinder mesh.");

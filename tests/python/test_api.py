@@ -266,7 +266,7 @@ def test_shortest_geodesic_survives_save_and_reopen(doc):
         App.closeDocument(d2.Name)
 
 
-@pytest.mark.parametrize("method", api.PATTERN_METHODS)
+@pytest.mark.parametrize("method", ["parallel transport", "evolution"])
 def test_pattern_object_on_the_roof(doc, method):
     roof = api.make_example_roof(doc)
     p = api.make_pattern(roof, "Face1", width=1500.0, method=method)
@@ -293,3 +293,23 @@ def test_pattern_bad_input(doc):
         api.make_pattern(roof, "Face1", method="level set")
     with pytest.raises(ValueError, match="width must be positive"):
         api.pattern_on_face(roof.Shape.Face1, 0.0)
+
+
+def test_piecewise_pattern_and_automatic_source(doc):
+    roof = api.make_example_roof(doc)
+    p = api.make_pattern(roof, "Face1", width=1500.0, method="piecewise evolution", source_angle=None,
+                         tolerance=0.03)
+    doc.recompute()
+    assert "Invalid" not in p.State and p.AutoSource
+    assert p.Pieces >= p.Curves >= 15 and len(p.Shape.Edges) == p.Pieces
+    assert "covered" in p.StopReason and p.Coverage > 0.9
+    res = api.pattern_on_face(roof.Shape.Face1, 1500.0, method="piecewise evolution", tolerance=0.03)
+    assert all(d <= 0.03 + 1e-9 for row in res.raw["deviation"] for d in row)
+    # the automatic source runs along the roof's longest extent
+    face = roof.Shape.Face1
+    angle = api.longest_direction(face, (0.5, 0.5), api.mesh_from_face(face))
+    lengths = {}
+    for a in (0.0, angle, 90.0):
+        r = api.trace_on_face(face, (0.5, 0.5), a, 1e6, both_ways=True)
+        lengths[a] = r.length
+    assert lengths[angle] >= max(lengths.values()) - 1e-6

@@ -33,6 +33,7 @@ __all__ = [
     "PATTERN_METHODS",
     "pattern_on_face",
     "make_pattern",
+    "longest_direction",
 ]
 
 
@@ -243,7 +244,7 @@ def make_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a
                                     doc=doc, name=name)
 
 
-PATTERN_METHODS = ("parallel transport", "evolution")
+PATTERN_METHODS = ("parallel transport", "evolution", "piecewise evolution")
 
 
 class PatternResult:
@@ -267,15 +268,19 @@ class PatternResult:
             len(self.edges), self.min_spacing, self.max_spacing, self.coverage)
 
 
-def pattern_on_face(face, width, method="parallel transport", uv=None, source_angle=0.0, angle=90.0, mesh=None,
-                    max_edge_length=0.0, deflection=0.0, max_curves=1000):
+def pattern_on_face(face, width, method="parallel transport", uv=None, source_angle=None, angle=90.0, mesh=None,
+                    max_edge_length=0.0, deflection=0.0, max_curves=1000, tolerance=0.05, min_piece_length=0.0,
+                    alignment=1.0):
     """A geodesic pattern on a face at spacing ``width`` (mm).
 
     method: "parallel transport" (geodesics leaving the source geodesic every ``width`` of its
-    length at ``angle`` degrees to it) or "evolution" (each next geodesic fitted to the points at
-    distance ``width`` from the previous one). The source geodesic runs through the face
-    parameters ``uv`` (default: the middle of the face) at ``source_angle`` degrees from the u
-    direction. Returns a PatternResult with one B-spline edge on the exact surface per curve.
+    length at ``angle`` degrees to it), "evolution" (each next geodesic fitted to the points at
+    distance ``width`` from the previous one) or "piecewise evolution" (rows of geodesic pieces,
+    each within ``tolerance`` * width of those points; ``min_piece_length`` in mm, 0: 3 widths;
+    breakpoints moved up to ``alignment`` * width to line up with the previous row's). The
+    source geodesic runs through the face parameters ``uv`` (default: the middle of the face) at
+    ``source_angle`` degrees from the u direction (default: along the face's longest extent).
+    Returns a PatternResult with one B-spline edge on the exact surface per curve or piece.
     """
     face = _face_of(face)
     if method not in PATTERN_METHODS:
@@ -290,11 +295,19 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     u, v = _check_uv(face, uv, "source")
     p = face.valueAt(u, v)
     start = mesh.point_with_exact_position((p.x, p.y, p.z))
+    if source_angle is None:
+        source_angle = longest_direction(face, (u, v), mesh)
     direction = direction_at(face, (u, v), source_angle)
     if method == "parallel transport":
         raw = geopat.parallel_transport_pattern(mesh, start, direction, float(width), math.radians(angle))
-    else:
+    elif method == "evolution":
         raw = geopat.evolution_pattern(mesh, start, direction, float(width), max_curves=int(max_curves))
+    else:
+        raw = geopat.piecewise_evolution_pattern(mesh, start, direction, float(width), tolerance=float(tolerance),
+                                                 min_piece_length=float(min_piece_length),
+                                                 alignment=float(alignment), max_rows=int(max_curves))
+        raw["curves"] = [piece for row in raw["rows"] for piece in row]
+    raw["source_angle"] = source_angle
     edges, uvs = [], []
     for faces, bary in raw["curves"]:
         if len(faces) < 2:
@@ -308,14 +321,30 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     return PatternResult(raw, edges, uvs)
 
 
+def longest_direction(face, uv, mesh, samples=18):
+    """The direction (degrees from the face's u direction) of the longest geodesic through the
+    face parameters ``uv``, both ways to the boundary: the face's longest extent there."""
+    u, v = float(uv[0]), float(uv[1])
+    p = face.valueAt(u, v)
+    start = mesh.point_with_exact_position((p.x, p.y, p.z))
+    best, best_angle = -1.0, 0.0
+    for k in range(samples):
+        a = 180.0 * k / samples
+        d = direction_at(face, (u, v), a)
+        length = (geopat.trace_geodesic(mesh, start, d).length + geopat.trace_geodesic(mesh, start, -d).length)
+        if length > best:
+            best, best_angle = length, a
+    return best_angle
+
+
 def make_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
-                 angle=90.0, doc=None, name="GeodesicPattern"):
+                 angle=90.0, tolerance=0.05, doc=None, name="GeodesicPattern"):
     """Creates a parametric GeodesicPattern object on face ``sub_name`` of ``base``; see
     pattern_on_face for the parameters. Returns the object; call doc.recompute()."""
     from .features.pattern import create_pattern
 
     return create_pattern(base, sub_name, width=width, method=method, uv=uv, source_angle=source_angle,
-                          angle=angle, doc=doc, name=name)
+                          angle=angle, tolerance=tolerance, doc=doc, name=name)
 
 
 def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,

@@ -20,7 +20,10 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
         if "Method" not in obj.PropertiesList:
             obj.addProperty("App::PropertyEnumeration", "Method", GROUP, "How the curves are found")
+        if list(obj.getEnumerationsOfProperty("Method")) != list(api.PATTERN_METHODS):
+            current = obj.Method if obj.Method in api.PATTERN_METHODS else api.PATTERN_METHODS[0]
             obj.Method = list(api.PATTERN_METHODS)
+            obj.Method = current
         add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", 1000.0)
         add_property(obj, "App::PropertyAngle", "Angle", GROUP,
                      "Parallel transport method: angle of the curves to the source geodesic", 90.0)
@@ -28,8 +31,18 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyFloat", "SourceV", GROUP, "Surface parameter v of the source point")
         add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
                      "Direction of the source geodesic, from the face's u direction", 0.0)
-        add_property(obj, "App::PropertyInteger", "MaxCurves", GROUP, "Evolution method: most curves to each side",
+        add_property(obj, "App::PropertyBool", "AutoSource", GROUP,
+                     "Orient the source geodesic along the face's longest extent (ignores SourceAngle)", False)
+        add_property(obj, "App::PropertyInteger", "MaxCurves", GROUP, "Evolution methods: most rows to each side",
                      200)
+        add_property(obj, "App::PropertyFloat", "Tolerance", GROUP,
+                     "Piecewise evolution: largest deviation from the width, as a fraction of it", 0.05)
+        add_property(obj, "App::PropertyLength", "MinPieceLength", GROUP,
+                     "Piecewise evolution: shortest piece aimed at (0: three widths)", 0.0)
+        add_property(obj, "App::PropertyFloat", "Alignment", GROUP,
+                     "Piecewise evolution: how far (in widths) a breakpoint moves to line up with the row before",
+                     1.0)
+        add_property(obj, "App::PropertyInteger", "Pieces", RESULT, "Number of pieces (edges)", read_only=True)
         for name, doc in (("MinSpacing", "Smallest spacing between neighbours"),
                           ("MaxSpacing", "Largest spacing between neighbours"),
                           ("MeanSpacing", "Mean spacing between neighbours")):
@@ -50,8 +63,10 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         face = linked_face(obj.Face)
         mesh = self.face_mesh(face, obj)
         res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=(obj.SourceU, obj.SourceV),
-                                  source_angle=obj.SourceAngle.Value, angle=obj.Angle.Value, mesh=mesh,
-                                  max_curves=obj.MaxCurves)
+                                  source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
+                                  angle=obj.Angle.Value, mesh=mesh, max_curves=obj.MaxCurves,
+                                  tolerance=obj.Tolerance, min_piece_length=obj.MinPieceLength.Value,
+                                  alignment=obj.Alignment)
         if not res.edges:
             raise ValueError("the pattern has no curves: check the source point and the width")
         obj.Shape = Part.Compound(res.edges)
@@ -60,21 +75,30 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         obj.MeanSpacing = res.mean_spacing if res.mean_spacing == res.mean_spacing else 0.0
         obj.SpacingCV = res.mean_cv if res.mean_cv == res.mean_cv else 0.0
         obj.Coverage = res.coverage
-        obj.Curves = len(res.edges)
+        obj.Curves = len(res.raw["rows"]) if "rows" in res.raw else len(res.edges)
+        obj.Pieces = len(res.edges)
         obj.StopReason = res.stop_reason
         obj.MeshTriangles = mesh.n_faces
         # per-curve deviation of the spacing from the width, for the colours
-        self.deviation = [abs(sp["mean"] - obj.Width.Value) / obj.Width.Value if sp["hits"] else 0.0
-                          for sp in res.spacing]
+        # per edge: deviation of the spacing from the width (for rows of pieces, the row's)
+        rowdev = [abs(sp["mean"] - obj.Width.Value) / obj.Width.Value if sp["hits"] else 0.0 for sp in res.spacing]
+        if "rows" in res.raw:
+            per_edge = []
+            for r, row in enumerate(res.raw["rows"]):
+                d = max([rowdev[j] for j in (r - 1, r) if 0 <= j < len(rowdev)] or [0.0])
+                per_edge += [d] * len(row)
+        else:
+            per_edge = [max([rowdev[j] for j in (i - 1, i) if 0 <= j < len(rowdev)] or [0.0])
+                        for i in range(len(res.edges))]
+        self.deviation = per_edge[:len(res.edges)]
         if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
-            colour_by_deviation(obj.ViewObject, self.deviation, len(res.edges))
+            colour_by_deviation(obj.ViewObject, self.deviation)
 
 
-def colour_by_deviation(vobj, deviation, n_edges):
-    """Edges from blue (spacing as wanted) to red (10 % off or more)."""
+def colour_by_deviation(vobj, deviation):
+    """Edges from blue (spacing as wanted) to red (10 % off or more), one deviation per edge."""
     colours = []
-    for i in range(n_edges):
-        d = max([deviation[j] for j in (i - 1, i) if 0 <= j < len(deviation)] or [0.0])
+    for d in deviation:
         t = min(d / 0.1, 1.0)
         colours.append((t, 0.2 * (1 - t), 1.0 - t))
     try:
@@ -98,7 +122,7 @@ class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
 
 
 def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
-                   angle=90.0, doc=None, name="GeodesicPattern"):
+                   angle=90.0, tolerance=0.05, doc=None, name="GeodesicPattern"):
     """See api.make_pattern."""
     from .. import api
 
@@ -118,7 +142,11 @@ def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transp
     obj.Width = float(width)
     obj.Angle = float(angle)
     obj.SourceU, obj.SourceV = float(uv[0]), float(uv[1])
-    obj.SourceAngle = float(source_angle)
+    if source_angle is None:
+        obj.AutoSource = True
+    else:
+        obj.SourceAngle = float(source_angle)
+    obj.Tolerance = float(tolerance)
     if App.GuiUp:
         ViewProviderGeodesicPattern(obj.ViewObject)
     return obj

@@ -15,10 +15,14 @@ class PatternTaskPanel(EditPanel):
         f.method.setCurrentIndex(list(api.PATTERN_METHODS).index(obj.Method))
         for w, v in ((f.patternWidth, obj.Width.Value), (f.angle, obj.Angle.Value), (f.sourceU, obj.SourceU),
                      (f.sourceV, obj.SourceV), (f.sourceAngle, obj.SourceAngle.Value),
-                     (f.maxEdgeLength, obj.MaxEdgeLength.Value)):
+                     (f.maxEdgeLength, obj.MaxEdgeLength.Value), (f.tolerance, 100 * obj.Tolerance),
+                     (f.alignment, obj.Alignment)):
             w.setValue(v)
-        self.connect((f.patternWidth, f.angle, f.sourceU, f.sourceV, f.sourceAngle, f.maxEdgeLength))
+        f.autoSource.setChecked(obj.AutoSource)
+        self.connect((f.patternWidth, f.angle, f.sourceU, f.sourceV, f.sourceAngle, f.maxEdgeLength, f.tolerance,
+                      f.alignment))
         f.method.currentIndexChanged.connect(self.update)
+        f.autoSource.toggled.connect(self.update)
         self.show_result()
 
     def write(self, obj):
@@ -29,9 +33,12 @@ class PatternTaskPanel(EditPanel):
         obj.SourceU, obj.SourceV = f.sourceU.value(), f.sourceV.value()
         obj.SourceAngle = f.sourceAngle.value()
         obj.MaxEdgeLength = f.maxEdgeLength.value()
+        obj.AutoSource = f.autoSource.isChecked()
+        obj.Tolerance = f.tolerance.value() / 100.0
+        obj.Alignment = f.alignment.value()
 
     def result_text(self, o):
-        text = ("%d curves, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%."
-                % (o.Curves, o.MinSpacing.Value, o.MaxSpacing.Value, o.MeanSpacing.Value, 100 * o.SpacingCV,
+        text = ("%d rows of %d pieces, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%."
+                % (o.Curves, o.Pieces, o.MinSpacing.Value, o.MaxSpacing.Value, o.MeanSpacing.Value, 100 * o.SpacingCV,
                    100 * o.Coverage))
         return text + (" Stopped: %s." % o.StopReason if o.StopReason else "")
