@@ -8,7 +8,13 @@
 #include "geopat/geodesic/heat_distance.h"
 #include "geopat/geodesic/shortest_path.h"
 #include "geopat/geodesic/trace.h"
+#include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
+#include "geopat/pattern/evolution.h"
+#include "geopat/pattern/parallel_transport.h"
+
+#include <fstream>
+#include <sstream>
 
 using namespace geopat;
 
@@ -77,6 +83,55 @@ int main() {
     std::printf("icosphere-%d %9d %11.3f %11.4f %11.3f %13.4f %14.3f\n", level, m.numFaces(), fact, solve,
                 solve / fact, path, path / solve);
   }
-  std::printf("ratios: a solve against the factorisation, a shortest path against a distance solve, same mesh\n");
+  std::printf("ratios: a solve against the factorisation, a shortest path against a distance solve, same mesh\n\n");
+
+  // Pattern methods on the example roof tessellated into about 20k triangles, about 30 curves.
+  std::ifstream in(GEOPAT_ROOF_BREP);
+  std::stringstream brep;
+  brep << in.rdbuf();
+  TessellationOptions to;
+  to.maxEdgeLength = 330;
+  const SurfaceMesh roof = meshFromBrep(brep.str(), to);
+  const SurfacePoint mid = roof.pointWithExactPosition(roof.exactSurface()->point(0.5, 0.5));
+  const Eigen::Matrix3d D = roof.exactSurface()->firstDerivatives(0.5, 0.5);
+  const Eigen::Vector3d dir = D.col(1).normalized();
+  const double W = 1300;
+  std::printf("%-22s %9s %7s %7s %9s %9s %9s %9s %9s\n", "pattern (roof)", "faces", "rows", "pieces", "min mm",
+              "max mm", "mean cv", "coverage", "seconds");
+  auto row = [&](const char* name, int rows, int pieces, const std::vector<SpacingProfile>& sp, double cov,
+                 double secs) {
+    double mn = 1e300, mx = 0, cv = 0;
+    int n = 0;
+    for (const auto& p : sp)
+      if (p.hits > 0) mn = std::min(mn, p.min), mx = std::max(mx, p.max), cv += p.cv, ++n;
+    std::printf("%-22s %9d %7d %7d %9.1f %9.1f %9.4f %9.3f %9.3f\n", name, roof.numFaces(), rows, pieces, mn, mx,
+                n ? cv / n : 0.0, cov, secs);
+  };
+  {
+    ParallelTransportOptions o;
+    o.width = W;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Pattern p = parallelTransportPattern(roof, mid, dir, o);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row("parallel transport", int(p.curves.size()), int(p.curves.size()), p.spacing, p.coverage, secs);
+  }
+  {
+    EvolutionOptions o;
+    o.width = W;
+    const auto t0 = std::chrono::steady_clock::now();
+    const EvolutionPattern p = evolutionPattern(roof, mid, dir, o);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row("evolution", int(p.pattern.curves.size()), int(p.pattern.curves.size()), p.pattern.spacing, p.pattern.coverage,
+        secs);
+  }
+  {
+    PiecewiseEvolutionOptions o;
+    o.evolution.width = W;
+    const auto t0 = std::chrono::steady_clock::now();
+    const PiecewisePattern p = piecewiseEvolutionPattern(roof, mid, dir, o);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    row("piecewise evolution", int(p.rows.size()), p.pieces, p.spacing, p.coverage, secs);
+  }
+  std::printf("(width %.0f mm; spacing measured along perpendicular geodesics, timings include it)\n", W);
   return 0;
 }
