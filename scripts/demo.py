@@ -71,16 +71,16 @@ def main():
 
     t0 = time.perf_counter()
     say("[3/4] geodesic patterns at a width of %.0f mm, source through the centre along u" % PATTERN_WIDTH)
-    say("      %-20s %7s %9s %9s %9s %8s %9s %9s  %s" % ("method", "curves", "min mm", "max mm", "mean mm", "cv",
-                                                        "coverage", "seconds", "stop"))
+    say("      %-20s %5s %7s %9s %9s %9s %8s %9s %8s  %s" % ("method", "rows", "pieces", "min mm", "max mm",
+                                                            "mean mm", "cv", "coverage", "seconds", "stop"))
     for method in api.PATTERN_METHODS:
         t1 = time.perf_counter()
         p = api.make_pattern(roof, "Face1", width=PATTERN_WIDTH, method=method,
                              name="Pattern_" + method.replace(" ", "_"))
         p.MaxEdgeLength = EDGE
         p.recompute()
-        say("      %-20s %7d %9.1f %9.1f %9.1f %8.4f %9.3f %9.3f  %s"
-            % (method, p.Curves, p.MinSpacing.Value, p.MaxSpacing.Value, p.MeanSpacing.Value, p.SpacingCV,
+        say("      %-20s %5d %7d %9.1f %9.1f %9.1f %8.4f %9.3f %8.3f  %s"
+            % (method, p.Curves, p.Pieces, p.MinSpacing.Value, p.MaxSpacing.Value, p.MeanSpacing.Value, p.SpacingCV,
                p.Coverage, time.perf_counter() - t1, p.StopReason or "-"))
     path = os.path.join(OUT, "demo.FCStd")
     bad = [o.Name for o in doc.Objects if "Invalid" in o.State or "Error" in o.State]
