@@ -588,6 +588,25 @@ PYBIND11_MODULE(geopat, m) {
         "line up with the previous row's. Returns a dict: rows (list of lists of (faces, barycentric)),\n"
         "breakpoints, deviation (per piece, / width), spacing (per row pair), coverage, pieces, stop_reason.");
 
+  m.def("fit_geodesic", [](const SurfaceMesh& mesh, const RowMatX3d& points, double maxLength) {
+          std::vector<Eigen::Vector3d> pts(points.rows());
+          for (Eigen::Index i = 0; i < points.rows(); ++i) pts[i] = points.row(i).transpose();
+          GeodesicFit f;
+          {
+            py::gil_scoped_release nogil;
+            f = fitGeodesic(mesh, pts, maxLength);
+          }
+          py::dict d;
+          d["start"] = py::make_tuple(f.start.face, f.start.bary);
+          d["direction"] = f.direction;
+          d["curve"] = surfacePointArrays(f.curve.points);
+          d["rms"] = f.rms;
+          return d;
+        },
+        py::arg("mesh"), py::arg("points"), py::arg("max_length") = std::numeric_limits<double>::infinity(),
+        "The geodesic nearest to a curve given by points on the surface (N x 3): a dict with start\n"
+        "(face, barycentric), direction, curve (faces, barycentric) and rms distance of the points.");
+
   m.def("brep_face_count", &countBrepFaces, py::arg("brep"), "Number of faces in a BREP string.");
   m.def("make_grid", &makeGrid, py::arg("nx"), py::arg("ny"), py::arg("sx"), py::arg("sy"), "Planar grid mesh.");
   m.def("make_cylinder", &makeCylinder, py::arg("r"), py::arg("h"), py::arg("n"), py::arg("m"), "Open cylinder mesh.");

@@ -190,3 +190,24 @@ TEST(PiecewiseEvolutionMethod, DevelopableRowsNeedNoSplit) {
   ASSERT_GE(pw.rows.size(), 5u);
   for (const auto& row : pw.rows) EXPECT_EQ(row.size(), 1u);
 }
+
+TEST(GeodesicFit, SnapsACurveToTheNearestGeodesic) {
+  // points of a great circle on a sphere, perturbed off it: the fit recovers the circle
+  const double R = 10;
+  const SurfaceMesh m = makeIcosphere(R, 5);
+  const Eigen::Vector3d a = Eigen::Vector3d(1, 0.2, 0.1).normalized(), b = a.cross(Eigen::Vector3d(0, 0, 1)).normalized();
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i <= 40; ++i) {
+    const double t = -0.6 + 1.2 * i / 40;
+    const Eigen::Vector3d p = R * (std::cos(t) * a + std::sin(t) * b);
+    const Eigen::Vector3d off = (p + 0.1 * std::sin(7 * t) * a.cross(b)).normalized() * R;  // wiggle
+    pts.push_back(m.position(m.closestPoint(off)));
+  }
+  const GeodesicFit fit = fitGeodesic(m, pts, 0.8 * R);
+  ASSERT_GE(fit.curve.points.size(), 3u);
+  // the fitted geodesic lies near the great circle's plane (within the mesh's own deviation)
+  const Eigen::Vector3d planeN = a.cross(b);
+  for (const auto& p : fit.curve.points) EXPECT_LT(std::abs(m.position(p).dot(planeN)), 0.03 * R);
+  EXPECT_LT(fit.rms, 0.1);
+  EXPECT_THROW(fitGeodesic(m, {pts[0]}), InvalidInput);
+}

@@ -313,3 +313,20 @@ def test_piecewise_pattern_and_automatic_source(doc):
         r = api.trace_on_face(face, (0.5, 0.5), a, 1e6, both_ways=True)
         lengths[a] = r.length
     assert lengths[angle] >= max(lengths.values()) - 1e-6
+
+
+def test_pattern_from_an_edge_snapped_to_a_geodesic(doc):
+    roof = api.make_example_roof(doc)
+    face = roof.Shape.Face1
+    # a wiggly curve drawn on the roof, roughly along u at v = 0.5
+    import Part
+    pts = [face.valueAt(0.1 + 0.8 * k / 30, 0.5 + 0.01 * math.sin(k)) for k in range(31)]
+    drawn = doc.addObject("Part::Feature", "Drawn")
+    drawn.Shape = Part.BSplineCurve(pts).toShape()
+    doc.recompute()
+    snapped = api.snap_to_geodesic(face, drawn.Shape.Edges[0])
+    assert snapped["rms"] < 200.0  # mm: the wiggle's size, not a wrong fit
+    p = api.make_pattern(roof, "Face1", width=2000.0, method="evolution")
+    p.SourceEdge = (drawn, ["Edge1"])
+    doc.recompute()
+    assert "Invalid" not in p.State and p.Curves >= 10

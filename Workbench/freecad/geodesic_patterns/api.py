@@ -34,6 +34,7 @@ __all__ = [
     "pattern_on_face",
     "make_pattern",
     "longest_direction",
+    "snap_to_geodesic",
 ]
 
 
@@ -268,9 +269,25 @@ class PatternResult:
             len(self.edges), self.min_spacing, self.max_spacing, self.coverage)
 
 
+def snap_to_geodesic(face, edge, mesh=None, samples=60):
+    """The geodesic of the face nearest to an edge or curve drawn on it (a Part.Edge, projected
+    onto the face): a dict with start, direction, curve and rms (mm) from geopat.fit_geodesic."""
+    import numpy as np
+    import Part
+
+    face = _face_of(face)
+    if mesh is None:
+        mesh = mesh_from_face(face)
+    pts = []
+    for p in edge.discretize(Number=int(samples)):
+        q = face.valueAt(*face.Surface.parameter(p))  # onto the surface
+        pts.append((q.x, q.y, q.z))
+    return geopat.fit_geodesic(mesh, np.array(pts))
+
+
 def pattern_on_face(face, width, method="parallel transport", uv=None, source_angle=None, angle=90.0, mesh=None,
                     max_edge_length=0.0, deflection=0.0, max_curves=1000, tolerance=0.05, min_piece_length=0.0,
-                    alignment=1.0):
+                    alignment=1.0, source_edge=None):
     """A geodesic pattern on a face at spacing ``width`` (mm).
 
     method: "parallel transport" (geodesics leaving the source geodesic every ``width`` of its
@@ -279,7 +296,8 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     each within ``tolerance`` * width of those points; ``min_piece_length`` in mm, 0: 3 widths;
     breakpoints moved up to ``alignment`` * width to line up with the previous row's). The
     source geodesic runs through the face parameters ``uv`` (default: the middle of the face) at
-    ``source_angle`` degrees from the u direction (default: along the face's longest extent).
+    ``source_angle`` degrees from the u direction (default: along the face's longest extent);
+    or, given ``source_edge`` (a Part.Edge drawn on the face), it is the geodesic nearest to it.
     Returns a PatternResult with one B-spline edge on the exact surface per curve or piece.
     """
     face = _face_of(face)
@@ -289,15 +307,19 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
         raise ValueError("the pattern width must be positive (got %r)" % (width,))
     if mesh is None:
         mesh = mesh_from_face(face, max_edge_length, deflection)
-    if uv is None:
-        u0, u1, v0, v1 = face.ParameterRange
-        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
-    u, v = _check_uv(face, uv, "source")
-    p = face.valueAt(u, v)
-    start = mesh.point_with_exact_position((p.x, p.y, p.z))
-    if source_angle is None:
-        source_angle = longest_direction(face, (u, v), mesh)
-    direction = direction_at(face, (u, v), source_angle)
+    if source_edge is not None:
+        snapped = snap_to_geodesic(face, source_edge, mesh)
+        start, direction = snapped["start"], snapped["direction"]
+    else:
+        if uv is None:
+            u0, u1, v0, v1 = face.ParameterRange
+            uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+        u, v = _check_uv(face, uv, "source")
+        p = face.valueAt(u, v)
+        start = mesh.point_with_exact_position((p.x, p.y, p.z))
+        if source_angle is None:
+            source_angle = longest_direction(face, (u, v), mesh)
+        direction = direction_at(face, (u, v), source_angle)
     if method == "parallel transport":
         raw = geopat.parallel_transport_pattern(mesh, start, direction, float(width), math.radians(angle))
     elif method == "evolution":

@@ -455,3 +455,64 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
 }
 
 }  // namespace geopat
+
+namespace geopat {
+
+GeodesicFit fitGeodesic(const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& points, double maxLength,
+                        int maxEvaluations) {
+  if (points.size() < 2) throw InvalidInput("a geodesic fit needs at least two points");
+  for (const auto& p : points)
+    if (!p.allFinite()) throw InvalidInput("a geodesic fit needs finite points");
+  double extent = 0;
+  for (size_t i = 1; i < points.size(); ++i) extent += (points[i] - points[i - 1]).norm();
+  if (!(extent > 0)) throw InvalidInput("the points to fit a geodesic to coincide: give a curve");
+  const size_t im = points.size() / 2;
+  const SurfacePoint mid = mesh.closestPoint(points[im]);
+  const Eigen::Vector3d n = mesh.faceNormals().row(mid.face);
+  // the curve's tangent at its middle, in the surface
+  Eigen::Vector3d T = points[std::min(im + 1, points.size() - 1)] - points[im > 0 ? im - 1 : 0];
+  T = (T - T.dot(n) * n).normalized();
+  const Eigen::Vector3d side = n.cross(T);
+  GeodesicFit best;
+  best.rms = std::numeric_limits<double>::infinity();
+  auto evaluate = [&](double d, double theta) {
+    TraceOptions to;
+    to.length = std::abs(d) + 1e-12;
+    const TraceResult t = traceGeodesic(mesh, mid, d >= 0 ? side : Eigen::Vector3d(-side), to);
+    const Eigen::Vector3d Tt = transportAlong(mesh, t.surfacePoints, T).vectors.back().normalized();
+    const Eigen::Vector3d nn = mesh.faceNormals().row(t.finalPoint.face);
+    const Eigen::Vector3d dir = std::cos(theta) * Tt + std::sin(theta) * nn.cross(Tt);
+    MeshCurve c = traceBothWays(mesh, t.finalPoint, dir, maxLength);
+    const std::vector<Eigen::Vector3d> X = positions(mesh, c);
+    double sum = 0;
+    for (const auto& p : points) {
+      const double e = pointToPolyline(p, X);
+      sum += e * e;
+    }
+    const double rms = std::sqrt(sum / points.size());
+    if (rms < best.rms) best = GeodesicFit{t.finalPoint, dir, std::move(c), rms};
+    return rms * rms;
+  };
+  nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+  const double span = 0.25 * extent;
+  opt.set_lower_bounds({-span, -0.8});
+  opt.set_upper_bounds({span, 0.8});
+  opt.set_xtol_abs({1e-7 * extent, 1e-8});
+  opt.set_maxeval(maxEvaluations);
+  opt.set_initial_step({0.01 * extent, 0.02});
+  std::function<double(double, double)> objective = evaluate;
+  opt.set_min_objective(
+      [](const std::vector<double>& x, std::vector<double>&, void* data) {
+        return (*static_cast<std::function<double(double, double)>*>(data))(x[0], x[1]);
+      },
+      &objective);
+  std::vector<double> x = {0.0, 0.0};
+  double fmin = 0;
+  try {
+    opt.optimize(x, fmin);
+  } catch (const std::exception&) {
+  }
+  return best;
+}
+
+}  // namespace geopat

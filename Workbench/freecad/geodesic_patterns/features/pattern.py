@@ -31,6 +31,8 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyFloat", "SourceV", GROUP, "Surface parameter v of the source point")
         add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
                      "Direction of the source geodesic, from the face's u direction", 0.0)
+        add_property(obj, "App::PropertyLinkSub", "SourceEdge", GROUP,
+                     "Optional: an edge drawn on the face; the source is the geodesic nearest to it")
         add_property(obj, "App::PropertyBool", "AutoSource", GROUP,
                      "Orient the source geodesic along the face's longest extent (ignores SourceAngle)", False)
         add_property(obj, "App::PropertyInteger", "MaxCurves", GROUP, "Evolution methods: most rows to each side",
@@ -66,7 +68,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
                                   source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
                                   angle=obj.Angle.Value, mesh=mesh, max_curves=obj.MaxCurves,
                                   tolerance=obj.Tolerance, min_piece_length=obj.MinPieceLength.Value,
-                                  alignment=obj.Alignment)
+                                  alignment=obj.Alignment, source_edge=source_edge(obj))
         if not res.edges:
             raise ValueError("the pattern has no curves: check the source point and the width")
         obj.Shape = Part.Compound(res.edges)
@@ -93,6 +95,17 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         self.deviation = per_edge[:len(res.edges)]
         if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
             colour_by_deviation(obj.ViewObject, self.deviation)
+
+
+def source_edge(obj):
+    """The edge named by the SourceEdge link, or None."""
+    link = obj.SourceEdge
+    if not link or link[0] is None or not link[1]:
+        return None
+    sub = link[1][0]
+    if not sub.startswith("Edge"):
+        raise ValueError("SourceEdge must name an edge (got %r)" % sub)
+    return link[0].Shape.getElement(sub)
 
 
 def colour_by_deviation(vobj, deviation):
