@@ -104,7 +104,7 @@ TEST(EvolutionMethod, CylinderKeepsTheWidth) {
 }
 
 TEST(EvolutionMethod, ConesKeepTheWidth) {
-  for (double r1 : {1.5, 2.5}) {  // apex half-angles of about 14° and 6° for h = 4
+  for (double r1 : {0.8, 1.5, 2.5}) {  // apex half-angles of about 29°, 21° and 7° for h = 4
     const SurfaceMesh m = makeCone(3.0, r1, 4.0, 96, 50);
     EvolutionOptions o;
     o.width = 0.4;
