@@ -363,6 +363,17 @@ Eigen::Vector3d SurfaceMesh::position(const SurfacePoint& p) const {
          p.bary[2] * V_.row(F_(p.face, 2)).transpose();
 }
 
+SurfacePoint SurfaceMesh::pointInFace(int f, const Eigen::Vector3d& x) const {
+  const FaceLayout& L = layout(f);
+  const Eigen::Vector3d d = x - L.origin;
+  const Eigen::Vector2d q(d.dot(L.ex), d.dot(L.ey));
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); };
+  const double twiceA = cross(L.p[1] - L.p[0], L.p[2] - L.p[0]);
+  const double w1 = cross(q - L.p[0], L.p[2] - L.p[0]) / twiceA, w2 = cross(L.p[1] - L.p[0], q - L.p[0]) / twiceA;
+  Eigen::Vector3d w = Eigen::Vector3d(1 - w1 - w2, w1, w2).cwiseMax(0.0);
+  return SurfacePoint{f, w / w.sum()};
+}
+
 SurfacePoint SurfaceMesh::pointAtVertex(int v) const {
   if (v < 0 || v >= numVertices())
     throw InvalidInput("vertex " + std::to_string(v) + " is out of range [0, " + std::to_string(numVertices() - 1) + "]");

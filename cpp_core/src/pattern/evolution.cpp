@@ -46,17 +46,7 @@ std::vector<Station> stations(const SurfaceMesh& m, const MeshCurve& c, double s
     if (len <= 0) continue;
     while (next <= acc + len) {
       const Eigen::Vector3d x = a + (next - acc) / len * (b - a);
-      // the point as a surface point of the segment's face
-      const int f = c.points[i].face;
-      const FaceLayout& L = m.layout(f);
-      const Eigen::Vector3d d = x - L.origin;
-      const Eigen::Vector2d q(d.dot(L.ex), d.dot(L.ey));
-      auto cr = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
-      const double A2 = cr(L.p[1] - L.p[0], L.p[2] - L.p[0]);
-      const double w1 = cr(q - L.p[0], L.p[2] - L.p[0]) / A2, w2 = cr(L.p[1] - L.p[0], q - L.p[0]) / A2;
-      Eigen::Vector3d w(1 - w1 - w2, w1, w2);
-      w = w.cwiseMax(0.0);
-      out.push_back(Station{SurfacePoint{f, w / w.sum()}, (b - a) / len, next});
+      out.push_back(Station{m.pointInFace(c.points[i].face, x), (b - a) / len, next});
       next += step;
     }
     acc += len;
@@ -68,6 +58,57 @@ struct Candidate {
   MeshCurve curve;
   double cost = std::numeric_limits<double>::infinity();
 };
+
+// The geodesic through the point at signed distance d along the perpendicular `perp` from p,
+// at angle theta (turning by `turn` = ±1) from the tangent T carried along that perpendicular.
+MeshCurve offsetGeodesic(const SurfaceMesh& m, const SurfacePoint& p, const Eigen::Vector3d& T,
+                         const Eigen::Vector3d& perp, double d, double theta, double turn, double maxLength,
+                         SurfacePoint* start = nullptr, Eigen::Vector3d* direction = nullptr) {
+  TraceOptions to;
+  to.length = std::abs(d) + 1e-12;
+  const TraceResult t = traceGeodesic(m, p, d >= 0 ? perp : Eigen::Vector3d(-perp), to);
+  const Eigen::Vector3d Tt = transportAlong(m, t.surfacePoints, T).vectors.back().normalized();
+  const Eigen::Vector3d n = m.faceNormals().row(t.finalPoint.face);
+  const Eigen::Vector3d dir = std::cos(theta) * Tt + std::sin(theta) * turn * n.cross(Tt);
+  if (start) *start = t.finalPoint;
+  if (direction) *direction = dir;
+  return traceBothWays(m, t.finalPoint, dir, maxLength);
+}
+
+// Mean squared distance of the points to a curve.
+double meanSquaredDistance(const SurfaceMesh& m, const std::vector<const Eigen::Vector3d*>& points, const MeshCurve& c) {
+  const std::vector<Eigen::Vector3d> X = positions(m, c);
+  double sum = 0;
+  for (const Eigen::Vector3d* p : points) {
+    const double e = pointToPolyline(*p, X);
+    sum += e * e;
+  }
+  return points.empty() ? 0.0 : sum / points.size();
+}
+
+// BOBYQA on f(x0, x1) within bounds; nlopt's stops on round-off or limits are not failures
+// (the caller keeps the best point it evaluated).
+void minimize2(const std::function<double(double, double)>& f, std::vector<double> x, const std::vector<double>& lo,
+               const std::vector<double>& hi, const std::vector<double>& step, const std::vector<double>& xtol,
+               int maxEvaluations) {
+  nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  opt.set_xtol_abs(xtol);
+  opt.set_maxeval(maxEvaluations);
+  opt.set_initial_step(step);
+  std::function<double(double, double)> objective = f;
+  opt.set_min_objective(
+      [](const std::vector<double>& xx, std::vector<double>&, void* data) {
+        return (*static_cast<std::function<double(double, double)>*>(data))(xx[0], xx[1]);
+      },
+      &objective);
+  double fmin = 0;
+  try {
+    opt.optimize(x, fmin);
+  } catch (const std::exception&) {
+  }
+}
 
 }  // namespace
 
@@ -121,49 +162,19 @@ EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& s
       const double dw = (J.fit[im] - J.fit[im - 1]) / ds;
       const Eigen::Vector3d n = mesh.faceNormals().row(mid.p.face);
       const Eigen::Vector3d perpDir = side * n.cross(mid.T);
-      auto candidate = [&](double d, double theta) {
-        TraceOptions to;
-        to.length = d;
-        const TraceResult t = traceGeodesic(mesh, mid.p, perpDir, to);
-        const Eigen::Vector3d T = transportAlong(mesh, t.surfacePoints, mid.T).vectors.back().normalized();
-        const Eigen::Vector3d nn = mesh.faceNormals().row(t.finalPoint.face);
-        const Eigen::Vector3d dir = std::cos(theta) * T + std::sin(theta) * side * nn.cross(T);
-        Candidate c;
-        c.curve = traceBothWays(mesh, t.finalPoint, dir, o.maxLength);
-        const std::vector<Eigen::Vector3d> X = positions(mesh, c.curve);
-        double sum = 0;
-        for (const auto& p : targets) {
-          const double e = pointToPolyline(p, X);
-          sum += e * e;
-        }
-        c.cost = sum / targets.size();
-        return c;
-      };
+      std::vector<const Eigen::Vector3d*> tp;
+      for (const auto& t : targets) tp.push_back(&t);
       Candidate best;
-      nlopt::opt opt(nlopt::LN_BOBYQA, 2);
-      opt.set_lower_bounds({0.3 * W, -0.6});
-      opt.set_upper_bounds({2.0 * W, 0.6});
-      opt.set_xtol_abs({1e-6 * W, 1e-7});
-      opt.set_maxeval(o.maxEvaluations);
-      opt.set_initial_step({0.05 * W, 0.02});
-      std::vector<double> x = {w0, std::atan(dw)};
-      double fmin = 0;
-      std::function<double(double, double)> objective = [&](double d, double th) {
-        Candidate c = candidate(d, th);
-        const double cost = c.cost;
-        if (cost < best.cost) best = std::move(c);
-        return cost;
-      };
-      opt.set_min_objective(
-          [](const std::vector<double>& xx, std::vector<double>&, void* data) {
-            return (*static_cast<std::function<double(double, double)>*>(data))(xx[0], xx[1]);
+      minimize2(
+          [&](double d, double theta) {
+            Candidate c;
+            c.curve = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, o.maxLength);
+            c.cost = meanSquaredDistance(mesh, tp, c.curve);
+            const double cost = c.cost;
+            if (cost < best.cost) best = std::move(c);
+            return cost;
           },
-          &objective);
-      try {
-        opt.optimize(x, fmin);
-      } catch (const std::exception&) {
-        // nlopt stops on roundoff or limits: keep the best candidate seen
-      }
+          {w0, std::atan(dw)}, {0.3 * W, -0.6}, {2.0 * W, 0.6}, {0.05 * W, 0.02}, {1e-6 * W, 1e-7}, o.maxEvaluations);
       const double rms = std::sqrt(best.cost) / W;
       if (!(rms <= o.maxResidual)) {
         reasons[si] = "no fit";
@@ -219,18 +230,8 @@ double footArc(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& P, 
 MeshCurve trim(const SurfaceMesh& m, const MeshCurve& c, double a0, double a1) {
   MeshCurve out;
   double acc = 0;
-  auto at = [&](size_t i, double t) {  // point on segment i-1 -> i at fraction t, in segment's face
-    const Eigen::Vector3d x = (1 - t) * m.position(c.points[i - 1]) + t * m.position(c.points[i]);
-    const int f = c.points[i].face;
-    const FaceLayout& L = m.layout(f);
-    const Eigen::Vector3d d = x - L.origin;
-    const Eigen::Vector2d q(d.dot(L.ex), d.dot(L.ey));
-    auto cr = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) { return u.x() * v.y() - u.y() * v.x(); };
-    const double A2 = cr(L.p[1] - L.p[0], L.p[2] - L.p[0]);
-    const double w1 = cr(q - L.p[0], L.p[2] - L.p[0]) / A2, w2 = cr(L.p[1] - L.p[0], q - L.p[0]) / A2;
-    Eigen::Vector3d w(1 - w1 - w2, w1, w2);
-    w = w.cwiseMax(0.0);
-    return SurfacePoint{f, w / w.sum()};
+  auto at = [&](size_t i, double t) {  // point on segment i-1 -> i at fraction t, in the segment's face
+    return m.pointInFace(c.points[i].face, (1 - t) * m.position(c.points[i - 1]) + t * m.position(c.points[i]));
   };
   for (size_t i = 1; i < c.points.size(); ++i) {
     const double len = (m.position(c.points[i]) - m.position(c.points[i - 1])).norm();
@@ -304,46 +305,18 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
         const Station& mid = st[(j0 + j1) / 2];
         const Eigen::Vector3d n = mesh.faceNormals().row(mid.p.face);
         const Eigen::Vector3d perpDir = side * n.cross(mid.T);
+        std::vector<const Eigen::Vector3d*> tp;
+        for (size_t jj = j0; jj <= j1; ++jj)
+          if (ok[jj]) tp.push_back(&target[jj]);
         double bestCost = std::numeric_limits<double>::infinity();
-        auto evaluate = [&](double d, double theta) {
-          TraceOptions to;
-          to.length = d;
-          const TraceResult t = traceGeodesic(mesh, mid.p, perpDir, to);
-          const Eigen::Vector3d T = transportAlong(mesh, t.surfacePoints, mid.T).vectors.back().normalized();
-          const Eigen::Vector3d nn = mesh.faceNormals().row(t.finalPoint.face);
-          const Eigen::Vector3d dir = std::cos(theta) * T + std::sin(theta) * side * nn.cross(T);
-          MeshCurve c = traceBothWays(mesh, t.finalPoint, dir, o.maxLength);
-          const std::vector<Eigen::Vector3d> X = positions(mesh, c);
-          double sum = 0;
-          int cnt = 0;
-          for (size_t j = j0; j <= j1; ++j)
-            if (ok[j]) {
-              const double e = pointToPolyline(target[j], X);
-              sum += e * e;
-              ++cnt;
-            }
-          const double cost = cnt ? sum / cnt : 0.0;
-          if (cost < bestCost) bestCost = cost, curve = std::move(c);
-          return cost;
-        };
-        nlopt::opt opt(nlopt::LN_BOBYQA, 2);
-        opt.set_lower_bounds({0.3 * W, -0.6});
-        opt.set_upper_bounds({2.0 * W, 0.6});
-        opt.set_xtol_abs({1e-6 * W, 1e-7});
-        opt.set_maxeval(o.maxEvaluations);
-        opt.set_initial_step({0.05 * W, 0.02});
-        std::function<double(double, double)> objective = evaluate;
-        opt.set_min_objective(
-            [](const std::vector<double>& x, std::vector<double>&, void* data) {
-              return (*static_cast<std::function<double(double, double)>*>(data))(x[0], x[1]);
+        minimize2(
+            [&](double d, double theta) {
+              MeshCurve c = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, o.maxLength);
+              const double cost = meanSquaredDistance(mesh, tp, c);
+              if (cost < bestCost) bestCost = cost, curve = std::move(c);
+              return cost;
             },
-            &objective);
-        std::vector<double> x = {W, 0.0};
-        double fmin = 0;
-        try {
-          opt.optimize(x, fmin);
-        } catch (const std::exception&) {
-        }
+            {W, 0.0}, {0.3 * W, -0.6}, {2.0 * W, 0.6}, {0.05 * W, 0.02}, {1e-6 * W, 1e-7}, o.maxEvaluations);
       };
       std::vector<MeshCurve> row;
       std::vector<double> breaks, devs;
@@ -475,43 +448,19 @@ GeodesicFit fitGeodesic(const SurfaceMesh& mesh, const std::vector<Eigen::Vector
   const Eigen::Vector3d side = n.cross(T);
   GeodesicFit best;
   best.rms = std::numeric_limits<double>::infinity();
-  auto evaluate = [&](double d, double theta) {
-    TraceOptions to;
-    to.length = std::abs(d) + 1e-12;
-    const TraceResult t = traceGeodesic(mesh, mid, d >= 0 ? side : Eigen::Vector3d(-side), to);
-    const Eigen::Vector3d Tt = transportAlong(mesh, t.surfacePoints, T).vectors.back().normalized();
-    const Eigen::Vector3d nn = mesh.faceNormals().row(t.finalPoint.face);
-    const Eigen::Vector3d dir = std::cos(theta) * Tt + std::sin(theta) * nn.cross(Tt);
-    MeshCurve c = traceBothWays(mesh, t.finalPoint, dir, maxLength);
-    const std::vector<Eigen::Vector3d> X = positions(mesh, c);
-    double sum = 0;
-    for (const auto& p : points) {
-      const double e = pointToPolyline(p, X);
-      sum += e * e;
-    }
-    const double rms = std::sqrt(sum / points.size());
-    if (rms < best.rms) best = GeodesicFit{t.finalPoint, dir, std::move(c), rms};
-    return rms * rms;
-  };
-  nlopt::opt opt(nlopt::LN_BOBYQA, 2);
+  std::vector<const Eigen::Vector3d*> tp;
+  for (const auto& p : points) tp.push_back(&p);
   const double span = 0.25 * extent;
-  opt.set_lower_bounds({-span, -0.8});
-  opt.set_upper_bounds({span, 0.8});
-  opt.set_xtol_abs({1e-7 * extent, 1e-8});
-  opt.set_maxeval(maxEvaluations);
-  opt.set_initial_step({0.01 * extent, 0.02});
-  std::function<double(double, double)> objective = evaluate;
-  opt.set_min_objective(
-      [](const std::vector<double>& x, std::vector<double>&, void* data) {
-        return (*static_cast<std::function<double(double, double)>*>(data))(x[0], x[1]);
+  minimize2(
+      [&](double d, double theta) {
+        SurfacePoint s0;
+        Eigen::Vector3d dir;
+        MeshCurve c = offsetGeodesic(mesh, mid, T, side, d, theta, +1, maxLength, &s0, &dir);
+        const double ms = meanSquaredDistance(mesh, tp, c);
+        if (std::sqrt(ms) < best.rms) best = GeodesicFit{s0, dir, std::move(c), std::sqrt(ms)};
+        return ms;
       },
-      &objective);
-  std::vector<double> x = {0.0, 0.0};
-  double fmin = 0;
-  try {
-    opt.optimize(x, fmin);
-  } catch (const std::exception&) {
-  }
+      {0.0, 0.0}, {-span, -0.8}, {span, 0.8}, {0.01 * extent, 0.02}, {1e-7 * extent, 1e-8}, maxEvaluations);
   return best;
 }
 

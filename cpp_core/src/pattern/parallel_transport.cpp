@@ -10,19 +10,6 @@
 namespace geopat {
 namespace {
 
-inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-SurfacePoint inFace(const SurfaceMesh& m, int f, const Eigen::Vector3d& x) {
-  const FaceLayout& L = m.layout(f);
-  const Eigen::Vector3d d = x - L.origin;
-  const Eigen::Vector2d q(d.dot(L.ex), d.dot(L.ey));
-  const double twiceA = cross2(L.p[1] - L.p[0], L.p[2] - L.p[0]);
-  const double w1 = cross2(q - L.p[0], L.p[2] - L.p[0]) / twiceA, w2 = cross2(L.p[1] - L.p[0], q - L.p[0]) / twiceA;
-  Eigen::Vector3d w(1 - w1 - w2, w1, w2);
-  w = w.cwiseMax(0.0);
-  return SurfacePoint{f, w / w.sum()};
-}
-
 double curveLength(const SurfaceMesh& m, const MeshCurve& c) {
   double s = 0;
   for (size_t i = 1; i < c.points.size(); ++i) s += (m.position(c.points[i]) - m.position(c.points[i - 1])).norm();
@@ -38,7 +25,7 @@ void pointAt(const SurfaceMesh& m, const MeshCurve& c, double s, SurfacePoint& p
     if (len <= 0) continue;
     if (acc + len >= s || i + 1 == c.points.size()) {
       const double t = std::clamp((s - acc) / len, 0.0, 1.0);
-      p = inFace(m, c.points[i].face, a + t * (b - a));
+      p = m.pointInFace(c.points[i].face, a + t * (b - a));
       T = (b - a) / len;
       return;
     }
@@ -86,10 +73,10 @@ MeshCurve traceBothWays(const SurfaceMesh& mesh, const SurfacePoint& start, cons
   const size_t nb = back.points.size();
   for (size_t j = 0; j + 1 < nb; ++j) {
     const int f = back.surfacePoints[j == 0 ? nb - 1 : nb - j].face;
-    c.points.push_back(inFace(mesh, f, back.points[nb - 1 - j]));
+    c.points.push_back(mesh.pointInFace(f, back.points[nb - 1 - j]));
   }
   if (startArc) *startArc = back.length;
-  c.points.push_back(nb > 1 ? inFace(mesh, back.surfacePoints[1].face, fwd.points.front()) : fwd.surfacePoints.front());
+  c.points.push_back(nb > 1 ? mesh.pointInFace(back.surfacePoints[1].face, fwd.points.front()) : fwd.surfacePoints.front());
   for (size_t k = 1; k < fwd.points.size(); ++k) c.points.push_back(fwd.surfacePoints[k]);
   return c;
 }

@@ -76,12 +76,7 @@ SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCur
     const Eigen::Vector2d T = (p1 - p0) / len;
     while (sNext <= sAcc + len + 1e-12) {
       const Eigen::Vector2d x = p0 + (sNext - sAcc) * T;
-      // the station as a surface point of face f
-      const double twiceA = cross2(L.p[1] - L.p[0], L.p[2] - L.p[0]);
-      const double w1 = cross2(x - L.p[0], L.p[2] - L.p[0]) / twiceA, w2 = cross2(L.p[1] - L.p[0], x - L.p[0]) / twiceA;
-      Eigen::Vector3d w(1 - w1 - w2, w1, w2);
-      w = w.cwiseMax(0.0) / w.cwiseMax(0.0).sum();
-      const SurfacePoint station{f, w};
+      const SurfacePoint station = mesh.pointInFace(f, L.toWorld(x));
       double best = std::numeric_limits<double>::quiet_NaN();
       for (int side : {+1, -1}) {
         if (options.side != 0 && side != options.side) continue;

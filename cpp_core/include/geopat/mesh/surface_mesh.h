@@ -98,6 +98,9 @@ class SurfaceMesh {
 
   // --- surface points
   Eigen::Vector3d position(const SurfacePoint& p) const;
+  /// The surface point of face f nearest to x, for x on or next to the face (barycentric
+  /// coordinates of x's projection onto the face's plane, clamped into the triangle).
+  SurfacePoint pointInFace(int f, const Eigen::Vector3d& x) const;
   /// The surface point at vertex v (in one of its faces). Throws InvalidInput for an index out
   /// of range or a vertex that belongs to no triangle.
   SurfacePoint pointAtVertex(int v) const;
