@@ -265,6 +265,7 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
   const MeshCurve source = traceBothWays(mesh, start, direction, o.maxLength);
   std::vector<std::vector<MeshCurve>> sideRows[2];
   std::vector<std::vector<double>> sideBreaks[2], sideDev[2];
+  std::vector<std::vector<std::pair<double, double>>> sideSpans[2];
   std::string reasons[2];
   for (int si = 0; si < 2; ++si) {
     const int side = si == 0 ? +1 : -1;
@@ -320,6 +321,7 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
       };
       std::vector<MeshCurve> row;
       std::vector<double> breaks, devs;
+      std::vector<std::pair<double, double>> spans;
       size_t j = 0;
       while (j < st.size()) {
         while (j < st.size() && !ok[j]) ++j;
@@ -382,6 +384,7 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
         if (piece.points.size() >= 2) {
           row.push_back(std::move(piece));
           devs.push_back(dev);
+          spans.emplace_back(st[j].s, st[j1].s);
           if (j1 + 1 < st.size()) breaks.push_back(0.5 * (st[j1].s + st[j1 + 1].s));
         }
         j = j1 + 1;
@@ -393,29 +396,62 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
       sideRows[si].push_back(row);
       sideBreaks[si].push_back(breaks);
       sideDev[si].push_back(devs);
+      sideSpans[si].push_back(spans);
       prev = std::move(row);
       prevBreaks = breaks;
     }
   }
+  std::vector<std::vector<std::pair<double, double>>> spans;  // per row, in its parent's arc length
   for (size_t i = sideRows[1].size(); i-- > 0;) {
     out.rows.push_back(sideRows[1][i]);
     out.breakpoints.push_back(sideBreaks[1][i]);
     out.deviation.push_back(sideDev[1][i]);
+    spans.push_back(sideSpans[1][i]);
   }
   out.rows.push_back({source});
   out.breakpoints.push_back({});
   out.deviation.push_back({0.0});
+  spans.push_back({});
   for (size_t i = 0; i < sideRows[0].size(); ++i) {
     out.rows.push_back(sideRows[0][i]);
     out.breakpoints.push_back(sideBreaks[0][i]);
     out.deviation.push_back(sideDev[0][i]);
+    spans.push_back(sideSpans[0][i]);
   }
   double strip = 0;
+  const size_t sourceRow = sideRows[1].size();
   for (size_t i = 0; i + 1 < out.rows.size(); ++i) {
     SpacingOptions so;
     so.maxDistance = 3 * W;
-    out.spacing.push_back(measureSpacing(mesh, out.rows[i], out.rows[i + 1], so));
-    const SpacingProfile& sp = out.spacing.back();
+    // measured from the row each was built from, so that the statistics can keep to the
+    // stretches of the parent that the child's pieces were fitted to (given in its arc length)
+    const size_t parent = i + 1 <= sourceRow ? i + 1 : i, child = parent == i ? i + 1 : i;
+    so.side = parent == i ? +1 : -1;  // the side the child was evolved to
+    SpacingProfile sp = measureSpacing(mesh, out.rows[parent], out.rows[child], so);
+    std::vector<double> kept;
+    double sum = 0, sum2 = 0;
+    sp.hits = 0;
+    sp.min = std::numeric_limits<double>::infinity();
+    sp.max = -sp.min;
+    for (size_t k = 0; k < sp.s.size(); ++k) {
+      const double w = sp.width[k];
+      if (std::isnan(w)) continue;
+      bool claimed = false;  // inside the stretch of the parent a piece of the child was fitted to
+      for (const auto& [a0, a1] : spans[child]) claimed |= sp.s[k] >= a0 && sp.s[k] <= a1;
+      if (!claimed) continue;
+      ++sp.hits;
+      sum += w;
+      sum2 += w * w;
+      if (w < sp.min) sp.min = w, sp.sMin = sp.s[k];
+      if (w > sp.max) sp.max = w, sp.sMax = sp.s[k];
+    }
+    if (sp.hits) {
+      sp.mean = sum / sp.hits;
+      sp.cv = std::sqrt(std::max(sum2 / sp.hits - sp.mean * sp.mean, 0.0)) / sp.mean;
+    } else {
+      sp.min = sp.max = std::numeric_limits<double>::quiet_NaN();
+    }
+    out.spacing.push_back(sp);
     const double ds = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;
     for (double w : sp.width)
       if (!std::isnan(w)) strip += w * ds;

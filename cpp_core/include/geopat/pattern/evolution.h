@@ -51,7 +51,10 @@ struct PiecewisePattern {
   std::vector<std::vector<MeshCurve>> rows;       ///< rows[0]: the source; then the pieces of each row
   std::vector<std::vector<double>> breakpoints;   ///< per row: arc lengths of the junctions between its pieces
   std::vector<std::vector<double>> deviation;     ///< per row, per piece: largest target distance / W
-  std::vector<SpacingProfile> spacing;            ///< from row i to row i + 1
+  /// Between rows i and i + 1, measured from the one nearer the source; the statistics (hits,
+  /// min, max, mean, cv) keep to the stretches that the other row's pieces were fitted to (not
+  /// the ends beyond the last target, where a piece may run off).
+  std::vector<SpacingProfile> spacing;
   std::string stopReason;
   double coverage = 0;
   int pieces = 0;
