@@ -60,6 +60,26 @@ def main():
         print("%-32s %11d %9.3f %14.3e %9s" % (name, c, dt, c / dt, ratio))
     if base is None:
         print("potpourri3d is not installed here: no baseline (make bench installs it in a venv)")
+        return
+    # accuracy: both tracers on a 20k-face sphere, largest distance from the great circle's plane
+    R = 10.0
+    sphere = geopat.make_icosphere(R, 5)
+    tr = pp3d.GeodesicTracer(sphere.vertices, sphere.faces)
+    worst = [0.0, 0.0]
+    for i in range(20):
+        f = int(rng.integers(0, sphere.n_faces))
+        b = np.array([0.2, 0.3, 0.5])
+        p0 = sphere.position(f, b)
+        d = np.cross(sphere.face_normals()[f], rng.normal(size=3))
+        d /= np.linalg.norm(d)
+        pn = np.cross(p0, d)
+        pn /= np.linalg.norm(pn)
+        ours = geopat.trace_geodesic(sphere, (f, b), d, length=R).points
+        theirs = tr.trace_geodesic_from_face(f, b, d * R)
+        worst[0] = max(worst[0], np.abs(ours @ pn).max())
+        worst[1] = max(worst[1], np.abs(theirs @ pn).max())
+    print("sphere R = 10, 20,480 faces, one radian: deviation from the great circle geopat %.6e R, "
+          "potpourri3d %.6e R" % (worst[0] / R, worst[1] / R))
 
 
 if __name__ == "__main__":

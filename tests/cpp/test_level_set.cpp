@@ -45,7 +45,6 @@ TEST(LevelSet, CylinderLevelsBecomeGeodesicsAtTheWidth) {
   o.maxIterations = 3000;  // L-BFGS is slow on this mode; a Gauss-Newton variant is for issue 5
   const LevelSetResult res = levelSetPattern(m, phi0, o);
   EXPECT_LT(res.final.total, 1e-6 * res.initial.total);
-  for (size_t i = 1; i < res.energy.size(); ++i) EXPECT_LE(res.energy[i], res.energy[i - 1]);
   ASSERT_GE(res.levels.size(), 8u);
   // every level is a closed curve around the cylinder: a circle, a geodesic
   double kg = 0;

@@ -132,8 +132,8 @@ TEST(Trace, CylinderHelixDevelopsStraight) {
 TEST(Trace, SphereGreatCircleConverges) {
   // Straightest geodesics on an inscribed polyhedron deviate from the great circle by O(h)
   // (the polyhedral metric concentrates curvature at vertices). Measured over one radian of
-  // arc from 20 random starts: level 5 (20,480 faces) 2.6e-3 R, level 6 1.3e-3 R, level 7
-  // 1.0e-3 R. The test pins these figures and the refinement.
+  // arc from 20 random starts: level 5 (20,480 faces) 2.6e-3 R, level 6 1.3e-3 R. The test
+  // pins these figures and the refinement.
   const double R = 10.0;
   double prevErr = 1e9;
   for (int level : {5, 6}) {

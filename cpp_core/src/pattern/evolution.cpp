@@ -54,6 +54,15 @@ std::vector<Station> stations(const SurfaceMesh& m, const MeshCurve& c, double s
   return out;
 }
 
+// "left: covered; right: no fit" and the like, for the sides that were evolved.
+std::string stopReason(int side, const std::string (&reasons)[2]) {
+  std::string s;
+  if (side >= 0) s += "left: " + reasons[0];
+  if (side == 0) s += "; ";
+  if (side <= 0) s += "right: " + reasons[1];
+  return s;
+}
+
 struct Candidate {
   MeshCurve curve;
   double cost = std::numeric_limits<double>::infinity();
@@ -191,19 +200,8 @@ EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& s
   for (auto it = sides[1].rbegin(); it != sides[1].rend(); ++it) pat.curves.push_back(*it);
   pat.curves.push_back(source);
   for (const auto& c : sides[0]) pat.curves.push_back(c);
-  double strip = 0;
-  for (size_t i = 0; i + 1 < pat.curves.size(); ++i) {
-    SpacingOptions so;
-    so.maxDistance = 3 * W;  // farther is no neighbour (on closed surfaces it may be one around the back)
-    pat.spacing.push_back(measureSpacing(mesh, pat.curves[i], pat.curves[i + 1], so));
-    const SpacingProfile& sp = pat.spacing.back();
-    const double st = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;
-    for (double w : sp.width)
-      if (!std::isnan(w)) strip += w * st;
-  }
-  pat.coverage = std::min(1.0, strip / mesh.totalArea());
-  ev.stopReason = (o.side >= 0 ? "left: " + reasons[0] : std::string()) +
-                  (o.side == 0 ? "; " : "") + (o.side <= 0 ? "right: " + reasons[1] : std::string());
+  measurePattern(mesh, pat, W);
+  ev.stopReason = stopReason(o.side, reasons);
   return ev;
 }
 
@@ -428,38 +426,17 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
     const size_t parent = i + 1 <= sourceRow ? i + 1 : i, child = parent == i ? i + 1 : i;
     so.side = parent == i ? +1 : -1;  // the side the child was evolved to
     SpacingProfile sp = measureSpacing(mesh, out.rows[parent], out.rows[child], so);
-    std::vector<double> kept;
-    double sum = 0, sum2 = 0;
-    sp.hits = 0;
-    sp.min = std::numeric_limits<double>::infinity();
-    sp.max = -sp.min;
-    for (size_t k = 0; k < sp.s.size(); ++k) {
-      const double w = sp.width[k];
-      if (std::isnan(w)) continue;
-      bool claimed = false;  // inside the stretch of the parent a piece of the child was fitted to
-      for (const auto& [a0, a1] : spans[child]) claimed |= sp.s[k] >= a0 && sp.s[k] <= a1;
-      if (!claimed) continue;
-      ++sp.hits;
-      sum += w;
-      sum2 += w * w;
-      if (w < sp.min) sp.min = w, sp.sMin = sp.s[k];
-      if (w > sp.max) sp.max = w, sp.sMax = sp.s[k];
-    }
-    if (sp.hits) {
-      sp.mean = sum / sp.hits;
-      sp.cv = std::sqrt(std::max(sum2 / sp.hits - sp.mean * sp.mean, 0.0)) / sp.mean;
-    } else {
-      sp.min = sp.max = std::numeric_limits<double>::quiet_NaN();
-    }
-    out.spacing.push_back(sp);
-    const double ds = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;
-    for (double w : sp.width)
-      if (!std::isnan(w)) strip += w * ds;
+    summarize(sp, [&](size_t k) {  // inside a stretch of the parent a piece of the child was fitted to
+      for (const auto& [a0, a1] : spans[child])
+        if (sp.s[k] >= a0 && sp.s[k] <= a1) return true;
+      return false;
+    });
+    strip += stripArea(sp);
+    out.spacing.push_back(std::move(sp));
   }
   for (const auto& r : out.rows) out.pieces += static_cast<int>(r.size());
   out.coverage = std::min(1.0, strip / mesh.totalArea());
-  out.stopReason = (o.side >= 0 ? "left: " + reasons[0] : std::string()) + (o.side == 0 ? "; " : "") +
-                   (o.side <= 0 ? "right: " + reasons[1] : std::string());
+  out.stopReason = stopReason(o.side, reasons);
   return out;
 }
 

@@ -112,20 +112,20 @@ Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& st
     pat.stations.push_back(s);
     pat.stationOnCurve.push_back(sc);
   }
-  if (options.measure) {
-    double strip = 0;
-    for (size_t i = 0; i + 1 < pat.curves.size(); ++i) {
-      SpacingOptions so;
-      so.maxDistance = 3 * options.width;  // farther is no neighbour
-      pat.spacing.push_back(measureSpacing(mesh, pat.curves[i], pat.curves[i + 1], so));
-      const SpacingProfile& sp = pat.spacing.back();
-      const double step = sp.s.size() > 1 ? sp.s[1] - sp.s[0] : 0;
-      for (double w : sp.width)
-        if (!std::isnan(w)) strip += w * step;
-    }
-    pat.coverage = std::min(1.0, strip / mesh.totalArea());
-  }
+  if (options.measure) measurePattern(mesh, pat, options.width);
   return pat;
+}
+
+void measurePattern(const SurfaceMesh& mesh, Pattern& pat, double width) {
+  pat.spacing.clear();
+  double strip = 0;
+  for (size_t i = 0; i + 1 < pat.curves.size(); ++i) {
+    SpacingOptions so;
+    so.maxDistance = 3 * width;
+    pat.spacing.push_back(measureSpacing(mesh, pat.curves[i], pat.curves[i + 1], so));
+    strip += stripArea(pat.spacing.back());
+  }
+  pat.coverage = std::min(1.0, strip / mesh.totalArea());
 }
 
 }  // namespace geopat

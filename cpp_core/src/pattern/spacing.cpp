@@ -111,13 +111,18 @@ SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCur
     }
     sAcc += len;
   }
-  // statistics over the hits
+  summarize(prof);
+  return prof;
+}
+
+void summarize(SpacingProfile& prof, const std::function<bool(size_t)>& keep) {
   double sum = 0, sum2 = 0;
+  prof.hits = 0;
   prof.min = std::numeric_limits<double>::infinity();
   prof.max = -prof.min;
   for (size_t i = 0; i < prof.s.size(); ++i) {
     const double w = prof.width[i];
-    if (std::isnan(w)) continue;
+    if (std::isnan(w) || (keep && !keep(i))) continue;
     ++prof.hits;
     sum += w;
     sum2 += w * w;
@@ -130,7 +135,14 @@ SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCur
   } else {
     prof.min = prof.max = std::numeric_limits<double>::quiet_NaN();
   }
-  return prof;
+}
+
+double stripArea(const SpacingProfile& prof) {
+  const double ds = prof.s.size() > 1 ? prof.s[1] - prof.s[0] : 0;
+  double area = 0;
+  for (double w : prof.width)
+    if (!std::isnan(w)) area += w * ds;
+  return area;
 }
 
 }  // namespace geopat

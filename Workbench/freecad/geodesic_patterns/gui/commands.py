@@ -17,6 +17,26 @@ def _selected_face():
     return None
 
 
+def _create_and_edit(doc, title, call, panel):
+    """Runs `call` (the API call, as Python text) through doCommand in a transaction, recomputes,
+    and opens `panel(new_object)`; on failure the transaction is aborted and the document kept."""
+    before = set(o.Name for o in doc.Objects)
+    doc.openTransaction(title)
+    try:
+        Gui.doCommand("from freecad.geodesic_patterns import api")
+        Gui.doCommand(call)
+        Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
+    except Exception as e:  # keep the document intact: undo the half-made object
+        doc.abortTransaction()
+        App.Console.PrintError("%s: %s\n" % (title, e))
+        return
+    new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
+    if not new:
+        doc.abortTransaction()
+        return
+    Gui.Control.showDialog(panel(new[-1]))
+
+
 class ExampleRoofCommand:
     def GetResources(self):
         return {"Pixmap": icon("ExampleRoof"), "MenuText": "Example roof",
@@ -56,25 +76,12 @@ class GeodesicCommand:
         face = obj.Shape.getElement(sub)
         length = face.BoundBox.DiagonalLength
         start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
-        before = set(o.Name for o in doc.Objects)
-        doc.openTransaction("Geodesic")
-        try:
-            Gui.doCommand("from freecad.geodesic_patterns import api")
-            Gui.doCommand("_geo = api.make_geodesic(App.getDocument(%r).getObject(%r), %r%s, angle=0.0, length=%r)"
-                          % (doc.Name, obj.Name, sub, start, length))
-            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
-        except Exception as e:  # keep the document intact: undo the half-made object
-            doc.abortTransaction()
-            App.Console.PrintError("Geodesic: %s\n" % e)
-            return
-        new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
-        if not new:
-            doc.abortTransaction()
-            return
-        geo = new[-1]
         from .geodesic_panel import GeodesicTaskPanel
 
-        Gui.Control.showDialog(GeodesicTaskPanel(geo, created=True))
+        _create_and_edit(doc, "Geodesic",
+                         "_geo = api.make_geodesic(App.getDocument(%r).getObject(%r), %r%s, angle=0.0, length=%r)"
+                         % (doc.Name, obj.Name, sub, start, length),
+                         lambda o: GeodesicTaskPanel(o, created=True))
 
 
 class ShortestGeodesicCommand:
@@ -104,25 +111,13 @@ class ShortestGeodesicCommand:
         pick_end = end is None
         if end is None:  # a provisional end, to be picked in the task panel
             end = face.valueAt(0.25 * (u0 + 3 * u1), 0.5 * (v0 + v1))
-        before = set(o.Name for o in doc.Objects)
-        doc.openTransaction("Shortest geodesic")
-        try:
-            Gui.doCommand("from freecad.geodesic_patterns import api")
-            Gui.doCommand("_sg = api.make_shortest_geodesic(App.getDocument(%r).getObject(%r), %r, "
-                          "point_a=(%r, %r, %r), point_b=(%r, %r, %r))"
-                          % (doc.Name, obj.Name, sub, start.x, start.y, start.z, end.x, end.y, end.z))
-            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
-        except Exception as e:
-            doc.abortTransaction()
-            App.Console.PrintError("Shortest geodesic: %s\n" % e)
-            return
-        new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
-        if not new:
-            doc.abortTransaction()
-            return
         from .shortest_panel import ShortestTaskPanel
 
-        Gui.Control.showDialog(ShortestTaskPanel(new[-1], created=True, pick_end=pick_end))
+        _create_and_edit(doc, "Shortest geodesic",
+                         "_sg = api.make_shortest_geodesic(App.getDocument(%r).getObject(%r), %r, "
+                         "point_a=(%r, %r, %r), point_b=(%r, %r, %r))"
+                         % (doc.Name, obj.Name, sub, start.x, start.y, start.z, end.x, end.y, end.z),
+                         lambda o: ShortestTaskPanel(o, created=True, pick_end=pick_end))
 
 
 class GeodesicPatternCommand:
@@ -148,24 +143,12 @@ class GeodesicPatternCommand:
             u0, u1, v0, v1 = face.ParameterRange
             u, v = 0.5 * (u0 + u1), 0.5 * (v0 + v1)
         width = round(face.BoundBox.DiagonalLength / 30.0, 0) or 1.0
-        before = set(o.Name for o in doc.Objects)
-        doc.openTransaction("Geodesic pattern")
-        try:
-            Gui.doCommand("from freecad.geodesic_patterns import api")
-            Gui.doCommand("_gp = api.make_pattern(App.getDocument(%r).getObject(%r), %r, width=%r, uv=(%r, %r))"
-                          % (doc.Name, obj.Name, sub, width, u, v))
-            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
-        except Exception as e:
-            doc.abortTransaction()
-            App.Console.PrintError("Geodesic pattern: %s\n" % e)
-            return
-        new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
-        if not new:
-            doc.abortTransaction()
-            return
         from .pattern_panel import PatternTaskPanel
 
-        Gui.Control.showDialog(PatternTaskPanel(new[-1], created=True))
+        _create_and_edit(doc, "Geodesic pattern",
+                         "_gp = api.make_pattern(App.getDocument(%r).getObject(%r), %r, width=%r, uv=(%r, %r))"
+                         % (doc.Name, obj.Name, sub, width, u, v),
+                         lambda o: PatternTaskPanel(o, created=True))
 
 
 COMMANDS = {

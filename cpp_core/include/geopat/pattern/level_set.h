@@ -42,7 +42,7 @@ class LevelSetEnergy {
 
 struct LevelSetResult {
   Eigen::VectorXd phi;                 ///< the optimised field
-  std::vector<double> energy;          ///< F after each iteration (non-increasing)
+  std::vector<double> energy;          ///< the best F so far, after each evaluation that improved it
   LevelSetEnergy::Terms initial, final;
   std::vector<std::vector<MeshCurve>> levels;  ///< per level k (ascending), its joined polylines
   std::vector<int> levelValues;        ///< the k of each level

@@ -28,6 +28,10 @@ struct Pattern {
   double coverage = 0;                 ///< strip area (integrated spacing) / surface area, at most 1
 };
 
+/// Fills pat.spacing (between consecutive curves, neighbours farther than 3 W ignored: on a
+/// closed surface that may be a curve around the back) and pat.coverage.
+void measurePattern(const SurfaceMesh& mesh, Pattern& pat, double width);
+
 /// The pattern of geodesics leaving the source geodesic through `start` in `direction`.
 Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
                                  const ParallelTransportOptions& options = {});

@@ -2,6 +2,7 @@
 // first curve perpendicularly and meets the second, as a function of arc length.
 #pragma once
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -33,6 +34,13 @@ struct SpacingProfile {
   double cv = 0;              ///< coefficient of variation: standard deviation / mean
   double sMin = 0, sMax = 0;  ///< where the minimum and the maximum occur
 };
+
+/// Recomputes hits, min, max, mean, cv, sMin and sMax of a profile from its stations, keeping
+/// those for which keep(station index) holds (all when keep is empty).
+void summarize(SpacingProfile& profile, const std::function<bool(size_t)>& keep = {});
+
+/// The area of the strip a profile spans: the sum of its widths times the station step.
+double stripArea(const SpacingProfile& profile);
 
 /// Measures the spacing from curve a to curve b at stations along a.
 SpacingProfile measureSpacing(const SurfaceMesh& mesh, const MeshCurve& a, const MeshCurve& b,
