@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "geopat/geodesic/darboux.h"
@@ -44,6 +45,8 @@ TEST(LevelSet, CylinderLevelsBecomeGeodesicsAtTheWidth) {
   o.width = W;
   o.maxIterations = 3000;  // L-BFGS is slow on this mode; a Gauss-Newton variant is for issue 5
   const LevelSetResult res = levelSetPattern(m, phi0, o);
+  std::printf("cylinder, %d faces: F %.3e -> %.3e, %zu improving evaluations\n", m.numFaces(), res.initial.total,
+              res.final.total, res.energy.size());
   EXPECT_LT(res.final.total, 1e-6 * res.initial.total);
   ASSERT_GE(res.levels.size(), 8u);
   // every level is a closed curve around the cylinder: a circle, a geodesic

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -140,6 +141,10 @@ TEST(Tessellation, TrimmedFacesAreRemeshedIsotropically) {
     ASSERT_EQ(raw.method, "brepmesh") << file;
     SurfaceMesh before(raw.V, raw.F);
     const SurfaceMesh m = meshFromBrep(brep, opt);
+    std::printf("%s at 400 mm: BRepMesh %.1f %% of triangles with all angles >= 20 deg (mean edge %.0f), "
+                "remeshed %.1f %% (mean edge %.0f), area change %.1e\n", file, 100 * fractionWellShaped(before, 20),
+                before.meanEdgeLength(), 100 * fractionWellShaped(m, 20), m.meanEdgeLength(),
+                m.totalArea() / before.totalArea() - 1);
     EXPECT_LT(fractionWellShaped(before, 20), 0.7) << file;
     EXPECT_GE(fractionWellShaped(m, 20), 0.99) << file;
     EXPECT_NEAR(m.meanEdgeLength(), 400, 0.1 * 400) << file;

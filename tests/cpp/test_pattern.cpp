@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "geopat/core/error.h"
 #include "geopat/geodesic/transport.h"
@@ -155,6 +156,8 @@ TEST(PiecewiseEvolutionMethod, CuttyPiecesKeepTheTolerance) {
   for (const auto& sp : pw.spacing)
     for (double w : sp.width)
       if (!std::isnan(w)) ++n, within += std::abs(w - 1.0) <= 1.2 * o.tolerance;
+  std::printf("cutty W = 1: %zu rows of %d pieces, %.1f %% of %d stations within 1.2 eps, coverage %.3f\n",
+              pw.rows.size(), pw.pieces, 100.0 * within / n, n, pw.coverage);
   EXPECT_GT(within, 0.9 * n);  // the rest lie at breakpoints and row ends
 }
 
