@@ -21,8 +21,8 @@ struct HeatDistanceOptions {
   bool averageBoundaryConditions = true;
   /// Intrinsic midpoint subdivisions before solving (each multiplies the triangles by 4; the
   /// surface is unchanged); distances are returned at the mesh's own vertices. Solving at half
-  /// the edge length for the same t roughly halves the error: against exact distances, mean
-  /// relative error 0.72 % on cutty.off with 1 (1.9 % with 0), 0.38 % on a 5,120-face sphere.
+  /// the edge length for the same t cuts the error (HeatDistance.RefinementReducesTheError);
+  /// `make bench` prints the error against exact distances with the default.
   int refinements = 1;
 };
 
