@@ -4,27 +4,26 @@
 #include <cstdio>
 #include <random>
 
+#include "geopat/core/error.h"
 #include "geopat/geodesic/darboux.h"
+#include "geopat/geodesic/heat_distance.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/pattern/level_set.h"
+#include "geopat/pattern/parallel_transport.h"
 
 using namespace geopat;
 
-TEST(LevelSet, AnalyticGradientMatchesFiniteDifferences) {
-  const SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off");
-  LevelSetOptions o;
-  o.width = 2.0;
-  o.lambda = 0.1;
-  const LevelSetEnergy E(m, o);
-  std::mt19937 rng(1);
-  std::normal_distribution<double> N(0, 0.05);
-  Eigen::VectorXd phi(m.numVertices());
-  for (int v = 0; v < m.numVertices(); ++v) phi[v] = m.vertices()(v, 0) / o.width + N(rng);
+namespace {
+
+SurfaceMesh cutty() { return readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off"); }
+
+// Worst relative error of the analytic gradient against central differences at a few vertices.
+double worstGradientError(const LevelSetEnergy& E, const Eigen::VectorXd& phi, const std::vector<int>& at) {
   Eigen::VectorXd g;
   E.evaluate(phi, &g);
   double worst = 0;
-  for (int v : {0, 17, 300, 640, 1000, 1271}) {
+  for (int v : at) {
     const double h = 1e-6;
     Eigen::VectorXd p = phi, q = phi;
     p[v] += h;
@@ -32,10 +31,74 @@ TEST(LevelSet, AnalyticGradientMatchesFiniteDifferences) {
     const double fd = (E.evaluate(p).total - E.evaluate(q).total) / (2 * h);
     worst = std::max(worst, std::abs(fd - g[v]) / std::max(std::abs(fd), 1e-8));
   }
-  EXPECT_LT(worst, 1e-6);
+  return worst;
 }
 
-TEST(LevelSet, CylinderLevelsBecomeGeodesicsAtTheWidth) {
+Eigen::VectorXd noisyPlanes(const SurfaceMesh& m, const Eigen::Vector3d& dir, double W, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> N(0, 0.05);
+  Eigen::VectorXd phi(m.numVertices());
+  for (int v = 0; v < m.numVertices(); ++v) phi[v] = Eigen::Vector3d(m.vertices().row(v)).dot(dir) / W + N(rng);
+  return phi;
+}
+
+// Mean |kappa_g| along the longer polylines of a family of levels.
+double meanGeodesicCurvature(const SurfaceMesh& m, const std::vector<std::vector<MeshCurve>>& levels, double spacing) {
+  double kg = 0;
+  int n = 0;
+  for (const auto& level : levels)
+    for (const auto& c : level) {
+      if (c.points.size() < 10) continue;
+      DarbouxOptions d;
+      d.spacing = spacing;
+      const DarbouxFrame fr = darbouxFrame(m, c.points, d);
+      for (size_t k = 2; k + 2 < fr.s.size(); ++k) kg += std::abs(fr.geodesicCurvature[k]), ++n;
+    }
+  return n ? kg / n : 0.0;
+}
+
+}  // namespace
+
+TEST(LevelSet, AnalyticGradientMatchesFiniteDifferences) {
+  const SurfaceMesh m = cutty();
+  LevelSetOptions o;
+  o.width = 2.0;
+  o.lambda = 0.1;
+  o.nu = 2.0;
+  const LevelSetEnergy E(m, o);
+  const Eigen::VectorXd phi = noisyPlanes(m, Eigen::Vector3d::UnitX(), o.width, 1);
+  EXPECT_LT(worstGradientError(E, phi, {0, 17, 300, 640, 1000, 1271}), 1e-6);
+  // the least-squares form Gauss-Newton works on is the same energy
+  Eigen::VectorXd r;
+  E.residuals(phi, r);
+  const auto t = E.evaluate(phi);
+  EXPECT_NEAR(r.squaredNorm(), t.total, 1e-12 * t.total);
+  EXPECT_NEAR(t.total, t.curvature + o.lambda * t.regularity + o.nu * t.width, 1e-12 * t.total);
+}
+
+TEST(LevelSet, WebGradientWithTheAngleTermMatchesFiniteDifferences) {
+  const SurfaceMesh m = cutty();
+  LevelSetOptions o;
+  o.width = 2.0;
+  const int nv = m.numVertices();
+  for (int families : {2, 3}) {
+    const LevelSetEnergy E(m, o, families, families == 2 ? M_PI / 2 : M_PI / 3, 2.0);
+    Eigen::VectorXd phi(families * nv);
+    for (int i = 0; i < families; ++i) {
+      const double a = 0.4 + i * M_PI / 3;
+      phi.segment(i * nv, nv) = noisyPlanes(m, Eigen::Vector3d(std::cos(a), std::sin(a), 0), o.width, 2 + i);
+    }
+    std::vector<int> at;
+    for (int i = 0; i < families; ++i)
+      for (int v : {5, 400, 999}) at.push_back(i * nv + v);
+    EXPECT_LT(worstGradientError(E, phi, at), 1e-6) << families;
+    EXPECT_GT(E.evaluate(phi).angle, 0);
+  }
+}
+
+class CylinderLevels : public ::testing::TestWithParam<LevelSetSolver> {};
+
+TEST_P(CylinderLevels, BecomeGeodesicsAtTheWidth) {
   const double r = 2.0, W = 0.5;
   const SurfaceMesh m = makeCylinder(r, 6.0, 32, 24);
   Eigen::VectorXd phi0(m.numVertices());
@@ -43,28 +106,174 @@ TEST(LevelSet, CylinderLevelsBecomeGeodesicsAtTheWidth) {
     phi0[v] = (m.vertices()(v, 2) + 0.1 * m.vertices()(v, 0)) / (1.1 * W);
   LevelSetOptions o;
   o.width = W;
-  o.maxIterations = 3000;  // L-BFGS is slow on this mode; a Gauss-Newton variant is for issue 5
+  o.solver = GetParam();
+  if (o.solver == LevelSetSolver::LBFGS) o.maxIterations = 3000;  // evaluations: L-BFGS is slow on this mode
   const LevelSetResult res = levelSetPattern(m, phi0, o);
-  std::printf("cylinder, %d faces: F %.3e -> %.3e, %zu improving evaluations\n", m.numFaces(), res.initial.total,
-              res.final.total, res.energy.size());
+  std::printf("cylinder, %d faces, %s: F %.3e -> %.3e, %d %s, %.3f s\n", m.numFaces(),
+              o.solver == LevelSetSolver::GaussNewton ? "Gauss-Newton" : "L-BFGS", res.initial.total, res.final.total,
+              res.iterations, o.solver == LevelSetSolver::GaussNewton ? "iterations" : "evaluations", res.seconds.back());
   EXPECT_LT(res.final.total, 1e-6 * res.initial.total);
-  ASSERT_GE(res.levels.size(), 8u);
+  ASSERT_EQ(res.levels.size(), 1u);
+  const auto& levels = res.levels[0];
+  ASSERT_GE(levels.size(), 8u);
   // every level is a closed curve around the cylinder: a circle, a geodesic
-  double kg = 0;
-  int n = 0;
-  for (const auto& level : res.levels)
-    for (const auto& c : level) {
-      if (c.points.size() < 10) continue;
-      DarbouxOptions d;
-      d.spacing = 0.5;
-      const DarbouxFrame fr = darbouxFrame(m, c.points, d);
-      for (size_t k = 2; k + 2 < fr.s.size(); ++k) kg += std::abs(fr.geodesicCurvature[k]), ++n;
-    }
-  EXPECT_LT(kg / n, 0.01 / r);
-  // spacing W within 1 % between neighbouring levels
-  for (size_t i = 0; i + 1 < res.levels.size(); ++i) {
-    const SpacingProfile sp = measureSpacing(m, res.levels[i], res.levels[i + 1]);
-    if (sp.hits < 5) continue;
-    EXPECT_NEAR(sp.mean, W, 0.01 * W) << i;
+  EXPECT_LT(meanGeodesicCurvature(m, levels, 0.5), 0.01 / r);
+  // spacing W within 1 % between neighbouring levels, as the pattern measures it
+  ASSERT_EQ(res.spacing[0].size(), levels.size() - 1);
+  for (const SpacingProfile& sp : res.spacing[0]) {
+    ASSERT_GE(sp.hits, 5);
+    EXPECT_NEAR(sp.mean, W, 0.01 * W);
   }
+}
+
+INSTANTIATE_TEST_SUITE_P(Solvers, CylinderLevels, ::testing::Values(LevelSetSolver::GaussNewton, LevelSetSolver::LBFGS));
+
+TEST(LevelSet, GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls) {
+  const double W = 0.5;
+  const SurfaceMesh m = makeCylinder(2.0, 6.0, 64, 48);
+  Eigen::VectorXd phi0(m.numVertices());
+  for (int v = 0; v < m.numVertices(); ++v) phi0[v] = (m.vertices()(v, 2) + 0.1 * m.vertices()(v, 0)) / (1.1 * W);
+  LevelSetOptions o;
+  o.width = W;
+  const LevelSetResult gn = levelSetPattern(m, phi0, o);
+  o.solver = LevelSetSolver::LBFGS;
+  o.maxIterations = 500;
+  const LevelSetResult lb = levelSetPattern(m, phi0, o);
+  std::printf("cylinder, %d faces: Gauss-Newton F %.3e in %d iterations (%.3f s); L-BFGS F %.3e after %d evaluations (%.3f s)\n",
+              m.numFaces(), gn.final.total, gn.iterations, gn.seconds.back(), lb.final.total, lb.iterations,
+              lb.seconds.back());
+  EXPECT_LT(gn.final.total, 1e-8 * gn.initial.total);
+  EXPECT_LT(gn.final.total, 1e-3 * lb.final.total);
+}
+
+TEST(LevelSet, CuttyEnergyFallsMonotonicallyAndTheCurvatureTermCollapses) {
+  const SurfaceMesh m = cutty();
+  const double W = 1.0;
+  // start: planes across the roof, whose sections are not geodesics
+  const Eigen::VectorXd phi0 = directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()),
+                                              Eigen::Vector3d(1, 0.3, 0), W);
+  LevelSetOptions o;
+  o.width = W;
+  const LevelSetResult res = levelSetPattern(m, phi0, o);
+  std::printf("cutty.off, %d vertices, Gauss-Newton: F %.4e -> %.4e, F_k %.4e -> %.4e, F_w %.4e -> %.4e, %d iterations, %.3f s, %zu levels, coverage %.3f\n",
+              m.numVertices(), res.initial.total, res.final.total, res.initial.curvature, res.final.curvature,
+              res.initial.width, res.final.width, res.iterations, res.seconds.back(), res.levels[0].size(), res.coverage[0]);
+  for (size_t i = 1; i < res.energy.size(); ++i) EXPECT_LE(res.energy[i], res.energy[i - 1]);
+  EXPECT_LT(res.final.total, 0.2 * res.initial.total);
+  EXPECT_LT(res.final.curvature, 0.05 * res.initial.curvature);
+  EXPECT_GE(res.levels[0].size(), 20u);
+}
+
+TEST(LevelSet, DistanceFieldIsTheSignedDistanceToTheSource) {
+  const SurfaceMesh m = makeGrid(80, 60, 8.0, 6.0);
+  const HeatDistanceSolver heat(m);
+  const SurfacePoint c = m.closestPoint(Eigen::Vector3d(4.1, 3.05, 0));
+  const MeshCurve src = traceBothWays(m, c, Eigen::Vector3d(1, 0, 0), 100.0);
+  const double W = 0.5;
+  const Eigen::VectorXd phi = distanceField(m, heat, src, W);
+  // The sign everywhere off the curve; the levels parallel to it at spacing W: phi - y / W is
+  // nearly constant on each side (the heat method smooths the distance within about h of the
+  // source, which shifts it by a constant; the optimisation removes that).
+  int wrongSide = 0;
+  double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const double x = m.vertices()(v, 0), y = m.vertices()(v, 1) - 3.05;  // left of +x (n = +z) is +y
+    if (std::abs(y) < 0.3) continue;
+    wrongSide += (phi[v] > 0) != (y > 0);
+    if (x < 0.5 || x > 7.5) continue;  // the ends of the source, on the boundary
+    const int s = y > 0;
+    lo[s] = std::min(lo[s], phi[v] - y / W), hi[s] = std::max(hi[s], phi[v] - y / W);
+  }
+  std::printf("signed heat distance on an 8 x 6 grid (h = 0.1), W = %.1f: phi - y/W in [%.4f, %.4f] (right), [%.4f, %.4f] (left)\n",
+              W, lo[0], hi[0], lo[1], hi[1]);
+  EXPECT_EQ(wrongSide, 0);
+  EXPECT_LT(hi[0] - lo[0], 0.05);
+  EXPECT_LT(hi[1] - lo[1], 0.05);
+  EXPECT_LT(std::max({std::abs(lo[0]), std::abs(hi[0]), std::abs(lo[1]), std::abs(hi[1])}), 0.25);
+}
+
+TEST(LevelSet, RandomStartStillLowersTheEnergy) {
+  const SurfaceMesh m = makeCylinder(2.0, 3.0, 24, 12);
+  LevelSetOptions o;
+  o.width = 0.5;
+  const LevelSetResult res = levelSetPattern(m, randomField(m, o.width, 7), o);
+  EXPECT_LT(res.final.total, 0.01 * res.initial.total);
+  EXPECT_EQ(randomField(m, 1.0, 3), randomField(m, 1.0, 3));
+}
+
+TEST(LevelSet, CancelThrowsAndBadInputIsRefused) {
+  const SurfaceMesh m = makeCylinder(2.0, 3.0, 24, 12);
+  LevelSetOptions o;
+  o.progress = [](double) { return false; };
+  EXPECT_THROW(levelSetPattern(m, randomField(m, 1.0), o), Cancelled);
+  LevelSetOptions bad;
+  bad.width = 0;
+  EXPECT_THROW(levelSetPattern(m, randomField(m, 1.0), bad), InvalidInput);
+  EXPECT_THROW(levelSetPattern(m, Eigen::VectorXd::Zero(3), {}), InvalidInput);
+}
+
+TEST(GeodesicWeb, TwoFamiliesCrossAtRightAnglesOnACylinder) {
+  const double r = 2.0, W = 0.5;
+  const SurfaceMesh m = makeCylinder(r, 4.0, 48, 32);
+  const int nv = m.numVertices();
+  // start: two tilted families, 70 degrees apart
+  std::vector<Eigen::VectorXd> phi0(2, Eigen::VectorXd(nv));
+  for (int v = 0; v < nv; ++v) {
+    const double x = m.vertices()(v, 0), y = m.vertices()(v, 1), z = m.vertices()(v, 2);
+    const double s = r * std::atan2(y, x);  // arc length around (a seam at -pi/pi)
+    phi0[0][v] = (z + 0.1 * x) / W;
+    phi0[1][v] = (s * std::cos(0.35) + z * std::sin(0.35)) / W;
+  }
+  // the second family's seam jump breaks it: use a half cylinder
+  WebOptions o;
+  o.levelSet.width = W;
+  const SurfaceMesh half = [&] {
+    std::vector<int> keep;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const Eigen::Vector3d c = (m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) +
+                                 m.vertices().row(m.faces()(f, 2))) / 3;
+      if (c.y() > 0.1) keep.push_back(f);
+    }
+    Eigen::MatrixX3i F(keep.size(), 3);
+    for (size_t i = 0; i < keep.size(); ++i) F.row(i) = m.faces().row(keep[i]);
+    return SurfaceMesh(m.vertices(), F);
+  }();
+  const WebResult web = webPattern(half, phi0, o);
+  std::printf("two-family web on a half cylinder: F %.3e -> %.3e (angle term %.3e -> %.3e), %zu nodes, angle %.3f +- %.3f deg (%.3f..%.3f)\n",
+              web.fields.initial.total, web.fields.final.total, web.fields.initial.angle, web.fields.final.angle,
+              web.nodes.size(), web.meanAngle * 180 / M_PI, web.angleStd * 180 / M_PI, web.minAngle * 180 / M_PI,
+              web.maxAngle * 180 / M_PI);
+  EXPECT_LT(web.fields.final.total, 1e-4 * web.fields.initial.total);
+  EXPECT_NEAR(web.meanAngle, M_PI / 2, 0.5 * M_PI / 180);
+  EXPECT_GT(web.minAngle, 87 * M_PI / 180);
+  ASSERT_EQ(web.fields.levels.size(), 2u);
+  // the nodes: every level of one family meets every level of the other once (both are geodesics
+  // on the developed half cylinder: straight lines crossing at 90 degrees)
+  EXPECT_GT(web.nodes.size(), 50u);
+  EXPECT_LT(meanGeodesicCurvature(half, web.fields.levels[0], 0.5), 0.02 / r);
+  EXPECT_LT(meanGeodesicCurvature(half, web.fields.levels[1], 0.5), 0.02 / r);
+}
+
+TEST(GeodesicWeb, ThreeFamiliesCrossAtSixtyDegreesOnAPlane) {
+  const SurfaceMesh m = makeGrid(30, 30, 6.0, 6.0);
+  const int nv = m.numVertices();
+  const double W = 0.6;
+  std::vector<Eigen::VectorXd> phi0(3, Eigen::VectorXd(nv));
+  for (int i = 0; i < 3; ++i) {
+    const double a = 0.2 + i * 65 * M_PI / 180;  // directions of the gradients, 65 degrees apart
+    for (int v = 0; v < nv; ++v)
+      phi0[i][v] = (m.vertices()(v, 0) * std::cos(a) + m.vertices()(v, 1) * std::sin(a)) / W;
+  }
+  WebOptions o;
+  o.families = 3;
+  o.angle = M_PI / 3;
+  o.levelSet.width = W;
+  const WebResult web = webPattern(m, phi0, o);
+  std::printf("three-family web on a plane: angle term %.3e -> %.3e, %zu nodes, angle %.3f +- %.3f deg\n",
+              web.fields.initial.angle, web.fields.final.angle, web.nodes.size(), web.meanAngle * 180 / M_PI,
+              web.angleStd * 180 / M_PI);
+  EXPECT_NEAR(web.meanAngle, M_PI / 3, 0.2 * M_PI / 180);
+  EXPECT_LT(web.angleStd, 0.2 * M_PI / 180);
+  // on a plane every pair of straight families crosses in a lattice: count per pair ~ area sin(60)/W^2
+  EXPECT_GT(web.nodes.size(), 3u * 60);
 }
