@@ -28,6 +28,12 @@ find_package(OpenCASCADE REQUIRED)
 find_package(Threads REQUIRED)
 # the C++ flavour of nlopt (target NLopt::nlopt_cxx) has its own config folder on Debian
 find_package(NLopt REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+# CHOLMOD (SuiteSparse, Debian's libsuitesparse-dev): supernodal sparse Cholesky
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+add_library(cholmod INTERFACE)
+target_include_directories(cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(cholmod INTERFACE ${CHOLMOD_LIBRARY})
 
 add_subdirectory(cpp_core)
 if(GEOPAT_PYTHON)

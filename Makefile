@@ -64,6 +64,8 @@ bench: build
 	@$(BUILD)/bench/geopat_bench
 	@echo "== against geometry-central (potpourri3d) and exact distances (pygeodesic), same run =="
 	@bash bench/compare.sh
+	@echo "== level-set method: Gauss-Newton against L-BFGS and BOBYQA (C++) =="
+	@$(BUILD)/bench/geopat_bench_level_set
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD).configure.log $(BUILD_ASAN).configure.log $(OUT)

@@ -1,3 +1,6 @@
 add_executable(geopat_bench bench_trace.cpp)
 target_link_libraries(geopat_bench PRIVATE geopat_core)
 target_compile_definitions(geopat_bench PRIVATE GEOPAT_ROOF_BREP="${CMAKE_SOURCE_DIR}/Resources/examples/roof.brep")
+add_executable(geopat_bench_level_set bench_level_set.cpp)
+target_link_libraries(geopat_bench_level_set PRIVATE geopat_core)
+target_compile_definitions(geopat_bench_level_set PRIVATE GEOPAT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")

@@ -28,5 +28,5 @@ add_library(geopat_core STATIC
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)
-target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore NLopt::nlopt_cxx)
+target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore NLopt::nlopt_cxx cholmod)
 target_compile_options(geopat_core PRIVATE -Wall -Wextra)

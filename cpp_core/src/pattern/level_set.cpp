@@ -1,5 +1,6 @@
 #include "geopat/pattern/level_set.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <chrono>
 #include <cmath>
@@ -130,10 +131,11 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
       }
       if (!J) continue;
       for (int b = 0; b < 3; ++b) T.emplace_back(rW + f, i * nv + F(f, b), sw * x.dot(I.gradB[3 * f + b]));
-      if (!(gn > 1e-300)) continue;
+      // (the Jacobian's pattern stays the same at every phi, so that its ordering is reused)
       for (int b = 0; b < 3; ++b) {
         // d x / d phi_b = (I - x x^T) gradB_b / |g|
-        const Eigen::Vector3d dx = (I.gradB[3 * f + b] - x.dot(I.gradB[3 * f + b]) * x) / gn;
+        const Eigen::Vector3d dx = gn > 1e-300 ? Eigen::Vector3d((I.gradB[3 * f + b] - x.dot(I.gradB[3 * f + b]) * x) / gn)
+                                               : Eigen::Vector3d::Zero();
         for (int a = 0; a < 3; ++a) {
           const int row = I.interiorRow[F(f, a)];
           if (row >= 0)
@@ -164,11 +166,12 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
       const Eigen::Vector3d RTxa = I.cosB * xa - I.sinB * n.cross(xa);
       const double s = std::sqrt(I.angleWeight * I.faceArea[f] / I.totalArea);
       r[r0 + f] = s * xa.dot(Rxb);
-      if (!J || !(gnorm[a * nf + f] > 1e-300) || !(gnorm[b * nf + f] > 1e-300)) continue;
+      if (!J) continue;
+      const bool defined = gnorm[a * nf + f] > 1e-300 && gnorm[b * nf + f] > 1e-300;
       for (int c = 0; c < 3; ++c) {
         const Eigen::Vector3d& gb = I.gradB[3 * f + c];
-        const double da = (Rxb.dot(gb) - xa.dot(gb) * Rxb.dot(xa)) / gnorm[a * nf + f];
-        const double db = (RTxa.dot(gb) - xb.dot(gb) * RTxa.dot(xb)) / gnorm[b * nf + f];
+        const double da = defined ? (Rxb.dot(gb) - xa.dot(gb) * Rxb.dot(xa)) / gnorm[a * nf + f] : 0.0;
+        const double db = defined ? (RTxa.dot(gb) - xb.dot(gb) * RTxa.dot(xb)) / gnorm[b * nf + f] : 0.0;
         T.emplace_back(r0 + f, a * nv + F(f, c), s * da);
         T.emplace_back(r0 + f, b * nv + F(f, c), s * db);
       }
@@ -265,15 +268,19 @@ void checkCancel(const LevelSetOptions& o, int it) {
     throw Cancelled("level-set optimisation cancelled");
 }
 
-// Levenberg-Marquardt on r(phi): (J^T J + mu diag(J^T J)) d = -J^T r, mu adapted.
+// Levenberg-Marquardt on r(phi): (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal
+// Cholesky factorisation (its ordering computed once) and a backtracking line search along d
+// before mu is raised; mu falls by 3 after each accepted step (the energy is far from convex:
+// bench/bench_level_set.cpp compares these choices' outcomes on parabolic_cyclide.off).
 void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOptions& o, LevelSetResult& res,
                  Clock::time_point t0) {
   Eigen::VectorXd r, rNew;
   Eigen::SparseMatrix<double> J;
   E.residuals(x, r, &J);
   double F = r.squaredNorm();
-  double mu = 1e-4;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  double mu = 1e-6;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  Eigen::Index analysed = -1;
   res.stopReason = "iteration limit";
   for (int it = 0; it < o.maxIterations; ++it) {
     const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
@@ -284,25 +291,29 @@ void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOpti
     for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
       Eigen::SparseMatrix<double> A = JtJ;
       for (int k = 0; k < A.rows(); ++k) A.coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
-      ldlt.compute(A);
-      if (ldlt.info() != Eigen::Success) {
+      if (A.nonZeros() != analysed) {
+        llt.analyzePattern(A);
+        analysed = A.nonZeros();
+      }
+      llt.factorize(A);
+      if (llt.info() != Eigen::Success) {
         mu *= 10;
         continue;
       }
-      const Eigen::VectorXd d = ldlt.solve(-g);
-      const Eigen::VectorXd xNew = x + d;
-      E.residuals(xNew, rNew);
-      const double FNew = rNew.squaredNorm();
-      if (FNew < F) {
+      const Eigen::VectorXd d = llt.solve(-g);
+      for (double step = 1; step > 0.1 && !accepted; step *= 0.5) {
+        E.residuals(x + step * d, rNew);
+        const double FNew = rNew.squaredNorm();
+        if (!(FNew < F)) continue;
         accepted = true;
         const double drop = F - FNew;
-        x = xNew;
-        F = FNew;
         mu = std::max(mu / 3, 1e-12);
-        stalled = drop < o.relativeTolerance * FNew;
-      } else {
-        mu *= 4;
+        x += step * d;
+        F = FNew;
+        // converged: F stops falling, or is at round-off (a zero-residual problem)
+        stalled = drop < o.relativeTolerance * FNew || FNew < 1e-20 * res.initial.total;
       }
+      if (!accepted) mu *= 4;
     }
     res.iterations = it + 1;
     res.energy.push_back(F);
