@@ -25,6 +25,7 @@ add_library(geopat_core STATIC
   src/pattern/parallel_transport.cpp
   src/pattern/evolution.cpp
   src/pattern/level_set.cpp
+  src/pattern/vector_field.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)

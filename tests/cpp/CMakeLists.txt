@@ -10,6 +10,7 @@ add_executable(geopat_tests
   test_heat_distance.cpp
   test_pattern.cpp
   test_level_set.cpp
+  test_vector_field.cpp
 )
 target_link_libraries(geopat_tests PRIVATE geopat_core GTest::gtest_main)
 target_compile_definitions(geopat_tests PRIVATE GEOPAT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"

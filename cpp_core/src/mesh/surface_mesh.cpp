@@ -449,6 +449,31 @@ SurfacePoint SurfaceMesh::closestPoint(const Eigen::Vector3d& q) const {
   return best;
 }
 
+SurfaceMesh SurfaceMesh::submesh(const std::vector<int>& faces, std::vector<int>* vertexMap) const {
+  if (faces.empty()) throw InvalidInput("a submesh needs at least one face");
+  std::vector<int> newIndex(numVertices(), -1), old;
+  Eigen::MatrixX3i F(faces.size(), 3);
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const int f = faces[i];
+    if (f < 0 || f >= numFaces()) throw InvalidInput("submesh: face index out of range");
+    for (int k = 0; k < 3; ++k) {
+      int& n = newIndex[F_(f, k)];
+      if (n < 0) n = static_cast<int>(old.size()), old.push_back(F_(f, k));
+      F(i, k) = n;
+    }
+  }
+  Eigen::MatrixX3d V(old.size(), 3);
+  for (size_t i = 0; i < old.size(); ++i) V.row(i) = V_.row(old[i]);
+  SurfaceMesh sub(V, F);
+  if (hasParameters()) {
+    Eigen::MatrixXd uv(faces.size(), 6);
+    for (size_t i = 0; i < faces.size(); ++i) uv.row(i) = cornerUV_.row(faces[i]);
+    sub.setParameters(uv, exact_);
+  }
+  if (vertexMap) *vertexMap = std::move(old);
+  return sub;
+}
+
 void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV, std::shared_ptr<const ExactSurface> exact) {
   if (cornerUV.rows() != F_.rows() || cornerUV.cols() != 6) {
     std::ostringstream s;

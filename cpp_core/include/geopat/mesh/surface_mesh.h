@@ -120,6 +120,9 @@ class SurfaceMesh {
   Eigen::MatrixX2d vertexParameters() const;
   const Eigen::MatrixXd& cornerParameters() const { return cornerUV_; }
   const ExactSurface* exactSurface() const { return exact_.get(); }
+  /// The mesh made of the given faces (vertices renumbered in order of first use), with their
+  /// parameters and the exact surface; vertexMap (if not null) receives each new vertex's old index.
+  SurfaceMesh submesh(const std::vector<int>& faces, std::vector<int>* vertexMap = nullptr) const;
   /// (u, v) of a surface point: interpolated, then refined by Newton projection onto the
   /// exact surface when there is one; a point on a boundary edge goes onto the face's boundary
   /// curve. Throws InvalidInput when the mesh has no parameters.

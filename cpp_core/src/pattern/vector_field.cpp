@@ -1,0 +1,374 @@
+#include "geopat/pattern/vector_field.h"
+
+#include <Eigen/Sparse>
+#include <cmath>
+#include <map>
+
+#include "geopat/core/error.h"
+
+namespace geopat {
+
+namespace {
+
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+Eigen::Vector2d rot(const Eigen::Vector2d& v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+struct EdgeGeometry {
+  int f, g;
+  double rho;         // transport angle from f's frame to g's frame
+  Eigen::Vector2d d;  // centroid of g minus centroid of f, in f's frame after unfolding
+  double length;
+};
+
+std::vector<EdgeGeometry> interiorEdges(const SurfaceMesh& mesh) {
+  std::vector<EdgeGeometry> E;
+  for (int f = 0; f < mesh.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int g = mesh.neighbor(f, k);
+      if (g <= f) continue;
+      const FaceLayout& Lf = mesh.layout(f);
+      const FaceLayout& Lg = mesh.layout(g);
+      const int kg = mesh.neighborEdge(f, k);
+      const Eigen::Vector2d t = mesh.edgeTransport(f, k);
+      const double rho = std::atan2(t.y(), t.x());
+      const Eigen::Vector2d cf = (Lf.p[0] + Lf.p[1] + Lf.p[2]) / 3, cg = (Lg.p[0] + Lg.p[1] + Lg.p[2]) / 3;
+      // g's corner kg is f's corner k + 1 (the shared edge runs the other way in g)
+      const Eigen::Vector2d cgInF = Lf.p[(k + 1) % 3] + rot(cg - Lg.p[kg], -rho);
+      E.push_back({f, g, rho, cgInF - cf, (Lf.p[(k + 1) % 3] - Lf.p[k]).norm()});
+    }
+  return E;
+}
+
+// Residuals of the field model: per interior edge sqrt(l) (Delta - (s_f + s_g)/2 <d, u>) and
+// smoothness * sqrt(l) |d| (s_f - s_g); per face anchor * sqrt(h) (theta - theta0).
+struct FieldSystem {
+  const SurfaceMesh& mesh;
+  const VectorFieldOptions& opt;
+  std::vector<EdgeGeometry> edges;
+  Eigen::VectorXd theta0;
+  Eigen::VectorXd robust;  // per edge: weight of the spread's smoothness (reweighted, Huber)
+  double sqrtH;
+  int nf;
+  FieldSystem(const SurfaceMesh& m, const VectorFieldOptions& o, const Eigen::VectorXd& t0)
+      : mesh(m), opt(o), edges(interiorEdges(m)), theta0(t0), sqrtH(std::sqrt(m.meanEdgeLength())), nf(m.numFaces()) {
+    robust = Eigen::VectorXd::Ones(edges.size());
+  }
+
+  void residuals(const Eigen::VectorXd& z, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J) const {
+    const int ne = static_cast<int>(edges.size());
+    r.resize(2 * ne + nf);
+    std::vector<Eigen::Triplet<double>> T;
+    if (J) T.reserve(6 * ne + nf);
+    for (int e = 0; e < ne; ++e) {
+      const EdgeGeometry& E = edges[e];
+      const double tf = z[E.f], tg = z[E.g], sf = z[nf + E.f], sg = z[nf + E.g];
+      const double w = std::sqrt(E.length);
+      const double delta = wrap(tg - tf - E.rho);
+      const double alpha = tf + delta / 2 + M_PI / 2;  // across the mean direction, in f's frame
+      const double q = E.d.x() * std::cos(alpha) + E.d.y() * std::sin(alpha);
+      const double dq = -E.d.x() * std::sin(alpha) + E.d.y() * std::cos(alpha);
+      const double sm = 0.5 * (sf + sg);
+      r[e] = w * (delta - sm * q);
+      const double ws = opt.smoothness * w * E.d.norm() * robust[e];
+      r[ne + e] = ws * (sf - sg);
+      if (!J) continue;
+      T.emplace_back(e, E.f, w * (-1 - sm * 0.5 * dq));
+      T.emplace_back(e, E.g, w * (1 - sm * 0.5 * dq));
+      T.emplace_back(e, nf + E.f, -w * 0.5 * q);
+      T.emplace_back(e, nf + E.g, -w * 0.5 * q);
+      T.emplace_back(ne + e, nf + E.f, ws);
+      T.emplace_back(ne + e, nf + E.g, -ws);
+    }
+    for (int f = 0; f < nf; ++f) {
+      r[2 * ne + f] = opt.anchor * sqrtH * wrap(z[f] - theta0[f]);
+      if (J) T.emplace_back(2 * ne + f, f, opt.anchor * sqrtH);
+    }
+    if (J) {
+      J->resize(r.size(), 2 * nf);
+      J->setFromTriplets(T.begin(), T.end());
+    }
+  }
+  double geodesicResidual(const Eigen::VectorXd& r) const { return r.head(edges.size()).squaredNorm(); }
+};
+
+}  // namespace
+
+Eigen::MatrixX3d projectedDirections(const SurfaceMesh& mesh, const Eigen::Vector3d& d) {
+  Eigen::MatrixX3d out(mesh.numFaces(), 3);
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    const Eigen::Vector3d n = mesh.faceNormals().row(f);
+    Eigen::Vector3d t = d - d.dot(n) * n;
+    if (!(t.norm() > 1e-12)) t = mesh.layout(f).ex;  // normal to the face: any tangent
+    out.row(f) = t.normalized();
+  }
+  return out;
+}
+
+GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& initial,
+                                        const VectorFieldOptions& options) {
+  const int nf = mesh.numFaces();
+  if (initial.rows() != nf) throw InvalidInput("the initial field needs one direction per face");
+  if (options.smoothness < 0 || options.anchor < 0) throw InvalidInput("the vector-field weights must be >= 0");
+  Eigen::VectorXd theta0(nf);
+  for (int f = 0; f < nf; ++f) {
+    const FaceLayout& L = mesh.layout(f);
+    const Eigen::Vector3d v = initial.row(f);
+    const double x = v.dot(L.ex), y = v.dot(L.ey);
+    if (!(std::hypot(x, y) > 1e-12)) throw InvalidInput("an initial direction is normal to its face or zero: give tangent directions");
+    theta0[f] = std::atan2(y, x);
+  }
+  FieldSystem S(mesh, options, theta0);
+  Eigen::VectorXd z(2 * nf);
+  z << theta0, Eigen::VectorXd::Zero(nf);
+  // the spread that best explains the initial field, for a fair initial residual
+  Eigen::VectorXd r, rNew;
+  Eigen::SparseMatrix<double> J;
+  S.residuals(z, r, &J);
+  GeodesicVectorField out;
+  // Levenberg-Marquardt (the same scheme as the level-set method, on 2 nf unknowns), in rounds
+  // that reweight the spread's smoothness (Huber: jumps above the scale are smoothed as |jump|,
+  // not jump^2), so that the spread can jump where the family changes, as at a crease.
+  const double scale = options.spreadJumpScale > 0 ? options.spreadJumpScale : 0.5 / mesh.boundingBoxDiagonal();
+  for (int round = 0; round < 4; ++round) {
+    if (round > 0) {
+      for (size_t e = 0; e < S.edges.size(); ++e) {
+        const double jump = std::abs(z[nf + S.edges[e].f] - z[nf + S.edges[e].g]);
+        S.robust[e] = std::sqrt(std::min(1.0, scale / std::max(jump, 1e-300)));
+      }
+      S.residuals(z, r, &J);
+    }
+    double F = r.squaredNorm(), mu = 1e-6;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+    bool first = true;
+    for (int it = 0; it < options.maxIterations; ++it) {
+      const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
+      const Eigen::VectorXd g = J.transpose() * r;
+      const Eigen::VectorXd diag = JtJ.diagonal();
+      const double floor = 1e-9 * std::max(1e-300, diag.maxCoeff());
+      bool accepted = false;
+      double drop = 0;
+      for (int attempt = 0; attempt < 10 && !accepted; ++attempt) {
+        Eigen::SparseMatrix<double> A = JtJ;
+        for (int k = 0; k < A.rows(); ++k) A.coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
+        if (first) ldlt.analyzePattern(A), first = false;
+        ldlt.factorize(A);
+        if (ldlt.info() != Eigen::Success) {
+          mu *= 10;
+          continue;
+        }
+        const Eigen::VectorXd d = ldlt.solve(-g);
+        for (double step = 1; step > 0.1 && !accepted; step *= 0.5) {
+          S.residuals(z + step * d, rNew, nullptr);
+          const double FNew = rNew.squaredNorm();
+          if (!(FNew < F)) continue;
+          accepted = true;
+          drop = F - FNew;
+          z += step * d;
+          F = FNew;
+          mu = std::max(mu / 3, 1e-12);
+        }
+        if (!accepted) mu *= 4;
+      }
+      if (it == 0 && round == 0) out.initialResidual = S.geodesicResidual(r);
+      ++out.iterations;
+      if (options.progress && !options.progress((round * options.maxIterations + it + 1) / (4.0 * options.maxIterations)))
+        throw Cancelled("vector-field optimisation cancelled");
+      S.residuals(z, r, &J);
+      if (!accepted || drop < 1e-10 * F || F < 1e-24) break;
+    }
+  }
+  out.finalResidual = S.geodesicResidual(r);
+  out.angle = z.head(nf);
+  out.spread = z.tail(nf);
+  out.vectors.resize(nf, 3);
+  for (int f = 0; f < nf; ++f) {
+    const FaceLayout& L = mesh.layout(f);
+    out.vectors.row(f) = std::cos(out.angle[f]) * L.ex + std::sin(out.angle[f]) * L.ey;
+  }
+  const int ne = static_cast<int>(S.edges.size());
+  out.edgeResidual.resize(ne);
+  for (int e = 0; e < ne; ++e) {
+    out.edgeFaceA.push_back(S.edges[e].f);
+    out.edgeFaceB.push_back(S.edges[e].g);
+    out.edgeResidual[e] = r[e] / std::sqrt(S.edges[e].length);
+  }
+  return out;
+}
+
+Eigen::VectorXd integrateField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& vectors, double width) {
+  if (!(width > 0)) throw InvalidInput("the width W must be positive");
+  const int nf = mesh.numFaces(), nv = mesh.numVertices();
+  if (vectors.rows() != nf) throw InvalidInput("the field needs one vector per face");
+  const auto& V = mesh.vertices();
+  const auto& F = mesh.faces();
+  std::vector<Eigen::Triplet<double>> T;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(nv);
+  for (int f = 0; f < nf; ++f) {
+    const Eigen::Vector3d P[3] = {V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2))};
+    const Eigen::Vector3d n = mesh.faceNormals().row(f);
+    const double A = 0.5 * (P[1] - P[0]).cross(P[2] - P[0]).norm();
+    Eigen::Vector3d G[3];
+    for (int k = 0; k < 3; ++k) G[k] = n.cross(P[(k + 2) % 3] - P[(k + 1) % 3]) / (2 * A);
+    const Eigen::Vector3d target = n.cross(Eigen::Vector3d(vectors.row(f))) / width;
+    for (int i = 0; i < 3; ++i) {
+      b[F(f, i)] += A * G[i].dot(target);
+      for (int j = 0; j < 3; ++j) T.emplace_back(F(f, i), F(f, j), A * G[i].dot(G[j]));
+    }
+  }
+  // phi = 0 at the first vertex of every component; unreferenced vertices stay 0
+  std::vector<char> used(nv, 0), pinned(nv, 0);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) used[F(f, k)] = 1;
+  std::vector<int> seen(mesh.numComponents(), 0);
+  for (int f = 0; f < nf; ++f) {
+    const int c = mesh.componentOfFace(f);
+    if (!seen[c]) seen[c] = 1, pinned[F(f, 0)] = 1;
+  }
+  for (int v = 0; v < nv; ++v)
+    if (!used[v] || pinned[v]) T.emplace_back(v, v, 1e12), b[v] = 0;
+  Eigen::SparseMatrix<double> L(nv, nv);
+  L.setFromTriplets(T.begin(), T.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(L);
+  if (ldlt.info() != Eigen::Success) throw Error("integrating the field failed: the mesh's Laplacian is singular");
+  return ldlt.solve(b);
+}
+
+std::vector<int> fieldSingularities(const SurfaceMesh& mesh, const GeodesicVectorField& field) {
+  const auto& F = mesh.faces();
+  std::vector<int> out;
+  std::vector<char> done(mesh.numVertices(), 0);
+  for (int f0 = 0; f0 < mesh.numFaces(); ++f0)
+    for (int c0 = 0; c0 < 3; ++c0) {
+      const int v = F(f0, c0);
+      if (done[v]) continue;
+      done[v] = 1;
+      if (mesh.isBoundaryVertex(v)) continue;
+      double turn = 0;
+      int f = f0, c = c0;
+      for (int guard = 0; guard < 1000; ++guard) {
+        const int g = mesh.neighbor(f, c);  // across the edge from v to the next corner
+        const Eigen::Vector2d t = mesh.edgeTransport(f, c);
+        turn += wrap(field.angle[g] - field.angle[f] - std::atan2(t.y(), t.x()));
+        c = (mesh.neighborEdge(f, c) + 1) % 3;
+        f = g;
+        if (f == f0) break;
+      }
+      // around v the transported frame turns by the angle defect: a regular field's increments
+      // sum to it; a singularity of index k adds 2 pi k
+      const double defect = 2 * M_PI - mesh.angleSums()[v];
+      if (std::abs(turn - defect) > M_PI && std::abs(turn + defect) > M_PI) out.push_back(v);
+    }
+  return out;
+}
+
+Segmentation segmentSurface(const SurfaceMesh& mesh, const GeodesicVectorField& field, const SegmentationOptions& o) {
+  if (!(o.width > 0) || !(o.tolerance > 0) || !(o.residualTolerance > 0))
+    throw InvalidInput("the segmentation's width and tolerances must be positive");
+  const int nf = mesh.numFaces();
+  const auto& F = mesh.faces();
+  Segmentation seg;
+  seg.singularities = fieldSingularities(mesh, field);
+  std::vector<char> singularFace(nf, 0);
+  {
+    std::vector<char> sv(mesh.numVertices(), 0);
+    for (int v : seg.singularities) sv[v] = 1;
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k)
+        if (sv[F(f, k)]) singularFace[f] = 1;
+  }
+  // union-find over the faces across the edges that are not cut
+  std::vector<int> parent(nf);
+  for (int f = 0; f < nf; ++f) parent[f] = f;
+  auto find = [&](int a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  for (size_t e = 0; e < field.edgeResidual.size(); ++e) {
+    const int a = field.edgeFaceA[e], b = field.edgeFaceB[e];
+    const bool cut = std::abs(field.edgeResidual[e]) > o.residualTolerance ||
+                     std::abs(field.spread[a] - field.spread[b]) * o.width > o.tolerance ||
+                     (singularFace[a] != singularFace[b]);
+    if (cut) {
+      ++seg.cutEdges;
+      continue;
+    }
+    parent[find(a)] = find(b);
+  }
+  // merge small patches into the neighbour with the longest shared boundary, smallest first
+  const int minFaces = std::max(1, static_cast<int>(o.minPatchFraction * nf));
+  for (int pass = 0; pass < 100; ++pass) {
+    std::map<int, int> size;
+    for (int f = 0; f < nf; ++f) ++size[find(f)];
+    int smallest = -1;
+    for (const auto& [root, n] : size)
+      if (n < minFaces && (smallest < 0 || n < size[smallest])) smallest = root;
+    if (smallest < 0 || size.size() == 1) break;
+    std::map<int, double> shared;
+    for (int f = 0; f < nf; ++f) {
+      if (find(f) != smallest) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int g = mesh.neighbor(f, k);
+        if (g >= 0 && find(g) != smallest) {
+          const FaceLayout& L = mesh.layout(f);
+          shared[find(g)] += (L.p[(k + 1) % 3] - L.p[k]).norm();
+        }
+      }
+    }
+    if (shared.empty()) break;  // an island: its own component of the mesh
+    int best = shared.begin()->first;
+    for (const auto& [root, len] : shared)
+      if (len > shared[best]) best = root;
+    parent[smallest] = best;
+  }
+  // smooth the cut lines: a face whose neighbours are mostly in one other patch joins it (the
+  // spread is a least-squares estimate, least certain at the ends of a cut)
+  std::vector<int> root(nf);
+  for (int f = 0; f < nf; ++f) root[f] = find(f);
+  for (int pass = 0; pass < 3; ++pass) {
+    int changed = 0;
+    for (int f = 0; f < nf; ++f) {
+      int other = -1, nOther = 0, nOwn = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int g = mesh.neighbor(f, k);
+        if (g < 0) continue;
+        if (root[g] == root[f]) ++nOwn;
+        else if (other < 0 || root[g] == other) other = root[g], ++nOther;
+      }
+      if (nOther > nOwn) root[f] = other, ++changed;
+    }
+    if (!changed) break;
+  }
+  std::map<int, int> index;
+  seg.patch.resize(nf);
+  for (int f = 0; f < nf; ++f) {
+    auto it = index.find(root[f]);
+    if (it == index.end()) it = index.emplace(root[f], static_cast<int>(index.size())).first;
+    seg.patch[f] = it->second;
+  }
+  seg.count = static_cast<int>(index.size());
+  return seg;
+}
+
+std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicVectorField& field,
+                                        const Segmentation& segmentation, const LevelSetOptions& options) {
+  if (static_cast<int>(segmentation.patch.size()) != mesh.numFaces()) throw InvalidInput("the segmentation is of another mesh");
+  std::vector<std::vector<int>> faces(segmentation.count);
+  for (int f = 0; f < mesh.numFaces(); ++f) faces[segmentation.patch[f]].push_back(f);
+  std::vector<PatchPattern> out;
+  for (int p = 0; p < segmentation.count; ++p) {
+    std::vector<int> vertexMap;
+    SurfaceMesh sub = mesh.submesh(faces[p], &vertexMap);
+    PatchPattern pp{faces[p], std::move(sub), std::move(vertexMap), {}};
+    Eigen::MatrixX3d vec(faces[p].size(), 3);
+    for (size_t i = 0; i < faces[p].size(); ++i) vec.row(i) = field.vectors.row(faces[p][i]);
+    const Eigen::VectorXd phi0 = integrateField(pp.mesh, vec, options.width);
+    pp.pattern = levelSetPattern(pp.mesh, phi0, options);
+    out.push_back(std::move(pp));
+  }
+  return out;
+}
+
+}  // namespace geopat
