@@ -16,7 +16,9 @@
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/pattern/evolution.h"
+#include "geopat/pattern/level_set.h"
 #include "geopat/pattern/parallel_transport.h"
+#include "geopat/pattern/vector_field.h"
 
 namespace py = pybind11;
 using namespace geopat;
@@ -129,6 +131,85 @@ TraceOptions traceOptions(double length, long maxSteps, double vertexTolerance) 
   o.length = length;
   o.maxSteps = maxSteps;
   o.vertexTolerance = vertexTolerance;
+  return o;
+}
+
+// A Python progress callable (fraction -> bool, False cancels) as a core callback.
+ProgressCallback progressOf(const py::object& fn) {
+  if (fn.is_none()) return {};
+  return [fn](double x) {
+    py::gil_scoped_acquire gil;
+    return fn(x).cast<bool>();
+  };
+}
+
+LevelSetSolver solverOf(const std::string& name) {
+  if (name == "gauss-newton") return LevelSetSolver::GaussNewton;
+  if (name == "lbfgs") return LevelSetSolver::LBFGS;
+  if (name == "bobyqa") return LevelSetSolver::BOBYQA;
+  throw InvalidInput("solver must be 'gauss-newton', 'lbfgs' or 'bobyqa', not '" + name + "'");
+}
+
+py::dict termsDict(const LevelSetEnergy::Terms& t) {
+  py::dict d;
+  d["curvature"] = t.curvature;
+  d["regularity"] = t.regularity;
+  d["width"] = t.width;
+  d["angle"] = t.angle;
+  d["total"] = t.total;
+  return d;
+}
+
+// Level curves as (faces, barycentric) arrays; faceMap (if not empty) renumbers the faces.
+py::list levelsList(const std::vector<std::vector<MeshCurve>>& levels, const std::vector<int>& faceMap = {}) {
+  py::list out;
+  for (const auto& level : levels) {
+    py::list pieces;
+    for (const MeshCurve& c : level) {
+      MeshCurve m = c;
+      if (!faceMap.empty())
+        for (auto& p : m.points) p.face = faceMap[p.face];
+      pieces.append(surfacePointArrays(m.points));
+    }
+    out.append(pieces);
+  }
+  return out;
+}
+
+// One family of a level-set result (its levels, their values, the spacing between them).
+py::dict familyDict(const LevelSetResult& r, size_t i, const std::vector<int>& faceMap = {}) {
+  py::dict d;
+  d["levels"] = levelsList(r.levels[i], faceMap);
+  d["level_values"] = r.levelValues[i];
+  py::list spacing;
+  for (const auto& sp : r.spacing[i]) spacing.append(spacingDict(sp));
+  d["spacing"] = spacing;
+  d["coverage"] = r.coverage[i];
+  return d;
+}
+
+py::dict levelSetDict(const LevelSetResult& r, const std::vector<int>& faceMap = {}) {
+  py::dict d = familyDict(r, 0, faceMap);
+  d["phi"] = r.phi;
+  d["energy"] = vec(r.energy);
+  d["seconds"] = vec(r.seconds);
+  d["initial"] = termsDict(r.initial);
+  d["final"] = termsDict(r.final);
+  d["iterations"] = r.iterations;
+  d["stop_reason"] = r.stopReason;
+  return d;
+}
+
+LevelSetOptions levelSetOptions(double width, double lambda, double nu, const std::string& solver, int maxIterations,
+                                double timeLimit, const py::object& progress) {
+  LevelSetOptions o;
+  o.width = width;
+  o.lambda = lambda;
+  o.nu = nu;
+  o.solver = solverOf(solver);
+  o.maxIterations = maxIterations;
+  o.timeLimit = timeLimit;
+  o.progress = progressOf(progress);
   return o;
 }
 
@@ -606,6 +687,132 @@ PYBIND11_MODULE(geopat, m) {
         py::arg("mesh"), py::arg("points"), py::arg("max_length") = std::numeric_limits<double>::infinity(),
         "The geodesic nearest to a curve given by points on the surface (N x 3): a dict with start\n"
         "(face, barycentric), direction, curve (faces, barycentric) and rms distance of the points.");
+
+  m.def("level_set_pattern", [](const SurfaceMesh& mesh, const Eigen::VectorXd& phi0, double width, double lambda,
+                                double nu, const std::string& solver, int maxIterations, double timeLimit,
+                                const py::object& progress) {
+          const LevelSetOptions o = levelSetOptions(width, lambda, nu, solver, maxIterations, timeLimit, progress);
+          LevelSetResult r;
+          {
+            py::gil_scoped_release nogil;
+            r = levelSetPattern(mesh, phi0, o);
+          }
+          return levelSetDict(r);
+        },
+        py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("lambda_") = 0.01, py::arg("nu") = 1.0,
+        py::arg("solver") = "gauss-newton", py::arg("max_iterations") = 100, py::arg("time_limit") = 0.0,
+        py::arg("progress") = py::none(),
+        "The level-set method: minimises F = F_k + lambda F_Delta + nu F_w from phi0 (one value per\n"
+        "vertex) with 'gauss-newton', 'lbfgs' or 'bobyqa' (the thesis' baseline). progress(fraction)\n"
+        "returning False cancels (geopat.Cancelled). Returns a dict: phi, energy and seconds (the trace),\n"
+        "initial and final terms, iterations, stop_reason, levels (per level k: its polylines as (faces,\n"
+        "barycentric)), level_values, spacing (per neighbour pair), coverage.");
+
+  m.def("distance_field", [](const PyHeat& heat, const Eigen::VectorXi& faces, const RowMatX3d& bary, double width) {
+          const auto pts = toSurfacePoints(*heat.mesh, faces, bary);
+          MeshCurve c{pts};
+          py::gil_scoped_release nogil;
+          return distanceField(*heat.mesh, *heat.solver, c, width);
+        },
+        py::arg("heat"), py::arg("faces"), py::arg("barycentric"), py::arg("width"),
+        "Signed heat-method distance to a curve on the heat solver's mesh, over width: + on the curve's left.");
+  m.def("direction_field", [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& d, double width) {
+          return directionField(mesh, toSurfacePoint(mesh, start), d, width);
+        },
+        py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"),
+        "Planes across `direction` through start, over width (levels run along the direction).");
+  m.def("random_field", &randomField, py::arg("mesh"), py::arg("width"), py::arg("seed") = 1u,
+        "Uniform random values in [0, extent / width) (the thesis' start).");
+
+  m.def("geodesic_web", [](const SurfaceMesh& mesh, const std::vector<Eigen::VectorXd>& phi0, double width, double angle,
+                           double angleWeight, double lambda, double nu, int maxIterations, const py::object& progress) {
+          WebOptions o;
+          o.levelSet = levelSetOptions(width, lambda, nu, "gauss-newton", maxIterations, 0.0, progress);
+          o.families = static_cast<int>(phi0.size());
+          o.angle = angle;
+          o.angleWeight = angleWeight;
+          WebResult w;
+          {
+            py::gil_scoped_release nogil;
+            w = webPattern(mesh, phi0, o);
+          }
+          py::dict d;
+          py::list fams;
+          for (size_t i = 0; i < w.fields.levels.size(); ++i) fams.append(familyDict(w.fields, i));
+          d["families"] = fams;
+          d["phi"] = w.fields.phi;
+          d["initial"] = termsDict(w.fields.initial);
+          d["final"] = termsDict(w.fields.final);
+          d["iterations"] = w.fields.iterations;
+          d["stop_reason"] = w.fields.stopReason;
+          std::vector<SurfacePoint> pts;
+          Eigen::VectorXi fa(w.nodes.size()), fb(w.nodes.size()), la(w.nodes.size()), lb(w.nodes.size());
+          Eigen::VectorXd ang(w.nodes.size());
+          for (size_t i = 0; i < w.nodes.size(); ++i) {
+            pts.push_back(w.nodes[i].point);
+            fa[i] = w.nodes[i].familyA, fb[i] = w.nodes[i].familyB;
+            la[i] = w.nodes[i].levelA, lb[i] = w.nodes[i].levelB;
+            ang[i] = w.nodes[i].angle;
+          }
+          py::dict nodes;
+          nodes["points"] = surfacePointArrays(pts);
+          nodes["family_a"] = fa, nodes["family_b"] = fb, nodes["level_a"] = la, nodes["level_b"] = lb;
+          nodes["angle"] = ang;
+          d["nodes"] = nodes;
+          d["mean_angle"] = w.meanAngle, d["min_angle"] = w.minAngle, d["max_angle"] = w.maxAngle;
+          d["angle_std"] = w.angleStd;
+          return d;
+        },
+        py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("angle") = M_PI / 2, py::arg("angle_weight") = 1.0,
+        py::arg("lambda_") = 0.01, py::arg("nu") = 1.0, py::arg("max_iterations") = 100, py::arg("progress") = py::none(),
+        "A geodesic web: 2 or 3 fields (phi0, one value per vertex each) optimised together with the\n"
+        "angle term for crossing angle `angle` (radians). Returns families (each as level_set_pattern's\n"
+        "levels, level_values, spacing, coverage), phi, terms, nodes (points, family_a/b, level_a/b,\n"
+        "angle) and the crossing angles' mean, min, max and std.");
+
+  m.def("segmented_level_set", [](const SurfaceMesh& mesh, const Eigen::Vector3d& direction, double width,
+                                  double tolerance, double residualTolerance, double lambda, double nu,
+                                  int maxIterations, const py::object& progress) {
+          VectorFieldOptions vo;
+          vo.progress = progressOf(progress);
+          SegmentationOptions so;
+          so.width = width;
+          so.tolerance = tolerance;
+          so.residualTolerance = residualTolerance;
+          const LevelSetOptions lo = levelSetOptions(width, lambda, nu, "gauss-newton", maxIterations, 0.0, py::none());
+          GeodesicVectorField field;
+          Segmentation seg;
+          std::vector<PatchPattern> pats;
+          {
+            py::gil_scoped_release nogil;
+            field = geodesicVectorField(mesh, projectedDirections(mesh, direction), vo);
+            seg = segmentSurface(mesh, field, so);
+            pats = patchPatterns(mesh, field, seg, lo);
+          }
+          py::dict d;
+          d["vectors"] = RowMatX3d(field.vectors);
+          d["spread"] = field.spread;
+          d["field_residual"] = py::make_tuple(field.initialResidual, field.finalResidual);
+          d["patch"] = seg.patch;
+          d["patch_count"] = seg.count;
+          d["singularities"] = seg.singularities;
+          py::list patches;
+          for (const PatchPattern& p : pats) {
+            py::dict pd = levelSetDict(p.pattern, p.faces);
+            pd["faces"] = p.faces;
+            patches.append(pd);
+          }
+          d["patches"] = patches;
+          return d;
+        },
+        py::arg("mesh"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = 0.05,
+        py::arg("residual_tolerance") = 0.05, py::arg("lambda_") = 0.01, py::arg("nu") = 1.0,
+        py::arg("max_iterations") = 100, py::arg("progress") = py::none(),
+        "Geodesic vector field from `direction` (projected on every face), segmentation where one family\n"
+        "no longer fits (spacing drift over one width above tolerance, residual above residual_tolerance\n"
+        "radians, singularities), and a level-set pattern per patch started from the integrated field.\n"
+        "Returns vectors, spread, field_residual (initial, final), patch (per face), patch_count,\n"
+        "singularities, patches (each level_set_pattern's dict, faces in the whole mesh, plus faces).");
 
   m.def("brep_face_count", &countBrepFaces, py::arg("brep"), "Number of faces in a BREP string.");
   m.def("make_grid", &makeGrid, py::arg("nx"), py::arg("ny"), py::arg("sx"), py::arg("sy"), "Planar grid mesh.");

@@ -97,21 +97,45 @@ def run():
         shot2 = os.path.join(OUT, "shortest_view.png")
         Gui.ActiveDocument.ActiveView.saveImage(shot2, 1200, 800, "White")
         # Geodesic pattern: select the face, run the command, press OK
-        Gui.Selection.clearSelection()
         c = face.valueAt(0.5, 0.5)
-        Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z)
-        Gui.runCommand("GeodesicPatterns_Pattern")
-        Gui.updateGui()
-        result["pattern_panel"] = bool(Gui.Control.activeDialog())
-        ok = [bt for box in mw.findChildren(QtGui.QDialogButtonBox) for bt in box.buttons()
-              if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole]
-        ok[0].click()
-        Gui.updateGui()
+
+        def run_on_face_and_accept(command):
+            """Selects the roof's face, runs the command, presses OK; whether its panel opened."""
+            Gui.Selection.clearSelection()
+            Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z)
+            Gui.runCommand(command)
+            Gui.updateGui()
+            opened = bool(Gui.Control.activeDialog())
+            ok = [bt for box in mw.findChildren(QtGui.QDialogButtonBox) for bt in box.buttons()
+                  if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole]
+            ok[0].click()
+            Gui.updateGui()
+            return opened
+
+        result["pattern_panel"] = run_on_face_and_accept("GeodesicPatterns_Pattern")
         pats = [o for o in doc.Objects if o.Name.startswith("GeodesicPattern")]
         result["pattern_curves"] = pats[0].Curves if pats else 0
         result["pattern_state"] = list(pats[0].State) if pats else ["missing"]
         Gui.updateGui()
         Gui.ActiveDocument.ActiveView.saveImage(os.path.join(OUT, "pattern_view.png"), 1200, 800, "White")
+        # the level-set method, with FreeCAD's progress bar
+        if pats:
+            pats[0].Method = "level set"
+            doc.recompute()
+            Gui.updateGui()
+            result["level_set_curves"] = pats[0].Curves
+            result["level_set_state"] = list(pats[0].State)
+        # Geodesic web: select the face, run the command, press OK
+        result["web_panel"] = run_on_face_and_accept("GeodesicPatterns_Web")
+        webs = [o for o in doc.Objects if o.Name.startswith("GeodesicWeb")]
+        result["web_nodes"] = webs[0].Nodes if webs else 0
+        result["web_state"] = list(webs[0].State) if webs else ["missing"]
+        result["web_colours"] = len(set(tuple(c) for c in webs[0].ViewObject.LineColorArray)) if webs else 0
+        if pats:
+            pats[0].ViewObject.Visibility = False
+        Gui.SendMsgToActiveView("ViewFit")
+        Gui.updateGui()
+        Gui.ActiveDocument.ActiveView.saveImage(os.path.join(OUT, "web_view.png"), 1200, 800, "White")
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

@@ -82,3 +82,15 @@ def test_pattern_command(gui_result):
     assert gui_result["pattern_panel"]
     assert gui_result["pattern_curves"] >= 10
     assert "Invalid" not in gui_result["pattern_state"]
+
+
+def test_level_set_method_in_the_gui(gui_result):
+    assert gui_result["level_set_curves"] >= 10
+    assert "Invalid" not in gui_result["level_set_state"]
+
+
+def test_web_command(gui_result):
+    assert gui_result["web_panel"]
+    assert gui_result["web_nodes"] >= 20
+    assert "Invalid" not in gui_result["web_state"]
+    assert gui_result["web_colours"] == 2  # each family in its own colour

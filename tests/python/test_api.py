@@ -290,7 +290,7 @@ def test_pattern_object_on_the_roof(doc, method):
 def test_pattern_bad_input(doc):
     roof = api.make_example_roof(doc)
     with pytest.raises(ValueError, match="unknown pattern method"):
-        api.make_pattern(roof, "Face1", method="level set")
+        api.make_pattern(roof, "Face1", method="simulated annealing")
     with pytest.raises(ValueError, match="width must be positive"):
         api.pattern_on_face(roof.Shape.Face1, 0.0)
 
@@ -330,3 +330,74 @@ def test_pattern_from_an_edge_snapped_to_a_geodesic(doc):
     p.SourceEdge = (drawn, ["Edge1"])
     doc.recompute()
     assert "Invalid" not in p.State and p.Curves >= 10
+
+
+@pytest.mark.parametrize("start", ["distance", "direction"])
+def test_level_set_pattern_on_the_roof(doc, start):
+    roof = api.make_example_roof(doc)
+    p = api.make_pattern(roof, "Face1", width=1500.0, method="level set")
+    p.LevelSetStart = start
+    doc.recompute()
+    assert "Invalid" not in p.State
+    assert p.Curves >= 15 and p.Pieces >= p.Curves
+    assert 0.7 * 1500 < p.MinSpacing.Value <= p.MeanSpacing.Value <= p.MaxSpacing.Value < 1.3 * 1500
+    assert p.SpacingCV < 0.05 and p.Coverage > 0.9 and p.FinalEnergy > 0
+    face = roof.Shape.Face1
+    for e in p.Shape.Edges[::5]:
+        assert max_distance(face, sample(e, 10)) < 1e-3
+
+
+def test_level_set_direct_call_reports_the_optimisation(doc):
+    roof = api.make_example_roof(doc)
+    res = api.pattern_on_face(roof.Shape.Face1, 1500.0, method="level set", source_angle=0.0)
+    e = res.raw["energy"]
+    assert all(b <= a for a, b in zip(e, e[1:]))  # monotone
+    assert res.raw["final"]["curvature"] < res.raw["initial"]["curvature"]
+    assert res.raw["stop_reason"] in ("converged", "iteration limit")
+
+
+def test_segmented_level_set_on_the_roof(doc):
+    roof = api.make_example_roof(doc)
+    p = api.make_pattern(roof, "Face1", width=1500.0, method="segmented level set")
+    doc.recompute()
+    assert "Invalid" not in p.State
+    assert p.StopReason.endswith("patches") and p.Curves >= 15
+
+
+def test_cancelled_optimisation_keeps_the_previous_result(doc, monkeypatch):
+    import geopat
+    from freecad.geodesic_patterns.features import base
+
+    roof = api.make_example_roof(doc)
+    with pytest.raises(geopat.Cancelled):
+        api.pattern_on_face(roof.Shape.Face1, 1500.0, method="level set", progress=lambda f: False)
+    p = api.make_pattern(roof, "Face1", width=1500.0, method="level set")
+    doc.recompute()
+    edges = len(p.Shape.Edges)
+    assert edges >= 15
+    # the user presses Esc during the next recompute: it fails, the shape and the document stay
+    monkeypatch.setattr(base.CoreProgress, "__enter__", lambda self: self)
+    monkeypatch.setattr(base.CoreProgress, "__call__", lambda self, fraction: False)
+    p.Width = 1000.0
+    doc.recompute()
+    assert "Invalid" in p.State or "Error" in p.State
+    assert len(p.Shape.Edges) == edges and doc.getObject(p.Name) is p
+
+
+def test_geodesic_web_on_the_roof(doc):
+    roof = api.make_example_roof(doc)
+    w = api.make_web(roof, "Face1", width=2500.0)
+    doc.recompute()
+    assert "Invalid" not in w.State
+    assert len(w.CurvesPerFamily) == 2 and min(w.CurvesPerFamily) >= 8
+    assert w.Nodes >= 50 and len(w.Shape.Vertexes) >= w.Nodes
+    assert abs(w.MeanCrossingAngle.Value - 90.0) < 2.0 and w.MinCrossingAngle.Value > 75.0
+    face = roof.Shape.Face1
+    assert max(face.distToShape(Part.Vertex(v.Point))[0] for v in w.Shape.Vertexes[:: max(1, w.Nodes // 20)]) < 1e-3
+    # three families at 60 degrees
+    w.Families = 3
+    doc.recompute()
+    assert "Invalid" not in w.State and len(w.CurvesPerFamily) == 3
+    assert abs(w.MeanCrossingAngle.Value - 60.0) < 3.0
+    with pytest.raises(ValueError, match="2 or 3 families"):
+        api.make_web(roof, "Face1", families=4)

@@ -17,6 +17,8 @@ Lower level, without document objects::
 
 import math
 
+import numpy
+
 import geopat
 
 __all__ = [
@@ -31,6 +33,12 @@ __all__ = [
     "make_shortest_geodesic",
     "make_example_roof",
     "PATTERN_METHODS",
+    "LEVEL_SET_STARTS",
+    "WebResult",
+    "web_on_face",
+    "make_web",
+    "level_set_start_field",
+    "source_curve",
     "pattern_on_face",
     "make_pattern",
     "longest_direction",
@@ -245,7 +253,8 @@ def make_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a
                                     doc=doc, name=name)
 
 
-PATTERN_METHODS = ("parallel transport", "evolution", "piecewise evolution")
+PATTERN_METHODS = ("parallel transport", "evolution", "piecewise evolution", "level set", "segmented level set")
+LEVEL_SET_STARTS = ("distance", "direction", "random")
 
 
 class PatternResult:
@@ -287,7 +296,8 @@ def snap_to_geodesic(face, edge, mesh=None, samples=60):
 
 def pattern_on_face(face, width, method="parallel transport", uv=None, source_angle=None, angle=90.0, mesh=None,
                     max_edge_length=0.0, deflection=0.0, max_curves=1000, tolerance=0.05, min_piece_length=0.0,
-                    alignment=1.0, source_edge=None):
+                    alignment=1.0, source_edge=None, level_set_start="distance", lambda_=0.01, nu=1.0,
+                    max_iterations=100, solver="gauss-newton", progress=None, heat=None):
     """A geodesic pattern on a face at spacing ``width`` (mm).
 
     method: "parallel transport" (geodesics leaving the source geodesic every ``width`` of its
@@ -298,6 +308,14 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     source geodesic runs through the face parameters ``uv`` (default: the middle of the face) at
     ``source_angle`` degrees from the u direction (default: along the face's longest extent);
     or, given ``source_edge`` (a Part.Edge drawn on the face), it is the geodesic nearest to it.
+
+    "level set": the level sets of a scalar optimised (Gauss-Newton; ``solver`` "lbfgs" or
+    "bobyqa" for comparison) for F = F_k + lambda_ F_Delta + nu F_w, started from the signed
+    heat-method distance to the source geodesic (``level_set_start`` "distance"), from planes
+    across the source direction ("direction") or at random ("random"). "segmented level set": a
+    geodesic vector field from the source direction, the face cut into patches where one family
+    no longer fits (spacing drift over one width above ``tolerance``), a level-set pattern on
+    each. ``progress(fraction)`` returning False cancels (geopat.Cancelled).
     Returns a PatternResult with one B-spline edge on the exact surface per curve or piece.
     """
     face = _face_of(face)
@@ -307,31 +325,58 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
         raise ValueError("the pattern width must be positive (got %r)" % (width,))
     if mesh is None:
         mesh = mesh_from_face(face, max_edge_length, deflection)
-    if source_edge is not None:
-        snapped = snap_to_geodesic(face, source_edge, mesh)
-        start, direction = snapped["start"], snapped["direction"]
-    else:
-        if uv is None:
-            u0, u1, v0, v1 = face.ParameterRange
-            uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
-        u, v = _check_uv(face, uv, "source")
-        p = face.valueAt(u, v)
-        start = mesh.point_with_exact_position((p.x, p.y, p.z))
-        if source_angle is None:
-            source_angle = longest_direction(face, (u, v), mesh)
-        direction = direction_at(face, (u, v), source_angle)
+    start, direction, source_angle = _source(face, mesh, uv, source_angle, source_edge)
     if method == "parallel transport":
         raw = geopat.parallel_transport_pattern(mesh, start, direction, float(width), math.radians(angle))
     elif method == "evolution":
         raw = geopat.evolution_pattern(mesh, start, direction, float(width), max_curves=int(max_curves))
-    else:
+    elif method == "piecewise evolution":
         raw = geopat.piecewise_evolution_pattern(mesh, start, direction, float(width), tolerance=float(tolerance),
                                                  min_piece_length=float(min_piece_length),
                                                  alignment=float(alignment), max_rows=int(max_curves))
+    elif method == "level set":
+        phi0 = level_set_start_field(mesh, start, direction, float(width), level_set_start, heat)
+        raw = geopat.level_set_pattern(mesh, phi0, float(width), lambda_=float(lambda_), nu=float(nu),
+                                       solver=solver, max_iterations=int(max_iterations), progress=progress)
+        raw["rows"] = raw["levels"]
+    else:
+        raw = geopat.segmented_level_set(mesh, direction, float(width), tolerance=float(tolerance),
+                                         lambda_=float(lambda_), nu=float(nu), max_iterations=int(max_iterations),
+                                         progress=progress)
+        areas = mesh.face_areas()
+        raw["rows"] = [row for patch in raw["patches"] for row in patch["levels"]]
+        raw["spacing"] = [sp for patch in raw["patches"] for sp in patch["spacing"]]
+        raw["coverage"] = sum(patch["coverage"] * areas[patch["faces"]].sum() for patch in raw["patches"]) / areas.sum()
+        raw["stop_reason"] = "%d patches" % raw["patch_count"]
+    if "rows" in raw:
         raw["curves"] = [piece for row in raw["rows"] for piece in row]
     raw["source_angle"] = source_angle
+    edges, uvs = _edges_on_face(face, mesh, raw["curves"])
+    return PatternResult(raw, edges, uvs)
+
+
+def _source(face, mesh, uv, source_angle, source_edge=None, turn=0.0):
+    """Start point, direction and angle (degrees from u) of a pattern's source geodesic: through
+    ``uv`` (default: the middle of the face) at ``source_angle`` + ``turn`` (None: the longest
+    extent), or the geodesic nearest to ``source_edge``."""
+    if source_edge is not None:
+        snapped = snap_to_geodesic(face, source_edge, mesh)
+        return snapped["start"], snapped["direction"], source_angle
+    if uv is None:
+        u0, u1, v0, v1 = face.ParameterRange
+        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    u, v = _check_uv(face, uv, "source")
+    p = face.valueAt(u, v)
+    start = mesh.point_with_exact_position((p.x, p.y, p.z))
+    if source_angle is None:
+        source_angle = longest_direction(face, (u, v), mesh)
+    return start, direction_at(face, (u, v), source_angle + turn), source_angle
+
+
+def _edges_on_face(face, mesh, curves):
+    """B-spline edges on the exact surface (and their uv) of curves given as (faces, barycentric)."""
     edges, uvs = [], []
-    for faces, bary in raw["curves"]:
+    for faces, bary in curves:
         if len(faces) < 2:
             continue
         uvc = mesh.parameters(faces, bary)
@@ -340,7 +385,92 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
             uvs.append(uvc)
         except ValueError:  # a curve too short to make an edge
             continue
-    return PatternResult(raw, edges, uvs)
+    return edges, uvs
+
+
+class WebResult:
+    """A geodesic web on a face: the edges of each family, the nodes (curve crossings) as points
+    on the exact surface, and the crossing angles (degrees)."""
+
+    def __init__(self, raw, family_edges, nodes):
+        self.raw = raw
+        self.family_edges = family_edges
+        self.nodes = nodes
+        self.mean_angle = math.degrees(raw["mean_angle"])
+        self.min_angle = math.degrees(raw["min_angle"])
+        self.max_angle = math.degrees(raw["max_angle"])
+        self.angle_std = math.degrees(raw["angle_std"])
+
+    def __repr__(self):
+        return "<WebResult %s curves, %d nodes, crossing %.2f +- %.2f deg>" % (
+            "+".join(str(len(e)) for e in self.family_edges), len(self.nodes), self.mean_angle, self.angle_std)
+
+
+def web_on_face(face, width, families=2, angle=None, uv=None, source_angle=None, mesh=None, angle_weight=1.0,
+                lambda_=0.01, nu=1.0, max_iterations=100, max_edge_length=0.0, deflection=0.0, progress=None,
+                heat=None):
+    """A geodesic web on a face: ``families`` (2 or 3) level-set families at spacing ``width`` (mm)
+    optimised together so that they cross at ``angle`` degrees (default 90 for two families, 60
+    for three). Family i starts from the signed distance to the geodesic through ``uv`` at
+    ``source_angle`` + i * angle degrees from u (None: along the longest extent). The nodes are
+    the crossings of curves of different families: the joints of a gridshell. Returns a WebResult."""
+    face = _face_of(face)
+    if families not in (2, 3):
+        raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (families,))
+    if not width > 0:
+        raise ValueError("the web width must be positive (got %r)" % (width,))
+    if angle is None:
+        angle = 90.0 if families == 2 else 60.0
+    if mesh is None:
+        mesh = mesh_from_face(face, max_edge_length, deflection)
+    heat = heat or geopat.HeatDistanceSolver(mesh)
+    phis = []
+    for i in range(families):
+        start, direction, source_angle = _source(face, mesh, uv, source_angle, turn=i * float(angle))
+        phis.append(level_set_start_field(mesh, start, direction, float(width), "distance", heat))
+    raw = geopat.geodesic_web(mesh, phis, float(width), angle=math.radians(angle), angle_weight=float(angle_weight),
+                              lambda_=float(lambda_), nu=float(nu), max_iterations=int(max_iterations),
+                              progress=progress)
+    family_edges = [_edges_on_face(face, mesh, [p for level in fam["levels"] for p in level])[0]
+                    for fam in raw["families"]]
+    nf, nb = raw["nodes"]["points"]
+    from FreeCAD import Vector
+
+    nodes = [Vector(*p) for p in mesh.exact_positions(nf, nb)] if len(nf) else []
+    return WebResult(raw, family_edges, nodes)
+
+
+def make_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, doc=None,
+             name="GeodesicWeb"):
+    """Creates a parametric GeodesicWeb object on face ``sub_name`` of ``base``; see web_on_face.
+    Returns the object; call doc.recompute()."""
+    from .features.web import create_web
+
+    return create_web(base, sub_name, width=width, families=families, angle=angle, uv=uv,
+                      source_angle=source_angle, doc=doc, name=name)
+
+
+def source_curve(mesh, start, direction):
+    """The geodesic through ``start`` along ``direction``, traced both ways to the boundary, as
+    (faces, barycentric) arrays running along ``direction``."""
+    fwd = geopat.trace_geodesic(mesh, start, direction)
+    back = geopat.trace_geodesic(mesh, start, -numpy.asarray(direction, dtype=float))
+    faces = numpy.concatenate([back.faces[::-1], fwd.faces[1:]])
+    bary = numpy.concatenate([back.barycentric[::-1], fwd.barycentric[1:]])
+    return faces, bary
+
+
+def level_set_start_field(mesh, start, direction, width, kind="distance", heat=None):
+    """The level-set method's initial field: "distance" (signed heat-method distance to the source
+    geodesic, / width), "direction" (planes across the direction) or "random" (the thesis' start)."""
+    if kind == "distance":
+        faces, bary = source_curve(mesh, start, direction)
+        return geopat.distance_field(heat or geopat.HeatDistanceSolver(mesh), faces, bary, width)
+    if kind == "direction":
+        return geopat.direction_field(mesh, start, direction, width)
+    if kind == "random":
+        return geopat.random_field(mesh, width)
+    raise ValueError("unknown level-set start %r: use one of %s" % (kind, ", ".join(LEVEL_SET_STARTS)))
 
 
 def longest_direction(face, uv, mesh, samples=18):

@@ -90,6 +90,57 @@ class MeshedFaceFeature(PersistentProxy):
         return solvers[kind]
 
 
+def new_face_feature(feature_class, base, sub_name, uv, doc, name):
+    """A new Part::FeaturePython with `feature_class` on face `sub_name` of `base`, and the
+    source parameters (uv, default: the middle of the face)."""
+    if base is None or not hasattr(base, "Shape"):
+        raise ValueError("base must be a Part or PartDesign object with a shape")
+    face = linked_face((base, [sub_name]))
+    if uv is None:
+        u0, u1, v0, v1 = face.ParameterRange
+        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    obj = (doc or base.Document).addObject("Part::FeaturePython", name)
+    feature_class(obj)
+    obj.Face = (base, [sub_name])
+    return obj, (float(uv[0]), float(uv[1]))
+
+
+class CoreProgress:
+    """FreeCAD's progress bar for a long computation of the core, as its progress callback
+    (fraction -> bool). Esc in the GUI makes it return False: the core stops with
+    geopat.Cancelled, the recompute fails and the document keeps its previous shapes. Without
+    the GUI it reports nothing and never cancels."""
+
+    STEPS = 100
+
+    def __init__(self, title):
+        self.title = title
+        self.bar = None
+        self.done = 0
+
+    def __enter__(self):
+        if App.GuiUp:
+            self.bar = App.Base.ProgressIndicator()
+            self.bar.start(self.title, self.STEPS)
+        return self
+
+    def __call__(self, fraction):
+        if self.bar is None:
+            return True
+        try:
+            while self.done < min(self.STEPS, int(fraction * self.STEPS)):
+                self.bar.next(True)  # raises when the user pressed Esc
+                self.done += 1
+        except Exception:
+            return False
+        return True
+
+    def __exit__(self, *exc):
+        if self.bar is not None:
+            self.bar.stop()
+        return False
+
+
 def add_mesh_properties(obj):
     add_property(obj, "App::PropertyLength", "MaxEdgeLength", "Mesh",
                  "Longest triangle edge of the tessellation (0: the face's diagonal / 50)", 0.0)

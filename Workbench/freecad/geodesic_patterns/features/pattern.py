@@ -3,7 +3,8 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 import FreeCAD as App
 
-from .base import MeshedFaceFeature, add_mesh_properties, add_property, linked_face
+from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, linked_face,
+                   new_face_feature)
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Pattern"
@@ -44,6 +45,18 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyFloat", "Alignment", GROUP,
                      "Piecewise evolution: how far (in widths) a breakpoint moves to line up with the row before",
                      1.0)
+        if "LevelSetStart" not in obj.PropertiesList:
+            obj.addProperty("App::PropertyEnumeration", "LevelSetStart", GROUP,
+                            "Level-set method: the initial field")
+            obj.LevelSetStart = list(api.LEVEL_SET_STARTS)
+        add_property(obj, "App::PropertyFloat", "Lambda", GROUP,
+                     "Level-set methods: weight of the regularity term F_Delta", 0.01)
+        add_property(obj, "App::PropertyFloat", "Nu", GROUP,
+                     "Level-set methods: weight of the constant-width term F_w", 1.0)
+        add_property(obj, "App::PropertyInteger", "MaxIterations", GROUP,
+                     "Level-set methods: most Gauss-Newton iterations", 100)
+        add_property(obj, "App::PropertyFloat", "FinalEnergy", RESULT,
+                     "Level-set method: the energy F after the optimisation", read_only=True)
         add_property(obj, "App::PropertyInteger", "Pieces", RESULT, "Number of pieces (edges)", read_only=True)
         for name, doc in (("MinSpacing", "Smallest spacing between neighbours"),
                           ("MaxSpacing", "Largest spacing between neighbours"),
@@ -59,16 +72,22 @@ class GeodesicPatternFeature(MeshedFaceFeature):
 
     def execute(self, obj):
         import Part
+        import geopat
 
         from .. import api
 
         face = linked_face(obj.Face)
         mesh = self.face_mesh(face, obj)
-        res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=(obj.SourceU, obj.SourceV),
-                                  source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
-                                  angle=obj.Angle.Value, mesh=mesh, max_curves=obj.MaxCurves,
-                                  tolerance=obj.Tolerance, min_piece_length=obj.MinPieceLength.Value,
-                                  alignment=obj.Alignment, source_edge=source_edge(obj))
+        with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
+            res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=(obj.SourceU, obj.SourceV),
+                                      source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
+                                      angle=obj.Angle.Value, mesh=mesh, max_curves=obj.MaxCurves,
+                                      tolerance=obj.Tolerance, min_piece_length=obj.MinPieceLength.Value,
+                                      alignment=obj.Alignment, source_edge=source_edge(obj),
+                                      level_set_start=obj.LevelSetStart, lambda_=obj.Lambda, nu=obj.Nu,
+                                      max_iterations=obj.MaxIterations, progress=progress,
+                                      heat=self.solver(geopat.HeatDistanceSolver, mesh)
+                                      if obj.Method == "level set" else None)
         if not res.edges:
             raise ValueError("the pattern has no curves: check the source point and the width")
         obj.Shape = Part.Compound(res.edges)
@@ -80,6 +99,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         obj.Curves = len(res.raw["rows"]) if "rows" in res.raw else len(res.edges)
         obj.Pieces = len(res.edges)
         obj.StopReason = res.stop_reason
+        obj.FinalEnergy = res.raw["final"]["total"] if "final" in res.raw else 0.0
         obj.MeshTriangles = mesh.n_faces
         # per-curve deviation of the spacing from the width, for the colours
         # per edge: deviation of the spacing from the width (for rows of pieces, the row's)
@@ -139,22 +159,13 @@ def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transp
     """See api.make_pattern."""
     from .. import api
 
-    if base is None or not hasattr(base, "Shape"):
-        raise ValueError("base must be a Part or PartDesign object with a shape")
     if method not in api.PATTERN_METHODS:
         raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(api.PATTERN_METHODS)))
-    face = linked_face((base, [sub_name]))
-    if uv is None:
-        u0, u1, v0, v1 = face.ParameterRange
-        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
-    doc = doc or base.Document
-    obj = doc.addObject("Part::FeaturePython", name)
-    GeodesicPatternFeature(obj)
-    obj.Face = (base, [sub_name])
+    obj, uv = new_face_feature(GeodesicPatternFeature, base, sub_name, uv, doc, name)
     obj.Method = method
     obj.Width = float(width)
     obj.Angle = float(angle)
-    obj.SourceU, obj.SourceV = float(uv[0]), float(uv[1])
+    obj.SourceU, obj.SourceV = uv
     if source_angle is None:
         obj.AutoSource = True
     else:

@@ -120,19 +120,26 @@ class ShortestGeodesicCommand:
                          lambda o: ShortestTaskPanel(o, created=True, pick_end=pick_end))
 
 
-class GeodesicPatternCommand:
+class _FaceFeatureCommand:
+    """A command that makes a feature on the selected face (through the face's click point, at a
+    width of the face's diagonal / WIDTH_DIVISOR) and opens its task panel."""
+
+    TITLE = ICON = TOOLTIP = MAKE = None
+    WIDTH_DIVISOR = 30.0
+
     def GetResources(self):
-        return {"Pixmap": icon("GeodesicPattern"), "MenuText": "Geodesic pattern",
-                "ToolTip": "A family of geodesics at the plank width on a face: select a face (the click point "
-                           "is on the source geodesic), then choose the method and the width"}
+        return {"Pixmap": icon(self.ICON), "MenuText": self.TITLE, "ToolTip": self.TOOLTIP}
 
     def IsActive(self):
         return App.ActiveDocument is not None and _selected_face() is not None
 
+    def panel(self, obj):
+        raise NotImplementedError
+
     def Activated(self):
         picked = _selected_face()
         if picked is None:
-            App.Console.PrintError("Geodesic pattern: select a face of a Part or PartDesign object first\n")
+            App.Console.PrintError("%s: select a face of a Part or PartDesign object first\n" % self.TITLE)
             return
         obj, sub, point = picked
         doc = obj.Document
@@ -142,13 +149,33 @@ class GeodesicPatternCommand:
         else:
             u0, u1, v0, v1 = face.ParameterRange
             u, v = 0.5 * (u0 + u1), 0.5 * (v0 + v1)
-        width = round(face.BoundBox.DiagonalLength / 30.0, 0) or 1.0
+        width = round(face.BoundBox.DiagonalLength / self.WIDTH_DIVISOR, 0) or 1.0
+        _create_and_edit(doc, self.TITLE,
+                         "_new = api.%s(App.getDocument(%r).getObject(%r), %r, width=%r, uv=(%r, %r))"
+                         % (self.MAKE, doc.Name, obj.Name, sub, width, u, v), self.panel)
+
+
+class GeodesicPatternCommand(_FaceFeatureCommand):
+    TITLE, ICON, MAKE = "Geodesic pattern", "GeodesicPattern", "make_pattern"
+    TOOLTIP = ("A family of geodesics at the plank width on a face: select a face (the click point is on the "
+               "source geodesic), then choose the method and the width")
+
+    def panel(self, obj):
         from .pattern_panel import PatternTaskPanel
 
-        _create_and_edit(doc, "Geodesic pattern",
-                         "_gp = api.make_pattern(App.getDocument(%r).getObject(%r), %r, width=%r, uv=(%r, %r))"
-                         % (doc.Name, obj.Name, sub, width, u, v),
-                         lambda o: PatternTaskPanel(o, created=True))
+        return PatternTaskPanel(obj, created=True)
+
+
+class GeodesicWebCommand(_FaceFeatureCommand):
+    TITLE, ICON, MAKE = "Geodesic web", "GeodesicWeb", "make_web"
+    TOOLTIP = ("Two or three families of geodesics crossing at a given angle (a gridshell's beams and joints): "
+               "select a face (the click point is on the first source geodesic)")
+    WIDTH_DIVISOR = 20.0
+
+    def panel(self, obj):
+        from .web_panel import WebTaskPanel
+
+        return WebTaskPanel(obj, created=True)
 
 
 COMMANDS = {
@@ -156,9 +183,10 @@ COMMANDS = {
     "GeodesicPatterns_Geodesic": GeodesicCommand(),
     "GeodesicPatterns_ShortestGeodesic": ShortestGeodesicCommand(),
     "GeodesicPatterns_Pattern": GeodesicPatternCommand(),
+    "GeodesicPatterns_Web": GeodesicWebCommand(),
 }
 TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic",
-           "GeodesicPatterns_Pattern"]
+           "GeodesicPatterns_Pattern", "GeodesicPatterns_Web"]
 MENU = TOOLBAR
 
 

@@ -13,14 +13,18 @@ class PatternTaskPanel(EditPanel):
         f = self.form
         f.method.addItems(list(api.PATTERN_METHODS))
         f.method.setCurrentIndex(list(api.PATTERN_METHODS).index(obj.Method))
+        f.levelSetStart.addItems(list(api.LEVEL_SET_STARTS))
+        f.levelSetStart.setCurrentIndex(list(api.LEVEL_SET_STARTS).index(obj.LevelSetStart))
         for w, v in ((f.patternWidth, obj.Width.Value), (f.angle, obj.Angle.Value), (f.sourceU, obj.SourceU),
                      (f.sourceV, obj.SourceV), (f.sourceAngle, obj.SourceAngle.Value),
                      (f.maxEdgeLength, obj.MaxEdgeLength.Value), (f.tolerance, 100 * obj.Tolerance),
-                     (f.alignment, obj.Alignment)):
+                     (f.alignment, obj.Alignment), (f.lambdaWeight, obj.Lambda), (f.nuWeight, obj.Nu),
+                     (f.maxIterations, obj.MaxIterations)):
             w.setValue(v)
         f.autoSource.setChecked(obj.AutoSource)
         self.connect((f.patternWidth, f.angle, f.sourceU, f.sourceV, f.sourceAngle, f.maxEdgeLength, f.tolerance,
-                      f.alignment))
+                      f.alignment, f.lambdaWeight, f.nuWeight, f.maxIterations))
+        f.levelSetStart.currentIndexChanged.connect(self.update)
         f.method.currentIndexChanged.connect(self.update)
         f.autoSource.toggled.connect(self.update)
         self.show_result()
@@ -36,6 +40,9 @@ class PatternTaskPanel(EditPanel):
         obj.AutoSource = f.autoSource.isChecked()
         obj.Tolerance = f.tolerance.value() / 100.0
         obj.Alignment = f.alignment.value()
+        obj.LevelSetStart = f.levelSetStart.currentText()
+        obj.Lambda, obj.Nu = f.lambdaWeight.value(), f.nuWeight.value()
+        obj.MaxIterations = f.maxIterations.value()
 
     def result_text(self, o):
         text = ("%d rows of %d pieces, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%."

@@ -1,0 +1,112 @@
+"""The parametric GeodesicWeb object: two or three families of geodesics crossing at a given
+angle (a gridshell's beams), each family in its own colour, and the nodes where they cross."""
+
+import FreeCAD as App
+
+from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, linked_face,
+                   new_face_feature)
+from .geodesic import ViewProviderEdgeFeature
+
+GROUP = "Web"
+RESULT = "Result"
+FAMILY_COLOURS = ((0.10, 0.35, 0.85), (0.85, 0.30, 0.10), (0.10, 0.60, 0.25))
+NODE_COLOUR = (0.95, 0.85, 0.10)
+
+
+class GeodesicWebFeature(MeshedFaceFeature):
+    TYPE = "GeodesicPatterns::GeodesicWeb"
+
+    @staticmethod
+    def setup(obj):
+        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
+        add_property(obj, "App::PropertyInteger", "Families", GROUP, "Number of families (2 or 3)", 2)
+        add_property(obj, "App::PropertyAngle", "CrossingAngle", GROUP,
+                     "Angle at which the families cross (0: 90 for two families, 60 for three)", 0.0)
+        add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves of each family", 1000.0)
+        add_property(obj, "App::PropertyFloat", "SourceU", GROUP, "Surface parameter u of the source point")
+        add_property(obj, "App::PropertyFloat", "SourceV", GROUP, "Surface parameter v of the source point")
+        add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
+                     "Direction of the first family's source geodesic, from the face's u direction", 0.0)
+        add_property(obj, "App::PropertyFloat", "AngleWeight", GROUP, "Weight of the crossing-angle term", 1.0)
+        add_property(obj, "App::PropertyFloat", "Lambda", GROUP, "Weight of the regularity term F_Delta", 0.01)
+        add_property(obj, "App::PropertyFloat", "Nu", GROUP, "Weight of the constant-width term F_w", 1.0)
+        add_property(obj, "App::PropertyInteger", "MaxIterations", GROUP, "Most Gauss-Newton iterations", 100)
+        add_property(obj, "App::PropertyInteger", "Nodes", RESULT, "Number of nodes (curve crossings)",
+                     read_only=True)
+        add_property(obj, "App::PropertyIntegerList", "CurvesPerFamily", RESULT, "Curves of each family",
+                     read_only=True)
+        for name, doc in (("MeanCrossingAngle", "Mean crossing angle at the nodes"),
+                          ("MinCrossingAngle", "Smallest crossing angle at a node"),
+                          ("MaxCrossingAngle", "Largest crossing angle at a node")):
+            add_property(obj, "App::PropertyAngle", name, RESULT, doc, read_only=True)
+        add_property(obj, "App::PropertyFloat", "FinalEnergy", RESULT, "The energy after the optimisation",
+                     read_only=True)
+        add_mesh_properties(obj)
+
+    def execute(self, obj):
+        import Part
+        import geopat
+
+        from .. import api
+
+        face = linked_face(obj.Face)
+        mesh = self.face_mesh(face, obj)
+        with CoreProgress("Geodesic web") as progress:
+            res = api.web_on_face(face, obj.Width.Value, families=obj.Families,
+                                  angle=obj.CrossingAngle.Value or None, uv=(obj.SourceU, obj.SourceV),
+                                  source_angle=obj.SourceAngle.Value, mesh=mesh, angle_weight=obj.AngleWeight,
+                                  lambda_=obj.Lambda, nu=obj.Nu, max_iterations=obj.MaxIterations,
+                                  progress=progress, heat=self.solver(geopat.HeatDistanceSolver, mesh))
+        edges = [e for fam in res.family_edges for e in fam]
+        if not edges:
+            raise ValueError("the web has no curves: check the source point and the width")
+        obj.Shape = Part.Compound(edges + [Part.Vertex(p) for p in res.nodes])
+        obj.Nodes = len(res.nodes)
+        obj.CurvesPerFamily = [len(f) for f in res.family_edges]
+        obj.MeanCrossingAngle, obj.MinCrossingAngle, obj.MaxCrossingAngle = (res.mean_angle, res.min_angle,
+                                                                              res.max_angle)
+        obj.FinalEnergy = res.raw["final"]["total"]
+        obj.MeshTriangles = mesh.n_faces
+        self.family_of_edge = [i for i, fam in enumerate(res.family_edges) for _ in fam]
+        if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
+            colour_families(obj.ViewObject, self.family_of_edge)
+
+
+def colour_families(vobj, family_of_edge):
+    """Each family's edges in its own colour; the nodes as large points."""
+    try:
+        vobj.LineColorArray = [FAMILY_COLOURS[i % len(FAMILY_COLOURS)] for i in family_of_edge]
+        vobj.PointColor = NODE_COLOUR
+        vobj.PointSize = 6.0
+    except Exception:  # older view providers without per-edge colours
+        pass
+
+
+class ViewProviderGeodesicWeb(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderGeodesicWeb"
+    ICON = "GeodesicWeb"
+
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        vobj.LineWidth = 2.0
+
+    def task_panel(self, obj):
+        from ..gui.web_panel import WebTaskPanel
+
+        return WebTaskPanel(obj, created=False)
+
+
+def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, doc=None,
+               name="GeodesicWeb"):
+    """See api.make_web."""
+    if families not in (2, 3):
+        raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (families,))
+    obj, uv = new_face_feature(GeodesicWebFeature, base, sub_name, uv, doc, name)
+    obj.Width = float(width)
+    obj.Families = int(families)
+    obj.CrossingAngle = float(angle or 0.0)
+    obj.SourceU, obj.SourceV = uv
+    obj.SourceAngle = float(source_angle or 0.0)
+    if App.GuiUp:
+        ViewProviderGeodesicWeb(obj.ViewObject)
+    return obj
