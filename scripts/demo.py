@@ -2,8 +2,9 @@
 
 Builds the example roof (a doubly curved B-spline surface, 40 m x 30 m), tessellates it in the
 core, traces a fan of straightest geodesics through its centre as parametric Geodesic objects
-(B-spline edges on the exact surface), computes a geodesic pattern by each method with its
-spacing statistics, and writes out/demo/demo.FCStd and out/demo/report.txt.
+(B-spline edges on the exact surface), computes a geodesic pattern by each method (parallel transport,
+evolution, piecewise evolution, level set, segmented level set) with its spacing statistics and a
+two-family geodesic web with its nodes, and writes out/demo/demo.FCStd and out/demo/report.txt.
 """
 
 import math
@@ -19,6 +20,7 @@ OUT = os.environ.get("GEOPAT_DEMO_OUT", os.path.join(os.getcwd(), "out", "demo")
 EDGE = 400.0  # mm, mesh edge length on the 40 m roof
 ANGLES = [15.0 * k for k in range(12)]
 PATTERN_WIDTH = 1500.0  # mm, the plank width
+WEB_WIDTH = 2500.0  # mm, the beam spacing of the web
 
 
 def main():
@@ -42,7 +44,7 @@ def main():
     angles = mesh.corner_angles().min(axis=1)
     good = float((angles >= math.radians(20)).mean())
     curv = mesh.curvature()
-    say("[1/4] tessellation: %d vertices, %d triangles, mean edge %.0f mm, %.2f%% of triangles with all "
+    say("[1/5] tessellation: %d vertices, %d triangles, mean edge %.0f mm, %.2f%% of triangles with all "
         "angles >= 20 deg, smallest angle %.1f deg (%.3f s)"
         % (mesh.n_vertices, mesh.n_faces, mesh.mean_edge_length(), 100 * good, math.degrees(angles.min()), t_mesh))
     say("      Gaussian curvature from %.3g to %.3g 1/m2 (a dome and a saddle)"
@@ -58,7 +60,7 @@ def main():
     for g in geos:  # object by object: the document's recompute prints a progress bar here
         g.recompute()
     t_geo = time.perf_counter() - t0
-    say("[2/4] fan of %d geodesics through the centre, both ways to the boundary (%.3f s with edges)"
+    say("[2/5] fan of %d geodesics through the centre, both ways to the boundary (%.3f s with edges)"
         % (len(geos), t_geo))
     say("      %-12s %8s %12s %10s %10s %14s" % ("object", "angle", "length mm", "stop", "crossings",
                                                "off surface mm"))
@@ -70,7 +72,7 @@ def main():
                                                           g.Crossings, off))
 
     t0 = time.perf_counter()
-    say("[3/4] geodesic patterns at a width of %.0f mm, source through the centre along u" % PATTERN_WIDTH)
+    say("[3/5] geodesic patterns at a width of %.0f mm, source through the centre along u" % PATTERN_WIDTH)
     say("      %-20s %5s %7s %9s %9s %9s %8s %9s %8s  %s" % ("method", "rows", "pieces", "min mm", "max mm",
                                                             "mean mm", "cv", "coverage", "seconds", "stop"))
     for method in api.PATTERN_METHODS:
@@ -82,12 +84,20 @@ def main():
         say("      %-20s %5d %7d %9.1f %9.1f %9.1f %8.4f %9.3f %8.3f  %s"
             % (method, p.Curves, p.Pieces, p.MinSpacing.Value, p.MaxSpacing.Value, p.MeanSpacing.Value, p.SpacingCV,
                p.Coverage, time.perf_counter() - t1, p.StopReason or "-"))
+    t1 = time.perf_counter()
+    web = api.make_web(roof, "Face1", width=WEB_WIDTH, uv=(0.5, 0.5), source_angle=0.0, name="Web")
+    web.MaxEdgeLength = EDGE
+    web.recompute()
+    say("[4/5] two-family geodesic web at %.0f mm: %s curves, %d nodes, crossing angle %.2f deg (%.2f..%.2f), "
+        "F = %.4g (%.3f s)" % (WEB_WIDTH, " + ".join(str(n) for n in web.CurvesPerFamily), web.Nodes,
+                               web.MeanCrossingAngle.Value, web.MinCrossingAngle.Value, web.MaxCrossingAngle.Value,
+                               web.FinalEnergy, time.perf_counter() - t1))
     path = os.path.join(OUT, "demo.FCStd")
     bad = [o.Name for o in doc.Objects if "Invalid" in o.State or "Error" in o.State]
     if bad:
         raise RuntimeError("objects failed to compute: %s" % ", ".join(bad))
     doc.saveAs(path)
-    say("[4/4] saved %s (%d objects, recomputable)" % (path, len(doc.Objects)))
+    say("[5/5] saved %s (%d objects, recomputable)" % (path, len(doc.Objects)))
     say("total %.2f s" % (time.perf_counter() - t_start))
     with open(os.path.join(OUT, "report.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")

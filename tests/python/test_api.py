@@ -361,7 +361,7 @@ def test_segmented_level_set_on_the_roof(doc):
     p = api.make_pattern(roof, "Face1", width=1500.0, method="segmented level set")
     doc.recompute()
     assert "Invalid" not in p.State
-    assert p.StopReason.endswith("patches") and p.Curves >= 15
+    assert "patch" in p.StopReason and p.Curves >= 15
 
 
 def test_cancelled_optimisation_keeps_the_previous_result(doc, monkeypatch):

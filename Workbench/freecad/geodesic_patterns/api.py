@@ -347,7 +347,7 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
         raw["rows"] = [row for patch in raw["patches"] for row in patch["levels"]]
         raw["spacing"] = [sp for patch in raw["patches"] for sp in patch["spacing"]]
         raw["coverage"] = sum(patch["coverage"] * areas[patch["faces"]].sum() for patch in raw["patches"]) / areas.sum()
-        raw["stop_reason"] = "%d patches" % raw["patch_count"]
+        raw["stop_reason"] = "%d patch%s" % (raw["patch_count"], "" if raw["patch_count"] == 1 else "es")
     if "rows" in raw:
         raw["curves"] = [piece for row in raw["rows"] for piece in row]
     raw["source_angle"] = source_angle
