@@ -26,6 +26,7 @@ add_library(geopat_core STATIC
   src/pattern/evolution.cpp
   src/pattern/level_set.cpp
   src/pattern/vector_field.cpp
+  src/panel/panels.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)

@@ -11,6 +11,7 @@ add_executable(geopat_tests
   test_pattern.cpp
   test_level_set.cpp
   test_vector_field.cpp
+  test_panels.cpp
 )
 target_link_libraries(geopat_tests PRIVATE geopat_core GTest::gtest_main)
 target_compile_definitions(geopat_tests PRIVATE GEOPAT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"

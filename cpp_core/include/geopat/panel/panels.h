@@ -1,0 +1,88 @@
+// Panels along the curves of a geodesic pattern (thesis sections 4.6, 5.1; Pottmann et al. 2010):
+// developable strips as sequences of rulings, their exact developments, and their quality
+// (gaps and overlaps between neighbours, distance to the reference surface).
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "geopat/pattern/spacing.h"
+
+namespace geopat {
+
+struct PanelOptions {
+  double width = 1.0;  ///< d: the panel width (binormal method)
+  /// Rulings closer than this to the curve's tangent (radians) are capped (binormal method: their
+  /// length limited to d / 2 / sin of it) or dropped (tangent-developable method).
+  double minRulingAngle = 20.0 * M_PI / 180;
+  /// Arc-length spacing of the rulings (0: twice the mesh's mean edge length).
+  double spacing = 0;
+  bool exact = true;  ///< curve points and normals on the exact surface when the mesh has one
+};
+
+/// A developable strip: rulings left[i] - centre[i] - right[i] (one straight line each) along
+/// its centreline; "left" is the side of u = n x T. Consecutive rulings span planar quads.
+struct Panel {
+  std::vector<double> s;                              ///< arc length of the centre points
+  std::vector<Eigen::Vector3d> centre, left, right;
+  std::vector<double> rulingAngle;                    ///< angle of each ruling to the tangent, radians
+  std::vector<int> capped;                            ///< binormal method: the rulings capped
+  /// Binormal method: largest distance between the panel's centreline (the strip's geodesic,
+  /// straight when unrolled) and the pattern curve it was built on.
+  double centreOffset = 0;
+  /// Quads i (between rulings i and i+1) whose rulings cross inside the panel: the developable's
+  /// edge of regression runs through it there (a fold: narrow the panel or split the pattern).
+  std::vector<int> regression;
+  double maxTwist = 0;  ///< largest distance of a quad's corner from the plane of the other three, / the quad's diagonal
+};
+
+/// The binormal method: the rectifying developable of the curve (the tangent planes' envelope
+/// along it: rulings along the Darboux direction kappa_n u - tau_g T, i.e. tau T + kappa B for a
+/// geodesic) as planar quads; the centreline is the strip's geodesic nearest to the curve (a
+/// straight line when unrolled, centreOffset away from the curve at most) and the panel reaches
+/// d/2 to either side of it, so that its development is a d-wide rectangle (narrower where a
+/// ruling is capped).
+Panel binormalPanel(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& options);
+
+/// Thesis Algorithm 5: from a pattern traced at W/2 (curves ordered across the surface), the
+/// tangent developables of the even curves, each ruling trimmed at its points closest to the odd
+/// neighbours. Rulings within minRulingAngle of the tangent are dropped and the strip is split
+/// there (so every panel returned is a strip of planar quads). options.width: W (a border
+/// panel without a neighbour on one side mirrors the other side, or takes W/4).
+std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& halfWidthCurves,
+                                            const PanelOptions& options);
+
+/// A panel unrolled into the plane: the same rulings, centreline from the origin along +x.
+struct FlatPanel {
+  std::vector<Eigen::Vector2d> centre, left, right;
+  double length = 0;             ///< centreline length (equal to the 3D one)
+  double centrelineDeviation = 0;  ///< largest distance of the centreline from its chord, / its length
+  double lengthError = 0;        ///< largest relative change of a boundary or centreline length
+  double minWidth = 0, maxWidth = 0;  ///< width across the centreline, left to right
+};
+
+/// The exact development of a panel (its triangulation L-C-R unfolded triangle by triangle).
+FlatPanel unroll(const Panel& panel);
+
+/// Largest |2 pi - angle sum| over the centre vertices of the panel's triangulation (zero for a
+/// developable strip).
+double stripGaussianCurvature(const Panel& panel);
+
+/// Gap between the facing boundaries of two neighbouring panels (a's side facing b): at each
+/// ruling end of a, the distance to b's boundary, positive where they part (a gap), negative
+/// where b's strip covers it (an overlap).
+struct PanelGap {
+  double maxGap = 0;               ///< largest gap width (0 if none)
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< where it is (on a's boundary)
+  double gapArea = 0, overlapArea = 0;
+  double maxOverlap = 0;           ///< largest overlap width
+};
+PanelGap measureGap(const Panel& a, const Panel& b);
+
+/// Distance of points on the panel (five per ruling) to the reference mesh.
+struct SurfaceDeviation {
+  double max = 0, mean = 0;
+  Eigen::Vector3d where = Eigen::Vector3d::Zero();
+};
+SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& panel);
+
+}  // namespace geopat

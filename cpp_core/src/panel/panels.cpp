@@ -1,0 +1,384 @@
+#include "geopat/panel/panels.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+#include "geopat/core/error.h"
+#include "geopat/geodesic/darboux.h"
+
+namespace geopat {
+
+namespace {
+
+using V3 = Eigen::Vector3d;
+using V2 = Eigen::Vector2d;
+
+// Rulings along a curve: centre points, unit directions (towards u), angles to the tangent.
+struct Rulings {
+  std::vector<double> s;
+  std::vector<V3> C, r, u;
+  std::vector<double> alpha;
+};
+
+V3 projectOnto(const V3& v, const V3& normal) { return v - v.dot(normal) * normal; }
+
+// The tangent-plane envelope along the curve's polyline, as a strip of planar quads: the quad of
+// segment i lies in the plane through it whose normal is the surface normal at its middle (made
+// perpendicular to it), and ruling i is where the planes of segments i-1 and i meet (the discrete
+// n x n', the Darboux direction kappa_n u - tau_g T; along a geodesic, tau T + kappa B). The end
+// rulings repeat their neighbours.
+Rulings rulingsAlong(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& o) {
+  if (curve.points.size() < 2) throw InvalidInput("a panel needs a curve of at least two points");
+  DarbouxOptions d;
+  d.exact = o.exact;
+  d.spacing = o.spacing > 0 ? o.spacing : 2 * mesh.meanEdgeLength();
+  const DarbouxFrame fr = darbouxFrame(mesh, curve.points, d);
+  const size_t n = fr.points.size();
+  if (n < 3) throw InvalidInput("the curve is too short for a panel: it needs at least three ruling stations");
+  Rulings R;
+  R.s = fr.s;
+  R.C = fr.points;
+  R.u = fr.u;
+  std::vector<V3> e(n - 1), N(n - 1);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    e[i] = (R.C[i + 1] - R.C[i]).normalized();
+    const V3 nm = fr.n[i] + fr.n[i + 1];
+    N[i] = projectOnto(nm, e[i]).normalized();
+  }
+  R.r.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    V3 r;
+    if (i == 0 || i + 1 == n) {
+      continue;  // the end rulings repeat their neighbours (below): their quads stay planar
+    } else {
+      r = N[i - 1].cross(N[i]);
+      // nearly coplanar planes (a flat stretch): the line is ill-defined, take the surface's
+      // direction across the curve within the plane before
+      if (r.norm() < 1e-9) r = projectOnto(fr.u[i], N[i - 1]);
+    }
+    if (r.dot(fr.u[i]) < 0) r = -r;
+    R.r[i] = r.normalized();
+  }
+  R.r[0] = R.r[1];
+  R.r[n - 1] = R.r[n - 2];
+  R.alpha.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const V3& t = e[std::min(i, n - 2)];
+    R.alpha[i] = std::acos(std::min(1.0, std::abs(R.r[i].dot(t))));
+  }
+  return R;
+}
+
+// Where a ruling meets the straight line in the development of the quad strip: the strip's
+// geodesic nearest to the curve. Returns per ruling the offset t along r (centre = C + t r) and
+// the angle between the ruling and that line.
+void straighten(const Rulings& R, std::vector<double>& t, std::vector<double>& gamma) {
+  const size_t n = R.C.size();
+  // unfold the quads: 2D centre points and ruling directions
+  std::vector<V2> c(n), rho(n);
+  auto ang = [](const V3& a, const V3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); };
+  double heading = 0;  // direction of segment i in the plane
+  c[0] = V2(0, 0);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const V3 e = R.C[i + 1] - R.C[i];
+    if (i > 0) {
+      // turning at C_i: angle(e_{i-1}, r_i) in quad i-1 minus angle(e_i, r_i) in quad i
+      heading += ang(R.C[i] - R.C[i - 1], R.r[i]) - ang(e, R.r[i]);
+    }
+    c[i + 1] = c[i] + e.norm() * V2(std::cos(heading), std::sin(heading));
+    const double b = ang(e, R.r[i]);
+    rho[i] = V2(std::cos(heading + b), std::sin(heading + b));
+  }
+  {
+    const double a = ang(R.C[n - 1] - R.C[n - 2], R.r[n - 1]);
+    rho[n - 1] = V2(std::cos(heading + a), std::sin(heading + a));
+  }
+  // the straight line: least squares through the developed centre points
+  V2 mean = V2::Zero();
+  for (const V2& q : c) mean += q;
+  mean /= static_cast<double>(n);
+  Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+  for (const V2& q : c) S += (q - mean) * (q - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(S);
+  const V2 dir = es.eigenvectors().col(1);
+  t.resize(n), gamma.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    // c_i + t rho_i on the line mean + s dir: cross(dir, c_i + t rho_i - mean) = 0
+    const double cr = dir.x() * rho[i].y() - dir.y() * rho[i].x();
+    const V2 w = c[i] - mean;
+    t[i] = std::abs(cr) > 1e-12 ? -(dir.x() * w.y() - dir.y() * w.x()) / cr : 0.0;
+    gamma[i] = std::asin(std::min(1.0, std::abs(cr)));
+  }
+}
+
+void fillTwist(Panel& p) {
+  p.maxTwist = 0;
+  p.regression.clear();
+  for (size_t i = 0; i + 1 < p.centre.size(); ++i) {
+    // consecutive rulings that cross inside the panel: its edge of regression runs through it
+    {
+      const V3 r1 = p.left[i] - p.right[i], r2 = p.left[i + 1] - p.right[i + 1];
+      const V3 w = p.right[i] - p.right[i + 1];
+      const double A = r1.dot(r1), B = r1.dot(r2), Cc = r2.dot(r2), D = r1.dot(w), E = r2.dot(w);
+      const double den = A * Cc - B * B;
+      if (den > 1e-12 * A * Cc) {
+        const double a = (B * E - Cc * D) / den, b = (A * E - B * D) / den;  // on each ruling, 0..1 from right to left
+        const double gapBetween = (w + a * r1 - b * r2).norm();
+        if (a > 0 && a < 1 && b > 0 && b < 1 && gapBetween < 1e-6 * std::sqrt(A)) p.regression.push_back(static_cast<int>(i));
+      }
+    }
+    const V3 a = p.left[i], b = p.right[i], c = p.right[i + 1], d = p.left[i + 1];
+    const V3 nrm = (b - a).cross(c - a);
+    if (!(nrm.norm() > 0)) continue;
+    const double diag = std::max((c - a).norm(), (d - b).norm());
+    p.maxTwist = std::max(p.maxTwist, std::abs((d - a).dot(nrm.normalized())) / diag);
+  }
+}
+
+// Closest parameter t on the line c + t r to a polyline, within [tMin, tMax]; its distance.
+std::pair<double, double> closestOnLine(const V3& c, const V3& r, const std::vector<V3>& poly, double tMin, double tMax) {
+  double bestT = std::numeric_limits<double>::quiet_NaN(), bestD = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k + 1 < poly.size(); ++k) {
+    const V3 a = poly[k], b = poly[k + 1], w = b - a;
+    // minimise |c + t r - a - s w| over t in [tMin, tMax], s in [0, 1]
+    const double A = r.dot(r), B = r.dot(w), Cc = w.dot(w);
+    const V3 q = c - a;
+    const double Dd = r.dot(q), E = w.dot(q);
+    const double den = A * Cc - B * B;
+    double s = den > 1e-14 * A * Cc ? (A * E - B * Dd) / den : 0.0;
+    s = std::clamp(s, 0.0, 1.0);
+    double t = std::clamp((B * s - Dd) / A, tMin, tMax);
+    s = Cc > 0 ? std::clamp((t * B + E) / Cc, 0.0, 1.0) : 0.0;
+    t = std::clamp((B * s - Dd) / A, tMin, tMax);
+    const double dist = (c + t * r - a - s * w).norm();
+    if (dist < bestD) bestD = dist, bestT = t;
+  }
+  return {bestT, bestD};
+}
+
+std::vector<V3> curvePoints(const SurfaceMesh& mesh, const MeshCurve& c, const PanelOptions& o) {
+  DarbouxOptions d;
+  d.exact = o.exact;
+  return darbouxFrame(mesh, c.points, d).points;
+}
+
+double angleAt(const V3& at, const V3& a, const V3& b) {
+  const V3 x = a - at, y = b - at;
+  return std::atan2(x.cross(y).norm(), x.dot(y));
+}
+
+}  // namespace
+
+Panel binormalPanel(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& o) {
+  if (!(o.width > 0)) throw InvalidInput("the panel width must be positive");
+  if (!(o.minRulingAngle > 0 && o.minRulingAngle < M_PI / 2))
+    throw InvalidInput("the smallest ruling angle must be between 0 and 90 degrees");
+  const Rulings R = rulingsAlong(mesh, curve, o);
+  std::vector<double> t, gamma;
+  straighten(R, t, gamma);
+  Panel p;
+  p.s = R.s;
+  p.rulingAngle = gamma;
+  const double sinMin = std::sin(o.minRulingAngle);
+  for (size_t i = 0; i < R.C.size(); ++i) {
+    const double sa = std::sin(gamma[i]);
+    if (sa < sinMin) p.capped.push_back(static_cast<int>(i));
+    const double half = 0.5 * o.width / std::max(sa, sinMin);  // d/2 across the straight centreline
+    const V3 c = R.C[i] + t[i] * R.r[i];
+    p.centreOffset = std::max(p.centreOffset, std::abs(t[i]));
+    p.centre.push_back(c);
+    p.left.push_back(c + half * R.r[i]);
+    p.right.push_back(c - half * R.r[i]);
+  }
+  fillTwist(p);
+  return p;
+}
+
+std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves,
+                                            const PanelOptions& o) {
+  if (curves.size() < 2) throw InvalidInput("the tangent-developable method needs a pattern of at least two curves (traced at W/2)");
+  std::vector<std::vector<V3>> pts(curves.size());
+  for (size_t k = 0; k < curves.size(); ++k) pts[k] = curvePoints(mesh, curves[k], o);
+  const double sinMin = std::sin(o.minRulingAngle);
+  std::vector<Panel> out;
+  for (size_t k = 0; k < curves.size(); k += 2) {
+    const Rulings R = rulingsAlong(mesh, curves[k], o);
+    const size_t n = R.C.size(), mid = n / 2;
+    // which neighbour is on the left (u side), which on the right
+    const std::vector<V3>* leftN = nullptr;
+    const std::vector<V3>* rightN = nullptr;
+    for (int j : {static_cast<int>(k) - 1, static_cast<int>(k) + 1}) {
+      if (j < 0 || j >= static_cast<int>(curves.size())) continue;
+      const auto cp = closestOnLine(R.C[mid], R.u[mid], pts[j], -1e300, 1e300);
+      (cp.first > 0 ? leftN : rightN) = &pts[j];
+    }
+    const double reach = 4 * (o.width > 0 ? o.width : 1.0) / sinMin;  // farthest trim looked for
+    // Algorithm 5, step 2: rulings within minRulingAngle of the tangent are dropped; the strip is
+    // split there, so that every piece stays a strip of planar quads
+    Panel p;
+    auto flush = [&]() {
+      if (p.centre.size() >= 2) {
+        fillTwist(p);
+        out.push_back(std::move(p));
+      }
+      p = Panel();
+    };
+    for (size_t i = 0; i < n; ++i) {
+      if (std::sin(R.alpha[i]) < sinMin) {
+        flush();
+        continue;
+      }
+      double tl = leftN ? closestOnLine(R.C[i], R.r[i], *leftN, 0, reach).first : std::numeric_limits<double>::quiet_NaN();
+      double tr = rightN ? -closestOnLine(R.C[i], -R.r[i], *rightN, 0, reach).first : std::numeric_limits<double>::quiet_NaN();
+      if (std::isnan(tl)) tl = std::isnan(tr) ? 0.25 * o.width / std::sin(R.alpha[i]) : -tr;  // a border panel: mirror
+      if (std::isnan(tr)) tr = -tl;
+      p.s.push_back(R.s[i]);
+      p.centre.push_back(R.C[i]);
+      p.rulingAngle.push_back(R.alpha[i]);
+      p.left.push_back(R.C[i] + tl * R.r[i]);
+      p.right.push_back(R.C[i] + tr * R.r[i]);
+    }
+    flush();
+  }
+  return out;
+}
+
+FlatPanel unroll(const Panel& p) {
+  const size_t n = p.centre.size();
+  if (n < 2 || p.left.size() != n || p.right.size() != n) throw InvalidInput("a panel needs at least two rulings");
+  FlatPanel f;
+  f.centre.resize(n), f.left.resize(n), f.right.resize(n);
+  double worstEdge = 0;
+  // the third corner of a triangle from two placed corners and its 3D distances, on the side
+  // away from `other` (the corner of the triangle across edge a-b)
+  auto place = [&](const V2& a, const V2& b, double da, double db, const V2& other, bool otherIsLeft) {
+    const V2 ab = b - a;
+    const double L = ab.norm();
+    const double x = (da * da - db * db + L * L) / (2 * L);
+    const double h = std::sqrt(std::max(0.0, da * da - x * x));
+    const V2 ex = ab / L, ey(-ex.y(), ex.x());
+    const V2 p1 = a + x * ex + h * ey, p2 = a + x * ex - h * ey;
+    (void)otherIsLeft;
+    const double so = ex.x() * (other - a).y() - ex.y() * (other - a).x();
+    return so > 0 ? p2 : p1;
+  };
+  auto d3 = [](const V3& a, const V3& b) { return (a - b).norm(); };
+  f.centre[0] = V2(0, 0);
+  f.centre[1] = V2(d3(p.centre[1], p.centre[0]), 0);
+  // first rulings: left on +y, right on -y
+  {
+    const V2 ref(0.5 * f.centre[1].x(), -1.0);  // a point on the right of C0 -> C1
+    f.left[0] = place(f.centre[0], f.centre[1], d3(p.left[0], p.centre[0]), d3(p.left[0], p.centre[1]), ref, false);
+    f.right[0] = place(f.centre[0], f.centre[1], d3(p.right[0], p.centre[0]), d3(p.right[0], p.centre[1]),
+                       V2(ref.x(), 1.0), false);
+  }
+  for (size_t i = 0; i + 1 < n; ++i) {
+    // left: (C_{i+1}, L_{i+1}, L_i) across C_{i+1}-L_i from C_i
+    f.left[i + 1] = place(f.centre[i + 1], f.left[i], d3(p.left[i + 1], p.centre[i + 1]), d3(p.left[i + 1], p.left[i]),
+                          f.centre[i], true);
+    f.right[i + 1] = place(f.centre[i + 1], f.right[i], d3(p.right[i + 1], p.centre[i + 1]),
+                           d3(p.right[i + 1], p.right[i]), f.centre[i], false);
+    if (i + 2 < n)  // (C_{i+1}, C_{i+2}, L_{i+1}) across C_{i+1}-L_{i+1} from L_i
+      f.centre[i + 2] = place(f.centre[i + 1], f.left[i + 1], d3(p.centre[i + 2], p.centre[i + 1]),
+                              d3(p.centre[i + 2], p.left[i + 1]), f.left[i], true);
+  }
+  // every edge of the triangulation, the closing ones included (flat strips keep them all)
+  auto edge = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3) {
+    const double l3 = d3(a3, b3);
+    if (l3 > 0) worstEdge = std::max(worstEdge, std::abs((a2 - b2).norm() - l3) / l3);
+  };
+  for (size_t i = 0; i < n; ++i) {
+    edge(f.left[i], f.centre[i], p.left[i], p.centre[i]);
+    edge(f.right[i], f.centre[i], p.right[i], p.centre[i]);
+    if (i + 1 < n) {
+      edge(f.centre[i], f.centre[i + 1], p.centre[i], p.centre[i + 1]);
+      edge(f.left[i], f.left[i + 1], p.left[i], p.left[i + 1]);
+      edge(f.right[i], f.right[i + 1], p.right[i], p.right[i + 1]);
+      edge(f.centre[i + 1], f.left[i], p.centre[i + 1], p.left[i]);
+      edge(f.centre[i + 1], f.right[i], p.centre[i + 1], p.right[i]);
+    }
+  }
+  f.lengthError = worstEdge;
+  for (size_t i = 0; i + 1 < n; ++i) f.length += (f.centre[i + 1] - f.centre[i]).norm();
+  const V2 a = f.centre.front(), ch = f.centre.back() - a;
+  double dev = 0;
+  for (const V2& c : f.centre) dev = std::max(dev, std::abs(ch.x() * (c - a).y() - ch.y() * (c - a).x()) / ch.norm());
+  f.centrelineDeviation = f.length > 0 ? dev / f.length : 0;
+  f.minWidth = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {  // across the developed centreline
+    const V2 dir = (f.centre[std::min(i + 1, n - 1)] - f.centre[i > 0 ? i - 1 : 0]).normalized();
+    const V2 lr = f.left[i] - f.right[i];
+    const double w = std::abs(dir.x() * lr.y() - dir.y() * lr.x());
+    f.minWidth = std::min(f.minWidth, w), f.maxWidth = std::max(f.maxWidth, w);
+  }
+  return f;
+}
+
+double stripGaussianCurvature(const Panel& p) {
+  double worst = 0;
+  for (size_t i = 1; i + 1 < p.centre.size(); ++i) {
+    const V3 &C = p.centre[i], &Cp = p.centre[i - 1], &Cn = p.centre[i + 1];
+    const double sum = angleAt(C, Cp, p.left[i - 1]) + angleAt(C, p.left[i - 1], p.left[i]) +  // quad i-1, left
+                       angleAt(C, Cp, p.right[i - 1]) + angleAt(C, p.right[i - 1], p.right[i]) +  // quad i-1, right
+                       angleAt(C, p.left[i], Cn) + angleAt(C, p.right[i], Cn);                 // quad i
+    worst = std::max(worst, std::abs(2 * M_PI - sum));
+  }
+  return worst;
+}
+
+PanelGap measureGap(const Panel& a, const Panel& b) {
+  if (a.centre.size() < 2 || b.centre.size() < 2) throw InvalidInput("a panel needs at least two rulings");
+  auto meanDist = [](const std::vector<V3>& from, const std::vector<V3>& to) {
+    double s = 0;
+    for (const V3& x : from) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const V3& y : to) best = std::min(best, (x - y).squaredNorm());
+      s += std::sqrt(best);
+    }
+    return s / from.size();
+  };
+  const bool aLeft = meanDist(a.left, b.centre) < meanDist(a.right, b.centre);
+  const bool bLeft = meanDist(b.left, a.centre) < meanDist(b.right, a.centre);
+  const std::vector<V3>& A = aLeft ? a.left : a.right;
+  const std::vector<V3>& B = bLeft ? b.left : b.right;
+  PanelGap g;
+  for (size_t i = 0; i < A.size(); ++i) {
+    // closest point of b's facing boundary polyline
+    V3 best = B[0];
+    double bd = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k + 1 < B.size(); ++k) {
+      const V3 w = B[k + 1] - B[k];
+      const double t = w.squaredNorm() > 0 ? std::clamp((A[i] - B[k]).dot(w) / w.squaredNorm(), 0.0, 1.0) : 0.0;
+      const V3 q = B[k] + t * w;
+      if ((q - A[i]).norm() < bd) bd = (q - A[i]).norm(), best = q;
+    }
+    const V3 outward = (A[i] - a.centre[i]).normalized();
+    const double signedWidth = (best - A[i]).dot(outward) >= 0 ? bd : -bd;
+    const double ds = 0.5 * ((i + 1 < A.size() ? a.s[i + 1] - a.s[i] : 0) + (i > 0 ? a.s[i] - a.s[i - 1] : 0));
+    if (signedWidth > 0) {
+      g.gapArea += signedWidth * ds;
+      if (signedWidth > g.maxGap) g.maxGap = signedWidth, g.where = A[i];
+    } else {
+      g.overlapArea += -signedWidth * ds;
+      g.maxOverlap = std::max(g.maxOverlap, -signedWidth);
+    }
+  }
+  return g;
+}
+
+SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& p) {
+  SurfaceDeviation d;
+  int n = 0;
+  for (size_t i = 0; i < p.centre.size(); ++i)
+    for (double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+      const V3 x = t < 0 ? V3(p.centre[i] + (-t) * (p.right[i] - p.centre[i])) : V3(p.centre[i] + t * (p.left[i] - p.centre[i]));
+      const double dist = (mesh.position(mesh.closestPoint(x)) - x).norm();
+      d.mean += dist, ++n;
+      if (dist > d.max) d.max = dist, d.where = x;
+    }
+  if (n) d.mean /= n;
+  return d;
+}
+
+}  // namespace geopat
