@@ -15,6 +15,7 @@
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
+#include "geopat/panel/panels.h"
 #include "geopat/pattern/evolution.h"
 #include "geopat/pattern/level_set.h"
 #include "geopat/pattern/parallel_transport.h"
@@ -210,6 +211,60 @@ LevelSetOptions levelSetOptions(double width, double lambda, double nu, const st
   o.maxIterations = maxIterations;
   o.timeLimit = timeLimit;
   o.progress = progressOf(progress);
+  return o;
+}
+
+py::dict panelDict(const Panel& p) {
+  py::dict d;
+  d["s"] = vec(p.s);
+  d["centre"] = rows(p.centre);
+  d["left"] = rows(p.left);
+  d["right"] = rows(p.right);
+  d["ruling_angle"] = vec(p.rulingAngle);
+  d["capped"] = p.capped;
+  d["regression"] = p.regression;
+  d["max_twist"] = p.maxTwist;
+  d["centre_offset"] = p.centreOffset;
+  return d;
+}
+
+std::vector<Eigen::Vector3d> points3(const RowMatX3d& m) {
+  std::vector<Eigen::Vector3d> v(m.rows());
+  for (Eigen::Index i = 0; i < m.rows(); ++i) v[i] = m.row(i).transpose();
+  return v;
+}
+
+Panel panelOf(const py::dict& d) {
+  Panel p;
+  p.centre = points3(d["centre"].cast<RowMatX3d>());
+  p.left = points3(d["left"].cast<RowMatX3d>());
+  p.right = points3(d["right"].cast<RowMatX3d>());
+  if (p.left.size() != p.centre.size() || p.right.size() != p.centre.size())
+    throw InvalidInput("a panel's centre, left and right need the same number of rows");
+  if (d.contains("s")) {
+    const Eigen::VectorXd s = d["s"].cast<Eigen::VectorXd>();
+    p.s.assign(s.data(), s.data() + s.size());
+  } else {
+    p.s.assign(p.centre.size(), 0.0);
+    for (size_t i = 1; i < p.centre.size(); ++i) p.s[i] = p.s[i - 1] + (p.centre[i] - p.centre[i - 1]).norm();
+  }
+  return p;
+}
+
+std::vector<MeshCurve> curvesOf(const SurfaceMesh& mesh, const py::list& curves) {
+  std::vector<MeshCurve> out;
+  for (const auto& c : curves) {
+    const auto t = c.cast<py::tuple>();
+    out.push_back(MeshCurve{toSurfacePoints(mesh, t[0].cast<Eigen::VectorXi>(), t[1].cast<RowMatX3d>())});
+  }
+  return out;
+}
+
+PanelOptions panelOptions(double width, double minRulingAngle, double spacing) {
+  PanelOptions o;
+  o.width = width;
+  o.minRulingAngle = minRulingAngle;
+  o.spacing = spacing;
   return o;
 }
 
@@ -813,6 +868,91 @@ PYBIND11_MODULE(geopat, m) {
         "radians, singularities), and a level-set pattern per patch started from the integrated field.\n"
         "Returns vectors, spread, field_residual (initial, final), patch (per face), patch_count,\n"
         "singularities, patches (each level_set_pattern's dict, faces in the whole mesh, plus faces).");
+
+  m.def("binormal_panels", [](const SurfaceMesh& mesh, const py::list& curves, double width, double minRulingAngle,
+                              double spacing) {
+          const auto cs = curvesOf(mesh, curves);
+          const PanelOptions o = panelOptions(width, minRulingAngle, spacing);
+          std::vector<std::vector<Panel>> ps;
+          std::vector<Eigen::Vector3d> splits;
+          {
+            py::gil_scoped_release nogil;
+            for (const auto& c : cs) ps.push_back(binormalPanels(mesh, c, o, &splits));
+          }
+          py::list out;
+          for (size_t k = 0; k < ps.size(); ++k)
+            for (const auto& p : ps[k]) {
+              py::dict d = panelDict(p);
+              d["curve"] = static_cast<int>(k);
+              out.append(d);
+            }
+          py::dict res;
+          res["panels"] = out;
+          res["splits"] = rows(splits);
+          return res;
+        },
+        py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
+        py::arg("spacing") = 0.0,
+        "The binormal method along each curve ((faces, barycentric)), width `width`: a dict with panels (each\n"
+        "a dict: s, centre, left, right, ruling_angle, capped, regression, max_twist, centre_offset, curve)\n"
+        "and splits (N x 3: centre points of rulings left out, within min_ruling_angle of the tangent).");
+  m.def("tangent_developable_panels", [](const SurfaceMesh& mesh, const py::list& curves, double width,
+                                         double minRulingAngle, double spacing) {
+          const auto cs = curvesOf(mesh, curves);
+          const PanelOptions o = panelOptions(width, minRulingAngle, spacing);
+          std::vector<Panel> ps;
+          {
+            py::gil_scoped_release nogil;
+            ps = tangentDevelopablePanels(mesh, cs, o);
+          }
+          py::list out;
+          for (const auto& p : ps) out.append(panelDict(p));
+          py::dict res;
+          res["panels"] = out;
+          res["splits"] = RowMatX3d(0, 3);
+          return res;
+        },
+        py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
+        py::arg("spacing") = 0.0,
+        "Thesis Algorithm 5 on curves traced at width / 2: panels along the even curves trimmed at the odd\n"
+        "ones (strips split where near-tangent rulings are dropped). Returns a dict with panels and splits.");
+  m.def("unroll_panel", [](const py::dict& panel) {
+          const FlatPanel f = unroll(panelOf(panel));
+          py::dict d;
+          auto rows2 = [](const std::vector<Eigen::Vector2d>& v) {
+            Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> m(v.size(), 2);
+            for (size_t i = 0; i < v.size(); ++i) m.row(i) = v[i].transpose();
+            return m;
+          };
+          d["centre"] = rows2(f.centre);
+          d["left"] = rows2(f.left);
+          d["right"] = rows2(f.right);
+          d["length"] = f.length;
+          d["centreline_deviation"] = f.centrelineDeviation;
+          d["length_error"] = f.lengthError;
+          d["min_width"] = f.minWidth;
+          d["max_width"] = f.maxWidth;
+          d["gaussian_curvature"] = stripGaussianCurvature(panelOf(panel));
+          return d;
+        },
+        py::arg("panel"), "The exact development of a panel dict: centre, left, right (N x 2), length, "
+        "centreline_deviation, length_error, min_width, max_width, gaussian_curvature (of the 3D strip).");
+  m.def("panel_gap", [](const py::dict& a, const py::dict& b) {
+          const PanelGap g = measureGap(panelOf(a), panelOf(b));
+          py::dict d;
+          d["max_gap"] = g.maxGap;
+          d["where"] = g.where;
+          d["gap_area"] = g.gapArea;
+          d["overlap_area"] = g.overlapArea;
+          d["max_overlap"] = g.maxOverlap;
+          return d;
+        },
+        py::arg("a"), py::arg("b"), "Gap and overlap between the facing boundaries of two neighbouring panels.");
+  m.def("panel_surface_distance", [](const SurfaceMesh& mesh, const py::dict& panel) {
+          const SurfaceDeviation d = distanceToSurface(mesh, panelOf(panel));
+          return py::make_tuple(d.max, d.mean, d.where);
+        },
+        py::arg("mesh"), py::arg("panel"), "(max, mean, where) distance of the panel to the mesh.");
 
   m.def("brep_face_count", &countBrepFaces, py::arg("brep"), "Number of faces in a BREP string.");
   m.def("make_grid", &makeGrid, py::arg("nx"), py::arg("ny"), py::arg("sx"), py::arg("sy"), "Planar grid mesh.");

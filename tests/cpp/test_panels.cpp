@@ -36,7 +36,11 @@ void expectDevelopableAndIsometric(const Panel& p, const FlatPanel& f, const cha
 std::pair<Panel, FlatPanel> checkedPanel(const SurfaceMesh& m, const MeshCurve& g, double d, const char* what) {
   PanelOptions o;
   o.width = d;
-  Panel p = binormalPanel(m, g, o);
+  std::vector<Eigen::Vector3d> splits;
+  std::vector<Panel> pieces = binormalPanels(m, g, o, &splits);
+  EXPECT_EQ(pieces.size(), 1u) << what;
+  EXPECT_TRUE(splits.empty()) << what;
+  Panel p = std::move(pieces.front());
   FlatPanel f = unroll(p);
   expectDevelopableAndIsometric(p, f, what);
   EXPECT_LT(f.centrelineDeviation, 1e-6) << what;
@@ -150,12 +154,16 @@ TEST(TangentDevelopablePanels, GapsOnCuttyAgreeWithADirectMeasurement) {
     const auto A = facing(a, b, true), B = facing(b, a, false);
     double direct = 0;
     for (size_t i = 0; i < A.size(); ++i) {
+      // the nearest of 200 points per segment of b's boundary; stations whose nearest is b's
+      // first or last point are beyond b's ends (no neighbour there)
       double best = 1e300;
+      bool atEnd = false;
       for (size_t j = 0; j + 1 < B.size(); ++j)
-        for (int t = 0; t <= 200; ++t) best = std::min(best, (A[i] - (B[j] + (t / 200.0) * (B[j + 1] - B[j]))).norm());
-      const Eigen::Vector3d out = (A[i] - a.centre[i]).normalized();
-      (void)out;
-      direct = std::max(direct, best);
+        for (int t = 0; t <= 200; ++t) {
+          const double dist = (A[i] - (B[j] + (t / 200.0) * (B[j + 1] - B[j]))).norm();
+          if (dist < best) best = dist, atEnd = (j == 0 && t == 0) || (j + 2 == B.size() && t == 200);
+        }
+      if (!atEnd) direct = std::max(direct, best);
     }
     std::printf("  panels %zu-%zu: largest gap %.4f, largest overlap %.4f, gap area %.3f, overlap area %.3f; direct largest distance %.4f\n",
                 k, k + 1, g.maxGap, g.maxOverlap, g.gapArea, g.overlapArea, direct);

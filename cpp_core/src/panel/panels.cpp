@@ -170,29 +170,57 @@ double angleAt(const V3& at, const V3& a, const V3& b) {
 
 }  // namespace
 
-Panel binormalPanel(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& o) {
+std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& o,
+                                  std::vector<Eigen::Vector3d>* splitAt) {
   if (!(o.width > 0)) throw InvalidInput("the panel width must be positive");
   if (!(o.minRulingAngle > 0 && o.minRulingAngle < M_PI / 2))
     throw InvalidInput("the smallest ruling angle must be between 0 and 90 degrees");
-  const Rulings R = rulingsAlong(mesh, curve, o);
-  std::vector<double> t, gamma;
-  straighten(R, t, gamma);
-  Panel p;
-  p.s = R.s;
-  p.rulingAngle = gamma;
+  const Rulings all = rulingsAlong(mesh, curve, o);
+  const size_t n = all.C.size();
   const double sinMin = std::sin(o.minRulingAngle);
-  for (size_t i = 0; i < R.C.size(); ++i) {
-    const double sa = std::sin(gamma[i]);
-    if (sa < sinMin) p.capped.push_back(static_cast<int>(i));
-    const double half = 0.5 * o.width / std::max(sa, sinMin);  // d/2 across the straight centreline
-    const V3 c = R.C[i] + t[i] * R.r[i];
-    p.centreOffset = std::max(p.centreOffset, std::abs(t[i]));
-    p.centre.push_back(c);
-    p.left.push_back(c + half * R.r[i]);
-    p.right.push_back(c - half * R.r[i]);
+  std::vector<Panel> out;
+  // runs of rulings at least minRulingAngle away from the tangent; the panel is split where a
+  // ruling turns closer (near an inflection of the normal curvature the plank would have to
+  // reach far along the curve, off the surface)
+  size_t i = 0;
+  while (i < n) {
+    if (std::sin(all.alpha[i]) < sinMin) {
+      if (splitAt) splitAt->push_back(all.C[i]);
+      ++i;
+      continue;
+    }
+    size_t j = i;
+    while (j < n && std::sin(all.alpha[j]) >= sinMin) ++j;
+    if (j - i >= 3) {
+      Rulings R;
+      R.s.assign(all.s.begin() + i, all.s.begin() + j);
+      R.C.assign(all.C.begin() + i, all.C.begin() + j);
+      R.r.assign(all.r.begin() + i, all.r.begin() + j);
+      R.u.assign(all.u.begin() + i, all.u.begin() + j);
+      R.alpha.assign(all.alpha.begin() + i, all.alpha.begin() + j);
+      std::vector<double> t, gamma;
+      straighten(R, t, gamma);
+      Panel p;
+      p.s = R.s;
+      p.rulingAngle = gamma;
+      for (size_t k = 0; k < R.C.size(); ++k) {
+        const double sa = std::sin(gamma[k]);
+        if (sa < sinMin) p.capped.push_back(static_cast<int>(k));
+        const double half = 0.5 * o.width / std::max(sa, sinMin);  // d/2 across the straight centreline
+        const V3 c = R.C[k] + t[k] * R.r[k];
+        p.centreOffset = std::max(p.centreOffset, std::abs(t[k]));
+        p.centre.push_back(c);
+        p.left.push_back(c + half * R.r[k]);
+        p.right.push_back(c - half * R.r[k]);
+      }
+      fillTwist(p);
+      out.push_back(std::move(p));
+    } else if (splitAt) {
+      for (size_t k = i; k < j; ++k) splitAt->push_back(all.C[k]);  // too short for a panel
+    }
+    i = j;
   }
-  fillTwist(p);
-  return p;
+  return out;
 }
 
 std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves,
@@ -344,15 +372,21 @@ PanelGap measureGap(const Panel& a, const Panel& b) {
   const std::vector<V3>& B = bLeft ? b.left : b.right;
   PanelGap g;
   for (size_t i = 0; i < A.size(); ++i) {
-    // closest point of b's facing boundary polyline
+    // closest point of b's facing boundary polyline; none beyond b's ends (no neighbour there)
     V3 best = B[0];
     double bd = std::numeric_limits<double>::infinity();
+    bool atEnd = false;
     for (size_t k = 0; k + 1 < B.size(); ++k) {
       const V3 w = B[k + 1] - B[k];
-      const double t = w.squaredNorm() > 0 ? std::clamp((A[i] - B[k]).dot(w) / w.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double raw = w.squaredNorm() > 0 ? (A[i] - B[k]).dot(w) / w.squaredNorm() : 0.0;
+      const double t = std::clamp(raw, 0.0, 1.0);
       const V3 q = B[k] + t * w;
-      if ((q - A[i]).norm() < bd) bd = (q - A[i]).norm(), best = q;
+      if ((q - A[i]).norm() < bd) {
+        bd = (q - A[i]).norm(), best = q;
+        atEnd = (k == 0 && raw < 0) || (k + 2 == B.size() && raw > 1);
+      }
     }
+    if (atEnd) continue;
     const V3 outward = (A[i] - a.centre[i]).normalized();
     const double signedWidth = (best - A[i]).dot(outward) >= 0 ? bd : -bd;
     const double ds = 0.5 * ((i + 1 < A.size() ? a.s[i + 1] - a.s[i] : 0) + (i > 0 ? a.s[i] - a.s[i - 1] : 0));
@@ -373,7 +407,10 @@ SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& p) {
   for (size_t i = 0; i < p.centre.size(); ++i)
     for (double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
       const V3 x = t < 0 ? V3(p.centre[i] + (-t) * (p.right[i] - p.centre[i])) : V3(p.centre[i] + t * (p.left[i] - p.centre[i]));
-      const double dist = (mesh.position(mesh.closestPoint(x)) - x).norm();
+      // offset along the surface normal at the closest point: a panel reaching past the
+      // surface's border overhangs it, it does not stand off it
+      const SurfacePoint q = mesh.closestPoint(x);
+      const double dist = std::abs((x - mesh.position(q)).dot(mesh.faceNormals().row(q.face).transpose()));
       d.mean += dist, ++n;
       if (dist > d.max) d.max = dist, d.where = x;
     }

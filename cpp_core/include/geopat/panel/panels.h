@@ -39,9 +39,13 @@ struct Panel {
 /// along it: rulings along the Darboux direction kappa_n u - tau_g T, i.e. tau T + kappa B for a
 /// geodesic) as planar quads; the centreline is the strip's geodesic nearest to the curve (a
 /// straight line when unrolled, centreOffset away from the curve at most) and the panel reaches
-/// d/2 to either side of it, so that its development is a d-wide rectangle (narrower where a
-/// ruling is capped).
-Panel binormalPanel(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& options);
+/// d/2 to either side of it, so that its development is a d-wide rectangle. Where a ruling turns
+/// within minRulingAngle of the tangent (near an inflection of the normal curvature) the panel
+/// is split: the pieces are returned in order along the curve and the centre points of the
+/// rulings left out go to splitAt. A ruling of a piece whose angle to the straightened
+/// centreline falls below the limit is capped (its length limited) and listed in `capped`.
+std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& options,
+                                  std::vector<Eigen::Vector3d>* splitAt = nullptr);
 
 /// Thesis Algorithm 5: from a pattern traced at W/2 (curves ordered across the surface), the
 /// tangent developables of the even curves, each ruling trimmed at its points closest to the odd
@@ -68,8 +72,8 @@ FlatPanel unroll(const Panel& panel);
 double stripGaussianCurvature(const Panel& panel);
 
 /// Gap between the facing boundaries of two neighbouring panels (a's side facing b): at each
-/// ruling end of a, the distance to b's boundary, positive where they part (a gap), negative
-/// where b's strip covers it (an overlap).
+/// ruling end of a alongside b (its closest point on b's boundary not beyond b's ends), the
+/// distance to b's boundary, a gap where they part, an overlap where b's strip covers it.
 struct PanelGap {
   double maxGap = 0;               ///< largest gap width (0 if none)
   Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< where it is (on a's boundary)
@@ -78,7 +82,8 @@ struct PanelGap {
 };
 PanelGap measureGap(const Panel& a, const Panel& b);
 
-/// Distance of points on the panel (five per ruling) to the reference mesh.
+/// Distance of points on the panel (five per ruling) to the reference mesh, along the normal at
+/// the closest point (where a panel overhangs the surface's border, its offset, not the overhang).
 struct SurfaceDeviation {
   double max = 0, mean = 0;
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
