@@ -99,10 +99,10 @@ def run():
         # Geodesic pattern: select the face, run the command, press OK
         c = face.valueAt(0.5, 0.5)
 
-        def run_on_face_and_accept(command):
-            """Selects the roof's face, runs the command, presses OK; whether its panel opened."""
+        def run_and_accept(select, command):
+            """Selects (select()), runs the command, presses OK; whether its task panel opened."""
             Gui.Selection.clearSelection()
-            Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z)
+            select()
             Gui.runCommand(command)
             Gui.updateGui()
             opened = bool(Gui.Control.activeDialog())
@@ -111,6 +111,13 @@ def run():
             ok[0].click()
             Gui.updateGui()
             return opened
+
+        def run_on_face_and_accept(command):
+            return run_and_accept(lambda: Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z),
+                                  command)
+
+        def run_on_object_and_accept(obj, command):
+            return run_and_accept(lambda: Gui.Selection.addSelection(obj), command)
 
         result["pattern_panel"] = run_on_face_and_accept("GeodesicPatterns_Pattern")
         pats = [o for o in doc.Objects if o.Name.startswith("GeodesicPattern")]
@@ -136,6 +143,26 @@ def run():
         Gui.SendMsgToActiveView("ViewFit")
         Gui.updateGui()
         Gui.ActiveDocument.ActiveView.saveImage(os.path.join(OUT, "web_view.png"), 1200, 800, "White")
+
+        # Panels along the pattern (back to the parallel transport method), then Unroll
+        if pats:
+            pats[0].Method = "parallel transport"
+            doc.recompute()
+            result["panels_panel"] = run_on_object_and_accept(pats[0], "GeodesicPatterns_Panels")
+        pans = [o for o in doc.Objects if o.Name.startswith("Panels")]
+        result["panels"] = pans[0].Panels if pans else 0
+        result["panels_state"] = list(pans[0].State) if pans else ["missing"]
+        result["panel_colours"] = len(pans[0].ViewObject.DiffuseColor) if pans else 0
+        for o in webs + [roof]:
+            o.ViewObject.Visibility = False
+        Gui.updateGui()
+        Gui.ActiveDocument.ActiveView.saveImage(os.path.join(OUT, "panels_view.png"), 1200, 800, "White")
+        roof.ViewObject.Visibility = True
+        if pans:
+            result["unroll_panel"] = run_on_object_and_accept(pans[0], "GeodesicPatterns_Unroll")
+        flats = [o for o in doc.Objects if o.Name.startswith("FlatPanels")]
+        result["flat_panels"] = flats[0].Panels if flats else 0
+        result["flat_state"] = list(flats[0].State) if flats else ["missing"]
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

@@ -94,3 +94,10 @@ def test_web_command(gui_result):
     assert gui_result["web_nodes"] >= 20
     assert "Invalid" not in gui_result["web_state"]
     assert gui_result["web_colours"] == 2  # each family in its own colour
+
+
+def test_panels_and_unroll_commands(gui_result):
+    assert gui_result["panels_panel"] and gui_result["unroll_panel"]
+    assert gui_result["panels"] >= 10 and "Invalid" not in gui_result["panels_state"]
+    assert gui_result["panel_colours"] == gui_result["panels"]  # one false colour per panel
+    assert gui_result["flat_panels"] == gui_result["panels"] and "Invalid" not in gui_result["flat_state"]

@@ -401,3 +401,75 @@ def test_geodesic_web_on_the_roof(doc):
     assert abs(w.MeanCrossingAngle.Value - 60.0) < 3.0
     with pytest.raises(ValueError, match="2 or 3 families"):
         api.make_web(roof, "Face1", families=4)
+
+
+def test_binormal_panels_and_their_developments_on_the_roof(doc):
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat, method="binormal")
+    flat = api.make_flat_panels(pan)
+    doc.recompute()
+    for o in (pat, pan, flat):
+        assert "Invalid" not in o.State, o.Name
+    assert pan.Panels >= 15 and len(pan.Shape.Faces) == pan.Panels == len(pan.PanelIDs)
+    assert pan.MaxTwist < 1e-9 and pan.LengthError < 1e-4
+    assert pan.MaxDeviation.Value < 100.0 and pan.MaxGap.Value < 1500.0
+    # every face is a B-spline of degree 1 across (its rulings), through the rulings within the tolerance
+    res = pan.Proxy.panels_result(pan)
+    for f, p in list(zip(pan.Shape.Faces, res.raw))[::7]:
+        s = f.Surface
+        assert min(s.UDegree, s.VDegree) == 1
+        for q in list(p["left"])[::5] + list(p["right"])[::5]:
+            assert f.distToShape(Part.Vertex(App.Vector(*q)))[0] < 2 * pan.FitTolerance.Value
+    # developments: rectangles of the plank width, lengths kept
+    assert flat.Panels == pan.Panels and len(flat.LabelPositions) == flat.Panels
+    assert flat.Straightness < 1e-6 and flat.LengthError < 1e-4
+    assert flat.FlatArea.Value == pytest.approx(1500.0 * flat.TotalLength.Value, rel=1e-3)
+    assert all(abs(v.Point.z) < 1e-9 for v in flat.Shape.Vertexes)
+    # the pattern changes: panels and developments follow
+    n = pan.Panels
+    pat.Width = 2500.0
+    doc.recompute()
+    assert pan.Panels < n and flat.Panels == pan.Panels
+
+
+def test_tangent_developable_panels_report_their_gaps(doc):
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat, method="tangent developable")
+    doc.recompute()
+    assert "Invalid" not in pan.State
+    assert pan.Panels >= 10 and pan.MaxTwist < 1e-9
+    assert 0 < pan.MaxGap.Value < 1500.0 and pan.MaxOverlap.Value < 1500.0
+    assert pan.GapArea.Value > 0 and pan.MaxDeviation.Value < 100.0
+
+
+def test_panels_survive_save_and_reopen(doc):
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=2000.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan, spacing=200.0)
+    doc.recompute()
+    n = flat.Panels
+    path = os.path.join(tempfile.mkdtemp(), "panels.FCStd")
+    doc.saveAs(path)
+    d2 = App.openDocument(path)
+    try:
+        f2 = d2.getObject(flat.Name)
+        f2.touch()
+        d2.recompute()
+        assert "Invalid" not in f2.State and f2.Panels == n
+    finally:
+        App.closeDocument(d2.Name)
+
+
+def test_panels_bad_input(doc):
+    roof = api.make_example_roof(doc)
+    with pytest.raises(ValueError, match="GeodesicPattern"):
+        api.make_panels(roof)
+    pat = api.make_pattern(roof, "Face1", width=1500.0)
+    with pytest.raises(ValueError, match="unknown panel method"):
+        api.make_panels(pat, method="origami")
+    from freecad.geodesic_patterns import panels
+    with pytest.raises(ValueError, match="ruling angle"):
+        panels.panels_on_face(roof.Shape.Face1, 1500.0, min_ruling_angle=95.0)

@@ -39,6 +39,8 @@ __all__ = [
     "make_web",
     "level_set_start_field",
     "source_curve",
+    "make_panels",
+    "make_flat_panels",
     "pattern_on_face",
     "make_pattern",
     "longest_direction",
@@ -448,6 +450,26 @@ def make_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=No
 
     return create_web(base, sub_name, width=width, families=families, angle=angle, uv=uv,
                       source_angle=source_angle, doc=doc, name=name)
+
+
+def make_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None,
+                name="Panels"):
+    """Creates a parametric Panels object along a GeodesicPattern object: "binormal" (rectifying
+    developables, ``panel_width`` wide, 0: the pattern's width) or "tangent developable" (thesis
+    Algorithm 5). One B-spline ruled face per panel within ``tolerance``; gaps, overlaps and
+    offsets from the surface as results. Returns the object; call doc.recompute()."""
+    from .features.panels import create_panels
+
+    return create_panels(pattern, method=method, panel_width=panel_width, min_ruling_angle=min_ruling_angle,
+                         tolerance=tolerance, doc=doc, name=name)
+
+
+def make_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
+    """Creates a parametric FlatPanels object: the exact developments of a Panels object side by
+    side in the XY plane (outline, centreline and ruling marks, labels at LabelPositions)."""
+    from .features.panels import create_flat_panels
+
+    return create_flat_panels(panels_obj, spacing=spacing, doc=doc, name=name)
 
 
 def source_curve(mesh, start, direction):

@@ -35,6 +35,18 @@ def add_property(obj, kind, name, group, doc, default=None, read_only=False):
         obj.setEditorMode(name, 1)
 
 
+def add_enum(obj, name, group, doc, values):
+    """Adds an enumeration property, or brings an old document's list of choices up to date
+    (keeping its choice when it is still offered)."""
+    values = list(values)
+    if name not in obj.PropertiesList:
+        obj.addProperty("App::PropertyEnumeration", name, group, doc)
+    if list(obj.getEnumerationsOfProperty(name)) != values:
+        current = getattr(obj, name) if getattr(obj, name) in values else values[0]
+        setattr(obj, name, values)
+        setattr(obj, name, current)
+
+
 def linked_face(link):
     """The Part face named by an App::PropertyLinkSub value (object, [sub-element])."""
     if not link:

@@ -3,7 +3,7 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 import FreeCAD as App
 
-from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, linked_face,
+from .base import (CoreProgress, MeshedFaceFeature, add_enum, add_mesh_properties, add_property, linked_face,
                    new_face_feature)
 from .geodesic import ViewProviderEdgeFeature
 
@@ -19,12 +19,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         from .. import api
 
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
-        if "Method" not in obj.PropertiesList:
-            obj.addProperty("App::PropertyEnumeration", "Method", GROUP, "How the curves are found")
-        if list(obj.getEnumerationsOfProperty("Method")) != list(api.PATTERN_METHODS):
-            current = obj.Method if obj.Method in api.PATTERN_METHODS else api.PATTERN_METHODS[0]
-            obj.Method = list(api.PATTERN_METHODS)
-            obj.Method = current
+        add_enum(obj, "Method", GROUP, "How the curves are found", api.PATTERN_METHODS)
         add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", 1000.0)
         add_property(obj, "App::PropertyAngle", "Angle", GROUP,
                      "Parallel transport method: angle of the curves to the source geodesic", 90.0)
@@ -45,10 +40,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyFloat", "Alignment", GROUP,
                      "Piecewise evolution: how far (in widths) a breakpoint moves to line up with the row before",
                      1.0)
-        if "LevelSetStart" not in obj.PropertiesList:
-            obj.addProperty("App::PropertyEnumeration", "LevelSetStart", GROUP,
-                            "Level-set method: the initial field")
-            obj.LevelSetStart = list(api.LEVEL_SET_STARTS)
+        add_enum(obj, "LevelSetStart", GROUP, "Level-set method: the initial field", api.LEVEL_SET_STARTS)
         add_property(obj, "App::PropertyFloat", "Lambda", GROUP,
                      "Level-set methods: weight of the regularity term F_Delta", 0.01)
         add_property(obj, "App::PropertyFloat", "Nu", GROUP,

@@ -178,15 +178,76 @@ class GeodesicWebCommand(_FaceFeatureCommand):
         return WebTaskPanel(obj, created=True)
 
 
+def _selected_object(has):
+    """The first selected object that has the property `has`, or None."""
+    for sel in Gui.Selection.getSelectionEx():
+        if hasattr(sel.Object, has):
+            return sel.Object
+    return None
+
+
+class _DerivedFeatureCommand:
+    """A command that makes a feature from a selected object (found by one of its properties)
+    and opens its task panel."""
+
+    TITLE = ICON = TOOLTIP = MAKE = NEEDS = None
+
+    def GetResources(self):
+        return {"Pixmap": icon(self.ICON), "MenuText": self.TITLE, "ToolTip": self.TOOLTIP}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_object(self.NEEDS) is not None
+
+    def panel(self, obj):
+        raise NotImplementedError
+
+    def Activated(self):
+        src = _selected_object(self.NEEDS)
+        if src is None:
+            App.Console.PrintError("%s: select a %s object first\n" % (self.TITLE, self.SELECT))
+            return
+        doc = src.Document
+        _create_and_edit(doc, self.TITLE, "_new = api.%s(App.getDocument(%r).getObject(%r))"
+                         % (self.MAKE, doc.Name, src.Name), self.panel)
+
+
+class PanelsCommand(_DerivedFeatureCommand):
+    TITLE, ICON, MAKE, NEEDS, SELECT = "Panels", "Panels", "make_panels", "SpacingCV", "Geodesic pattern"
+    TOOLTIP = ("Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset "
+               "from the surface: select a geodesic pattern")
+
+    def panel(self, obj):
+        from .panels_panel import PanelsTaskPanel
+
+        return PanelsTaskPanel(obj, created=True)
+
+
+class UnrollCommand(_DerivedFeatureCommand):
+    TITLE, ICON, MAKE, NEEDS, SELECT = "Unroll", "FlatPanels", "make_flat_panels", "PanelIDs", "Panels"
+    TOOLTIP = "The exact developments of the panels, side by side in the XY plane: select a Panels object"
+
+    def IsActive(self):  # Panels objects, not their developments
+        obj = _selected_object(self.NEEDS)
+        return App.ActiveDocument is not None and obj is not None and hasattr(obj, "FitTolerance")
+
+    def panel(self, obj):
+        from .panels_panel import UnrollTaskPanel
+
+        return UnrollTaskPanel(obj, created=True)
+
+
 COMMANDS = {
     "GeodesicPatterns_ExampleRoof": ExampleRoofCommand(),
     "GeodesicPatterns_Geodesic": GeodesicCommand(),
     "GeodesicPatterns_ShortestGeodesic": ShortestGeodesicCommand(),
     "GeodesicPatterns_Pattern": GeodesicPatternCommand(),
     "GeodesicPatterns_Web": GeodesicWebCommand(),
+    "GeodesicPatterns_Panels": PanelsCommand(),
+    "GeodesicPatterns_Unroll": UnrollCommand(),
 }
 TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic",
-           "GeodesicPatterns_Pattern", "GeodesicPatterns_Web"]
+           "GeodesicPatterns_Pattern", "GeodesicPatterns_Web", "GeodesicPatterns_Panels",
+           "GeodesicPatterns_Unroll"]
 MENU = TOOLBAR
 
 

@@ -18,8 +18,12 @@ class EditPanel:
         self.form = Gui.PySideUic.loadUi(os.path.join(UI, self.UI_FILE))
         if not created:
             self.doc.openTransaction("Edit %s" % obj.Label)
-        base, subs = obj.Face
-        self.form.faceName.setText("%s.%s" % (base.Label, subs[0] if subs else "?"))
+        if hasattr(obj, "Face"):
+            base, subs = obj.Face
+            self.form.faceName.setText("%s.%s" % (base.Label, subs[0] if subs else "?"))
+        else:  # an object built on another one (a pattern's panels, panels' developments)
+            src = getattr(obj, "Pattern", None) or getattr(obj, "Source", None)
+            self.form.faceName.setText(src.Label if src is not None else "-")
 
     def connect(self, widgets):
         for w in widgets:

@@ -1,0 +1,216 @@
+"""The parametric Panels object (developable planks along a geodesic pattern, as B-spline ruled
+faces, coloured by their distance to the surface) and FlatPanels (their developments laid out
+side by side in the XY plane, with centrelines and ruling marks)."""
+
+import FreeCAD as App
+
+from .base import MeshedFaceFeature, PersistentProxy, add_enum, add_property, linked_face
+from .geodesic import ViewProviderEdgeFeature
+
+GROUP = "Panels"
+RESULT = "Result"
+
+
+def pattern_arguments(p):
+    """The keyword arguments of api.pattern_on_face that reproduce a GeodesicPattern object."""
+    from .pattern import source_edge
+
+    return dict(pattern_method=p.Method, uv=(p.SourceU, p.SourceV),
+                source_angle=None if p.AutoSource else p.SourceAngle.Value, angle=p.Angle.Value,
+                max_curves=p.MaxCurves, piece_tolerance=p.Tolerance, min_piece_length=p.MinPieceLength.Value,
+                alignment=p.Alignment, source_edge=source_edge(p), level_set_start=p.LevelSetStart,
+                lambda_=p.Lambda, nu=p.Nu, max_iterations=p.MaxIterations)
+
+
+class PanelsFeature(MeshedFaceFeature):
+    TYPE = "GeodesicPatterns::Panels"
+
+    @staticmethod
+    def setup(obj):
+        from .. import panels
+
+        add_property(obj, "App::PropertyLink", "Pattern", GROUP, "The geodesic pattern the panels follow")
+        add_enum(obj, "Method", GROUP, "How the developable strips are built", panels.PANEL_METHODS)
+        add_property(obj, "App::PropertyLength", "PanelWidth", GROUP,
+                     "Binormal method: the plank width (0: the pattern's width)", 0.0)
+        add_property(obj, "App::PropertyAngle", "MinRulingAngle", GROUP,
+                     "Rulings closer than this to the curve's tangent split the panel (binormal) or are dropped "
+                     "(tangent developable)", 20.0)
+        add_property(obj, "App::PropertyLength", "FitTolerance", GROUP,
+                     "Tolerance of the B-spline faces fitted through the rulings", 0.1)
+        add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of panels", read_only=True)
+        add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, face by face", read_only=True)
+        for name, doc in (("MaxGap", "Largest gap between neighbouring panels"),
+                          ("MaxOverlap", "Largest overlap between neighbouring panels"),
+                          ("MaxDeviation", "Largest offset of a panel from the surface"),
+                          ("MeanDeviation", "Mean offset of the panels from the surface")):
+            add_property(obj, "App::PropertyLength", name, RESULT, doc, read_only=True)
+        add_property(obj, "App::PropertyVector", "MaxGapAt", RESULT, "Where the largest gap is", read_only=True)
+        add_property(obj, "App::PropertyArea", "GapArea", RESULT, "Total area of the gaps", read_only=True)
+        add_property(obj, "App::PropertyArea", "OverlapArea", RESULT, "Total area of the overlaps", read_only=True)
+        add_property(obj, "App::PropertyInteger", "Splits", RESULT,
+                     "Rulings left out where a panel was split (near-tangent rulings)", read_only=True)
+        add_property(obj, "App::PropertyFloat", "MaxTwist", RESULT,
+                     "Largest non-planarity of a quad between rulings (relative; 0 for developable strips)",
+                     read_only=True)
+        add_property(obj, "App::PropertyFloat", "LengthError", RESULT,
+                     "Largest relative length change of an edge in the developments", read_only=True)
+
+    def execute(self, obj):
+        import Part
+
+        from .. import panels
+
+        pat = obj.Pattern
+        if pat is None or not hasattr(pat, "Width"):
+            raise ValueError("Panels: link a GeodesicPattern object in the Pattern property")
+        face = linked_face(pat.Face)
+        mesh = self.face_mesh(face, pat)
+        res = panels.panels_on_face(face, pat.Width.Value, method=obj.Method, panel_width=obj.PanelWidth.Value or None,
+                                    min_ruling_angle=obj.MinRulingAngle.Value, tolerance=obj.FitTolerance.Value,
+                                    mesh=mesh, **pattern_arguments(pat))
+        self.result = res
+        obj.Shape = Part.Compound(res.faces)
+        obj.Panels = len(res.faces)
+        obj.PanelIDs = res.ids
+        obj.MaxGap, obj.MaxOverlap = res.max_gap, res.max_overlap
+        obj.MaxGapAt = App.Vector(*res.max_gap_where) if res.max_gap_where else App.Vector()
+        obj.GapArea, obj.OverlapArea = res.gap_area, res.overlap_area
+        obj.MaxDeviation, obj.MeanDeviation = res.max_deviation, res.mean_deviation
+        obj.Splits = len(res.splits)
+        obj.MaxTwist = res.max_twist
+        obj.LengthError = res.length_error
+        if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
+            colour_by_distance(obj.ViewObject, [d[0] for d in res.deviation])
+
+    def panels_result(self, obj):
+        """The last computed PanelsResult (computed now after a document is reopened)."""
+        if getattr(self, "result", None) is None:
+            self.execute(obj)
+        return self.result
+
+
+def colour_by_distance(vobj, distances):
+    """False colour per panel: blue on the surface to red at the largest offset."""
+    top = max(distances, default=0.0) or 1.0
+    colours = []
+    for d in distances:
+        t = min(d / top, 1.0)
+        colours.append((t, 0.3 * (1 - t), 1.0 - t, 0.0))
+    try:
+        vobj.DiffuseColor = colours
+    except Exception:
+        pass
+
+
+class FlatPanelsFeature(PersistentProxy):
+    TYPE = "GeodesicPatterns::FlatPanels"
+
+    def __init__(self, obj):
+        obj.Proxy = self
+        self.setup(obj)
+
+    def onDocumentRestored(self, obj):
+        self.setup(obj)
+
+    @staticmethod
+    def setup(obj):
+        add_property(obj, "App::PropertyLink", "Source", GROUP, "The Panels object to unroll")
+        add_property(obj, "App::PropertyLength", "Spacing", GROUP,
+                     "Space between the flat panels (0: a quarter of the widest)", 0.0)
+        add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of flat panels", read_only=True)
+        add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, in layout order",
+                     read_only=True)
+        add_property(obj, "App::PropertyVectorList", "LabelPositions", RESULT, "Where each panel's ID goes",
+                     read_only=True)
+        add_property(obj, "App::PropertyLength", "TotalLength", RESULT, "Sum of the panels' lengths", read_only=True)
+        add_property(obj, "App::PropertyArea", "FlatArea", RESULT, "Area of the flat panels", read_only=True)
+        add_property(obj, "App::PropertyFloat", "LengthError", RESULT,
+                     "Largest relative length change of an edge against the 3D panel", read_only=True)
+        add_property(obj, "App::PropertyFloat", "Straightness", RESULT,
+                     "Largest distance of a centreline from its chord, relative to its length", read_only=True)
+
+    def execute(self, obj):
+        import Part
+
+        from .. import panels
+
+        src = obj.Source
+        if src is None or not hasattr(src, "PanelIDs"):
+            raise ValueError("FlatPanels: link a Panels object in the Source property")
+        res = src.Proxy.panels_result(src)
+        widest = max((f["max_width"] for f in res.flats), default=0.0)
+        spacing = obj.Spacing.Value or 0.25 * widest
+        outlines, centres, rulings, labels = panels.flat_layout(res.flats, res.ids, spacing)
+        obj.Shape = Part.Compound(outlines + centres + rulings)
+        obj.Panels = len(outlines)
+        obj.PanelIDs = res.ids
+        obj.LabelPositions = labels
+        obj.TotalLength = sum(f["length"] for f in res.flats)
+        obj.FlatArea = sum(Part.Face(w).Area for w in outlines)
+        obj.LengthError = res.length_error
+        obj.Straightness = res.straightness
+
+
+class ViewProviderPanels(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderPanels"
+    ICON = "Panels"
+
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        vobj.LineWidth = 1.0
+        vobj.LineColor = (0.2, 0.2, 0.2)
+
+    def task_panel(self, obj):
+        from ..gui.panels_panel import PanelsTaskPanel
+
+        return PanelsTaskPanel(obj, created=False)
+
+
+class ViewProviderFlatPanels(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderFlatPanels"
+    ICON = "FlatPanels"
+
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        vobj.LineWidth = 1.0
+        vobj.LineColor = (0.1, 0.1, 0.1)
+
+    def task_panel(self, obj):
+        from ..gui.panels_panel import UnrollTaskPanel
+
+        return UnrollTaskPanel(obj, created=False)
+
+
+def create_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None,
+                  name="Panels"):
+    """See api.make_panels."""
+    from .. import panels
+
+    if pattern is None or not hasattr(pattern, "Width") or not hasattr(pattern, "Method"):
+        raise ValueError("pattern must be a GeodesicPattern object")
+    if method not in panels.PANEL_METHODS:
+        raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(panels.PANEL_METHODS)))
+    obj = (doc or pattern.Document).addObject("Part::FeaturePython", name)
+    PanelsFeature(obj)
+    obj.Pattern = pattern
+    obj.Method = method
+    obj.PanelWidth = float(panel_width or 0.0)
+    obj.MinRulingAngle = float(min_ruling_angle)
+    obj.FitTolerance = float(tolerance)
+    if App.GuiUp:
+        ViewProviderPanels(obj.ViewObject)
+    return obj
+
+
+def create_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
+    """See api.make_flat_panels."""
+    if panels_obj is None or not hasattr(panels_obj, "PanelIDs"):
+        raise ValueError("panels must be a Panels object")
+    obj = (doc or panels_obj.Document).addObject("Part::FeaturePython", name)
+    FlatPanelsFeature(obj)
+    obj.Source = panels_obj
+    obj.Spacing = float(spacing or 0.0)
+    if App.GuiUp:
+        ViewProviderFlatPanels(obj.ViewObject)
+    return obj
