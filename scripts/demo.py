@@ -4,7 +4,9 @@ Builds the example roof (a doubly curved B-spline surface, 40 m x 30 m), tessell
 core, traces a fan of straightest geodesics through its centre as parametric Geodesic objects
 (B-spline edges on the exact surface), computes a geodesic pattern by each method (parallel transport,
 evolution, piecewise evolution, level set, segmented level set) with its spacing statistics and a
-two-family geodesic web with its nodes, and writes out/demo/demo.FCStd and out/demo/report.txt.
+two-family geodesic web with its nodes, developable panels along the parallel transport pattern
+by the binormal and the tangent-developable method with their developments (gaps, overlaps,
+offsets from the surface, isometry), and writes out/demo/demo.FCStd and out/demo/report.txt.
 """
 
 import math
@@ -44,7 +46,7 @@ def main():
     angles = mesh.corner_angles().min(axis=1)
     good = float((angles >= math.radians(20)).mean())
     curv = mesh.curvature()
-    say("[1/5] tessellation: %d vertices, %d triangles, mean edge %.0f mm, %.2f%% of triangles with all "
+    say("[1/6] tessellation: %d vertices, %d triangles, mean edge %.0f mm, %.2f%% of triangles with all "
         "angles >= 20 deg, smallest angle %.1f deg (%.3f s)"
         % (mesh.n_vertices, mesh.n_faces, mesh.mean_edge_length(), 100 * good, math.degrees(angles.min()), t_mesh))
     say("      Gaussian curvature from %.3g to %.3g 1/m2 (a dome and a saddle)"
@@ -60,7 +62,7 @@ def main():
     for g in geos:  # object by object: the document's recompute prints a progress bar here
         g.recompute()
     t_geo = time.perf_counter() - t0
-    say("[2/5] fan of %d geodesics through the centre, both ways to the boundary (%.3f s with edges)"
+    say("[2/6] fan of %d geodesics through the centre, both ways to the boundary (%.3f s with edges)"
         % (len(geos), t_geo))
     say("      %-12s %8s %12s %10s %10s %14s" % ("object", "angle", "length mm", "stop", "crossings",
                                                "off surface mm"))
@@ -72,7 +74,7 @@ def main():
                                                           g.Crossings, off))
 
     t0 = time.perf_counter()
-    say("[3/5] geodesic patterns at a width of %.0f mm, source through the centre along u" % PATTERN_WIDTH)
+    say("[3/6] geodesic patterns at a width of %.0f mm, source through the centre along u" % PATTERN_WIDTH)
     say("      %-20s %5s %7s %9s %9s %9s %8s %9s %8s  %s" % ("method", "rows", "pieces", "min mm", "max mm",
                                                             "mean mm", "cv", "coverage", "seconds", "stop"))
     for method in api.PATTERN_METHODS:
@@ -88,16 +90,34 @@ def main():
     web = api.make_web(roof, "Face1", width=WEB_WIDTH, uv=(0.5, 0.5), source_angle=0.0, name="Web")
     web.MaxEdgeLength = EDGE
     web.recompute()
-    say("[4/5] two-family geodesic web at %.0f mm: %s curves, %d nodes, crossing angle %.2f deg (%.2f..%.2f), "
+    say("[4/6] two-family geodesic web at %.0f mm: %s curves, %d nodes, crossing angle %.2f deg (%.2f..%.2f), "
         "F = %.4g (%.3f s)" % (WEB_WIDTH, " + ".join(str(n) for n in web.CurvesPerFamily), web.Nodes,
                                web.MeanCrossingAngle.Value, web.MinCrossingAngle.Value, web.MaxCrossingAngle.Value,
                                web.FinalEnergy, time.perf_counter() - t1))
+    say("[5/6] panels along the parallel transport pattern (1.5 m), and their developments")
+    say("      %-20s %6s %9s %11s %10s %10s %9s %7s %10s %11s %8s" % (
+        "method", "panels", "gap mm", "overlap mm", "off mm", "mean mm", "twist", "splits", "len. err.",
+        "straightness", "seconds"))
+    base = doc.getObject("Pattern_parallel_transport")
+    for method in ("binormal", "tangent developable"):
+        t1 = time.perf_counter()
+        pan = api.make_panels(base, method=method, name="Panels_" + method.replace(" ", "_"))
+        flat = api.make_flat_panels(pan, name="Flat_" + method.replace(" ", "_"))
+        pan.recompute()
+        flat.recompute()
+        say("      %-20s %6d %9.1f %11.1f %10.1f %10.2f %9.1e %7d %10.1e %11.1e %8.3f"
+            % (method, pan.Panels, pan.MaxGap.Value, pan.MaxOverlap.Value, pan.MaxDeviation.Value,
+               pan.MeanDeviation.Value, pan.MaxTwist, pan.Splits, flat.LengthError, flat.Straightness,
+               time.perf_counter() - t1))
+        g = pan.MaxGapAt
+        say("      %-20s largest gap at (%.0f, %.0f, %.0f) mm; flat: %d panels, %.1f m of planks, %.2f m2"
+            % ("", g.x, g.y, g.z, flat.Panels, flat.TotalLength.Value / 1000, flat.FlatArea.Value / 1e6))
     path = os.path.join(OUT, "demo.FCStd")
     bad = [o.Name for o in doc.Objects if "Invalid" in o.State or "Error" in o.State]
     if bad:
         raise RuntimeError("objects failed to compute: %s" % ", ".join(bad))
     doc.saveAs(path)
-    say("[5/5] saved %s (%d objects, recomputable)" % (path, len(doc.Objects)))
+    say("[6/6] saved %s (%d objects, recomputable)" % (path, len(doc.Objects)))
     say("total %.2f s" % (time.perf_counter() - t_start))
     with open(os.path.join(OUT, "report.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")

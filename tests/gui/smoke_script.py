@@ -163,6 +163,13 @@ def run():
         flats = [o for o in doc.Objects if o.Name.startswith("FlatPanels")]
         result["flat_panels"] = flats[0].Panels if flats else 0
         result["flat_state"] = list(flats[0].State) if flats else ["missing"]
+        if flats:
+            for o in doc.Objects:
+                o.ViewObject.Visibility = o is flats[0]
+            Gui.ActiveDocument.ActiveView.viewTop()
+            Gui.SendMsgToActiveView("ViewFit")
+            Gui.updateGui()
+            Gui.ActiveDocument.ActiveView.saveImage(os.path.join(OUT, "flat_view.png"), 1600, 1000, "White")
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

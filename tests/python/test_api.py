@@ -426,6 +426,12 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
     assert flat.Straightness < 1e-6 and flat.LengthError < 1e-4
     assert flat.FlatArea.Value == pytest.approx(1500.0 * flat.TotalLength.Value, rel=1e-3)
     assert all(abs(v.Point.z) < 1e-9 for v in flat.Shape.Vertexes)
+    # each panel's ID as outline text inside its flat panel, after the outline, centreline and rulings
+    rulings = sum(len(p["centre"]) for p in res.raw)
+    assert len(flat.Shape.Edges) > 2 * flat.Panels + rulings
+    # gaps per neighbour pair
+    assert len(pan.PairIDs) == len(pan.PairMaxGap) == len(pan.PairOverlapArea) >= pan.Panels - 3
+    assert max(pan.PairMaxGap) == pytest.approx(pan.MaxGap.Value)
     # the pattern changes: panels and developments follow
     n = pan.Panels
     pat.Width = 2500.0

@@ -106,27 +106,50 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
         raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
     faces = [ruled_face(p, tolerance) for p in raw]
     flats = [geopat.unroll_panel(p) for p in raw]
-    gaps = []
-    for a, b in zip(raw, raw[1:]):
+    gaps, pairs = [], []
+    for k, (a, b) in enumerate(zip(raw, raw[1:])):
         g = geopat.panel_gap(a, b)
         if g["max_gap"] < 3 * width and g["max_overlap"] < 3 * width:  # neighbours, not across a break
             gaps.append(g)
+            pairs.append((k, k + 1))
     deviation = [geopat.panel_surface_distance(mesh, p)[:2] for p in raw]
     res = PanelsResult(raw, faces, flats, gaps, deviation, pat)
+    res.pair_ids = [(res.ids[a], res.ids[b]) for a, b in pairs]
     res.splits = [tuple(p) for p in out["splits"]]
     return res
 
 
+LABEL_FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # Debian's fonts-dejavu-core
+
+
+def label_wires(text, at, height):
+    """The outline of ``text`` (engraving or marking geometry) with its lower left corner at
+    ``at``, ``height`` tall; an empty list where the font is missing."""
+    import os
+
+    import Part
+
+    if not os.path.exists(LABEL_FONT):
+        return []
+    chars = Part.makeWireString(text, os.path.dirname(LABEL_FONT) + "/", os.path.basename(LABEL_FONT),
+                                float(height), 0.0)
+    wires = [w.copy() for char in chars for w in char]
+    for w in wires:
+        w.translate(at)
+    return wires
+
+
 def flat_layout(flats, ids, spacing):
     """The developments side by side in the XY plane, each along +X, stacked in +Y with
-    ``spacing`` between them. Returns (outlines, centrelines, rulings, label_points): Part wires
-    (polylines) and edges, and where each panel's label goes."""
+    ``spacing`` between them. Returns (outlines, centrelines, rulings, label_points, texts): Part
+    wires (polylines) and edges, where each panel's label goes (the middle of its centreline),
+    and each panel's ID as outline wires near its start (0.4 of its width tall)."""
     import Part
     from FreeCAD import Vector
 
-    outlines, centres, rulings, labels = [], [], [], []
+    outlines, centres, rulings, labels, texts = [], [], [], [], []
     y = 0.0
-    for f, _ in zip(flats, ids):
+    for f, pid in zip(flats, ids):
         lo = min(min(p[1] for p in f["left"]), min(p[1] for p in f["right"]))
         hi = max(max(p[1] for p in f["left"]), max(p[1] for p in f["right"]))
         dy = y - lo
@@ -140,5 +163,8 @@ def flat_layout(flats, ids, spacing):
         rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(f["left"], f["right"])]
         mid = f["centre"][len(f["centre"]) // 2]
         labels.append(v(mid))
+        h = 0.4 * f["min_width"]
+        start = v(f["centre"][0])
+        texts += label_wires(pid, start + Vector(0.02 * f["length"] + 0.3 * h, -0.5 * h, 0.0), h)
         y += hi - lo + spacing
-    return outlines, centres, rulings, labels
+    return outlines, centres, rulings, labels, texts

@@ -50,6 +50,13 @@ class PanelsFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyArea", "OverlapArea", RESULT, "Total area of the overlaps", read_only=True)
         add_property(obj, "App::PropertyInteger", "Splits", RESULT,
                      "Rulings left out where a panel was split (near-tangent rulings)", read_only=True)
+        add_property(obj, "App::PropertyVectorList", "SplitPoints", RESULT,
+                     "Where the rulings left out are (on the pattern curves)", read_only=True)
+        add_property(obj, "App::PropertyStringList", "PairIDs", RESULT, "Neighbouring panel pairs", read_only=True)
+        for name, doc in (("PairMaxGap", "Largest gap, per pair (mm)"),
+                          ("PairMaxOverlap", "Largest overlap, per pair (mm)"),
+                          ("PairOverlapArea", "Overlap area, per pair (mm^2)")):
+            add_property(obj, "App::PropertyFloatList", name, RESULT, doc, read_only=True)
         add_property(obj, "App::PropertyFloat", "MaxTwist", RESULT,
                      "Largest non-planarity of a quad between rulings (relative; 0 for developable strips)",
                      read_only=True)
@@ -78,6 +85,11 @@ class PanelsFeature(MeshedFaceFeature):
         obj.GapArea, obj.OverlapArea = res.gap_area, res.overlap_area
         obj.MaxDeviation, obj.MeanDeviation = res.max_deviation, res.mean_deviation
         obj.Splits = len(res.splits)
+        obj.SplitPoints = [App.Vector(*p) for p in res.splits]
+        obj.PairIDs = ["%s-%s" % (a, b) for a, b in res.pair_ids]
+        obj.PairMaxGap = [g["max_gap"] for g in res.gaps]
+        obj.PairMaxOverlap = [g["max_overlap"] for g in res.gaps]
+        obj.PairOverlapArea = [g["overlap_area"] for g in res.gaps]
         obj.MaxTwist = res.max_twist
         obj.LengthError = res.length_error
         if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
@@ -141,8 +153,8 @@ class FlatPanelsFeature(PersistentProxy):
         res = src.Proxy.panels_result(src)
         widest = max((f["max_width"] for f in res.flats), default=0.0)
         spacing = obj.Spacing.Value or 0.25 * widest
-        outlines, centres, rulings, labels = panels.flat_layout(res.flats, res.ids, spacing)
-        obj.Shape = Part.Compound(outlines + centres + rulings)
+        outlines, centres, rulings, labels, texts = panels.flat_layout(res.flats, res.ids, spacing)
+        obj.Shape = Part.Compound(outlines + centres + rulings + texts)
         obj.Panels = len(outlines)
         obj.PanelIDs = res.ids
         obj.LabelPositions = labels
