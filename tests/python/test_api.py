@@ -406,6 +406,7 @@ def test_geodesic_web_on_the_roof(doc):
 def test_binormal_panels_and_their_developments_on_the_roof(doc):
     roof = api.make_example_roof(doc)
     pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
+    pat.MaxEdgeLength = 400.0
     pan = api.make_panels(pat, method="binormal")
     flat = api.make_flat_panels(pan)
     doc.recompute()
@@ -421,7 +422,16 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
         assert min(s.UDegree, s.VDegree) == 1
         for q in list(p["left"])[::5] + list(p["right"])[::5]:
             assert f.distToShape(Part.Vertex(App.Vector(*q)))[0] < 2 * pan.FitTolerance.Value
-    # developments: rectangles of the plank width, lengths kept
+    # developments: rectangles of the plank width, lengths kept, also against the B-spline faces'
+    # long edges (the iso-lines at the ends of their straight direction)
+    for f, fl in zip(pan.Shape.Faces, res.flats):
+        s = f.Surface
+        u0, u1, v0, v1 = s.bounds()
+        along = [s.vIso(v) for v in (v0, v1)] if s.VDegree == 1 else [s.uIso(u) for u in (u0, u1)]
+        flat_lengths = [float(np.sum(np.linalg.norm(np.diff(np.asarray(fl[k]), axis=0), axis=1)))
+                        for k in ("left", "right")]
+        for c in along:
+            assert min(abs(c.length() - L) for L in flat_lengths) < 1e-4 * c.length()
     assert flat.Panels == pan.Panels and len(flat.LabelPositions) == flat.Panels
     assert flat.Straightness < 1e-6 and flat.LengthError < 1e-4
     assert flat.FlatArea.Value == pytest.approx(1500.0 * flat.TotalLength.Value, rel=1e-3)
