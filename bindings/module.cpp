@@ -577,6 +577,14 @@ PYBIND11_MODULE(geopat, m) {
         py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("closed") = false,
         "A path through the points with consecutive points joined by shortest geodesics: (faces, barycentric).");
 
+  m.def("gaussian_curvature_at", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+          const auto pts = toSurfacePoints(mesh, faces, bary);
+          return vec(gaussianCurvatureAt(mesh, pts));
+        },
+        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"),
+        "Gaussian curvature at surface points: the exact surface's when there is one, else the vertex\n"
+        "values interpolated.");
+
   m.def("darboux_frame", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, bool exact,
                             double spacing) {
           const auto pts = toSurfacePoints(mesh, faces, bary);

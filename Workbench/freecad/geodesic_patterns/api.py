@@ -41,6 +41,8 @@ __all__ = [
     "source_curve",
     "make_panels",
     "make_flat_panels",
+    "make_admissibility",
+    "make_admissible",
     "pattern_on_face",
     "make_pattern",
     "longest_direction",
@@ -470,6 +472,24 @@ def make_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
     from .features.panels import create_flat_panels
 
     return create_flat_panels(panels_obj, spacing=spacing, doc=doc, name=name)
+
+
+def make_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, name="Admissibility"):
+    """Creates a parametric Admissibility object checking every panel of a Panels object against
+    a material (Resources/materials/materials.json, a user file, or MaterialsFile): |K|max,
+    rho_min, edge strain, d_max = 2 rho_min C, bending, shear, utilisation. The table (the
+    thesis' Tab. 2 with the stresses) goes to a Spreadsheet object (its Table property)."""
+    from .features.admissibility import create_admissibility
+
+    return create_admissibility(panels_obj, material=material, thickness=thickness, doc=doc, name=name)
+
+
+def make_admissible(admissibility_obj):
+    """Recomputes the pattern and panels of an Admissibility object at the largest width that
+    passes and returns that width (mm); ValueError when no width can pass."""
+    from .features.admissibility import make_admissible as run
+
+    return run(admissibility_obj)
 
 
 def source_curve(mesh, start, direction):

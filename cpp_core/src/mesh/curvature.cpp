@@ -121,3 +121,29 @@ CurvatureResult computeCurvature(const SurfaceMesh& mesh, const CurvatureOptions
 }
 
 }  // namespace geopat
+
+namespace geopat {
+
+std::vector<double> gaussianCurvatureAt(const SurfaceMesh& mesh, const std::vector<SurfacePoint>& points) {
+  std::vector<double> out;
+  out.reserve(points.size());
+  if (mesh.hasExactSurface() && mesh.hasParameters()) {
+    for (const SurfacePoint& p : points) {
+      mesh.checkSurfacePoint(p, "curvature point");
+      const Eigen::Vector2d uv = mesh.parameters(p);
+      out.push_back(mesh.exactSurface()->gaussianCurvature(uv.x(), uv.y()));
+    }
+    return out;
+  }
+  const Eigen::VectorXd K = computeCurvature(mesh).gaussian;
+  const auto& F = mesh.faces();
+  for (const SurfacePoint& p : points) {
+    mesh.checkSurfacePoint(p, "curvature point");
+    double k = 0;
+    for (int c = 0; c < 3; ++c) k += p.bary[c] * K[F(p.face, c)];
+    out.push_back(k);
+  }
+  return out;
+}
+
+}  // namespace geopat

@@ -95,6 +95,11 @@ class PanelsFeature(MeshedFaceFeature):
         if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
             colour_by_distance(obj.ViewObject, [d[0] for d in res.deviation])
 
+    def panels_mesh(self, obj):
+        """The tessellation the panels were computed on (the pattern's face and mesh settings)."""
+        pat = obj.Pattern
+        return self.face_mesh(linked_face(pat.Face), pat)
+
     def panels_result(self, obj):
         """The last computed PanelsResult (computed now after a document is reopened)."""
         if getattr(self, "result", None) is None:

@@ -1,5 +1,6 @@
 // Discrete curvatures of a SurfaceMesh.
 #pragma once
+#include <vector>
 #include <Eigen/Core>
 
 #include "geopat/mesh/surface_mesh.h"
@@ -27,5 +28,9 @@ struct CurvatureResult {
 
 /// All curvatures of the mesh at its vertices.
 CurvatureResult computeCurvature(const SurfaceMesh& mesh, const CurvatureOptions& options = {});
+
+/// Gaussian curvature at surface points: of the exact surface when the mesh has one, else the
+/// vertex values (angle defect / area) interpolated in each point's face.
+std::vector<double> gaussianCurvatureAt(const SurfaceMesh& mesh, const std::vector<SurfacePoint>& points);
 
 }  // namespace geopat
