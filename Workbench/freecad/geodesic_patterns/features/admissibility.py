@@ -3,21 +3,14 @@
 
 import FreeCAD as App
 
-from .base import PersistentProxy, add_enum, add_property
+from .base import Feature, add_enum, add_property
 
 GROUP = "Admissibility"
 RESULT = "Result"
 
 
-class AdmissibilityFeature(PersistentProxy):
+class AdmissibilityFeature(Feature):
     TYPE = "GeodesicPatterns::Admissibility"
-
-    def __init__(self, obj):
-        obj.Proxy = self
-        self.setup(obj)
-
-    def onDocumentRestored(self, obj):
-        self.setup(obj)
 
     @staticmethod
     def setup(obj):

@@ -66,10 +66,9 @@ def linked_face(link):
         raise ValueError("%s has no %s any more: relink the Face property" % (obj.Label, sub))
 
 
-class MeshedFaceFeature(PersistentProxy):
-    """A feature computed on the tessellation of a linked face; the tessellation is cached in
-    memory (never in the document) and rebuilt when the face or the mesh settings change.
-    Subclasses define setup(obj), which adds their properties (and is rerun on restore)."""
+class Feature(PersistentProxy):
+    """A proxy whose subclasses define setup(obj), which adds their properties (rerun on
+    restore, so that old documents gain new properties)."""
 
     def __init__(self, obj):
         obj.Proxy = self
@@ -77,6 +76,15 @@ class MeshedFaceFeature(PersistentProxy):
 
     def onDocumentRestored(self, obj):
         self.setup(obj)
+
+    @staticmethod
+    def setup(obj):
+        raise NotImplementedError
+
+
+class MeshedFaceFeature(Feature):
+    """A feature computed on the tessellation of a linked face; the tessellation is cached in
+    memory (never in the document) and rebuilt when the face or the mesh settings change."""
 
     def face_mesh(self, face, obj):
         import hashlib

@@ -4,7 +4,7 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 
 import FreeCAD as App
 
-from .base import MeshedFaceFeature, PersistentProxy, add_enum, add_property, linked_face
+from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_face
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Panels"
@@ -120,15 +120,8 @@ def colour_by_distance(vobj, distances):
         pass
 
 
-class FlatPanelsFeature(PersistentProxy):
+class FlatPanelsFeature(Feature):
     TYPE = "GeodesicPatterns::FlatPanels"
-
-    def __init__(self, obj):
-        obj.Proxy = self
-        self.setup(obj)
-
-    def onDocumentRestored(self, obj):
-        self.setup(obj)
 
     @staticmethod
     def setup(obj):
