@@ -5,6 +5,7 @@ import math
 import os
 import tempfile
 
+import numpy as np
 import pytest
 
 import FreeCAD as App
@@ -91,3 +92,91 @@ def test_a_failing_design_becomes_admissible(doc):
     with pytest.raises(ValueError, match="thinner plank"):
         api.make_admissible(adm)
     assert doc.getObject(adm.Name) is adm
+
+
+def _nested_roof(doc, width=1500.0):
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=width, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    nest = api.make_nesting(flat, board_length=6000.0, board_width=2000.0, kerf=5.0)
+    doc.recompute()
+    return pan, flat, nest
+
+
+def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
+    from freecad.geodesic_patterns import export
+
+    pan, flat, nest = _nested_roof(doc)
+    assert "Invalid" not in nest.State
+    res = pan.Proxy.panels_result(pan)
+    boards = nest.Proxy.nested_boards(nest)
+    pieces = [p for b in boards for p in b.pieces]
+    assert nest.Pieces == len(pieces) > pan.Panels  # the 30 m planks need several 6 m pieces
+    # the pieces make up the planks: areas add up, none longer than the stock
+    flat_area = sum(export.polygon_area(np.vstack([np.asarray(f["left"]), np.asarray(f["right"])[::-1]]))
+                    for f in res.flats)
+    assert sum(p.area for p in pieces) == pytest.approx(flat_area, rel=1e-9)
+    assert max(p.length for p in pieces) <= 6000.0 - 10.0 + 1e-6
+    # inside their boards, kerf apart, never overlapping
+    for b in boards:
+        boxes = []
+        for p in b.pieces:
+            q = p.placed(p.outline)
+            lo, hi = q.min(axis=0), q.max(axis=0)
+            assert lo[0] >= 5.0 - 1e-6 and lo[1] >= 5.0 - 1e-6
+            assert hi[0] <= b.length - 5.0 + 1e-6 and hi[1] <= b.width - 5.0 + 1e-6
+            for a0, a1 in boxes:
+                assert hi[0] + 5.0 <= a0[0] + 1e-6 or a1[0] + 5.0 <= lo[0] + 1e-6 or \
+                    hi[1] + 5.0 <= a0[1] + 1e-6 or a1[1] + 5.0 <= lo[1] + 1e-6
+            boxes.append((lo, hi))
+    assert nest.Boards >= math.ceil(flat_area / (6000.0 * 2000.0))
+    assert 0 < nest.Yield <= 1 and nest.Yield == pytest.approx(export.material_yield(boards))
+
+
+def test_nesting_rejects_pieces_that_do_not_fit(doc):
+    from freecad.geodesic_patterns import export
+
+    pan, flat, nest = _nested_roof(doc)
+    pieces = export.plank_pieces(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, 6000.0)
+    with pytest.raises(ValueError, match="does not fit"):
+        export.nest(pieces, board_length=6000.0, board_width=1000.0)
+
+
+def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
+    import ezdxf
+
+    pan, flat, nest = _nested_roof(doc)
+    folder = tempfile.mkdtemp()
+    (path,) = api.export_dxf(nest, os.path.join(folder, "panels.dxf"))
+    d = ezdxf.readfile(path)
+    assert {"CUT", "MARK", "TEXT"} <= {layer.dxf.name for layer in d.layers}
+    msp = d.modelspace()
+    kinds = {e.dxftype() for e in msp}
+    assert kinds <= {"LWPOLYLINE", "LINE", "TEXT", "ARC"}  # no splines
+    cut = [e for e in msp if e.dxf.layer == "CUT"]
+    texts = [e for e in msp if e.dxftype() == "TEXT"]
+    assert len(cut) == len(texts) == nest.Pieces
+    assert all(e.closed for e in cut)
+    assert sorted(t.dxf.text for t in texts) == sorted(nest.PieceLabels)
+    # the cut outlines keep the pieces' areas
+    from freecad.geodesic_patterns import export
+    areas = sorted(export.polygon_area(np.array([(x, y) for x, y, *_ in e.get_points()])) for e in cut)
+    pieces = sorted(p.area for b in nest.Proxy.nested_boards(nest) for p in b.pieces)
+    assert areas == pytest.approx(pieces, rel=1e-9)
+    # one file per board
+    paths = api.export_dxf(nest, os.path.join(folder, "boards.dxf"), per_board=True)
+    assert len(paths) == nest.Boards and all(os.path.exists(p) for p in paths)
+
+
+def test_schedule_csv_lists_every_panel(doc):
+    import csv
+
+    pan, flat, nest = _nested_roof(doc)
+    adm = api.make_admissibility(pan, "Timber", thickness=24.0)
+    doc.recompute()
+    path = api.export_schedule(nest, os.path.join(tempfile.mkdtemp(), "schedule.csv"), admissibility=adm)
+    rows = list(csv.reader(open(path)))
+    assert rows[0][0] == "Panel" and len(rows) == pan.Panels + 1
+    assert [r[0] for r in rows[1:]] == list(pan.PanelIDs)
+    assert all(r[5] == "Timber" and float(r[6]) > 0 and int(r[7]) >= 1 for r in rows[1:])

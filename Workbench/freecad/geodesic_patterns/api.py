@@ -43,6 +43,9 @@ __all__ = [
     "make_flat_panels",
     "make_admissibility",
     "make_admissible",
+    "make_nesting",
+    "export_dxf",
+    "export_schedule",
     "pattern_on_face",
     "make_pattern",
     "longest_direction",
@@ -490,6 +493,41 @@ def make_admissible(admissibility_obj):
     from .features.admissibility import make_admissible as run
 
     return run(admissibility_obj)
+
+
+def make_nesting(flat_panels, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None,
+                 name="Nesting"):
+    """Creates a parametric Nesting object: the flat planks of a FlatPanels object cut into pieces
+    no longer than ``stock_length`` (0: the board length less two kerfs) and placed onto boards
+    (first-fit decreasing on shelves). Results: Boards, Pieces, Yield, PieceLabels."""
+    from .features.nesting import create_nesting
+
+    return create_nesting(flat_panels, board_length=board_length, board_width=board_width, kerf=kerf,
+                          stock_length=stock_length, doc=doc, name=name)
+
+
+def export_dxf(nesting, path, per_board=False):
+    """Writes the nested boards of a Nesting object as DXF (layers CUT, MARK, TEXT; lines,
+    polylines and text only); one file per board with ``per_board``. Returns the paths."""
+    from . import export
+
+    return export.write_dxf(path, nesting.Proxy.nested_boards(nesting), per_board=per_board)
+
+
+def export_schedule(nesting, path, admissibility=None):
+    """Writes the CSV schedule of a Nesting object's panels (ID, length, widths, area, material,
+    utilisation, pieces, boards). Returns the path."""
+    from . import export
+
+    flat = nesting.Source
+    pan = flat.Source
+    res = pan.Proxy.panels_result(pan)
+    material, util = "", None
+    if admissibility is not None:
+        material = admissibility.Material
+        util = [r["utilisation"] for r in admissibility.Proxy.result.rows]
+    pieces = [p for b in nesting.Proxy.nested_boards(nesting) for p in b.pieces]
+    return export.write_schedule_csv(path, export.schedule_rows(res.ids, res.flats, pieces, material, util))
 
 
 def source_curve(mesh, start, direction):

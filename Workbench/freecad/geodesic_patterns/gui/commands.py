@@ -236,6 +236,60 @@ class UnrollCommand(_DerivedFeatureCommand):
         return UnrollTaskPanel(obj, created=True)
 
 
+class AdmissibilityCommand:
+    """Checks the selected Panels against a material; the table goes to a spreadsheet."""
+
+    def GetResources(self):
+        return {"Pixmap": icon("Admissibility"), "MenuText": "Admissibility",
+                "ToolTip": "Checks every panel against a material (strain, width limit, bending, shear): select a "
+                           "Panels object; the thesis' Tab. 2 goes to a spreadsheet"}
+
+    def IsActive(self):
+        obj = _selected_object("FitTolerance")
+        return App.ActiveDocument is not None and obj is not None
+
+    def Activated(self):
+        pan = _selected_object("FitTolerance")
+        doc = pan.Document
+        doc.openTransaction("Admissibility")
+        try:
+            Gui.doCommand("from freecad.geodesic_patterns import api")
+            Gui.doCommand("_adm = api.make_admissibility(App.getDocument(%r).getObject(%r))" % (doc.Name, pan.Name))
+            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
+        except Exception as e:
+            doc.abortTransaction()
+            App.Console.PrintError("Admissibility: %s\n" % e)
+            return
+        doc.commitTransaction()
+
+
+class MakeAdmissibleCommand:
+    """Recomputes the pattern and panels of the selected Admissibility at the widest width that passes."""
+
+    def GetResources(self):
+        return {"Pixmap": icon("MakeAdmissible"), "MenuText": "Make admissible",
+                "ToolTip": "Narrows the pattern and its panels to the widest width every panel passes: select an "
+                           "Admissibility object"}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_object("MaxUtilisation") is not None
+
+    def Activated(self):
+        adm = _selected_object("MaxUtilisation")
+        doc = adm.Document
+        doc.openTransaction("Make admissible")
+        try:
+            Gui.doCommand("from freecad.geodesic_patterns import api")
+            Gui.doCommand("_w = api.make_admissible(App.getDocument(%r).getObject(%r))" % (doc.Name, adm.Name))
+            Gui.doCommand("App.Console.PrintMessage('Make admissible: width %.1f mm\\n' % _w)")
+        except Exception as e:  # not possible: undo the narrowing, keep the design
+            doc.abortTransaction()
+            doc.recompute()
+            App.Console.PrintError("Make admissible: %s\n" % e)
+            return
+        doc.commitTransaction()
+
+
 COMMANDS = {
     "GeodesicPatterns_ExampleRoof": ExampleRoofCommand(),
     "GeodesicPatterns_Geodesic": GeodesicCommand(),
@@ -244,10 +298,12 @@ COMMANDS = {
     "GeodesicPatterns_Web": GeodesicWebCommand(),
     "GeodesicPatterns_Panels": PanelsCommand(),
     "GeodesicPatterns_Unroll": UnrollCommand(),
+    "GeodesicPatterns_Admissibility": AdmissibilityCommand(),
+    "GeodesicPatterns_MakeAdmissible": MakeAdmissibleCommand(),
 }
 TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic",
            "GeodesicPatterns_Pattern", "GeodesicPatterns_Web", "GeodesicPatterns_Panels",
-           "GeodesicPatterns_Unroll"]
+           "GeodesicPatterns_Unroll", "GeodesicPatterns_Admissibility", "GeodesicPatterns_MakeAdmissible"]
 MENU = TOOLBAR
 
 
