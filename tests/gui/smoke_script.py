@@ -116,6 +116,14 @@ def run():
             return run_and_accept(lambda: Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z),
                                   command)
 
+        def run_command_on(obj, command, prefix):
+            """Selects obj, runs a command without a task panel; how many objects named prefix* exist then."""
+            Gui.Selection.clearSelection()
+            Gui.Selection.addSelection(obj)
+            Gui.runCommand(command)
+            Gui.updateGui()
+            return len([o for o in doc.Objects if o.Name.startswith(prefix) and "Invalid" not in o.State])
+
         def run_on_object_and_accept(obj, command):
             return run_and_accept(lambda: Gui.Selection.addSelection(obj), command)
 
@@ -163,6 +171,17 @@ def run():
         flats = [o for o in doc.Objects if o.Name.startswith("FlatPanels")]
         result["flat_panels"] = flats[0].Panels if flats else 0
         result["flat_state"] = list(flats[0].State) if flats else ["missing"]
+        # admissibility, nesting, shop drawings and the workshop's files (PDF needs the GUI)
+        if pans and flats:
+            result["admissibility"] = run_command_on(pans[0], "GeodesicPatterns_Admissibility", "Admissibility")
+            result["nesting"] = run_command_on(flats[0], "GeodesicPatterns_Nest", "Nesting")
+            result["drawings"] = run_command_on(flats[0], "GeodesicPatterns_ShopDrawings", "Sheet")
+            from freecad.geodesic_patterns import api, drawings
+            nest = doc.getObject("Nesting")
+            pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
+            files = drawings.export_pages(pages, os.path.join(OUT, "sheets"))
+            files += api.export_dxf(nest, os.path.join(OUT, "sheets", "panels.dxf"))
+            result["exported"] = [os.path.basename(f) for f in files if os.path.getsize(f) > 0]
         if flats:
             for o in doc.Objects:
                 o.ViewObject.Visibility = o is flats[0]

@@ -101,3 +101,10 @@ def test_panels_and_unroll_commands(gui_result):
     assert gui_result["panels"] >= 10 and "Invalid" not in gui_result["panels_state"]
     assert gui_result["panel_colours"] == gui_result["panels"]  # one false colour per panel
     assert gui_result["flat_panels"] == gui_result["panels"] and "Invalid" not in gui_result["flat_state"]
+
+
+def test_fabrication_commands_and_pdf_export(gui_result):
+    assert gui_result["admissibility"] >= 1 and gui_result["nesting"] == 1  # (and its table)
+    assert gui_result["drawings"] >= 2  # plank pages and the schedule
+    assert "sheets.pdf" in gui_result["exported"] and "panels.dxf" in gui_result["exported"]
+    assert any(f.endswith(".svg") for f in gui_result["exported"])

@@ -180,3 +180,30 @@ def test_schedule_csv_lists_every_panel(doc):
     assert rows[0][0] == "Panel" and len(rows) == pan.Panels + 1
     assert [r[0] for r in rows[1:]] == list(pan.PanelIDs)
     assert all(r[5] == "Timber" and float(r[6]) > 0 and int(r[7]) >= 1 for r in rows[1:])
+
+
+def test_shop_drawings_dimension_every_plank_and_fill_the_title_block(doc):
+    from freecad.geodesic_patterns import drawings
+
+    pan, flat, nest = _nested_roof(doc)
+    pages, sheet = drawings.make_shop_drawings(flat, project="Test roof", material="Timber 24 mm")
+    bad = [o.Name for o in doc.Objects if "Invalid" in o.State or "Error" in o.State]
+    assert not bad
+    assert len(pages) >= 2 and pages[-1].Views[0].TypeId == "TechDraw::DrawViewSpreadsheet"
+    planks = [o for o in doc.Objects if o.Name.startswith("Plank_")]
+    assert len(planks) == pan.Panels
+    for p in planks:  # the dimensions read the planks' overall length and width
+        length = doc.getObject("Length_%s" % p.PanelID).getRawValue()
+        width = doc.getObject("Width_%s" % p.PanelID).getRawValue()
+        assert length == pytest.approx(p.PlankLength.Value, rel=1e-6)
+        assert width == pytest.approx(p.PlankWidth.Value, rel=1e-6)
+    texts = pages[0].Template.EditableTexts
+    assert texts["FC-SH"] == "1 / %d" % len(pages) and texts["FC-SC"].startswith("1:")
+    assert texts["FreeCAD_DRAWING"] == "Test roof" and "Timber" in texts["SI-1"]
+    assert sheet.get("A1") == "Panel" and sheet.get("A%d" % (pan.Panels + 1)) == pan.PanelIDs[-1]
+    # the views follow the panels: a wider plank gives a wider view
+    pan.PanelWidth = 1200.0
+    doc.recompute()
+    assert all(p.PlankWidth.Value == pytest.approx(1200.0, rel=1e-6) for p in planks)
+    with pytest.raises(RuntimeError, match="GUI"):
+        drawings.export_pages(pages, tempfile.mkdtemp())

@@ -236,6 +236,23 @@ class UnrollCommand(_DerivedFeatureCommand):
         return UnrollTaskPanel(obj, created=True)
 
 
+def _run_in_transaction(doc, title, lines):
+    """Runs API lines through doCommand in one transaction; on failure undoes them (the design is
+    kept as it was) and says why."""
+    doc.openTransaction(title)
+    try:
+        Gui.doCommand("from freecad.geodesic_patterns import api")
+        for line in lines:
+            Gui.doCommand(line)
+    except Exception as e:
+        doc.abortTransaction()
+        doc.recompute()
+        App.Console.PrintError("%s: %s\n" % (title, e))
+        return False
+    doc.commitTransaction()
+    return True
+
+
 class AdmissibilityCommand:
     """Checks the selected Panels against a material; the table goes to a spreadsheet."""
 
@@ -251,16 +268,9 @@ class AdmissibilityCommand:
     def Activated(self):
         pan = _selected_object("FitTolerance")
         doc = pan.Document
-        doc.openTransaction("Admissibility")
-        try:
-            Gui.doCommand("from freecad.geodesic_patterns import api")
-            Gui.doCommand("_adm = api.make_admissibility(App.getDocument(%r).getObject(%r))" % (doc.Name, pan.Name))
-            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
-        except Exception as e:
-            doc.abortTransaction()
-            App.Console.PrintError("Admissibility: %s\n" % e)
-            return
-        doc.commitTransaction()
+        _run_in_transaction(doc, "Admissibility",
+                            ["_adm = api.make_admissibility(App.getDocument(%r).getObject(%r))" % (doc.Name, pan.Name),
+                             "App.getDocument(%r).recompute()" % doc.Name])
 
 
 class MakeAdmissibleCommand:
@@ -277,17 +287,80 @@ class MakeAdmissibleCommand:
     def Activated(self):
         adm = _selected_object("MaxUtilisation")
         doc = adm.Document
-        doc.openTransaction("Make admissible")
-        try:
-            Gui.doCommand("from freecad.geodesic_patterns import api")
-            Gui.doCommand("_w = api.make_admissible(App.getDocument(%r).getObject(%r))" % (doc.Name, adm.Name))
-            Gui.doCommand("App.Console.PrintMessage('Make admissible: width %.1f mm\\n' % _w)")
-        except Exception as e:  # not possible: undo the narrowing, keep the design
-            doc.abortTransaction()
-            doc.recompute()
-            App.Console.PrintError("Make admissible: %s\n" % e)
+        _run_in_transaction(doc, "Make admissible",
+                            ["_w = api.make_admissible(App.getDocument(%r).getObject(%r))" % (doc.Name, adm.Name),
+                             "App.Console.PrintMessage('Make admissible: width %.1f mm\\n' % _w)"])
+
+
+class NestCommand:
+    """Cuts the selected flat planks to stock length and nests them onto boards."""
+
+    def GetResources(self):
+        return {"Pixmap": icon("Nesting"), "MenuText": "Nest on boards",
+                "ToolTip": "Cuts the flat planks into stock-length pieces and places them onto boards or sheets "
+                           "(first-fit decreasing); board size, kerf and stock length in the properties: select a "
+                           "FlatPanels object"}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_object("LabelPositions") is not None
+
+    def Activated(self):
+        flat = _selected_object("LabelPositions")
+        doc = flat.Document
+        _run_in_transaction(doc, "Nest on boards",
+                            ["_nest = api.make_nesting(App.getDocument(%r).getObject(%r))" % (doc.Name, flat.Name),
+                             "App.getDocument(%r).recompute()" % doc.Name])
+
+
+class ShopDrawingsCommand:
+    """TechDraw pages of the selected flat planks, with a schedule page."""
+
+    def GetResources(self):
+        return {"Pixmap": icon("ShopDrawings"), "MenuText": "Shop drawings",
+                "ToolTip": "TechDraw pages (A3) of the flat planks, each dimensioned with its ID and ruling marks, "
+                           "and a schedule page: select a FlatPanels object"}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_object("LabelPositions") is not None
+
+    def Activated(self):
+        flat = _selected_object("LabelPositions")
+        doc = flat.Document
+        _run_in_transaction(doc, "Shop drawings",
+                            ["from freecad.geodesic_patterns import drawings",
+                             "_pages, _sheet = drawings.make_shop_drawings(App.getDocument(%r).getObject(%r), "
+                             "project=%r)" % (doc.Name, flat.Name, doc.Label)])
+
+
+class ExportCommand:
+    """Writes the workshop's files for the selected nesting: DXF, CSV schedule, PDF and SVG pages."""
+
+    def GetResources(self):
+        return {"Pixmap": icon("Export"), "MenuText": "Export for the workshop",
+                "ToolTip": "Writes panels.dxf (CUT, MARK, TEXT), schedule.csv and the shop drawings as PDF and "
+                           "SVG into a folder: select a Nesting object"}
+
+    def IsActive(self):
+        return App.ActiveDocument is not None and _selected_object("Yield") is not None
+
+    def Activated(self):
+        from PySide import QtGui
+
+        nest = _selected_object("Yield")
+        folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(), "Folder for the workshop's files")
+        if not folder:
             return
-        doc.commitTransaction()
+        doc = nest.Document
+        pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
+        lines = ["api.export_dxf(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name,
+                                                                         folder + "/panels.dxf"),
+                 "api.export_schedule(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name,
+                                                                              folder + "/schedule.csv")]
+        if pages:
+            lines += ["from freecad.geodesic_patterns import drawings",
+                      "drawings.export_pages([App.getDocument(%r).getObject(n) for n in %r], %r)"
+                      % (doc.Name, [p.Name for p in pages], folder)]
+        _run_in_transaction(doc, "Export for the workshop", lines)
 
 
 COMMANDS = {
@@ -300,10 +373,14 @@ COMMANDS = {
     "GeodesicPatterns_Unroll": UnrollCommand(),
     "GeodesicPatterns_Admissibility": AdmissibilityCommand(),
     "GeodesicPatterns_MakeAdmissible": MakeAdmissibleCommand(),
+    "GeodesicPatterns_Nest": NestCommand(),
+    "GeodesicPatterns_ShopDrawings": ShopDrawingsCommand(),
+    "GeodesicPatterns_Export": ExportCommand(),
 }
 TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic",
            "GeodesicPatterns_Pattern", "GeodesicPatterns_Web", "GeodesicPatterns_Panels",
-           "GeodesicPatterns_Unroll", "GeodesicPatterns_Admissibility", "GeodesicPatterns_MakeAdmissible"]
+           "GeodesicPatterns_Unroll", "GeodesicPatterns_Admissibility", "GeodesicPatterns_MakeAdmissible",
+           "GeodesicPatterns_Nest", "GeodesicPatterns_ShopDrawings", "GeodesicPatterns_Export"]
 MENU = TOOLBAR
 
 
