@@ -32,7 +32,15 @@ install: build
 
 demo: install
 	@mkdir -p $(OUT)/demo
-	@freecadcmd scripts/demo.py 2>&1 | grep -v -E "^(FreeCAD|\(c\)|  #|$$)" ; test -f $(OUT)/demo/demo.FCStd
+	@date +%s > $(OUT)/demo/.start
+	@freecadcmd scripts/demo.py 2>&1 | sed -E 's/.*\(100 %\)[[:space:]]*//' \
+		| grep -v -E "^(FreeCAD|\(c\)|  #|$$)|QCoreApplication|^Recompute|%\)" ; test -f $(OUT)/demo/demo.FCStd
+	@rm -f $(OUT)/demo/gui_stage.log
+	@QTWEBENGINE_DISABLE_SANDBOX=1 QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox timeout 600 \
+		xvfb-run -a freecad scripts/demo_gui.py > $(OUT)/demo/gui_stage.out 2>&1 || true
+	@cat $(OUT)/demo/gui_stage.log
+	@test -f $(OUT)/demo/report.html && test -f $(OUT)/demo/sheets.pdf
+	@echo "demo: $$(( $$(date +%s) - $$(cat $(OUT)/demo/.start) )) s in all; out/demo/report.html"
 
 test-cpp: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -207,8 +207,19 @@ def export_pages(pages, folder, stem="sheets"):
     if not App.GuiUp:
         raise RuntimeError("PDF and SVG export of TechDraw pages needs FreeCAD's GUI: run under the GUI "
                            "(xvfb-run freecad ... where there is no display)")
+    import FreeCADGui as Gui
     import TechDrawGui
 
+    for page in pages:  # a page of a document just opened has no page view until it is shown
+        vp = getattr(page, "ViewObject", None)
+        if vp is not None:
+            vp.Visibility = True
+            try:
+                vp.show()
+                vp.doubleClicked()
+            except Exception:
+                pass
+    Gui.updateGui()
     os.makedirs(folder, exist_ok=True)
     pdfs, out = [], []
     for i, page in enumerate(pages):

@@ -77,10 +77,10 @@ def _clip_segment(a, b, x0, x1):
     return (inside[0], inside[-1]) if len(inside) >= 2 else None
 
 
-def plank_pieces(flats, ids, max_length):
+def plank_pieces(flats, ids, max_length, equal=False):
     """Every flat plank (unroll_panel dicts, centreline along +X from the origin) cut square to
-    its centreline into the fewest pieces no longer than ``max_length`` (equal lengths), labelled
-    ID-1, ID-2, ..."""
+    its centreline into the fewest pieces no longer than ``max_length``: full stock lengths and
+    the rest (or, with ``equal``, pieces of equal length), labelled ID-1, ID-2, ..."""
     if not max_length > 0:
         raise ValueError("the stock length must be positive (got %r)" % (max_length,))
     pieces = []
@@ -89,9 +89,10 @@ def plank_pieces(flats, ids, max_length):
         centre = np.asarray(f["centre"])
         lo, hi = outline[:, 0].min(), outline[:, 0].max()
         n = max(1, int(math.ceil((hi - lo) / max_length - 1e-9)))
-        step = (hi - lo) / n
+        cuts = ([lo + k * max_length for k in range(n)] + [hi]) if not equal else \
+            [lo + k * (hi - lo) / n for k in range(n + 1)]
         for k in range(n):
-            x0, x1 = lo + k * step, lo + (k + 1) * step
+            x0, x1 = cuts[k], cuts[k + 1]
             poly = _clip(_clip(outline, x0, True), x1, False)
             if len(poly) < 3:
                 continue

@@ -46,6 +46,8 @@ class PanelsFeature(MeshedFaceFeature):
                           ("MeanDeviation", "Mean offset of the panels from the surface")):
             add_property(obj, "App::PropertyLength", name, RESULT, doc, read_only=True)
         add_property(obj, "App::PropertyVector", "MaxGapAt", RESULT, "Where the largest gap is", read_only=True)
+        add_property(obj, "App::PropertyFloatList", "PanelDeviation", RESULT,
+                     "Largest offset from the surface, panel by panel (mm)", read_only=True)
         add_property(obj, "App::PropertyArea", "GapArea", RESULT, "Total area of the gaps", read_only=True)
         add_property(obj, "App::PropertyArea", "OverlapArea", RESULT, "Total area of the overlaps", read_only=True)
         add_property(obj, "App::PropertyInteger", "Splits", RESULT,
@@ -84,6 +86,7 @@ class PanelsFeature(MeshedFaceFeature):
         obj.MaxGapAt = App.Vector(*res.max_gap_where) if res.max_gap_where else App.Vector()
         obj.GapArea, obj.OverlapArea = res.gap_area, res.overlap_area
         obj.MaxDeviation, obj.MeanDeviation = res.max_deviation, res.mean_deviation
+        obj.PanelDeviation = [d[0] for d in res.deviation]
         obj.Splits = len(res.splits)
         obj.SplitPoints = [App.Vector(*p) for p in res.splits]
         obj.PairIDs = ["%s-%s" % (a, b) for a, b in res.pair_ids]
@@ -93,7 +96,7 @@ class PanelsFeature(MeshedFaceFeature):
         obj.MaxTwist = res.max_twist
         obj.LengthError = res.length_error
         if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
-            colour_by_distance(obj.ViewObject, [d[0] for d in res.deviation])
+            colour_by_distance(obj.ViewObject, obj.PanelDeviation)
 
     def panels_mesh(self, obj):
         """The tessellation the panels were computed on (the pattern's face and mesh settings)."""
