@@ -207,3 +207,20 @@ def test_shop_drawings_dimension_every_plank_and_fill_the_title_block(doc):
     assert all(p.PlankWidth.Value == pytest.approx(1200.0, rel=1e-6) for p in planks)
     with pytest.raises(RuntimeError, match="GUI"):
         drawings.export_pages(pages, tempfile.mkdtemp())
+
+
+def test_shop_drawings_on_a1_sheets(doc):
+    from freecad.geodesic_patterns import drawings
+
+    assert drawings.choose_scale(33000.0, 370.0) == 100 and drawings.choose_scale(33000.0, 790.0) == 50
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=3000.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    doc.recompute()
+    pages, _ = drawings.make_shop_drawings(flat, project="A1 roof", size="A1")
+    assert pages[0].Template.Template.endswith("A1_Landscape_ISO7200TD.svg")
+    assert pages[0].Template.EditableTexts["FC-SC"] == "1:50" and pages[0].Template.EditableTexts["FC-SI"] == "A1"
+    assert all("Invalid" not in o.State for o in doc.Objects)
+    with pytest.raises(ValueError, match="sheet size"):
+        drawings.make_shop_drawings(flat, size="B5")

@@ -6,7 +6,9 @@ surface has Gaussian curvature K:
   eps = 1/2 (d / 2 rho)^2      strain of the plank's edge fibres
   d_max = 2 rho_min C, C = sqrt(2 sigma_max / E)   the tensile limit of the width (Tab. 2)
   sigma_b = E kappa h / 2      bending stress, kappa the curvature of the plank's centreline
-  tau = G h theta              shear stress from the twist rate theta (never above sqrt|K|)
+  tau = G h theta              shear stress from the twist rate theta (the centreline's geodesic
+                               torsion; it is not bounded by sqrt|K|: a helix on a cylinder twists
+                               at sin a cos a / R where K = 0)
 The combined check takes the edge fibre's normal stress E eps + sigma_b with the shear by von
 Mises: utilisation = max(sqrt((E eps + sigma_b)^2 + 3 tau^2) / sigma_max, tau / tau_max); the
 admissible width is the widest plank this allows (at most d_max; zero when the thickness alone fails).
@@ -118,8 +120,9 @@ def admissibility(K, kappa, theta, width, thickness, m):
     eps = strain(width, rho_min) if math.isfinite(rho_min) else 0.0
     d_max = max_width(rho_min, m)
     sigma_t = m["E"] * eps
-    sigma_b = m["E"] * float(np.max(kappa, initial=0.0)) * thickness / 2.0
-    tau = m["G"] * thickness * float(np.max(theta, initial=0.0))
+    kappa_max, theta_max = float(np.max(kappa, initial=0.0)), float(np.max(theta, initial=0.0))
+    sigma_b = m["E"] * kappa_max * thickness / 2.0
+    tau = m["G"] * thickness * theta_max
     combined = math.sqrt((sigma_t + sigma_b) ** 2 + 3.0 * tau ** 2) / m["sigma_max"]
     util = max(combined, tau / m["tau_max"])
     # the widest plank the combined check allows: the edge stress left for E eps after bending and shear
@@ -128,7 +131,8 @@ def admissibility(K, kappa, theta, width, thickness, m):
         d_allow = 0.0  # no width passes: the thickness (bending, shear) fails on its own
     else:
         d_allow = min(d_max, 2.0 * rho_min * math.sqrt(2.0 * room / m["E"])) if math.isfinite(rho_min) else math.inf
-    return dict(K_max=k_max, rho_min=rho_min, strain=eps, d_max=d_max, d_allow=d_allow, sigma_t=sigma_t,
+    return dict(K_max=k_max, rho_min=rho_min, strain=eps, d_max=d_max, d_allow=d_allow, kappa_max=kappa_max,
+                theta_max=theta_max, sigma_t=sigma_t,
                 sigma_b=sigma_b, tau=tau, utilisation=util, admissible=util <= 1.0 and width <= d_max)
 
 
