@@ -260,8 +260,9 @@ std::vector<MeshCurve> curvesOf(const SurfaceMesh& mesh, const py::list& curves)
   return out;
 }
 
-PanelOptions panelOptions(double width, double minRulingAngle, double spacing) {
+PanelOptions panelOptions(double width, double minRulingAngle, double spacing, bool trim) {
   PanelOptions o;
+  o.trimToBoundary = trim;
   o.width = width;
   o.minRulingAngle = minRulingAngle;
   o.spacing = spacing;
@@ -878,9 +879,9 @@ PYBIND11_MODULE(geopat, m) {
         "singularities, patches (each level_set_pattern's dict, faces in the whole mesh, plus faces).");
 
   m.def("binormal_panels", [](const SurfaceMesh& mesh, const py::list& curves, double width, double minRulingAngle,
-                              double spacing) {
+                              double spacing, bool trim) {
           const auto cs = curvesOf(mesh, curves);
-          const PanelOptions o = panelOptions(width, minRulingAngle, spacing);
+          const PanelOptions o = panelOptions(width, minRulingAngle, spacing, trim);
           std::vector<std::vector<Panel>> ps;
           std::vector<Eigen::Vector3d> splits;
           {
@@ -900,14 +901,15 @@ PYBIND11_MODULE(geopat, m) {
           return res;
         },
         py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
-        py::arg("spacing") = 0.0,
+        py::arg("spacing") = 0.0, py::arg("trim") = false,
         "The binormal method along each curve ((faces, barycentric)), width `width`: a dict with panels (each\n"
         "a dict: s, centre, left, right, ruling_angle, capped, regression, max_twist, centre_offset, curve)\n"
-        "and splits (N x 3: centre points of rulings left out, within min_ruling_angle of the tangent).");
+        "and splits (N x 3: centre points of rulings left out, within min_ruling_angle of the tangent).\n"
+        "trim: cut the rulings where they leave the surface over its border.");
   m.def("tangent_developable_panels", [](const SurfaceMesh& mesh, const py::list& curves, double width,
-                                         double minRulingAngle, double spacing) {
+                                         double minRulingAngle, double spacing, bool trim) {
           const auto cs = curvesOf(mesh, curves);
-          const PanelOptions o = panelOptions(width, minRulingAngle, spacing);
+          const PanelOptions o = panelOptions(width, minRulingAngle, spacing, trim);
           std::vector<Panel> ps;
           {
             py::gil_scoped_release nogil;
@@ -921,7 +923,7 @@ PYBIND11_MODULE(geopat, m) {
           return res;
         },
         py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
-        py::arg("spacing") = 0.0,
+        py::arg("spacing") = 0.0, py::arg("trim") = false,
         "Thesis Algorithm 5 on curves traced at width / 2: panels along the even curves trimmed at the odd\n"
         "ones (strips split where near-tangent rulings are dropped). Returns a dict with panels and splits.");
   m.def("unroll_panel", [](const py::dict& panel) {

@@ -170,3 +170,37 @@ TEST(TangentDevelopablePanels, GapsOnCuttyAgreeWithADirectMeasurement) {
     EXPECT_NEAR(std::max(g.maxGap, g.maxOverlap), direct, 1e-3 * W + 1e-6);
   }
 }
+
+TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
+  const SurfaceMesh m = makeGrid(40, 40, 10.0, 10.0);
+  const double a = 30 * M_PI / 180, d = 1.0;
+  const MeshCurve g = geodesicThrough(m, Eigen::Vector3d(5, 5, 0), Eigen::Vector3d(std::cos(a), std::sin(a), 0), 20.0);
+  PanelOptions o;
+  o.width = d;
+  o.trimToBoundary = true;
+  const std::vector<Panel> pieces = binormalPanels(m, g, o);
+  ASSERT_EQ(pieces.size(), 1u);
+  const Panel& p = pieces[0];
+  double outside = 0, onBorder = 0;
+  for (const auto* side : {&p.left, &p.right})
+    for (const Eigen::Vector3d& q : *side) {
+      outside = std::max({outside, -q.x(), q.x() - 10, -q.y(), q.y() - 10});
+      onBorder = std::max(onBorder, -std::min(q.x(), 10 - q.x()));
+    }
+  const FlatPanel f = unroll(p);
+  double area = 0;  // of the flat outline (left, then right reversed)
+  std::vector<Eigen::Vector2d> ring(f.left.begin(), f.left.end());
+  ring.insert(ring.end(), f.right.rbegin(), f.right.rend());
+  for (size_t k = 0; k < ring.size(); ++k) {
+    const auto& u = ring[k];
+    const auto& v = ring[(k + 1) % ring.size()];
+    area += 0.5 * (u.x() * v.y() - u.y() * v.x());
+  }
+  const double exact = d * 10 / std::cos(a);  // the strip between the square's sides x = 0 and x = 10
+  std::printf("square: panel trimmed at the border, ends off the square by %.2e at most; flat area %.4f against %.4f "
+              "(the strip's part inside)\n", outside, std::abs(area), exact);
+  EXPECT_LT(outside, 1e-6);
+  EXPECT_NEAR(std::abs(area), exact, 0.03 * exact);
+  EXPECT_LT(stripGaussianCurvature(p), 1e-9);
+  EXPECT_LT(f.lengthError, 1e-9);
+}

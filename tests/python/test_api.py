@@ -449,6 +449,27 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
     assert pan.Panels < n and flat.Panels == pan.Panels
 
 
+def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=2000.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    doc.recompute()
+    overhanging_area = flat.FlatArea.Value
+    pan.TrimToBoundary = True
+    doc.recompute()
+    assert "Invalid" not in pan.State and "Invalid" not in flat.State
+    assert flat.FlatArea.Value < overhanging_area and pan.MaxTwist < 1e-9 and flat.LengthError < 1e-9
+    # the ruling ends do not pass the roof's border (they may stand off its surface)
+    face = roof.Shape.Face1
+    u0, u1, v0, v1 = face.ParameterRange
+    res = pan.Proxy.panels_result(pan)
+    for p in res.raw[::4]:
+        for q in list(p["left"]) + list(p["right"]):
+            u, v = face.Surface.parameter(App.Vector(*q))
+            assert u0 - 1e-6 <= u <= u1 + 1e-6 and v0 - 1e-6 <= v <= v1 + 1e-6
+
+
 def test_tangent_developable_panels_report_their_gaps(doc):
     roof = api.make_example_roof(doc)
     pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)

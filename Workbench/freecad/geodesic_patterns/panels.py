@@ -50,22 +50,28 @@ class PanelsResult:
             len(self.raw), self.max_gap, self.max_overlap, self.max_deviation)
 
 
-def ruled_face(panel, tolerance):
+def ruled_face(panel, tolerance, exact=False):
     """A Part face for a panel: a B-spline surface of degree 1 across the strip (its rulings) and
-    fitted along it through the rulings' ends within ``tolerance``."""
+    fitted along it through the rulings' ends within ``tolerance`` (cubic); ``exact``: degree 1
+    along too, the panel's planar quads themselves (for panels trimmed at the border, whose
+    outline turns where a cubic would overshoot)."""
     import Part
     from FreeCAD import Vector
 
     rows = [[Vector(*l), Vector(*r)] for l, r in zip(panel["left"], panel["right"])]
     surf = Part.BSplineSurface()
-    surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance),
-                     ParamType="ChordLength")
+    if exact:
+        surf.approximate(Points=rows, DegMin=1, DegMax=1, Continuity=0, Tolerance=float(tolerance),
+                         ParamType="ChordLength")
+    else:
+        surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance),
+                         ParamType="ChordLength")
     return surf.toShape()
 
 
 def panels_on_face(face, width, method="binormal", pattern_method="parallel transport", panel_width=None,
                    min_ruling_angle=20.0, tolerance=0.1, mesh=None, max_edge_length=0.0, deflection=0.0,
-                   **pattern_kwargs):
+                   trim=False, **pattern_kwargs):
     """Panels along a geodesic pattern of spacing ``width`` on a face.
 
     method "binormal": along each curve the rectifying developable, ``panel_width`` wide
@@ -74,7 +80,9 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
     width / 2, the even curves carry the panels, trimmed at the odd ones; near-tangent rulings are
     dropped and the strip split there. The other keywords go to api.pattern_on_face (uv,
     source_angle, angle, source_edge, tolerance of the piecewise method via ``piece_tolerance``...).
-    ``tolerance`` is the fitting tolerance of the B-spline faces (model units).
+    ``tolerance`` is the fitting tolerance of the B-spline faces (model units). ``trim``: cut the
+    rulings where they leave the face over its border (the plank ends follow the border; those
+    panels' faces are their planar quads, degree 1 along).
     """
     face = api._face_of(face)
     if method not in PANEL_METHODS:
@@ -97,14 +105,15 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
             raise ValueError("tangent-developable panels need one curve per row: use the parallel transport, "
                              "evolution or level-set method for the pattern")
         curves = pat.raw["curves"]
-        out = geopat.tangent_developable_panels(mesh, curves, float(width), math.radians(min_ruling_angle))
+        out = geopat.tangent_developable_panels(mesh, curves, float(width), math.radians(min_ruling_angle),
+                                                trim=bool(trim))
     else:
         out = geopat.binormal_panels(mesh, pat.raw["curves"], float(panel_width or width),
-                                     math.radians(min_ruling_angle))
+                                     math.radians(min_ruling_angle), trim=bool(trim))
     raw = [p for p in out["panels"] if len(p["centre"]) >= 2]
     if not raw:
         raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
-    faces = [ruled_face(p, tolerance) for p in raw]
+    faces = [ruled_face(p, tolerance, exact=bool(trim)) for p in raw]
     flats = [geopat.unroll_panel(p) for p in raw]
     gaps, pairs = [], []
     for k, (a, b) in enumerate(zip(raw, raw[1:])):

@@ -214,7 +214,8 @@ std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curv
         p.right.push_back(c - half * R.r[k]);
       }
       fillTwist(p);
-      out.push_back(std::move(p));
+      if (o.trimToBoundary) trimToBoundary(mesh, p);
+      if (p.centre.size() >= 2) out.push_back(std::move(p));
     } else if (splitAt) {
       for (size_t k = i; k < j; ++k) splitAt->push_back(all.C[k]);  // too short for a panel
     }
@@ -248,7 +249,8 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
     auto flush = [&]() {
       if (p.centre.size() >= 2) {
         fillTwist(p);
-        out.push_back(std::move(p));
+        if (o.trimToBoundary) trimToBoundary(mesh, p);
+        if (p.centre.size() >= 2) out.push_back(std::move(p));
       }
       p = Panel();
     };
@@ -270,6 +272,66 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
     flush();
   }
   return out;
+}
+
+int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
+  bool hasBoundary = false;
+  for (int v = 0; v < mesh.numVertices() && !hasBoundary; ++v) hasBoundary = mesh.isBoundaryVertex(v);
+  if (!hasBoundary || p.centre.empty()) return 0;
+  const double tol = 1e-9 * mesh.boundingBoxDiagonal() + 1e-6 * mesh.meanEdgeLength();
+  // over the surface: the offset to the closest surface point is along that face's normal
+  auto over = [&](const V3& q) {
+    const SurfacePoint c = mesh.closestPoint(q);
+    const V3 d = q - mesh.position(c);
+    const V3 n = mesh.faceNormals().row(c.face).transpose();
+    return (d - d.dot(n) * n).norm() <= tol;
+  };
+  int cut = 0;
+  Panel out;
+  out.capped = p.capped;
+  out.centreOffset = p.centreOffset;
+  for (size_t i = 0; i < p.centre.size(); ++i) {
+    const V3& C = p.centre[i];
+    V3 ends[2] = {p.left[i], p.right[i]};
+    bool any = false;
+    for (V3& E : ends) {
+      if (over(E)) {
+        any = true;
+        continue;
+      }
+      // the last point over the surface between C and E: coarse steps, then bisection
+      double lo = 0, hi = 1;
+      if (!over(C)) {
+        E = C;  // the centre itself is beside the surface: nothing of this side remains
+        ++cut;
+        continue;
+      }
+      for (int k = 1; k <= 8; ++k) {
+        const double t = k / 8.0;
+        if (over(C + t * (E - C))) lo = t;
+        else {
+          hi = t;
+          break;
+        }
+      }
+      for (int it = 0; it < 30; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (over(C + mid * (E - C)) ? lo : hi) = mid;
+      }
+      E = C + lo * (E - C);
+      any = any || lo > 0;
+      ++cut;
+    }
+    if (!any && (ends[0] - C).norm() <= tol && (ends[1] - C).norm() <= tol) continue;  // nothing left
+    out.s.push_back(p.s[i]);
+    out.centre.push_back(C);
+    out.left.push_back(ends[0]);
+    out.right.push_back(ends[1]);
+    if (i < p.rulingAngle.size()) out.rulingAngle.push_back(p.rulingAngle[i]);
+  }
+  fillTwist(out);
+  p = std::move(out);
+  return cut;
 }
 
 FlatPanel unroll(const Panel& p) {

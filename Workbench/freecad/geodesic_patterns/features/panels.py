@@ -38,6 +38,9 @@ class PanelsFeature(MeshedFaceFeature):
                      "(tangent developable)", 20.0)
         add_property(obj, "App::PropertyLength", "FitTolerance", GROUP,
                      "Tolerance of the B-spline faces fitted through the rulings", 0.1)
+        add_property(obj, "App::PropertyBool", "TrimToBoundary", GROUP,
+                     "Cut the planks where they leave the face over its border (their faces are then the planar "
+                     "quads, degree 1 along)", False)
         add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of panels", read_only=True)
         add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, face by face", read_only=True)
         for name, doc in (("MaxGap", "Largest gap between neighbouring panels"),
@@ -77,7 +80,7 @@ class PanelsFeature(MeshedFaceFeature):
         mesh = self.face_mesh(face, pat)
         res = panels.panels_on_face(face, pat.Width.Value, method=obj.Method, panel_width=obj.PanelWidth.Value or None,
                                     min_ruling_angle=obj.MinRulingAngle.Value, tolerance=obj.FitTolerance.Value,
-                                    mesh=mesh, **pattern_arguments(pat))
+                                    mesh=mesh, trim=obj.TrimToBoundary, **pattern_arguments(pat))
         self.result = res
         obj.Shape = Part.Compound(res.faces)
         obj.Panels = len(res.faces)

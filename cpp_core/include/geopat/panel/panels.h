@@ -17,7 +17,11 @@ struct PanelOptions {
   /// Arc-length spacing of the rulings (0: twice the mesh's mean edge length).
   double spacing = 0;
   bool exact = true;  ///< curve points and normals on the exact surface when the mesh has one
+  /// Cut every ruling where it leaves the surface over its border (the plank ends follow the
+  /// border; the quads stay planar, the development loses its rectangle there).
+  bool trimToBoundary = false;
 };
+
 
 /// A developable strip: rulings left[i] - centre[i] - right[i] (one straight line each) along
 /// its centreline; "left" is the side of u = n x T. Consecutive rulings span planar quads.
@@ -34,6 +38,11 @@ struct Panel {
   std::vector<int> regression;
   double maxTwist = 0;  ///< largest distance of a quad's corner from the plane of the other three, / the quad's diagonal
 };
+
+/// Cuts each ruling of a panel where it leaves the mesh over the boundary (a point is over the
+/// surface when its closest surface point lies below or above it, not beside it). Rulings left
+/// with no length on both sides are dropped. Returns how many rulings were cut.
+int trimToBoundary(const SurfaceMesh& mesh, Panel& panel);
 
 /// The binormal method: the rectifying developable of the curve (the tangent planes' envelope
 /// along it: rulings along the Darboux direction kappa_n u - tau_g T, i.e. tau T + kappa B for a
