@@ -225,6 +225,10 @@ py::dict panelDict(const Panel& p) {
   d["regression"] = p.regression;
   d["max_twist"] = p.maxTwist;
   d["centre_offset"] = p.centreOffset;
+  if (!p.fullLeft.empty()) {
+    d["full_left"] = rows(p.fullLeft);
+    d["full_right"] = rows(p.fullRight);
+  }
   return d;
 }
 
@@ -241,6 +245,10 @@ Panel panelOf(const py::dict& d) {
   p.right = points3(d["right"].cast<RowMatX3d>());
   if (p.left.size() != p.centre.size() || p.right.size() != p.centre.size())
     throw InvalidInput("a panel's centre, left and right need the same number of rows");
+  if (d.contains("full_left")) {
+    p.fullLeft = points3(d["full_left"].cast<RowMatX3d>());
+    p.fullRight = points3(d["full_right"].cast<RowMatX3d>());
+  }
   if (d.contains("s")) {
     const Eigen::VectorXd s = d["s"].cast<Eigen::VectorXd>();
     p.s.assign(s.data(), s.data() + s.size());

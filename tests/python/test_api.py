@@ -408,6 +408,7 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
     pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
     pat.MaxEdgeLength = 400.0
     pan = api.make_panels(pat, method="binormal")
+    pan.TrimToBoundary = False  # the whole strips: rectangles when unrolled
     flat = api.make_flat_panels(pan)
     doc.recompute()
     for o in (pat, pan, flat):
@@ -453,11 +454,17 @@ def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
     roof = api.make_example_roof(doc)
     pat = api.make_pattern(roof, "Face1", width=2000.0, method="parallel transport", source_angle=0.0)
     pan = api.make_panels(pat)
+    pan.TrimToBoundary = False
     flat = api.make_flat_panels(pan)
     doc.recompute()
     overhanging_area = flat.FlatArea.Value
-    pan.TrimToBoundary = True
+    full_faces = [f.Area for f in pan.Shape.Faces]
+    pan.TrimToBoundary = True  # the default
     doc.recompute()
+    # smooth faces cut to the trimmed outlines: valid, smaller, through the trimmed ruling ends
+    assert all(f.isValid() for f in pan.Shape.Faces)
+    assert all(a <= b + 1e-6 for a, b in zip([f.Area for f in pan.Shape.Faces], full_faces))
+    assert sum(f.Area for f in pan.Shape.Faces) < sum(full_faces)
     assert "Invalid" not in pan.State and "Invalid" not in flat.State
     assert flat.FlatArea.Value < overhanging_area and pan.MaxTwist < 1e-9 and flat.LengthError < 1e-9
     # the ruling ends do not pass the roof's border (they may stand off its surface)

@@ -17,6 +17,7 @@ import os
 import numpy as np
 
 LAYERS = {"CUT": 1, "MARK": 5, "TEXT": 3}  # AutoCAD colour indices: red, blue, green
+MIN_PIECE_AREA = 1.0  # mm^2: smaller pieces are not cut
 
 
 class Piece:
@@ -94,8 +95,8 @@ def plank_pieces(flats, ids, max_length, equal=False):
         for k in range(n):
             x0, x1 = cuts[k], cuts[k + 1]
             poly = _clip(_clip(outline, x0, True), x1, False)
-            if len(poly) < 3:
-                continue
+            if len(poly) < 3 or polygon_area(poly) < MIN_PIECE_AREA:
+                continue  # nothing there (a plank end trimmed to a point)
             cl = [s for s in (_clip_segment(centre[i], centre[i + 1], x0, x1) for i in range(len(centre) - 1)) if s]
             marks = [s for s in (_clip_segment(np.asarray(l), np.asarray(r), x0, x1)
                                  for l, r in zip(f["left"], f["right"])) if s]

@@ -50,23 +50,32 @@ class PanelsResult:
             len(self.raw), self.max_gap, self.max_overlap, self.max_deviation)
 
 
-def ruled_face(panel, tolerance, exact=False):
+def ruled_face(panel, tolerance):
     """A Part face for a panel: a B-spline surface of degree 1 across the strip (its rulings) and
-    fitted along it through the rulings' ends within ``tolerance`` (cubic); ``exact``: degree 1
-    along too, the panel's planar quads themselves (for panels trimmed at the border, whose
-    outline turns where a cubic would overshoot)."""
+    fitted along it through the rulings' ends within ``tolerance``; for a panel trimmed at the
+    border, the surface is fitted to the whole strip and the face cut to the trimmed outline (its
+    (u, v) polygon on that surface), so that it stays smooth."""
     import Part
-    from FreeCAD import Vector
+    from FreeCAD import Base, Vector
 
-    rows = [[Vector(*l), Vector(*r)] for l, r in zip(panel["left"], panel["right"])]
+    trimmed = "full_left" in panel
+    left, right = (panel["full_left"], panel["full_right"]) if trimmed else (panel["left"], panel["right"])
+    rows = [[Vector(*l), Vector(*r)] for l, r in zip(left, right)]
     surf = Part.BSplineSurface()
-    if exact:
-        surf.approximate(Points=rows, DegMin=1, DegMax=1, Continuity=0, Tolerance=float(tolerance),
-                         ParamType="ChordLength")
-    else:
-        surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance),
-                         ParamType="ChordLength")
-    return surf.toShape()
+    surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance),
+                     ParamType="ChordLength")
+    if not trimmed:
+        return surf.toShape()
+    ring = [surf.parameter(Vector(*x)) for x in list(panel["left"]) + list(panel["right"])[::-1]]
+    edges = []
+    for a, b in zip(ring, ring[1:] + ring[:1]):
+        if (a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 > 1e-18:
+            edges.append(Part.Geom2d.Line2dSegment(Base.Vector2d(*a), Base.Vector2d(*b)).toShape(surf))
+    face = Part.Face(surf, Part.Wire(edges))
+    face.validate()
+    if not face.isValid():
+        raise ValueError("a trimmed panel's face is not valid: raise the fitting tolerance or turn trimming off")
+    return face
 
 
 def panels_on_face(face, width, method="binormal", pattern_method="parallel transport", panel_width=None,
@@ -81,8 +90,8 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
     dropped and the strip split there. The other keywords go to api.pattern_on_face (uv,
     source_angle, angle, source_edge, tolerance of the piecewise method via ``piece_tolerance``...).
     ``tolerance`` is the fitting tolerance of the B-spline faces (model units). ``trim``: cut the
-    rulings where they leave the face over its border (the plank ends follow the border; those
-    panels' faces are their planar quads, degree 1 along).
+    rulings where they leave the face over its border (the plank ends follow the border; their
+    faces are cut to match).
     """
     face = api._face_of(face)
     if method not in PANEL_METHODS:
@@ -113,7 +122,7 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
     raw = [p for p in out["panels"] if len(p["centre"]) >= 2]
     if not raw:
         raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
-    faces = [ruled_face(p, tolerance, exact=bool(trim)) for p in raw]
+    faces = [ruled_face(p, tolerance) for p in raw]
     flats = [geopat.unroll_panel(p) for p in raw]
     gaps, pairs = [], []
     for k, (a, b) in enumerate(zip(raw, raw[1:])):

@@ -279,12 +279,23 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
   for (int v = 0; v < mesh.numVertices() && !hasBoundary; ++v) hasBoundary = mesh.isBoundaryVertex(v);
   if (!hasBoundary || p.centre.empty()) return 0;
   const double tol = 1e-9 * mesh.boundingBoxDiagonal() + 1e-6 * mesh.meanEdgeLength();
-  // over the surface: the offset to the closest surface point is along that face's normal
+  // over the surface unless the closest surface point is on the border and q lies beside it (its
+  // offset has a part in the face's plane); inside, the closest point may sit on an edge between
+  // two faces and the offset lean between their normals, which says nothing
+  const auto& F = mesh.faces();
   auto over = [&](const V3& q) {
     const SurfacePoint c = mesh.closestPoint(q);
+    bool onBorder = false;
+    for (int k = 0; k < 3; ++k)
+      if (c.bary[k] < 1e-9) {
+        const int edge = (k + 1) % 3;  // the edge opposite corner k
+        onBorder = onBorder || mesh.neighbor(c.face, edge) < 0 || mesh.isBoundaryVertex(F(c.face, (k + 1) % 3)) ||
+                   mesh.isBoundaryVertex(F(c.face, (k + 2) % 3));
+      }
+    if (!onBorder) return true;
     const V3 d = q - mesh.position(c);
     const V3 n = mesh.faceNormals().row(c.face).transpose();
-    return (d - d.dot(n) * n).norm() <= tol;
+    return (d - d.dot(n) * n).norm() <= tol + 1e-3 * d.norm();
   };
   int cut = 0;
   Panel out;
@@ -327,9 +338,12 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
     out.centre.push_back(C);
     out.left.push_back(ends[0]);
     out.right.push_back(ends[1]);
+    out.fullLeft.push_back(p.left[i]);
+    out.fullRight.push_back(p.right[i]);
     if (i < p.rulingAngle.size()) out.rulingAngle.push_back(p.rulingAngle[i]);
   }
   fillTwist(out);
+  if (cut == 0) out.fullLeft.clear(), out.fullRight.clear();
   p = std::move(out);
   return cut;
 }
@@ -340,38 +354,41 @@ FlatPanel unroll(const Panel& p) {
   FlatPanel f;
   f.centre.resize(n), f.left.resize(n), f.right.resize(n);
   double worstEdge = 0;
-  // the third corner of a triangle from two placed corners and its 3D distances, on the side
-  // away from `other` (the corner of the triangle across edge a-b)
-  auto place = [&](const V2& a, const V2& b, double da, double db, const V2& other, bool otherIsLeft) {
-    const V2 ab = b - a;
-    const double L = ab.norm();
+  auto d3 = [](const V3& a, const V3& b) { return (a - b).norm(); };
+  // the strip's normal on each quad (centreline x ruling: the development's +z)
+  std::vector<V3> N(n - 1);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const V3 r = (p.left[i] - p.right[i]) + (p.left[i + 1] - p.right[i + 1]);
+    N[i] = (p.centre[i + 1] - p.centre[i]).cross(r).normalized();
+  }
+  // the third corner x of a triangle from its placed corners a, b: at its 3D distances, on the
+  // side of a-b that the 3D triangle's orientation about the strip normal gives
+  auto place = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3, const V3& x3, const V3& nrm) {
+    const V2 ab = b2 - a2;
+    const double L = ab.norm(), da = d3(x3, a3), db = d3(x3, b3);
+    if (!(L > 0)) return a2;
     const double x = (da * da - db * db + L * L) / (2 * L);
     const double h = std::sqrt(std::max(0.0, da * da - x * x));
     const V2 ex = ab / L, ey(-ex.y(), ex.x());
-    const V2 p1 = a + x * ex + h * ey, p2 = a + x * ex - h * ey;
-    (void)otherIsLeft;
-    const double so = ex.x() * (other - a).y() - ex.y() * (other - a).x();
-    return so > 0 ? p2 : p1;
+    const double side = (b3 - a3).cross(x3 - a3).dot(nrm);
+    return V2(a2 + x * ex + (side >= 0 ? h : -h) * ey);
   };
-  auto d3 = [](const V3& a, const V3& b) { return (a - b).norm(); };
   f.centre[0] = V2(0, 0);
   f.centre[1] = V2(d3(p.centre[1], p.centre[0]), 0);
-  // first rulings: left on +y, right on -y
-  {
-    const V2 ref(0.5 * f.centre[1].x(), -1.0);  // a point on the right of C0 -> C1
-    f.left[0] = place(f.centre[0], f.centre[1], d3(p.left[0], p.centre[0]), d3(p.left[0], p.centre[1]), ref, false);
-    f.right[0] = place(f.centre[0], f.centre[1], d3(p.right[0], p.centre[0]), d3(p.right[0], p.centre[1]),
-                       V2(ref.x(), 1.0), false);
-  }
+  f.left[0] = place(f.centre[0], f.centre[1], p.centre[0], p.centre[1], p.left[0], N[0]);
+  f.right[0] = place(f.centre[0], f.centre[1], p.centre[0], p.centre[1], p.right[0], N[0]);
   for (size_t i = 0; i + 1 < n; ++i) {
-    // left: (C_{i+1}, L_{i+1}, L_i) across C_{i+1}-L_i from C_i
-    f.left[i + 1] = place(f.centre[i + 1], f.left[i], d3(p.left[i + 1], p.centre[i + 1]), d3(p.left[i + 1], p.left[i]),
-                          f.centre[i], true);
-    f.right[i + 1] = place(f.centre[i + 1], f.right[i], d3(p.right[i + 1], p.centre[i + 1]),
-                           d3(p.right[i + 1], p.right[i]), f.centre[i], false);
-    if (i + 2 < n)  // (C_{i+1}, C_{i+2}, L_{i+1}) across C_{i+1}-L_{i+1} from L_i
-      f.centre[i + 2] = place(f.centre[i + 1], f.left[i + 1], d3(p.centre[i + 2], p.centre[i + 1]),
-                              d3(p.centre[i + 2], p.left[i + 1]), f.left[i], true);
+    // left: (C_{i+1}, L_{i+1}, L_i); right: (C_{i+1}, R_i, R_{i+1})
+    f.left[i + 1] = place(f.centre[i + 1], f.left[i], p.centre[i + 1], p.left[i], p.left[i + 1], N[i]);
+    f.right[i + 1] = place(f.centre[i + 1], f.right[i], p.centre[i + 1], p.right[i], p.right[i + 1], N[i]);
+    if (i + 2 < n) {
+      // (C_{i+1}, C_{i+2}, L_{i+1}) on the left, or on the right when the left ruling has no
+      // length there (a ruling cut at the border)
+      if (d3(p.left[i + 1], p.centre[i + 1]) >= d3(p.right[i + 1], p.centre[i + 1]))
+        f.centre[i + 2] = place(f.centre[i + 1], f.left[i + 1], p.centre[i + 1], p.left[i + 1], p.centre[i + 2], N[i + 1]);
+      else
+        f.centre[i + 2] = place(f.centre[i + 1], f.right[i + 1], p.centre[i + 1], p.right[i + 1], p.centre[i + 2], N[i + 1]);
+    }
   }
   // every edge of the triangulation, the closing ones included (flat strips keep them all)
   auto edge = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3) {
@@ -432,8 +449,15 @@ PanelGap measureGap(const Panel& a, const Panel& b) {
   const bool bLeft = meanDist(b.left, a.centre) < meanDist(b.right, a.centre);
   const std::vector<V3>& A = aLeft ? a.left : a.right;
   const std::vector<V3>& B = bLeft ? b.left : b.right;
+  // ruling ends cut at the surface's border face no neighbour there: leave them out
+  auto trimmed = [](const Panel& p, bool left, size_t i) {
+    const std::vector<V3>& full = left ? p.fullLeft : p.fullRight;
+    const std::vector<V3>& end = left ? p.left : p.right;
+    return !full.empty() && (full[i] - end[i]).norm() > 1e-9 * (1 + full[i].norm());
+  };
   PanelGap g;
   for (size_t i = 0; i < A.size(); ++i) {
+    if (trimmed(a, aLeft, i)) continue;
     // closest point of b's facing boundary polyline; none beyond b's ends (no neighbour there)
     V3 best = B[0];
     double bd = std::numeric_limits<double>::infinity();
@@ -445,7 +469,8 @@ PanelGap measureGap(const Panel& a, const Panel& b) {
       const V3 q = B[k] + t * w;
       if ((q - A[i]).norm() < bd) {
         bd = (q - A[i]).norm(), best = q;
-        atEnd = (k == 0 && raw < 0) || (k + 2 == B.size() && raw > 1);
+        atEnd = (k == 0 && raw < 0) || (k + 2 == B.size() && raw > 1) || trimmed(b, bLeft, k) ||
+                trimmed(b, bLeft, k + 1);
       }
     }
     if (atEnd) continue;

@@ -39,8 +39,7 @@ class PanelsFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyLength", "FitTolerance", GROUP,
                      "Tolerance of the B-spline faces fitted through the rulings", 0.1)
         add_property(obj, "App::PropertyBool", "TrimToBoundary", GROUP,
-                     "Cut the planks where they leave the face over its border (their faces are then the planar "
-                     "quads, degree 1 along)", False)
+                     "Cut the planks where they leave the face over its border", True)
         add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of panels", read_only=True)
         add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, face by face", read_only=True)
         for name, doc in (("MaxGap", "Largest gap between neighbouring panels"),

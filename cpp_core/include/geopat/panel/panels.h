@@ -33,6 +33,9 @@ struct Panel {
   /// Binormal method: largest distance between the panel's centreline (the strip's geodesic,
   /// straight when unrolled) and the pattern curve it was built on.
   double centreOffset = 0;
+  /// After trimToBoundary: the rulings' ends before the cut (the smooth strip a face is fitted
+  /// to and then trimmed); empty when the panel was not trimmed.
+  std::vector<Eigen::Vector3d> fullLeft, fullRight;
   /// Quads i (between rulings i and i+1) whose rulings cross inside the panel: the developable's
   /// edge of regression runs through it there (a fold: narrow the panel or split the pattern).
   std::vector<int> regression;
@@ -81,8 +84,9 @@ FlatPanel unroll(const Panel& panel);
 double stripGaussianCurvature(const Panel& panel);
 
 /// Gap between the facing boundaries of two neighbouring panels (a's side facing b): at each
-/// ruling end of a alongside b (its closest point on b's boundary not beyond b's ends), the
-/// distance to b's boundary, a gap where they part, an overlap where b's strip covers it.
+/// ruling end of a alongside b (its closest point on b's boundary not beyond b's ends, neither
+/// end cut at the surface's border), the distance to b's boundary, a gap where they part, an
+/// overlap where b's strip covers it.
 struct PanelGap {
   double maxGap = 0;               ///< largest gap width (0 if none)
   Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< where it is (on a's boundary)
