@@ -107,16 +107,12 @@ def run():
             rep = json.load(f)
         doc = App.openDocument(os.path.join(OUT, "demo.FCStd"))
         pages = [doc.getObject(n) for n in rep["pages"]]
-        for o in doc.Objects:
-            if o.TypeId.startswith("TechDraw::"):
-                o.touch()
-        doc.recompute()
         from freecad.geodesic_patterns.features.panels import colour_by_distance
 
         view = Gui.ActiveDocument.ActiveView
         show = {"Panels_binormal"}  # (the roof under them would flicker through)
         for o in doc.Objects:
-            if hasattr(o, "ViewObject") and o.ViewObject is not None:
+            if getattr(o, "ViewObject", None) is not None and not o.TypeId.startswith("TechDraw::"):
                 o.ViewObject.Visibility = o.Name in show
         pan = doc.getObject("Panels_binormal")
         colour_by_distance(pan.ViewObject, pan.PanelDeviation)  # blue on the surface to red at the largest offset
@@ -125,7 +121,7 @@ def run():
         Gui.updateGui()
         view.saveImage(os.path.join(OUT, "panels.png"), 1400, 900, "White")
         for o in doc.Objects:
-            if hasattr(o, "ViewObject") and o.ViewObject is not None:
+            if getattr(o, "ViewObject", None) is not None and not o.TypeId.startswith("TechDraw::"):
                 o.ViewObject.Visibility = o.Name == "Flat_binormal"
         view.viewTop()
         Gui.SendMsgToActiveView("ViewFit")

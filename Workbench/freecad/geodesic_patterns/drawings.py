@@ -210,7 +210,11 @@ def export_pages(pages, folder, stem="sheets"):
     import FreeCADGui as Gui
     import TechDrawGui
 
-    for page in pages:  # a page of a document just opened has no page view until it is shown
+    os.makedirs(folder, exist_ok=True)
+    pdfs, out = [], []
+    for i, page in enumerate(pages):
+        # a page of a document just opened has no page view until it is shown, and its views
+        # draw nothing until they recompute with it shown: show, recompute, export, page by page
         vp = getattr(page, "ViewObject", None)
         if vp is not None:
             vp.Visibility = True
@@ -219,10 +223,15 @@ def export_pages(pages, folder, stem="sheets"):
                 vp.doubleClicked()
             except Exception:
                 pass
-    Gui.updateGui()
-    os.makedirs(folder, exist_ok=True)
-    pdfs, out = [], []
-    for i, page in enumerate(pages):
+        for _ in range(3):
+            Gui.updateGui()
+        for v in page.Views:
+            if getattr(v, "ViewObject", None) is not None:
+                v.ViewObject.Visibility = True  # a hidden view prints nothing
+            v.touch()
+        page.Document.recompute()
+        for _ in range(3):
+            Gui.updateGui()
         pdf = os.path.join(folder, "%s_%d.pdf" % (stem, i + 1))
         svg = os.path.join(folder, "%s_%d.svg" % (stem, i + 1))
         TechDrawGui.exportPageAsPdf(page, pdf)
