@@ -234,7 +234,7 @@ def schedule_rows(ids, flats, pieces=None, material="", utilisation=None):
         rows.append([pid, "%.1f" % f["length"], "%.1f" % f["min_width"], "%.1f" % f["max_width"],
                      "%.4f" % (polygon_area(outline) / 1e6), material,
                      "%.3f" % utilisation[i] if utilisation is not None else "",
-                     str(len(mine)), " ".join(sorted({str(p.board + 1) for p in mine}))])
+                     str(len(mine)), " ".join(str(b) for b in sorted({p.board + 1 for p in mine}))])
     return rows
 
 
