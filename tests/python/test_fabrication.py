@@ -225,3 +225,30 @@ def test_shop_drawings_on_a1_sheets(doc):
     assert all("Invalid" not in o.State for o in doc.Objects)
     with pytest.raises(ValueError, match="sheet size"):
         drawings.make_shop_drawings(flat, size="B5")
+
+
+@pytest.mark.parametrize("method", ["parallel transport", "level set"])
+def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
+    """The trimmed roof of tests/data (a 4 m hole): every object computes, and the trimmed
+    planks keep off the hole."""
+    shape = Part.Shape()
+    shape.read(os.path.join(os.path.dirname(__file__), "..", "data", "roof_hole.brep"))
+    obj = doc.addObject("Part::Feature", "HoleRoof")
+    obj.Shape = shape
+    pat = api.make_pattern(obj, "Face1", width=1500.0, method=method, source_angle=0.0, uv=(0.2, 0.5))
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    nest = api.make_nesting(flat, board_width=3100.0)
+    adm = api.make_admissibility(pan, "Timber", thickness=24.0)
+    doc.recompute()
+    assert all("Invalid" not in o.State for o in (pat, pan, flat, nest, adm))
+    assert pan.Panels >= 8 and nest.Yield > 0.5 and adm.Admissible
+    face = obj.Shape.Face1
+    res = pan.Proxy.panels_result(pan)
+    worst = 0.0
+    for p in res.raw:
+        for q in list(p["left"])[::3] + list(p["right"])[::3]:
+            worst = max(worst, face.distToShape(Part.Vertex(App.Vector(*q)))[0])
+    # the planks' ends stay on the face: off it by their offset from the surface, not over the hole
+    # (a straight plank on a level set's slightly curved line stands further off than on a geodesic)
+    assert worst <= max(100.0, 1.05 * pan.MaxDeviation.Value)
