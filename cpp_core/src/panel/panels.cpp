@@ -303,6 +303,10 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
   out.centreOffset = p.centreOffset;
   for (size_t i = 0; i < p.centre.size(); ++i) {
     const V3& C = p.centre[i];
+    if (!over(C)) {  // the centreline has left the surface here: the ruling goes
+      ++cut;
+      continue;
+    }
     V3 ends[2] = {p.left[i], p.right[i]};
     bool any = false;
     for (V3& E : ends) {
@@ -312,11 +316,6 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
       }
       // the last point over the surface between C and E: coarse steps, then bisection
       double lo = 0, hi = 1;
-      if (!over(C)) {
-        E = C;  // the centre itself is beside the surface: nothing of this side remains
-        ++cut;
-        continue;
-      }
       for (int k = 1; k <= 8; ++k) {
         const double t = k / 8.0;
         if (over(C + t * (E - C))) lo = t;

@@ -43,8 +43,9 @@ struct Panel {
 };
 
 /// Cuts each ruling of a panel where it leaves the mesh over the boundary (a point is over the
-/// surface when its closest surface point lies below or above it, not beside it). Rulings left
-/// with no length on both sides are dropped. Returns how many rulings were cut.
+/// surface when its closest surface point lies below or above it, not beside it). Rulings whose
+/// centre is not over the surface, or left with no length, are dropped. Returns how many
+/// rulings were cut or dropped.
 int trimToBoundary(const SurfaceMesh& mesh, Panel& panel);
 
 /// The binormal method: the rectifying developable of the curve (the tangent planes' envelope
