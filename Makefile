@@ -31,7 +31,7 @@ install: build
 	@echo "installed the workbench into $(FREECAD_MOD)/GeodesicPatterns"
 
 demo: install
-	@mkdir -p $(OUT)/demo
+	@rm -rf $(OUT)/demo && mkdir -p $(OUT)/demo
 	@date +%s > $(OUT)/demo/.start
 	@freecadcmd scripts/demo.py 2>&1 | sed -E 's/.*\(100 %\)[[:space:]]*//' \
 		| grep -v -E "^(FreeCAD|\(c\)|  #|$$)|QCoreApplication|^Recompute|%\)" ; test -f $(OUT)/demo/demo.FCStd

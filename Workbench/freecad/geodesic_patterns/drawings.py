@@ -1,6 +1,7 @@
 """TechDraw shop drawings: the flat planks laid out on pages from FreeCAD's ISO 7200 templates
 (A3 or A1, title block filled in: project, material, sheet n of m, scale), each plank with its
-ID, its overall length and width dimensioned and its ruling marks, and a schedule page. The
+ID (page text), its overall length and width dimensioned and its ruling marks and centreline,
+and a schedule page. The
 views follow the panels when they change (per-plank source objects are parametric); when the
 number of panels changes, make the drawings again. PDF and SVG need the GUI (TechDrawGui).
 """
@@ -42,8 +43,9 @@ class FlatPanelPiece(Feature):
         if not 0 <= obj.Index < len(res.flats):
             raise ValueError("plank %d does not exist any more: make the shop drawings again" % obj.Index)
         f, pid = res.flats[obj.Index], res.ids[obj.Index]
-        outlines, centres, rulings, _, texts = panels.flat_layout([f], [pid], 0.0)
-        shape = Part.Compound(outlines + centres + rulings + texts)
+        # the ID goes on the page as text: outline text would cost the hidden-line projection dearly
+        outlines, centres, rulings, _, _ = panels.flat_layout([f], [pid], 0.0)
+        shape = Part.Compound(outlines + centres + rulings)
         bb = outlines[0].BoundBox
         shape.translate(App.Vector(-bb.XMin, -bb.YMin, 0))
         obj.Shape = shape
@@ -164,6 +166,12 @@ def make_shop_drawings(flat_obj, project="Geodesic Patterns", size="A3", materia
             d.X, d.Y = 0.0, -(0.5 * p.PlankWidth.Value / scale + 5.0)
             d = _dimension(doc, page, v, "DistanceY", bottom, top, "Width_%s" % p.PanelID)
             d.X, d.Y = 0.5 * p.PlankLength.Value / scale + 8.0, 0.0
+            label = doc.addObject("TechDraw::DrawViewAnnotation", "Label_%s" % p.PanelID)
+            label.Text = [p.PanelID]
+            label.TextSize = 5.0
+            page.addView(label)
+            label.X = float(v.X) - 0.5 * p.PlankLength.Value / scale + 14.0  # inside its start
+            label.Y = float(v.Y)
         pages.append(page)
     # the schedule
     sheet = doc.addObject("Spreadsheet::Sheet", "Schedule")
