@@ -8,6 +8,7 @@ target_link_libraries(geopat_occ PUBLIC Eigen3::Eigen
   PRIVATE TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKMesh)
 
 add_library(geopat_core STATIC
+  src/core/least_squares.cpp
   src/mesh/surface_mesh.cpp
   src/mesh/curvature.cpp
   src/mesh/mesh_io.cpp

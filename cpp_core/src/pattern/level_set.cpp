@@ -1,6 +1,5 @@
 #include "geopat/pattern/level_set.h"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <chrono>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <unordered_set>
 
 #include "geopat/core/error.h"
+#include "geopat/core/least_squares.h"
 #include "geopat/geodesic/heat_distance.h"
 
 namespace geopat {
@@ -268,67 +268,25 @@ void checkCancel(const LevelSetOptions& o, int it) {
     throw Cancelled("level-set optimisation cancelled");
 }
 
-// Levenberg-Marquardt on r(phi): (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal
-// Cholesky factorisation (its ordering computed once) and a backtracking line search along d
-// before mu is raised; mu falls by 3 after each accepted step (the energy is far from convex:
-// bench/bench_level_set.cpp compares these choices' outcomes on parabolic_cyclide.off).
+// Levenberg-Marquardt on the residuals (geopat/core/least_squares.h), recording the energy
+// after each iteration, reporting progress, honouring the time limit.
 void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOptions& o, LevelSetResult& res,
                  Clock::time_point t0) {
-  Eigen::VectorXd r, rNew;
-  Eigen::SparseMatrix<double> J;
-  E.residuals(x, r, &J);
-  double F = r.squaredNorm();
-  double mu = 1e-6;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
-  Eigen::Index analysed = -1;
-  res.stopReason = "iteration limit";
-  for (int it = 0; it < o.maxIterations; ++it) {
-    const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
-    const Eigen::VectorXd g = J.transpose() * r;
-    const Eigen::VectorXd diag = JtJ.diagonal();
-    const double floor = 1e-9 * std::max(1e-300, diag.maxCoeff());
-    bool accepted = false, stalled = false;
-    for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
-      Eigen::SparseMatrix<double> A = JtJ;
-      for (int k = 0; k < A.rows(); ++k) A.coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
-      if (A.nonZeros() != analysed) {
-        llt.analyzePattern(A);
-        analysed = A.nonZeros();
-      }
-      llt.factorize(A);
-      if (llt.info() != Eigen::Success) {
-        mu *= 10;
-        continue;
-      }
-      const Eigen::VectorXd d = llt.solve(-g);
-      for (double step = 1; step > 0.1 && !accepted; step *= 0.5) {
-        E.residuals(x + step * d, rNew);
-        const double FNew = rNew.squaredNorm();
-        if (!(FNew < F)) continue;
-        accepted = true;
-        const double drop = F - FNew;
-        mu = std::max(mu / 3, 1e-12);
-        x += step * d;
-        F = FNew;
-        // converged: F stops falling, or is at round-off (a zero-residual problem)
-        stalled = drop < o.relativeTolerance * FNew || FNew < 1e-20 * res.initial.total;
-      }
-      if (!accepted) mu *= 4;
-    }
-    res.iterations = it + 1;
+  LeastSquaresOptions lo;
+  lo.maxIterations = o.maxIterations;
+  lo.relativeTolerance = o.relativeTolerance;
+  lo.absoluteTolerance = 1e-20 * res.initial.total;  // round-off of a zero-residual problem
+  lo.iterationDone = [&](int it, double F) {
     res.energy.push_back(F);
     res.seconds.push_back(secondsSince(t0));
-    checkCancel(o, it + 1);
-    if (!accepted || stalled) {
-      res.stopReason = "converged";
-      break;
-    }
-    if (o.timeLimit > 0 && res.seconds.back() > o.timeLimit) {
-      res.stopReason = "time limit";
-      break;
-    }
-    E.residuals(x, r, &J);
-  }
+    checkCancel(o, it);
+    return !(o.timeLimit > 0 && res.seconds.back() > o.timeLimit);
+  };
+  const LeastSquaresReport rep = levenbergMarquardt(
+      [&E](const Eigen::VectorXd& phi, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J) { E.residuals(phi, r, J); },
+      x, lo);
+  res.iterations = rep.iterations;
+  res.stopReason = rep.stopReason == "stopped" ? "time limit" : rep.stopReason;
 }
 
 void nloptMinimise(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOptions& o, LevelSetResult& res,

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "geopat/core/error.h"
+#include "geopat/core/least_squares.h"
 
 namespace geopat {
 
@@ -123,63 +124,36 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
   FieldSystem S(mesh, options, theta0);
   Eigen::VectorXd z(2 * nf);
   z << theta0, Eigen::VectorXd::Zero(nf);
-  // the spread that best explains the initial field, for a fair initial residual
-  Eigen::VectorXd r, rNew;
-  Eigen::SparseMatrix<double> J;
-  S.residuals(z, r, &J);
+  Eigen::VectorXd r;
+  S.residuals(z, r, nullptr);
   GeodesicVectorField out;
-  // Levenberg-Marquardt (the same scheme as the level-set method, on 2 nf unknowns), in rounds
-  // that reweight the spread's smoothness (Huber: jumps above the scale are smoothed as |jump|,
-  // not jump^2), so that the spread can jump where the family changes, as at a crease.
+  out.initialResidual = S.geodesicResidual(r);
+  // Levenberg-Marquardt (geopat/core/least_squares.h) in rounds that reweight the spread's
+  // smoothness (Huber: jumps above the scale are smoothed as |jump|, not jump^2), so that the
+  // spread can jump where the family changes, as at a crease.
   const double scale = options.spreadJumpScale > 0 ? options.spreadJumpScale : 0.5 / mesh.boundingBoxDiagonal();
-  for (int round = 0; round < 4; ++round) {
-    if (round > 0) {
+  const int rounds = 4;
+  for (int round = 0; round < rounds; ++round) {
+    if (round > 0)
       for (size_t e = 0; e < S.edges.size(); ++e) {
         const double jump = std::abs(z[nf + S.edges[e].f] - z[nf + S.edges[e].g]);
         S.robust[e] = std::sqrt(std::min(1.0, scale / std::max(jump, 1e-300)));
       }
-      S.residuals(z, r, &J);
-    }
-    double F = r.squaredNorm(), mu = 1e-6;
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-    bool first = true;
-    for (int it = 0; it < options.maxIterations; ++it) {
-      const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
-      const Eigen::VectorXd g = J.transpose() * r;
-      const Eigen::VectorXd diag = JtJ.diagonal();
-      const double floor = 1e-9 * std::max(1e-300, diag.maxCoeff());
-      bool accepted = false;
-      double drop = 0;
-      for (int attempt = 0; attempt < 10 && !accepted; ++attempt) {
-        Eigen::SparseMatrix<double> A = JtJ;
-        for (int k = 0; k < A.rows(); ++k) A.coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
-        if (first) ldlt.analyzePattern(A), first = false;
-        ldlt.factorize(A);
-        if (ldlt.info() != Eigen::Success) {
-          mu *= 10;
-          continue;
-        }
-        const Eigen::VectorXd d = ldlt.solve(-g);
-        for (double step = 1; step > 0.1 && !accepted; step *= 0.5) {
-          S.residuals(z + step * d, rNew, nullptr);
-          const double FNew = rNew.squaredNorm();
-          if (!(FNew < F)) continue;
-          accepted = true;
-          drop = F - FNew;
-          z += step * d;
-          F = FNew;
-          mu = std::max(mu / 3, 1e-12);
-        }
-        if (!accepted) mu *= 4;
-      }
-      if (it == 0 && round == 0) out.initialResidual = S.geodesicResidual(r);
-      ++out.iterations;
-      if (options.progress && !options.progress((round * options.maxIterations + it + 1) / (4.0 * options.maxIterations)))
+    LeastSquaresOptions lo;
+    lo.maxIterations = options.maxIterations;
+    lo.relativeTolerance = 1e-10;
+    lo.absoluteTolerance = 1e-24;
+    lo.iterationDone = [&](int it, double) {
+      if (options.progress &&
+          !options.progress((round * options.maxIterations + it) / (double(rounds) * options.maxIterations)))
         throw Cancelled("vector-field optimisation cancelled");
-      S.residuals(z, r, &J);
-      if (!accepted || drop < 1e-10 * F || F < 1e-24) break;
-    }
+      return true;
+    };
+    out.iterations += levenbergMarquardt(
+        [&S](const Eigen::VectorXd& x, Eigen::VectorXd& res, Eigen::SparseMatrix<double>* J) { S.residuals(x, res, J); },
+        z, lo).iterations;
   }
+  S.residuals(z, r, nullptr);
   out.finalResidual = S.geodesicResidual(r);
   out.angle = z.head(nf);
   out.spread = z.tail(nf);
@@ -286,7 +260,7 @@ Segmentation segmentSurface(const SurfaceMesh& mesh, const GeodesicVectorField& 
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  for (size_t e = 0; e < field.edgeResidual.size(); ++e) {
+  for (Eigen::Index e = 0; e < field.edgeResidual.size(); ++e) {
     const int a = field.edgeFaceA[e], b = field.edgeFaceB[e];
     const bool cut = std::abs(field.edgeResidual[e]) > o.residualTolerance ||
                      std::abs(field.spread[a] - field.spread[b]) * o.width > o.tolerance ||

@@ -1,0 +1,37 @@
+// Sparse nonlinear least squares: minimise F(x) = |r(x)|^2 by Levenberg-Marquardt.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <functional>
+#include <string>
+
+namespace geopat {
+
+/// r(x), and its Jacobian dr/dx when J is not null. The Jacobian's sparsity pattern should not
+/// change with x (the factorisation's ordering is then computed once).
+using ResidualFunction = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J)>;
+
+struct LeastSquaresOptions {
+  int maxIterations = 100;
+  /// Converged when an iteration lowers F by less than this fraction of F...
+  double relativeTolerance = 1e-9;
+  /// ...or F falls to this value (a zero-residual problem at round-off).
+  double absoluteTolerance = 0;
+  /// Called after each iteration with its number (from 1) and F; returning false stops the
+  /// minimisation (stopReason "stopped"); it may throw (Cancelled) to abandon it.
+  std::function<bool(int iteration, double F)> iterationDone;
+};
+
+struct LeastSquaresReport {
+  int iterations = 0;
+  double initial = 0, final = 0;  ///< F at the start and at the end
+  std::string stopReason;         ///< "converged", "iteration limit" or "stopped"
+};
+
+/// Levenberg-Marquardt: (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal Cholesky
+/// factorisation (CHOLMOD), a backtracking line search along d before mu is raised, mu / 3
+/// after each accepted step. x is updated in place; F never rises.
+LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
+                                      const LeastSquaresOptions& options = {});
+
+}  // namespace geopat
