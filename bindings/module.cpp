@@ -935,7 +935,8 @@ PYBIND11_MODULE(geopat, m) {
         "Thesis Algorithm 5 on curves traced at width / 2: panels along the even curves trimmed at the odd\n"
         "ones (strips split where near-tangent rulings are dropped). Returns a dict with panels and splits.");
   m.def("unroll_panel", [](const py::dict& panel) {
-          const FlatPanel f = unroll(panelOf(panel));
+          const Panel p = panelOf(panel);
+          const FlatPanel f = unroll(p);
           py::dict d;
           auto rows2 = [](const std::vector<Eigen::Vector2d>& v) {
             Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> m(v.size(), 2);
@@ -950,7 +951,7 @@ PYBIND11_MODULE(geopat, m) {
           d["length_error"] = f.lengthError;
           d["min_width"] = f.minWidth;
           d["max_width"] = f.maxWidth;
-          d["gaussian_curvature"] = stripGaussianCurvature(panelOf(panel));
+          d["gaussian_curvature"] = stripGaussianCurvature(p);
           return d;
         },
         py::arg("panel"), "The exact development of a panel dict: centre, left, right (N x 2), length, "

@@ -131,8 +131,7 @@ def main():
                                  "max_overlap": pan.MaxOverlap.Value, "max_dev": pan.MaxDeviation.Value,
                                  "mean_dev": pan.MeanDeviation.Value, "splits": pan.Splits})
     # spacing along some curves of the parallel transport pattern the panels follow, for the report
-    lsp = api.pattern_on_face(face, PATTERN_WIDTH, method="parallel transport", source_angle=0.0,
-                              max_edge_length=EDGE)
+    lsp = doc.getObject("Pattern_parallel_transport").Proxy.result
     report["spacing_profiles"] = [{"s": [float(x) for x in sp["s"]], "width": [float(x) for x in sp["width"]]}
                                   for sp in lsp.spacing[::4]]
 

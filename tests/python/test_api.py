@@ -425,6 +425,7 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
             assert f.distToShape(Part.Vertex(App.Vector(*q)))[0] < 2 * pan.FitTolerance.Value
     # developments: rectangles of the plank width, lengths kept, also against the B-spline faces'
     # long edges (the iso-lines at the ends of their straight direction)
+    worst_face_vs_flat = 0.0
     for f, fl in zip(pan.Shape.Faces, res.flats):
         s = f.Surface
         u0, u1, v0, v1 = s.bounds()
@@ -432,7 +433,10 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
         flat_lengths = [float(np.sum(np.linalg.norm(np.diff(np.asarray(fl[k]), axis=0), axis=1)))
                         for k in ("left", "right")]
         for c in along:
-            assert min(abs(c.length() - L) for L in flat_lengths) < 1e-4 * c.length()
+            rel = min(abs(c.length() - L) for L in flat_lengths) / c.length()
+            worst_face_vs_flat = max(worst_face_vs_flat, rel)
+            assert rel < 1e-4
+    print("B-spline faces' long edges against the flat outlines: within %.1e of their length" % worst_face_vs_flat)
     assert flat.Panels == pan.Panels and len(flat.LabelPositions) == flat.Panels
     assert flat.Straightness < 1e-6 and flat.LengthError < 1e-4
     assert flat.FlatArea.Value == pytest.approx(1500.0 * flat.TotalLength.Value, rel=1e-3)

@@ -82,7 +82,10 @@ def test_a_failing_design_becomes_admissible(doc):
     adm = api.make_admissibility(pan, "Timber", thickness=24.0)
     doc.recompute()
     assert not adm.Admissible and adm.Failing and adm.MaxUtilisation > 1
+    utilisation_before = adm.MaxUtilisation
     width = api.make_admissible(adm)
+    print("make admissible: 6000 mm (utilisation %.2f before) -> %.1f mm (utilisation %.3f)"
+          % (utilisation_before, width, adm.MaxUtilisation))
     assert adm.Admissible and adm.MaxUtilisation <= 1.0
     assert 1000.0 < width < 6000.0 and pat.Width.Value == pytest.approx(width)
     # a plank far too thick cannot pass at any width: a clear error, the document intact
@@ -249,6 +252,9 @@ def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
     for p in res.raw:
         for q in list(p["left"])[::3] + list(p["right"])[::3]:
             worst = max(worst, face.distToShape(Part.Vertex(App.Vector(*q)))[0])
+    print("roof with a hole, %s: %d panels, ruling ends off the face by %.1f mm at most, largest centreline "
+          "move %.1f mm, largest offset from the surface %.1f mm"
+          % (method, pan.Panels, worst, max(p["centre_offset"] for p in res.raw), pan.MaxDeviation.Value))
     # the planks' ends stay on the face: off it by their offset from the surface, not over the hole
     # (a straight plank on a level set's slightly curved line stands further off than on a geodesic)
     assert worst <= max(100.0, 1.05 * pan.MaxDeviation.Value)

@@ -44,7 +44,7 @@ class FlatPanelPiece(Feature):
             raise ValueError("plank %d does not exist any more: make the shop drawings again" % obj.Index)
         f, pid = res.flats[obj.Index], res.ids[obj.Index]
         # the ID goes on the page as text: outline text would cost the hidden-line projection dearly
-        outlines, centres, rulings, _, _ = panels.flat_layout([f], [pid], 0.0)
+        outlines, centres, rulings, _, _ = panels.flat_layout([f], [pid], 0.0, texts=False)
         shape = Part.Compound(outlines + centres + rulings)
         bb = outlines[0].BoundBox
         shape.translate(App.Vector(-bb.XMin, -bb.YMin, 0))

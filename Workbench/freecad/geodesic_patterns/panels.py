@@ -6,7 +6,7 @@ Used by the parametric Panels and FlatPanels objects; callable headless:
     from freecad.geodesic_patterns import api, panels
     res = panels.panels_on_face(face, 1500.0, method="binormal")
     res.faces, res.flats, res.gaps, res.max_gap, res.max_deviation
-    layout = panels.flat_layout(res.flats, res.ids)
+    layout = panels.flat_layout(res.flats, res.ids, spacing=300.0)
 """
 
 import math
@@ -23,7 +23,7 @@ class PanelsResult:
     developments, the gap between each pair of neighbours and each panel's distance to the
     surface (model units)."""
 
-    def __init__(self, raw, faces, flats, gaps, deviation, pattern):
+    def __init__(self, raw, faces, flats, gaps, pairs, deviation, pattern, splits):
         self.raw = raw
         self.faces = faces
         self.flats = flats
@@ -31,6 +31,8 @@ class PanelsResult:
         self.deviation = deviation          # per panel: (max, mean)
         self.pattern = pattern              # the api.PatternResult the panels follow
         self.ids = ["P%02d" % (i + 1) for i in range(len(raw))]
+        self.pair_ids = [(self.ids[a], self.ids[b]) for a, b in pairs]  # the neighbours each gap is between
+        self.splits = [tuple(p) for p in splits]  # centre points of the rulings left out
         self.max_gap = max((g["max_gap"] for g in gaps), default=0.0)
         self.max_overlap = max((g["max_overlap"] for g in gaps), default=0.0)
         worst = max(gaps, key=lambda g: g["max_gap"], default=None)
@@ -131,10 +133,7 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
             gaps.append(g)
             pairs.append((k, k + 1))
     deviation = [geopat.panel_surface_distance(mesh, p)[:2] for p in raw]
-    res = PanelsResult(raw, faces, flats, gaps, deviation, pat)
-    res.pair_ids = [(res.ids[a], res.ids[b]) for a, b in pairs]
-    res.splits = [tuple(p) for p in out["splits"]]
-    return res
+    return PanelsResult(raw, faces, flats, gaps, pairs, deviation, pat, out["splits"])
 
 
 LABEL_FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # Debian's fonts-dejavu-core
@@ -157,15 +156,15 @@ def label_wires(text, at, height):
     return wires
 
 
-def flat_layout(flats, ids, spacing):
+def flat_layout(flats, ids, spacing, texts=True):
     """The developments side by side in the XY plane, each along +X, stacked in +Y with
     ``spacing`` between them. Returns (outlines, centrelines, rulings, label_points, texts): Part
     wires (polylines) and edges, where each panel's label goes (the middle of its centreline),
-    and each panel's ID as outline wires near its start (0.4 of its width tall)."""
+    and, with ``texts``, each panel's ID as outline wires near its start (0.4 of its width tall)."""
     import Part
     from FreeCAD import Vector
 
-    outlines, centres, rulings, labels, texts = [], [], [], [], []
+    outlines, centres, rulings, labels, text_wires = [], [], [], [], []
     y = 0.0
     for f, pid in zip(flats, ids):
         lo = min(min(p[1] for p in f["left"]), min(p[1] for p in f["right"]))
@@ -183,6 +182,7 @@ def flat_layout(flats, ids, spacing):
         labels.append(v(mid))
         h = 0.4 * f["min_width"]
         start = v(f["centre"][0])
-        texts += label_wires(pid, start + Vector(0.02 * f["length"] + 0.3 * h, -0.5 * h, 0.0), h)
+        if texts:
+            text_wires += label_wires(pid, start + Vector(0.02 * f["length"] + 0.3 * h, -0.5 * h, 0.0), h)
         y += hi - lo + spacing
-    return outlines, centres, rulings, labels, texts
+    return outlines, centres, rulings, labels, text_wires

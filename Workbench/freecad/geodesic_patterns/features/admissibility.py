@@ -19,8 +19,7 @@ class AdmissibilityFeature(Feature):
         add_property(obj, "App::PropertyLink", "Panels", GROUP, "The Panels object to check")
         add_property(obj, "App::PropertyFile", "MaterialsFile", GROUP,
                      "Optional: a materials file of your own (JSON, the format of Resources/materials)")
-        names = sorted(fabrication.load_materials(obj.MaterialsFile or None)
-                       if "MaterialsFile" in obj.PropertiesList else fabrication.load_materials())
+        names = sorted(fabrication.load_materials(obj.MaterialsFile or None))
         add_enum(obj, "Material", GROUP, "The plank material", names)
         add_property(obj, "App::PropertyLength", "Thickness", GROUP,
                      "Plank thickness (0: the material's first typical thickness)", 0.0)

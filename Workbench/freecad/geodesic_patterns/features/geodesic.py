@@ -51,11 +51,13 @@ class ViewProviderEdgeFeature(PersistentProxy):
 
     TYPE = "GeodesicPatterns::ViewProviderEdgeFeature"
     ICON = "Geodesic"
+    LINE_COLOR, LINE_WIDTH = (0.85, 0.25, 0.1), 3.0
+    PANEL = ("geodesic_panel", "GeodesicTaskPanel")  # gui module and class of the task panel
 
     def __init__(self, vobj):
         vobj.Proxy = self
-        vobj.LineColor = (0.85, 0.25, 0.1)
-        vobj.LineWidth = 3.0
+        vobj.LineColor = self.LINE_COLOR
+        vobj.LineWidth = self.LINE_WIDTH
 
     def attach(self, vobj):
         self.Object = vobj.Object
@@ -64,9 +66,10 @@ class ViewProviderEdgeFeature(PersistentProxy):
         return icon(self.ICON)
 
     def task_panel(self, obj):
-        from ..gui.geodesic_panel import GeodesicTaskPanel
+        import importlib
 
-        return GeodesicTaskPanel(obj, created=False)
+        module, name = self.PANEL
+        return getattr(importlib.import_module("..gui." + module, __package__), name)(obj, created=False)
 
     def setEdit(self, vobj, mode=0):
         if mode != 0:

@@ -170,31 +170,15 @@ class FlatPanelsFeature(Feature):
 class ViewProviderPanels(ViewProviderEdgeFeature):
     TYPE = "GeodesicPatterns::ViewProviderPanels"
     ICON = "Panels"
-
-    def __init__(self, vobj):
-        super().__init__(vobj)
-        vobj.LineWidth = 1.0
-        vobj.LineColor = (0.2, 0.2, 0.2)
-
-    def task_panel(self, obj):
-        from ..gui.panels_panel import PanelsTaskPanel
-
-        return PanelsTaskPanel(obj, created=False)
+    LINE_COLOR, LINE_WIDTH = (0.2, 0.2, 0.2), 1.0
+    PANEL = ("panels_panel", "PanelsTaskPanel")
 
 
 class ViewProviderFlatPanels(ViewProviderEdgeFeature):
     TYPE = "GeodesicPatterns::ViewProviderFlatPanels"
     ICON = "FlatPanels"
-
-    def __init__(self, vobj):
-        super().__init__(vobj)
-        vobj.LineWidth = 1.0
-        vobj.LineColor = (0.1, 0.1, 0.1)
-
-    def task_panel(self, obj):
-        from ..gui.panels_panel import UnrollTaskPanel
-
-        return UnrollTaskPanel(obj, created=False)
+    LINE_COLOR, LINE_WIDTH = (0.1, 0.1, 0.1), 1.0
+    PANEL = ("panels_panel", "UnrollTaskPanel")
 
 
 def create_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None,

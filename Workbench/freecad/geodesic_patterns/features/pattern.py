@@ -91,6 +91,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         obj.Curves = len(res.raw["rows"]) if "rows" in res.raw else len(res.edges)
         obj.Pieces = len(res.edges)
         obj.StopReason = res.stop_reason
+        self.result = res  # the api.PatternResult (curves, spacing profiles), for scripts
         obj.FinalEnergy = res.raw["final"]["total"] if "final" in res.raw else 0.0
         obj.MeshTriangles = mesh.n_faces
         # per-curve deviation of the spacing from the width, for the colours
@@ -135,15 +136,8 @@ def colour_by_deviation(vobj, deviation):
 class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
     TYPE = "GeodesicPatterns::ViewProviderGeodesicPattern"
     ICON = "GeodesicPattern"
-
-    def __init__(self, vobj):
-        super().__init__(vobj)
-        vobj.LineWidth = 2.0
-
-    def task_panel(self, obj):
-        from ..gui.pattern_panel import PatternTaskPanel
-
-        return PatternTaskPanel(obj, created=False)
+    LINE_WIDTH = 2.0
+    PANEL = ("pattern_panel", "PatternTaskPanel")
 
 
 def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,

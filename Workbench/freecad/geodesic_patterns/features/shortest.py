@@ -45,15 +45,8 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
 class ViewProviderShortestGeodesic(ViewProviderEdgeFeature):
     TYPE = "GeodesicPatterns::ViewProviderShortestGeodesic"
     ICON = "ShortestGeodesic"
-
-    def __init__(self, vobj):
-        super().__init__(vobj)
-        vobj.LineColor = (0.1, 0.35, 0.8)
-
-    def task_panel(self, obj):
-        from ..gui.shortest_panel import ShortestTaskPanel
-
-        return ShortestTaskPanel(obj, created=False)
+    LINE_COLOR = (0.1, 0.35, 0.8)
+    PANEL = ("shortest_panel", "ShortestTaskPanel")
 
 
 def _uv(face, uv, point, what):

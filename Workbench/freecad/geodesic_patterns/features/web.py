@@ -85,15 +85,8 @@ def colour_families(vobj, family_of_edge):
 class ViewProviderGeodesicWeb(ViewProviderEdgeFeature):
     TYPE = "GeodesicPatterns::ViewProviderGeodesicWeb"
     ICON = "GeodesicWeb"
-
-    def __init__(self, vobj):
-        super().__init__(vobj)
-        vobj.LineWidth = 2.0
-
-    def task_panel(self, obj):
-        from ..gui.web_panel import WebTaskPanel
-
-        return WebTaskPanel(obj, created=False)
+    LINE_WIDTH = 2.0
+    PANEL = ("web_panel", "WebTaskPanel")
 
 
 def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, doc=None,
