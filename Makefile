@@ -70,6 +70,8 @@ test: install
 bench: build
 	@echo "== core tracer (C++) =="
 	@$(BUILD)/bench/geopat_bench
+	@echo "== tessellation of OpenCASCADE faces against BRepMesh (C++) =="
+	@$(BUILD)/bench/geopat_bench_tessellate
 	@echo "== against geometry-central (potpourri3d) and exact distances (pygeodesic), same run =="
 	@bash bench/compare.sh
 	@echo "== level-set method: Gauss-Newton against L-BFGS and BOBYQA (C++) =="

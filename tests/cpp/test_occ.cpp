@@ -98,7 +98,9 @@ TEST(Tessellation, SphereFaceWeldsSeamAndPoles) {
   SurfaceMesh m = meshFromBrep(brep, opt);
   EXPECT_EQ(m.boundaryLoops().size(), 0u);  // closed: seam and poles welded
   EXPECT_EQ(m.numVertices() - m.numEdges() + m.numFaces(), 2);
-  EXPECT_NEAR(m.totalArea(), 4 * M_PI * R * R, 0.01 * 4 * M_PI * R * R);
+  EXPECT_NEAR(m.totalArea(), 4 * M_PI * R * R, 0.005 * 4 * M_PI * R * R);
+  // remeshed in the domain cut open along the seam: no needles at the poles
+  EXPECT_GE(fractionWellShaped(m, 20), 0.98);
   for (int f = 0; f < m.numFaces(); f += 11) {
     const Eigen::Vector3d c = m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) +
                               m.vertices().row(m.faces()(f, 2));
@@ -149,7 +151,7 @@ TEST(Tessellation, TrimmedFacesAreRemeshedIsotropically) {
     EXPECT_GE(fractionWellShaped(m, 20), 0.99) << file;
     EXPECT_NEAR(m.meanEdgeLength(), 400, 0.1 * 400) << file;
     EXPECT_EQ(m.boundaryLoops().size(), before.boundaryLoops().size()) << file;
-    EXPECT_NEAR(m.totalArea(), before.totalArea(), 1e-3 * before.totalArea()) << file;
+    EXPECT_NEAR(m.totalArea(), raw.exactArea, 2e-3 * raw.exactArea) << file;  // BRepGProp's area
     // every vertex on the exact surface at its parameters, boundary vertices on the trimming curves
     const Eigen::MatrixX2d UV = m.vertexParameters();
     for (int v = 0; v < m.numVertices(); v += 7) {
@@ -180,4 +182,34 @@ TEST(Tessellation, BadInput) {
   EXPECT_THROW(tessellateBrepFace(roofBrep(), opt), InvalidInput);  // too many vertices
   opt.maxEdgeLength = -1;
   EXPECT_THROW(tessellateBrepFace(roofBrep(), opt), InvalidInput);
+}
+
+TEST(Tessellation, SizeIsRefusedBeforeAnyWork) {
+  const std::string brep = readFile(std::string(GEOPAT_TEST_DATA) + "/roof_hole.brep");
+  TessellationOptions opt;
+  opt.maxEdgeLength = 5e-5;  // would be some 1e17 vertices
+  try {
+    tessellateBrepFace(brep, opt);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("use max_edge_length >= "), std::string::npos) << e.what();
+  }
+  opt.maxEdgeLength = 0;
+  opt.deflection = 1e-6;
+  try {
+    tessellateBrepFace(brep, opt);
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("use deflection >= "), std::string::npos) << e.what();
+  }
+}
+
+TEST(Tessellation, CylinderFaceOfABugReportIsWeldedAlongItsSeam) {
+  // OCCT bug 22968: a whole cylinder face (its seam an edge that occurs twice)
+  const std::string brep = readFile(std::string(GEOPAT_TEST_DATA) + "/faces/OCC22968-cylface.brep");
+  const FaceTessellation raw = tessellateBrepFace(brep);
+  const SurfaceMesh m = meshFromBrep(brep);
+  EXPECT_EQ(m.boundaryLoops().size(), 2u);  // the seam closed, two rims
+  EXPECT_NEAR(m.totalArea(), raw.exactArea, 5e-3 * raw.exactArea);
+  EXPECT_GE(fractionWellShaped(m, 20), 0.95);
 }

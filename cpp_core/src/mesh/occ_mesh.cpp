@@ -1,34 +1,103 @@
 #include "geopat/mesh/occ_mesh.h"
 
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+#include "geopat/core/error.h"
 #include "geopat/mesh/remesh.h"
 
 namespace geopat {
+namespace {
+
+// Merges each weldable vertex into the first weldable vertex within tol of it (the two sides
+// of a seam, the vertices of a pole). Returns the representative of every vertex.
+std::vector<int> weld(const Eigen::MatrixX3d& V, const Eigen::VectorXi& weldable, double tol) {
+  const int n = static_cast<int>(V.rows());
+  std::vector<int> rep(n);
+  std::unordered_map<long long, std::vector<int>> grid;
+  auto key = [](long long x, long long y, long long z) { return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL); };
+  for (int i = 0; i < n; ++i) {
+    rep[i] = i;
+    if (!weldable[i]) continue;
+    const long long cx = std::llround(std::floor(V(i, 0) / tol)), cy = std::llround(std::floor(V(i, 1) / tol)),
+                    cz = std::llround(std::floor(V(i, 2) / tol));
+    bool found = false;
+    for (int dx = -1; dx <= 1 && !found; ++dx)
+      for (int dy = -1; dy <= 1 && !found; ++dy)
+        for (int dz = -1; dz <= 1 && !found; ++dz) {
+          auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == grid.end()) continue;
+          for (int j : it->second)
+            if ((V.row(i) - V.row(j)).norm() <= tol) {
+              rep[i] = j;
+              found = true;
+              break;
+            }
+        }
+    if (!found) grid[key(cx, cy, cz)].push_back(i);
+  }
+  return rep;
+}
+
+}  // namespace
 
 SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& options) {
   FaceTessellation t = tessellateBrepFace(brep, options);
-  if (t.method == "brepmesh" && !t.welded) {
+  if (t.remesh) {
     // BRepMesh honours the trimming curves but makes long, thin triangles and ignores the edge
-    // length: remesh its triangulation isotropically on the exact surface.
-    ParameterisedMesh pm{t.V, t.F, t.vertexUV};
-    double area = 0;  // orient counter-clockwise in (u, v) for the remesher
-    for (Eigen::Index f = 0; f < pm.F.rows(); ++f) {
-      const Eigen::Vector2d a = pm.UV.row(pm.F(f, 0)), b = pm.UV.row(pm.F(f, 1)), c = pm.UV.row(pm.F(f, 2));
-      area += (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    }
-    const bool flip = area < 0;
-    if (flip) pm.F.col(1).swap(pm.F.col(2));
+    // length; a grid with a pole has needles around it. Remesh isotropically on the exact
+    // surface in the parameter domain cut open along its seams (the boundary stays).
+    ParameterisedMesh pm{t.V, t.F, t.vertexUV, t.weldable};
     RemeshOptions ro;
-    ro.targetEdgeLength = t.targetEdgeLength;
+    ro.sizing = t.sizing;
     pm = remeshOnSurface(pm, *t.surface, ro);
-    if (flip) pm.F.col(1).swap(pm.F.col(2));
     t.V = pm.V;
     t.F = pm.F;
-    t.cornerUV.resize(pm.F.rows(), 6);
-    for (Eigen::Index f = 0; f < pm.F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) t.cornerUV.block<1, 2>(f, 2 * k) = pm.UV.row(pm.F(f, k));
+    t.vertexUV = pm.UV;
+    t.weldable = pm.tag;
   }
-  SurfaceMesh mesh(t.V, t.F);
-  mesh.setParameters(t.cornerUV, t.surface);
+  // Close the seams and poles; drop the triangles that collapse with them.
+  const std::vector<int> rep = weld(t.V, t.weldable, t.weldTolerance);
+  std::vector<int> newId(t.V.rows(), -1);
+  int nv = 0;
+  for (Eigen::Index i = 0; i < t.V.rows(); ++i)
+    if (rep[i] == i) newId[i] = nv++;
+  Eigen::MatrixX3d V(nv, 3);
+  for (Eigen::Index i = 0; i < t.V.rows(); ++i)
+    if (rep[i] == i) V.row(newId[i]) = t.V.row(i);
+  std::vector<Eigen::Vector3i> tris;
+  std::vector<Eigen::Matrix<double, 1, 6>> uvs;
+  for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
+    Eigen::Vector3i c(newId[rep[t.F(f, 0)]], newId[rep[t.F(f, 1)]], newId[rep[t.F(f, 2)]]);
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
+    Eigen::Matrix<double, 1, 6> uv;
+    uv << t.vertexUV.row(t.F(f, 0)), t.vertexUV.row(t.F(f, 1)), t.vertexUV.row(t.F(f, 2));
+    if (t.reversed) {  // the face's outward side
+      std::swap(c[1], c[2]);
+      uv.segment<2>(2).swap(uv.segment<2>(4));
+    }
+    tris.push_back(c);
+    uvs.push_back(uv);
+  }
+  if (tris.empty()) throw InvalidInput("the face tessellated to no triangles: it may be degenerate");
+  Eigen::MatrixX3i F(tris.size(), 3);
+  Eigen::MatrixXd cornerUV(tris.size(), 6);
+  for (size_t i = 0; i < tris.size(); ++i) {
+    F.row(i) = tris[i].transpose();
+    cornerUV.row(i) = uvs[i];
+  }
+  SurfaceMesh mesh = [&] {
+    try {
+      return SurfaceMesh(V, F);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(std::string("the tessellation of this face is not a valid surface (") + e.what() +
+                         "): this is a defect of the tessellator, please report the face; meanwhile try another "
+                         "max_edge_length");
+    }
+  }();
+  mesh.setParameters(cornerUV, t.surface);
   return mesh;
 }
 

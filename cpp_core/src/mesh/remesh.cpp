@@ -15,20 +15,29 @@ using HH = OMMesh::HalfedgeHandle;
 
 class Remesher {
  public:
-  Remesher(const ParameterisedMesh& in, const ExactSurface& S, double L) : S_(S), L_(L) {
+  Remesher(const ParameterisedMesh& in, const ExactSurface& S, const EdgeSizing& sizing) : S_(S), sizing_(sizing) {
     m_.request_vertex_status();
     m_.request_edge_status();
     m_.request_face_status();
     m_.add_property(uv_);
+    m_.add_property(tag_);
+    m_.add_property(target_);
     std::vector<VH> vh(in.V.rows());
+    const bool tagged = in.tag.size() == in.V.rows();
     for (Eigen::Index i = 0; i < in.V.rows(); ++i) {
       vh[i] = m_.add_vertex(OMMesh::Point(in.V(i, 0), in.V(i, 1), in.V(i, 2)));
       m_.property(uv_, vh[i]) = in.UV.row(i).transpose();
+      m_.property(tag_, vh[i]) = tagged ? in.tag[i] : 0;
+      m_.property(target_, vh[i]) = sizing_.at(S_.maxCurvature(in.UV(i, 0), in.UV(i, 1)));
     }
-    for (Eigen::Index f = 0; f < in.F.rows(); ++f) m_.add_face(vh[in.F(f, 0)], vh[in.F(f, 1)], vh[in.F(f, 2)]);
+    for (Eigen::Index f = 0; f < in.F.rows(); ++f) {
+      if (!m_.add_face(vh[in.F(f, 0)], vh[in.F(f, 1)], vh[in.F(f, 2)]).is_valid())
+        throw InvalidInput("the triangles to remesh are not a manifold surface (triangle " + std::to_string(f) + ")");
+    }
   }
 
   void run(int iterations) {
+    removeDegenerate();
     for (int it = 0; it < iterations; ++it) {
       splitLong();
       collapseShort();
@@ -48,6 +57,8 @@ class Remesher {
       out.V.row(v.idx()) << p[0], p[1], p[2];
       out.UV.row(v.idx()) = m_.property(uv_, v).transpose();
     }
+    out.tag.resize(m_.n_vertices());
+    for (auto v : m_.vertices()) out.tag[v.idx()] = m_.property(tag_, v);
     out.F.resize(m_.n_faces(), 3);
     for (auto f : m_.faces()) {
       int k = 0;
@@ -64,8 +75,14 @@ class Remesher {
   Eigen::Vector2d& UV(VH v) { return m_.property(uv_, v); }
   void place(VH v, const Eigen::Vector2d& uv) {
     UV(v) = uv;
+    m_.property(target_, v) = sizing_.at(S_.maxCurvature(uv[0], uv[1]));
     const Eigen::Vector3d x = S_.point(uv[0], uv[1]);
     m_.set_point(v, OMMesh::Point(x[0], x[1], x[2]));
+  }
+  double target(VH a, VH b) const { return std::min(m_.property(target_, a), m_.property(target_, b)); }
+  double target(OMMesh::EdgeHandle e) const {
+    const HH h = m_.halfedge_handle(e, 0);
+    return target(m_.from_vertex_handle(h), m_.to_vertex_handle(h));
   }
   double length(OMMesh::EdgeHandle e) const {
     const HH h = m_.halfedge_handle(e, 0);
@@ -86,37 +103,67 @@ class Remesher {
   }
 
   void splitLong() {
-    const double hi = 4.0 / 3.0 * L_;
     const size_t ne = m_.n_edges();
     for (size_t i = 0; i < ne; ++i) {
       const auto e = m_.edge_handle(static_cast<int>(i));
-      if (m_.status(e).deleted() || length(e) <= hi) continue;
+      // the boundary was refined on the trimming curves already and stays as it is
+      if (m_.status(e).deleted() || m_.is_boundary(e) || length(e) <= 4.0 / 3.0 * target(e)) continue;
       const HH h = m_.halfedge_handle(e, 0);
       const VH a = m_.from_vertex_handle(h), b = m_.to_vertex_handle(h);
-      Eigen::Vector2d mid = 0.5 * (UV(a) + UV(b));
-      const bool boundary = m_.is_boundary(e);
-      if (boundary) mid = S_.projectToBoundary(mid);
+      const Eigen::Vector2d mid = 0.5 * (UV(a) + UV(b));
       const VH v = m_.add_vertex(OMMesh::Point(0, 0, 0));
+      m_.property(tag_, v) = 0;
       place(v, mid);
       m_.split(e, v);
-      if (!facesAroundPositive(v) && !boundary) {
-        // a fold (strongly curved parameter lines): keep the plain midpoint instead
-        place(v, 0.5 * (UV(a) + UV(b)));
-      }
     }
   }
 
+  // Triangles of (nearly) zero area in the parameter plane, as BRepMesh makes along straight
+  // boundaries: flip their longest edge when it is interior, else drop a boundary sliver.
+  void removeDegenerate() {
+    for (int pass = 0; pass < 3; ++pass) {
+      int changed = 0;
+      for (auto f : m_.faces()) {
+        if (m_.status(f).deleted()) continue;
+        HH longest;
+        double best = -1;
+        for (auto h : m_.fh_range(f)) {
+          const double l = (UV(m_.to_vertex_handle(h)) - UV(m_.from_vertex_handle(h))).squaredNorm();
+          if (l > best) best = l, longest = h;
+        }
+        if (!(uvArea(f) <= 1e-12 * best)) continue;
+        const auto e = m_.edge_handle(longest);
+        const VH opposite = m_.to_vertex_handle(m_.next_halfedge_handle(longest));
+        if (!m_.is_boundary(e)) {
+          if (!m_.is_flip_ok(e)) continue;
+          const HH o = m_.opposite_halfedge_handle(longest);
+          const VH a = m_.from_vertex_handle(longest), b = m_.to_vertex_handle(longest);
+          const VH d = m_.to_vertex_handle(m_.next_halfedge_handle(o));
+          if (!(cross2(UV(d) - UV(opposite), UV(a) - UV(opposite)) > 0 &&
+                cross2(UV(b) - UV(opposite), UV(d) - UV(opposite)) > 0))
+            continue;
+          m_.flip(e);
+          ++changed;
+        } else if (!m_.is_boundary(opposite)) {
+          m_.delete_face(f, false);
+          ++changed;
+        }
+      }
+      if (!changed) break;
+    }
+    m_.garbage_collection();
+  }
+
   void collapseShort() {
-    const double lo = 4.0 / 5.0 * L_, hi = 4.0 / 3.0 * L_;
     for (auto e : m_.edges()) {
-      if (m_.status(e).deleted() || length(e) >= lo) continue;
+      if (m_.status(e).deleted() || length(e) >= 4.0 / 5.0 * target(e)) continue;
       for (int side = 0; side < 2; ++side) {
         const HH h = m_.halfedge_handle(e, side);
         const VH from = m_.from_vertex_handle(h), to = m_.to_vertex_handle(h);
         if (m_.is_boundary(from) || !m_.is_collapse_ok(h)) continue;
         bool ok = true;
         for (auto w : m_.vv_range(from))
-          if ((P(w) - P(to)).norm() > hi) ok = false;
+          if ((P(w) - P(to)).norm() > 4.0 / 3.0 * target(w, to)) ok = false;
         if (!ok) continue;
         // the faces that remain around `from` must not fold in the parameter plane
         const Eigen::Vector2d keep = UV(from);
@@ -193,17 +240,20 @@ class Remesher {
 
   OMMesh m_;
   OpenMesh::VPropHandleT<Eigen::Vector2d> uv_;
+  OpenMesh::VPropHandleT<int> tag_;
+  OpenMesh::VPropHandleT<double> target_;
   const ExactSurface& S_;
-  double L_;
+  EdgeSizing sizing_;
 };
 
 }  // namespace
 
 ParameterisedMesh remeshOnSurface(const ParameterisedMesh& mesh, const ExactSurface& surface,
                                   const RemeshOptions& options) {
-  if (!(options.targetEdgeLength > 0)) throw InvalidInput("remeshing needs a positive target edge length");
+  if (!(options.sizing.maxLength > 0) || !(options.sizing.minLength >= 0))
+    throw InvalidInput("remeshing needs a positive target edge length");
   if (mesh.UV.rows() != mesh.V.rows()) throw InvalidInput("remeshing needs (u, v) for every vertex");
-  Remesher r(mesh, surface, options.targetEdgeLength);
+  Remesher r(mesh, surface, options.sizing);
   r.run(options.iterations);
   return r.result();
 }

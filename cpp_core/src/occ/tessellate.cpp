@@ -1,38 +1,56 @@
 // OpenCASCADE lives here only. This file includes neither OpenMesh nor pybind11 headers.
 #include "geopat/occ/tessellate.h"
 
+#include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
-#include <Geom2dAPI_ProjectPointOnCurve.hxx>
-#include <Geom2d_Curve.hxx>
-#include <TopoDS_Edge.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
+#include <memory>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <Geom2dAPI_ProjectPointOnCurve.hxx>
+#include <Geom2d_Curve.hxx>
 #include <GeomLProp_SLProps.hxx>
 #include <Geom_Surface.hxx>
+#include <IMeshTools_Parameters.hxx>
+#include <Poly_PolygonOnTriangulation.hxx>
 #include <Poly_Triangulation.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <new>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
 #include "geopat/core/error.h"
+#include "geopat/mesh/edge_sizing.h"
 
 namespace geopat {
 namespace {
 
 Eigen::Vector3d toEigen(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
 Eigen::Vector3d toEigen(const gp_Vec& p) { return {p.X(), p.Y(), p.Z()}; }
+double principalCurvature(const Handle(Geom_Surface)& S, double u, double v) {
+  if (!(std::isfinite(u) && std::isfinite(v))) return 0;
+  GeomLProp_SLProps props(S, u, v, 2, 1e-9);
+  if (!props.IsCurvatureDefined()) return 0;
+  const double k = std::max(std::abs(props.MaxCurvature()), std::abs(props.MinCurvature()));
+  return std::isfinite(k) ? k : 0;
+}
 
 class OccSurface final : public ExactSurface {
  public:
@@ -79,6 +97,7 @@ class OccSurface final : public ExactSurface {
     GeomLProp_SLProps props(s_, u, v, 2, 1e-12);
     return props.IsCurvatureDefined() ? props.GaussianCurvature() : 0.0;
   }
+  double maxCurvature(double u, double v) const override { return principalCurvature(s_, u, v); }
   Eigen::Vector2d project(const Eigen::Vector3d& q, const Eigen::Vector2d& uv0) const override {
     Eigen::Vector2d uv = uv0;
     double best = (point(uv[0], uv[1]) - q).squaredNorm();
@@ -132,7 +151,6 @@ class OccSurface final : public ExactSurface {
   double su0_, su1_, sv0_, sv1_;
   std::vector<Trim> boundary_;
 };
-
 TopoDS_Shape readBrep(const std::string& brep) {
   TopoDS_Shape shape;
   BRep_Builder builder;
@@ -146,7 +164,6 @@ TopoDS_Shape readBrep(const std::string& brep) {
     throw InvalidInput("cannot read the BREP string: pass the text of shape.exportBrepToString()");
   return shape;
 }
-
 TopoDS_Face pickFace(const TopoDS_Shape& shape, int index) {
   int i = 0;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next(), ++i)
@@ -155,35 +172,6 @@ TopoDS_Face pickFace(const TopoDS_Shape& shape, int index) {
   s << "face index " << index << " is out of range: the shape has " << i << " face(s)";
   throw InvalidInput(s.str());
 }
-
-// Vertices closer than tol are merged (seams of closed surfaces, poles). Returns the map.
-std::vector<int> weld(const Eigen::MatrixX3d& V, double tol) {
-  const int n = static_cast<int>(V.rows());
-  std::vector<int> rep(n);
-  std::unordered_map<long long, std::vector<int>> grid;
-  auto key = [&](long long x, long long y, long long z) { return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL); };
-  for (int i = 0; i < n; ++i) {
-    const long long cx = std::llround(std::floor(V(i, 0) / tol)), cy = std::llround(std::floor(V(i, 1) / tol)),
-                    cz = std::llround(std::floor(V(i, 2) / tol));
-    rep[i] = i;
-    bool found = false;
-    for (int dx = -1; dx <= 1 && !found; ++dx)
-      for (int dy = -1; dy <= 1 && !found; ++dy)
-        for (int dz = -1; dz <= 1 && !found; ++dz) {
-          auto it = grid.find(key(cx + dx, cy + dy, cz + dz));
-          if (it == grid.end()) continue;
-          for (int j : it->second)
-            if ((V.row(i) - V.row(j)).norm() <= tol) {
-              rep[i] = j;
-              found = true;
-              break;
-            }
-        }
-    if (!found) grid[key(cx, cy, cz)].push_back(i);
-  }
-  return rep;
-}
-
 // Inverts a monotone piecewise-linear map x -> c(x) (c given at xs) at n+1 uniform fractions.
 std::vector<double> equalArcLength(const std::vector<double>& xs, const std::vector<double>& c, int n) {
   std::vector<double> out(n + 1);
@@ -202,77 +190,238 @@ std::vector<double> equalArcLength(const std::vector<double>& xs, const std::vec
 }
 
 struct RawMesh {
-  std::vector<Eigen::Vector3d> P;
   std::vector<Eigen::Vector2d> UV;
-  std::vector<Eigen::Vector3i> T;
-  double h = 0;  // the edge length aimed at
+  std::vector<Eigen::Vector3i> T;  // counter-clockwise in (u, v)
+  std::vector<char> weldable;
+  double deviation = 0;
+  int unmatched = 0;  // boundary segments that no triangle has
 };
 
-RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0, double v1,
+// A boundary curve of the face in its parameter plane (one occurrence of an edge: a seam edge
+// occurs twice, once per side).
+struct BoundaryCurve {
+  TopoDS_Edge edge;
+  Handle(Geom2d_Curve) pcurve;
+  double first = 0, last = 0;
+  bool weldable = false;  // a seam side or a degenerate edge (pole): no boundary of the surface
+};
+
+std::vector<BoundaryCurve> boundaryCurves(const TopoDS_Face& face) {
+  std::vector<BoundaryCurve> out;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    BoundaryCurve b;
+    b.edge = TopoDS::Edge(ex.Current());
+    b.pcurve = BRep_Tool::CurveOnSurface(b.edge, face, b.first, b.last);
+    if (b.pcurve.IsNull()) throw InvalidInput("an edge of the face has no curve on its surface: repair the face (Part > Check geometry)");
+    b.weldable = BRep_Tool::Degenerated(b.edge) || BRep_Tool::IsClosed(b.edge, face);
+    out.push_back(b);
+  }
+  return out;
+}
+
+// What the face asks of the mesh: its size, how curved it is, and the local edge length.
+struct FaceSizing {
+  double area = 0;            // BRepGProp
+  double diagonal = 0;        // of the face's bounding box
+  double kmax = 0;            // largest principal curvature found
+  double boundaryLength = 0;  // sum of the boundary curves' lengths
+  EdgeSizing sizing;          // edge length from the local curvature
+  double estimate = 0;        // vertices expected
+};
+
+Eigen::Vector3d surfacePoint(const Handle(Geom_Surface)& S, const Eigen::Vector2d& uv) {
+  return toEigen(S->Value(uv[0], uv[1]));
+}
+
+// The samples of a boundary curve used to size and to split it: parameters, 3D points.
+void sampleCurve(const Handle(Geom_Surface)& S, const BoundaryCurve& b, double t0, double t1, int n,
+                 std::vector<double>& ts, std::vector<Eigen::Vector3d>& ps) {
+  ts.resize(n + 1);
+  ps.resize(n + 1);
+  for (int i = 0; i <= n; ++i) {
+    ts[i] = t0 + (t1 - t0) * i / n;
+    const gp_Pnt2d q = b.pcurve->Value(ts[i]);
+    ps[i] = toEigen(S->Value(q.X(), q.Y()));
+  }
+}
+
+std::string fmt(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const std::vector<BoundaryCurve>& curves,
+                    double u0, double u1, double v0, double v1, bool covers, const TessellationOptions& opt) {
+  FaceSizing z;
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(face, props);
+  z.area = std::abs(props.Mass());
+  Bnd_Box box;
+  BRepBndLib::Add(face, box, Standard_False);
+  if (!box.IsVoid()) z.diagonal = std::sqrt(box.SquareExtent());
+  if (!(z.area > 0) || !std::isfinite(z.area) || !(z.diagonal > 0) || !std::isfinite(z.diagonal))
+    throw InvalidInput("the face has no area (OpenCASCADE measures " + fmt(z.area) +
+                       "): it is degenerate; pick another face or repair it (Part > Check geometry)");
+  EdgeSizing& e = z.sizing;
+  e.maxLength = opt.maxEdgeLength > 0 ? opt.maxEdgeLength : std::min(z.diagonal / 50.0, std::sqrt(z.area / 200.0));
+  e.maxTurningAngle = opt.maxTurningAngle;
+  e.deflection = opt.deflection;
+  e.minLength = e.maxLength / 64.0;
+  // Vertices of an equilateral mesh of local edge L: dA / (sqrt(3)/4 L^2) triangles, half as
+  // many vertices; 20 % for edges shorter than L; the boundary's own.
+  const int np = 41;
+  std::unique_ptr<BRepTopAdaptor_FClass2d> classifier;
+  if (!covers) classifier = std::make_unique<BRepTopAdaptor_FClass2d>(face, 1e-9);
+  double sampledArea = 0, sampledCount = 0;
+  const double du = (u1 - u0) / (np - 1), dv = (v1 - v0) / (np - 1);
+  for (int j = 0; j < np; ++j)
+    for (int i = 0; i < np; ++i) {
+      const double u = u0 + du * i, v = v0 + dv * j;
+      if (classifier && classifier->Perform(gp_Pnt2d(u, v)) == TopAbs_OUT) continue;
+      gp_Pnt p;
+      gp_Vec su, sv;
+      S->D1(u, v, p, su, sv);
+      const double w = (i == 0 || i == np - 1 ? 0.5 : 1.0) * (j == 0 || j == np - 1 ? 0.5 : 1.0);
+      const double dA = w * su.Crossed(sv).Magnitude() * du * dv;
+      const double k = principalCurvature(S, u, v);
+      z.kmax = std::max(z.kmax, k);
+      const double L = e.at(k);
+      sampledArea += dA;
+      sampledCount += 0.6 * dA / (0.4330127 * L * L);
+    }
+  z.estimate = sampledArea > 0 ? sampledCount * z.area / sampledArea
+                               : 0.6 * z.area / (0.4330127 * e.maxLength * e.maxLength);
+  std::vector<double> ts;
+  std::vector<Eigen::Vector3d> ps;
+  for (const auto& b : curves) {
+    sampleCurve(S, b, b.first, b.last, 64, ts, ps);
+    for (int i = 1; i <= 64; ++i) {
+      const double ds = (ps[i] - ps[i - 1]).norm();
+      z.boundaryLength += ds;
+      const gp_Pnt2d q = b.pcurve->Value(0.5 * (ts[i] + ts[i - 1]));
+      const double k = principalCurvature(S, q.X(), q.Y());
+      z.kmax = std::max(z.kmax, k);
+      z.estimate += 2.0 * ds / e.at(k);
+    }
+  }
+  // A face narrower than the tolerance of its edges has no shape to mesh: its pcurves and its
+  // 3D edges disagree by more than it is wide.
+  double tolerance = 0;
+  for (const auto& b : curves) tolerance = std::max(tolerance, BRep_Tool::Tolerance(b.edge));
+  const double meanWidth = z.boundaryLength > 0 ? 2.0 * z.area / z.boundaryLength : z.diagonal;
+  if (tolerance > 0.5 * meanWidth)
+    throw InvalidInput("the face is about " + fmt(meanWidth) + " wide, less than twice the tolerance of its edges (" +
+                       fmt(tolerance) + "): its shape is not defined to that precision; repair or remove it "
+                       "(Part > Check geometry, Part > Refine shape) or pick another face");
+  if (!(z.estimate <= opt.maxVertices)) {
+    const double scale = std::sqrt(z.estimate / opt.maxVertices) * 1.1;
+    const double hLocal = e.at(z.kmax);
+    std::ostringstream s;
+    s << "meshing this face would make about " << fmt(z.estimate) << " vertices, more than max_vertices = "
+      << opt.maxVertices << ": ";
+    if (opt.deflection > 0 && z.kmax > 0 && std::sqrt(8 * opt.deflection / z.kmax) <= hLocal * 1.0001)
+      s << "deflection " << fmt(opt.deflection) << " on curvature radii down to " << fmt(1 / z.kmax)
+        << " asks for edges of " << fmt(hLocal) << "; use deflection >= " << fmt(opt.deflection * scale * scale)
+        << " (model units), or raise max_vertices";
+    else if (hLocal >= e.maxLength * 0.9999 || opt.maxEdgeLength > 0)
+      s << "max_edge_length " << fmt(e.maxLength) << " is too small for a face of area " << fmt(z.area)
+        << "; use max_edge_length >= " << fmt(e.maxLength * scale) << " (model units), or raise max_vertices";
+    else
+      s << "the face curves down to a radius of " << fmt(1 / z.kmax) << ", which needs edges of "
+        << fmt(hLocal) << " there to keep its area; raise max_vertices or mesh a smaller face";
+    throw InvalidInput(s.str());
+  }
+  return z;
+}
+
+// Does the face cover its whole parameter rectangle? Then it has one wire and every boundary
+// curve runs along the rectangle's border.
+bool coversRectangle(const TopoDS_Face& face, const std::vector<BoundaryCurve>& curves, double u0, double u1,
+                     double v0, double v1) {
+  int wires = 0;
+  for (TopExp_Explorer ex(face, TopAbs_WIRE); ex.More(); ex.Next()) ++wires;
+  if (wires != 1) return false;
+  const double eu = 1e-7 * (u1 - u0), ev = 1e-7 * (v1 - v0);
+  for (const auto& b : curves)
+    for (int i = 0; i <= 8; ++i) {
+      const gp_Pnt2d q = b.pcurve->Value(b.first + (b.last - b.first) * i / 8.0);
+      const bool onBorder = std::abs(q.X() - u0) <= eu || std::abs(q.X() - u1) <= eu || std::abs(q.Y() - v0) <= ev ||
+                            std::abs(q.Y() - v1) <= ev;
+      if (!onBorder) return false;
+    }
+  return true;
+}
+
+// An arc-length adapted parameter grid: the lines of each family are spaced so that no cell is
+// longer, along that family, than the local edge length (from the normal curvature in that
+// direction) on any row.
+RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0, double v1, const EdgeSizing& e,
                  const TessellationOptions& opt) {
-  const int np = 65;
+  const int np = 97;
   std::vector<double> us(np), vs(np);
   for (int i = 0; i < np; ++i) {
     us[i] = u0 + (u1 - u0) * i / (np - 1);
     vs[i] = v0 + (v1 - v0) * i / (np - 1);
   }
   std::vector<Eigen::Vector3d> probe(np * np);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  double kmax = 0;
+  std::vector<double> ku(np * np, 0.0), kv(np * np, 0.0);  // normal curvature along u and v
   for (int j = 0; j < np; ++j)
     for (int i = 0; i < np; ++i) {
-      probe[j * np + i] = toEigen(S->Value(us[i], vs[j]));
-      lo = lo.cwiseMin(probe[j * np + i]);
-      hi = hi.cwiseMax(probe[j * np + i]);
-      if (opt.deflection > 0) {
-        GeomLProp_SLProps props(S, us[i], vs[j], 2, 1e-9);
-        if (props.IsCurvatureDefined())
-          kmax = std::max({kmax, std::abs(props.MaxCurvature()), std::abs(props.MinCurvature())});
+      gp_Pnt p;
+      gp_Vec su, sv, suu, svv, suv;
+      S->D2(us[i], vs[j], p, su, sv, suu, svv, suv);
+      probe[j * np + i] = toEigen(p);
+      const gp_Vec n = su.Crossed(sv);
+      const double nn = n.Magnitude();
+      if (nn > 0) {
+        if (su.SquareMagnitude() > 0) ku[j * np + i] = std::abs(suu.Dot(n) / nn) / su.SquareMagnitude();
+        if (sv.SquareMagnitude() > 0) kv[j * np + i] = std::abs(svv.Dot(n) / nn) / sv.SquareMagnitude();
       }
     }
-  double h = opt.maxEdgeLength > 0 ? opt.maxEdgeLength : (hi - lo).norm() / 50.0;
-  if (opt.deflection > 0 && kmax > 0) h = std::min(h, std::sqrt(8.0 * opt.deflection / kmax));
-  // Mean cumulative arc length along each parameter direction.
+  // cumulative number of cells needed along u (the worst row of each interval) and along v
   std::vector<double> cu(np, 0.0), cv(np, 0.0);
-  double maxLu = 0, maxLv = 0;
-  for (int j = 0; j < np; ++j) {
-    double acc = 0;
-    for (int i = 1; i < np; ++i) {
-      acc += (probe[j * np + i] - probe[j * np + i - 1]).norm();
-      cu[i] += acc / np;
+  for (int i = 1; i < np; ++i) {
+    double need = 0;
+    for (int j = 0; j < np; ++j) {
+      const double ds = (probe[j * np + i] - probe[j * np + i - 1]).norm();
+      const double k = std::max(ku[j * np + i], ku[j * np + i - 1]);
+      need = std::max(need, ds / e.at(k));
     }
-    maxLu = std::max(maxLu, acc);
+    cu[i] = cu[i - 1] + need;
   }
-  for (int i = 0; i < np; ++i) {
-    double acc = 0;
-    for (int j = 1; j < np; ++j) {
-      acc += (probe[j * np + i] - probe[(j - 1) * np + i]).norm();
-      cv[j] += acc / np;
+  for (int j = 1; j < np; ++j) {
+    double need = 0;
+    for (int i = 0; i < np; ++i) {
+      const double ds = (probe[j * np + i] - probe[(j - 1) * np + i]).norm();
+      const double k = std::max(kv[j * np + i], kv[(j - 1) * np + i]);
+      need = std::max(need, ds / e.at(k));
     }
-    maxLv = std::max(maxLv, acc);
+    cv[j] = cv[j - 1] + need;
   }
-  const double nuD = std::max(2.0, std::ceil(maxLu / h)), nvD = std::max(2.0, std::ceil(maxLv / h));
-  if ((nuD + 1) * (nvD + 1) > opt.maxVertices) {
+  const double nuD = std::max(2.0, std::ceil(cu.back() - 1e-9)), nvD = std::max(2.0, std::ceil(cv.back() - 1e-9));
+  if (!((nuD + 1) * (nvD + 1) <= opt.maxVertices)) {
     std::ostringstream s;
-    s << "tessellation would need about " << (nuD + 1) * (nvD + 1) << " vertices (more than maxVertices = "
-      << opt.maxVertices << "): increase maxEdgeLength or deflection";
+    s << "meshing this face would make about " << fmt((nuD + 1) * (nvD + 1)) << " vertices, more than max_vertices = "
+      << opt.maxVertices << ": raise max_edge_length (now " << fmt(e.maxLength) << ") or deflection, or raise max_vertices";
     throw InvalidInput(s.str());
   }
   const int nu = static_cast<int>(nuD), nvv = static_cast<int>(nvD);
   const std::vector<double> ug = equalArcLength(us, cu, nu), vg = equalArcLength(vs, cv, nvv);
   RawMesh m;
-  m.h = h;
-  m.P.reserve((nu + 1) * (nvv + 1));
+  m.UV.reserve((nu + 1) * (nvv + 1));
   for (int j = 0; j <= nvv; ++j)
     for (int i = 0; i <= nu; ++i) {
-      m.P.push_back(toEigen(S->Value(ug[i], vg[j])));
       m.UV.emplace_back(ug[i], vg[j]);
+      m.weldable.push_back(i == 0 || i == nu || j == 0 || j == nvv);
     }
   auto id = [&](int i, int j) { return j * (nu + 1) + i; };
+  auto P = [&](int k) { return surfacePoint(S, m.UV[k]); };
   for (int j = 0; j < nvv; ++j)
     for (int i = 0; i < nu; ++i) {
       const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      if ((m.P[a] - m.P[c]).squaredNorm() <= (m.P[b] - m.P[d]).squaredNorm()) {
+      if ((P(a) - P(c)).squaredNorm() <= (P(b) - P(d)).squaredNorm()) {
         m.T.emplace_back(a, b, c);
         m.T.emplace_back(a, c, d);
       } else {
@@ -283,41 +432,181 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
   return m;
 }
 
-RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, double u0, double u1, double v0,
-                 double v1, const TessellationOptions& opt) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (int j = 0; j <= 16; ++j)
-    for (int i = 0; i <= 16; ++i) {
-      const Eigen::Vector3d p = toEigen(S->Value(u0 + (u1 - u0) * i / 16, v0 + (v1 - v0) * j / 16));
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  const double h = opt.maxEdgeLength > 0 ? opt.maxEdgeLength : (hi - lo).norm() / 50.0;
-  const double defl = opt.deflection > 0 ? opt.deflection : h / 20.0;
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// BRepMesh's triangulation of the trimmed face as a seed, then every boundary segment split on
+// its trimming curve until no piece is longer than h or turns by more than the angle limit.
+RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const std::vector<BoundaryCurve>& curves,
+                 const FaceSizing& z, const TessellationOptions& opt) {
+  const double h = z.sizing.at(z.kmax);  // the finest edge the face asks for
   TopoDS_Face f = face;
   BRepTools::Clean(f);
-  BRepMesh_IncrementalMesh mesher(f, defl, Standard_False, 0.2, Standard_False);
+  IMeshTools_Parameters p;
+  // Boundary polygons close to their curves (so that refining them cannot fold a triangle);
+  // a coarse interior, which the remesher refines. Both bounded by h, hence by the budget.
+  p.Deflection = std::max(0.02 * h, 1e-9 * z.diagonal);
+  p.Angle = 0.3;
+  p.DeflectionInterior = std::max(0.25 * h, 1e-9 * z.diagonal);
+  p.AngleInterior = 0.5;
+  p.MinSize = std::max(0.01 * h, 1e-9 * z.diagonal);
+  p.InParallel = Standard_False;
+  BRepMesh_IncrementalMesh mesher(f, p);
   TopLoc_Location loc;
   Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(f, loc);
-  if (tri.IsNull() || tri->NbTriangles() == 0)
+  if (tri.IsNull() || tri->NbTriangles() == 0 || !tri->HasUVNodes())
     throw InvalidInput("OpenCASCADE could not mesh this trimmed face: check that it is valid (Part > Check geometry)");
   RawMesh m;
-  m.h = h;
-  const gp_Trsf trsf = loc.Transformation();
-  for (int i = 1; i <= tri->NbNodes(); ++i) {
-    m.P.push_back(toEigen(tri->Node(i).Transformed(trsf)));
-    const gp_Pnt2d uv = tri->HasUVNodes() ? tri->UVNode(i) : gp_Pnt2d(0, 0);
+  const int n0 = tri->NbNodes();
+  for (int i = 1; i <= n0; ++i) {
+    const gp_Pnt2d uv = tri->UVNode(i);
     m.UV.emplace_back(uv.X(), uv.Y());
   }
+  m.weldable.assign(n0, 0);
+  double signedArea = 0;
   for (int t = 1; t <= tri->NbTriangles(); ++t) {
     int a, b, c;
     tri->Triangle(t).Get(a, b, c);
     m.T.emplace_back(a - 1, b - 1, c - 1);
+    signedArea += cross2(m.UV[b - 1] - m.UV[a - 1], m.UV[c - 1] - m.UV[a - 1]);
   }
-  // BRepMesh returns triangles oriented with the face already; undo so that the caller can
-  // apply the face orientation uniformly.
-  if (face.Orientation() == TopAbs_REVERSED)
+  if (signedArea < 0)
     for (auto& t : m.T) std::swap(t[1], t[2]);
+  // directed edge -> triangle
+  std::unordered_map<long long, int> edgeOf;
+  auto key = [](long long a, long long b) { return a * 0x100000000LL + b; };
+  auto index = [&](int t) {
+    for (int k = 0; k < 3; ++k) edgeOf[key(m.T[t][k], m.T[t][(k + 1) % 3])] = t;
+  };
+  for (int t = 0; t < static_cast<int>(m.T.size()); ++t) index(t);
+  // The splits of a segment depend on the edge and its two parameters only, so that the two
+  // sides of a seam are split alike.
+  std::map<std::tuple<const void*, double, double>, std::vector<double>> splitsOf;
+  std::vector<double> ts;
+  std::vector<Eigen::Vector3d> ps;
+  for (const auto& b : curves) {
+    Handle(Poly_PolygonOnTriangulation) poly = BRep_Tool::PolygonOnTriangulation(b.edge, tri, loc);
+    if (!poly.IsNull() && BRep_Tool::IsClosed(b.edge, f) && !BRep_Tool::Degenerated(b.edge)) {
+      // A seam has a polygon per side; which one OCC returns depends on orientations that the
+      // face's own may flip. Take the one whose nodes lie on this side's curve.
+      auto offCurve = [&](const Handle(Poly_PolygonOnTriangulation)& P) {
+        if (P.IsNull() || !P->HasParameters()) return std::numeric_limits<double>::infinity();
+        double worst = 0;
+        for (int i = 1; i <= P->NbNodes(); ++i) {
+          const int nd = P->Node(i);
+          if (nd < 1 || nd > n0) return std::numeric_limits<double>::infinity();
+          const gp_Pnt2d q = b.pcurve->Value(P->Parameter(i));
+          worst = std::max(worst, (Eigen::Vector2d(q.X(), q.Y()) - m.UV[nd - 1]).norm());
+        }
+        return worst;
+      };
+      const Handle(Poly_PolygonOnTriangulation) other =
+          BRep_Tool::PolygonOnTriangulation(TopoDS::Edge(b.edge.Reversed()), tri, loc);
+      if (offCurve(other) < offCurve(poly)) poly = other;
+    }
+    if (poly.IsNull())
+      throw InvalidInput("OpenCASCADE meshed the face but not its boundary: check that it is valid (Part > Check geometry)");
+    const int nn = poly->NbNodes();
+    std::vector<int> nodes(nn);
+    std::vector<double> params(nn);
+    for (int i = 1; i <= nn; ++i) {
+      nodes[i - 1] = poly->Node(i) - 1;
+      if (nodes[i - 1] < 0 || nodes[i - 1] >= n0) throw InvalidInput("OpenCASCADE returned a broken boundary polygon for this face");
+      if (poly->HasParameters()) {
+        params[i - 1] = poly->Parameter(i);
+      } else {
+        Geom2dAPI_ProjectPointOnCurve proj(gp_Pnt2d(m.UV[nodes[i - 1]][0], m.UV[nodes[i - 1]][1]), b.pcurve, b.first, b.last);
+        params[i - 1] = proj.NbPoints() > 0 ? proj.LowerDistanceParameter() : b.first + (b.last - b.first) * (i - 1) / std::max(1, nn - 1);
+      }
+      if (b.weldable) m.weldable[nodes[i - 1]] = 1;
+    }
+    if (BRep_Tool::Degenerated(b.edge)) continue;  // a pole: no length to split
+    for (int i = 0; i + 1 < nn; ++i) {
+      const int a = nodes[i], c = nodes[i + 1];
+      const double ta = params[i], tc = params[i + 1];
+      const auto k = std::make_tuple(static_cast<const void*>(b.edge.TShape().get()), std::min(ta, tc), std::max(ta, tc));
+      auto it = splitsOf.find(k);
+      if (it == splitsOf.end()) {
+        const int ns = 32;
+        sampleCurve(S, b, std::get<1>(k), std::get<2>(k), ns, ts, ps);
+        std::vector<double> cum(ns + 1, 0.0);  // in units of the local edge length
+        double turn = 0;
+        for (int j = 1; j <= ns; ++j) {
+          const gp_Pnt2d q = b.pcurve->Value(0.5 * (ts[j] + ts[j - 1]));
+          cum[j] = cum[j - 1] + (ps[j] - ps[j - 1]).norm() / z.sizing.at(principalCurvature(S, q.X(), q.Y()));
+          if (j >= 2) {
+            const Eigen::Vector3d d0 = ps[j - 1] - ps[j - 2], d1 = ps[j] - ps[j - 1];
+            if (d0.norm() > 0 && d1.norm() > 0) turn += std::atan2(d0.cross(d1).norm(), d0.dot(d1));
+          }
+        }
+        const double len = cum[ns];
+        int pieces = static_cast<int>(std::ceil(std::max(len, turn / opt.maxTurningAngle) - 1e-9));
+        pieces = std::clamp(pieces, 1, 1 << 20);
+        std::vector<double> inner;
+        if (pieces > 1 && len > 0) {
+          const std::vector<double> at = equalArcLength(ts, cum, pieces);
+          inner.assign(at.begin() + 1, at.end() - 1);
+        }
+        it = splitsOf.emplace(k, std::move(inner)).first;
+      }
+      if (it->second.empty()) continue;
+      std::vector<double> inner = it->second;
+      if (ta > tc) std::reverse(inner.begin(), inner.end());
+      // the triangle on this boundary segment
+      int t = -1;
+      bool forward = true;
+      if (auto e = edgeOf.find(key(a, c)); e != edgeOf.end()) {
+        t = e->second;
+      } else if (auto e2 = edgeOf.find(key(c, a)); e2 != edgeOf.end()) {
+        t = e2->second;
+        forward = false;
+      }
+      if (t < 0) {  // BRepMesh's polygon runs along no triangle here: keep its chord, say how far off
+        ++m.unmatched;
+        continue;
+      }
+      // the triangle as (x, y, z) with x -> y the segment
+      Eigen::Vector3i tr = m.T[t];
+      const int x = forward ? a : c;
+      while (tr[0] != x) tr = Eigen::Vector3i(tr[1], tr[2], tr[0]);
+      const int y = tr[1], zc = tr[2];
+      if (!forward) std::reverse(inner.begin(), inner.end());
+      std::vector<int> chain{x};
+      const Eigen::Vector2d ux = m.UV[x], uy = m.UV[y];
+      for (size_t j = 0; j < inner.size(); ++j) {
+        const gp_Pnt2d q = b.pcurve->Value(inner[j]);
+        m.UV.emplace_back(q.X(), q.Y());
+        m.weldable.push_back(b.weldable);
+        chain.push_back(static_cast<int>(m.UV.size()) - 1);
+      }
+      chain.push_back(y);
+      // keep the fan unfolded: pull the new points towards the chord x-y where needed
+      auto fanOk = [&]() {
+        for (size_t j = 0; j + 1 < chain.size(); ++j)
+          if (!(cross2(m.UV[chain[j + 1]] - m.UV[chain[j]], m.UV[zc] - m.UV[chain[j]]) > 0)) return false;
+        return true;
+      };
+      if (!fanOk()) {
+        std::vector<Eigen::Vector2d> onCurve;
+        for (size_t j = 1; j + 1 < chain.size(); ++j) onCurve.push_back(m.UV[chain[j]]);
+        double s = 1.0;
+        for (int tries = 0; tries < 40 && !fanOk(); ++tries) {
+          s *= 0.5;
+          for (size_t j = 1; j + 1 < chain.size(); ++j) {
+            const double w = double(j) / (chain.size() - 1);
+            m.UV[chain[j]] = s * onCurve[j - 1] + (1 - s) * ((1 - w) * ux + w * uy);
+          }
+        }
+        for (size_t j = 1; j + 1 < chain.size(); ++j)
+          m.deviation = std::max(m.deviation, (surfacePoint(S, m.UV[chain[j]]) - surfacePoint(S, onCurve[j - 1])).norm());
+      }
+      m.T[t] = Eigen::Vector3i(chain[0], chain[1], zc);
+      index(t);
+      for (size_t j = 1; j + 1 < chain.size(); ++j) {
+        m.T.emplace_back(chain[j], chain[j + 1], zc);
+        index(static_cast<int>(m.T.size()) - 1);
+      }
+    }
+  }
   return m;
 }
 
@@ -331,10 +620,13 @@ int countBrepFaces(const std::string& brep) {
 }
 
 FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationOptions& opt) {
-  if (opt.maxEdgeLength < 0 || !std::isfinite(opt.maxEdgeLength))
-    throw InvalidInput("maxEdgeLength must be >= 0 (0 chooses it from the face's size)");
-  if (opt.deflection < 0 || !std::isfinite(opt.deflection))
-    throw InvalidInput("deflection must be >= 0 (0: no chord limit)");
+  if (!(opt.maxEdgeLength >= 0) || !std::isfinite(opt.maxEdgeLength))
+    throw InvalidInput("max_edge_length must be >= 0 (got " + fmt(opt.maxEdgeLength) + "; 0 chooses it from the face's size)");
+  if (!(opt.deflection >= 0) || !std::isfinite(opt.deflection))
+    throw InvalidInput("deflection must be >= 0 (got " + fmt(opt.deflection) + "; 0: no chord limit)");
+  if (opt.maxVertices < 3) throw InvalidInput("max_vertices must be at least 3 (got " + std::to_string(opt.maxVertices) + ")");
+  if (!(opt.maxTurningAngle > 0 && opt.maxTurningAngle <= 1.0))
+    throw InvalidInput("the turning angle per edge must be in (0, 1] radians (got " + fmt(opt.maxTurningAngle) + ")");
   const TopoDS_Shape shape = readBrep(brep);
   const TopoDS_Face face = pickFace(shape, opt.faceIndex);
   try {
@@ -343,70 +635,46 @@ FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationO
     double u0, u1, v0, v1;
     BRepTools::UVBounds(face, u0, u1, v0, v1);
     if (!(u1 > u0 && v1 > v0)) throw InvalidInput("the face has an empty parameter range");
-    // Does the face cover its whole parameter rectangle (untrimmed)?
-    BRepTopAdaptor_FClass2d classifier(face, 1e-9);
-    bool covers = true;
-    for (int j = 0; j <= 20 && covers; ++j)
-      for (int i = 0; i <= 20 && covers; ++i) {
-        const double u = u0 + (u1 - u0) * (0.001 + 0.998 * i / 20.0), v = v0 + (v1 - v0) * (0.001 + 0.998 * j / 20.0);
-        if (classifier.Perform(gp_Pnt2d(u, v)) == TopAbs_OUT) covers = false;
-      }
+    const std::vector<BoundaryCurve> curves = boundaryCurves(face);
+    const bool covers = coversRectangle(face, curves, u0, u1, v0, v1);
+    const FaceSizing z = sizeFace(face, S, curves, u0, u1, v0, v1, covers, opt);
+    RawMesh m = covers ? gridMesh(S, u0, u1, v0, v1, z.sizing, opt) : brepMesh(face, S, curves, z, opt);
     FaceTessellation out;
     out.method = covers ? "grid" : "brepmesh";
-    RawMesh m = covers ? gridMesh(S, u0, u1, v0, v1, opt) : brepMesh(face, S, u0, u1, v0, v1, opt);
-    // Weld seams and poles.
-    Eigen::MatrixX3d P(m.P.size(), 3);
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-    for (size_t i = 0; i < m.P.size(); ++i) {
-      P.row(i) = m.P[i];
-      lo = lo.cwiseMin(m.P[i]);
-      hi = hi.cwiseMax(m.P[i]);
-    }
-    const double tol = std::max(1e-9 * (hi - lo).norm(), 1e-12);
-    const std::vector<int> rep = weld(P, tol);
-    std::vector<int> newId(P.rows(), -1);
-    int nv = 0;
-    for (int i = 0; i < P.rows(); ++i)
-      if (rep[i] == i) newId[i] = nv++;
+    const int nv = static_cast<int>(m.UV.size());
     out.V.resize(nv, 3);
     out.vertexUV.resize(nv, 2);
-    out.welded = nv < P.rows();
-    for (int i = 0; i < P.rows(); ++i)
-      if (rep[i] == i) {
-        out.V.row(newId[i]) = P.row(i);
-        out.vertexUV.row(newId[i]) = m.UV[i].transpose();
-      }
-    out.reversed = face.Orientation() == TopAbs_REVERSED;
-    out.targetEdgeLength = m.h;
-    std::vector<Eigen::Vector3i> tris;
-    std::vector<Eigen::Matrix<double, 1, 6>> uvs;
-    const bool flip = face.Orientation() == TopAbs_REVERSED;
-    for (const auto& t : m.T) {
-      Eigen::Vector3i c(newId[rep[t[0]]], newId[rep[t[1]]], newId[rep[t[2]]]);
-      if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;
-      const Eigen::Vector3d a = out.V.row(c[0]), b = out.V.row(c[1]), d = out.V.row(c[2]);
-      const double longest = std::max({(b - a).squaredNorm(), (d - b).squaredNorm(), (a - d).squaredNorm()});
-      if (!((b - a).cross(d - a).norm() > 1e-12 * longest)) continue;
-      Eigen::Matrix<double, 1, 6> uv;
-      uv << m.UV[t[0]].transpose(), m.UV[t[1]].transpose(), m.UV[t[2]].transpose();
-      if (flip) {
-        std::swap(c[1], c[2]);
-        uv.segment<2>(2).swap(uv.segment<2>(4));
-      }
-      tris.push_back(c);
-      uvs.push_back(uv);
+    out.weldable.resize(nv);
+    for (int i = 0; i < nv; ++i) {
+      out.V.row(i) = surfacePoint(S, m.UV[i]).transpose();  // on the surface, whatever the edge tolerance
+      out.vertexUV.row(i) = m.UV[i].transpose();
+      out.weldable[i] = m.weldable[i];
     }
-    out.F.resize(tris.size(), 3);
-    out.cornerUV.resize(tris.size(), 6);
-    for (size_t i = 0; i < tris.size(); ++i) {
-      out.F.row(i) = tris[i];
-      out.cornerUV.row(i) = uvs[i];
+    out.F.resize(m.T.size(), 3);
+    out.cornerUV.resize(m.T.size(), 6);
+    for (size_t t = 0; t < m.T.size(); ++t) {
+      out.F.row(t) = m.T[t].transpose();
+      for (int k = 0; k < 3; ++k) out.cornerUV.block<1, 2>(t, 2 * k) = m.UV[m.T[t][k]].transpose();
     }
     if (out.F.rows() == 0) throw InvalidInput("the face tessellated to no triangles: it may be degenerate");
+    double seamTolerance = 0;
+    for (const auto& b : curves)
+      if (b.weldable) seamTolerance = std::max(seamTolerance, BRep_Tool::Tolerance(b.edge));
+    out.weldTolerance = std::max(1e-9 * z.diagonal, std::min(2 * seamTolerance, 0.1 * z.sizing.minLength));
+    out.reversed = face.Orientation() == TopAbs_REVERSED;
+    // grids are well shaped unless a row collapses to a point (a pole): then remesh them too
+    bool pole = false;
+    for (const auto& b : curves) pole |= BRep_Tool::Degenerated(b.edge);
+    out.remesh = !covers || pole;
+    out.sizing = z.sizing;
+    out.exactArea = z.area;
+    out.boundaryDeviation = m.deviation;
     out.surface = std::make_shared<OccSurface>(S, face, u0, u1, v0, v1);
     return out;
   } catch (const Standard_Failure& e) {
     throw InvalidInput(std::string("OpenCASCADE failed on this face: ") + e.GetMessageString());
+  } catch (const std::bad_alloc&) {
+    throw InvalidInput("meshing this face ran out of memory: raise max_edge_length or deflection");
   }
 }
 

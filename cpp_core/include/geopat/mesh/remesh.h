@@ -3,12 +3,15 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "geopat/mesh/edge_sizing.h"
 #include "geopat/occ/exact_surface.h"
 
 namespace geopat {
 
 struct RemeshOptions {
-  double targetEdgeLength = 0;  ///< target length L (> 0): edges end up within [4/5 L, 4/3 L]
+  /// Target length L per vertex (maxLength > 0), from the surface's curvature there: an edge
+  /// ends up within [4/5 L, 4/3 L] of the smaller of its two ends' targets.
+  EdgeSizing sizing;
   int iterations = 8;           ///< split / collapse / flip / relax rounds
 };
 
@@ -16,12 +19,14 @@ struct ParameterisedMesh {
   Eigen::MatrixX3d V;   ///< vertices, on the surface
   Eigen::MatrixX3i F;   ///< triangles, counter-clockwise in the parameter plane
   Eigen::MatrixX2d UV;  ///< parameters per vertex (no seam inside the mesh)
+  Eigen::VectorXi tag;  ///< optional per-vertex tag, carried to the result (new vertices: 0)
 };
 
 /// Remeshes towards equilateral triangles of edge length L: splits long edges, collapses short
 /// ones, flips edges to the Delaunay condition and relaxes interior vertices tangentially.
-/// Boundary vertices stay on the boundary (new ones are projected onto the trimming curves).
-/// No triangle is allowed to fold over in the parameter plane.
+/// The boundary stays as it is (refine it on the trimming curves first). Degenerate triangles
+/// (zero area in the parameter plane) are flipped away or, on the boundary, dropped. No
+/// triangle is allowed to fold over in the parameter plane.
 ParameterisedMesh remeshOnSurface(const ParameterisedMesh& mesh, const ExactSurface& surface,
                                   const RemeshOptions& options);
 

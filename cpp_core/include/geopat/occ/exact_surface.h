@@ -15,6 +15,8 @@ class ExactSurface {
   virtual Eigen::Matrix3d firstDerivatives(double u, double v) const = 0;
   /// Gaussian curvature at (u, v) (independent of the orientation).
   virtual double gaussianCurvature(double u, double v) const = 0;
+  /// The largest absolute principal curvature at (u, v); 0 where it is undefined (a pole).
+  virtual double maxCurvature(double u, double v) const = 0;
   /// The parameters of the surface point closest to p, by Newton iteration started at uv0
   /// (a local projection: uv0 must lie near the answer, as interpolated mesh parameters do).
   virtual Eigen::Vector2d project(const Eigen::Vector3d& p, const Eigen::Vector2d& uv0) const = 0;

@@ -3,42 +3,63 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "geopat/mesh/edge_sizing.h"
 #include "geopat/occ/exact_surface.h"
 
 namespace geopat {
 
 struct TessellationOptions {
-  /// Largest edge length of the triangles, in model units; 0 chooses the face's bounding-box
-  /// diagonal / 50.
+  /// Largest edge length of the triangles, in model units; 0 chooses it from the face's size
+  /// (its bounding-box diagonal / 50, at most sqrt(area / 200)). Curved regions get shorter
+  /// edges regardless: no edge spans more than `maxTurningAngle` of the surface's curvature.
   double maxEdgeLength = 0;
   /// Largest distance between a triangle and the surface (chord error); 0 means no limit
-  /// beyond maxEdgeLength. Curved regions then get shorter edges.
+  /// beyond maxEdgeLength and maxTurningAngle. Curved regions then get shorter edges.
   double deflection = 0;
   /// Which face of the shape to mesh (0-based, in TopExp_Explorer order).
   int faceIndex = 0;
-  /// Refuse to make more vertices than this (protects against a tiny edge length).
-  int maxVertices = 4'000'000;
+  /// Refuse to make more vertices than this; the size is estimated before anything is allocated.
+  int maxVertices = 2'000'000;
+  /// Largest angle (radians) the surface normal or a boundary curve's tangent may turn along one
+  /// edge: bounds the chord error relative to the curvature radius (0.2 keeps a mesh's area
+  /// within about 0.3 % of the face's). Edges get shorter only where the face curves.
+  double maxTurningAngle = 0.2;
 };
 
 struct FaceTessellation {
-  Eigen::MatrixX3d V;         ///< vertices
-  Eigen::MatrixX3i F;         ///< triangles, oriented with the face (its outward side)
+  Eigen::MatrixX3d V;         ///< vertices, each on the exact surface at its (u, v)
+  /// Triangles, counter-clockwise in the parameter plane; `reversed` tells whether the face's
+  /// outward side needs them flipped.
+  Eigen::MatrixX3i F;
   Eigen::MatrixXd cornerUV;   ///< F x 6: (u, v) of each triangle corner
   std::shared_ptr<const ExactSurface> surface;  ///< the face's exact surface
   /// "grid": an arc-length adapted parameter grid (the face covers its parameter rectangle);
-  /// "brepmesh": OpenCASCADE's BRepMesh, used for trimmed faces (meshFromBrep then remeshes it).
+  /// "brepmesh": OpenCASCADE's BRepMesh with the boundary refined on the trimming curves.
   std::string method;
-  Eigen::MatrixX2d vertexUV;      ///< (u, v) per vertex (ambiguous on welded seams)
-  bool welded = false;            ///< seam or pole vertices were merged
-  bool reversed = false;          ///< the face is reversed: F runs clockwise in (u, v)
-  double targetEdgeLength = 0;    ///< the edge length aimed at
+  /// (u, v) per vertex. The mesh lies in the face's parameter domain cut open along seams:
+  /// a seam's two sides are separate vertices, to be welded after remeshing.
+  Eigen::MatrixX2d vertexUV;
+  /// 1 for a vertex on a boundary curve of the parameter domain that is no boundary of the
+  /// surface (a seam side, a pole): it is merged with the coincident vertex of the other side.
+  Eigen::VectorXi weldable;
+  double weldTolerance = 0;       ///< distance below which weldable vertices are merged
+  bool reversed = false;          ///< the face is reversed: flip F for its outward side
+  bool remesh = false;            ///< the triangles need isotropic remeshing (boundary kept)
+  EdgeSizing sizing;              ///< the edge length aimed at, from the local curvature
+  double exactArea = 0;           ///< the face's area by OpenCASCADE (BRepGProp)
+  /// Largest distance of a boundary vertex from its trimming curve (0 unless a boundary point
+  /// had to be pulled towards its chord to keep the triangles unfolded).
+  double boundaryDeviation = 0;
 };
 
 /// Number of faces in a BREP string. Throws InvalidInput when the string is not a BREP shape.
 int countBrepFaces(const std::string& brep);
 
-/// Meshes one face of a BREP shape into well-shaped triangles with surface parameters.
+/// Meshes one face of a BREP shape in its parameter domain, every boundary vertex on a trimming
+/// curve and no boundary edge longer than the target. Throws InvalidInput (never an OCC
+/// exception) when the face cannot be meshed or would need more than options.maxVertices.
 FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationOptions& options = {});
 
 }  // namespace geopat
