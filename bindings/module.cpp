@@ -319,7 +319,7 @@ PYBIND11_MODULE(geopat, m) {
              return std::make_shared<SurfaceMesh>(meshFromBrep(brep, o));
            },
            py::arg("brep"), py::arg("max_edge_length") = 0.0, py::arg("deflection") = 0.0, py::arg("face_index") = 0,
-           py::arg("max_vertices") = 4000000,
+           py::arg("max_vertices") = 2000000,
            "Tessellates face `face_index` of a BREP string (shape.exportBrepToString()).\n\n"
            "max_edge_length: longest triangle edge (0: the face's diagonal / 50); deflection: largest\n"
            "chord error (0: no limit). Untrimmed faces get an arc-length adapted parameter grid of\n"
@@ -451,9 +451,10 @@ PYBIND11_MODULE(geopat, m) {
       });
 
   m.def("trace_geodesic", [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction,
-                             double length, long maxSteps, double vertexTolerance) {
+                             double length, long maxSteps, double vertexTolerance, bool stopWhenClosed) {
           const SurfacePoint s = toSurfacePoint(mesh, start);
-          const TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
+          TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
+          o.stopWhenClosed = stopWhenClosed;
           PyTrace t;
           {
             py::gil_scoped_release nogil;
@@ -462,11 +463,12 @@ PYBIND11_MODULE(geopat, m) {
           return t;
         },
         py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("length") = std::numeric_limits<double>::infinity(),
-        py::arg("max_steps") = 10000000L, py::arg("vertex_tolerance") = 1e-9,
+        py::arg("max_steps") = 10000000L, py::arg("vertex_tolerance") = 1e-9, py::arg("stop_when_closed") = false,
         "Traces a straightest geodesic (Polthier and Schmies 1998).\n\n"
         "start: a 3D point (snapped to the closest surface point) or (face, barycentric).\n"
         "direction: a 3D tangent vector (projected onto the surface). The trace stops at the\n"
-        "boundary, at `length`, or after `max_steps` face crossings, and says which in `stop`.");
+        "boundary, at `length`, after `max_steps` face crossings or, with stop_when_closed, where\n"
+        "it passes its start again heading the same way (\"closed\"), and says which in `stop`.");
 
   m.def("trace_geodesics", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
                               const RowMatX3d& directions, double length, long maxSteps, double vertexTolerance,

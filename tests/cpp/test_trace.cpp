@@ -325,3 +325,19 @@ TEST(Trace, BadInput) {
                Cancelled);
   EXPECT_TRUE(called);
 }
+
+TEST(Trace, StopsWhereAClosedGeodesicCloses) {
+  const double R = 10;
+  const SurfaceMesh m = makeIcosphere(R, 4);
+  const SurfacePoint start = m.closestPoint(Eigen::Vector3d(R, 0, 0));
+  TraceOptions o;
+  o.length = 1e6;
+  o.stopWhenClosed = true;
+  const TraceResult t = traceGeodesic(m, start, Eigen::Vector3d(0, 1, 0.3), o);
+  EXPECT_EQ(t.stop, TraceStop::Closed);
+  EXPECT_NEAR(t.length, 2 * M_PI * R, 0.02 * 2 * M_PI * R);
+  EXPECT_LT((t.points.back() - t.points.front()).norm(), m.meanEdgeLength());
+  o.stopWhenClosed = false;
+  o.length = 400;
+  EXPECT_EQ(traceGeodesic(m, start, Eigen::Vector3d(0, 1, 0.3), o).stop, TraceStop::Length);
+}

@@ -16,6 +16,7 @@ const char* toString(TraceStop s) {
     case TraceStop::Length: return "length";
     case TraceStop::Boundary: return "boundary";
     case TraceStop::StepLimit: return "step_limit";
+    case TraceStop::Closed: return "closed";
   }
   return "unknown";
 }
@@ -47,6 +48,15 @@ struct State {
 class Tracer {
  public:
   Tracer(const SurfaceMesh& m, const TraceOptions& o, TraceResult& r) : mesh_(m), opt_(o), res_(r) {}
+
+  /// Watch for the curve passing x0 again heading along d0 (both 3D).
+  void closeAt(const Eigen::Vector3d& x0, const Eigen::Vector3d& d0) {
+    closing_ = true;
+    x0_ = x0;
+    d0_ = d0.normalized();
+    radius_ = opt_.closeRadius > 0 ? opt_.closeRadius : mesh_.meanEdgeLength();
+    minLength_ = 4.0 * radius_;
+  }
 
   void record(const Eigen::Vector3d& x, int f, const Eigen::Vector3d& w, int vertex) {
     if (!opt_.recordPath) return;
@@ -127,6 +137,17 @@ class Tracer {
         if (bestT < tol) exitCorner = exitEdge;
         else if (bestT > 1.0 - tol) exitCorner = (exitEdge + 1) % 3;
       }
+      if (closing_ && res_.length > minLength_) {
+        const Eigen::Vector3d a = L.toWorld(s.p), dir3 = s.d.x() * L.ex + s.d.y() * L.ey;
+        const double run = std::min(best, remaining);
+        const double t = std::clamp((x0_ - a).dot(dir3), 0.0, run);
+        if ((a + t * dir3 - x0_).norm() <= radius_ && dir3.dot(d0_) > std::cos(15.0 * M_PI / 180.0)) {
+          s.p += t * s.d;
+          res_.length += t;
+          finish(s, TraceStop::Closed);
+          return;
+        }
+      }
       if (best >= remaining) {
         s.p += remaining * s.d;
         res_.length += remaining;
@@ -184,11 +205,16 @@ class Tracer {
   const SurfaceMesh& mesh_;
   const TraceOptions& opt_;
   TraceResult& res_;
+  bool closing_ = false;
+  Eigen::Vector3d x0_, d0_;
+  double radius_ = 0, minLength_ = 0;
 };
 
 void checkOptions(const TraceOptions& o) {
   if (!(o.length > 0)) throw InvalidInput("trace length must be positive (got " + std::to_string(o.length) + ")");
   if (o.maxSteps <= 0) throw InvalidInput("maxSteps must be positive");
+  if (!(o.closeRadius >= 0) || !std::isfinite(o.closeRadius))
+    throw InvalidInput("closeRadius must be >= 0 (0: the mean edge length)");
   if (!(o.vertexTolerance >= 0 && o.vertexTolerance < 0.5))
     throw InvalidInput("vertexTolerance must lie in [0, 0.5)");
 }
@@ -293,6 +319,10 @@ TraceResult traceGeodesic(const SurfaceMesh& mesh, const SurfacePoint& start, co
     }
   }
   s.f = mesh.slotOf(s.f);  // the tracer walks slots
+  if (options.stopWhenClosed) {
+    const FaceLayout& Ls = mesh.slot(s.f);
+    tracer.closeAt(x0, s.d.x() * Ls.ex + s.d.y() * Ls.ey);
+  }
   tracer.run(s);
   return res;
 }

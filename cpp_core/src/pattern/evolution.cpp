@@ -129,16 +129,24 @@ EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& s
   const double W = o.width;
   const double step = o.step > 0 ? o.step : 2 * mesh.meanEdgeLength();
   EvolutionPattern ev;
-  const MeshCurve source = traceBothWays(mesh, start, direction, o.maxLength);
+  const MeshCurve source = traceBothWays(mesh, start, direction, std::min(o.maxLength, longestCurve(mesh, o.width)));
   std::vector<MeshCurve> sides[2];
   std::string reasons[2] = {"", ""};
   for (int si = 0; si < 2; ++si) {
     const int side = si == 0 ? +1 : -1;
     if (o.side != 0 && o.side != side) continue;
     MeshCurve g = source;
+    double swept = 0;  // strip area of the curves so far
     for (int k = 0;; ++k) {
       if (k >= o.maxCurves) {
         reasons[si] = "max curves";
+        break;
+      }
+      // on a closed surface curves never run out of room: stop once they would cover it
+      const std::vector<Eigen::Vector3d> gx = positions(mesh, g);
+      for (size_t i = 1; i < gx.size(); ++i) swept += (gx[i] - gx[i - 1]).norm() * W;
+      if (swept > 1.05 * mesh.totalArea()) {
+        reasons[si] = "covered";
         break;
       }
       // targets: points at distance W along the perpendiculars
@@ -177,7 +185,7 @@ EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& s
       minimize2(
           [&](double d, double theta) {
             Candidate c;
-            c.curve = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, o.maxLength);
+            c.curve = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, std::min(o.maxLength, longestCurve(mesh, W)));
             c.cost = meanSquaredDistance(mesh, tp, c.curve);
             const double cost = c.cost;
             if (cost < best.cost) best = std::move(c);
@@ -260,7 +268,7 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
   const double step = o.step > 0 ? o.step : 2 * mesh.meanEdgeLength();
   const double minPiece = po.minPieceLength > 0 ? po.minPieceLength : 3 * W;
   PiecewisePattern out;
-  const MeshCurve source = traceBothWays(mesh, start, direction, o.maxLength);
+  const MeshCurve source = traceBothWays(mesh, start, direction, std::min(o.maxLength, longestCurve(mesh, o.width)));
   std::vector<std::vector<MeshCurve>> sideRows[2];
   std::vector<std::vector<double>> sideBreaks[2], sideDev[2];
   std::vector<std::vector<std::pair<double, double>>> sideSpans[2];
@@ -270,6 +278,7 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
     if (o.side != 0 && o.side != side) continue;
     std::vector<MeshCurve> prev{source};
     std::vector<double> prevBreaks;
+    double swept = 0;  // strip area of the rows so far
     for (int k = 0;; ++k) {
       if (k >= o.maxCurves) {
         reasons[si] = "max curves";
@@ -284,6 +293,12 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
         double len = 0;
         for (size_t i = 1; i < c.points.size(); ++i) len += (mesh.position(c.points[i]) - mesh.position(c.points[i - 1])).norm();
         offset += len;
+      }
+      // on a closed surface rows never run out of room: stop once they would cover it
+      swept += offset * W;
+      if (swept > 1.05 * mesh.totalArea()) {
+        reasons[si] = "covered";
+        break;
       }
       std::vector<Eigen::Vector3d> target(st.size());
       std::vector<char> ok(st.size(), 0);
@@ -310,7 +325,7 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
         double bestCost = std::numeric_limits<double>::infinity();
         minimize2(
             [&](double d, double theta) {
-              MeshCurve c = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, o.maxLength);
+              MeshCurve c = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, std::min(o.maxLength, longestCurve(mesh, W)));
               const double cost = meanSquaredDistance(mesh, tp, c);
               if (cost < bestCost) bestCost = cost, curve = std::move(c);
               return cost;

@@ -37,12 +37,27 @@ void pointAt(const SurfaceMesh& m, const MeshCurve& c, double s, SurfacePoint& p
 
 }  // namespace
 
+double longestCurve(const SurfaceMesh& mesh, double width) {
+  return std::min(mesh.totalArea() / width, 4.0 * mesh.boundingBoxDiagonal());
+}
+
 MeshCurve traceBothWays(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
                         double maxLength, double* startArc) {
   TraceOptions o;
   o.length = maxLength;
+  o.stopWhenClosed = true;  // a closed geodesic is traced once, not round and round
   const TraceResult fwd = traceGeodesic(mesh, start, direction, o);
-  TraceResult back = traceGeodesic(mesh, start, -direction, o);
+  TraceResult back;
+  if (fwd.stop == TraceStop::Closed) {
+    back.points = {fwd.points.front()};
+    back.surfacePoints = {fwd.surfacePoints.front()};
+    back.vertices = {-1};
+    if (startArc) *startArc = 0;
+    MeshCurve c;
+    c.points = fwd.surfacePoints;
+    return c;
+  }
+  back = traceGeodesic(mesh, start, -direction, o);
   int v = -1;
   for (int c = 0; c < 3; ++c)
     if (start.bary[c] >= 1.0 - 1e-12) v = mesh.faces()(start.face, c);
@@ -88,7 +103,9 @@ Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& st
   mesh.checkSurfacePoint(start, "pattern start");
   Pattern pat;
   double s0 = 0;
-  pat.source = traceBothWays(mesh, start, direction, options.maxLength, &s0);
+  // On a closed surface a geodesic that never closes would run for ever: bound it.
+  const double maxLength = std::min(options.maxLength, longestCurve(mesh, options.width));
+  pat.source = traceBothWays(mesh, start, direction, maxLength, &s0);
   const double L = curveLength(mesh, pat.source);
   // stations s0 + k W inside [0, L]
   const double kMin = std::ceil(-s0 / options.width - 1e-9), kMax = std::floor((L - s0) / options.width + 1e-9);
@@ -108,7 +125,8 @@ Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& st
     const Eigen::Vector3d n = mesh.faceNormals().row(p.face);
     const Eigen::Vector3d d = std::cos(options.angle) * T + std::sin(options.angle) * n.cross(T);
     double sc = 0;
-    pat.curves.push_back(traceBothWays(mesh, p, d, options.maxLength, &sc));
+    // the family's curves cross the surface, they need not wind round a closed one
+    pat.curves.push_back(traceBothWays(mesh, p, d, std::min(maxLength, 1.5 * mesh.boundingBoxDiagonal()), &sc));
     pat.stations.push_back(s);
     pat.stationOnCurve.push_back(sc);
   }

@@ -13,6 +13,7 @@ enum class TraceStop {
   Length,     ///< the requested arc length was reached
   Boundary,   ///< the curve reached the mesh boundary (an edge or a boundary vertex)
   StepLimit,  ///< maxSteps face crossings were made
+  Closed,     ///< the curve came back to its start in its start direction (stopWhenClosed)
 };
 
 const char* toString(TraceStop s);
@@ -26,6 +27,10 @@ struct TraceOptions {
   double vertexTolerance = 1e-9;
   /// Record the polyline and its surface points (false keeps only the final state).
   bool recordPath = true;
+  /// Stop where the curve passes its start again (within closeRadius, 0: the mean edge length)
+  /// heading the way it started (within 15 degrees): a closed geodesic on a closed surface.
+  bool stopWhenClosed = false;
+  double closeRadius = 0;
 };
 
 struct TraceResult {

@@ -36,8 +36,14 @@ void measurePattern(const SurfaceMesh& mesh, Pattern& pat, double width);
 Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
                                  const ParallelTransportOptions& options = {});
 
+/// The longest a geodesic of a pattern at spacing `width` is traced, each way: area / width (the
+/// length whose strip of that width covers the surface) and at most four bounding-box
+/// diagonals. Bounds the curves on closed surfaces, where a geodesic may never end.
+double longestCurve(const SurfaceMesh& mesh, double width);
+
 /// A geodesic traced both ways from a point and joined into one curve, in the tracers'
-/// convention; `startArc` receives the arc length of the start on it.
+/// convention; `startArc` receives the arc length of the start on it. A geodesic that closes
+/// on itself (on a closed surface) is traced once round, from the start.
 MeshCurve traceBothWays(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
                         double maxLength, double* startArc = nullptr);
 
