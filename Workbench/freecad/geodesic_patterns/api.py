@@ -126,6 +126,54 @@ class GeodesicResult:
         return "<GeodesicResult length %.6g, %d points, stop %s>" % (self.length, len(self.points), self.stop)
 
 
+def _seam_pieces(surface, uv):
+    """The parameter polyline ``uv`` (N x 2) made continuous across the seams of a closed
+    surface. A periodic direction is unwrapped (u + k * period: one piece, since the surface
+    repeats); a closed direction that is not periodic (the parameter cannot run past its end)
+    splits the polyline where it crosses the seam, at the crossing point. Returns the pieces."""
+    import numpy as np
+
+    uv = np.array(uv, dtype=float)
+    u0, u1, v0, v1 = surface.bounds()
+    for axis, periodic, closed, lo, hi in ((0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
+                                           (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1)):
+        if periodic:
+            period = surface.UPeriod() if axis == 0 else surface.VPeriod()
+            jumps = np.round(np.diff(uv[:, axis]) / period)
+            uv[1:, axis] -= np.cumsum(jumps) * period
+    pieces = [uv]
+    for axis, periodic, closed, lo, hi in ((0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
+                                           (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1)):
+        if periodic or not closed or not (math.isfinite(lo) and math.isfinite(hi)):
+            continue
+        span = hi - lo
+        split = []
+        for piece in pieces:
+            start = 0
+            for k in range(1, len(piece)):
+                step = piece[k, axis] - piece[k - 1, axis]
+                if abs(step) <= 0.5 * span:
+                    continue
+                # crossing the seam: from near one end of the range to near the other
+                a, b = piece[k - 1].copy(), piece[k].copy()
+                end_a, end_b = (hi, lo) if step < 0 else (lo, hi)
+                b_near = b.copy()
+                b_near[axis] += span if step < 0 else -span  # b seen from a's side of the seam
+                t = (end_a - a[axis]) / (b_near[axis] - a[axis]) if b_near[axis] != a[axis] else 0.5
+                cross = a + t * (b_near - a)
+                first = np.vstack([piece[start:k], cross[None, :]])
+                first[-1, axis] = end_a
+                split.append(first)
+                piece = piece.copy()
+                head = cross.copy()
+                head[axis] = end_b
+                piece[k - 1] = head
+                start = k - 1
+            split.append(piece[start:])
+        pieces = split
+    return [p for p in pieces if len(p) >= 2]
+
+
 def edge_on_face(face, uv, max_samples=400):
     """A B-spline edge through the parameter points ``uv`` (N x 2), lying on the face's surface.
 
@@ -133,20 +181,36 @@ def edge_on_face(face, uv, max_samples=400):
     surface. It interpolates the polyline resampled at equal 3D arc length (at most
     ``max_samples`` stations, never more than the points given), parametrised by arc length,
     which keeps it free of the wiggles that clustered crossings near mesh vertices would cause.
+    Across the seam of a periodic surface (a cylinder, cone, sphere, torus, revolved B-spline)
+    the parameters are unwrapped, so the edge goes on across it the short way; on a closed
+    surface that is not periodic the curve is split at the seam and a Part.Wire of the pieces
+    comes back.
     """
+    import Part
+
+    face = _face_of(face)
+    pieces = _seam_pieces(face.Surface, uv)
+    if not pieces:
+        raise ValueError("the geodesic is too short to make an edge: give a longer length")
+    edges = [_edge_through(face, piece, max_samples) for piece in pieces]
+    return edges[0] if len(edges) == 1 else Part.Wire(edges)
+
+
+def _edge_through(face, uv, max_samples):
     import numpy as np
     import Part
     from FreeCAD import Base
 
-    face = _face_of(face)
     uv = np.asarray(uv, dtype=float)
-    xyz = np.array([tuple(face.valueAt(float(u), float(v))) for u, v in uv])
+    xyz = np.array([tuple(face.Surface.value(float(u), float(v))) for u, v in uv])
     seg = np.linalg.norm(np.diff(xyz, axis=0), axis=1)
     keep = np.concatenate([[True], seg > 1e-9 * max(seg.max(initial=0.0), 1e-300)])
     uv, xyz = uv[keep], xyz[keep]
     if len(uv) < 2:
         raise ValueError("the geodesic is too short to make an edge: give a longer length")
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xyz, axis=0), axis=1))])
+    if not s[-1] > 1e-7 * face.BoundBox.DiagonalLength:
+        raise ValueError("the curve is too short to make an edge (%.3g mm): give a longer length" % s[-1])
     n = int(min(len(uv), max(2, max_samples)))
     stations = np.linspace(0.0, s[-1], n)
     su = np.interp(stations, s, uv[:, 0])
@@ -156,7 +220,11 @@ def edge_on_face(face, uv, max_samples=400):
     if n == 2:
         curve.buildFromPoles(pts)
     else:
-        curve.interpolate(Points=pts, Parameters=[float(t) for t in stations])
+        try:
+            curve.interpolate(Points=pts, Parameters=[float(t) for t in stations])
+        except Part.OCCError as e:
+            raise ValueError("OpenCASCADE cannot interpolate this curve (%s, %d points over %.3g mm)"
+                             % (e, n, s[-1]))
     return curve.toShape(face.Surface, curve.FirstParameter, curve.LastParameter)
 
 
@@ -362,6 +430,27 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     return PatternResult(raw, edges, uvs)
 
 
+def default_uv(face):
+    """A point of the face to start from: the middle of its parameter range when that lies on
+    the (trimmed) face, else the point of the face nearest to it in parameters (a ring, a face
+    with a hole in the middle)."""
+    u0, u1, v0, v1 = face.ParameterRange
+    centre = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    if face.isPartOfDomain(*centre):
+        return centre
+    best, best_d = None, float("inf")
+    n = 24
+    for i in range(n + 1):
+        for j in range(n + 1):
+            u, v = u0 + (u1 - u0) * (0.02 + 0.96 * i / n), v0 + (v1 - v0) * (0.02 + 0.96 * j / n)
+            d = ((u - centre[0]) / (u1 - u0)) ** 2 + ((v - centre[1]) / (v1 - v0)) ** 2
+            if d < best_d and face.isPartOfDomain(u, v):
+                best, best_d = (u, v), d
+    if best is None:
+        raise ValueError("found no point inside the face to start from: give the start parameters (uv)")
+    return best
+
+
 def _source(face, mesh, uv, source_angle, source_edge=None, turn=0.0):
     """Start point, direction and angle (degrees from u) of a pattern's source geodesic: through
     ``uv`` (default: the middle of the face) at ``source_angle`` + ``turn`` (None: the longest
@@ -370,8 +459,7 @@ def _source(face, mesh, uv, source_angle, source_edge=None, turn=0.0):
         snapped = snap_to_geodesic(face, source_edge, mesh)
         return snapped["start"], snapped["direction"], source_angle
     if uv is None:
-        u0, u1, v0, v1 = face.ParameterRange
-        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+        uv = default_uv(face)
     u, v = _check_uv(face, uv, "source")
     p = face.valueAt(u, v)
     start = mesh.point_with_exact_position((p.x, p.y, p.z))
@@ -530,14 +618,26 @@ def export_schedule(nesting, path, admissibility=None):
     return export.write_schedule_csv(path, export.schedule_rows(res.ids, res.flats, pieces, material, util))
 
 
-def source_curve(mesh, start, direction):
+def source_curve(mesh, start, direction, max_length=None):
     """The geodesic through ``start`` along ``direction``, traced both ways to the boundary, as
-    (faces, barycentric) arrays running along ``direction``."""
-    fwd = geopat.trace_geodesic(mesh, start, direction)
-    back = geopat.trace_geodesic(mesh, start, -numpy.asarray(direction, dtype=float))
+    (faces, barycentric) arrays running along ``direction``. It stops where it closes on itself
+    (traced once round, from the start) and after ``max_length`` each way (default: four times
+    the mesh's bounding-box diagonal, which bounds it on closed surfaces)."""
+    if max_length is None:
+        max_length = 4.0 * _diagonal(mesh)
+    fwd = geopat.trace_geodesic(mesh, start, direction, length=float(max_length), stop_when_closed=True)
+    if fwd.stop == "closed":
+        return fwd.faces, fwd.barycentric
+    back = geopat.trace_geodesic(mesh, start, -numpy.asarray(direction, dtype=float), length=float(max_length),
+                                 stop_when_closed=True)
     faces = numpy.concatenate([back.faces[::-1], fwd.faces[1:]])
     bary = numpy.concatenate([back.barycentric[::-1], fwd.barycentric[1:]])
     return faces, bary
+
+
+def _diagonal(mesh):
+    V = mesh.vertices
+    return float(numpy.linalg.norm(V.max(axis=0) - V.min(axis=0)))
 
 
 def level_set_start_field(mesh, start, direction, width, kind="distance", heat=None):
@@ -560,10 +660,13 @@ def longest_direction(face, uv, mesh, samples=18):
     p = face.valueAt(u, v)
     start = mesh.point_with_exact_position((p.x, p.y, p.z))
     best, best_angle = -1.0, 0.0
+    limit = 4.0 * _diagonal(mesh)
     for k in range(samples):
         a = 180.0 * k / samples
         d = direction_at(face, (u, v), a)
-        length = (geopat.trace_geodesic(mesh, start, d).length + geopat.trace_geodesic(mesh, start, -d).length)
+        # bounded (and stopped where it closes) so that closed faces do not trace for ever
+        length = sum(geopat.trace_geodesic(mesh, start, s * d, length=limit, stop_when_closed=True).length
+                     for s in (1.0, -1.0))
         if length > best:
             best, best_angle = length, a
     return best_angle
