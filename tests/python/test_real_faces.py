@@ -222,6 +222,7 @@ def test_patterns_on_closed_faces_are_bounded(name, method):
     res = api.pattern_on_face(face, 1500, method=method, mesh=mesh, max_iterations=30)
     assert time.time() - t0 < 60
     assert len(res.edges) >= 1
+    assert "closed surface" in res.stop_reason
     # no curve runs round and round: the source at most four diagonals each way, the others 1.5
     diag = mesh_diagonal(mesh)
     assert max(e.Length for e in res.edges) <= 8.1 * diag

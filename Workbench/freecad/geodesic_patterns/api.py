@@ -426,6 +426,11 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     if "rows" in raw:
         raw["curves"] = [piece for row in raw["rows"] for piece in row]
     raw["source_angle"] = source_angle
+    if not mesh.boundary_loops():
+        # Every method assumes a family of disjoint geodesics, which a closed surface does not
+        # have: say so where the user reads the pattern's outcome.
+        raw["stop_reason"] = "; ".join(
+            r for r in (raw.get("stop_reason", ""), "closed surface: the curves meet or wind round it") if r)
     edges, uvs = _edges_on_face(face, mesh, raw["curves"])
     return PatternResult(raw, edges, uvs)
 
