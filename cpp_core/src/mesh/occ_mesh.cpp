@@ -1,5 +1,6 @@
 #include "geopat/mesh/occ_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <unordered_map>
@@ -43,8 +44,50 @@ std::vector<int> weld(const Eigen::MatrixX3d& V, const Eigen::VectorXi& weldable
 
 }  // namespace
 
+static double foldedTriangles(const FaceTessellation& t);
+
+// Welds the seams and poles of a tessellation in its cut-open domain and builds the mesh.
+static SurfaceMesh weldAndBuild(const FaceTessellation& t);
+
+// The share of the area in triangles (counter-clockwise in (u, v)) whose 3D normal points
+// against the surface's: the mesh folds over there, and its area and geodesics would be wrong.
+static double foldedTriangles(const FaceTessellation& t) {
+  double folded = 0, total = 0;
+  for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
+    const Eigen::Vector3d a = t.V.row(t.F(f, 0)), b = t.V.row(t.F(f, 1)), c = t.V.row(t.F(f, 2));
+    const Eigen::Vector2d uv = (t.vertexUV.row(t.F(f, 0)) + t.vertexUV.row(t.F(f, 1)) + t.vertexUV.row(t.F(f, 2))) / 3;
+    const Eigen::Matrix3d D = t.surface->firstDerivatives(uv[0], uv[1]);
+    const Eigen::Vector3d n = D.col(1).cross(D.col(2));
+    const Eigen::Vector3d x = (b - a).cross(c - a);
+    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (x.norm() <= 1e-10 * longest) continue;  // degenerate (a pole's row): dropped by the weld
+    total += x.norm();
+    if (x.dot(n) < 0) folded += x.norm();  // facing away from the surface
+  }
+  return total > 0 ? folded / total : 0.0;
+}
+
+static SurfaceMesh meshOnce(const std::string& brep, const TessellationOptions& options, double* folded);
+
 SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& options) {
-  FaceTessellation t = tessellateBrepFace(brep, options);
+  // A mesh that folds over is refined (half the edge length) before it is given up on; a
+  // defective face (a wire with a gap) may keep a few folded slivers, never 0.5 % of its area.
+  TessellationOptions o = options;
+  double folded = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    SurfaceMesh m = meshOnce(brep, o, &folded);
+    if (folded <= 5e-3) return m;
+    o.maxEdgeLength = 0.5 * (o.maxEdgeLength > 0 ? o.maxEdgeLength : m.meanEdgeLength());
+  }
+  std::ostringstream s;
+  s << "the tessellation of this face folds over (" << 100 * folded << " % of its area) even at max_edge_length "
+    << o.maxEdgeLength * 2 << ": the face may be narrower than its edges are long; give a smaller max_edge_length";
+  throw InvalidInput(s.str());
+}
+
+static SurfaceMesh meshOnce(const std::string& brep, const TessellationOptions& options, double* folded) {
+  const FaceTessellation raw = tessellateBrepFace(brep, options);
+  FaceTessellation t = raw;
   if (t.remesh) {
     // BRepMesh honours the trimming curves but makes long, thin triangles and ignores the edge
     // length; a grid with a pole has needles around it. Remesh isotropically on the exact
@@ -57,7 +100,22 @@ SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& opt
     t.F = pm.F;
     t.vertexUV = pm.UV;
     t.weldable = pm.tag;
+    *folded = foldedTriangles(t);
+    try {
+      return weldAndBuild(t);
+    } catch (const InvalidInput&) {
+      // The remeshed triangles do not weld into a valid surface (seen near the apex of a cone
+      // at fine sizes): the unremeshed triangulation is valid, if less well shaped.
+      if (raw.method != "grid") throw;
+      *folded = foldedTriangles(raw);
+      return weldAndBuild(raw);
+    }
   }
+  *folded = foldedTriangles(t);
+  return weldAndBuild(t);
+}
+
+static SurfaceMesh weldAndBuild(const FaceTessellation& t) {
   // Close the seams and poles; drop the triangles that collapse with them.
   const std::vector<int> rep = weld(t.V, t.weldable, t.weldTolerance);
   std::vector<int> newId(t.V.rows(), -1);

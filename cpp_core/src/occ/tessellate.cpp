@@ -225,6 +225,8 @@ struct FaceSizing {
   double diagonal = 0;        // of the face's bounding box
   double kmax = 0;            // largest principal curvature found
   double boundaryLength = 0;  // sum of the boundary curves' lengths
+  double boundaryStep = 0;    // longest boundary piece: the face's mean width (a thin face's
+                              // two sides must not be chords of each other)
   EdgeSizing sizing;          // edge length from the local curvature
   double estimate = 0;        // vertices expected
 };
@@ -311,6 +313,8 @@ FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, cons
   double tolerance = 0;
   for (const auto& b : curves) tolerance = std::max(tolerance, BRep_Tool::Tolerance(b.edge));
   const double meanWidth = z.boundaryLength > 0 ? 2.0 * z.area / z.boundaryLength : z.diagonal;
+  z.boundaryStep = meanWidth;
+  if (meanWidth < e.maxLength) z.estimate += 2.0 * z.boundaryLength / meanWidth;
   if (tolerance > 0.5 * meanWidth)
     throw InvalidInput("the face is about " + fmt(meanWidth) + " wide, less than twice the tolerance of its edges (" +
                        fmt(tolerance) + "): its shape is not defined to that precision; repair or remove it "
@@ -380,14 +384,24 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
         if (sv.SquareMagnitude() > 0) kv[j * np + i] = std::abs(svv.Dot(n) / nn) / sv.SquareMagnitude();
       }
     }
-  // cumulative number of cells needed along u (the worst row of each interval) and along v
+  // cumulative number of cells needed along u (the worst row of each interval) and along v:
+  // by the local edge length, and by the turning of the probe polyline (a feature sharper than
+  // the probes, whose curvature the samples miss, still turns the chords around it)
+  auto turning = [&](int a, int b, int c) {
+    const Eigen::Vector3d d0 = probe[b] - probe[a], d1 = probe[c] - probe[b];
+    return d0.norm() > 0 && d1.norm() > 0 ? std::atan2(d0.cross(d1).norm(), d0.dot(d1)) : 0.0;
+  };
+  const double theta = e.maxTurningAngle > 0 ? e.maxTurningAngle : 1.0;
   std::vector<double> cu(np, 0.0), cv(np, 0.0);
   for (int i = 1; i < np; ++i) {
     double need = 0;
     for (int j = 0; j < np; ++j) {
-      const double ds = (probe[j * np + i] - probe[j * np + i - 1]).norm();
-      const double k = std::max(ku[j * np + i], ku[j * np + i - 1]);
-      need = std::max(need, ds / e.at(k));
+      const int r = j * np;
+      const double ds = (probe[r + i] - probe[r + i - 1]).norm();
+      const double k = std::max(ku[r + i], ku[r + i - 1]);
+      const double turn = 0.5 * ((i >= 2 ? turning(r + i - 2, r + i - 1, r + i) : 0.0) +
+                                 (i + 1 < np ? turning(r + i - 1, r + i, r + i + 1) : 0.0));
+      need = std::max({need, ds / e.at(k), turn / theta});
     }
     cu[i] = cu[i - 1] + need;
   }
@@ -396,7 +410,9 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
     for (int i = 0; i < np; ++i) {
       const double ds = (probe[j * np + i] - probe[(j - 1) * np + i]).norm();
       const double k = std::max(kv[j * np + i], kv[(j - 1) * np + i]);
-      need = std::max(need, ds / e.at(k));
+      const double turn = 0.5 * ((j >= 2 ? turning((j - 2) * np + i, (j - 1) * np + i, j * np + i) : 0.0) +
+                                 (j + 1 < np ? turning((j - 1) * np + i, j * np + i, (j + 1) * np + i) : 0.0));
+      need = std::max({need, ds / e.at(k), turn / theta});
     }
     cv[j] = cv[j - 1] + need;
   }
@@ -532,7 +548,8 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
         double turn = 0;
         for (int j = 1; j <= ns; ++j) {
           const gp_Pnt2d q = b.pcurve->Value(0.5 * (ts[j] + ts[j - 1]));
-          cum[j] = cum[j - 1] + (ps[j] - ps[j - 1]).norm() / z.sizing.at(principalCurvature(S, q.X(), q.Y()));
+          cum[j] = cum[j - 1] + (ps[j] - ps[j - 1]).norm() /
+                                    std::min(z.boundaryStep, z.sizing.at(principalCurvature(S, q.X(), q.Y())));
           if (j >= 2) {
             const Eigen::Vector3d d0 = ps[j - 1] - ps[j - 2], d1 = ps[j] - ps[j - 1];
             if (d0.norm() > 0 && d1.norm() > 0) turn += std::atan2(d0.cross(d1).norm(), d0.dot(d1));
