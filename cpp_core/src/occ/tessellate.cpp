@@ -313,8 +313,10 @@ FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, cons
   double tolerance = 0;
   for (const auto& b : curves) tolerance = std::max(tolerance, BRep_Tool::Tolerance(b.edge));
   const double meanWidth = z.boundaryLength > 0 ? 2.0 * z.area / z.boundaryLength : z.diagonal;
-  z.boundaryStep = meanWidth;
-  if (meanWidth < e.maxLength) z.estimate += 2.0 * z.boundaryLength / meanWidth;
+  // (not for slivers narrower than a quarter of the edge length: thousands of boundary points
+  // along them cost minutes and change their area by less than 0.2 %)
+  z.boundaryStep = meanWidth >= 0.25 * e.maxLength ? meanWidth : std::numeric_limits<double>::infinity();
+  if (z.boundaryStep < e.maxLength) z.estimate += 2.0 * z.boundaryLength / z.boundaryStep;
   if (tolerance > 0.5 * meanWidth)
     throw InvalidInput("the face is about " + fmt(meanWidth) + " wide, less than twice the tolerance of its edges (" +
                        fmt(tolerance) + "): its shape is not defined to that precision; repair or remove it "
