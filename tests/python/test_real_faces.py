@@ -225,8 +225,10 @@ def test_patterns_on_closed_faces_are_bounded(name, method):
     assert "closed surface" in res.stop_reason
     # no curve runs round and round: the source at most four diagonals each way, the others 1.5
     diag = mesh_diagonal(mesh)
-    assert max(e.Length for e in res.edges) <= 8.1 * diag
-    assert sorted(e.Length for e in res.edges)[-2 if len(res.edges) > 1 else -1] <= 3.1 * diag or method != "parallel transport"
+    lengths = sorted(e.Length for e in res.edges)
+    assert lengths[-1] <= 8.1 * diag
+    if method == "parallel transport" and len(lengths) > 1:
+        assert lengths[-2] <= 3.1 * diag  # every curve but the source
 
 
 def mesh_diagonal(mesh):

@@ -135,12 +135,10 @@ def _seam_pieces(surface, uv):
 
     uv = np.array(uv, dtype=float)
     u0, u1, v0, v1 = surface.bounds()
-    for axis, periodic, closed, lo, hi in ((0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
-                                           (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1)):
-        if periodic:
-            period = surface.UPeriod() if axis == 0 else surface.VPeriod()
-            jumps = np.round(np.diff(uv[:, axis]) / period)
-            uv[1:, axis] -= np.cumsum(jumps) * period
+    if surface.isUPeriodic():
+        uv[1:, 0] -= np.cumsum(np.round(np.diff(uv[:, 0]) / surface.UPeriod())) * surface.UPeriod()
+    if surface.isVPeriodic():
+        uv[1:, 1] -= np.cumsum(np.round(np.diff(uv[:, 1]) / surface.VPeriod())) * surface.VPeriod()
     pieces = [uv]
     for axis, periodic, closed, lo, hi in ((0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
                                            (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1)):

@@ -42,16 +42,9 @@ std::vector<int> weld(const Eigen::MatrixX3d& V, const Eigen::VectorXi& weldable
   return rep;
 }
 
-}  // namespace
-
-static double foldedTriangles(const FaceTessellation& t);
-
-// Welds the seams and poles of a tessellation in its cut-open domain and builds the mesh.
-static SurfaceMesh weldAndBuild(const FaceTessellation& t);
-
 // The share of the area in triangles (counter-clockwise in (u, v)) whose 3D normal points
 // against the surface's: the mesh folds over there, and its area and geodesics would be wrong.
-static double foldedTriangles(const FaceTessellation& t) {
+double foldedTriangles(const FaceTessellation& t) {
   double folded = 0, total = 0;
   for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
     const Eigen::Vector3d a = t.V.row(t.F(f, 0)), b = t.V.row(t.F(f, 1)), c = t.V.row(t.F(f, 2));
@@ -67,55 +60,8 @@ static double foldedTriangles(const FaceTessellation& t) {
   return total > 0 ? folded / total : 0.0;
 }
 
-static SurfaceMesh meshOnce(const std::string& brep, const TessellationOptions& options, double* folded);
-
-SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& options) {
-  // A mesh that folds over is refined (half the edge length) before it is given up on; a
-  // defective face (a wire with a gap) may keep a few folded slivers, never 0.5 % of its area.
-  TessellationOptions o = options;
-  double folded = 0;
-  for (int attempt = 0; attempt < 3; ++attempt) {
-    SurfaceMesh m = meshOnce(brep, o, &folded);
-    if (folded <= 5e-3) return m;
-    o.maxEdgeLength = 0.5 * (o.maxEdgeLength > 0 ? o.maxEdgeLength : m.meanEdgeLength());
-  }
-  std::ostringstream s;
-  s << "the tessellation of this face folds over (" << 100 * folded << " % of its area) even at max_edge_length "
-    << o.maxEdgeLength * 2 << ": the face may be narrower than its edges are long; give a smaller max_edge_length";
-  throw InvalidInput(s.str());
-}
-
-static SurfaceMesh meshOnce(const std::string& brep, const TessellationOptions& options, double* folded) {
-  const FaceTessellation raw = tessellateBrepFace(brep, options);
-  FaceTessellation t = raw;
-  if (t.remesh) {
-    // BRepMesh honours the trimming curves but makes long, thin triangles and ignores the edge
-    // length; a grid with a pole has needles around it. Remesh isotropically on the exact
-    // surface in the parameter domain cut open along its seams (the boundary stays).
-    ParameterisedMesh pm{t.V, t.F, t.vertexUV, t.weldable};
-    RemeshOptions ro;
-    ro.sizing = t.sizing;
-    pm = remeshOnSurface(pm, *t.surface, ro);
-    t.V = pm.V;
-    t.F = pm.F;
-    t.vertexUV = pm.UV;
-    t.weldable = pm.tag;
-    *folded = foldedTriangles(t);
-    try {
-      return weldAndBuild(t);
-    } catch (const InvalidInput&) {
-      // The remeshed triangles do not weld into a valid surface (seen near the apex of a cone
-      // at fine sizes): the unremeshed triangulation is valid, if less well shaped.
-      if (raw.method != "grid") throw;
-      *folded = foldedTriangles(raw);
-      return weldAndBuild(raw);
-    }
-  }
-  *folded = foldedTriangles(t);
-  return weldAndBuild(t);
-}
-
-static SurfaceMesh weldAndBuild(const FaceTessellation& t) {
+// Welds the seams and poles of a tessellation in its cut-open domain and builds the mesh.
+SurfaceMesh weldAndBuild(const FaceTessellation& t) {
   // Close the seams and poles; drop the triangles that collapse with them.
   const std::vector<int> rep = weld(t.V, t.weldable, t.weldTolerance);
   std::vector<int> newId(t.V.rows(), -1);
@@ -157,6 +103,56 @@ static SurfaceMesh weldAndBuild(const FaceTessellation& t) {
   }();
   mesh.setParameters(cornerUV, t.surface);
   return mesh;
+}
+
+// One tessellation, remeshed where it asks for it, welded; with the share of its area that
+// folds over.
+struct Meshed {
+  SurfaceMesh mesh;
+  double folded;
+};
+
+Meshed meshOnce(const std::string& brep, const TessellationOptions& options) {
+  const FaceTessellation raw = tessellateBrepFace(brep, options);
+  if (!raw.remesh) return {weldAndBuild(raw), foldedTriangles(raw)};
+  // BRepMesh honours the trimming curves but makes long, thin triangles and ignores the edge
+  // length; a grid with a pole has needles around it. Remesh isotropically on the exact
+  // surface in the parameter domain cut open along its seams (the boundary stays).
+  FaceTessellation t = raw;
+  RemeshOptions ro;
+  ro.sizing = t.sizing;
+  const ParameterisedMesh pm = remeshOnSurface(ParameterisedMesh{t.V, t.F, t.vertexUV, t.weldable}, *t.surface, ro);
+  t.V = pm.V;
+  t.F = pm.F;
+  t.vertexUV = pm.UV;
+  t.weldable = pm.tag;
+  try {
+    return {weldAndBuild(t), foldedTriangles(t)};
+  } catch (const InvalidInput&) {
+    // The remeshed triangles do not weld into a valid surface (seen near the apex of a cone
+    // at fine sizes): the unremeshed grid is valid, if less well shaped.
+    if (raw.method != "grid") throw;
+    return {weldAndBuild(raw), foldedTriangles(raw)};
+  }
+}
+
+}  // namespace
+
+SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& options) {
+  // A mesh that folds over is refined (half the edge length) before it is given up on; a
+  // defective face (a wire with a gap) may keep a few folded slivers, never 0.5 % of its area.
+  TessellationOptions o = options;
+  double folded = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    Meshed m = meshOnce(brep, o);
+    if (m.folded <= 5e-3) return std::move(m.mesh);
+    folded = m.folded;
+    o.maxEdgeLength = 0.5 * (o.maxEdgeLength > 0 ? o.maxEdgeLength : m.mesh.meanEdgeLength());
+  }
+  std::ostringstream s;
+  s << "the tessellation of this face folds over (" << 100 * folded << " % of its area) even at max_edge_length "
+    << o.maxEdgeLength * 2 << ": the face may be narrower than its edges are long; give a smaller max_edge_length";
+  throw InvalidInput(s.str());
 }
 
 }  // namespace geopat

@@ -194,7 +194,6 @@ struct RawMesh {
   std::vector<Eigen::Vector3i> T;  // counter-clockwise in (u, v)
   std::vector<char> weldable;
   double deviation = 0;
-  int unmatched = 0;  // boundary segments that no triangle has
 };
 
 // A boundary curve of the face in its parameter plane (one occurrence of an edge: a seam edge
@@ -579,10 +578,7 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
         t = e2->second;
         forward = false;
       }
-      if (t < 0) {  // BRepMesh's polygon runs along no triangle here: keep its chord, say how far off
-        ++m.unmatched;
-        continue;
-      }
+      if (t < 0) continue;  // BRepMesh's polygon runs along no triangle here: keep its chord
       // the triangle as (x, y, z) with x -> y the segment
       Eigen::Vector3i tr = m.T[t];
       const int x = forward ? a : c;
