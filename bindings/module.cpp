@@ -1,6 +1,7 @@
 // pybind11 bindings: the only place that knows Python. numpy arrays in and out.
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
+#include <optional>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -309,22 +310,26 @@ PYBIND11_MODULE(geopat, m) {
              return std::make_shared<SurfaceMesh>(readMesh(path));
            }, py::arg("path"), "Reads an .off, .obj or .stl file.")
       .def_static("from_brep", [](const std::string& brep, double maxEdgeLength, double deflection, int faceIndex,
-                                  int maxVertices) {
+                                  int maxVertices, const std::optional<std::vector<int>>& faces) {
              TessellationOptions o;
              o.maxEdgeLength = maxEdgeLength;
              o.deflection = deflection;
              o.faceIndex = faceIndex;
              o.maxVertices = maxVertices;
              py::gil_scoped_release nogil;
+             if (faces) return std::make_shared<SurfaceMesh>(meshFromBrepFaces(brep, *faces, o));
              return std::make_shared<SurfaceMesh>(meshFromBrep(brep, o));
            },
            py::arg("brep"), py::arg("max_edge_length") = 0.0, py::arg("deflection") = 0.0, py::arg("face_index") = 0,
-           py::arg("max_vertices") = 2000000,
-           "Tessellates face `face_index` of a BREP string (shape.exportBrepToString()).\n\n"
-           "max_edge_length: longest triangle edge (0: the face's diagonal / 50); deflection: largest\n"
+           py::arg("max_vertices") = 2000000, py::arg("faces") = py::none(),
+           "Tessellates face `face_index` of a BREP string (shape.exportBrepToString()), or the faces\n"
+           "listed in `faces` (0-based; [] for all) joined along the edges they share into one mesh\n"
+           "with a chart per face (chart_of).\n\n"
+           "max_edge_length: longest triangle edge (0: the diagonal / 50); deflection: largest\n"
            "chord error (0: no limit). Untrimmed faces get an arc-length adapted parameter grid of\n"
-           "well-shaped triangles; trimmed faces are meshed by OpenCASCADE's BRepMesh. The mesh keeps\n"
-           "(u, v) per triangle corner and the exact surface.")
+           "well-shaped triangles; trimmed faces are meshed by OpenCASCADE's BRepMesh, their boundary\n"
+           "refined on the trimming curves, and remeshed. The mesh keeps (u, v) per triangle corner\n"
+           "and the exact surface.")
       .def("write", &writeMesh, py::arg("path"), "Writes the mesh as .off, .obj or .stl.")
       .def_property_readonly("n_vertices", &SurfaceMesh::numVertices, "Number of vertices.")
       .def_property_readonly("n_faces", &SurfaceMesh::numFaces, "Number of triangles.")
@@ -389,6 +394,18 @@ PYBIND11_MODULE(geopat, m) {
       .def_property_readonly("has_exact_surface", &SurfaceMesh::hasExactSurface,
                              "True when surface points map onto an exact (CAD) surface.")
       .def("vertex_parameters", &SurfaceMesh::vertexParameters, "N x 2 (u, v) per vertex.")
+      .def_property_readonly("n_charts", &SurfaceMesh::numCharts,
+                             "Number of charts (CAD faces) the parameters belong to; 0 without parameters.")
+      .def("chart_of", [](const SurfaceMesh& s, const Eigen::VectorXi& faces) {
+             Eigen::VectorXi out(faces.size());
+             for (Eigen::Index i = 0; i < faces.size(); ++i) {
+               s.checkSurfacePoint(SurfacePoint{faces[i], Eigen::Vector3d(1, 0, 0)}, "chart_of");
+               out[i] = s.chartOf(faces[i]);
+             }
+             return out;
+           }, py::arg("faces"),
+           "The chart (the CAD face, in the order meshed) of each triangle in `faces`: the face\n"
+           "whose (u, v) parameters() returns for a point in that triangle.")
       .def("corner_parameters", &SurfaceMesh::cornerParameters, "M x 6 (u, v) per triangle corner.")
       .def("parameters", [](const SurfaceMesh& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
              const auto pts = toSurfacePoints(s, faces, bary);

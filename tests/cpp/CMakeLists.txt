@@ -17,6 +17,6 @@ target_link_libraries(geopat_tests PRIVATE geopat_core GTest::gtest_main)
 target_compile_definitions(geopat_tests PRIVATE GEOPAT_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
   GEOPAT_RESOURCES="${CMAKE_SOURCE_DIR}/Resources")
 target_include_directories(geopat_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(geopat_tests PRIVATE TKernel TKMath TKG3d TKBRep TKPrim TKTopAlgo)
+target_link_libraries(geopat_tests PRIVATE TKernel TKMath TKG3d TKBRep TKPrim TKTopAlgo TKFillet)
 include(GoogleTest)
 gtest_discover_tests(geopat_tests DISCOVERY_TIMEOUT 60)

@@ -1,8 +1,14 @@
 // Tessellation of OCC faces and back-projection to the exact surface. OCC headers are used
 // here only to build analytic faces; no OpenMesh header is included.
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepGProp.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepTools.hxx>
+#include <GProp_GProps.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +18,7 @@
 #include <sstream>
 
 #include "geopat/core/error.h"
+#include "geopat/geodesic/trace.h"
 #include "helpers.h"
 #include "helpers_occ.h"
 #include "geopat/mesh/occ_mesh.h"
@@ -212,4 +219,79 @@ TEST(Tessellation, CylinderFaceOfABugReportIsWeldedAlongItsSeam) {
   EXPECT_EQ(m.boundaryLoops().size(), 2u);  // the seam closed, two rims
   EXPECT_NEAR(m.totalArea(), raw.exactArea, 5e-3 * raw.exactArea);
   EXPECT_GE(fractionWellShaped(m, 20), 0.95);
+}
+
+namespace {
+double shapeArea(const TopoDS_Shape& s) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(s, props);
+  return props.Mass();
+}
+// Largest distance of a vertex from its chart's exact surface at its (u, v) in that chart.
+double offChart(const SurfaceMesh& m) {
+  double worst = 0;
+  for (int f = 0; f < m.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d uv(m.cornerParameters()(f, 2 * k), m.cornerParameters()(f, 2 * k + 1));
+      worst = std::max(worst, (m.exactSurface(f)->point(uv[0], uv[1]) - m.vertices().row(m.faces()(f, k)).transpose()).norm());
+    }
+  return worst;
+}
+}  // namespace
+
+TEST(Shell, BoxFacesBecomeOneClosedMeshWithAChartPerFace) {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(100, 60, 40).Shape();
+  TessellationOptions opt;
+  opt.maxEdgeLength = 7;
+  const SurfaceMesh m = meshFromBrepFaces(toBrep(box), {}, opt);
+  EXPECT_EQ(m.numCharts(), 6);
+  EXPECT_EQ(m.numComponents(), 1);
+  EXPECT_TRUE(m.boundaryLoops().empty());
+  EXPECT_EQ(m.numVertices() - m.numEdges() + m.numFaces(), 2);  // a sphere's Euler characteristic
+  EXPECT_NEAR(m.totalArea(), shapeArea(box), 1e-9 * shapeArea(box));
+  EXPECT_LE(offChart(m), 1e-9);
+  // A geodesic from the middle of the top across the edge x = 100 and down the side: straight
+  // in the development, so it reaches the bottom edge at y = 30 + 0.3 * 90 after 90 sqrt(1.09).
+  const Eigen::Vector3d d = Eigen::Vector3d(1, 0.3, 0).normalized();
+  TraceOptions to;
+  to.length = 90 * std::sqrt(1.09);
+  const TraceResult r = traceGeodesic(m, m.pointWithExactPosition(Eigen::Vector3d(50, 30, 40)), d, to);
+  EXPECT_NEAR(r.length, to.length, 1e-9);
+  EXPECT_LE((m.exactPosition(r.finalPoint) - Eigen::Vector3d(100, 57, 0)).norm(), 1e-9);
+  // its points carry the (u, v) of the face they lie on
+  for (const auto& p : r.surfacePoints) {
+    const Eigen::Vector2d uv = m.parameters(p);
+    EXPECT_LE((m.exactSurface(p.face)->point(uv[0], uv[1]) - m.position(p)).norm(), 1e-9);
+  }
+}
+
+TEST(Shell, FilletedBoxOfTrimmedAndCurvedFacesKeepsItsArea) {
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(100, 60, 40).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) fillet.Add(8, TopoDS::Edge(ex.Current()));
+  const TopoDS_Shape shape = fillet.Shape();
+  const SurfaceMesh m = meshFromBrepFaces(toBrep(shape), {});
+  EXPECT_EQ(m.numCharts(), 26);  // 6 planes, 12 cylinders, 8 spheres
+  EXPECT_TRUE(m.boundaryLoops().empty());
+  EXPECT_EQ(m.numComponents(), 1);
+  EXPECT_NEAR(m.totalArea(), shapeArea(shape), 5e-3 * shapeArea(shape));
+  EXPECT_LE(offChart(m), 1e-7);
+  EXPECT_GE(fractionWellShaped(m, 20), 0.9);
+}
+
+TEST(Shell, FacesThatShareNoEdgeOrRepeatAreRefused) {
+  const std::string box = toBrep(BRepPrimAPI_MakeBox(100, 60, 40).Shape());
+  try {
+    meshFromBrepFaces(box, {0, 1});  // two opposite sides
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("share no edge"), std::string::npos) << e.what();
+  }
+  try {
+    meshFromBrepFaces(box, {2, 2});
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("Face3 is selected twice"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(meshFromBrepFaces(box, {0, 9}), InvalidInput);
 }

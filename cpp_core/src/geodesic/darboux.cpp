@@ -44,15 +44,17 @@ DarbouxFrame darbouxFrame(const SurfaceMesh& mesh, const std::vector<SurfacePoin
   // positions, normals and parameters at the given points
   std::vector<Eigen::Vector3d> X, N;
   std::vector<Eigen::Vector2d> UV;
+  std::vector<int> pointFace;  // the triangle of each point (its chart of the exact surface)
   for (const auto& p : curve) {
     if (exact) {
       const Eigen::Vector2d uv = mesh.parameters(p);
-      const Eigen::Matrix3d D = mesh.exactSurface()->firstDerivatives(uv[0], uv[1]);
+      const Eigen::Matrix3d D = mesh.exactSurface(p.face)->firstDerivatives(uv[0], uv[1]);
       Eigen::Vector3d n = D.col(1).cross(D.col(2)).normalized();
       if (n.dot(mesh.faceNormals().row(p.face)) < 0) n = -n;
       X.push_back(D.col(0));
       N.push_back(n);
       UV.push_back(uv);
+      pointFace.push_back(p.face);
     } else {
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       for (int k = 0; k < 3; ++k) n += p.bary[k] * VN.row(F(p.face, k)).transpose();
@@ -76,9 +78,13 @@ DarbouxFrame darbouxFrame(const SurfaceMesh& mesh, const std::vector<SurfacePoin
       const double w = std::clamp((t - s[j]) / (s[j + 1] - s[j]), 0.0, 1.0);
       const size_t a = keep[j], b = keep[j + 1];
       if (exact) {  // on the surface: interpolate the parameters, project the chord point
-        const Eigen::Vector2d uv0 = (1 - w) * UV[a] + w * UV[b];
-        const Eigen::Vector2d uv = mesh.exactSurface()->project((1 - w) * X[a] + w * X[b], uv0);
-        const Eigen::Matrix3d D = mesh.exactSurface()->firstDerivatives(uv[0], uv[1]);
+        // (in one chart: the nearer end's when the two ends lie on different faces of a shell)
+        const bool sameChart = mesh.chartOf(pointFace[a]) == mesh.chartOf(pointFace[b]);
+        const size_t c = sameChart || w < 0.5 ? a : b;
+        const Eigen::Vector2d uv0 = sameChart ? Eigen::Vector2d((1 - w) * UV[a] + w * UV[b]) : UV[c];
+        const ExactSurface* S = mesh.exactSurface(pointFace[c]);
+        const Eigen::Vector2d uv = S->project((1 - w) * X[a] + w * X[b], uv0);
+        const Eigen::Matrix3d D = S->firstDerivatives(uv[0], uv[1]);
         Eigen::Vector3d n = D.col(1).cross(D.col(2)).normalized();
         if (n.dot(N[a] + N[b]) < 0) n = -n;
         fr.points.push_back(D.col(0));

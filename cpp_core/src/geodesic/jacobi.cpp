@@ -29,8 +29,8 @@ JacobiField jacobiField(const SurfaceMesh& mesh, const std::vector<SurfacePoint>
     Eigen::Vector3d x;
     if (exact) {
       const Eigen::Vector2d uv = mesh.parameters(p);
-      x = mesh.exactSurface()->point(uv[0], uv[1]);
-      J.K[i] = mesh.exactSurface()->gaussianCurvature(uv[0], uv[1]);
+      x = mesh.exactSurface(p.face)->point(uv[0], uv[1]);
+      J.K[i] = mesh.exactSurface(p.face)->gaussianCurvature(uv[0], uv[1]);
     } else {
       x = mesh.position(p);
       double k = 0;

@@ -131,7 +131,7 @@ std::vector<double> gaussianCurvatureAt(const SurfaceMesh& mesh, const std::vect
     for (const SurfacePoint& p : points) {
       mesh.checkSurfacePoint(p, "curvature point");
       const Eigen::Vector2d uv = mesh.parameters(p);
-      out.push_back(mesh.exactSurface()->gaussianCurvature(uv.x(), uv.y()));
+      out.push_back(mesh.exactSurface(p.face)->gaussianCurvature(uv.x(), uv.y()));
     }
     return out;
   }

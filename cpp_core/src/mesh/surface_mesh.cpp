@@ -50,7 +50,7 @@ SurfaceMesh::SurfaceMesh(const SurfaceMesh& o)
       faceComponent_(o.faceComponent_), vertexFace_(o.vertexFace_),
       boundaryVertex_(o.boundaryVertex_), layout_(o.layout_), slot_(o.slot_), faceNormals_(o.faceNormals_),
       cornerAngles_(o.cornerAngles_), angleSums_(o.angleSums_), cornerUV_(o.cornerUV_),
-      exact_(o.exact_) {}
+      charts_(o.charts_), faceChart_(o.faceChart_) {}
 SurfaceMesh& SurfaceMesh::operator=(const SurfaceMesh& o) {
   if (this != &o) *this = SurfaceMesh(o);
   return *this;
@@ -467,8 +467,12 @@ SurfaceMesh SurfaceMesh::submesh(const std::vector<int>& faces, std::vector<int>
   SurfaceMesh sub(V, F);
   if (hasParameters()) {
     Eigen::MatrixXd uv(faces.size(), 6);
-    for (size_t i = 0; i < faces.size(); ++i) uv.row(i) = cornerUV_.row(faces[i]);
-    sub.setParameters(uv, exact_);
+    Eigen::VectorXi chart(faces.size());
+    for (size_t i = 0; i < faces.size(); ++i) {
+      uv.row(i) = cornerUV_.row(faces[i]);
+      chart[i] = chartOf(faces[i]);
+    }
+    sub.setParameters(uv, charts_, chart);
   }
   if (vertexMap) *vertexMap = std::move(old);
   return sub;
@@ -483,7 +487,26 @@ void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV, std::shared_ptr
   }
   if (!cornerUV.allFinite()) throw InvalidInput("surface parameters contain non-finite values");
   cornerUV_ = cornerUV;
-  exact_ = std::move(exact);
+  charts_.assign(1, std::move(exact));
+  faceChart_.resize(0);
+}
+
+void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV, std::vector<std::shared_ptr<const ExactSurface>> charts,
+                                const Eigen::VectorXi& faceChart) {
+  if (charts.empty()) throw InvalidInput("surface parameters need at least one chart");
+  if (faceChart.size() != F_.rows())
+    throw InvalidInput("the chart index must have one entry per face (" + std::to_string(F_.rows()) + "), got " +
+                       std::to_string(faceChart.size()));
+  for (Eigen::Index f = 0; f < faceChart.size(); ++f)
+    if (faceChart[f] < 0 || faceChart[f] >= static_cast<int>(charts.size()))
+      throw InvalidInput("face " + std::to_string(f) + " names chart " + std::to_string(faceChart[f]) + " of " +
+                         std::to_string(charts.size()));
+  const bool exact = static_cast<bool>(charts[0]);
+  for (const auto& c : charts)
+    if (static_cast<bool>(c) != exact) throw InvalidInput("either every chart has an exact surface or none has");
+  setParameters(cornerUV, charts[0]);
+  charts_ = std::move(charts);
+  if (charts_.size() > 1) faceChart_ = faceChart;
 }
 
 Eigen::MatrixX2d SurfaceMesh::vertexParameters() const {
@@ -499,24 +522,30 @@ Eigen::Vector2d SurfaceMesh::parameters(const SurfacePoint& p) const {
   checkSurfacePoint(p, "parameters");
   Eigen::Vector2d uv = Eigen::Vector2d::Zero();
   for (int k = 0; k < 3; ++k) uv += p.bary[k] * Eigen::Vector2d(cornerUV_(p.face, 2 * k), cornerUV_(p.face, 2 * k + 1));
-  if (!exact_) return uv;
-  uv = exact_->project(position(p), uv);
+  const ExactSurface* exact = exactSurface(p.face);
+  if (!exact) return uv;
+  uv = exact->project(position(p), uv);
   // A point on a boundary edge of the mesh maps onto the face's boundary (its trimming curve),
-  // not onto the untrimmed surface beyond a chord.
-  for (int k = 0; k < 3; ++k)
-    if (p.bary[(k + 2) % 3] <= 1e-12 && neighbor(p.face, k) < 0) return exact_->projectToBoundary(uv);
+  // not onto the untrimmed surface beyond a chord; so does a point on an edge between two
+  // charts (the curve the two faces share).
+  for (int k = 0; k < 3; ++k) {
+    if (p.bary[(k + 2) % 3] > 1e-12) continue;
+    const int g = neighbor(p.face, k);
+    if (g < 0 || chartOf(g) != chartOf(p.face)) return exact->projectToBoundary(uv);
+  }
   return uv;
 }
 
 Eigen::Vector3d SurfaceMesh::exactPosition(const SurfacePoint& p) const {
-  if (!exact_) return position(p);
+  const ExactSurface* exact = exactSurface(p.face);
+  if (!exact) return position(p);
   const Eigen::Vector2d uv = parameters(p);
-  return exact_->point(uv[0], uv[1]);
+  return exact->point(uv[0], uv[1]);
 }
 
 SurfacePoint SurfaceMesh::pointWithExactPosition(const Eigen::Vector3d& x) const {
   SurfacePoint s = closestPoint(x);
-  if (!exact_) return s;
+  if (!hasExactSurface()) return s;
   const double tol = 1e-13 * boundingBoxDiagonal();
   for (int it = 0; it < 10; ++it) {
     const Eigen::Vector3d d = x - exactPosition(s);

@@ -164,6 +164,11 @@ TopoDS_Shape readBrep(const std::string& brep) {
     throw InvalidInput("cannot read the BREP string: pass the text of shape.exportBrepToString()");
   return shape;
 }
+int countFaces(const TopoDS_Shape& shape) {
+  int n = 0;
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) ++n;
+  return n;
+}
 TopoDS_Face pickFace(const TopoDS_Shape& shape, int index) {
   int i = 0;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next(), ++i)
@@ -189,10 +194,15 @@ std::vector<double> equalArcLength(const std::vector<double>& xs, const std::vec
   return out;
 }
 
+// What a vertex's weld tag says (FaceTessellation::weldable).
+constexpr char kInnerVertex = 0;
+constexpr char kSeamVertex = 1;        // a seam side or a pole: welds within the face
+constexpr char kSharedEdgeVertex = 2;  // on an edge shared with another face: welds to that face
+
 struct RawMesh {
   std::vector<Eigen::Vector2d> UV;
   std::vector<Eigen::Vector3i> T;  // counter-clockwise in (u, v)
-  std::vector<char> weldable;
+  std::vector<char> weldable;      // a k...Vertex tag per vertex
   double deviation = 0;
 };
 
@@ -251,6 +261,30 @@ std::string fmt(double x) {
   s.precision(4);
   s << x;
   return s.str();
+}
+
+// Refuses a tessellation estimated past options.maxVertices, naming the setting that binds
+// (deflection or max_edge_length), the estimate and a value that fits. `what`: "this face",
+// "these faces".
+void checkBudget(const FaceSizing& z, const TessellationOptions& opt, const std::string& what) {
+  if (z.estimate <= opt.maxVertices) return;
+  const EdgeSizing& e = z.sizing;
+  const double scale = std::sqrt(z.estimate / opt.maxVertices) * 1.1;
+  const double hLocal = e.at(z.kmax);
+  std::ostringstream s;
+  s << "meshing " << what << " would make about " << fmt(z.estimate) << " vertices, more than max_vertices = "
+    << opt.maxVertices << ": ";
+  if (opt.deflection > 0 && z.kmax > 0 && std::sqrt(8 * opt.deflection / z.kmax) <= hLocal * 1.0001)
+    s << "deflection " << fmt(opt.deflection) << " on curvature radii down to " << fmt(1 / z.kmax)
+      << " asks for edges of " << fmt(hLocal) << "; use deflection >= " << fmt(opt.deflection * scale * scale)
+      << " (model units), or raise max_vertices";
+  else if (hLocal >= e.maxLength * 0.9999 || opt.maxEdgeLength > 0)
+    s << "max_edge_length " << fmt(e.maxLength) << " is too small for an area of " << fmt(z.area)
+      << "; use max_edge_length >= " << fmt(e.maxLength * scale) << " (model units), or raise max_vertices";
+  else
+    s << "the surface curves down to a radius of " << fmt(1 / z.kmax) << ", which needs edges of "
+      << fmt(hLocal) << " there to keep its area; raise max_vertices or mesh a smaller face";
+  throw InvalidInput(s.str());
 }
 
 FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const std::vector<BoundaryCurve>& curves,
@@ -320,24 +354,7 @@ FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, cons
     throw InvalidInput("the face is about " + fmt(meanWidth) + " wide, less than twice the tolerance of its edges (" +
                        fmt(tolerance) + "): its shape is not defined to that precision; repair or remove it "
                        "(Part > Check geometry, Part > Refine shape) or pick another face");
-  if (!(z.estimate <= opt.maxVertices)) {
-    const double scale = std::sqrt(z.estimate / opt.maxVertices) * 1.1;
-    const double hLocal = e.at(z.kmax);
-    std::ostringstream s;
-    s << "meshing this face would make about " << fmt(z.estimate) << " vertices, more than max_vertices = "
-      << opt.maxVertices << ": ";
-    if (opt.deflection > 0 && z.kmax > 0 && std::sqrt(8 * opt.deflection / z.kmax) <= hLocal * 1.0001)
-      s << "deflection " << fmt(opt.deflection) << " on curvature radii down to " << fmt(1 / z.kmax)
-        << " asks for edges of " << fmt(hLocal) << "; use deflection >= " << fmt(opt.deflection * scale * scale)
-        << " (model units), or raise max_vertices";
-    else if (hLocal >= e.maxLength * 0.9999 || opt.maxEdgeLength > 0)
-      s << "max_edge_length " << fmt(e.maxLength) << " is too small for a face of area " << fmt(z.area)
-        << "; use max_edge_length >= " << fmt(e.maxLength * scale) << " (model units), or raise max_vertices";
-    else
-      s << "the face curves down to a radius of " << fmt(1 / z.kmax) << ", which needs edges of "
-        << fmt(hLocal) << " there to keep its area; raise max_vertices or mesh a smaller face";
-    throw InvalidInput(s.str());
-  }
+  checkBudget(z, opt, "this face");
   return z;
 }
 
@@ -451,6 +468,87 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
+Eigen::Vector2d onCurve(const BoundaryCurve& b, double t) {
+  const gp_Pnt2d q = b.pcurve->Value(t);
+  return {q.X(), q.Y()};
+}
+
+// The directed edges of a RawMesh, each with the triangle on its left; kept up to date as
+// triangles are split.
+class DirectedEdges {
+ public:
+  explicit DirectedEdges(const RawMesh& m) {
+    for (int t = 0; t < static_cast<int>(m.T.size()); ++t) index(m, t);
+  }
+  void index(const RawMesh& m, int t) {
+    for (int k = 0; k < 3; ++k) of_[key(m.T[t][k], m.T[t][(k + 1) % 3])] = t;
+  }
+  /// The triangle with directed edge a -> b, or -1.
+  int find(int a, int b) const {
+    const auto it = of_.find(key(a, b));
+    return it == of_.end() ? -1 : it->second;
+  }
+  /// True when a -> b is a boundary edge (no triangle runs along b -> a).
+  bool boundary(int a, int b) const { return find(a, b) >= 0 && find(b, a) < 0; }
+
+ private:
+  static long long key(long long a, long long b) { return a * 0x100000000LL + b; }
+  std::unordered_map<long long, int> of_;
+};
+
+// Splits the boundary segment a - c of m at the parameter points `inner` (in order from a to c):
+// the triangle on the segment becomes a fan. Where the fan would fold, the new points are pulled
+// towards the chord (m.deviation records how far from their curve). Returns the new vertices
+// in order from a to c; none when no triangle runs along a - c.
+std::vector<int> splitBoundarySegment(RawMesh& m, DirectedEdges& edges, const Handle(Geom_Surface)& S, int a, int c,
+                                      std::vector<Eigen::Vector2d> inner, char tag) {
+  int t = edges.find(a, c);
+  const bool forward = t >= 0;
+  if (!forward) t = edges.find(c, a);
+  if (t < 0 || inner.empty()) return {};  // BRepMesh's polygon runs along no triangle here: keep its chord
+  // the triangle as (x, y, z) with x -> y the segment
+  Eigen::Vector3i tr = m.T[t];
+  const int x = forward ? a : c;
+  while (tr[0] != x) tr = Eigen::Vector3i(tr[1], tr[2], tr[0]);
+  const int y = tr[1], zc = tr[2];
+  if (!forward) std::reverse(inner.begin(), inner.end());
+  std::vector<int> chain{x};
+  const Eigen::Vector2d ux = m.UV[x], uy = m.UV[y];
+  for (const Eigen::Vector2d& q : inner) {
+    m.UV.push_back(q);
+    m.weldable.push_back(tag);
+    chain.push_back(static_cast<int>(m.UV.size()) - 1);
+  }
+  chain.push_back(y);
+  // keep the fan unfolded: pull the new points towards the chord x-y where needed
+  auto fanOk = [&]() {
+    for (size_t j = 0; j + 1 < chain.size(); ++j)
+      if (!(cross2(m.UV[chain[j + 1]] - m.UV[chain[j]], m.UV[zc] - m.UV[chain[j]]) > 0)) return false;
+    return true;
+  };
+  if (!fanOk()) {
+    double s = 1.0;
+    for (int tries = 0; tries < 40 && !fanOk(); ++tries) {
+      s *= 0.5;
+      for (size_t j = 1; j + 1 < chain.size(); ++j) {
+        const double w = double(j) / (chain.size() - 1);
+        m.UV[chain[j]] = s * inner[j - 1] + (1 - s) * ((1 - w) * ux + w * uy);
+      }
+    }
+    for (size_t j = 1; j + 1 < chain.size(); ++j)
+      m.deviation = std::max(m.deviation, (surfacePoint(S, m.UV[chain[j]]) - surfacePoint(S, inner[j - 1])).norm());
+  }
+  m.T[t] = Eigen::Vector3i(chain[0], chain[1], zc);
+  edges.index(m, t);
+  for (size_t j = 1; j + 1 < chain.size(); ++j) {
+    m.T.emplace_back(chain[j], chain[j + 1], zc);
+    edges.index(m, static_cast<int>(m.T.size()) - 1);
+  }
+  std::vector<int> added(chain.begin() + 1, chain.end() - 1);
+  if (!forward) std::reverse(added.begin(), added.end());
+  return added;
+}
+
 // BRepMesh's triangulation of the trimmed face as a seed, then every boundary segment split on
 // its trimming curve until no piece is longer than h or turns by more than the angle limit.
 RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const std::vector<BoundaryCurve>& curves,
@@ -488,13 +586,7 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
   }
   if (signedArea < 0)
     for (auto& t : m.T) std::swap(t[1], t[2]);
-  // directed edge -> triangle
-  std::unordered_map<long long, int> edgeOf;
-  auto key = [](long long a, long long b) { return a * 0x100000000LL + b; };
-  auto index = [&](int t) {
-    for (int k = 0; k < 3; ++k) edgeOf[key(m.T[t][k], m.T[t][(k + 1) % 3])] = t;
-  };
-  for (int t = 0; t < static_cast<int>(m.T.size()); ++t) index(t);
+  DirectedEdges edges(m);
   // The splits of a segment depend on the edge and its two parameters only, so that the two
   // sides of a seam are split alike.
   std::map<std::tuple<const void*, double, double>, std::vector<double>> splitsOf;
@@ -534,7 +626,7 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
         Geom2dAPI_ProjectPointOnCurve proj(gp_Pnt2d(m.UV[nodes[i - 1]][0], m.UV[nodes[i - 1]][1]), b.pcurve, b.first, b.last);
         params[i - 1] = proj.NbPoints() > 0 ? proj.LowerDistanceParameter() : b.first + (b.last - b.first) * (i - 1) / std::max(1, nn - 1);
       }
-      if (b.weldable) m.weldable[nodes[i - 1]] = 1;
+      if (b.weldable) m.weldable[nodes[i - 1]] = kSeamVertex;
     }
     if (BRep_Tool::Degenerated(b.edge)) continue;  // a pole: no length to split
     for (int i = 0; i + 1 < nn; ++i) {
@@ -567,59 +659,10 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
         it = splitsOf.emplace(k, std::move(inner)).first;
       }
       if (it->second.empty()) continue;
-      std::vector<double> inner = it->second;
+      std::vector<Eigen::Vector2d> inner;
+      for (double t : it->second) inner.push_back(onCurve(b, t));
       if (ta > tc) std::reverse(inner.begin(), inner.end());
-      // the triangle on this boundary segment
-      int t = -1;
-      bool forward = true;
-      if (auto e = edgeOf.find(key(a, c)); e != edgeOf.end()) {
-        t = e->second;
-      } else if (auto e2 = edgeOf.find(key(c, a)); e2 != edgeOf.end()) {
-        t = e2->second;
-        forward = false;
-      }
-      if (t < 0) continue;  // BRepMesh's polygon runs along no triangle here: keep its chord
-      // the triangle as (x, y, z) with x -> y the segment
-      Eigen::Vector3i tr = m.T[t];
-      const int x = forward ? a : c;
-      while (tr[0] != x) tr = Eigen::Vector3i(tr[1], tr[2], tr[0]);
-      const int y = tr[1], zc = tr[2];
-      if (!forward) std::reverse(inner.begin(), inner.end());
-      std::vector<int> chain{x};
-      const Eigen::Vector2d ux = m.UV[x], uy = m.UV[y];
-      for (size_t j = 0; j < inner.size(); ++j) {
-        const gp_Pnt2d q = b.pcurve->Value(inner[j]);
-        m.UV.emplace_back(q.X(), q.Y());
-        m.weldable.push_back(b.weldable);
-        chain.push_back(static_cast<int>(m.UV.size()) - 1);
-      }
-      chain.push_back(y);
-      // keep the fan unfolded: pull the new points towards the chord x-y where needed
-      auto fanOk = [&]() {
-        for (size_t j = 0; j + 1 < chain.size(); ++j)
-          if (!(cross2(m.UV[chain[j + 1]] - m.UV[chain[j]], m.UV[zc] - m.UV[chain[j]]) > 0)) return false;
-        return true;
-      };
-      if (!fanOk()) {
-        std::vector<Eigen::Vector2d> onCurve;
-        for (size_t j = 1; j + 1 < chain.size(); ++j) onCurve.push_back(m.UV[chain[j]]);
-        double s = 1.0;
-        for (int tries = 0; tries < 40 && !fanOk(); ++tries) {
-          s *= 0.5;
-          for (size_t j = 1; j + 1 < chain.size(); ++j) {
-            const double w = double(j) / (chain.size() - 1);
-            m.UV[chain[j]] = s * onCurve[j - 1] + (1 - s) * ((1 - w) * ux + w * uy);
-          }
-        }
-        for (size_t j = 1; j + 1 < chain.size(); ++j)
-          m.deviation = std::max(m.deviation, (surfacePoint(S, m.UV[chain[j]]) - surfacePoint(S, onCurve[j - 1])).norm());
-      }
-      m.T[t] = Eigen::Vector3i(chain[0], chain[1], zc);
-      index(t);
-      for (size_t j = 1; j + 1 < chain.size(); ++j) {
-        m.T.emplace_back(chain[j], chain[j + 1], zc);
-        index(static_cast<int>(m.T.size()) - 1);
-      }
+      splitBoundarySegment(m, edges, S, a, c, inner, b.weldable ? kSeamVertex : kInnerVertex);
     }
   }
   return m;
@@ -627,14 +670,11 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
 
 }  // namespace
 
-int countBrepFaces(const std::string& brep) {
-  const TopoDS_Shape shape = readBrep(brep);
-  int n = 0;
-  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) ++n;
-  return n;
-}
+int countBrepFaces(const std::string& brep) { return countFaces(readBrep(brep)); }
 
-FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationOptions& opt) {
+namespace {
+
+void checkOptions(const TessellationOptions& opt) {
   if (!(opt.maxEdgeLength >= 0) || !std::isfinite(opt.maxEdgeLength))
     throw InvalidInput("max_edge_length must be >= 0 (got " + fmt(opt.maxEdgeLength) + "; 0 chooses it from the face's size)");
   if (!(opt.deflection >= 0) || !std::isfinite(opt.deflection))
@@ -642,55 +682,261 @@ FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationO
   if (opt.maxVertices < 3) throw InvalidInput("max_vertices must be at least 3 (got " + std::to_string(opt.maxVertices) + ")");
   if (!(opt.maxTurningAngle > 0 && opt.maxTurningAngle <= 1.0))
     throw InvalidInput("the turning angle per edge must be in (0, 1] radians (got " + fmt(opt.maxTurningAngle) + ")");
+}
+
+// One face on its way to a tessellation: its geometry, what it asks of the mesh, the mesh.
+struct FaceWork {
+  TopoDS_Face face;
+  Handle(Geom_Surface) S;
+  double u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+  std::vector<BoundaryCurve> curves;
+  bool covers = false;
+  FaceSizing z;
+  RawMesh m;
+  double sharedTolerance = 0;  // largest tolerance of the edges it shares with other faces
+};
+
+FaceWork prepareFace(const TopoDS_Face& face, const TessellationOptions& opt) {
+  FaceWork w;
+  w.face = face;
+  w.S = BRep_Tool::Surface(face);
+  if (w.S.IsNull()) throw InvalidInput("the face has no surface");
+  BRepTools::UVBounds(face, w.u0, w.u1, w.v0, w.v1);
+  if (!(w.u1 > w.u0 && w.v1 > w.v0)) throw InvalidInput("the face has an empty parameter range");
+  w.curves = boundaryCurves(face);
+  w.covers = coversRectangle(face, w.curves, w.u0, w.u1, w.v0, w.v1);
+  w.z = sizeFace(face, w.S, w.curves, w.u0, w.u1, w.v0, w.v1, w.covers, opt);
+  return w;
+}
+
+// The boundary vertices of a raw mesh (ends of edges that only one triangle runs along).
+std::vector<int> boundaryVertices(const RawMesh& m, const DirectedEdges& edges) {
+  std::vector<char> on(m.UV.size(), 0);
+  for (const auto& t : m.T)
+    for (int k = 0; k < 3; ++k)
+      if (edges.boundary(t[k], t[(k + 1) % 3])) on[t[k]] = on[t[(k + 1) % 3]] = 1;
+  std::vector<int> out;
+  for (size_t i = 0; i < on.size(); ++i)
+    if (on[i]) out.push_back(static_cast<int>(i));
+  return out;
+}
+
+// Makes the faces' meshes agree along the edges they share: each side gets a boundary vertex at
+// every edge parameter where either side has one (two within a twentieth of the finest edge
+// length become one), so that the sides weld vertex to vertex. Those vertices are tagged
+// kSharedEdgeVertex. (Edge parameters are common to all the pcurves of an edge.)
+void conformSharedEdges(std::vector<FaceWork>& works) {
+  std::map<const void*, std::vector<int>> users;  // edge -> the faces bounded by it
+  for (int i = 0; i < static_cast<int>(works.size()); ++i)
+    for (const auto& b : works[i].curves) {
+      if (BRep_Tool::Degenerated(b.edge)) continue;
+      auto& u = users[b.edge.TShape().get()];
+      if (std::find(u.begin(), u.end(), i) == u.end()) u.push_back(i);
+    }
+  double hFine = std::numeric_limits<double>::infinity();
+  for (const auto& w : works) hFine = std::min(hFine, w.z.sizing.at(w.z.kmax));
+  std::vector<DirectedEdges> edges;
+  std::vector<std::vector<int>> onBoundary;
+  for (auto& w : works) {
+    edges.emplace_back(w.m);
+    onBoundary.push_back(boundaryVertices(w.m, edges.back()));
+  }
+  for (const auto& [edgeKey, faces] : users) {
+    if (faces.size() < 2) continue;
+    struct Hit {
+      int face, vertex;
+      double t;
+    };
+    std::vector<Hit> hits;
+    std::vector<const BoundaryCurve*> curveOf(works.size(), nullptr);
+    for (int i : faces) {
+      FaceWork& w = works[i];
+      for (const auto& b : w.curves)
+        if (b.edge.TShape().get() == edgeKey) {
+          curveOf[i] = &b;
+          break;
+        }
+      const BoundaryCurve& b = *curveOf[i];
+      w.sharedTolerance = std::max(w.sharedTolerance, BRep_Tool::Tolerance(b.edge));
+      const double tolOn = std::max(1e-7 * w.z.diagonal, 2 * w.m.deviation + 1e-3 * w.z.sizing.minLength);
+      for (int v : onBoundary[i]) {
+        const gp_Pnt2d q(w.m.UV[v][0], w.m.UV[v][1]);
+        double bestT = b.first, bestD = q.SquareDistance(b.pcurve->Value(b.first));
+        if (const double d = q.SquareDistance(b.pcurve->Value(b.last)); d < bestD) bestD = d, bestT = b.last;
+        Geom2dAPI_ProjectPointOnCurve proj(q, b.pcurve, b.first, b.last);
+        if (proj.NbPoints() > 0 && proj.LowerDistance() * proj.LowerDistance() < bestD)
+          bestT = proj.LowerDistanceParameter();
+        if ((surfacePoint(w.S, w.m.UV[v]) - surfacePoint(w.S, onCurve(b, bestT))).norm() <= tolOn)
+          hits.push_back({i, v, bestT});
+      }
+    }
+    std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.t < b.t; });
+    // clusters of hits at (nearly) one point of the edge, each with one parameter
+    const FaceWork& w0 = works[faces[0]];
+    const BoundaryCurve& b0 = *curveOf[faces[0]];
+    auto edgePoint = [&](double t) { return surfacePoint(w0.S, onCurve(b0, t)); };
+    std::vector<std::vector<Hit>> clusters;
+    for (const Hit& h : hits) {
+      if (clusters.empty() || (edgePoint(h.t) - edgePoint(clusters.back().front().t)).norm() > 0.05 * hFine)
+        clusters.emplace_back();
+      clusters.back().push_back(h);
+    }
+    std::vector<double> at(clusters.size());
+    for (size_t c = 0; c < clusters.size(); ++c) {
+      at[c] = clusters[c].front().t;
+      for (const Hit& h : clusters[c])  // the edge's ends stay where they are
+        if (h.t == b0.first || h.t == b0.last) at[c] = h.t;
+    }
+    for (int i : faces) {
+      FaceWork& w = works[i];
+      const BoundaryCurve& b = *curveOf[i];
+      // this face's vertices on the edge, moved to their cluster's parameter; the parameters
+      // it lacks, by the segment of its own they fall in
+      std::vector<std::pair<double, int>> own;  // (parameter, vertex)
+      for (size_t c = 0; c < clusters.size(); ++c) {
+        int mine = 0;
+        for (const Hit& h : clusters[c])
+          if (h.face == i) ++mine;
+        for (const Hit& h : clusters[c]) {
+          if (h.face != i) continue;
+          if (mine == 1) w.m.UV[h.vertex] = onCurve(b, at[c]);
+          w.m.weldable[h.vertex] = kSharedEdgeVertex;
+          own.emplace_back(mine == 1 ? at[c] : h.t, h.vertex);
+        }
+      }
+      std::sort(own.begin(), own.end());
+      std::map<size_t, std::vector<double>> missing;  // segment (index into own) -> parameters
+      for (size_t c = 0; c < clusters.size(); ++c) {
+        bool has = false;
+        for (const Hit& h : clusters[c]) has |= h.face == i;
+        if (has) continue;
+        const auto next = std::upper_bound(own.begin(), own.end(), std::make_pair(at[c], -1));
+        if (next == own.begin() || next == own.end()) continue;  // beyond this side's ends
+        missing[static_cast<size_t>(next - own.begin()) - 1].push_back(at[c]);
+      }
+      for (auto& [seg, params] : missing) {
+        std::vector<Eigen::Vector2d> pts;
+        for (double t : params) pts.push_back(onCurve(b, t));
+        const int a = own[seg].second, c = own[seg + 1].second;
+        if (!edges[i].boundary(a, c) && !edges[i].boundary(c, a)) continue;  // not one segment: left to the weld check
+        splitBoundarySegment(w.m, edges[i], w.S, a, c, pts, kSharedEdgeVertex);
+      }
+    }
+  }
+}
+
+FaceTessellation finishFace(const FaceWork& w) {
+  const RawMesh& m = w.m;
+  FaceTessellation out;
+  out.method = w.covers ? "grid" : "brepmesh";
+  const int nv = static_cast<int>(m.UV.size());
+  out.V.resize(nv, 3);
+  out.vertexUV.resize(nv, 2);
+  out.weldable.resize(nv);
+  for (int i = 0; i < nv; ++i) {
+    out.V.row(i) = surfacePoint(w.S, m.UV[i]).transpose();  // on the surface, whatever the edge tolerance
+    out.vertexUV.row(i) = m.UV[i].transpose();
+    out.weldable[i] = m.weldable[i];
+  }
+  out.F.resize(m.T.size(), 3);
+  out.cornerUV.resize(m.T.size(), 6);
+  for (size_t t = 0; t < m.T.size(); ++t) {
+    out.F.row(t) = m.T[t].transpose();
+    for (int k = 0; k < 3; ++k) out.cornerUV.block<1, 2>(t, 2 * k) = m.UV[m.T[t][k]].transpose();
+  }
+  if (out.F.rows() == 0) throw InvalidInput("the face tessellated to no triangles: it may be degenerate");
+  double seamTolerance = w.sharedTolerance + m.deviation;
+  for (const auto& b : w.curves)
+    if (b.weldable) seamTolerance = std::max(seamTolerance, BRep_Tool::Tolerance(b.edge));
+  out.weldTolerance = std::max(1e-9 * w.z.diagonal, std::min(2 * seamTolerance, 0.1 * w.z.sizing.minLength));
+  out.reversed = w.face.Orientation() == TopAbs_REVERSED;
+  // grids are well shaped unless a row collapses to a point (a pole): then remesh them too
+  bool pole = false;
+  for (const auto& b : w.curves) pole |= BRep_Tool::Degenerated(b.edge);
+  out.remesh = !w.covers || pole;
+  out.sizing = w.z.sizing;
+  out.exactArea = w.z.area;
+  out.boundaryDeviation = m.deviation;
+  out.surface = std::make_shared<OccSurface>(w.S, w.face, w.u0, w.u1, w.v0, w.v1);
+  return out;
+}
+
+// "Face3: " before a message about one face of several (FreeCAD's names count from 1).
+std::string faceName(const std::vector<int>& indices, size_t k) {
+  return indices.size() > 1 ? "Face" + std::to_string(indices[k] + 1) + ": " : "";
+}
+
+}  // namespace
+
+std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::vector<int> indices,
+                                                  const TessellationOptions& opt) {
+  checkOptions(opt);
   const TopoDS_Shape shape = readBrep(brep);
-  const TopoDS_Face face = pickFace(shape, opt.faceIndex);
+  const int count = countFaces(shape);
+  if (indices.empty())
+    for (int i = 0; i < count; ++i) indices.push_back(i);
+  std::vector<TopoDS_Face> faces;
+  for (int i : indices) {
+    faces.push_back(pickFace(shape, i));
+    for (size_t k = 0; k + 1 < faces.size(); ++k)
+      if (faces[k].IsSame(faces.back()))
+        throw InvalidInput("Face" + std::to_string(i + 1) + " is selected twice: select each face once");
+  }
   try {
-    Handle(Geom_Surface) S = BRep_Tool::Surface(face);
-    if (S.IsNull()) throw InvalidInput("the face has no surface");
-    double u0, u1, v0, v1;
-    BRepTools::UVBounds(face, u0, u1, v0, v1);
-    if (!(u1 > u0 && v1 > v0)) throw InvalidInput("the face has an empty parameter range");
-    const std::vector<BoundaryCurve> curves = boundaryCurves(face);
-    const bool covers = coversRectangle(face, curves, u0, u1, v0, v1);
-    const FaceSizing z = sizeFace(face, S, curves, u0, u1, v0, v1, covers, opt);
-    RawMesh m = covers ? gridMesh(S, u0, u1, v0, v1, z.sizing, opt) : brepMesh(face, S, curves, z, opt);
-    FaceTessellation out;
-    out.method = covers ? "grid" : "brepmesh";
-    const int nv = static_cast<int>(m.UV.size());
-    out.V.resize(nv, 3);
-    out.vertexUV.resize(nv, 2);
-    out.weldable.resize(nv);
-    for (int i = 0; i < nv; ++i) {
-      out.V.row(i) = surfacePoint(S, m.UV[i]).transpose();  // on the surface, whatever the edge tolerance
-      out.vertexUV.row(i) = m.UV[i].transpose();
-      out.weldable[i] = m.weldable[i];
+    TessellationOptions o = opt;
+    if (faces.size() > 1 && o.maxEdgeLength == 0) {
+      // one edge length for the whole selection, from its size (as a single face's is)
+      double area = 0;
+      Bnd_Box box;
+      for (const auto& f : faces) {
+        GProp_GProps props;
+        BRepGProp::SurfaceProperties(f, props);
+        area += std::abs(props.Mass());
+        BRepBndLib::Add(f, box, Standard_False);
+      }
+      if (area > 0 && !box.IsVoid()) o.maxEdgeLength = std::min(std::sqrt(box.SquareExtent()) / 50.0, std::sqrt(area / 200.0));
     }
-    out.F.resize(m.T.size(), 3);
-    out.cornerUV.resize(m.T.size(), 6);
-    for (size_t t = 0; t < m.T.size(); ++t) {
-      out.F.row(t) = m.T[t].transpose();
-      for (int k = 0; k < 3; ++k) out.cornerUV.block<1, 2>(t, 2 * k) = m.UV[m.T[t][k]].transpose();
+    std::vector<FaceWork> works;
+    FaceSizing total;  // the selection's size, for the budget
+    for (size_t k = 0; k < faces.size(); ++k) {
+      try {
+        works.push_back(prepareFace(faces[k], o));
+      } catch (const InvalidInput& e) {
+        throw InvalidInput(faceName(indices, k) + e.what());
+      }
+      const FaceSizing& z = works.back().z;
+      total.estimate += z.estimate;
+      total.area += z.area;
+      if (z.kmax >= total.kmax) total.kmax = z.kmax, total.sizing = z.sizing;
     }
-    if (out.F.rows() == 0) throw InvalidInput("the face tessellated to no triangles: it may be degenerate");
-    double seamTolerance = 0;
-    for (const auto& b : curves)
-      if (b.weldable) seamTolerance = std::max(seamTolerance, BRep_Tool::Tolerance(b.edge));
-    out.weldTolerance = std::max(1e-9 * z.diagonal, std::min(2 * seamTolerance, 0.1 * z.sizing.minLength));
-    out.reversed = face.Orientation() == TopAbs_REVERSED;
-    // grids are well shaped unless a row collapses to a point (a pole): then remesh them too
-    bool pole = false;
-    for (const auto& b : curves) pole |= BRep_Tool::Degenerated(b.edge);
-    out.remesh = !covers || pole;
-    out.sizing = z.sizing;
-    out.exactArea = z.area;
-    out.boundaryDeviation = m.deviation;
-    out.surface = std::make_shared<OccSurface>(S, face, u0, u1, v0, v1);
+    if (faces.size() > 1) checkBudget(total, o, "these faces");
+    for (size_t k = 0; k < works.size(); ++k) {
+      FaceWork& w = works[k];
+      try {
+        w.m = w.covers ? gridMesh(w.S, w.u0, w.u1, w.v0, w.v1, w.z.sizing, o) : brepMesh(w.face, w.S, w.curves, w.z, o);
+      } catch (const InvalidInput& e) {
+        throw InvalidInput(faceName(indices, k) + e.what());
+      }
+    }
+    if (works.size() > 1) conformSharedEdges(works);
+    std::vector<FaceTessellation> out;
+    for (size_t k = 0; k < works.size(); ++k) {
+      try {
+        out.push_back(finishFace(works[k]));
+      } catch (const InvalidInput& e) {
+        throw InvalidInput(faceName(indices, k) + e.what());
+      }
+    }
     return out;
   } catch (const Standard_Failure& e) {
     throw InvalidInput(std::string("OpenCASCADE failed on this face: ") + e.GetMessageString());
   } catch (const std::bad_alloc&) {
     throw InvalidInput("meshing this face ran out of memory: raise max_edge_length or deflection");
   }
+}
+
+FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationOptions& opt) {
+  return std::move(tessellateBrepFaces(brep, {opt.faceIndex}, opt).front());
 }
 
 }  // namespace geopat

@@ -112,20 +112,32 @@ class SurfaceMesh {
 
   // --- surface parameters and the exact surface
   bool hasParameters() const { return cornerUV_.rows() == F_.rows() && F_.rows() > 0; }
-  bool hasExactSurface() const { return static_cast<bool>(exact_); }
+  bool hasExactSurface() const { return !charts_.empty() && static_cast<bool>(charts_[0]); }
   /// Sets per-corner (u, v) parameters (F x 6: u0 v0 u1 v1 u2 v2), so that seams where a
   /// periodic parameter jumps stay correct, and the exact surface they belong to (may be null).
   void setParameters(const Eigen::MatrixXd& cornerUV, std::shared_ptr<const ExactSurface> exact);
-  /// Per-vertex (u, v): the parameters of the vertex in the first face that uses it.
+  /// Parameters in several charts (the faces of a shell): triangle f's corners are parameters of
+  /// charts[faceChart[f]]. Either every chart has an exact surface or none has.
+  void setParameters(const Eigen::MatrixXd& cornerUV, std::vector<std::shared_ptr<const ExactSurface>> charts,
+                     const Eigen::VectorXi& faceChart);
+  /// Per-vertex (u, v): the parameters of the vertex in the first face that uses it (in that
+  /// face's chart).
   Eigen::MatrixX2d vertexParameters() const;
   const Eigen::MatrixXd& cornerParameters() const { return cornerUV_; }
-  const ExactSurface* exactSurface() const { return exact_.get(); }
+  /// Number of charts (CAD faces) the parameters belong to: 0 without parameters.
+  int numCharts() const { return hasParameters() ? static_cast<int>(charts_.size()) : 0; }
+  /// The chart of triangle f (0 with a single chart).
+  int chartOf(int f) const { return faceChart_.size() ? faceChart_[f] : 0; }
+  /// The exact surface of triangle f's chart (null when there is none).
+  const ExactSurface* exactSurface(int f = 0) const {
+    return charts_.empty() ? nullptr : charts_[static_cast<size_t>(chartOf(f))].get();
+  }
   /// The mesh made of the given faces (vertices renumbered in order of first use), with their
   /// parameters and the exact surface; vertexMap (if not null) receives each new vertex's old index.
   SurfaceMesh submesh(const std::vector<int>& faces, std::vector<int>* vertexMap = nullptr) const;
-  /// (u, v) of a surface point: interpolated, then refined by Newton projection onto the
-  /// exact surface when there is one; a point on a boundary edge goes onto the face's boundary
-  /// curve. Throws InvalidInput when the mesh has no parameters.
+  /// (u, v) of a surface point in its triangle's chart: interpolated, then refined by Newton
+  /// projection onto the exact surface when there is one; a point on a boundary edge, or on an
+  /// edge between two charts, goes onto the chart's boundary curve. Throws InvalidInput when the mesh has no parameters.
   Eigen::Vector2d parameters(const SurfacePoint& p) const;
   /// The exact-surface point of a surface point (its position on the mesh when there is no
   /// exact surface).
@@ -155,7 +167,8 @@ class SurfaceMesh {
   Eigen::MatrixX3d cornerAngles_;
   Eigen::VectorXd angleSums_;
   Eigen::MatrixXd cornerUV_;
-  std::shared_ptr<const ExactSurface> exact_;
+  std::vector<std::shared_ptr<const ExactSurface>> charts_;
+  Eigen::VectorXi faceChart_;  // per triangle; empty: every triangle in chart 0
 };
 
 }  // namespace geopat

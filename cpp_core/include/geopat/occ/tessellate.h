@@ -42,7 +42,8 @@ struct FaceTessellation {
   /// a seam's two sides are separate vertices, to be welded after remeshing.
   Eigen::MatrixX2d vertexUV;
   /// 1 for a vertex on a boundary curve of the parameter domain that is no boundary of the
-  /// surface (a seam side, a pole): it is merged with the coincident vertex of the other side.
+  /// surface (a seam side, a pole): it is merged with the coincident vertex of the other side;
+  /// 2 for a vertex on an edge shared with another face meshed with it (tessellateBrepFaces).
   Eigen::VectorXi weldable;
   double weldTolerance = 0;       ///< distance below which weldable vertices are merged
   bool reversed = false;          ///< the face is reversed: flip F for its outward side
@@ -56,6 +57,14 @@ struct FaceTessellation {
 
 /// Number of faces in a BREP string. Throws InvalidInput when the string is not a BREP shape.
 int countBrepFaces(const std::string& brep);
+
+/// Meshes several faces of a BREP shape (0-based indices in TopExp_Explorer order; empty: every
+/// face) so that they fit together: along every edge two of them share, both meshes have their
+/// boundary vertices at the same edge parameters, tagged 2 in `weldable` (welded across faces).
+/// With max_edge_length 0 the edge length comes from the whole selection's size. The budget
+/// (maxVertices) is for all of them together; a message about one face names it (Face3: ...).
+std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::vector<int> faces,
+                                                  const TessellationOptions& options = {});
 
 /// Meshes one face of a BREP shape in its parameter domain, every boundary vertex on a trimming
 /// curve and no boundary edge longer than the target. Throws InvalidInput (never an OCC
