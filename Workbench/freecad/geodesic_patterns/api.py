@@ -21,7 +21,14 @@ import numpy
 
 import geopat
 
+from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
+
 __all__ = [
+    "as_surface",
+    "Surface",
+    "FaceSurface",
+    "ShellSurface",
+    "MeshSurface",
     "GeodesicResult",
     "mesh_from_face",
     "mesh_from_mesh_object",
@@ -53,61 +60,27 @@ __all__ = [
 ]
 
 
-def _face_of(shape_or_face):
-    import Part
-
-    if isinstance(shape_or_face, Part.Face):
-        return shape_or_face
-    faces = getattr(shape_or_face, "Faces", [])
-    if len(faces) != 1:
-        raise ValueError(
-            "expected one face, got a shape with %d faces: pick one face (for example obj.Shape.Face1)" % len(faces)
-        )
-    return faces[0]
-
-
 def mesh_from_face(face, max_edge_length=0.0, deflection=0.0):
-    """Tessellates a Part face in the core and returns a ``geopat.SurfaceMesh``.
+    """Tessellates a base in the core and returns a ``geopat.SurfaceMesh``: a Part face, a shell
+    (a shape, or a list of faces of one shape, joined along their shared edges) or a FreeCAD mesh
+    (used as it is).
 
-    The mesh keeps (u, v) per triangle corner and the exact surface, so every surface point
-    maps back onto the face. ``max_edge_length`` (mm, 0: the face's diagonal / 50) and
-    ``deflection`` (mm, 0: no chord limit) control the size of the triangles.
+    The mesh of a face or shell keeps (u, v) per triangle corner and the exact surface (one chart
+    per face), so every surface point maps back onto it. ``max_edge_length`` (mm, 0: the
+    diagonal / 50) and ``deflection`` (mm, 0: no chord limit) control the size of the triangles.
     """
-    face = _face_of(face)
-    if max_edge_length < 0 or deflection < 0:
-        raise ValueError("max_edge_length and deflection must be >= 0 (0 chooses automatically)")
-    return geopat.SurfaceMesh.from_brep(face.exportBrepToString(), max_edge_length=float(max_edge_length),
-                                       deflection=float(deflection))
+    return as_surface(face).tessellate(max_edge_length, deflection)
 
 
 def mesh_from_mesh_object(mesh):
     """A ``geopat.SurfaceMesh`` from a FreeCAD Mesh (a ``Mesh.Mesh`` or a Mesh::Feature)."""
-    import numpy as np
-
-    mesh = getattr(mesh, "Mesh", mesh)
-    points, facets = mesh.Topology
-    V = np.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
-    F = np.array(facets, dtype=np.int32).reshape(-1, 3)
-    return geopat.SurfaceMesh(V, F)
+    return MeshSurface(getattr(mesh, "Mesh", mesh)).tessellate()
 
 
 def direction_at(face, uv, angle):
-    """The unit tangent at (u, v) at ``angle`` degrees from the face's u direction.
-
-    The angle turns counter-clockwise about the face's outward normal.
-    """
-    import numpy as np
-
-    face = _face_of(face)
-    tu, _tv = face.tangentAt(uv[0], uv[1])
-    n = face.normalAt(uv[0], uv[1])
-    tu = np.array([tu.x, tu.y, tu.z])
-    n = np.array([n.x, n.y, n.z])
-    tu = tu - n * np.dot(tu, n)
-    tu /= np.linalg.norm(tu)
-    side = np.cross(n, tu)
-    a = math.radians(angle)
-    return math.cos(a) * tu + math.sin(a) * side
+    """The unit tangent at parameters ``uv`` at ``angle`` degrees from the base's reference
+    direction (a face's u direction), counter-clockwise about its outward normal."""
+    return as_surface(face).direction_at(uv, angle)
 
 
 class GeodesicResult:
@@ -126,137 +99,35 @@ class GeodesicResult:
         return "<GeodesicResult length %.6g, %d points, stop %s>" % (self.length, len(self.points), self.stop)
 
 
-def _seam_pieces(surface, uv):
-    """The parameter polyline ``uv`` (N x 2) made continuous across the seams of a closed
-    surface. A periodic direction is unwrapped (u + k * period: one piece, since the surface
-    repeats); a closed direction that is not periodic (the parameter cannot run past its end)
-    splits the polyline where it crosses the seam, at the crossing point. Returns the pieces."""
-    import numpy as np
-
-    uv = np.array(uv, dtype=float)
-    u0, u1, v0, v1 = surface.bounds()
-    if surface.isUPeriodic():
-        uv[1:, 0] -= np.cumsum(np.round(np.diff(uv[:, 0]) / surface.UPeriod())) * surface.UPeriod()
-    if surface.isVPeriodic():
-        uv[1:, 1] -= np.cumsum(np.round(np.diff(uv[:, 1]) / surface.VPeriod())) * surface.VPeriod()
-    pieces = [uv]
-    for axis, periodic, closed, lo, hi in ((0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
-                                           (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1)):
-        if periodic or not closed or not (math.isfinite(lo) and math.isfinite(hi)):
-            continue
-        span = hi - lo
-        split = []
-        for piece in pieces:
-            start = 0
-            for k in range(1, len(piece)):
-                step = piece[k, axis] - piece[k - 1, axis]
-                if abs(step) <= 0.5 * span:
-                    continue
-                # crossing the seam: from near one end of the range to near the other
-                a, b = piece[k - 1].copy(), piece[k].copy()
-                end_a, end_b = (hi, lo) if step < 0 else (lo, hi)
-                b_near = b.copy()
-                b_near[axis] += span if step < 0 else -span  # b seen from a's side of the seam
-                t = (end_a - a[axis]) / (b_near[axis] - a[axis]) if b_near[axis] != a[axis] else 0.5
-                cross = a + t * (b_near - a)
-                first = np.vstack([piece[start:k], cross[None, :]])
-                first[-1, axis] = end_a
-                split.append(first)
-                piece = piece.copy()
-                head = cross.copy()
-                head[axis] = end_b
-                piece[k - 1] = head
-                start = k - 1
-            split.append(piece[start:])
-        pieces = split
-    return [p for p in pieces if len(p) >= 2]
-
-
-def edge_on_face(face, uv, max_samples=400):
-    """A B-spline edge through the parameter points ``uv`` (N x 2), lying on the face's surface.
-
-    The curve is a cubic B-spline in the face's parameter space, so the edge lies on the exact
-    surface. It interpolates the polyline resampled at equal 3D arc length (at most
-    ``max_samples`` stations, never more than the points given), parametrised by arc length,
-    which keeps it free of the wiggles that clustered crossings near mesh vertices would cause.
-    Across the seam of a periodic surface (a cylinder, cone, sphere, torus, revolved B-spline)
-    the parameters are unwrapped, so the edge goes on across it the short way; on a closed
-    surface that is not periodic the curve is split at the seam and a Part.Wire of the pieces
-    comes back.
-    """
-    import Part
-
-    face = _face_of(face)
-    pieces = _seam_pieces(face.Surface, uv)
-    if not pieces:
-        raise ValueError("the geodesic is too short to make an edge: give a longer length")
-    edges = [_edge_through(face, piece, max_samples) for piece in pieces]
-    return edges[0] if len(edges) == 1 else Part.Wire(edges)
-
-
-def _edge_through(face, uv, max_samples):
-    import numpy as np
-    import Part
-    from FreeCAD import Base
-
-    uv = np.asarray(uv, dtype=float)
-    xyz = np.array([tuple(face.Surface.value(float(u), float(v))) for u, v in uv])
-    seg = np.linalg.norm(np.diff(xyz, axis=0), axis=1)
-    keep = np.concatenate([[True], seg > 1e-9 * max(seg.max(initial=0.0), 1e-300)])
-    uv, xyz = uv[keep], xyz[keep]
-    if len(uv) < 2:
-        raise ValueError("the geodesic is too short to make an edge: give a longer length")
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(xyz, axis=0), axis=1))])
-    if not s[-1] > 1e-7 * face.BoundBox.DiagonalLength:
-        raise ValueError("the curve is too short to make an edge (%.3g mm): give a longer length" % s[-1])
-    n = int(min(len(uv), max(2, max_samples)))
-    stations = np.linspace(0.0, s[-1], n)
-    su = np.interp(stations, s, uv[:, 0])
-    sv = np.interp(stations, s, uv[:, 1])
-    pts = [Base.Vector2d(float(a), float(b)) for a, b in zip(su, sv)]
-    curve = Part.Geom2d.BSplineCurve2d()
-    if n == 2:
-        curve.buildFromPoles(pts)
-    else:
-        try:
-            curve.interpolate(Points=pts, Parameters=[float(t) for t in stations])
-        except Part.OCCError as e:
-            raise ValueError("OpenCASCADE cannot interpolate this curve (%s, %d points over %.3g mm)"
-                             % (e, n, s[-1]))
-    return curve.toShape(face.Surface, curve.FirstParameter, curve.LastParameter)
-
-
 def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, deflection=0.0, both_ways=False):
-    """Traces the straightest geodesic on a face from parameters ``uv`` at ``angle`` degrees
-    from the u direction, for ``length`` mm (it stops earlier at the face's boundary). With
-    ``both_ways`` it is also traced backwards for ``length`` and the two halves are joined.
+    """Traces the straightest geodesic on a base (a face, a shell or a mesh; see as_surface) from
+    parameters ``uv`` at ``angle`` degrees from the reference direction (a face's u), for
+    ``length`` mm (it stops earlier at the boundary). With ``both_ways`` it is also traced
+    backwards for ``length`` and the two halves are joined.
 
-    Returns a GeodesicResult with the edge on the exact surface. Pass ``mesh`` (from
-    mesh_from_face) to reuse a tessellation across calls.
+    Returns a GeodesicResult whose edge lies on the base: a B-spline edge on a face, a wire of
+    one edge per face on a shell, a polyline on a mesh. Pass ``mesh`` (from mesh_from_face) to
+    reuse a tessellation across calls.
     """
     import numpy as np
 
-    face = _face_of(face)
+    surface = as_surface(face)
     if not length > 0:
         raise ValueError("length must be positive (got %r)" % (length,))
     if mesh is None:
-        mesh = mesh_from_face(face, max_edge_length, deflection)
-    u, v = _check_uv(face, uv, "start")
-    p = face.valueAt(u, v)
-    direction = direction_at(face, (u, v), angle)
-    start = mesh.point_with_exact_position((p.x, p.y, p.z))
+        mesh = surface.tessellate(max_edge_length, deflection)
+    uv = surface.check_uv(uv, "start")
+    direction = surface.direction_at(uv, angle)
+    start = surface.start(mesh, uv)
     trace = geopat.trace_geodesic(mesh, start, direction, length=float(length))
-    uvs = mesh.parameters(trace.faces, trace.barycentric)
-    points = mesh.exact_positions(trace.faces, trace.barycentric)
+    faces, bary = trace.faces, trace.barycentric
     if both_ways:
         back = geopat.trace_geodesic(mesh, start, -direction, length=float(length))
-        buv = mesh.parameters(back.faces, back.barycentric)
-        bpts = mesh.exact_positions(back.faces, back.barycentric)
-        uvs = np.vstack([buv[::-1], uvs[1:]])
-        points = np.vstack([bpts[::-1], points[1:]])
+        faces = np.concatenate([back.faces[::-1], faces[1:]])
+        bary = np.vstack([back.barycentric[::-1], bary[1:]])
         trace = _JoinedTrace(back, trace)
-    edge = edge_on_face(face, uvs)
-    return GeodesicResult(trace, uvs, points, edge)
+    return GeodesicResult(trace, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary),
+                          surface.curve(mesh, faces, bary))
 
 
 class _JoinedTrace:
@@ -267,17 +138,6 @@ class _JoinedTrace:
         self.crossings = back.crossings + forward.crossings
         self.stop = back.stop if back.stop == forward.stop else "%s/%s" % (back.stop, forward.stop)
         self.back, self.forward = back, forward
-
-
-def _check_uv(face, uv, what):
-    u, v = float(uv[0]), float(uv[1])
-    u0, u1, v0, v1 = face.ParameterRange
-    if not (u0 - 1e-9 <= u <= u1 + 1e-9 and v0 - 1e-9 <= v <= v1 + 1e-9):
-        raise ValueError("%s parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
-                         % (what, u, v, u0, u1, v0, v1))
-    if not face.isPartOfDomain(u, v):
-        raise ValueError("%s parameters (%g, %g) lie outside the trimmed face: pick a point on the face" % (what, u, v))
-    return u, v
 
 
 class ShortestResult:
@@ -296,30 +156,29 @@ class ShortestResult:
 
 
 def shortest_on_face(face, uv_a, uv_b, mesh=None, solver=None, max_edge_length=0.0, deflection=0.0):
-    """The locally shortest geodesic on a face between the points at parameters ``uv_a`` and
-    ``uv_b``, with its B-spline edge on the exact surface. Pass ``mesh`` (from mesh_from_face)
-    and ``solver`` (a geopat.ShortestPathSolver on it) to reuse them across calls."""
-    face = _face_of(face)
-    ua, va = _check_uv(face, uv_a, "start")
-    ub, vb = _check_uv(face, uv_b, "end")
+    """The locally shortest geodesic on a base (a face, a shell or a mesh) between the points at
+    parameters ``uv_a`` and ``uv_b``, with its shape on the base. Pass ``mesh`` (from
+    mesh_from_face) and ``solver`` (a geopat.ShortestPathSolver on it) to reuse them."""
+    surface = as_surface(face)
+    ua = surface.check_uv(uv_a, "start")
+    ub = surface.check_uv(uv_b, "end")
     if mesh is None:
-        mesh = mesh_from_face(face, max_edge_length, deflection)
+        mesh = surface.tessellate(max_edge_length, deflection)
     if solver is None:
         solver = geopat.ShortestPathSolver(mesh)
-    pa, pb = face.valueAt(ua, va), face.valueAt(ub, vb)
-    a = mesh.point_with_exact_position((pa.x, pa.y, pa.z))
-    b = mesh.point_with_exact_position((pb.x, pb.y, pb.z))
-    path = solver.solve(a, b)
-    uvs = mesh.parameters(path["faces"], path["barycentric"])
-    points = mesh.exact_positions(path["faces"], path["barycentric"])
-    return ShortestResult(path, uvs, points, edge_on_face(face, uvs))
+    path = solver.solve(surface.start(mesh, ua), surface.start(mesh, ub, "end"))
+    faces, bary = path["faces"], path["barycentric"]
+    return ShortestResult(path, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary),
+                          surface.curve(mesh, faces, bary))
 
 
 def make_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None,
                            name="ShortestGeodesic"):
     """Creates a parametric ShortestGeodesic object on face ``sub_name`` of ``base`` between two
-    points, each given as face parameters (uv_a, uv_b) or as 3D points on the face (point_a,
-    point_b, projected onto it). Returns the object; call doc.recompute() to compute it."""
+    points, each given as parameters (uv_a, uv_b) or as 3D points on the base (point_a,
+    point_b, projected onto it). The base: ``sub_name`` a face of ``base`` ("Face1"), a list of faces of its shape (a shell,
+    joined along shared edges; (u, v) on the first), or None for the whole shape; a Mesh object
+    as ``base`` (sub_name ignored) is used as it is. Returns the object; call doc.recompute() to compute it."""
     from .features.shortest import create_shortest_geodesic
 
     return create_shortest_geodesic(base, sub_name, uv_a=uv_a, uv_b=uv_b, point_a=point_a, point_b=point_b,
@@ -352,19 +211,13 @@ class PatternResult:
 
 
 def snap_to_geodesic(face, edge, mesh=None, samples=60):
-    """The geodesic of the face nearest to an edge or curve drawn on it (a Part.Edge, projected
-    onto the face): a dict with start, direction, curve and rms (mm) from geopat.fit_geodesic."""
-    import numpy as np
-    import Part
-
-    face = _face_of(face)
+    """The geodesic of a base nearest to an edge or curve drawn on it (a Part.Edge, projected
+    onto the base): a dict with start, direction, curve and rms (mm) from geopat.fit_geodesic."""
+    surface = as_surface(face)
     if mesh is None:
-        mesh = mesh_from_face(face)
-    pts = []
-    for p in edge.discretize(Number=int(samples)):
-        q = face.valueAt(*face.Surface.parameter(p))  # onto the surface
-        pts.append((q.x, q.y, q.z))
-    return geopat.fit_geodesic(mesh, np.array(pts))
+        mesh = surface.tessellate()
+    pts = numpy.array([(p.x, p.y, p.z) for p in edge.discretize(Number=int(samples))])
+    return geopat.fit_geodesic(mesh, surface.project_points(pts, mesh))
 
 
 def pattern_on_face(face, width, method="parallel transport", uv=None, source_angle=None, angle=90.0, mesh=None,
@@ -389,15 +242,16 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     geodesic vector field from the source direction, the face cut into patches where one family
     no longer fits (spacing drift over one width above ``tolerance``), a level-set pattern on
     each. ``progress(fraction)`` returning False cancels (geopat.Cancelled).
-    Returns a PatternResult with one B-spline edge on the exact surface per curve or piece.
+    The base is a face, a shell or a mesh (see as_surface). Returns a PatternResult with one
+    shape on the base per curve or piece (a B-spline edge on a face).
     """
-    face = _face_of(face)
+    face = as_surface(face)
     if method not in PATTERN_METHODS:
         raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(PATTERN_METHODS)))
     if not width > 0:
         raise ValueError("the pattern width must be positive (got %r)" % (width,))
     if mesh is None:
-        mesh = mesh_from_face(face, max_edge_length, deflection)
+        mesh = face.tessellate(max_edge_length, deflection)
     start, direction, source_angle = _source(face, mesh, uv, source_angle, source_edge)
     if method == "parallel transport":
         raw = geopat.parallel_transport_pattern(mesh, start, direction, float(width), math.radians(angle))
@@ -434,53 +288,38 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
 
 
 def default_uv(face):
-    """A point of the face to start from: the middle of its parameter range when that lies on
-    the (trimmed) face, else the point of the face nearest to it in parameters (a ring, a face
-    with a hole in the middle)."""
-    u0, u1, v0, v1 = face.ParameterRange
-    centre = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
-    if face.isPartOfDomain(*centre):
-        return centre
-    best, best_d = None, float("inf")
-    n = 24
-    for i in range(n + 1):
-        for j in range(n + 1):
-            u, v = u0 + (u1 - u0) * (0.02 + 0.96 * i / n), v0 + (v1 - v0) * (0.02 + 0.96 * j / n)
-            d = ((u - centre[0]) / (u1 - u0)) ** 2 + ((v - centre[1]) / (v1 - v0)) ** 2
-            if d < best_d and face.isPartOfDomain(u, v):
-                best, best_d = (u, v), d
-    if best is None:
-        raise ValueError("found no point inside the face to start from: give the start parameters (uv)")
-    return best
+    """A point of the base to start from: on a face the middle of its parameter range when that
+    lies on the (trimmed) face, else the point of the face nearest to it in parameters (a ring,
+    a face with a hole in the middle); on a shell the same on its first face; on a mesh its
+    centre."""
+    return as_surface(face).default_uv()
 
 
-def _source(face, mesh, uv, source_angle, source_edge=None, turn=0.0):
-    """Start point, direction and angle (degrees from u) of a pattern's source geodesic: through
-    ``uv`` (default: the middle of the face) at ``source_angle`` + ``turn`` (None: the longest
-    extent), or the geodesic nearest to ``source_edge``."""
+def _source(surface, mesh, uv, source_angle, source_edge=None, turn=0.0):
+    """Start point, direction and angle (degrees from the reference direction) of a pattern's
+    source geodesic: through ``uv`` (default: the middle of the base) at ``source_angle`` +
+    ``turn`` (None: the longest extent), or the geodesic nearest to ``source_edge``."""
     if source_edge is not None:
-        snapped = snap_to_geodesic(face, source_edge, mesh)
+        snapped = snap_to_geodesic(surface, source_edge, mesh)
         return snapped["start"], snapped["direction"], source_angle
     if uv is None:
-        uv = default_uv(face)
-    u, v = _check_uv(face, uv, "source")
-    p = face.valueAt(u, v)
-    start = mesh.point_with_exact_position((p.x, p.y, p.z))
+        uv = surface.default_uv()
+    uv = surface.check_uv(uv, "source")
+    start = surface.start(mesh, uv, "source")
     if source_angle is None:
-        source_angle = longest_direction(face, (u, v), mesh)
-    return start, direction_at(face, (u, v), source_angle + turn), source_angle
+        source_angle = longest_direction(surface, uv, mesh)
+    return start, surface.direction_at(uv, source_angle + turn), source_angle
 
 
-def _edges_on_face(face, mesh, curves):
-    """B-spline edges on the exact surface (and their uv) of curves given as (faces, barycentric)."""
+def _edges_on_face(surface, mesh, curves):
+    """Shapes on the base (and their uv) of curves given as (faces, barycentric)."""
     edges, uvs = [], []
     for faces, bary in curves:
         if len(faces) < 2:
             continue
-        uvc = mesh.parameters(faces, bary)
         try:
-            edges.append(edge_on_face(face, uvc))
-            uvs.append(uvc)
+            edges.append(surface.curve(mesh, faces, bary))
+            uvs.append(surface.uv_of(mesh, faces, bary))
         except ValueError:  # a curve too short to make an edge
             continue
     return edges, uvs
@@ -512,7 +351,7 @@ def web_on_face(face, width, families=2, angle=None, uv=None, source_angle=None,
     for three). Family i starts from the signed distance to the geodesic through ``uv`` at
     ``source_angle`` + i * angle degrees from u (None: along the longest extent). The nodes are
     the crossings of curves of different families: the joints of a gridshell. Returns a WebResult."""
-    face = _face_of(face)
+    face = as_surface(face)
     if families not in (2, 3):
         raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (families,))
     if not width > 0:
@@ -520,7 +359,7 @@ def web_on_face(face, width, families=2, angle=None, uv=None, source_angle=None,
     if angle is None:
         angle = 90.0 if families == 2 else 60.0
     if mesh is None:
-        mesh = mesh_from_face(face, max_edge_length, deflection)
+        mesh = face.tessellate(max_edge_length, deflection)
     heat = heat or geopat.HeatDistanceSolver(mesh)
     phis = []
     for i in range(families):
@@ -538,14 +377,17 @@ def web_on_face(face, width, families=2, angle=None, uv=None, source_angle=None,
     return WebResult(raw, family_edges, nodes)
 
 
-def make_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, doc=None,
-             name="GeodesicWeb"):
+def make_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, point=None,
+             doc=None, name="GeodesicWeb"):
     """Creates a parametric GeodesicWeb object on face ``sub_name`` of ``base``; see web_on_face.
+    The first source passes through ``uv`` or the 3D ``point`` on the base. The base: ``sub_name`` a face of ``base`` ("Face1"), a list of faces of its shape (a shell,
+    joined along shared edges; (u, v) on the first), or None for the whole shape; a Mesh object
+    as ``base`` (sub_name ignored) is used as it is.
     Returns the object; call doc.recompute()."""
     from .features.web import create_web
 
     return create_web(base, sub_name, width=width, families=families, angle=angle, uv=uv,
-                      source_angle=source_angle, doc=doc, name=name)
+                      source_angle=source_angle, point=point, doc=doc, name=name)
 
 
 def make_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None,
@@ -657,16 +499,15 @@ def level_set_start_field(mesh, start, direction, width, kind="distance", heat=N
 
 
 def longest_direction(face, uv, mesh, samples=18):
-    """The direction (degrees from the face's u direction) of the longest geodesic through the
-    face parameters ``uv``, both ways to the boundary: the face's longest extent there."""
-    u, v = float(uv[0]), float(uv[1])
-    p = face.valueAt(u, v)
-    start = mesh.point_with_exact_position((p.x, p.y, p.z))
+    """The direction (degrees from the base's reference direction) of the longest geodesic
+    through the parameters ``uv``, both ways to the boundary: the base's longest extent there."""
+    surface = as_surface(face)
+    start = surface.start(mesh, uv)
     best, best_angle = -1.0, 0.0
     limit = 4.0 * _diagonal(mesh)
     for k in range(samples):
         a = 180.0 * k / samples
-        d = direction_at(face, (u, v), a)
+        d = surface.direction_at(uv, a)
         # bounded (and stopped where it closes) so that closed faces do not trace for ever
         length = sum(geopat.trace_geodesic(mesh, start, s * d, length=limit, stop_when_closed=True).length
                      for s in (1.0, -1.0))
@@ -676,21 +517,26 @@ def longest_direction(face, uv, mesh, samples=18):
 
 
 def make_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
-                 angle=90.0, tolerance=0.05, doc=None, name="GeodesicPattern"):
+                 angle=90.0, tolerance=0.05, point=None, doc=None, name="GeodesicPattern"):
     """Creates a parametric GeodesicPattern object on face ``sub_name`` of ``base``; see
-    pattern_on_face for the parameters. Returns the object; call doc.recompute()."""
+    pattern_on_face for the parameters. The source passes through ``uv`` or the 3D ``point`` on
+    the base. The base: ``sub_name`` a face of ``base`` ("Face1"), a list of faces of its shape (a shell,
+    joined along shared edges; (u, v) on the first), or None for the whole shape; a Mesh object
+    as ``base`` (sub_name ignored) is used as it is. Returns the object; call doc.recompute()."""
     from .features.pattern import create_pattern
 
     return create_pattern(base, sub_name, width=width, method=method, uv=uv, source_angle=source_angle,
-                          angle=angle, tolerance=tolerance, doc=doc, name=name)
+                          angle=angle, tolerance=tolerance, point=point, doc=doc, name=name)
 
 
 def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,
                   name="Geodesic"):
     """Creates a parametric Geodesic object on face ``sub_name`` of object ``base``.
 
-    Give the start either as face parameters ``uv`` or as a 3D ``point`` on the face
-    (projected onto it); by default the middle of the face's parameter range. ``angle`` is in
+    Give the start either as parameters ``uv`` or as a 3D ``point`` on the base (projected
+    onto it); by default the middle of the face's parameter range. The base: ``sub_name`` a face of ``base`` ("Face1"), a list of faces of its shape (a shell,
+    joined along shared edges; (u, v) on the first), or None for the whole shape; a Mesh object
+    as ``base`` (sub_name ignored) is used as it is. ``angle`` is in
     degrees from the face's u direction, ``length`` in mm (default: the face's diagonal);
     ``both_ways`` traces backwards too. Returns the new object; call doc.recompute().
     """

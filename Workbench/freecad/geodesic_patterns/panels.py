@@ -95,7 +95,7 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
     rulings where they leave the face over its border (the plank ends follow the border; their
     faces are cut to match).
     """
-    face = api._face_of(face)
+    face = api.as_surface(face)
     if method not in PANEL_METHODS:
         raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(PANEL_METHODS)))
     if not width > 0:

@@ -47,23 +47,56 @@ def add_enum(obj, name, group, doc, values):
         setattr(obj, name, current)
 
 
-def linked_face(link):
-    """The Part face named by an App::PropertyLinkSub value (object, [sub-element])."""
+def sub_names(sub_name):
+    """The sub-element list of a link from a make_* argument: "Face2", ["Face1", "Face2"], or
+    None / [] (the whole shape, or a mesh)."""
+    if sub_name is None:
+        return []
+    if isinstance(sub_name, str):
+        return [sub_name] if sub_name else []
+    return [str(s) for s in sub_name]
+
+
+def linked_surface(link):
+    """The surface (compute.surfaces) named by a Face link, an App::PropertyLinkSub value
+    (object, [sub-elements]): one face, several faces of the object's shape (a shell, joined
+    along their shared edges; the first one holds the start parameters), no sub-element for the
+    whole shape, or a Mesh object (its triangles as they are)."""
+    from ..compute.surfaces import MeshSurface, ShellSurface, as_surface
+
     if not link:
-        raise ValueError("no face is linked: set the Face property to a face of a Part object")
+        raise ValueError("no face is linked: set the Face property to a face of a Part object or to a mesh")
     obj, subs = link
     if obj is None:
         raise ValueError("the linked object is missing: relink the Face property")
-    if not subs:
-        raise ValueError("the link names no sub-element: link a face such as Face1 of %s" % obj.Label)
-    sub = subs[0]
-    if not sub.startswith("Face"):
-        raise ValueError("'%s' is not a face: link a face such as Face1 of %s" % (sub, obj.Label))
+    subs = [s for s in subs if s]
+    if not hasattr(obj, "Shape"):
+        mesh = getattr(obj, "Mesh", None)
+        if mesh is not None and hasattr(mesh, "Topology"):
+            return MeshSurface(mesh)
+        raise ValueError("%s has neither a shape nor a mesh: link a Part, PartDesign or Mesh object" % obj.Label)
     shape = obj.Shape
-    try:
-        return shape.getElement(sub)
-    except Exception:
-        raise ValueError("%s has no %s any more: relink the Face property" % (obj.Label, sub))
+    if not subs:
+        return as_surface(shape)
+    faces = []
+    for sub in subs:
+        if not sub.startswith("Face"):
+            raise ValueError("'%s' is not a face: link faces such as Face1 of %s" % (sub, obj.Label))
+        try:
+            faces.append(shape.getElement(sub))
+        except Exception:
+            raise ValueError("%s has no %s any more: relink the Face property" % (obj.Label, sub))
+    if len(faces) == 1:
+        return as_surface(faces[0])
+    return ShellSurface(faces, shape=shape)
+
+
+def linked_face(link):
+    """The Part face named by a one-face link (object, [FaceN])."""
+    surface = linked_surface(link)
+    if surface.kind != "face":
+        raise ValueError("this needs one face; the link names a %s" % surface.kind)
+    return surface.face
 
 
 class Feature(PersistentProxy):
@@ -86,16 +119,15 @@ class MeshedFaceFeature(Feature):
     """A feature computed on the tessellation of a linked face; the tessellation is cached in
     memory (never in the document) and rebuilt when the face or the mesh settings change."""
 
-    def face_mesh(self, face, obj):
-        import hashlib
+    def face_mesh(self, surface, obj):
+        """The tessellation of a base (a compute.surfaces object or a Part face), cached."""
+        from ..compute.surfaces import as_surface
 
-        from .. import api
-
-        brep = face.exportBrepToString()
-        key = (hashlib.sha1(brep.encode()).hexdigest(), float(obj.MaxEdgeLength.Value), float(obj.Deflection.Value))
+        surface = as_surface(surface)
+        key = (surface.key(), float(obj.MaxEdgeLength.Value), float(obj.Deflection.Value))
         cache = getattr(self, "_mesh_cache", None)
         if cache is None or cache[0] != key:
-            cache = (key, api.mesh_from_face(face, key[1], key[2]))
+            cache = (key, surface.tessellate(key[1], key[2]))
             self._mesh_cache = cache
             self._solvers = {}
         return cache[1]
@@ -110,19 +142,36 @@ class MeshedFaceFeature(Feature):
         return solvers[kind]
 
 
-def new_face_feature(feature_class, base, sub_name, uv, doc, name):
-    """A new Part::FeaturePython with `feature_class` on face `sub_name` of `base`, and the
-    source parameters (uv, default: the middle of the face)."""
-    if base is None or not hasattr(base, "Shape"):
-        raise ValueError("base must be a Part or PartDesign object with a shape")
-    face = linked_face((base, [sub_name]))
+def base_surface(base, sub_name):
+    """(surface, link value) for a make_* call's base object and sub-element name(s)."""
+    if base is None or not (hasattr(base, "Shape") or hasattr(base, "Mesh")):
+        raise ValueError("base must be a Part, PartDesign or Mesh object")
+    subs = [] if not hasattr(base, "Shape") else sub_names(sub_name)
+    link = (base, subs)
+    return linked_surface(link), link
+
+
+def start_uv(surface, uv, point, what="start"):
+    """Start parameters from uv, or from a 3D point on the base; by default the base's own."""
+    if point is not None and uv is not None:
+        raise ValueError("give the %s as uv or as point, not both" % what)
+    if point is not None:
+        uv = surface.uv_of_point(point)
     if uv is None:
-        u0, u1, v0, v1 = face.ParameterRange
-        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+        uv = surface.default_uv()
+    return float(uv[0]), float(uv[1])
+
+
+def new_face_feature(feature_class, base, sub_name, uv, doc, name, point=None):
+    """A new Part::FeaturePython with `feature_class` on the base (face `sub_name` of `base`, a
+    list of faces, the whole shape or a mesh), and the source parameters (uv, or a 3D point on
+    the base; default: the base's middle)."""
+    surface, link = base_surface(base, sub_name)
+    uv = start_uv(surface, uv, point, "source")
     obj = (doc or base.Document).addObject("Part::FeaturePython", name)
     feature_class(obj)
-    obj.Face = (base, [sub_name])
-    return obj, (float(uv[0]), float(uv[1]))
+    obj.Face = link
+    return obj, uv
 
 
 class CoreProgress:

@@ -3,7 +3,8 @@
 import FreeCAD as App
 
 from .. import icon
-from .base import MeshedFaceFeature, PersistentProxy, add_mesh_properties, add_property, linked_face
+from .base import (MeshedFaceFeature, PersistentProxy, add_mesh_properties, add_property, base_surface, linked_surface,
+                   start_uv)
 
 GROUP = "Geodesic"
 RESULT = "Result"
@@ -16,7 +17,7 @@ class GeodesicFeature(MeshedFaceFeature):
 
     @staticmethod
     def setup(obj):
-        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to trace on")
+        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to trace on (several faces of one shape: a shell; or a mesh)")
         add_property(obj, "App::PropertyFloat", "StartU", GROUP, "Surface parameter u of the start point")
         add_property(obj, "App::PropertyFloat", "StartV", GROUP, "Surface parameter v of the start point")
         add_property(obj, "App::PropertyAngle", "Angle", GROUP,
@@ -35,7 +36,7 @@ class GeodesicFeature(MeshedFaceFeature):
     def execute(self, obj):
         from .. import api
 
-        face = linked_face(obj.Face)
+        face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         result = api.trace_on_face(face, (obj.StartU, obj.StartV), obj.Angle.Value, obj.Length.Value, mesh=mesh,
                                    both_ways=obj.BothWays)
@@ -99,22 +100,14 @@ class ViewProviderGeodesic(ViewProviderEdgeFeature):
 def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,
                     name="Geodesic"):
     """See api.make_geodesic."""
-    if base is None or not hasattr(base, "Shape"):
-        raise ValueError("base must be a Part or PartDesign object with a shape")
-    face = linked_face((base, [sub_name]))
-    if point is not None and uv is not None:
-        raise ValueError("give the start as uv or as point, not both")
-    if point is not None:
-        uv = face.Surface.parameter(App.Vector(*point))
-    if uv is None:
-        u0, u1, v0, v1 = face.ParameterRange
-        uv = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    surface, link = base_surface(base, sub_name)
+    uv = start_uv(surface, uv, point)
     if length is None:
-        length = face.BoundBox.DiagonalLength
+        length = surface.diagonal
     doc = doc or base.Document
     obj = doc.addObject("Part::FeaturePython", name)
     GeodesicFeature(obj)
-    obj.Face = (base, [sub_name])
+    obj.Face = link
     obj.StartU, obj.StartV = float(uv[0]), float(uv[1])
     obj.Angle = float(angle)
     obj.Length = float(length)

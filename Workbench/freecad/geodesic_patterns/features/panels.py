@@ -4,7 +4,7 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 
 import FreeCAD as App
 
-from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_face
+from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Panels"
@@ -75,7 +75,7 @@ class PanelsFeature(MeshedFaceFeature):
         pat = obj.Pattern
         if pat is None or not hasattr(pat, "Width"):
             raise ValueError("Panels: link a GeodesicPattern object in the Pattern property")
-        face = linked_face(pat.Face)
+        face = linked_surface(pat.Face)
         mesh = self.face_mesh(face, pat)
         res = panels.panels_on_face(face, pat.Width.Value, method=obj.Method, panel_width=obj.PanelWidth.Value or None,
                                     min_ruling_angle=obj.MinRulingAngle.Value, tolerance=obj.FitTolerance.Value,
@@ -103,7 +103,7 @@ class PanelsFeature(MeshedFaceFeature):
     def panels_mesh(self, obj):
         """The tessellation the panels were computed on (the pattern's face and mesh settings)."""
         pat = obj.Pattern
-        return self.face_mesh(linked_face(pat.Face), pat)
+        return self.face_mesh(linked_surface(pat.Face), pat)
 
     def panels_result(self, obj):
         """The last computed PanelsResult (computed now after a document is reopened)."""

@@ -3,7 +3,7 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 import FreeCAD as App
 
-from .base import (CoreProgress, MeshedFaceFeature, add_enum, add_mesh_properties, add_property, linked_face,
+from .base import (CoreProgress, MeshedFaceFeature, add_enum, add_mesh_properties, add_property, linked_surface,
                    new_face_feature)
 from .geodesic import ViewProviderEdgeFeature
 
@@ -68,7 +68,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
 
         from .. import api
 
-        face = linked_face(obj.Face)
+        face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
             res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=(obj.SourceU, obj.SourceV),
@@ -141,13 +141,13 @@ class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
 
 
 def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
-                   angle=90.0, tolerance=0.05, doc=None, name="GeodesicPattern"):
+                   angle=90.0, tolerance=0.05, point=None, doc=None, name="GeodesicPattern"):
     """See api.make_pattern."""
     from .. import api
 
     if method not in api.PATTERN_METHODS:
         raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(api.PATTERN_METHODS)))
-    obj, uv = new_face_feature(GeodesicPatternFeature, base, sub_name, uv, doc, name)
+    obj, uv = new_face_feature(GeodesicPatternFeature, base, sub_name, uv, doc, name, point)
     obj.Method = method
     obj.Width = float(width)
     obj.Angle = float(angle)

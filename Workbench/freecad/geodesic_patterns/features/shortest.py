@@ -3,7 +3,7 @@ face, as a B-spline edge on the exact surface."""
 
 import FreeCAD as App
 
-from .base import MeshedFaceFeature, add_mesh_properties, add_property, linked_face
+from .base import MeshedFaceFeature, add_mesh_properties, add_property, base_surface, linked_surface
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Shortest geodesic"
@@ -32,7 +32,7 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
 
         from .. import api
 
-        face = linked_face(obj.Face)
+        face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         res = api.shortest_on_face(face, (obj.StartU, obj.StartV), (obj.EndU, obj.EndV), mesh=mesh,
                                    solver=self.solver(geopat.ShortestPathSolver, mesh))
@@ -49,11 +49,11 @@ class ViewProviderShortestGeodesic(ViewProviderEdgeFeature):
     PANEL = ("shortest_panel", "ShortestTaskPanel")
 
 
-def _uv(face, uv, point, what):
+def _uv(surface, uv, point, what):
     if point is not None and uv is not None:
         raise ValueError("give the %s as uv or as point, not both" % what)
     if point is not None:
-        return tuple(face.Surface.parameter(App.Vector(*point)))
+        return tuple(surface.uv_of_point(point))
     if uv is None:
         raise ValueError("give the %s point (uv or point)" % what)
     return float(uv[0]), float(uv[1])
@@ -62,15 +62,13 @@ def _uv(face, uv, point, what):
 def create_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None,
                              name="ShortestGeodesic"):
     """See api.make_shortest_geodesic."""
-    if base is None or not hasattr(base, "Shape"):
-        raise ValueError("base must be a Part or PartDesign object with a shape")
-    face = linked_face((base, [sub_name]))
-    a = _uv(face, uv_a, point_a, "start")
-    b = _uv(face, uv_b, point_b, "end")
+    surface, link = base_surface(base, sub_name)
+    a = _uv(surface, uv_a, point_a, "start")
+    b = _uv(surface, uv_b, point_b, "end")
     doc = doc or base.Document
     obj = doc.addObject("Part::FeaturePython", name)
     ShortestGeodesicFeature(obj)
-    obj.Face = (base, [sub_name])
+    obj.Face = link
     obj.StartU, obj.StartV = a
     obj.EndU, obj.EndV = b
     if App.GuiUp:

@@ -3,7 +3,7 @@ angle (a gridshell's beams), each family in its own colour, and the nodes where 
 
 import FreeCAD as App
 
-from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, linked_face,
+from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, linked_surface,
                    new_face_feature)
 from .geodesic import ViewProviderEdgeFeature
 
@@ -49,7 +49,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
 
         from .. import api
 
-        face = linked_face(obj.Face)
+        face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic web") as progress:
             res = api.web_on_face(face, obj.Width.Value, families=obj.Families,
@@ -89,12 +89,12 @@ class ViewProviderGeodesicWeb(ViewProviderEdgeFeature):
     PANEL = ("web_panel", "WebTaskPanel")
 
 
-def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, doc=None,
-               name="GeodesicWeb"):
+def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, point=None,
+               doc=None, name="GeodesicWeb"):
     """See api.make_web."""
     if families not in (2, 3):
         raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (families,))
-    obj, uv = new_face_feature(GeodesicWebFeature, base, sub_name, uv, doc, name)
+    obj, uv = new_face_feature(GeodesicWebFeature, base, sub_name, uv, doc, name, point)
     obj.Width = float(width)
     obj.Families = int(families)
     obj.CrossingAngle = float(angle or 0.0)

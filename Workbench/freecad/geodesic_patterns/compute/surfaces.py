@@ -1,0 +1,562 @@
+"""What a computation runs on: one CAD face, a shell of faces sewn along shared edges, or a mesh.
+
+Each kind gives the same services, so that every tracing, pattern and panel function takes any
+of them (``as_surface`` makes one from a Part face, a shape, a list of faces or a FreeCAD mesh):
+
+* ``tessellate(max_edge_length, deflection)``: the ``geopat.SurfaceMesh`` the core works on;
+* start parameters ``(u, v)`` with ``check_uv``, ``point_at``, ``direction_at`` (an angle from
+  the base's reference direction about its normal), ``default_uv`` and ``uv_of_point``;
+* ``uv_of(mesh, faces, bary)`` and ``curve(mesh, faces, bary)``: a curve found on the mesh as
+  parameters and as a Part shape that lies on the base.
+
+What (u, v) means:
+
+* a face: its surface parameters;
+* a shell: the surface parameters of its first face (the source lies there; curves run on
+  across every face);
+* a mesh: coordinates (mm) in the mesh's principal plane, from its area centroid along its
+  longest extent (u) and across it (v); the point is where the line along the third axis
+  through (u, v) meets the mesh (the hit farthest along that axis, which points to the side the
+  mesh's normals face on average). Its reference direction is the u axis.
+"""
+
+import hashlib
+import math
+
+import numpy
+
+import geopat
+
+
+def as_surface(base):
+    """The surface object for a Part.Face, a shape (its faces; one face gives a FaceSurface), a
+    list of Part faces of one shape, a Mesh.Mesh or a Mesh feature; a surface object is returned
+    as it is."""
+    if isinstance(base, Surface):
+        return base
+    import Part
+
+    if isinstance(base, Part.Face):
+        return FaceSurface(base)
+    mesh = getattr(base, "Mesh", None)
+    if mesh is not None and hasattr(mesh, "Topology"):
+        return MeshSurface(mesh)
+    if hasattr(base, "Topology") and hasattr(base, "CountFacets"):
+        return MeshSurface(base)
+    if isinstance(base, (list, tuple)):
+        faces = list(base)
+        if not faces or not all(isinstance(f, Part.Face) for f in faces):
+            raise ValueError("expected Part faces, got %r: pick faces of one shape" % (base,))
+        return FaceSurface(faces[0]) if len(faces) == 1 else ShellSurface(faces)
+    faces = getattr(base, "Faces", None)
+    if faces is None:
+        raise ValueError("cannot compute on %r: give a Part face, a shape with faces or a mesh" % (base,))
+    if len(faces) == 0:
+        raise ValueError("the shape has no faces: give a face, a shell or a mesh")
+    if len(faces) == 1:
+        return FaceSurface(faces[0])
+    return ShellSurface(list(faces), shape=base)
+
+
+class Surface:
+    """The interface every kind of base implements (see the module's description)."""
+
+    kind = "surface"
+
+    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+        raise NotImplementedError
+
+    def key(self):
+        """A digest of the geometry: equal keys, equal tessellations (for caches)."""
+        raise NotImplementedError
+
+    @property
+    def diagonal(self):
+        raise NotImplementedError
+
+    def check_uv(self, uv, what):
+        raise NotImplementedError
+
+    def point_at(self, uv):
+        raise NotImplementedError
+
+    def direction_at(self, uv, angle):
+        raise NotImplementedError
+
+    def default_uv(self):
+        raise NotImplementedError
+
+    def uv_of_point(self, point):
+        raise NotImplementedError
+
+    def uv_of(self, mesh, faces, bary):
+        raise NotImplementedError
+
+    def curve(self, mesh, faces, bary, max_samples=400):
+        raise NotImplementedError
+
+    def project_points(self, points, mesh):
+        """Points (N x 3) moved onto the base (for curves drawn near it)."""
+        P = numpy.asarray(points, dtype=float).reshape(-1, 3)
+        hits = [mesh.closest_point(p) for p in P]
+        faces = numpy.array([f for f, _ in hits], dtype=numpy.int32)
+        bary = numpy.array([b for _, b in hits], dtype=float).reshape(-1, 3)
+        return mesh.exact_positions(faces, bary)
+
+    def start(self, mesh, uv, what="start"):
+        """The surface point (face, barycentric) of the mesh at parameters ``uv``."""
+        p = self.point_at(self.check_uv(uv, what))
+        return mesh.point_with_exact_position(tuple(float(x) for x in p))
+
+
+def _tangent_direction(reference, normal, angle):
+    """The unit tangent at ``angle`` degrees from ``reference`` (projected onto the tangent plane)
+    counter-clockwise about ``normal``."""
+    n = numpy.asarray(normal, dtype=float)
+    n = n / numpy.linalg.norm(n)
+    t = numpy.asarray(reference, dtype=float)
+    t = t - n * numpy.dot(t, n)
+    norm = numpy.linalg.norm(t)
+    if not norm > 1e-12:
+        raise ValueError("the reference direction is normal to the surface here: pick another start point")
+    t /= norm
+    a = math.radians(angle)
+    return math.cos(a) * t + math.sin(a) * numpy.cross(n, t)
+
+
+class _OnAFace(Surface):
+    """(u, v) are the surface parameters of ``self.face``; the reference direction its u."""
+
+    face = None
+
+    def point_at(self, uv):
+        p = self.face.valueAt(float(uv[0]), float(uv[1]))
+        return numpy.array([p.x, p.y, p.z])
+
+    def direction_at(self, uv, angle):
+        return face_direction(self.face, uv, angle)
+
+    def default_uv(self):
+        return face_default_uv(self.face)
+
+    def uv_of_point(self, point):
+        import FreeCAD
+
+        return tuple(self.face.Surface.parameter(FreeCAD.Vector(*[float(x) for x in point])))
+
+    def uv_of(self, mesh, faces, bary):
+        """(u, v) of each point in the chart of its own face (a shell has one per face)."""
+        return mesh.parameters(faces, bary)
+
+
+class FaceSurface(_OnAFace):
+    """One Part face: exact surface, (u, v) its own parameters, curves as B-spline edges on it."""
+
+    kind = "face"
+
+    def __init__(self, face):
+        self.face = face
+        self.faces = [face]
+
+    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+        _check_sizes(max_edge_length, deflection)
+        return geopat.SurfaceMesh.from_brep(self.face.exportBrepToString(), max_edge_length=float(max_edge_length),
+                                           deflection=float(deflection))
+
+    def key(self):
+        return hashlib.sha1(self.face.exportBrepToString().encode()).hexdigest()
+
+    @property
+    def diagonal(self):
+        return self.face.BoundBox.DiagonalLength
+
+    def check_uv(self, uv, what):
+        return check_face_uv(self.face, uv, what)
+
+    def curve(self, mesh, faces, bary, max_samples=400):
+        return edge_on_face(self.face, mesh.parameters(faces, bary), max_samples)
+
+    def project_points(self, points, mesh):
+        out = []
+        for p in numpy.asarray(points, dtype=float).reshape(-1, 3):
+            import FreeCAD
+
+            q = self.face.valueAt(*self.face.Surface.parameter(FreeCAD.Vector(*p)))
+            out.append((q.x, q.y, q.z))
+        return numpy.array(out)
+
+
+class ShellSurface(_OnAFace):
+    """Several faces of one shape, sewn along shared edges: one mesh with a chart per face; (u, v)
+    are parameters of the first face; curves come back as a wire of B-spline edges, one per face
+    they cross, meeting on the shared edges."""
+
+    kind = "shell"
+
+    def __init__(self, faces, shape=None):
+        import Part
+
+        if len(faces) < 2:
+            raise ValueError("a shell needs at least two faces")
+        if shape is None:
+            # faces taken from one shape share their edges; a compound keeps that sharing
+            shape = Part.Compound(faces)
+        self.shape = shape
+        all_faces = shape.Faces
+        self.indices = []
+        for f in faces:
+            k = next((i for i, g in enumerate(all_faces) if g.isSame(f)), None)
+            if k is None:
+                raise ValueError("a face of the selection is not a face of the shape")
+            self.indices.append(k)
+        self.faces = [all_faces[k] for k in self.indices]
+        self.face = self.faces[0]
+
+    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+        _check_sizes(max_edge_length, deflection)
+        return geopat.SurfaceMesh.from_brep(self.shape.exportBrepToString(), max_edge_length=float(max_edge_length),
+                                           deflection=float(deflection), faces=list(self.indices))
+
+    def key(self):
+        text = self.shape.exportBrepToString() + repr(self.indices)
+        return hashlib.sha1(text.encode()).hexdigest()
+
+    @property
+    def diagonal(self):
+        import Part
+
+        return Part.Compound(self.faces).BoundBox.DiagonalLength
+
+    def check_uv(self, uv, what):
+        return check_face_uv(self.face, uv, what + " (on the first face of the selection)")
+
+    def charts_of(self, mesh, faces):
+        """The face of the selection (0-based) each point lies on."""
+        return mesh.chart_of(faces)
+
+    def curve(self, mesh, faces, bary, max_samples=400):
+        """A wire of one B-spline edge per face crossed, consecutive edges meeting on the edge the
+        two faces share (an edge when it stays on one face)."""
+        import Part
+
+        faces = numpy.asarray(faces, dtype=numpy.int32)
+        bary = numpy.asarray(bary, dtype=float).reshape(-1, 3)
+        uv = mesh.parameters(faces, bary)
+        X = mesh.exact_positions(faces, bary)
+        charts = mesh.chart_of(faces)
+        runs = []  # (chart, list of uv rows)
+        for i in range(len(faces)):
+            if runs and runs[-1][0] == charts[i]:
+                runs[-1][1].append(uv[i])
+                continue
+            if runs:
+                # the crossing onto the next face: the point on the shared edge, in both charts
+                a, b = runs[-1][0], charts[i]
+                if self._on_face(b, X[i - 1]):
+                    runs.append((b, [self._uv_on(b, X[i - 1], uv[i]), uv[i]]))
+                    continue
+                if self._on_face(a, X[i]):
+                    runs[-1][1].append(self._uv_on(a, X[i], runs[-1][1][-1]))
+                    runs.append((b, [uv[i]]))
+                    continue
+                mid = 0.5 * (X[i - 1] + X[i])
+                runs[-1][1].append(self._uv_on(a, mid, runs[-1][1][-1]))
+                runs.append((b, [self._uv_on(b, mid, uv[i]), uv[i]]))
+                continue
+            runs.append((charts[i], [uv[i]]))
+        edges = []
+        for chart, rows in runs:
+            if len(rows) < 2:
+                continue
+            try:
+                piece = edge_on_face(self.faces[chart], numpy.array(rows), max_samples)
+            except ValueError:  # a corner cut on a face: too short to make an edge
+                continue
+            edges += piece.Edges
+        if not edges:
+            raise ValueError("the curve is too short to make an edge: give a longer length")
+        if len(edges) == 1:
+            return edges[0]
+        try:
+            return Part.Wire(edges)
+        except Part.OCCError:
+            return Part.Compound(edges)  # edges that do not quite meet (faces sewn with a gap)
+
+    def _on_face(self, chart, x):
+        """Does the 3D point x lie on the surface of face ``chart`` (within its edges' tolerance)?"""
+        import FreeCAD
+
+        face = self.faces[chart]
+        u, v = face.Surface.parameter(FreeCAD.Vector(*[float(c) for c in x]))
+        p = face.Surface.value(u, v)
+        tol = max(1e-7 * self.diagonal, max((e.Tolerance for e in face.Edges), default=0.0) * 2)
+        return (p - FreeCAD.Vector(*[float(c) for c in x])).Length <= tol
+
+    def _uv_on(self, chart, x, near):
+        """The parameters of x on face ``chart``, the period chosen nearest to ``near``."""
+        import FreeCAD
+
+        s = self.faces[chart].Surface
+        u, v = s.parameter(FreeCAD.Vector(*[float(c) for c in x]))
+        if s.isUPeriodic():
+            u += round((near[0] - u) / s.UPeriod()) * s.UPeriod()
+        if s.isVPeriodic():
+            v += round((near[1] - v) / s.VPeriod()) * s.VPeriod()
+        return numpy.array([u, v])
+
+
+class MeshSurface(Surface):
+    """A FreeCAD mesh (an imported OBJ, STL, OFF): the core works on its triangles as they are;
+    curves come back as polylines on the mesh; (u, v) are principal-plane coordinates (mm)."""
+
+    kind = "mesh"
+
+    def __init__(self, mesh):
+        points, facets = mesh.Topology
+        V = numpy.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
+        F = numpy.array(facets, dtype=numpy.int64).reshape(-1, 3)
+        if len(F) == 0:
+            raise ValueError("the mesh has no triangles")
+        if F.max() >= len(V) or F.min() < 0:
+            raise ValueError("the mesh names points it does not have")
+        self.V, self.F = V, F.astype(numpy.int32)
+        a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+        cross = numpy.cross(b - a, c - a)
+        area = 0.5 * numpy.linalg.norm(cross, axis=1)
+        if not area.sum() > 0:
+            raise ValueError("the mesh has no area")
+        centres = (a + b + c) / 3.0
+        w = area / area.sum()
+        self.centre = (w[:, None] * centres).sum(axis=0)
+        d = centres - self.centre
+        cov = (w[:, None, None] * d[:, :, None] * d[:, None, :]).sum(axis=0)
+        _vals, vecs = numpy.linalg.eigh(cov)
+        e1, e3 = vecs[:, 2], vecs[:, 0]
+        if numpy.dot(cross.sum(axis=0), e3) < 0:
+            e3 = -e3
+        self.axes = (e1, numpy.cross(e3, e1), e3)
+        self._key = None
+        self.mesh = geopat.SurfaceMesh(self.V, self.F)  # validated here: a bad mesh is refused at once
+
+    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+        # a mesh is used as it is: its triangles are the surface
+        _check_sizes(max_edge_length, deflection)
+        return self.mesh
+
+    def key(self):
+        if self._key is None:
+            self._key = hashlib.sha1(self.V.tobytes() + self.F.tobytes()).hexdigest()
+        return self._key
+
+    @property
+    def diagonal(self):
+        return float(numpy.linalg.norm(self.V.max(axis=0) - self.V.min(axis=0)))
+
+    def check_uv(self, uv, what):
+        u, v = float(uv[0]), float(uv[1])
+        if not (math.isfinite(u) and math.isfinite(v)):
+            raise ValueError("%s coordinates (%r, %r) must be finite" % (what, u, v))
+        if self._hit(u, v) is None:
+            raise ValueError("%s coordinates (%g, %g) mm from the mesh's centre lie beside the mesh: pick a point "
+                             "on it (0, 0 is its centre)" % (what, u, v))
+        return u, v
+
+    def _hit(self, u, v):
+        """Where the line through (u, v) along the third axis meets the mesh (the farthest hit
+        along it), or None."""
+        e1, e2, e3 = self.axes
+        o = self.centre + u * e1 + v * e2
+        a, b, c = self.V[self.F[:, 0]], self.V[self.F[:, 1]], self.V[self.F[:, 2]]
+        # Moeller-Trumbore, every triangle at once
+        ab, ac = b - a, c - a
+        p = numpy.cross(e3, ac)
+        det = numpy.einsum("ij,ij->i", ab, p)
+        ok = numpy.abs(det) > 1e-14 * numpy.einsum("ij,ij->i", ab, ab).clip(min=1e-300)
+        inv = numpy.where(ok, 1.0 / numpy.where(ok, det, 1.0), 0.0)
+        s = o - a
+        bu = numpy.einsum("ij,ij->i", s, p) * inv
+        q = numpy.cross(s, ab)
+        bv = (q @ e3) * inv
+        t = numpy.einsum("ij,ij->i", q, ac) * inv
+        eps = 1e-9
+        inside = ok & (bu >= -eps) & (bv >= -eps) & (bu + bv <= 1 + eps)
+        if not inside.any():
+            return None
+        k = numpy.flatnonzero(inside)[numpy.argmax(t[inside])]
+        return o + t[k] * e3
+
+    def point_at(self, uv):
+        x = self._hit(float(uv[0]), float(uv[1]))
+        if x is None:
+            raise ValueError("(%g, %g) lies beside the mesh" % (uv[0], uv[1]))
+        return x
+
+    def direction_at(self, uv, angle):
+        f, _b = self.mesh.closest_point(tuple(float(c) for c in self.point_at(uv)))
+        return _tangent_direction(self.axes[0], self.mesh.face_normals()[f], angle)
+
+    def default_uv(self):
+        return (0.0, 0.0) if self._hit(0.0, 0.0) is not None else self.uv_of_point(self.V[self.F[0]].mean(axis=0))
+
+    def uv_of_point(self, point):
+        d = numpy.asarray(point, dtype=float) - self.centre
+        return float(numpy.dot(d, self.axes[0])), float(numpy.dot(d, self.axes[1]))
+
+    def uv_of(self, mesh, faces, bary):
+        X = mesh.exact_positions(faces, bary) - self.centre
+        return numpy.column_stack([X @ self.axes[0], X @ self.axes[1]])
+
+    def curve(self, mesh, faces, bary, max_samples=400):
+        """The polyline of the curve's points: every segment lies in one triangle of the mesh."""
+        import Part
+        from FreeCAD import Vector
+
+        X = mesh.exact_positions(faces, bary)
+        keep = numpy.concatenate([[True], numpy.linalg.norm(numpy.diff(X, axis=0), axis=1) > 1e-9 * self.diagonal])
+        X = X[keep]
+        if len(X) < 2:
+            raise ValueError("the curve is too short to make an edge: give a longer length")
+        return Part.makePolygon([Vector(*map(float, p)) for p in X])
+
+
+def _check_sizes(max_edge_length, deflection):
+    if not (max_edge_length >= 0 and deflection >= 0):
+        raise ValueError("max_edge_length and deflection must be >= 0 (got %r, %r; 0 chooses automatically)"
+                         % (max_edge_length, deflection))
+
+
+def check_face_uv(face, uv, what):
+    """(u, v) as floats, refused with a message when they lie off the (trimmed) face."""
+    u, v = float(uv[0]), float(uv[1])
+    u0, u1, v0, v1 = face.ParameterRange
+    if not (u0 - 1e-9 <= u <= u1 + 1e-9 and v0 - 1e-9 <= v <= v1 + 1e-9):
+        raise ValueError("%s parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
+                         % (what, u, v, u0, u1, v0, v1))
+    if not face.isPartOfDomain(u, v):
+        raise ValueError("%s parameters (%g, %g) lie outside the trimmed face: pick a point on the face" % (what, u, v))
+    return u, v
+
+
+def face_direction(face, uv, angle):
+    """The unit tangent at (u, v) at ``angle`` degrees from the face's u direction, counter-clockwise
+    about the face's outward normal."""
+    tu, _tv = face.tangentAt(uv[0], uv[1])
+    n = face.normalAt(uv[0], uv[1])
+    return _tangent_direction((tu.x, tu.y, tu.z), (n.x, n.y, n.z), angle)
+
+
+def face_default_uv(face):
+    """A point of the face to start from: the middle of its parameter range when that lies on
+    the (trimmed) face, else the point of the face nearest to it in parameters (a ring, a face
+    with a hole in the middle)."""
+    u0, u1, v0, v1 = face.ParameterRange
+    centre = (0.5 * (u0 + u1), 0.5 * (v0 + v1))
+    if face.isPartOfDomain(*centre):
+        return centre
+    best, best_d = None, float("inf")
+    n = 24
+    for i in range(n + 1):
+        for j in range(n + 1):
+            u, v = u0 + (u1 - u0) * (0.02 + 0.96 * i / n), v0 + (v1 - v0) * (0.02 + 0.96 * j / n)
+            d = ((u - centre[0]) / (u1 - u0)) ** 2 + ((v - centre[1]) / (v1 - v0)) ** 2
+            if d < best_d and face.isPartOfDomain(u, v):
+                best, best_d = (u, v), d
+    if best is None:
+        raise ValueError("found no point inside the face to start from: give the start parameters (uv)")
+    return best
+
+
+def seam_pieces(surface, uv):
+    """The parameter polyline ``uv`` (N x 2) made continuous across the seams of a closed
+    surface. A periodic direction is unwrapped (u + k * period: one piece, since the surface
+    repeats); a closed direction that is not periodic (the parameter cannot run past its end)
+    splits the polyline where it crosses the seam, at the crossing point. Returns the pieces."""
+    uv = numpy.array(uv, dtype=float)
+    u0, u1, v0, v1 = surface.bounds()
+    if surface.isUPeriodic():
+        uv[1:, 0] -= numpy.cumsum(numpy.round(numpy.diff(uv[:, 0]) / surface.UPeriod())) * surface.UPeriod()
+    if surface.isVPeriodic():
+        uv[1:, 1] -= numpy.cumsum(numpy.round(numpy.diff(uv[:, 1]) / surface.VPeriod())) * surface.VPeriod()
+    pieces = [uv]
+    for axis, periodic, closed, lo, hi in ((0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
+                                           (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1)):
+        if periodic or not closed or not (math.isfinite(lo) and math.isfinite(hi)):
+            continue
+        span = hi - lo
+        split = []
+        for piece in pieces:
+            start = 0
+            for k in range(1, len(piece)):
+                step = piece[k, axis] - piece[k - 1, axis]
+                if abs(step) <= 0.5 * span:
+                    continue
+                # crossing the seam: from near one end of the range to near the other
+                a, b = piece[k - 1].copy(), piece[k].copy()
+                end_a, end_b = (hi, lo) if step < 0 else (lo, hi)
+                b_near = b.copy()
+                b_near[axis] += span if step < 0 else -span  # b seen from a's side of the seam
+                t = (end_a - a[axis]) / (b_near[axis] - a[axis]) if b_near[axis] != a[axis] else 0.5
+                cross = a + t * (b_near - a)
+                first = numpy.vstack([piece[start:k], cross[None, :]])
+                first[-1, axis] = end_a
+                split.append(first)
+                piece = piece.copy()
+                head = cross.copy()
+                head[axis] = end_b
+                piece[k - 1] = head
+                start = k - 1
+            split.append(piece[start:])
+        pieces = split
+    return [p for p in pieces if len(p) >= 2]
+
+
+def edge_on_face(face, uv, max_samples=400):
+    """A B-spline edge through the parameter points ``uv`` (N x 2), lying on the face's surface.
+
+    The curve is a cubic B-spline in the face's parameter space, so the edge lies on the exact
+    surface. It interpolates the polyline resampled at equal 3D arc length (at most
+    ``max_samples`` stations, never more than the points given), parametrised by arc length,
+    which keeps it free of the wiggles that clustered crossings near mesh vertices would cause.
+    Across the seam of a periodic surface (a cylinder, cone, sphere, torus, revolved B-spline)
+    the parameters are unwrapped, so the edge goes on across it the short way; on a closed
+    surface that is not periodic the curve is split at the seam and a Part.Wire of the pieces
+    comes back.
+    """
+    import Part
+
+    pieces = seam_pieces(face.Surface, uv)
+    if not pieces:
+        raise ValueError("the geodesic is too short to make an edge: give a longer length")
+    edges = [_edge_through(face, piece, max_samples) for piece in pieces]
+    return edges[0] if len(edges) == 1 else Part.Wire(edges)
+
+
+def _edge_through(face, uv, max_samples):
+    import Part
+    from FreeCAD import Base
+
+    uv = numpy.asarray(uv, dtype=float)
+    xyz = numpy.array([tuple(face.Surface.value(float(u), float(v))) for u, v in uv])
+    seg = numpy.linalg.norm(numpy.diff(xyz, axis=0), axis=1)
+    keep = numpy.concatenate([[True], seg > 1e-9 * max(seg.max(initial=0.0), 1e-300)])
+    uv, xyz = uv[keep], xyz[keep]
+    if len(uv) < 2:
+        raise ValueError("the geodesic is too short to make an edge: give a longer length")
+    s = numpy.concatenate([[0.0], numpy.cumsum(numpy.linalg.norm(numpy.diff(xyz, axis=0), axis=1))])
+    if not s[-1] > 1e-7 * face.BoundBox.DiagonalLength:
+        raise ValueError("the curve is too short to make an edge (%.3g mm): give a longer length" % s[-1])
+    n = int(min(len(uv), max(2, max_samples)))
+    stations = numpy.linspace(0.0, s[-1], n)
+    su = numpy.interp(stations, s, uv[:, 0])
+    sv = numpy.interp(stations, s, uv[:, 1])
+    pts = [Base.Vector2d(float(a), float(b)) for a, b in zip(su, sv)]
+    curve = Part.Geom2d.BSplineCurve2d()
+    if n == 2:
+        curve.buildFromPoles(pts)
+    else:
+        try:
+            curve.interpolate(Points=pts, Parameters=[float(t) for t in stations])
+        except Part.OCCError as e:
+            raise ValueError("OpenCASCADE cannot interpolate this curve (%s, %d points over %.3g mm)"
+                             % (e, n, s[-1]))
+    return curve.toShape(face.Surface, curve.FirstParameter, curve.LastParameter)
