@@ -189,6 +189,25 @@ def run():
             Gui.SendMsgToActiveView("ViewFit")
             Gui.updateGui()
             Gui.ActiveDocument.ActiveView.saveImage(os.path.join(OUT, "flat_view.png"), 1600, 1000, "White")
+        # a shell of two faces picked on a box, and a mesh object, as bases
+        box = doc.addObject("Part::Box", "Box")
+        box.Length, box.Width, box.Height = 1000, 600, 400
+        mesh = doc.addObject("Mesh::Feature", "Scan")
+        import Mesh
+        mesh.Mesh = Mesh.Mesh(os.path.join(os.environ["GEOPAT_TEST_DATA"], "cutty.off"))
+        doc.recompute()
+
+        def pick_two_faces():
+            Gui.Selection.addSelection(doc.Name, box.Name, "Face6", 500.0, 300.0, 400.0)
+            Gui.Selection.addSelection(doc.Name, box.Name, "Face2", 1000.0, 300.0, 200.0)
+
+        result["shell_panel"] = run_and_accept(pick_two_faces, "GeodesicPatterns_Pattern")
+        shell_pats = [o for o in doc.Objects if o.Name.startswith("GeodesicPattern") and o.Face[0] == box]
+        result["shell_pattern"] = (list(shell_pats[0].Face[1]), shell_pats[0].Curves, list(shell_pats[0].State)) \
+            if shell_pats else None
+        result["mesh_panel"] = run_and_accept(lambda: Gui.Selection.addSelection(mesh), "GeodesicPatterns_Geodesic")
+        mesh_geos = [o for o in doc.Objects if o.Name.startswith("Geodesic") and o.Face[0] == mesh]
+        result["mesh_geodesic"] = (mesh_geos[0].TracedLength.Value, list(mesh_geos[0].State)) if mesh_geos else None
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

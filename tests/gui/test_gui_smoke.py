@@ -24,8 +24,8 @@ def gui_result():
     os.symlink(MOD, os.path.join(home, "Mod", "GeodesicPatterns"))
     out = os.path.join(OUT, "gui")
     shutil.rmtree(out, ignore_errors=True)
-    env = dict(os.environ, FREECAD_USER_HOME=home, GEOPAT_GUI_OUT=out, QTWEBENGINE_DISABLE_SANDBOX="1",
-               QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox", QT_QPA_PLATFORM="xcb")
+    env = dict(os.environ, FREECAD_USER_HOME=home, GEOPAT_GUI_OUT=out, GEOPAT_TEST_DATA=os.path.join(ROOT, "tests", "data"),
+               QTWEBENGINE_DISABLE_SANDBOX="1", QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox", QT_QPA_PLATFORM="xcb")
     proc = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad",
                            os.path.join(HERE, "smoke_script.py")],
                           env=env, capture_output=True, text=True, timeout=300)
@@ -108,3 +108,12 @@ def test_fabrication_commands_and_pdf_export(gui_result):
     assert gui_result["drawings"] >= 2  # plank pages and the schedule
     assert "sheets.pdf" in gui_result["exported"] and "panels.dxf" in gui_result["exported"]
     assert any(f.endswith(".svg") for f in gui_result["exported"])
+
+
+def test_commands_take_a_shell_of_picked_faces_and_a_mesh(gui_result):
+    assert gui_result["ok"], gui_result.get("error")
+    assert gui_result["shell_panel"] and gui_result["mesh_panel"]
+    subs, curves, state = gui_result["shell_pattern"]
+    assert subs == ["Face6", "Face2"] and curves >= 5 and "Invalid" not in state
+    traced, state = gui_result["mesh_geodesic"]
+    assert traced > 1.0 and "Invalid" not in state

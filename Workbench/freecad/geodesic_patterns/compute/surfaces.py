@@ -12,8 +12,8 @@ of them (``as_surface`` makes one from a Part face, a shape, a list of faces or 
 What (u, v) means:
 
 * a face: its surface parameters;
-* a shell: the surface parameters of its first face (the source lies there; curves run on
-  across every face);
+* a shell: the surface parameters of one of its faces, (u, v, k) on face k of the selection
+  (k = 0, the first, when left out); curves run on across every face;
 * a mesh: coordinates (mm) in the mesh's principal plane, from its area centroid along its
   longest extent (u) and across it (v); the point is where the line along the third axis
   through (u, v) meets the mesh (the hit farthest along that axis, which points to the side the
@@ -125,24 +125,48 @@ def _tangent_direction(reference, normal, angle):
 
 
 class _OnAFace(Surface):
-    """(u, v) are the surface parameters of ``self.face``; the reference direction its u."""
+    """Start parameters (u, v) on a face of ``self.faces``: (u, v) on the first, (u, v, k) on face
+    k of a shell; the reference direction is that face's u direction."""
 
-    face = None
+    faces = ()
+
+    def _face_and_uv(self, uv, what="start"):
+        k = int(uv[2]) if len(uv) > 2 else 0
+        if not 0 <= k < len(self.faces):
+            raise ValueError("%s face %d does not exist: the selection has %d face(s), numbered from 0"
+                             % (what, k, len(self.faces)))
+        return self.faces[k], k
+
+    def check_uv(self, uv, what):
+        face, k = self._face_and_uv(uv, what)
+        u, v = check_face_uv(face, uv, what if len(self.faces) == 1 else "%s (on face %d of the selection)" % (what, k))
+        return (u, v) if len(self.faces) == 1 else (u, v, k)
 
     def point_at(self, uv):
-        p = self.face.valueAt(float(uv[0]), float(uv[1]))
+        face, _k = self._face_and_uv(uv)
+        p = face.valueAt(float(uv[0]), float(uv[1]))
         return numpy.array([p.x, p.y, p.z])
 
     def direction_at(self, uv, angle):
-        return face_direction(self.face, uv, angle)
+        face, _k = self._face_and_uv(uv)
+        return face_direction(face, uv, angle)
 
     def default_uv(self):
-        return face_default_uv(self.face)
+        uv = face_default_uv(self.faces[0])
+        return uv if len(self.faces) == 1 else (uv[0], uv[1], 0)
 
     def uv_of_point(self, point):
+        """The parameters of the base's point nearest to ``point`` (with its face's index on a shell)."""
         import FreeCAD
+        import Part
 
-        return tuple(self.face.Surface.parameter(FreeCAD.Vector(*[float(x) for x in point])))
+        x = FreeCAD.Vector(*[float(c) for c in point])
+        k = 0
+        if len(self.faces) > 1:
+            vertex = Part.Vertex(x)
+            k = min(range(len(self.faces)), key=lambda i: self.faces[i].distToShape(vertex)[0])
+        u, v = self.faces[k].Surface.parameter(x)
+        return (u, v) if len(self.faces) == 1 else (u, v, k)
 
     def uv_of(self, mesh, faces, bary):
         """(u, v) of each point in the chart of its own face (a shell has one per face)."""
@@ -169,9 +193,6 @@ class FaceSurface(_OnAFace):
     @property
     def diagonal(self):
         return self.face.BoundBox.DiagonalLength
-
-    def check_uv(self, uv, what):
-        return check_face_uv(self.face, uv, what)
 
     def curve(self, mesh, faces, bary, max_samples=400):
         return edge_on_face(self.face, mesh.parameters(faces, bary), max_samples)
@@ -226,9 +247,6 @@ class ShellSurface(_OnAFace):
         import Part
 
         return Part.Compound(self.faces).BoundBox.DiagonalLength
-
-    def check_uv(self, uv, what):
-        return check_face_uv(self.face, uv, what + " (on the first face of the selection)")
 
     def charts_of(self, mesh, faces):
         """The face of the selection (0-based) each point lies on."""

@@ -162,6 +162,27 @@ def start_uv(surface, uv, point, what="start"):
     return float(uv[0]), float(uv[1])
 
 
+def add_uv_properties(obj, prefix, group, what):
+    """StartU, StartV and StartFace (prefix "Start"): parameters of a point of the base."""
+    add_property(obj, "App::PropertyFloat", prefix + "U", group,
+                 "Surface parameter u of the %s (on a mesh: mm along its longest extent from its centre)" % what)
+    add_property(obj, "App::PropertyFloat", prefix + "V", group,
+                 "Surface parameter v of the %s (on a mesh: mm across its longest extent)" % what)
+    add_property(obj, "App::PropertyInteger", prefix + "Face", group,
+                 "Shells of several faces: the face of the selection (0: the first) the %s lies on" % what, 0)
+
+
+def uv_property(obj, prefix):
+    """(u, v, face) of the parameters named by prefix ("Start", "Source", "End")."""
+    return (getattr(obj, prefix + "U"), getattr(obj, prefix + "V"), getattr(obj, prefix + "Face", 0))
+
+
+def set_uv_property(obj, prefix, uv):
+    setattr(obj, prefix + "U", float(uv[0]))
+    setattr(obj, prefix + "V", float(uv[1]))
+    setattr(obj, prefix + "Face", int(uv[2]) if len(uv) > 2 else 0)
+
+
 def new_face_feature(feature_class, base, sub_name, uv, doc, name, point=None):
     """A new Part::FeaturePython with `feature_class` on the base (face `sub_name` of `base`, a
     list of faces, the whole shape or a mesh), and the source parameters (uv, or a 3D point on

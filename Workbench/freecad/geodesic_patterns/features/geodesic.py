@@ -3,8 +3,8 @@
 import FreeCAD as App
 
 from .. import icon
-from .base import (MeshedFaceFeature, PersistentProxy, add_mesh_properties, add_property, base_surface, linked_surface,
-                   start_uv)
+from .base import (MeshedFaceFeature, PersistentProxy, add_mesh_properties, add_property, add_uv_properties,
+                   base_surface, linked_surface, set_uv_property, start_uv, uv_property)
 
 GROUP = "Geodesic"
 RESULT = "Result"
@@ -18,8 +18,7 @@ class GeodesicFeature(MeshedFaceFeature):
     @staticmethod
     def setup(obj):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to trace on (several faces of one shape: a shell; or a mesh)")
-        add_property(obj, "App::PropertyFloat", "StartU", GROUP, "Surface parameter u of the start point")
-        add_property(obj, "App::PropertyFloat", "StartV", GROUP, "Surface parameter v of the start point")
+        add_uv_properties(obj, "Start", GROUP, "start point")
         add_property(obj, "App::PropertyAngle", "Angle", GROUP,
                      "Start direction, from the face's u direction about its normal", 0.0)
         add_property(obj, "App::PropertyLength", "Length", GROUP,
@@ -38,7 +37,7 @@ class GeodesicFeature(MeshedFaceFeature):
 
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
-        result = api.trace_on_face(face, (obj.StartU, obj.StartV), obj.Angle.Value, obj.Length.Value, mesh=mesh,
+        result = api.trace_on_face(face, uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, mesh=mesh,
                                    both_ways=obj.BothWays)
         obj.Shape = result.edge
         obj.TracedLength = result.length
@@ -108,7 +107,7 @@ def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, poi
     obj = doc.addObject("Part::FeaturePython", name)
     GeodesicFeature(obj)
     obj.Face = link
-    obj.StartU, obj.StartV = float(uv[0]), float(uv[1])
+    set_uv_property(obj, "Start", uv)
     obj.Angle = float(angle)
     obj.Length = float(length)
     obj.BothWays = bool(both_ways)

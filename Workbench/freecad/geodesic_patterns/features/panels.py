@@ -4,7 +4,7 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 
 import FreeCAD as App
 
-from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface
+from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, uv_property
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Panels"
@@ -15,7 +15,7 @@ def pattern_arguments(p):
     """The keyword arguments of api.pattern_on_face that reproduce a GeodesicPattern object."""
     from .pattern import source_edge
 
-    return dict(pattern_method=p.Method, uv=(p.SourceU, p.SourceV),
+    return dict(pattern_method=p.Method, uv=uv_property(p, "Source"),
                 source_angle=None if p.AutoSource else p.SourceAngle.Value, angle=p.Angle.Value,
                 max_curves=p.MaxCurves, piece_tolerance=p.Tolerance, min_piece_length=p.MinPieceLength.Value,
                 alignment=p.Alignment, source_edge=source_edge(p), level_set_start=p.LevelSetStart,

@@ -3,8 +3,8 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 import FreeCAD as App
 
-from .base import (CoreProgress, MeshedFaceFeature, add_enum, add_mesh_properties, add_property, linked_surface,
-                   new_face_feature)
+from .base import (CoreProgress, MeshedFaceFeature, add_enum, add_mesh_properties, add_property, add_uv_properties,
+                   linked_surface, new_face_feature, set_uv_property, uv_property)
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Pattern"
@@ -23,8 +23,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", 1000.0)
         add_property(obj, "App::PropertyAngle", "Angle", GROUP,
                      "Parallel transport method: angle of the curves to the source geodesic", 90.0)
-        add_property(obj, "App::PropertyFloat", "SourceU", GROUP, "Surface parameter u of the source point")
-        add_property(obj, "App::PropertyFloat", "SourceV", GROUP, "Surface parameter v of the source point")
+        add_uv_properties(obj, "Source", GROUP, "source point")
         add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
                      "Direction of the source geodesic, from the face's u direction", 0.0)
         add_property(obj, "App::PropertyLinkSub", "SourceEdge", GROUP,
@@ -71,7 +70,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
-            res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=(obj.SourceU, obj.SourceV),
+            res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=uv_property(obj, "Source"),
                                       source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
                                       angle=obj.Angle.Value, mesh=mesh, max_curves=obj.MaxCurves,
                                       tolerance=obj.Tolerance, min_piece_length=obj.MinPieceLength.Value,
@@ -151,7 +150,7 @@ def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transp
     obj.Method = method
     obj.Width = float(width)
     obj.Angle = float(angle)
-    obj.SourceU, obj.SourceV = uv
+    set_uv_property(obj, "Source", uv)
     if source_angle is None:
         obj.AutoSource = True
     else:

@@ -3,7 +3,8 @@ face, as a B-spline edge on the exact surface."""
 
 import FreeCAD as App
 
-from .base import MeshedFaceFeature, add_mesh_properties, add_property, base_surface, linked_surface
+from .base import (MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties, base_surface, linked_surface,
+                   set_uv_property, uv_property)
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Shortest geodesic"
@@ -16,11 +17,8 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
     @staticmethod
     def setup(obj):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to run on")
-        for name, doc in (("StartU", "Surface parameter u of the start point"),
-                          ("StartV", "Surface parameter v of the start point"),
-                          ("EndU", "Surface parameter u of the end point"),
-                          ("EndV", "Surface parameter v of the end point")):
-            add_property(obj, "App::PropertyFloat", name, GROUP, doc)
+        add_uv_properties(obj, "Start", GROUP, "start point")
+        add_uv_properties(obj, "End", GROUP, "end point")
         add_property(obj, "App::PropertyLength", "GeodesicLength", RESULT, "Length of the shortest geodesic",
                      read_only=True)
         add_property(obj, "App::PropertyInteger", "Iterations", RESULT, "Rerouting rounds the solver used",
@@ -34,7 +32,7 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
 
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
-        res = api.shortest_on_face(face, (obj.StartU, obj.StartV), (obj.EndU, obj.EndV), mesh=mesh,
+        res = api.shortest_on_face(face, uv_property(obj, "Start"), uv_property(obj, "End"), mesh=mesh,
                                    solver=self.solver(geopat.ShortestPathSolver, mesh))
         obj.Shape = res.edge
         obj.GeodesicLength = res.length
@@ -56,7 +54,7 @@ def _uv(surface, uv, point, what):
         return tuple(surface.uv_of_point(point))
     if uv is None:
         raise ValueError("give the %s point (uv or point)" % what)
-    return float(uv[0]), float(uv[1])
+    return tuple(float(x) for x in uv)
 
 
 def create_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None,
@@ -69,8 +67,8 @@ def create_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point
     obj = doc.addObject("Part::FeaturePython", name)
     ShortestGeodesicFeature(obj)
     obj.Face = link
-    obj.StartU, obj.StartV = a
-    obj.EndU, obj.EndV = b
+    set_uv_property(obj, "Start", a)
+    set_uv_property(obj, "End", b)
     if App.GuiUp:
         ViewProviderShortestGeodesic(obj.ViewObject)
     return obj

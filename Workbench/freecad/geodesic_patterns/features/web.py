@@ -3,8 +3,8 @@ angle (a gridshell's beams), each family in its own colour, and the nodes where 
 
 import FreeCAD as App
 
-from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, linked_surface,
-                   new_face_feature)
+from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties,
+                   linked_surface, new_face_feature, set_uv_property, uv_property)
 from .geodesic import ViewProviderEdgeFeature
 
 GROUP = "Web"
@@ -23,8 +23,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyAngle", "CrossingAngle", GROUP,
                      "Angle at which the families cross (0: 90 for two families, 60 for three)", 0.0)
         add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves of each family", 1000.0)
-        add_property(obj, "App::PropertyFloat", "SourceU", GROUP, "Surface parameter u of the source point")
-        add_property(obj, "App::PropertyFloat", "SourceV", GROUP, "Surface parameter v of the source point")
+        add_uv_properties(obj, "Source", GROUP, "source point")
         add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
                      "Direction of the first family's source geodesic, from the face's u direction", 0.0)
         add_property(obj, "App::PropertyFloat", "AngleWeight", GROUP, "Weight of the crossing-angle term", 1.0)
@@ -53,7 +52,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic web") as progress:
             res = api.web_on_face(face, obj.Width.Value, families=obj.Families,
-                                  angle=obj.CrossingAngle.Value or None, uv=(obj.SourceU, obj.SourceV),
+                                  angle=obj.CrossingAngle.Value or None, uv=uv_property(obj, "Source"),
                                   source_angle=obj.SourceAngle.Value, mesh=mesh, angle_weight=obj.AngleWeight,
                                   lambda_=obj.Lambda, nu=obj.Nu, max_iterations=obj.MaxIterations,
                                   progress=progress, heat=self.solver(geopat.HeatDistanceSolver, mesh))
@@ -98,7 +97,7 @@ def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=
     obj.Width = float(width)
     obj.Families = int(families)
     obj.CrossingAngle = float(angle or 0.0)
-    obj.SourceU, obj.SourceV = uv
+    set_uv_property(obj, "Source", uv)
     obj.SourceAngle = float(source_angle or 0.0)
     if App.GuiUp:
         ViewProviderGeodesicWeb(obj.ViewObject)

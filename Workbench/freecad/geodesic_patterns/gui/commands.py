@@ -7,14 +7,35 @@ import FreeCADGui as Gui
 from .. import icon
 
 
+SELECT_HINT = ("select a face of a Part or PartDesign object first (several faces of one object make a shell), "
+               "or a Mesh object")
+
+
 def _selected_face():
-    """(object, sub-element name, picked point or None) of the first selected face."""
+    """(object, sub-element names, the first one's picked point or None) of the selected base:
+    the faces picked on one object (several faces make a shell), or a Mesh object."""
     for sel in Gui.Selection.getSelectionEx():
-        for i, sub in enumerate(sel.SubElementNames):
-            if sub.startswith("Face"):
-                pts = sel.PickedPoints
-                return sel.Object, sub, (pts[i] if i < len(pts) else None)
+        names = list(sel.SubElementNames)
+        pts = sel.PickedPoints
+        faces = [s for s in names if s.startswith("Face")]
+        if faces and hasattr(sel.Object, "Shape"):
+            i = names.index(faces[0])
+            return sel.Object, faces, (pts[i] if i < len(pts) else None)
+        if sel.Object.isDerivedFrom("Mesh::Feature"):
+            return sel.Object, [], (pts[0] if pts else None)
     return None
+
+
+def _base_arguments(obj, subs):
+    """The make_* call's base arguments as Python text: the object and its face(s)."""
+    sub = subs[0] if len(subs) == 1 else (list(subs) or None)
+    return "App.getDocument(%r).getObject(%r), %r" % (obj.Document.Name, obj.Name, sub)
+
+
+def _surface(obj, subs):
+    from ..features.base import linked_surface
+
+    return linked_surface((obj, subs))
 
 
 def _create_and_edit(doc, title, call, panel):
@@ -60,7 +81,7 @@ class ExampleRoofCommand:
 class GeodesicCommand:
     def GetResources(self):
         return {"Pixmap": icon("Geodesic"), "MenuText": "Geodesic",
-                "ToolTip": "Straightest geodesic on a face: select a face (the click point is the start), "
+                "ToolTip": "Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), "
                            "then set the direction and length"}
 
     def IsActive(self):
@@ -69,25 +90,23 @@ class GeodesicCommand:
     def Activated(self):
         picked = _selected_face()
         if picked is None:
-            App.Console.PrintError("Geodesic: select a face of a Part or PartDesign object first\n")
+            App.Console.PrintError("Geodesic: %s\n" % SELECT_HINT)
             return
-        obj, sub, point = picked
-        doc = obj.Document
-        face = obj.Shape.getElement(sub)
-        length = face.BoundBox.DiagonalLength
+        obj, subs, point = picked
+        length = _surface(obj, subs).diagonal
         start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
         from .geodesic_panel import GeodesicTaskPanel
 
-        _create_and_edit(doc, "Geodesic",
-                         "_geo = api.make_geodesic(App.getDocument(%r).getObject(%r), %r%s, angle=0.0, length=%r)"
-                         % (doc.Name, obj.Name, sub, start, length),
+        _create_and_edit(obj.Document, "Geodesic",
+                         "_geo = api.make_geodesic(%s%s, angle=0.0, length=%r)"
+                         % (_base_arguments(obj, subs), start, length),
                          lambda o: GeodesicTaskPanel(o, created=True))
 
 
 class ShortestGeodesicCommand:
     def GetResources(self):
         return {"Pixmap": icon("ShortestGeodesic"), "MenuText": "Shortest geodesic",
-                "ToolTip": "Shortest geodesic between two points of a face: select a face (the click point "
+                "ToolTip": "Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point "
                            "is the start; a selected vertex, if any, is the end), then pick the end on the face"}
 
     def IsActive(self):
@@ -96,13 +115,11 @@ class ShortestGeodesicCommand:
     def Activated(self):
         picked = _selected_face()
         if picked is None:
-            App.Console.PrintError("Shortest geodesic: select a face of a Part or PartDesign object first\n")
+            App.Console.PrintError("Shortest geodesic: %s\n" % SELECT_HINT)
             return
-        obj, sub, point = picked
-        doc = obj.Document
-        face = obj.Shape.getElement(sub)
-        u0, u1, v0, v1 = face.ParameterRange
-        start = point if point is not None else face.valueAt(0.25 * (3 * u0 + u1), 0.5 * (v0 + v1))
+        obj, subs, point = picked
+        surface = _surface(obj, subs)
+        start = point if point is not None else App.Vector(*surface.point_at(surface.default_uv()))
         end = None
         for sel in Gui.Selection.getSelectionEx():
             for s, p in zip(sel.SubElementNames, sel.PickedPoints):
@@ -110,14 +127,31 @@ class ShortestGeodesicCommand:
                     end = sel.Object.Shape.getElement(s).Point
         pick_end = end is None
         if end is None:  # a provisional end, to be picked in the task panel
-            end = face.valueAt(0.25 * (u0 + 3 * u1), 0.5 * (v0 + v1))
+            end = _provisional_end(surface, start)
         from .shortest_panel import ShortestTaskPanel
 
-        _create_and_edit(doc, "Shortest geodesic",
-                         "_sg = api.make_shortest_geodesic(App.getDocument(%r).getObject(%r), %r, "
-                         "point_a=(%r, %r, %r), point_b=(%r, %r, %r))"
-                         % (doc.Name, obj.Name, sub, start.x, start.y, start.z, end.x, end.y, end.z),
+        _create_and_edit(obj.Document, "Shortest geodesic",
+                         "_sg = api.make_shortest_geodesic(%s, point_a=(%r, %r, %r), point_b=(%r, %r, %r))"
+                         % (_base_arguments(obj, subs), start.x, start.y, start.z, end.x, end.y, end.z),
                          lambda o: ShortestTaskPanel(o, created=True, pick_end=pick_end))
+
+
+def _provisional_end(surface, start):
+    """A point of the base away from ``start``, to be replaced by a pick: on the start's face a
+    quarter of its parameter range along u, on a mesh a sixth of its size along its u axis."""
+    uv = surface.uv_of_point((start.x, start.y, start.z))
+    if surface.kind == "mesh":
+        step = (surface.diagonal / 6.0, 0.0)
+    else:
+        u0, u1, _v0, _v1 = surface.faces[int(uv[2]) if len(uv) > 2 else 0].ParameterRange
+        step = (0.25 * (u1 - u0), 0.0)
+    for sign in (1.0, -1.0, 0.5, -0.5):
+        cand = (uv[0] + sign * step[0], uv[1]) + tuple(uv[2:])
+        try:
+            return App.Vector(*surface.point_at(surface.check_uv(cand, "end")))
+        except ValueError:
+            continue
+    return App.Vector(*surface.point_at(surface.default_uv()))
 
 
 class _FaceFeatureCommand:
@@ -139,25 +173,19 @@ class _FaceFeatureCommand:
     def Activated(self):
         picked = _selected_face()
         if picked is None:
-            App.Console.PrintError("%s: select a face of a Part or PartDesign object first\n" % self.TITLE)
+            App.Console.PrintError("%s: %s\n" % (self.TITLE, SELECT_HINT))
             return
-        obj, sub, point = picked
-        doc = obj.Document
-        face = obj.Shape.getElement(sub)
-        if point is not None:
-            u, v = face.Surface.parameter(point)
-        else:
-            u0, u1, v0, v1 = face.ParameterRange
-            u, v = 0.5 * (u0 + u1), 0.5 * (v0 + v1)
-        width = round(face.BoundBox.DiagonalLength / self.WIDTH_DIVISOR, 0) or 1.0
-        _create_and_edit(doc, self.TITLE,
-                         "_new = api.%s(App.getDocument(%r).getObject(%r), %r, width=%r, uv=(%r, %r))"
-                         % (self.MAKE, doc.Name, obj.Name, sub, width, u, v), self.panel)
+        obj, subs, point = picked
+        width = round(_surface(obj, subs).diagonal / self.WIDTH_DIVISOR, 0) or 1.0
+        start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
+        _create_and_edit(obj.Document, self.TITLE,
+                         "_new = api.%s(%s, width=%r%s)" % (self.MAKE, _base_arguments(obj, subs), width, start),
+                         self.panel)
 
 
 class GeodesicPatternCommand(_FaceFeatureCommand):
     TITLE, ICON, MAKE = "Geodesic pattern", "GeodesicPattern", "make_pattern"
-    TOOLTIP = ("A family of geodesics at the plank width on a face: select a face (the click point is on the "
+    TOOLTIP = ("A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the "
                "source geodesic), then choose the method and the width")
 
     def panel(self, obj):
@@ -169,7 +197,7 @@ class GeodesicPatternCommand(_FaceFeatureCommand):
 class GeodesicWebCommand(_FaceFeatureCommand):
     TITLE, ICON, MAKE = "Geodesic web", "GeodesicWeb", "make_web"
     TOOLTIP = ("Two or three families of geodesics crossing at a given angle (a gridshell's beams and joints): "
-               "select a face (the click point is on the first source geodesic)")
+               "select a face, several faces or a mesh (the click point is on the first source geodesic)")
     WIDTH_DIVISOR = 20.0
 
     def panel(self, obj):

@@ -19,8 +19,7 @@ class EditPanel:
         if not created:
             self.doc.openTransaction("Edit %s" % obj.Label)
         if hasattr(obj, "Face"):
-            base, subs = obj.Face
-            self.form.faceName.setText("%s.%s" % (base.Label, subs[0] if subs else "?"))
+            self.form.faceName.setText(base_label(obj.Face))
         else:  # an object built on another one (a pattern's panels, panels' developments)
             src = getattr(obj, "Pattern", None) or getattr(obj, "Source", None)
             self.form.faceName.setText(src.Label if src is not None else "-")
@@ -71,3 +70,11 @@ class EditPanel:
         from PySide import QtGui
 
         return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+
+
+def base_label(link):
+    """The base of a Face link as the user reads it: Roof.Face1, Roof.Face1+Face2, Scan (a mesh)."""
+    base, subs = link
+    if base is None:
+        return "-"
+    return "%s.%s" % (base.Label, "+".join(subs)) if subs else base.Label

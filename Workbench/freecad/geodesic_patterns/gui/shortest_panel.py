@@ -3,7 +3,7 @@
 import FreeCAD as App
 import FreeCADGui as Gui
 
-from .panel_base import EditPanel
+from .panel_base import EditPanel, base_label
 
 
 class ShortestTaskPanel(EditPanel):
@@ -22,6 +22,7 @@ class ShortestTaskPanel(EditPanel):
         f.pickStart.toggled.connect(lambda on: self._pick("start", on))
         f.pickEnd.toggled.connect(lambda on: self._pick("end", on))
         self.picking = None
+        self.faces = {"start": obj.StartFace, "end": obj.EndFace}  # the face of a shell each end lies on
         Gui.Selection.addObserver(self)
         if pick_end:
             f.pickEnd.setChecked(True)
@@ -36,31 +37,33 @@ class ShortestTaskPanel(EditPanel):
         elif self.picking == which:
             self.picking = None
 
-    # selection observer: a click on the face while picking
+    # selection observer: a click on the base while picking
     def addSelection(self, doc, obj_name, sub, pnt):
         if self.picking is None:
             return
+        from ..features.base import linked_surface
+
         base, subs = self.obj.Face
-        if obj_name != base.Name or not subs or sub != subs[0]:
-            App.Console.PrintWarning("Shortest geodesic: click on %s.%s\n" % (base.Label, subs[0] if subs else "?"))
+        if obj_name != base.Name or (subs and sub not in subs):
+            App.Console.PrintWarning("Shortest geodesic: click on %s\n" % base_label(self.obj.Face))
             return
-        face = base.Shape.getElement(sub)
-        u, v = face.Surface.parameter(App.Vector(*pnt))
+        uv = linked_surface(self.obj.Face).uv_of_point(pnt)
         f = self.form
+        self.faces[self.picking] = int(uv[2]) if len(uv) > 2 else 0
         if self.picking == "start":
-            f.startU.setValue(u)
-            f.startV.setValue(v)
+            f.startU.setValue(uv[0])
+            f.startV.setValue(uv[1])
             f.pickStart.setChecked(False)
         else:
-            f.endU.setValue(u)
-            f.endV.setValue(v)
+            f.endU.setValue(uv[0])
+            f.endV.setValue(uv[1])
             f.pickEnd.setChecked(False)
         self.update()
 
     def write(self, obj):
         f = self.form
-        obj.StartU, obj.StartV = f.startU.value(), f.startV.value()
-        obj.EndU, obj.EndV = f.endU.value(), f.endV.value()
+        obj.StartU, obj.StartV, obj.StartFace = f.startU.value(), f.startV.value(), self.faces["start"]
+        obj.EndU, obj.EndV, obj.EndFace = f.endU.value(), f.endV.value(), self.faces["end"]
         obj.MaxEdgeLength = f.maxEdgeLength.value()
 
     def result_text(self, o):
