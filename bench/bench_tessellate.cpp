@@ -8,6 +8,8 @@
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <GProp_GProps.hxx>
 #include <Poly_Triangulation.hxx>
@@ -65,12 +67,13 @@ Quality quality(const std::vector<Eigen::Vector3d>& P, const std::vector<Eigen::
   return q;
 }
 
-void row(const char* name, const std::string& brep, double h) {
+// One row: the first face of the BREP shape, or (shell) every face of it joined into one mesh.
+void row(const char* name, const std::string& brep, double h, bool shell = false) {
   TopoDS_Shape shape;
   BRep_Builder builder;
   std::istringstream in(brep);
   BRepTools::Read(shape, in, builder);
-  const TopoDS_Face face = TopoDS::Face(TopExp_Explorer(shape, TopAbs_FACE).Current());
+  const TopoDS_Shape face = shell ? shape : TopoDS_Shape(TopExp_Explorer(shape, TopAbs_FACE).Current());
   GProp_GProps props;
   BRepGProp::SurfaceProperties(face, props);
   const double exact = props.Mass();
@@ -80,7 +83,7 @@ void row(const char* name, const std::string& brep, double h) {
   Quality ours;
   for (int rep = 0; rep < 3; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
-    const SurfaceMesh m = meshFromBrep(brep, opt);
+    const SurfaceMesh m = shell ? meshFromBrepFaces(brep, {}, opt) : meshFromBrep(brep, opt);
     best = std::min(best, seconds(t0));
     std::vector<Eigen::Vector3d> P(m.numVertices());
     std::vector<Eigen::Vector3i> T(m.numFaces());
@@ -92,16 +95,18 @@ void row(const char* name, const std::string& brep, double h) {
   double bestB = 1e300;
   Quality theirs;
   for (int rep = 0; rep < 3; ++rep) {
-    TopoDS_Face f = face;
+    TopoDS_Shape f = face;
     BRepTools::Clean(f);
     const auto t0 = std::chrono::steady_clock::now();
     BRepMesh_IncrementalMesh mesher(f, 0.001, Standard_True, 0.5, Standard_False);
     bestB = std::min(bestB, seconds(t0));
-    TopLoc_Location loc;
-    Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(f, loc);
     std::vector<Eigen::Vector3d> P;
     std::vector<Eigen::Vector3i> T;
-    if (!tri.IsNull()) {
+    for (TopExp_Explorer ex(f, TopAbs_FACE); ex.More(); ex.Next()) {  // (faces' own nodes: area and shape only)
+      TopLoc_Location loc;
+      Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(TopoDS::Face(ex.Current()), loc);
+      if (tri.IsNull()) continue;
+      const int base = static_cast<int>(P.size());
       for (int i = 1; i <= tri->NbNodes(); ++i) {
         const gp_Pnt p = tri->Node(i).Transformed(loc.Transformation());
         P.emplace_back(p.X(), p.Y(), p.Z());
@@ -109,7 +114,7 @@ void row(const char* name, const std::string& brep, double h) {
       for (int i = 1; i <= tri->NbTriangles(); ++i) {
         int a, b, c;
         tri->Triangle(i).Get(a, b, c);
-        T.emplace_back(a - 1, b - 1, c - 1);
+        T.emplace_back(base + a - 1, base + b - 1, base + c - 1);
       }
     }
     theirs = quality(P, T);
@@ -134,6 +139,13 @@ int main() {
   for (const char* f : {"1.stp_face691.brep", "OCC26629-face.brep", "bug23709_surfcone.brep", "bug24496_face2.brep",
                         "bug28385_circ_face_hole.brep", "pro5557_bsurf.brep"})
     row(f, readFile(std::string(GEOPAT_TEST_DATA) + "/faces/" + f), 0);
+  // a shell: a box with every edge filleted (6 planes, 12 cylinders, 8 spheres, all trimmed)
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(1000, 600, 400).Shape();
+  BRepFilletAPI_MakeFillet fillet(box);
+  for (TopExp_Explorer ex(box, TopAbs_EDGE); ex.More(); ex.Next()) fillet.Add(40, TopoDS::Edge(ex.Current()));
+  std::ostringstream filleted;
+  BRepTools::Write(fillet.Shape(), filleted);
+  for (double h : {100.0, 50.0, 25.0}) row("filleted box, 26 faces (shell)", filleted.str(), h, true);
   std::printf("h 0: the default (diagonal / 50, shorter where the face curves). ratio: our time / BRepMesh's.\n");
   return 0;
 }

@@ -19,6 +19,21 @@ DATA = os.path.join(ROOT, "tests", "data")
 RESOURCES = os.path.join(ROOT, "Resources")
 
 
+import pytest  # noqa: E402
+
+
+@pytest.fixture
+def doc():
+    """A new FreeCAD document, closed after the test (if the test has not closed it)."""
+    import FreeCAD as App
+
+    d = App.newDocument("GeoTest")
+    name = d.Name
+    yield d
+    if name in App.listDocuments():
+        App.closeDocument(name)
+
+
 def pytest_report_header(config):
     import geopat
 

@@ -12,15 +12,6 @@ import Part
 from freecad.geodesic_patterns import api
 
 
-@pytest.fixture
-def doc():
-    d = App.newDocument("GeoTest")
-    name = d.Name
-    yield d
-    if name in App.listDocuments():
-        App.closeDocument(name)
-
-
 def sample(edge, n=40):
     a, b = edge.FirstParameter, edge.LastParameter
     return [edge.valueAt(a + (b - a) * k / n) for k in range(n + 1)]

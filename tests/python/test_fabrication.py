@@ -13,13 +13,6 @@ import Part
 from freecad.geodesic_patterns import api, fabrication
 
 
-@pytest.fixture
-def doc():
-    d = App.newDocument("FabricationTest")
-    yield d
-    App.closeDocument(d.Name)
-
-
 def test_material_constants_of_the_thesis():
     m = fabrication.load_materials()
     assert {"Timber", "Structural steel", "Titanium", "Aluminium", "Plywood"} <= set(m)

@@ -209,15 +209,6 @@ def test_mesh_start_coordinates_round_trip_and_are_refused_beside_the_mesh():
         surface.check_uv((1e6, 0.0), "start")
 
 
-@pytest.fixture
-def doc():
-    d = App.newDocument("ShellsMeshes")
-    name = d.Name
-    yield d
-    if name in App.listDocuments():
-        App.closeDocument(name)
-
-
 def test_every_command_object_works_on_a_mesh_object_and_a_shell_and_reopens(doc, tmp_path):
     scan = doc.addObject("Mesh::Feature", "Scan")
     scan.Mesh = mesh_file("cutty.off")
@@ -232,12 +223,15 @@ def test_every_command_object_works_on_a_mesh_object_and_a_shell_and_reopens(doc
     web = api.make_web(scan, width=5.0)
     pan = api.make_panels(pat)
     flat = api.make_flat_panels(pan)
+    adm = api.make_admissibility(pan, "Timber", thickness=1.0)
+    nest = api.make_nesting(flat, board_length=60.0, board_width=20.0, kerf=0.5)
     shell_geo = api.make_geodesic(b, ["Face6", "Face2"], point=(500.0, 300.0, 400.0), angle=0.0, length=1500.0)
     whole = api.make_pattern(b, None, width=150.0)
     doc.recompute()
-    objs = [geo, sg, pat, web, pan, flat, shell_geo, whole]
+    objs = [geo, sg, pat, web, pan, flat, adm, nest, shell_geo, whole]
     for o in objs:
         assert "Invalid" not in o.State and "Error" not in o.State, (o.Name, o.State)
+    assert pan.Panels >= 5 and nest.Boards >= 1 and adm.MaxUtilisation > 0
     # the geodesic starts at the point given, its polyline on the mesh
     assert np.linalg.norm(np.array(geo.Shape.Vertexes[0].Point) - p) < 1e-6
     assert abs(geo.Shape.Length - geo.TracedLength.Value) < 1e-6 * geo.Shape.Length
