@@ -1,0 +1,49 @@
+"""Documents saved by earlier versions of the workbench keep opening: every object restores its
+proxy, recomputes without error and gives the numbers it was saved with.
+
+`tests/data/documents/workbench_0.1.0.FCStd` was saved in the FreeCAD GUI by the code of
+2026-12-16 (before the package was split into compute / features / gui): a roof with every kind
+of object (geodesic, shortest geodesic, pattern, web, panels, developments, admissibility,
+nesting, shop drawings), view providers included (tests/gui checks those)."""
+
+import os
+
+import pytest
+
+import FreeCAD as App
+
+from conftest import DATA
+
+SAVED = os.path.join(DATA, "documents", "workbench_0.1.0.FCStd")
+
+
+@pytest.fixture
+def saved():
+    d = App.openDocument(SAVED)
+    yield d
+    App.closeDocument(d.Name)
+
+
+def test_a_document_saved_by_version_0_1_0_opens_and_recomputes(saved):
+    before = {o.Name: (getattr(o, "TracedLength", None), getattr(o, "Curves", None), getattr(o, "Panels", None),
+                       getattr(o, "Boards", None)) for o in saved.Objects}
+    proxied = [o for o in saved.Objects if hasattr(o, "Proxy")]
+    assert len(proxied) >= 25
+    for o in proxied:
+        assert o.Proxy is not None, o.Name
+    for o in saved.Objects:
+        if hasattr(o, "Proxy"):
+            o.touch()
+    saved.recompute()
+    for o in saved.Objects:
+        assert "Invalid" not in o.State and "Error" not in o.State, (o.Name, o.State)
+    for o in saved.Objects:
+        traced, curves, panels, boards = before[o.Name]
+        if traced is not None:
+            assert abs(o.TracedLength.Value - traced.Value) < 1e-6 * max(1.0, traced.Value), o.Name
+        if curves is not None:
+            assert o.Curves == curves, o.Name
+        if panels is not None:
+            assert o.Panels == panels, o.Name
+        if boards is not None:
+            assert o.Boards == boards, o.Name
