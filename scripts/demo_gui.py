@@ -101,21 +101,19 @@ def run():
 
     t0 = time.perf_counter()
     try:
-        from freecad.geodesic_patterns import drawings
+        from freecad.geodesic_patterns import api
 
         with open(os.path.join(OUT, "report.json")) as f:
             rep = json.load(f)
         doc = App.openDocument(os.path.join(OUT, "demo.FCStd"))
         pages = [doc.getObject(n) for n in rep["pages"]]
-        from freecad.geodesic_patterns.features.panels import colour_by_distance
-
         view = Gui.ActiveDocument.ActiveView
         show = {"Panels_binormal"}  # (the roof under them would flicker through)
         for o in doc.Objects:
             if getattr(o, "ViewObject", None) is not None and not o.TypeId.startswith("TechDraw::"):
                 o.ViewObject.Visibility = o.Name in show
         pan = doc.getObject("Panels_binormal")
-        colour_by_distance(pan.ViewObject, pan.PanelDeviation)  # blue on the surface to red at the largest offset
+        pan.ViewObject.Proxy.updateData(pan, "PanelDeviation")  # blue on the surface to red at the largest offset
         view.viewIsometric()
         Gui.SendMsgToActiveView("ViewFit")
         Gui.updateGui()
@@ -128,7 +126,7 @@ def run():
         Gui.updateGui()
         view.saveImage(os.path.join(OUT, "flat.png"), 1400, 1000, "White")
         log("[gui 1/3] pictures: panels.png (the panels on the roof), flat.png (the flat layout)")
-        files = drawings.export_pages(pages, os.path.join(OUT, "sheets"))
+        files = api.export_pages(pages, os.path.join(OUT, "sheets"))
         pdf = os.path.join(OUT, "sheets.pdf")
         os.replace(os.path.join(OUT, "sheets", "sheets.pdf"), pdf)
         log("[gui 2/3] shop drawings: %s (%d pages, %.0f kB) and %d SVG pages in sheets/"

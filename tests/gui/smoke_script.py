@@ -176,10 +176,10 @@ def run():
             result["admissibility"] = run_command_on(pans[0], "GeodesicPatterns_Admissibility", "Admissibility")
             result["nesting"] = run_command_on(flats[0], "GeodesicPatterns_Nest", "Nesting")
             result["drawings"] = run_command_on(flats[0], "GeodesicPatterns_ShopDrawings", "Sheet")
-            from freecad.geodesic_patterns import api, drawings
+            from freecad.geodesic_patterns import api
             nest = doc.getObject("Nesting")
             pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
-            files = drawings.export_pages(pages, os.path.join(OUT, "sheets"))
+            files = api.export_pages(pages, os.path.join(OUT, "sheets"))
             files += api.export_dxf(nest, os.path.join(OUT, "sheets", "panels.dxf"))
             result["exported"] = [os.path.basename(f) for f in files if os.path.getsize(f) > 0]
         if flats:
@@ -208,6 +208,19 @@ def run():
         result["mesh_panel"] = run_and_accept(lambda: Gui.Selection.addSelection(mesh), "GeodesicPatterns_Geodesic")
         mesh_geos = [o for o in doc.Objects if o.Name.startswith("Geodesic") and o.Face[0] == mesh]
         result["mesh_geodesic"] = (mesh_geos[0].TracedLength.Value, list(mesh_geos[0].State)) if mesh_geos else None
+        # a document saved by version 0.1.0 (view providers then in features/): they restore
+        saved = App.openDocument(os.path.join(os.environ["GEOPAT_TEST_DATA"], "documents", "workbench_0.1.0.FCStd"))
+        restored = {}
+        for o in saved.Objects:
+            if o.TypeId.endswith("Python") and o.ViewObject is not None and hasattr(o.ViewObject, "Proxy"):
+                restored[o.Name] = type(o.ViewObject.Proxy).__name__ if o.ViewObject.Proxy is not None else None
+        result["saved_view_providers"] = restored
+        saved.recompute()
+        Gui.updateGui()
+        pat = saved.getObject("GeodesicPattern")
+        result["saved_pattern_colours"] = len(pat.ViewObject.LineColorArray) if pat else 0
+        result["saved_pattern_edges"] = len(pat.Shape.Edges) if pat else -1
+        App.closeDocument(saved.Name)
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

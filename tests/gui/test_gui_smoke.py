@@ -117,3 +117,12 @@ def test_commands_take_a_shell_of_picked_faces_and_a_mesh(gui_result):
     assert subs == ["Face6", "Face2"] and curves >= 5 and "Invalid" not in state
     traced, state = gui_result["mesh_geodesic"]
     assert traced > 1.0 and "Invalid" not in state
+
+
+def test_view_providers_of_a_document_saved_by_0_1_0_restore(gui_result):
+    assert gui_result["ok"], gui_result.get("error")
+    vps = gui_result["saved_view_providers"]
+    for name in ("Geodesic", "ShortestGeodesic", "GeodesicPattern", "GeodesicWeb", "Panels", "FlatPanels", "Nesting"):
+        assert vps.get(name, "").startswith("ViewProvider"), (name, vps)
+    # after a recompute the pattern colours itself from its results, one colour per edge
+    assert gui_result["saved_pattern_colours"] == gui_result["saved_pattern_edges"] > 0

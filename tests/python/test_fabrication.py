@@ -203,7 +203,7 @@ def test_shop_drawings_dimension_every_plank_and_fill_the_title_block(doc):
     assert all(p.PlankWidth.Value <= 1200.0 * (1 + 1e-6) for p in planks)  # (trimmed ends may be narrower)
     assert max(p.PlankWidth.Value for p in planks) == pytest.approx(1200.0, rel=1e-6)
     with pytest.raises(RuntimeError, match="GUI"):
-        drawings.export_pages(pages, tempfile.mkdtemp())
+        api.export_pages(pages, tempfile.mkdtemp())
 
 
 def test_shop_drawings_on_a1_sheets(doc):

@@ -3,6 +3,7 @@
 
 import FreeCAD as App
 
+from ..compute import fabrication
 from .base import Feature, add_enum, add_property
 
 GROUP = "Admissibility"
@@ -11,11 +12,10 @@ RESULT = "Result"
 
 class AdmissibilityFeature(Feature):
     TYPE = "GeodesicPatterns::Admissibility"
+    RESULTS_IN_MEMORY = True
 
     @staticmethod
     def setup(obj):
-        from .. import fabrication
-
         add_property(obj, "App::PropertyLink", "Panels", GROUP, "The Panels object to check")
         add_property(obj, "App::PropertyFile", "MaterialsFile", GROUP,
                      "Optional: a materials file of your own (JSON, the format of Resources/materials)")
@@ -35,8 +35,6 @@ class AdmissibilityFeature(Feature):
                      read_only=True)
 
     def execute(self, obj):
-        from .. import fabrication
-
         pan = obj.Panels
         if pan is None or not hasattr(pan, "PanelIDs"):
             raise ValueError("Admissibility: link a Panels object in the Panels property")
@@ -76,8 +74,6 @@ def _is_number(text):
 
 def create_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, name="Admissibility"):
     """See api.make_admissibility."""
-    from .. import fabrication
-
     if panels_obj is None or not hasattr(panels_obj, "FitTolerance"):
         raise ValueError("panels must be a Panels object")
     materials = fabrication.load_materials()

@@ -2,6 +2,8 @@
 
 import FreeCAD as App
 
+from ..compute.surfaces import MeshSurface, ShellSurface, as_surface
+
 
 class PersistentProxy:
     """Proxy state is a small JSON-safe dict; document objects are never kept in it.
@@ -62,8 +64,6 @@ def linked_surface(link):
     (object, [sub-elements]): one face, several faces of the object's shape (a shell, joined
     along their shared edges; the first one holds the start parameters), no sub-element for the
     whole shape, or a Mesh object (its triangles as they are)."""
-    from ..compute.surfaces import MeshSurface, ShellSurface, as_surface
-
     if not link:
         raise ValueError("no face is linked: set the Face property to a face of a Part object or to a mesh")
     obj, subs = link
@@ -107,39 +107,74 @@ class Feature(PersistentProxy):
         obj.Proxy = self
         self.setup(obj)
 
+    # True for proxies whose results live in memory only (curves, panels, boards): a restored
+    # document marks them touched, so that the next recompute makes them again in the order of
+    # FreeCAD's dependency graph (nothing is computed behind it from a getter).
+    RESULTS_IN_MEMORY = False
+
     def onDocumentRestored(self, obj):
         self.setup(obj)
+        if self.RESULTS_IN_MEMORY:
+            obj.touch()
+
+    def in_memory(self, obj, attr):
+        """The result kept in memory under ``attr``; a message when the object has not computed it
+        since the document was opened."""
+        value = getattr(self, attr, None)
+        if value is None:
+            raise ValueError("%s has not been computed since the document was opened: recompute the document "
+                             "(its results are made on recompute, not saved)" % obj.Label)
+        return value
 
     @staticmethod
     def setup(obj):
         raise NotImplementedError
 
 
-class MeshedFaceFeature(Feature):
-    """A feature computed on the tessellation of a linked face; the tessellation is cached in
-    memory (never in the document) and rebuilt when the face or the mesh settings change."""
+class TessellationCache:
+    """The tessellations of the bases in use, shared by every object on the same base with the
+    same mesh settings (a pattern, its panels and a geodesic on one roof mesh it once), with the
+    solvers built on each. In memory only, never in the document; the least recently used go
+    first when more than ``size`` are kept."""
 
-    def face_mesh(self, surface, obj):
-        """The tessellation of a base (a compute.surfaces object or a Part face), cached."""
-        from ..compute.surfaces import as_surface
+    def __init__(self, size=4):
+        self.size = size
+        self.entries = []  # [(key, mesh, solvers)], most recently used last
 
-        surface = as_surface(surface)
-        key = (surface.key(), float(obj.MaxEdgeLength.Value), float(obj.Deflection.Value))
-        cache = getattr(self, "_mesh_cache", None)
-        if cache is None or cache[0] != key:
-            cache = (key, surface.tessellate(key[1], key[2]))
-            self._mesh_cache = cache
-            self._solvers = {}
-        return cache[1]
+    def mesh(self, surface, max_edge_length, deflection):
+        key = (surface.key(), float(max_edge_length), float(deflection))
+        for i, entry in enumerate(self.entries):
+            if entry[0] == key:
+                self.entries.append(self.entries.pop(i))
+                return entry[1]
+        mesh = surface.tessellate(key[1], key[2])
+        self.entries.append((key, mesh, {}))
+        del self.entries[:-self.size]
+        return mesh
 
     def solver(self, kind, mesh):
         """A solver of the core built once per tessellation (for example geopat.ShortestPathSolver)."""
-        solvers = getattr(self, "_solvers", None)
-        if solvers is None:
-            solvers = self._solvers = {}
-        if kind not in solvers:
-            solvers[kind] = kind(mesh)
-        return solvers[kind]
+        for _key, m, solvers in self.entries:
+            if m is mesh:
+                if kind not in solvers:
+                    solvers[kind] = kind(mesh)
+                return solvers[kind]
+        return kind(mesh)  # a mesh no longer cached: build it for this use
+
+
+TESSELLATIONS = TessellationCache()
+
+
+class MeshedFaceFeature(Feature):
+    """A feature computed on the tessellation of a linked base, shared through TESSELLATIONS
+    with every other object on it and rebuilt when the base or the mesh settings change."""
+
+    def face_mesh(self, surface, obj):
+        """The tessellation of a base (a compute.surfaces object or a Part face) at obj's settings."""
+        return TESSELLATIONS.mesh(as_surface(surface), obj.MaxEdgeLength.Value, obj.Deflection.Value)
+
+    def solver(self, kind, mesh):
+        return TESSELLATIONS.solver(kind, mesh)
 
 
 def base_surface(base, sub_name):
@@ -238,3 +273,18 @@ def add_mesh_properties(obj):
                  "Largest chord error of the tessellation (0: no limit)", 0.0)
     add_property(obj, "App::PropertyInteger", "MeshTriangles", "Result", "Triangles of the tessellation",
                  read_only=True)
+
+
+def saved_view_providers(module, names):
+    """A module __getattr__ that hands FreeCAD the view providers which documents saved before the
+    package had a gui floor name under this (features) module; they live in gui/view_providers.py.
+    Only a GUI restoring such a document asks for them."""
+
+    def __getattr__(name):
+        if name in names:
+            from ..gui import view_providers
+
+            return getattr(view_providers, name)
+        raise AttributeError("module %r has no attribute %r" % (module, name))
+
+    return __getattr__

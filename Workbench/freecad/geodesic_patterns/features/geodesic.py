@@ -2,9 +2,9 @@
 
 import FreeCAD as App
 
-from .. import icon
-from .base import (MeshedFaceFeature, PersistentProxy, add_mesh_properties, add_property, add_uv_properties,
-                   base_surface, linked_surface, set_uv_property, start_uv, uv_property)
+from ..compute import geodesics
+from .base import (MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties,
+                   base_surface, linked_surface, saved_view_providers, set_uv_property, start_uv, uv_property)
 
 GROUP = "Geodesic"
 RESULT = "Result"
@@ -17,7 +17,8 @@ class GeodesicFeature(MeshedFaceFeature):
 
     @staticmethod
     def setup(obj):
-        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to trace on (several faces of one shape: a shell; or a mesh)")
+        add_property(obj, "App::PropertyLinkSub", "Face", GROUP,
+                     "The face to trace on (several faces of one shape: a shell; or a mesh)")
         add_uv_properties(obj, "Start", GROUP, "start point")
         add_property(obj, "App::PropertyAngle", "Angle", GROUP,
                      "Start direction, from the face's u direction about its normal", 0.0)
@@ -27,73 +28,22 @@ class GeodesicFeature(MeshedFaceFeature):
                      "Trace backwards from the start too, and join the halves", False)
         add_property(obj, "App::PropertyLength", "TracedLength", RESULT, "Length actually traced", read_only=True)
         add_property(obj, "App::PropertyString", "StopReason", RESULT,
-                     "Why the trace stopped: length, boundary or step_limit (backward/forward when both ways differ)", read_only=True)
+                     "Why the trace stopped: length, boundary or step_limit (backward/forward when both ways "
+                     "differ)", read_only=True)
         add_property(obj, "App::PropertyInteger", "Crossings", RESULT, "Mesh edges and vertices crossed",
                      read_only=True)
         add_mesh_properties(obj)
 
     def execute(self, obj):
-        from .. import api
-
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
-        result = api.trace_on_face(face, uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, mesh=mesh,
+        result = geodesics.trace_on_face(face, uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, mesh=mesh,
                                    both_ways=obj.BothWays)
         obj.Shape = result.edge
         obj.TracedLength = result.length
         obj.StopReason = result.stop
         obj.Crossings = int(result.crossings)
         obj.MeshTriangles = mesh.n_faces
-
-
-class ViewProviderEdgeFeature(PersistentProxy):
-    """View provider of the workbench's edge features: colour, icon, and its task panel on edit."""
-
-    TYPE = "GeodesicPatterns::ViewProviderEdgeFeature"
-    ICON = "Geodesic"
-    LINE_COLOR, LINE_WIDTH = (0.85, 0.25, 0.1), 3.0
-    PANEL = ("geodesic_panel", "GeodesicTaskPanel")  # gui module and class of the task panel
-
-    def __init__(self, vobj):
-        vobj.Proxy = self
-        vobj.LineColor = self.LINE_COLOR
-        vobj.LineWidth = self.LINE_WIDTH
-
-    def attach(self, vobj):
-        self.Object = vobj.Object
-
-    def getIcon(self):
-        return icon(self.ICON)
-
-    def task_panel(self, obj):
-        import importlib
-
-        module, name = self.PANEL
-        return getattr(importlib.import_module("..gui." + module, __package__), name)(obj, created=False)
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0:
-            return None
-        import FreeCADGui as Gui
-
-        Gui.Control.showDialog(self.task_panel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        import FreeCADGui as Gui
-
-        Gui.Control.closeDialog()
-        return True
-
-    def doubleClicked(self, vobj):
-        import FreeCADGui as Gui
-
-        Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
-        return True
-
-
-class ViewProviderGeodesic(ViewProviderEdgeFeature):
-    TYPE = "GeodesicPatterns::ViewProviderGeodesic"
 
 
 def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,
@@ -111,6 +61,7 @@ def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, poi
     obj.Angle = float(angle)
     obj.Length = float(length)
     obj.BothWays = bool(both_ways)
-    if App.GuiUp:
-        ViewProviderGeodesic(obj.ViewObject)
     return obj
+
+
+__getattr__ = saved_view_providers(__name__, ("ViewProviderEdgeFeature", "ViewProviderGeodesic"))

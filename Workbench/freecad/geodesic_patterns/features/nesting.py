@@ -3,7 +3,8 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 
 import FreeCAD as App
 
-from .base import Feature, PersistentProxy, add_property
+from ..compute import export
+from .base import Feature, add_property, saved_view_providers
 
 GROUP = "Nesting"
 RESULT = "Result"
@@ -11,6 +12,7 @@ RESULT = "Result"
 
 class NestingFeature(Feature):
     TYPE = "GeodesicPatterns::Nesting"
+    RESULTS_IN_MEMORY = True
 
     @staticmethod
     def setup(obj):
@@ -29,8 +31,6 @@ class NestingFeature(Feature):
 
     def execute(self, obj):
         import Part
-
-        from .. import export
 
         src = obj.Source
         if src is None or not hasattr(src, "LabelPositions"):
@@ -58,25 +58,8 @@ class NestingFeature(Feature):
         obj.PieceLabels = [p.label for b in boards for p in b.pieces]
 
     def nested_boards(self, obj):
-        if getattr(self, "boards", None) is None:
-            self.execute(obj)
-        return self.boards
-
-
-class ViewProviderNesting(PersistentProxy):
-    TYPE = "GeodesicPatterns::ViewProviderNesting"
-
-    def __init__(self, vobj):
-        vobj.Proxy = self
-        vobj.LineColor = (0.1, 0.1, 0.1)
-
-    def attach(self, vobj):
-        self.Object = vobj.Object
-
-    def getIcon(self):
-        from .. import icon
-
-        return icon("Nesting")
+        """The boards of the last recompute."""
+        return self.in_memory(obj, "boards")
 
 
 def create_nesting(flat_obj, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None,
@@ -89,6 +72,7 @@ def create_nesting(flat_obj, board_length=6000.0, board_width=2000.0, kerf=5.0, 
     obj.Source = flat_obj
     obj.BoardLength, obj.BoardWidth, obj.Kerf = float(board_length), float(board_width), float(kerf)
     obj.StockLength = float(stock_length or 0.0)
-    if App.GuiUp:
-        ViewProviderNesting(obj.ViewObject)
     return obj
+
+
+__getattr__ = saved_view_providers(__name__, ("ViewProviderNesting",))

@@ -4,8 +4,9 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 
 import FreeCAD as App
 
-from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, uv_property
-from .geodesic import ViewProviderEdgeFeature
+from ..compute import panels
+from .base import (Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, saved_view_providers,
+                   uv_property)
 
 GROUP = "Panels"
 RESULT = "Result"
@@ -24,11 +25,10 @@ def pattern_arguments(p):
 
 class PanelsFeature(MeshedFaceFeature):
     TYPE = "GeodesicPatterns::Panels"
+    RESULTS_IN_MEMORY = True
 
     @staticmethod
     def setup(obj):
-        from .. import panels
-
         add_property(obj, "App::PropertyLink", "Pattern", GROUP, "The geodesic pattern the panels follow")
         add_enum(obj, "Method", GROUP, "How the developable strips are built", panels.PANEL_METHODS)
         add_property(obj, "App::PropertyLength", "PanelWidth", GROUP,
@@ -70,16 +70,17 @@ class PanelsFeature(MeshedFaceFeature):
     def execute(self, obj):
         import Part
 
-        from .. import panels
-
         pat = obj.Pattern
         if pat is None or not hasattr(pat, "Width"):
             raise ValueError("Panels: link a GeodesicPattern object in the Pattern property")
         face = linked_surface(pat.Face)
-        mesh = self.face_mesh(face, pat)
+        # the binormal method follows the pattern's own curves; the tangent-developable method
+        # needs the pattern at half its width, made here from the pattern's parameters
+        follow = pat.Proxy.in_memory(pat, "result") if obj.Method == "binormal" else None
+        mesh = follow.mesh if follow is not None else self.face_mesh(face, pat)
         res = panels.panels_on_face(face, pat.Width.Value, method=obj.Method, panel_width=obj.PanelWidth.Value or None,
                                     min_ruling_angle=obj.MinRulingAngle.Value, tolerance=obj.FitTolerance.Value,
-                                    mesh=mesh, trim=obj.TrimToBoundary, **pattern_arguments(pat))
+                                    mesh=mesh, trim=obj.TrimToBoundary, pattern=follow, **pattern_arguments(pat))
         self.result = res
         obj.Shape = Part.Compound(res.faces)
         obj.Panels = len(res.faces)
@@ -97,8 +98,6 @@ class PanelsFeature(MeshedFaceFeature):
         obj.PairOverlapArea = [g["overlap_area"] for g in res.gaps]
         obj.MaxTwist = res.max_twist
         obj.LengthError = res.length_error
-        if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
-            colour_by_distance(obj.ViewObject, obj.PanelDeviation)
 
     def panels_mesh(self, obj):
         """The tessellation the panels were computed on (the pattern's face and mesh settings)."""
@@ -106,23 +105,8 @@ class PanelsFeature(MeshedFaceFeature):
         return self.face_mesh(linked_surface(pat.Face), pat)
 
     def panels_result(self, obj):
-        """The last computed PanelsResult (computed now after a document is reopened)."""
-        if getattr(self, "result", None) is None:
-            self.execute(obj)
-        return self.result
-
-
-def colour_by_distance(vobj, distances):
-    """False colour per panel: blue on the surface to red at the largest offset."""
-    top = max(distances, default=0.0) or 1.0
-    colours = []
-    for d in distances:
-        t = min(d / top, 1.0)
-        colours.append((t, 0.3 * (1 - t), 1.0 - t, 0.0))
-    try:
-        vobj.DiffuseColor = colours
-    except Exception:
-        pass
+        """The last computed PanelsResult."""
+        return self.in_memory(obj, "result")
 
 
 class FlatPanelsFeature(Feature):
@@ -148,8 +132,6 @@ class FlatPanelsFeature(Feature):
     def execute(self, obj):
         import Part
 
-        from .. import panels
-
         src = obj.Source
         if src is None or not hasattr(src, "PanelIDs"):
             raise ValueError("FlatPanels: link a Panels object in the Source property")
@@ -167,25 +149,9 @@ class FlatPanelsFeature(Feature):
         obj.Straightness = res.straightness
 
 
-class ViewProviderPanels(ViewProviderEdgeFeature):
-    TYPE = "GeodesicPatterns::ViewProviderPanels"
-    ICON = "Panels"
-    LINE_COLOR, LINE_WIDTH = (0.2, 0.2, 0.2), 1.0
-    PANEL = ("panels_panel", "PanelsTaskPanel")
-
-
-class ViewProviderFlatPanels(ViewProviderEdgeFeature):
-    TYPE = "GeodesicPatterns::ViewProviderFlatPanels"
-    ICON = "FlatPanels"
-    LINE_COLOR, LINE_WIDTH = (0.1, 0.1, 0.1), 1.0
-    PANEL = ("panels_panel", "UnrollTaskPanel")
-
-
 def create_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None,
                   name="Panels"):
     """See api.make_panels."""
-    from .. import panels
-
     if pattern is None or not hasattr(pattern, "Width") or not hasattr(pattern, "Method"):
         raise ValueError("pattern must be a GeodesicPattern object")
     if method not in panels.PANEL_METHODS:
@@ -197,8 +163,6 @@ def create_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=
     obj.PanelWidth = float(panel_width or 0.0)
     obj.MinRulingAngle = float(min_ruling_angle)
     obj.FitTolerance = float(tolerance)
-    if App.GuiUp:
-        ViewProviderPanels(obj.ViewObject)
     return obj
 
 
@@ -210,6 +174,7 @@ def create_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
     FlatPanelsFeature(obj)
     obj.Source = panels_obj
     obj.Spacing = float(spacing or 0.0)
-    if App.GuiUp:
-        ViewProviderFlatPanels(obj.ViewObject)
     return obj
+
+
+__getattr__ = saved_view_providers(__name__, ("ViewProviderPanels", "ViewProviderFlatPanels"))

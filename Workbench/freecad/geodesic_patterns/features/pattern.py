@@ -3,9 +3,9 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 import FreeCAD as App
 
+from ..compute import patterns
 from .base import (CoreProgress, MeshedFaceFeature, add_enum, add_mesh_properties, add_property, add_uv_properties,
-                   linked_surface, new_face_feature, set_uv_property, uv_property)
-from .geodesic import ViewProviderEdgeFeature
+                   linked_surface, new_face_feature, saved_view_providers, set_uv_property, uv_property)
 
 GROUP = "Pattern"
 RESULT = "Result"
@@ -13,13 +13,12 @@ RESULT = "Result"
 
 class GeodesicPatternFeature(MeshedFaceFeature):
     TYPE = "GeodesicPatterns::GeodesicPattern"
+    RESULTS_IN_MEMORY = True
 
     @staticmethod
     def setup(obj):
-        from .. import api
-
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
-        add_enum(obj, "Method", GROUP, "How the curves are found", api.PATTERN_METHODS)
+        add_enum(obj, "Method", GROUP, "How the curves are found", patterns.PATTERN_METHODS)
         add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", 1000.0)
         add_property(obj, "App::PropertyAngle", "Angle", GROUP,
                      "Parallel transport method: angle of the curves to the source geodesic", 90.0)
@@ -39,7 +38,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyFloat", "Alignment", GROUP,
                      "Piecewise evolution: how far (in widths) a breakpoint moves to line up with the row before",
                      1.0)
-        add_enum(obj, "LevelSetStart", GROUP, "Level-set method: the initial field", api.LEVEL_SET_STARTS)
+        add_enum(obj, "LevelSetStart", GROUP, "Level-set method: the initial field", patterns.LEVEL_SET_STARTS)
         add_property(obj, "App::PropertyFloat", "Lambda", GROUP,
                      "Level-set methods: weight of the regularity term F_Delta", 0.01)
         add_property(obj, "App::PropertyFloat", "Nu", GROUP,
@@ -59,18 +58,19 @@ class GeodesicPatternFeature(MeshedFaceFeature):
                      "Fraction of the face's area inside the strips between curves", read_only=True)
         add_property(obj, "App::PropertyInteger", "Curves", RESULT, "Number of curves", read_only=True)
         add_property(obj, "App::PropertyString", "StopReason", RESULT, "Why the evolution stopped", read_only=True)
+        add_property(obj, "App::PropertyFloatList", "EdgeDeviation", RESULT,
+                     "Per edge: deviation of its spacing from the width, as a fraction of it (the colours)",
+                     read_only=True)
         add_mesh_properties(obj)
 
     def execute(self, obj):
         import Part
         import geopat
 
-        from .. import api
-
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
-            res = api.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=uv_property(obj, "Source"),
+            res = patterns.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=uv_property(obj, "Source"),
                                       source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
                                       angle=obj.Angle.Value, mesh=mesh, max_curves=obj.MaxCurves,
                                       tolerance=obj.Tolerance, min_piece_length=obj.MinPieceLength.Value,
@@ -104,9 +104,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         else:
             per_edge = [max([rowdev[j] for j in (i - 1, i) if 0 <= j < len(rowdev)] or [0.0])
                         for i in range(len(res.edges))]
-        self.deviation = per_edge[:len(res.edges)]
-        if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
-            colour_by_deviation(obj.ViewObject, self.deviation)
+        obj.EdgeDeviation = per_edge[:len(res.edges)]
 
 
 def source_edge(obj):
@@ -120,32 +118,11 @@ def source_edge(obj):
     return link[0].Shape.getElement(sub)
 
 
-def colour_by_deviation(vobj, deviation):
-    """Edges from blue (spacing as wanted) to red (10 % off or more), one deviation per edge."""
-    colours = []
-    for d in deviation:
-        t = min(d / 0.1, 1.0)
-        colours.append((t, 0.2 * (1 - t), 1.0 - t))
-    try:
-        vobj.LineColorArray = colours
-    except Exception:  # older view providers without per-edge colours
-        pass
-
-
-class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
-    TYPE = "GeodesicPatterns::ViewProviderGeodesicPattern"
-    ICON = "GeodesicPattern"
-    LINE_WIDTH = 2.0
-    PANEL = ("pattern_panel", "PatternTaskPanel")
-
-
 def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
                    angle=90.0, tolerance=0.05, point=None, doc=None, name="GeodesicPattern"):
     """See api.make_pattern."""
-    from .. import api
-
-    if method not in api.PATTERN_METHODS:
-        raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(api.PATTERN_METHODS)))
+    if method not in patterns.PATTERN_METHODS:
+        raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(patterns.PATTERN_METHODS)))
     obj, uv = new_face_feature(GeodesicPatternFeature, base, sub_name, uv, doc, name, point)
     obj.Method = method
     obj.Width = float(width)
@@ -156,6 +133,7 @@ def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transp
     else:
         obj.SourceAngle = float(source_angle)
     obj.Tolerance = float(tolerance)
-    if App.GuiUp:
-        ViewProviderGeodesicPattern(obj.ViewObject)
     return obj
+
+
+__getattr__ = saved_view_providers(__name__, ("ViewProviderGeodesicPattern",))

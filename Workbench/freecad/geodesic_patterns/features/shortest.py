@@ -3,9 +3,9 @@ face, as a B-spline edge on the exact surface."""
 
 import FreeCAD as App
 
-from .base import (MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties, base_surface, linked_surface,
-                   set_uv_property, uv_property)
-from .geodesic import ViewProviderEdgeFeature
+from ..compute import geodesics
+from .base import (MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties, base_surface,
+                   linked_surface, saved_view_providers, set_uv_property, uv_property)
 
 GROUP = "Shortest geodesic"
 RESULT = "Result"
@@ -28,23 +28,14 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
     def execute(self, obj):
         import geopat
 
-        from .. import api
-
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
-        res = api.shortest_on_face(face, uv_property(obj, "Start"), uv_property(obj, "End"), mesh=mesh,
+        res = geodesics.shortest_on_face(face, uv_property(obj, "Start"), uv_property(obj, "End"), mesh=mesh,
                                    solver=self.solver(geopat.ShortestPathSolver, mesh))
         obj.Shape = res.edge
         obj.GeodesicLength = res.length
         obj.Iterations = int(res.iterations)
         obj.MeshTriangles = mesh.n_faces
-
-
-class ViewProviderShortestGeodesic(ViewProviderEdgeFeature):
-    TYPE = "GeodesicPatterns::ViewProviderShortestGeodesic"
-    ICON = "ShortestGeodesic"
-    LINE_COLOR = (0.1, 0.35, 0.8)
-    PANEL = ("shortest_panel", "ShortestTaskPanel")
 
 
 def _uv(surface, uv, point, what):
@@ -69,6 +60,7 @@ def create_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point
     obj.Face = link
     set_uv_property(obj, "Start", a)
     set_uv_property(obj, "End", b)
-    if App.GuiUp:
-        ViewProviderShortestGeodesic(obj.ViewObject)
     return obj
+
+
+__getattr__ = saved_view_providers(__name__, ("ViewProviderShortestGeodesic",))

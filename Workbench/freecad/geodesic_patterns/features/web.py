@@ -3,14 +3,12 @@ angle (a gridshell's beams), each family in its own colour, and the nodes where 
 
 import FreeCAD as App
 
+from ..compute import patterns
 from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties,
-                   linked_surface, new_face_feature, set_uv_property, uv_property)
-from .geodesic import ViewProviderEdgeFeature
+                   linked_surface, new_face_feature, saved_view_providers, set_uv_property, uv_property)
 
 GROUP = "Web"
 RESULT = "Result"
-FAMILY_COLOURS = ((0.10, 0.35, 0.85), (0.85, 0.30, 0.10), (0.10, 0.60, 0.25))
-NODE_COLOUR = (0.95, 0.85, 0.10)
 
 
 class GeodesicWebFeature(MeshedFaceFeature):
@@ -40,18 +38,18 @@ class GeodesicWebFeature(MeshedFaceFeature):
             add_property(obj, "App::PropertyAngle", name, RESULT, doc, read_only=True)
         add_property(obj, "App::PropertyFloat", "FinalEnergy", RESULT, "The energy after the optimisation",
                      read_only=True)
+        add_property(obj, "App::PropertyIntegerList", "EdgeFamily", RESULT,
+                     "Per edge: the family it belongs to (0, 1, 2; the colours)", read_only=True)
         add_mesh_properties(obj)
 
     def execute(self, obj):
         import Part
         import geopat
 
-        from .. import api
-
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic web") as progress:
-            res = api.web_on_face(face, obj.Width.Value, families=obj.Families,
+            res = patterns.web_on_face(face, obj.Width.Value, families=obj.Families,
                                   angle=obj.CrossingAngle.Value or None, uv=uv_property(obj, "Source"),
                                   source_angle=obj.SourceAngle.Value, mesh=mesh, angle_weight=obj.AngleWeight,
                                   lambda_=obj.Lambda, nu=obj.Nu, max_iterations=obj.MaxIterations,
@@ -66,26 +64,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
                                                                               res.max_angle)
         obj.FinalEnergy = res.raw["final"]["total"]
         obj.MeshTriangles = mesh.n_faces
-        self.family_of_edge = [i for i, fam in enumerate(res.family_edges) for _ in fam]
-        if App.GuiUp and getattr(obj, "ViewObject", None) is not None:
-            colour_families(obj.ViewObject, self.family_of_edge)
-
-
-def colour_families(vobj, family_of_edge):
-    """Each family's edges in its own colour; the nodes as large points."""
-    try:
-        vobj.LineColorArray = [FAMILY_COLOURS[i % len(FAMILY_COLOURS)] for i in family_of_edge]
-        vobj.PointColor = NODE_COLOUR
-        vobj.PointSize = 6.0
-    except Exception:  # older view providers without per-edge colours
-        pass
-
-
-class ViewProviderGeodesicWeb(ViewProviderEdgeFeature):
-    TYPE = "GeodesicPatterns::ViewProviderGeodesicWeb"
-    ICON = "GeodesicWeb"
-    LINE_WIDTH = 2.0
-    PANEL = ("web_panel", "WebTaskPanel")
+        obj.EdgeFamily = [i for i, fam in enumerate(res.family_edges) for _ in fam]
 
 
 def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, point=None,
@@ -99,6 +78,7 @@ def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=
     obj.CrossingAngle = float(angle or 0.0)
     set_uv_property(obj, "Source", uv)
     obj.SourceAngle = float(source_angle or 0.0)
-    if App.GuiUp:
-        ViewProviderGeodesicWeb(obj.ViewObject)
     return obj
+
+
+__getattr__ = saved_view_providers(__name__, ("ViewProviderGeodesicWeb",))

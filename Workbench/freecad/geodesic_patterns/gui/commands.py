@@ -380,14 +380,14 @@ class ExportCommand:
             return
         doc = nest.Document
         pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
-        lines = ["api.export_dxf(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name,
+        lines = ["App.getDocument(%r).recompute()" % doc.Name,  # results are made on recompute, not saved
+                 "api.export_dxf(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name,
                                                                          folder + "/panels.dxf"),
                  "api.export_schedule(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name,
                                                                               folder + "/schedule.csv")]
         if pages:
-            lines += ["from freecad.geodesic_patterns import drawings",
-                      "drawings.export_pages([App.getDocument(%r).getObject(n) for n in %r], %r)"
-                      % (doc.Name, [p.Name for p in pages], folder)]
+            lines.append("api.export_pages([App.getDocument(%r).getObject(n) for n in %r], %r)"
+                         % (doc.Name, [p.Name for p in pages], folder))
         _run_in_transaction(doc, "Export for the workshop", lines)
 
 

@@ -1,6 +1,7 @@
 """Task panels of the Panels object (method, width, ruling limit, fitting tolerance) and of the
 FlatPanels object (spacing), with a live preview."""
 
+from ..compute import panels
 from .panel_base import EditPanel
 
 
@@ -9,8 +10,6 @@ class PanelsTaskPanel(EditPanel):
 
     def __init__(self, obj, created):
         super().__init__(obj, created)
-        from .. import panels
-
         f = self.form
         f.method.addItems(list(panels.PANEL_METHODS))
         f.method.setCurrentIndex(list(panels.PANEL_METHODS).index(obj.Method))

@@ -1,5 +1,6 @@
 """Task panel of the GeodesicPattern object: method, width, source, with a live preview."""
 
+from ..compute.patterns import LEVEL_SET_STARTS, PATTERN_METHODS
 from .panel_base import EditPanel
 
 
@@ -8,13 +9,11 @@ class PatternTaskPanel(EditPanel):
 
     def __init__(self, obj, created):
         super().__init__(obj, created)
-        from .. import api
-
         f = self.form
-        f.method.addItems(list(api.PATTERN_METHODS))
-        f.method.setCurrentIndex(list(api.PATTERN_METHODS).index(obj.Method))
-        f.levelSetStart.addItems(list(api.LEVEL_SET_STARTS))
-        f.levelSetStart.setCurrentIndex(list(api.LEVEL_SET_STARTS).index(obj.LevelSetStart))
+        f.method.addItems(list(PATTERN_METHODS))
+        f.method.setCurrentIndex(list(PATTERN_METHODS).index(obj.Method))
+        f.levelSetStart.addItems(list(LEVEL_SET_STARTS))
+        f.levelSetStart.setCurrentIndex(list(LEVEL_SET_STARTS).index(obj.LevelSetStart))
         for w, v in ((f.patternWidth, obj.Width.Value), (f.angle, obj.Angle.Value), (f.sourceU, obj.SourceU),
                      (f.sourceV, obj.SourceV), (f.sourceAngle, obj.SourceAngle.Value),
                      (f.maxEdgeLength, obj.MaxEdgeLength.Value), (f.tolerance, 100 * obj.Tolerance),

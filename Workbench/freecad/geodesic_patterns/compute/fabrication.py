@@ -1,0 +1,179 @@
+"""Materials and the admissibility of panels (thesis section 5.2; DESIGN.md "Stress").
+
+A plank of width d and thickness h bent onto a developable strip along a curve whose reference
+surface has Gaussian curvature K:
+  rho = 1 / sqrt(|K|)          radius of Gaussian curvature (rho_min from |K|max along the panel)
+  eps = 1/2 (d / 2 rho)^2      strain of the plank's edge fibres
+  d_max = 2 rho_min C, C = sqrt(2 sigma_max / E)   the tensile limit of the width (Tab. 2)
+  sigma_b = E kappa h / 2      bending stress, kappa the curvature of the plank's centreline
+  tau = G h theta              shear stress from the twist rate theta (the centreline's geodesic
+                               torsion; it is not bounded by sqrt|K|: a helix on a cylinder twists
+                               at sin a cos a / R where K = 0)
+The combined check takes the edge fibre's normal stress E eps + sigma_b with the shear by von
+Mises: utilisation = max(sqrt((E eps + sigma_b)^2 + 3 tau^2) / sigma_max, tau / tau_max); the
+admissible width is the widest plank this allows (at most d_max; zero when the thickness alone fails).
+"""
+
+import json
+import math
+import os
+
+import numpy as np
+
+import geopat
+
+from .. import RESOURCES
+
+MATERIALS_FILE = os.path.join(RESOURCES, "materials", "materials.json")
+
+
+def user_materials_file():
+    """Where a user's own materials file is looked for (same format as the bundled one)."""
+    try:
+        import FreeCAD as App
+
+        return os.path.join(App.getUserAppDataDir(), "GeodesicPatterns", "materials.json")
+    except Exception:
+        return os.path.join(os.path.expanduser("~"), ".GeodesicPatterns", "materials.json")
+
+
+def load_materials(path=None):
+    """The material table: the bundled one, updated by the user's file and by ``path`` when given
+    (entries with the same name replace the bundled ones). Each entry: E, G, sigma_max,
+    tau_max (N/mm2), thicknesses (mm), source."""
+    table = {}
+    for p in (MATERIALS_FILE, user_materials_file(), path):
+        if not p or not os.path.exists(p):
+            if p == path and path:
+                raise ValueError("materials file %r does not exist" % (path,))
+            continue
+        with open(p) as f:
+            try:
+                data = json.load(f)
+            except ValueError as e:
+                raise ValueError("materials file %r is not valid JSON: %s" % (p, e))
+        for name, m in data.get("materials", {}).items():
+            missing = [k for k in ("E", "G", "sigma_max", "tau_max") if k not in m]
+            if missing:
+                raise ValueError("material %r in %r lacks %s" % (name, p, ", ".join(missing)))
+            if min(m["E"], m["G"], m["sigma_max"], m["tau_max"]) <= 0:
+                raise ValueError("material %r in %r: E, G, sigma_max and tau_max must be positive" % (name, p))
+            table[name] = dict(m)
+    return table
+
+
+def material_constant(m):
+    """C = sqrt(2 sigma_max / E): the tensile limit is d / 2 rho <= C."""
+    return math.sqrt(2.0 * m["sigma_max"] / m["E"])
+
+
+def strain(d, rho):
+    """Edge-fibre strain of a plank of width d bent to a radius of Gaussian curvature rho."""
+    return 0.5 * (d / (2.0 * rho)) ** 2
+
+
+def max_width(rho_min, m):
+    """The tensile limit of the width, d_max = 2 rho_min C."""
+    return 2.0 * rho_min * material_constant(m)
+
+
+def panel_geometry(panel, mesh):
+    """Along a panel (a core panel dict, model units): |K| of the reference surface at its centre
+    points, the curvature kappa of its centreline and its twist rate theta (the turning rate of
+    the strip's normal about the centreline), as numpy arrays."""
+    C = np.asarray(panel["centre"], float)
+    L = np.asarray(panel["left"], float)
+    R = np.asarray(panel["right"], float)
+    faces, bary = [], []
+    for q in C:
+        f, b = mesh.closest_point(q)
+        faces.append(f)
+        bary.append(b)
+    K = np.abs(geopat.gaussian_curvature_at(mesh, np.asarray(faces, dtype=np.int32), np.asarray(bary)))
+    n = len(C)
+    idx = np.arange(n)
+    nxt, prv = np.minimum(idx + 1, n - 1), np.maximum(idx - 1, 0)
+    ds = np.linalg.norm(C[nxt] - C[prv], axis=1)
+    T = (C[nxt] - C[prv]) / ds[:, None]
+    r = L - R
+    N = np.cross(T, r)
+    N /= np.linalg.norm(N, axis=1)[:, None]
+    dT = T[nxt] - T[prv]
+    dN = N[nxt] - N[prv]
+    span = np.linalg.norm(C[nxt] - C[prv], axis=1)
+    kappa = np.abs(np.einsum("ij,ij->i", dT, N)) / np.maximum(span, 1e-300)
+    U = np.cross(N, T)
+    theta = np.abs(np.einsum("ij,ij->i", dN, U)) / np.maximum(span, 1e-300)
+    # the one-sided ends repeat their neighbours
+    if n >= 3:
+        kappa[0], kappa[-1] = kappa[1], kappa[-2]
+        theta[0], theta[-1] = theta[1], theta[-2]
+    return K, kappa, theta
+
+
+def admissibility(K, kappa, theta, width, thickness, m):
+    """The check of one panel (|K|, kappa, theta along it; width d and thickness h in mm, the
+    material m). Returns a dict with K_max, rho_min, strain, d_max, sigma_t, sigma_b, tau,
+    utilisation and admissible (width, tensile, bending and shear all within the limits)."""
+    k_max = float(np.max(K)) if len(K) else 0.0
+    rho_min = 1.0 / math.sqrt(k_max) if k_max > 0 else math.inf
+    eps = strain(width, rho_min) if math.isfinite(rho_min) else 0.0
+    d_max = max_width(rho_min, m)
+    sigma_t = m["E"] * eps
+    kappa_max, theta_max = float(np.max(kappa, initial=0.0)), float(np.max(theta, initial=0.0))
+    sigma_b = m["E"] * kappa_max * thickness / 2.0
+    tau = m["G"] * thickness * theta_max
+    combined = math.sqrt((sigma_t + sigma_b) ** 2 + 3.0 * tau ** 2) / m["sigma_max"]
+    util = max(combined, tau / m["tau_max"])
+    # the widest plank the combined check allows: the edge stress left for E eps after bending and shear
+    room = math.sqrt(max(0.0, m["sigma_max"] ** 2 - 3.0 * tau ** 2)) - sigma_b
+    if tau > m["tau_max"] or room <= 0:
+        d_allow = 0.0  # no width passes: the thickness (bending, shear) fails on its own
+    else:
+        d_allow = min(d_max, 2.0 * rho_min * math.sqrt(2.0 * room / m["E"])) if math.isfinite(rho_min) else math.inf
+    return dict(K_max=k_max, rho_min=rho_min, strain=eps, d_max=d_max, d_allow=d_allow, kappa_max=kappa_max,
+                theta_max=theta_max, sigma_t=sigma_t,
+                sigma_b=sigma_b, tau=tau, utilisation=util, admissible=util <= 1.0 and width <= d_max)
+
+
+class AdmissibilityResult:
+    """Per panel the check's dict (plus its ID and width), and the whole design's figures."""
+
+    def __init__(self, rows, material_name, thickness):
+        self.rows = rows
+        self.material = material_name
+        self.thickness = thickness
+        self.admissible = all(r["admissible"] for r in rows)
+        self.max_utilisation = max((r["utilisation"] for r in rows), default=0.0)
+        self.admissible_width = min((r["d_allow"] for r in rows), default=math.inf)
+        self.failing = [r["id"] for r in rows if not r["admissible"]]
+
+    def table(self):
+        """The thesis' Tab. 2 and the stresses, as rows of strings (header first)."""
+        head = ["Panel", "Material", "Width mm", "|K|max 1/m2", "rho_min m", "d_max mm", "Admissible",
+                "Admissible width mm", "Strain", "sigma_t N/mm2", "sigma_b N/mm2", "tau N/mm2", "Utilisation"]
+        out = [head]
+        for r in self.rows:
+            out.append([r["id"], self.material, "%.1f" % r["width"], "%.4g" % (r["K_max"] * 1e6),
+                        "%.2f" % (r["rho_min"] / 1000.0), "%.1f" % r["d_max"], "yes" if r["admissible"] else "no",
+                        "%.1f" % r["d_allow"], "%.3g" % r["strain"], "%.2f" % r["sigma_t"], "%.2f" % r["sigma_b"], "%.3f" % r["tau"], "%.3f" % r["utilisation"]])
+        return out
+
+
+def check_panels(panels_result, mesh, material_name, thickness=None, materials=None):
+    """The admissibility of every panel of an api/panels PanelsResult on ``mesh``."""
+    materials = materials or load_materials()
+    if material_name not in materials:
+        raise ValueError("unknown material %r: use one of %s" % (material_name, ", ".join(sorted(materials))))
+    m = materials[material_name]
+    h = float(thickness or m.get("thicknesses", [10.0])[0])
+    if not h > 0:
+        raise ValueError("the plank thickness must be positive (got %r)" % (thickness,))
+    rows = []
+    for pid, p, f in zip(panels_result.ids, panels_result.raw, panels_result.flats):
+        K, kappa, theta = panel_geometry(p, mesh)
+        width = float(f["max_width"])
+        r = admissibility(K, kappa, theta, width, h, m)
+        r.update(id=pid, width=width)
+        rows.append(r)
+    return AdmissibilityResult(rows, material_name, h)

@@ -1,0 +1,193 @@
+"""Panels along a geodesic pattern: developable strips as B-spline ruled faces, their flat
+developments, and their quality (gaps and overlaps between neighbours, distance to the surface).
+
+Used by the parametric Panels and FlatPanels objects; callable headless:
+
+    from freecad.geodesic_patterns import api, panels
+    res = panels.panels_on_face(face, 1500.0, method="binormal")
+    res.faces, res.flats, res.gaps, res.max_gap, res.max_deviation
+    layout = panels.flat_layout(res.flats, res.ids, spacing=300.0)
+"""
+
+import math
+
+import geopat
+
+from .patterns import pattern_on_face
+from .surfaces import as_surface
+
+PANEL_METHODS = ("binormal", "tangent developable")
+
+
+class PanelsResult:
+    """Panels on a face: the core's panel dicts, a B-spline ruled face per panel, the exact
+    developments, the gap between each pair of neighbours and each panel's distance to the
+    surface (model units)."""
+
+    def __init__(self, raw, faces, flats, gaps, pairs, deviation, pattern, splits):
+        self.raw = raw
+        self.faces = faces
+        self.flats = flats
+        self.gaps = gaps                    # per neighbour pair (i, i + 1): the core's gap dict
+        self.deviation = deviation          # per panel: (max, mean)
+        self.pattern = pattern              # the api.PatternResult the panels follow
+        self.ids = ["P%02d" % (i + 1) for i in range(len(raw))]
+        self.pair_ids = [(self.ids[a], self.ids[b]) for a, b in pairs]  # the neighbours each gap is between
+        self.splits = [tuple(p) for p in splits]  # centre points of the rulings left out
+        self.max_gap = max((g["max_gap"] for g in gaps), default=0.0)
+        self.max_overlap = max((g["max_overlap"] for g in gaps), default=0.0)
+        worst = max(gaps, key=lambda g: g["max_gap"], default=None)
+        self.max_gap_where = tuple(worst["where"]) if worst is not None else None
+        self.gap_area = sum(g["gap_area"] for g in gaps)
+        self.overlap_area = sum(g["overlap_area"] for g in gaps)
+        self.max_deviation = max((d[0] for d in deviation), default=0.0)
+        self.mean_deviation = (sum(d[1] for d in deviation) / len(deviation)) if deviation else 0.0
+        self.max_twist = max((p["max_twist"] for p in raw), default=0.0)
+        self.capped = sum(len(p["capped"]) for p in raw)
+        self.regression = sum(len(p["regression"]) for p in raw)
+        self.length_error = max((f["length_error"] for f in flats), default=0.0)
+        self.straightness = max((f["centreline_deviation"] for f in flats), default=0.0)
+
+    def __repr__(self):
+        return "<PanelsResult %d panels, gap <= %.4g, overlap <= %.4g, off the surface <= %.4g>" % (
+            len(self.raw), self.max_gap, self.max_overlap, self.max_deviation)
+
+
+def ruled_face(panel, tolerance):
+    """A Part face for a panel: a B-spline surface of degree 1 across the strip (its rulings) and
+    fitted along it through the rulings' ends within ``tolerance``; for a panel trimmed at the
+    border, the surface is fitted to the whole strip and the face cut to the trimmed outline (its
+    (u, v) polygon on that surface), so that it stays smooth."""
+    import Part
+    from FreeCAD import Base, Vector
+
+    trimmed = "full_left" in panel
+    left, right = (panel["full_left"], panel["full_right"]) if trimmed else (panel["left"], panel["right"])
+    rows = [[Vector(*l), Vector(*r)] for l, r in zip(left, right)]
+    surf = Part.BSplineSurface()
+    surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance),
+                     ParamType="ChordLength")
+    if not trimmed:
+        return surf.toShape()
+    ring = [surf.parameter(Vector(*x)) for x in list(panel["left"]) + list(panel["right"])[::-1]]
+    edges = []
+    for a, b in zip(ring, ring[1:] + ring[:1]):
+        if (a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 > 1e-18:
+            edges.append(Part.Geom2d.Line2dSegment(Base.Vector2d(*a), Base.Vector2d(*b)).toShape(surf))
+    face = Part.Face(surf, Part.Wire(edges))
+    face.validate()
+    if not face.isValid():
+        raise ValueError("a trimmed panel's face is not valid: raise the fitting tolerance or turn trimming off")
+    return face
+
+
+def panels_on_face(face, width, method="binormal", pattern_method="parallel transport", panel_width=None,
+                   min_ruling_angle=20.0, tolerance=0.1, mesh=None, max_edge_length=0.0, deflection=0.0,
+                   trim=False, pattern=None, **pattern_kwargs):
+    """Panels along a geodesic pattern of spacing ``width`` on a face.
+
+    method "binormal": along each curve the rectifying developable, ``panel_width`` wide
+    (default: ``width``), unrolling to a rectangle; rulings within ``min_ruling_angle`` degrees of
+    the tangent are capped. "tangent developable" (thesis Algorithm 5): the pattern is traced at
+    width / 2, the even curves carry the panels, trimmed at the odd ones; near-tangent rulings are
+    dropped and the strip split there. The other keywords go to api.pattern_on_face (uv,
+    source_angle, angle, source_edge, tolerance of the piecewise method via ``piece_tolerance``...).
+    ``tolerance`` is the fitting tolerance of the B-spline faces (model units). ``trim``: cut the
+    rulings where they leave the face over its border (the plank ends follow the border; their
+    faces are cut to match). ``pattern``: a PatternResult at ``width`` on this base (its mesh) for
+    the binormal panels to follow instead of computing one (the pattern keywords then unused).
+    """
+    face = as_surface(face)
+    if method not in PANEL_METHODS:
+        raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(PANEL_METHODS)))
+    if not width > 0:
+        raise ValueError("the panel width must be positive (got %r)" % (width,))
+    if not 0 < min_ruling_angle < 90:
+        raise ValueError("the smallest ruling angle must be between 0 and 90 degrees (got %r)" % (min_ruling_angle,))
+    if not tolerance > 0:
+        raise ValueError("the fitting tolerance must be positive (got %r)" % (tolerance,))
+    if mesh is None:
+        mesh = face.tessellate(max_edge_length, deflection)
+    if "piece_tolerance" in pattern_kwargs:
+        pattern_kwargs["tolerance"] = pattern_kwargs.pop("piece_tolerance")
+    half = method == "tangent developable"
+    if pattern is not None and not half:
+        pat = pattern
+    else:
+        pat = pattern_on_face(face, width / 2.0 if half else width, method=pattern_method, mesh=mesh, **pattern_kwargs)
+    if half:
+        rows = pat.raw.get("rows")
+        if rows is not None and any(len(r) != 1 for r in rows):
+            raise ValueError("tangent-developable panels need one curve per row: use the parallel transport, "
+                             "evolution or level-set method for the pattern")
+        curves = pat.raw["curves"]
+        out = geopat.tangent_developable_panels(mesh, curves, float(width), math.radians(min_ruling_angle),
+                                                trim=bool(trim))
+    else:
+        out = geopat.binormal_panels(mesh, pat.raw["curves"], float(panel_width or width),
+                                     math.radians(min_ruling_angle), trim=bool(trim))
+    raw = [p for p in out["panels"] if len(p["centre"]) >= 2]
+    if not raw:
+        raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
+    faces = [ruled_face(p, tolerance) for p in raw]
+    flats = [geopat.unroll_panel(p) for p in raw]
+    gaps, pairs = [], []
+    for k, (a, b) in enumerate(zip(raw, raw[1:])):
+        g = geopat.panel_gap(a, b)
+        if g["max_gap"] < 3 * width and g["max_overlap"] < 3 * width:  # neighbours, not across a break
+            gaps.append(g)
+            pairs.append((k, k + 1))
+    deviation = [geopat.panel_surface_distance(mesh, p)[:2] for p in raw]
+    return PanelsResult(raw, faces, flats, gaps, pairs, deviation, pat, out["splits"])
+
+
+LABEL_FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # Debian's fonts-dejavu-core
+
+
+def label_wires(text, at, height):
+    """The outline of ``text`` (engraving or marking geometry) with its lower left corner at
+    ``at``, ``height`` tall; an empty list where the font is missing."""
+    import os
+
+    import Part
+
+    if not os.path.exists(LABEL_FONT):
+        return []
+    chars = Part.makeWireString(text, os.path.dirname(LABEL_FONT) + "/", os.path.basename(LABEL_FONT),
+                                float(height), 0.0)
+    wires = [w.copy() for char in chars for w in char]
+    for w in wires:
+        w.translate(at)
+    return wires
+
+
+def flat_layout(flats, ids, spacing, texts=True):
+    """The developments side by side in the XY plane, each along +X, stacked in +Y with
+    ``spacing`` between them. Returns (outlines, centrelines, rulings, label_points, texts): Part
+    wires (polylines) and edges, where each panel's label goes (the middle of its centreline),
+    and, with ``texts``, each panel's ID as outline wires near its start (0.4 of its width tall)."""
+    import Part
+    from FreeCAD import Vector
+
+    outlines, centres, rulings, labels, text_wires = [], [], [], [], []
+    y = 0.0
+    for f, pid in zip(flats, ids):
+        lo = min(min(p[1] for p in f["left"]), min(p[1] for p in f["right"]))
+        hi = max(max(p[1] for p in f["left"]), max(p[1] for p in f["right"]))
+        dy = y - lo
+
+        def v(p):
+            return Vector(float(p[0]), float(p[1]) + dy, 0.0)
+
+        ring = [v(p) for p in f["left"]] + [v(p) for p in reversed(f["right"])]
+        outlines.append(Part.makePolygon(ring + [ring[0]]))
+        centres.append(Part.makePolygon([v(p) for p in f["centre"]]))
+        rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(f["left"], f["right"])]
+        mid = f["centre"][len(f["centre"]) // 2]
+        labels.append(v(mid))
+        h = 0.4 * f["min_width"]
+        start = v(f["centre"][0])
+        if texts:
+            text_wires += label_wires(pid, start + Vector(0.02 * f["length"] + 0.3 * h, -0.5 * h, 0.0), h)
+        y += hi - lo + spacing
+    return outlines, centres, rulings, labels, text_wires

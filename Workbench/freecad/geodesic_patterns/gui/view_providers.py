@@ -1,0 +1,163 @@
+"""View providers of the workbench's objects: icon, colours, and the task panel on double-click.
+
+They colour themselves from the objects' result properties in updateData (the document objects
+know no GUI). Documents saved before the package had a gui floor name these classes under
+features.<module>; those modules hand them over from here (see features/__init__.py)."""
+
+import FreeCADGui as Gui
+
+from .. import icon
+from ..features.base import PersistentProxy
+from .geodesic_panel import GeodesicTaskPanel
+from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
+from .pattern_panel import PatternTaskPanel
+from .shortest_panel import ShortestTaskPanel
+from .web_panel import WebTaskPanel
+
+# the web's families and its nodes
+FAMILY_COLOURS = ((0.10, 0.35, 0.85), (0.85, 0.30, 0.10), (0.10, 0.60, 0.25))
+NODE_COLOUR = (0.95, 0.85, 0.10)
+
+
+def deviation_colour(t):
+    """Blue (0) to red (1): t is clipped to [0, 1]."""
+    t = min(max(t, 0.0), 1.0)
+    return (t, 0.2 * (1 - t), 1.0 - t)
+
+
+def per_edge(obj, prop, name):
+    """The per-edge result property ``name`` when ``prop`` (the property that changed) is it or the
+    shape, and it has one value per edge of the shape; else None."""
+    values = list(getattr(obj, name, []))
+    if prop in (name, "Shape") and values and len(values) == len(obj.Shape.Edges):
+        return values
+    return None
+
+
+class ViewProviderEdgeFeature(PersistentProxy):
+    """View provider of the workbench's edge features: colour, icon, and its task panel on edit."""
+
+    TYPE = "GeodesicPatterns::ViewProviderEdgeFeature"
+    ICON = "Geodesic"
+    LINE_COLOR, LINE_WIDTH = (0.85, 0.25, 0.1), 3.0
+    PANEL = GeodesicTaskPanel
+
+    def __init__(self, vobj):
+        vobj.Proxy = self
+        vobj.LineColor = self.LINE_COLOR
+        vobj.LineWidth = self.LINE_WIDTH
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+
+    def getIcon(self):
+        return icon(self.ICON)
+
+    def updateData(self, obj, prop):
+        """Colours from result properties, when the object has recomputed them."""
+        vobj = getattr(obj, "ViewObject", None)
+        if vobj is not None:
+            self.colour(obj, vobj, prop)
+
+    EDGE_PROPERTY = None  # a result property with one value per edge, coloured by edge_colour
+
+    def colour(self, obj, vobj, prop):
+        values = per_edge(obj, prop, self.EDGE_PROPERTY) if self.EDGE_PROPERTY else None
+        if values is not None:
+            vobj.LineColorArray = [self.edge_colour(v) for v in values]
+
+    def edge_colour(self, value):
+        raise NotImplementedError
+
+    def task_panel(self, obj):
+        return self.PANEL(obj, created=False)
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0 or self.PANEL is None:
+            return None
+        Gui.Control.showDialog(self.task_panel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        Gui.Control.closeDialog()
+        return True
+
+    def doubleClicked(self, vobj):
+        Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+
+class ViewProviderGeodesic(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderGeodesic"
+
+
+class ViewProviderShortestGeodesic(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderShortestGeodesic"
+    ICON = "ShortestGeodesic"
+    LINE_COLOR = (0.1, 0.35, 0.8)
+    PANEL = ShortestTaskPanel
+
+
+class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
+    """Edges from blue (spacing as wanted) to red (10 % off or more), from EdgeDeviation."""
+
+    TYPE = "GeodesicPatterns::ViewProviderGeodesicPattern"
+    ICON = "GeodesicPattern"
+    LINE_WIDTH = 2.0
+    PANEL = PatternTaskPanel
+
+    EDGE_PROPERTY = "EdgeDeviation"
+
+    def edge_colour(self, deviation):
+        return deviation_colour(deviation / 0.1)
+
+
+class ViewProviderGeodesicWeb(ViewProviderEdgeFeature):
+    """Each family's edges in its own colour (from EdgeFamily); the nodes as large points."""
+
+    TYPE = "GeodesicPatterns::ViewProviderGeodesicWeb"
+    ICON = "GeodesicWeb"
+    LINE_WIDTH = 2.0
+    PANEL = WebTaskPanel
+
+    EDGE_PROPERTY = "EdgeFamily"
+
+    def __init__(self, vobj):
+        super().__init__(vobj)
+        vobj.PointColor = NODE_COLOUR
+        vobj.PointSize = 6.0
+
+    def edge_colour(self, family):
+        return FAMILY_COLOURS[family % len(FAMILY_COLOURS)]
+
+
+class ViewProviderPanels(ViewProviderEdgeFeature):
+    """Panels from blue (on the surface) to red (the largest offset), from PanelDeviation."""
+
+    TYPE = "GeodesicPatterns::ViewProviderPanels"
+    ICON = "Panels"
+    LINE_COLOR, LINE_WIDTH = (0.2, 0.2, 0.2), 1.0
+    PANEL = PanelsTaskPanel
+
+    def colour(self, obj, vobj, prop):
+        distances = list(getattr(obj, "PanelDeviation", []))
+        if prop in ("PanelDeviation", "Shape") and len(distances) == len(obj.Shape.Faces):
+            top = max(distances, default=0.0) or 1.0
+            vobj.DiffuseColor = [deviation_colour(d / top) + (0.0,) for d in distances]
+
+
+class ViewProviderFlatPanels(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderFlatPanels"
+    ICON = "FlatPanels"
+    LINE_COLOR, LINE_WIDTH = (0.1, 0.1, 0.1), 1.0
+    PANEL = UnrollTaskPanel
+
+
+class ViewProviderNesting(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderNesting"
+    ICON = "Nesting"
+    LINE_COLOR, LINE_WIDTH = (0.1, 0.1, 0.1), 1.0
+    PANEL = None  # no task panel yet: double-click does nothing rather than FreeCAD's transform tool
+
+    def doubleClicked(self, vobj):
+        return True

@@ -1,0 +1,131 @@
+"""The Python package keeps its floors: compute/ (headless: Part, Mesh, geopat) below features/
+(document objects) below gui/ (view providers, commands, task panels), and api.py a façade on
+top that nothing in the package imports. No import circles, no importlib. Read from the source
+with ast, so the test needs nothing imported."""
+
+import ast
+import os
+
+from conftest import MOD
+
+PACKAGE = os.path.join(MOD, "freecad", "geodesic_patterns")
+NAME = "freecad.geodesic_patterns"
+# modules kept at their old paths for saved documents and scripts: each is the module it names
+SHIMS = {"panels": "compute.panels", "fabrication": "compute.fabrication", "export": "compute.export",
+         "examples": "compute.examples", "drawings": "features.drawings"}
+# the one way down-to-up: FreeCAD restoring a GUI document saved by 0.1.0 asks features.<module>
+# for its view providers, which features.base hands over from gui.view_providers
+COMPAT_EDGE = ("features.base", "gui.view_providers")
+
+
+def modules():
+    out = {}
+    for root, _dirs, files in os.walk(PACKAGE):
+        for f in files:
+            if f.endswith(".py"):
+                path = os.path.join(root, f)
+                rel = os.path.relpath(path, PACKAGE)[:-3].replace(os.sep, ".")
+                name = rel[:-len(".__init__")] if rel.endswith(".__init__") else ("" if rel == "__init__" else rel)
+                out[name] = path
+    return out
+
+
+def imports_of(name, path):
+    """(imported module relative to the package or an outside module name, line) for every import."""
+    tree = ast.parse(open(path).read())
+    package = name.split(".")[:-1] if not path.endswith("__init__.py") else name.split(".")
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                found.append((a.name, node.lineno))
+        elif isinstance(node, ast.ImportFrom):
+            if node.level == 0:
+                base = node.module or ""
+                if base.startswith(NAME):
+                    base = base[len(NAME) + 1:]
+                    found += [((base + "." + a.name).strip(".") if not base else base, node.lineno) for a in node.names]
+                else:
+                    found.append((base, node.lineno))
+                continue
+            parts = [p for p in package if p]
+            if node.level > 1:
+                parts = parts[:len(parts) - (node.level - 1)]
+            base = ".".join(parts + ([node.module] if node.module else []))
+            for a in node.names:
+                candidate = (base + "." + a.name).strip(".")
+                found.append((candidate if candidate in modules() else base, node.lineno))
+    return found
+
+
+def floor(name):
+    if name.startswith("compute"):
+        return 0
+    if name.startswith("features"):
+        return 1
+    if name.startswith("gui") or name == "init_gui":
+        return 2
+    if name == "api":
+        return 3
+    return None  # the package's __init__ and the shims
+
+
+def test_each_floor_imports_only_the_floors_below():
+    mods = modules()
+    bad = []
+    for name, path in mods.items():
+        f = floor(name)
+        for target, line in imports_of(name, path):
+            if target in ("FreeCADGui", "PySide", "PySide2") or target.startswith("PySide"):
+                if f is not None and f < 2:
+                    bad.append("%s:%d imports %s (the GUI) below the gui floor" % (name, line, target))
+                continue
+            if target == "importlib" or target.startswith("importlib."):
+                bad.append("%s:%d uses importlib" % (name, line))
+            if target not in mods:
+                continue
+            t = floor(SHIMS.get(target, target))
+            if (name, target) == COMPAT_EDGE:
+                continue
+            if target == "api":
+                bad.append("%s:%d imports api, the façade" % (name, line))
+            elif f is not None and t is not None and t > f:
+                bad.append("%s:%d imports %s from a floor above" % (name, line, target))
+            elif name.startswith(("compute", "features", "gui")) and target in SHIMS:
+                bad.append("%s:%d imports the old path %s (use %s)" % (name, line, target, SHIMS[target]))
+    assert not bad, "\n".join(bad)
+
+
+def test_no_import_circles():
+    mods = modules()
+    graph = {n: set() for n in mods}
+    for name, path in mods.items():
+        for target, _line in imports_of(name, path):
+            if target in mods and target != name and (name, target) != COMPAT_EDGE:
+                graph[name].add(SHIMS.get(target, target))
+    seen, stack, cycles = set(), [], []
+
+    def visit(n):
+        if n in stack:
+            cycles.append(stack[stack.index(n):] + [n])
+            return
+        if n in seen:
+            return
+        seen.add(n)
+        stack.append(n)
+        for m in sorted(graph.get(n, ())):
+            visit(m)
+        stack.pop()
+
+    for n in sorted(graph):
+        visit(n)
+    assert not cycles, "import circles: " + "; ".join(" -> ".join(c) for c in cycles)
+
+
+def test_the_floors_test_can_fail():
+    """The checks see imports inside functions and resolve relative imports (so a circle hidden
+    in a function, as features -> api -> features was, would be found)."""
+    found = imports_of("features.geodesic", os.path.join(PACKAGE, "features", "geodesic.py"))
+    assert ("compute.geodesics", 5) in found or any(t == "compute.geodesics" for t, _ in found)
+    found = imports_of("features.base", os.path.join(PACKAGE, "features", "base.py"))
+    assert any(t == "gui.view_providers" for t, _ in found)  # the compat edge, inside a function
