@@ -5,7 +5,7 @@ set(PYBIND11_PYTHON_VERSION ${Python3_VERSION})
 find_package(pybind11 CONFIG REQUIRED)
 
 set(GEOPAT_MOD_DIR ${CMAKE_BINARY_DIR}/Mod/GeodesicPatterns)
-pybind11_add_module(geopat module.cpp)
+pybind11_add_module(geopat module.cpp bind_mesh.cpp bind_geodesic.cpp bind_pattern.cpp bind_panel.cpp)
 target_link_libraries(geopat PRIVATE geopat_core)
 set_target_properties(geopat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GEOPAT_MOD_DIR})
 
@@ -14,5 +14,6 @@ add_custom_target(workbench ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/Workbench ${GEOPAT_MOD_DIR}
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/Resources
           ${GEOPAT_MOD_DIR}/freecad/geodesic_patterns/Resources
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/LICENSE ${GEOPAT_MOD_DIR}/LICENSE
   COMMENT "Assembling the workbench folder Mod/GeodesicPatterns"
   VERBATIM)

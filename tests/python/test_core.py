@@ -154,3 +154,20 @@ def test_shortest_paths_transport_frames_jacobi_heat():
     assert np.mean(np.abs(d[far] - exact[far]) / exact[far]) < 0.01
     d2 = h.from_points(t.faces, t.barycentric)
     assert d2.shape == (m.n_vertices,) and d2.min() == pytest.approx(0.0, abs=1e-6)
+
+
+@pytest.mark.parametrize("solver", ["lbfgs", "bobyqa"])
+def test_an_error_in_a_progress_callback_is_raised_not_swallowed(solver):
+    """nlopt turns an exception in the objective into a bare failure; the core keeps it and raises
+    it after the optimisation (before, the call returned 'converged')."""
+    m = geopat.make_grid(12, 12, 1.0, 1.0)
+    phi = geopat.random_field(m, 0.2)
+
+    def progress(fraction):
+        raise KeyError("stop here")
+
+    with pytest.raises(KeyError, match="stop here"):
+        geopat.level_set_pattern(m, phi, 0.2, solver=solver, max_iterations=20, progress=progress)
+    # a callback that returns False still cancels
+    with pytest.raises(geopat.Cancelled):
+        geopat.level_set_pattern(m, phi, 0.2, solver=solver, max_iterations=20, progress=lambda f: False)

@@ -1,4 +1,5 @@
 #include "geopat/geodesic/shortest_path.h"
+#include "geopat/core/plane.h"
 
 #include <algorithm>
 #include <array>
@@ -13,7 +14,6 @@
 namespace geopat {
 namespace {
 
-inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 inline double angleBetween(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return std::atan2(std::abs(cross2(a, b)), a.dot(b));
 }

@@ -1,4 +1,5 @@
 #include "geopat/geodesic/trace.h"
+#include "geopat/core/plane.h"
 
 #include <algorithm>
 #include <atomic>
@@ -23,7 +24,6 @@ const char* toString(TraceStop s) {
 
 namespace {
 
-inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 inline Eigen::Vector2d rotate(const Eigen::Vector2d& d, const Eigen::Vector2d& cs) {
   return {cs.x() * d.x() - cs.y() * d.y(), cs.y() * d.x() + cs.x() * d.y()};

@@ -1,4 +1,5 @@
 #include "geopat/mesh/remesh.h"
+#include "geopat/core/plane.h"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -88,7 +89,6 @@ class Remesher {
     const HH h = m_.halfedge_handle(e, 0);
     return (P(m_.to_vertex_handle(h)) - P(m_.from_vertex_handle(h))).norm();
   }
-  static double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
   // Signed area in the parameter plane of face f (positive: counter-clockwise, as made).
   double uvArea(OMMesh::FaceHandle f) {
     Eigen::Vector2d q[3];

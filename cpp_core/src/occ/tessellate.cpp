@@ -1,5 +1,6 @@
 // OpenCASCADE lives here only. This file includes neither OpenMesh nor pybind11 headers.
 #include "geopat/occ/tessellate.h"
+#include "geopat/core/plane.h"
 
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
@@ -466,7 +467,6 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
   return m;
 }
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 Eigen::Vector2d onCurve(const BoundaryCurve& b, double t) {
   const gp_Pnt2d q = b.pcurve->Value(t);

@@ -115,7 +115,10 @@ void minimize2(const std::function<double(double, double)>& f, std::vector<doubl
   double fmin = 0;
   try {
     opt.optimize(x, fmin);
-  } catch (const std::exception&) {
+  } catch (const nlopt::roundoff_limited&) {
+    // as close as round-off allows: the caller keeps the best point it evaluated
+  } catch (const nlopt::forced_stop&) {
+    // the objective asked to stop (it keeps the best point too)
   }
 }
 

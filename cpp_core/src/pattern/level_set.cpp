@@ -3,6 +3,7 @@
 #include <Eigen/Sparse>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <nlopt.hpp>
 #include <random>
 #include <unordered_set>
@@ -307,8 +308,9 @@ void nloptMinimise(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOp
     Clock::time_point t0;
     int evals = 0;
     bool cancelled = false;
+    std::exception_ptr error;  // what the progress callback or the energy threw, rethrown after
   };
-  Ctx ctx{&E, &o, &res, x, E.evaluate(x).total, t0};
+  Ctx ctx{&E, &o, &res, x, E.evaluate(x).total, t0, 0, false, nullptr};
   opt.set_min_objective(
       [](const std::vector<double>& v, std::vector<double>& g, void* data) {
         auto* c = static_cast<Ctx*>(data);
@@ -323,7 +325,14 @@ void nloptMinimise(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOp
           c->res->energy.push_back(t.total);
           c->res->seconds.push_back(secondsSince(c->t0));
         }
-        if (c->o->progress && !c->o->progress(std::min(1.0, double(c->evals) / std::max(1, c->o->maxIterations)))) {
+        bool goOn = true;
+        try {
+          if (c->o->progress) goOn = c->o->progress(std::min(1.0, double(c->evals) / std::max(1, c->o->maxIterations)));
+        } catch (...) {  // (nlopt would turn it into a bare "nlopt failure")
+          c->error = std::current_exception();
+          throw nlopt::forced_stop();
+        }
+        if (!goOn) {
           c->cancelled = true;
           throw nlopt::forced_stop();
         }
@@ -335,9 +344,12 @@ void nloptMinimise(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOp
   nlopt::result rc = nlopt::FAILURE;
   try {
     rc = opt.optimize(v, fmin);
-  } catch (const std::exception&) {
-    // round-off or a forced stop: keep the best point
+  } catch (const nlopt::roundoff_limited&) {
+    rc = nlopt::ROUNDOFF_LIMITED;  // as far as round-off lets it go: keep the best point
+  } catch (const nlopt::forced_stop&) {
+    rc = nlopt::FORCED_STOP;  // the callback cancelled or threw: see below
   }
+  if (ctx.error) std::rethrow_exception(ctx.error);
   if (ctx.cancelled) throw Cancelled("level-set optimisation cancelled");
   x = ctx.best;  // nlopt may stop (round-off, limits) away from the best point it saw
   res.iterations = ctx.evals;

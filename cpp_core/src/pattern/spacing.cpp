@@ -1,4 +1,5 @@
 #include "geopat/pattern/spacing.h"
+#include "geopat/core/plane.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace geopat {
 namespace {
 
-inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 inline Eigen::Vector2d local(const FaceLayout& L, const Eigen::Vector3d& x) {
   const Eigen::Vector3d d = x - L.origin;
