@@ -63,8 +63,9 @@ int main() {
                   Fr > gn.initial.total * 0.999 ? "no progress from the start" : "");
     }
   }
-  std::printf("budget: L-BFGS gets Gauss-Newton's time to 1 %% of its converged F, BOBYQA 100 times that (at most 30 / 60 s).\n"
-              "ratio: that budget over Gauss-Newton's time to the energy the other reached (GN_s_to_it); '>': the other\n"
-              "never got below the start (BOBYQA spends its first 2n+1 evaluations building its model).\n");
+  std::printf(
+      "budget: L-BFGS gets Gauss-Newton's time to 1 %% of its converged F, BOBYQA 100 times that (at most 30 / 60 s).\n"
+      "ratio: that budget over Gauss-Newton's time to the energy the other reached (GN_s_to_it); '>': the other\n"
+      "never got below the start (BOBYQA spends its first 2n+1 evaluations building its model).\n");
   return 0;
 }

@@ -119,8 +119,8 @@ void row(const char* name, const std::string& brep, double h, bool shell = false
     }
     theirs = quality(P, T);
   }
-  std::printf("%-30s %8.4g %9d %8.4f %6.1f %% %9.1e | %9d %8.4f %6.1f %% %9.1e | %6.2f\n", name, h, ours.triangles, best,
-              100 * ours.wellShaped, ours.area / exact - 1, theirs.triangles, bestB, 100 * theirs.wellShaped,
+  std::printf("%-30s %8.4g %9d %8.4f %6.1f %% %9.1e | %9d %8.4f %6.1f %% %9.1e | %6.2f\n", name, h, ours.triangles,
+              best, 100 * ours.wellShaped, ours.area / exact - 1, theirs.triangles, bestB, 100 * theirs.wellShaped,
               theirs.area / exact - 1, best / bestB);
 }
 

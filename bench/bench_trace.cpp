@@ -42,19 +42,19 @@ int main() {
     const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     traceGeodesics(m, starts, dirs, opt, 1);  // warm up: page in the mesh and the allocator
     for (bool path : {true, false})
-    for (int threads : {1, hw, 1, hw}) {
-      opt.recordPath = path;
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto res = traceGeodesics(m, starts, dirs, opt, threads);
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      long crossings = 0;
-      for (const auto& r : res) crossings += r.crossings;
-      const double rate = crossings / s;
-      if (threads == 1 && path) base = rate;
-      std::printf("torus-%-4d %9d %5s %7d %11ld %9.3f %14.3e %8.2f\n", n, m.numFaces(), path ? "yes" : "no", threads,
-                  crossings, s, rate, rate / base);
-      if (hw == 1) break;
-    }
+      for (int threads : {1, hw, 1, hw}) {
+        opt.recordPath = path;
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto res = traceGeodesics(m, starts, dirs, opt, threads);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        long crossings = 0;
+        for (const auto& r : res) crossings += r.crossings;
+        const double rate = crossings / s;
+        if (threads == 1 && path) base = rate;
+        std::printf("torus-%-4d %9d %5s %7d %11ld %9.3f %14.3e %8.2f\n", n, m.numFaces(), path ? "yes" : "no", threads,
+                    crossings, s, rate, rate / base);
+        if (hw == 1) break;
+      }
   }
   std::printf("ratio: against one thread recording the path, same mesh, same run\n\n");
 
@@ -75,13 +75,14 @@ int main() {
     std::uniform_int_distribution<int> U(0, m.numFaces() - 1);
     const auto t3 = std::chrono::steady_clock::now();
     for (int i = 0; i < queries; ++i)
-      paths.solve(SurfacePoint{U(rng), Eigen::Vector3d(0.2, 0.3, 0.5)}, SurfacePoint{U(rng), Eigen::Vector3d(0.5, 0.3, 0.2)});
+      paths.solve(SurfacePoint{U(rng), Eigen::Vector3d(0.2, 0.3, 0.5)},
+                  SurfacePoint{U(rng), Eigen::Vector3d(0.5, 0.3, 0.2)});
     const auto t4 = std::chrono::steady_clock::now();
     const double fact = std::chrono::duration<double>(t1 - t0).count();
     const double solve = std::chrono::duration<double>(t2 - t1).count() / solves;
     const double path = std::chrono::duration<double>(t4 - t3).count() / queries;
-    std::printf("icosphere-%d %9d %11.3f %11.4f %11.3f %13.4f %14.3f\n", level, m.numFaces(), fact, solve,
-                solve / fact, path, path / solve);
+    std::printf("icosphere-%d %9d %11.3f %11.4f %11.3f %13.4f %14.3f\n", level, m.numFaces(), fact, solve, solve / fact,
+                path, path / solve);
   }
   std::printf("ratios: a solve against the factorisation, a shortest path against a distance solve, same mesh\n\n");
 

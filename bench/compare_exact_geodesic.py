@@ -5,6 +5,7 @@ Mitchell, Mount and Papadimitriou), installed by `make bench` in a throwaway vir
 it is not a dependency of the project. Prints the relative errors of geopat's shortest paths and
 heat-method distances on cutty.off and on a sphere.
 """
+
 import os
 import sys
 
@@ -37,8 +38,10 @@ def report(name, mesh, sources, rng):
             sp_err.append(abs(r["length"] - exact[t]) / exact[t])
             heat_err.append(abs(h[t] - exact[t]) / exact[t])
     sp_err, heat_err = np.array(sp_err), np.array(heat_err)
-    print("%-22s %7d %9.2e %9.2e %9.2e %9.2e" % (name, len(sp_err), sp_err.mean(), sp_err.max(), heat_err.mean(),
-                                                 heat_err.max()))
+    print(
+        "%-22s %7d %9.2e %9.2e %9.2e %9.2e"
+        % (name, len(sp_err), sp_err.mean(), sp_err.max(), heat_err.mean(), heat_err.max())
+    )
 
 
 def main():
@@ -46,8 +49,9 @@ def main():
         print("pygeodesic is not installed here: no exact reference (make bench installs it in a venv)")
         return
     rng = np.random.default_rng(3)
-    print("%-22s %7s %9s %9s %9s %9s" % ("mesh (vs exact MMP)", "pairs", "path mean", "path max", "heat mean",
-                                         "heat max"))
+    print(
+        "%-22s %7s %9s %9s %9s %9s" % ("mesh (vs exact MMP)", "pairs", "path mean", "path max", "heat mean", "heat max")
+    )
     cutty = geopat.SurfaceMesh.from_file(os.path.join(os.path.dirname(__file__), "..", "tests", "data", "cutty.off"))
     report("cutty.off (1,272 v)", cutty, rng.choice(cutty.n_vertices, 5, replace=False), rng)
     sphere = geopat.make_icosphere(10.0, 5)

@@ -5,6 +5,7 @@ installed; potpourri3d is not a dependency of the project. Both tracers get the 
 (a 160k-triangle torus), the same starts, directions and lengths, and both return the path
 to numpy, so the figures compare like with like.
 """
+
 import os
 import sys
 import time
@@ -78,8 +79,10 @@ def main():
         theirs = tr.trace_geodesic_from_face(f, b, d * R)
         worst[0] = max(worst[0], np.abs(ours @ pn).max())
         worst[1] = max(worst[1], np.abs(theirs @ pn).max())
-    print("sphere R = 10, 20,480 faces, one radian: deviation from the great circle geopat %.6e R, "
-          "potpourri3d %.6e R" % (worst[0] / R, worst[1] / R))
+    print(
+        "sphere R = 10, 20,480 faces, one radian: deviation from the great circle geopat %.6e R, "
+        "potpourri3d %.6e R" % (worst[0] / R, worst[1] / R)
+    )
 
 
 if __name__ == "__main__":

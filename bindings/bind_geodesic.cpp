@@ -5,82 +5,104 @@ namespace geopat::bind {
 
 void bindGeodesic(py::module_& m) {
   py::class_<PyTrace>(m, "Trace", "A traced straightest geodesic. Its arrays are read-only views.")
-      .def_property_readonly("points", [](const py::object& self) {
+      .def_property_readonly(
+          "points",
+          [](const py::object& self) {
             const auto& v = traceOf(self).r.points;
             return view<double>(self, v.empty() ? nullptr : v[0].data(), {py::ssize_t(v.size()), 3},
                                 {py::ssize_t(sizeof(Eigen::Vector3d)), py::ssize_t(sizeof(double))});
-          }, "N x 3 polyline: start, every edge or vertex crossing, end.")
-      .def_property_readonly("faces", [](const py::object& self) {
+          },
+          "N x 3 polyline: start, every edge or vertex crossing, end.")
+      .def_property_readonly(
+          "faces",
+          [](const py::object& self) {
             const auto& v = traceOf(self).r.surfacePoints;
             return view<int>(self, v.empty() ? nullptr : &v[0].face, {py::ssize_t(v.size())},
                              {py::ssize_t(sizeof(SurfacePoint))});
-          }, "Face of each polyline point's surface point.")
-      .def_property_readonly("barycentric", [](const py::object& self) {
+          },
+          "Face of each polyline point's surface point.")
+      .def_property_readonly(
+          "barycentric",
+          [](const py::object& self) {
             const auto& v = traceOf(self).r.surfacePoints;
             return view<double>(self, v.empty() ? nullptr : v[0].bary.data(), {py::ssize_t(v.size()), 3},
                                 {py::ssize_t(sizeof(SurfacePoint)), py::ssize_t(sizeof(double))});
-          }, "N x 3 barycentric coordinates in those faces.")
-      .def_property_readonly("vertices", [](const py::object& self) {
+          },
+          "N x 3 barycentric coordinates in those faces.")
+      .def_property_readonly(
+          "vertices",
+          [](const py::object& self) {
             const auto& v = traceOf(self).r.vertices;
             return view<int>(self, v.data(), {py::ssize_t(v.size())}, {py::ssize_t(sizeof(int))});
-          }, "Mesh vertex passed at each point, or -1.")
-      .def_property_readonly("length", [](const PyTrace& t) { return t.r.length; }, "Arc length traced.")
-      .def_property_readonly("final_face", [](const PyTrace& t) { return t.r.finalPoint.face; }, "Face of the end point.")
-      .def_property_readonly("final_barycentric", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalPoint.bary); },
-                             "Barycentric coordinates of the end point in final_face.")
-      .def_property_readonly("final_direction", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalDirection); },
-                             "Unit tangent at the end.")
-      .def_property_readonly("stop", [](const PyTrace& t) { return std::string(toString(t.r.stop)); },
-                             "'length', 'boundary' or 'step_limit'.")
-      .def_property_readonly("crossings", [](const PyTrace& t) { return t.r.crossings; },
-                             "Number of edges and vertices crossed.")
+          },
+          "Mesh vertex passed at each point, or -1.")
+      .def_property_readonly(
+          "length", [](const PyTrace& t) { return t.r.length; }, "Arc length traced.")
+      .def_property_readonly(
+          "final_face", [](const PyTrace& t) { return t.r.finalPoint.face; }, "Face of the end point.")
+      .def_property_readonly(
+          "final_barycentric", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalPoint.bary); },
+          "Barycentric coordinates of the end point in final_face.")
+      .def_property_readonly(
+          "final_direction", [](const PyTrace& t) { return Eigen::Vector3d(t.r.finalDirection); },
+          "Unit tangent at the end.")
+      .def_property_readonly(
+          "stop", [](const PyTrace& t) { return std::string(toString(t.r.stop)); },
+          "'length', 'boundary' or 'step_limit'.")
+      .def_property_readonly(
+          "crossings", [](const PyTrace& t) { return t.r.crossings; }, "Number of edges and vertices crossed.")
       .def("__repr__", [](const PyTrace& t) {
         return "<geopat.Trace " + std::to_string(t.r.points.size()) + " points, length " + std::to_string(t.r.length) +
                ", stop " + toString(t.r.stop) + ">";
       });
 
-  m.def("trace_geodesic", [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction,
-                             double length, long maxSteps, double vertexTolerance, bool stopWhenClosed) {
-          const SurfacePoint s = toSurfacePoint(mesh, start);
-          TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
-          o.stopWhenClosed = stopWhenClosed;
-          PyTrace t;
-          {
-            py::gil_scoped_release nogil;
-            t.r = traceGeodesic(mesh, s, direction, o);
-          }
-          return t;
-        },
-        py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("length") = std::numeric_limits<double>::infinity(),
-        py::arg("max_steps") = 10000000L, py::arg("vertex_tolerance") = 1e-9, py::arg("stop_when_closed") = false,
-        "Traces a straightest geodesic (Polthier and Schmies 1998).\n\n"
-        "start: a 3D point (snapped to the closest surface point) or (face, barycentric).\n"
-        "direction: a 3D tangent vector (projected onto the surface). The trace stops at the\n"
-        "boundary, at `length`, after `max_steps` face crossings or, with stop_when_closed, where\n"
-        "it passes its start again heading the same way (\"closed\"), and says which in `stop`.");
+  m.def(
+      "trace_geodesic",
+      [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction, double length,
+         long maxSteps, double vertexTolerance, bool stopWhenClosed) {
+        const SurfacePoint s = toSurfacePoint(mesh, start);
+        TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
+        o.stopWhenClosed = stopWhenClosed;
+        PyTrace t;
+        {
+          py::gil_scoped_release nogil;
+          t.r = traceGeodesic(mesh, s, direction, o);
+        }
+        return t;
+      },
+      py::arg("mesh"), py::arg("start"), py::arg("direction"),
+      py::arg("length") = std::numeric_limits<double>::infinity(), py::arg("max_steps") = 10000000L,
+      py::arg("vertex_tolerance") = 1e-9, py::arg("stop_when_closed") = false,
+      "Traces a straightest geodesic (Polthier and Schmies 1998).\n\n"
+      "start: a 3D point (snapped to the closest surface point) or (face, barycentric).\n"
+      "direction: a 3D tangent vector (projected onto the surface). The trace stops at the\n"
+      "boundary, at `length`, after `max_steps` face crossings or, with stop_when_closed, where\n"
+      "it passes its start again heading the same way (\"closed\"), and says which in `stop`.");
 
-  m.def("trace_geodesics", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
-                              const RowMatX3d& directions, double length, long maxSteps, double vertexTolerance,
-                              int threads) {
-          const auto starts = toSurfacePoints(mesh, faces, bary);
-          std::vector<Eigen::Vector3d> dirs(directions.rows());
-          for (Eigen::Index i = 0; i < directions.rows(); ++i) dirs[i] = directions.row(i).transpose();
-          const TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
-          std::vector<TraceResult> rs;
-          {
-            py::gil_scoped_release nogil;
-            rs = traceGeodesics(mesh, starts, dirs, o, threads);
-          }
-          py::list out(rs.size());
-          for (size_t i = 0; i < rs.size(); ++i) out[i] = py::cast(PyTrace{std::move(rs[i])});
-          return out;
-        },
-        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("directions"),
-        py::arg("length") = std::numeric_limits<double>::infinity(), py::arg("max_steps") = 10000000L,
-        py::arg("vertex_tolerance") = 1e-9, py::arg("threads") = 0,
-        "Many traces at once on `threads` threads (0: all cores), without the GIL.");
+  m.def(
+      "trace_geodesics",
+      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, const RowMatX3d& directions,
+         double length, long maxSteps, double vertexTolerance, int threads) {
+        const auto starts = toSurfacePoints(mesh, faces, bary);
+        std::vector<Eigen::Vector3d> dirs(directions.rows());
+        for (Eigen::Index i = 0; i < directions.rows(); ++i) dirs[i] = directions.row(i).transpose();
+        const TraceOptions o = traceOptions(length, maxSteps, vertexTolerance);
+        std::vector<TraceResult> rs;
+        {
+          py::gil_scoped_release nogil;
+          rs = traceGeodesics(mesh, starts, dirs, o, threads);
+        }
+        py::list out(rs.size());
+        for (size_t i = 0; i < rs.size(); ++i) out[i] = py::cast(PyTrace{std::move(rs[i])});
+        return out;
+      },
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("directions"),
+      py::arg("length") = std::numeric_limits<double>::infinity(), py::arg("max_steps") = 10000000L,
+      py::arg("vertex_tolerance") = 1e-9, py::arg("threads") = 0,
+      "Many traces at once on `threads` threads (0: all cores), without the GIL.");
 
-  py::class_<PyShortestPaths>(m, "ShortestPathSolver",
+  py::class_<PyShortestPaths>(
+      m, "ShortestPathSolver",
       "Locally shortest geodesics between surface points on one mesh (the search graph is built once).\n\n"
       "A Dijkstra path on the mesh edges and the unfolded diagonals of adjacent faces gives a strip of\n"
       "faces; the funnel algorithm straightens the path inside the unfolded strip; wherever it bends\n"
@@ -93,31 +115,33 @@ void bindGeodesic(py::module_& m) {
              return p;
            }),
            py::arg("mesh"))
-      .def("solve", [](const PyShortestPaths& s, const py::object& a, const py::object& b) {
-             const SurfacePoint pa = toSurfacePoint(*s.mesh, a), pb = toSurfacePoint(*s.mesh, b);
-             ShortestPathResult r;
-             {
-               py::gil_scoped_release nogil;
-               r = s.solver->solve(pa, pb);
-             }
-             py::dict d;
-             d["points"] = rows(r.points);
-             auto fbary = surfacePointArrays(r.surfacePoints);
-             d["faces"] = fbary[0];
-             d["barycentric"] = fbary[1];
-             d["vertices"] = Eigen::VectorXi(Eigen::Map<const Eigen::VectorXi>(r.vertices.data(), r.vertices.size()));
-             d["strip"] = Eigen::VectorXi(Eigen::Map<const Eigen::VectorXi>(r.faces.data(), r.faces.size()));
-             d["length"] = r.length;
-             d["iterations"] = r.iterations;
-             return d;
-           },
-           py::arg("a"), py::arg("b"),
-           "The shortest geodesic between two surface points, each a 3D point (snapped to the closest\n"
-           "surface point) or (face, barycentric), as a dict: points (N x 3), faces,\n"
-           "barycentric, vertices (-1 off vertices), strip (faces passed), length, iterations.");
+      .def(
+          "solve",
+          [](const PyShortestPaths& s, const py::object& a, const py::object& b) {
+            const SurfacePoint pa = toSurfacePoint(*s.mesh, a), pb = toSurfacePoint(*s.mesh, b);
+            ShortestPathResult r;
+            {
+              py::gil_scoped_release nogil;
+              r = s.solver->solve(pa, pb);
+            }
+            py::dict d;
+            d["points"] = rows(r.points);
+            auto fbary = surfacePointArrays(r.surfacePoints);
+            d["faces"] = fbary[0];
+            d["barycentric"] = fbary[1];
+            d["vertices"] = Eigen::VectorXi(Eigen::Map<const Eigen::VectorXi>(r.vertices.data(), r.vertices.size()));
+            d["strip"] = Eigen::VectorXi(Eigen::Map<const Eigen::VectorXi>(r.faces.data(), r.faces.size()));
+            d["length"] = r.length;
+            d["iterations"] = r.iterations;
+            return d;
+          },
+          py::arg("a"), py::arg("b"),
+          "The shortest geodesic between two surface points, each a 3D point (snapped to the closest\n"
+          "surface point) or (face, barycentric), as a dict: points (N x 3), faces,\n"
+          "barycentric, vertices (-1 off vertices), strip (faces passed), length, iterations.");
 
   py::class_<PyHeat>(m, "HeatDistanceSolver",
-      "Geodesic distance by the heat method, factorised once and reused for every query.")
+                     "Geodesic distance by the heat method, factorised once and reused for every query.")
       .def(py::init([](std::shared_ptr<SurfaceMesh> mesh, double timeFactor, bool intrinsicDelaunay,
                        bool averageBoundaryConditions, int refinements) {
              HeatDistanceOptions o;
@@ -136,108 +160,120 @@ void bindGeodesic(py::module_& m) {
            "operators on the intrinsic Delaunay triangulation; average_boundary_conditions: average the\n"
            "Neumann and Dirichlet heat flows on meshes with boundary; refinements: intrinsic midpoint\n"
            "subdivisions before solving (x4 triangles each, same surface).")
-      .def("from_vertices", [](const PyHeat& s, const std::vector<int>& v) {
-             py::gil_scoped_release nogil;
-             return s.solver->fromVertices(v);
-           }, py::arg("vertices"), "Distance per vertex from a set of source vertices (inf where unreachable).")
-      .def("from_points", [](const PyHeat& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
-             const auto pts = toSurfacePoints(*s.mesh, faces, bary);
-             py::gil_scoped_release nogil;
-             return s.solver->fromPoints(pts);
-           }, py::arg("faces"), py::arg("barycentric"),
-           "Distance per vertex from surface points (a point set, or the dense points of a curve).")
-      .def_property_readonly("flips", [](const PyHeat& s) { return s.solver->flips(); },
-                             "Edge flips of the intrinsic Delaunay option.");
-
-  m.def("transport", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
-                        const Eigen::Vector3d& v0) {
-          const auto pts = toSurfacePoints(mesh, faces, bary);
-          TransportResult r;
-          {
+      .def(
+          "from_vertices",
+          [](const PyHeat& s, const std::vector<int>& v) {
             py::gil_scoped_release nogil;
-            r = transportAlong(mesh, pts, v0);
-          }
-          return py::make_tuple(rows(r.vectors), r.holonomy, r.closed);
-        },
-        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("vector"),
-        "Parallel transport of a tangent vector along a path of surface points (consecutive points in\n"
-        "one face or in faces sharing an edge or a vertex, as traces and shortest paths give them).\n"
-        "Returns (vectors N x 3, holonomy, closed): for a closed path the rotation (radians) once around.");
-
-  m.def("join_with_shortest_paths", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
-                                       bool closed) {
-          const auto pts = toSurfacePoints(mesh, faces, bary);
-          std::vector<SurfacePoint> out;
-          {
+            return s.solver->fromVertices(v);
+          },
+          py::arg("vertices"), "Distance per vertex from a set of source vertices (inf where unreachable).")
+      .def(
+          "from_points",
+          [](const PyHeat& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+            const auto pts = toSurfacePoints(*s.mesh, faces, bary);
             py::gil_scoped_release nogil;
-            out = joinWithShortestPaths(mesh, pts, closed);
-          }
-          return surfacePointArrays(out);
-        },
-        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("closed") = false,
-        "A path through the points with consecutive points joined by shortest geodesics: (faces, barycentric).");
+            return s.solver->fromPoints(pts);
+          },
+          py::arg("faces"), py::arg("barycentric"),
+          "Distance per vertex from surface points (a point set, or the dense points of a curve).")
+      .def_property_readonly(
+          "flips", [](const PyHeat& s) { return s.solver->flips(); }, "Edge flips of the intrinsic Delaunay option.");
 
-  m.def("gaussian_curvature_at", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
-          const auto pts = toSurfacePoints(mesh, faces, bary);
-          return vec(gaussianCurvatureAt(mesh, pts));
-        },
-        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"),
-        "Gaussian curvature at surface points: the exact surface's when there is one, else the vertex\n"
-        "values interpolated.");
+  m.def(
+      "transport",
+      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, const Eigen::Vector3d& v0) {
+        const auto pts = toSurfacePoints(mesh, faces, bary);
+        TransportResult r;
+        {
+          py::gil_scoped_release nogil;
+          r = transportAlong(mesh, pts, v0);
+        }
+        return py::make_tuple(rows(r.vectors), r.holonomy, r.closed);
+      },
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("vector"),
+      "Parallel transport of a tangent vector along a path of surface points (consecutive points in\n"
+      "one face or in faces sharing an edge or a vertex, as traces and shortest paths give them).\n"
+      "Returns (vectors N x 3, holonomy, closed): for a closed path the rotation (radians) once around.");
 
-  m.def("darboux_frame", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, bool exact,
-                            double spacing) {
-          const auto pts = toSurfacePoints(mesh, faces, bary);
-          DarbouxOptions o;
-          o.exact = exact;
-          o.spacing = spacing;
-          DarbouxFrame fr;
-          {
-            py::gil_scoped_release nogil;
-            fr = darbouxFrame(mesh, pts, o);
-          }
-          py::dict d;
-          d["s"] = vec(fr.s);
-          d["points"] = rows(fr.points);
-          d["T"] = rows(fr.T);
-          d["n"] = rows(fr.n);
-          d["u"] = rows(fr.u);
-          d["geodesic_curvature"] = vec(fr.geodesicCurvature);
-          d["normal_curvature"] = vec(fr.normalCurvature);
-          d["geodesic_torsion"] = vec(fr.geodesicTorsion);
-          return d;
-        },
-        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("exact") = true, py::arg("spacing") = 0.0,
-        "The Darboux frame (T, n, u = n x T) of a curve of surface points and its geodesic curvature,\n"
-        "normal curvature (positive on a sphere with outward normals) and geodesic torsion, on the exact\n"
-        "surface when there is one. spacing > 0 resamples the curve at that arc length first.");
+  m.def(
+      "join_with_shortest_paths",
+      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, bool closed) {
+        const auto pts = toSurfacePoints(mesh, faces, bary);
+        std::vector<SurfacePoint> out;
+        {
+          py::gil_scoped_release nogil;
+          out = joinWithShortestPaths(mesh, pts, closed);
+        }
+        return surfacePointArrays(out);
+      },
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("closed") = false,
+      "A path through the points with consecutive points joined by shortest geodesics: (faces, barycentric).");
 
-  m.def("jacobi_field", [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
-                           const std::vector<double>& target, bool exact) {
-          const auto pts = toSurfacePoints(mesh, faces, bary);
-          JacobiOptions o;
-          o.exact = exact;
-          JacobiField J;
-          {
-            py::gil_scoped_release nogil;
-            J = jacobiField(mesh, pts, target, o);
-          }
-          py::dict d;
-          d["s"] = vec(J.s);
-          d["K"] = vec(J.K);
-          d["w1"] = vec(J.w1);
-          d["w2"] = vec(J.w2);
-          d["a"] = J.a;
-          d["b"] = J.b;
-          d["fit"] = vec(J.fit);
-          d["rms_error"] = J.rmsError;
-          return d;
-        },
-        py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("target") = std::vector<double>{},
-        py::arg("exact") = true,
-        "Jacobi fields along a geodesic of surface points: w1 (w=1, w'=0), w2 (w=0, w'=1) solving\n"
-        "w'' + K w = 0, and for a target width per point the least-squares fit a*w1 + b*w2.");
+  m.def(
+      "gaussian_curvature_at",
+      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+        const auto pts = toSurfacePoints(mesh, faces, bary);
+        return vec(gaussianCurvatureAt(mesh, pts));
+      },
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"),
+      "Gaussian curvature at surface points: the exact surface's when there is one, else the vertex\n"
+      "values interpolated.");
 
+  m.def(
+      "darboux_frame",
+      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, bool exact, double spacing) {
+        const auto pts = toSurfacePoints(mesh, faces, bary);
+        DarbouxOptions o;
+        o.exact = exact;
+        o.spacing = spacing;
+        DarbouxFrame fr;
+        {
+          py::gil_scoped_release nogil;
+          fr = darbouxFrame(mesh, pts, o);
+        }
+        py::dict d;
+        d["s"] = vec(fr.s);
+        d["points"] = rows(fr.points);
+        d["T"] = rows(fr.T);
+        d["n"] = rows(fr.n);
+        d["u"] = rows(fr.u);
+        d["geodesic_curvature"] = vec(fr.geodesicCurvature);
+        d["normal_curvature"] = vec(fr.normalCurvature);
+        d["geodesic_torsion"] = vec(fr.geodesicTorsion);
+        return d;
+      },
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("exact") = true, py::arg("spacing") = 0.0,
+      "The Darboux frame (T, n, u = n x T) of a curve of surface points and its geodesic curvature,\n"
+      "normal curvature (positive on a sphere with outward normals) and geodesic torsion, on the exact\n"
+      "surface when there is one. spacing > 0 resamples the curve at that arc length first.");
+
+  m.def(
+      "jacobi_field",
+      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
+         const std::vector<double>& target, bool exact) {
+        const auto pts = toSurfacePoints(mesh, faces, bary);
+        JacobiOptions o;
+        o.exact = exact;
+        JacobiField J;
+        {
+          py::gil_scoped_release nogil;
+          J = jacobiField(mesh, pts, target, o);
+        }
+        py::dict d;
+        d["s"] = vec(J.s);
+        d["K"] = vec(J.K);
+        d["w1"] = vec(J.w1);
+        d["w2"] = vec(J.w2);
+        d["a"] = J.a;
+        d["b"] = J.b;
+        d["fit"] = vec(J.fit);
+        d["rms_error"] = J.rmsError;
+        return d;
+      },
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("target") = std::vector<double>{},
+      py::arg("exact") = true,
+      "Jacobi fields along a geodesic of surface points: w1 (w=1, w'=0), w2 (w=0, w'=1) solving\n"
+      "w'' + K w = 0, and for a target width per point the least-squares fit a*w1 + b*w2.");
 }
 
 }  // namespace geopat::bind

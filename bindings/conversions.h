@@ -24,11 +24,9 @@
 #include "geopat/pattern/parallel_transport.h"
 #include "geopat/pattern/vector_field.h"
 
-
 namespace py = pybind11;
 
 namespace geopat::bind {
-
 
 using RowMatX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using RowMatX3i = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
@@ -65,9 +63,9 @@ inline SurfacePoint toSurfacePoint(const SurfaceMesh& m, const py::object& start
   return m.closestPoint(x);
 }
 
-inline std::vector<SurfacePoint> toSurfacePoints(const SurfaceMesh& m, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
-  if (faces.size() != bary.rows())
-    throw InvalidInput("faces and barycentric coordinates must have the same length");
+inline std::vector<SurfacePoint> toSurfacePoints(const SurfaceMesh& m, const Eigen::VectorXi& faces,
+                                                 const RowMatX3d& bary) {
+  if (faces.size() != bary.rows()) throw InvalidInput("faces and barycentric coordinates must have the same length");
   std::vector<SurfacePoint> pts(faces.size());
   for (Eigen::Index i = 0; i < faces.size(); ++i) {
     pts[i] = SurfacePoint{faces[i], bary.row(i).transpose()};
@@ -102,7 +100,9 @@ struct PyHeat {
   std::unique_ptr<HeatDistanceSolver> solver;
 };
 
-inline Eigen::VectorXd vec(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()); }
+inline Eigen::VectorXd vec(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size());
+}
 
 inline py::dict spacingDict(const SpacingProfile& p) {
   py::dict d;
@@ -205,8 +205,8 @@ inline py::dict levelSetDict(const LevelSetResult& r, const std::vector<int>& fa
   return d;
 }
 
-inline LevelSetOptions levelSetOptions(double width, double lambda, double nu, const std::string& solver, int maxIterations,
-                                double timeLimit, const py::object& progress) {
+inline LevelSetOptions levelSetOptions(double width, double lambda, double nu, const std::string& solver,
+                                       int maxIterations, double timeLimit, const py::object& progress) {
   LevelSetOptions o;
   o.width = width;
   o.lambda = lambda;
@@ -280,7 +280,6 @@ inline PanelOptions panelOptions(double width, double minRulingAngle, double spa
   o.spacing = spacing;
   return o;
 }
-
 
 // The bindings of each area (bind_<area>.cpp), called in this order by PYBIND11_MODULE.
 void bindMesh(py::module_& m);

@@ -7,7 +7,6 @@ out/demo/gui_stage.log, which `make demo` prints.
 
 import html
 import json
-import math
 import os
 import time
 import traceback
@@ -30,16 +29,23 @@ def spacing_svg(profiles, width_mm, w=760, h=260):
     X = lambda s: 50 + (w - 70) * s / smax  # noqa: E731
     Y = lambda y: h - 30 - (h - 50) * (y - ylo) / (yhi - ylo)  # noqa: E731
     colours = ["#1f5fbf", "#d9541a", "#2e9d4a", "#8a3fbf", "#b38a00", "#0f8c8c", "#bf1f5f", "#555555"]
-    out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="11">'
-           % (w, h), '<rect x="50" y="20" width="%d" height="%d" fill="none" stroke="#999"/>' % (w - 70, h - 50)]
-    out.append('<line x1="50" x2="%d" y1="%.1f" y2="%.1f" stroke="#444" stroke-dasharray="4 3"/>'
-               % (w - 20, Y(width_mm), Y(width_mm)))
+    out = [
+        '<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" font-size="11">'
+        % (w, h),
+        '<rect x="50" y="20" width="%d" height="%d" fill="none" stroke="#999"/>' % (w - 70, h - 50),
+    ]
+    out.append(
+        '<line x1="50" x2="%d" y1="%.1f" y2="%.1f" stroke="#444" stroke-dasharray="4 3"/>'
+        % (w - 20, Y(width_mm), Y(width_mm))
+    )
     out.append('<text x="%d" y="%.1f">W = %.0f</text>' % (w - 90, Y(width_mm) - 4, width_mm))
     for k, p in enumerate(profiles):
         seg = ["%.1f,%.1f" % (X(s), Y(y)) for s, y in zip(p["s"], p["width"]) if y == y]
         if len(seg) > 1:
-            out.append('<polyline fill="none" stroke="%s" stroke-width="1.5" points="%s"/>'
-                       % (colours[k % len(colours)], " ".join(seg)))
+            out.append(
+                '<polyline fill="none" stroke="%s" stroke-width="1.5" points="%s"/>'
+                % (colours[k % len(colours)], " ".join(seg))
+            )
     for t in range(5):
         yv = ylo + (yhi - ylo) * t / 4
         out.append('<text x="4" y="%.1f">%.0f</text>' % (Y(yv) + 4, yv))
@@ -60,13 +66,40 @@ def table(rows, head=True):
 def write_report(rep, files):
     pr = [["Method", "Rows", "Min mm", "Max mm", "Mean mm", "CV", "Coverage"]]
     for p in rep["patterns"]:
-        pr.append([p["method"], p["rows"], "%.0f" % p["min"], "%.0f" % p["max"], "%.0f" % p["mean"],
-                   "%.4f" % p["cv"], "%.3f" % p["coverage"]])
-    pa = [["Method", "Panels", "Largest gap mm", "Largest overlap mm", "Largest offset mm", "Mean offset mm",
-           "Rulings left out"]]
+        pr.append(
+            [
+                p["method"],
+                p["rows"],
+                "%.0f" % p["min"],
+                "%.0f" % p["max"],
+                "%.0f" % p["mean"],
+                "%.4f" % p["cv"],
+                "%.3f" % p["coverage"],
+            ]
+        )
+    pa = [
+        [
+            "Method",
+            "Panels",
+            "Largest gap mm",
+            "Largest overlap mm",
+            "Largest offset mm",
+            "Mean offset mm",
+            "Rulings left out",
+        ]
+    ]
     for p in rep["panels"]:
-        pa.append([p["method"], p["panels"], "%.1f" % p["max_gap"], "%.1f" % p["max_overlap"], "%.1f" % p["max_dev"],
-                   "%.2f" % p["mean_dev"], p["splits"]])
+        pa.append(
+            [
+                p["method"],
+                p["panels"],
+                "%.1f" % p["max_gap"],
+                "%.1f" % p["max_overlap"],
+                "%.1f" % p["max_dev"],
+                "%.2f" % p["mean_dev"],
+                p["splits"],
+            ]
+        )
     a, n = rep["admissibility"], rep["nesting"]
     body = """<!doctype html><html><head><meta charset="utf-8"><title>Geodesic Patterns: example roof</title>
 <style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}table{border-collapse:collapse;
@@ -84,13 +117,29 @@ border:1px solid #ddd}pre{background:#f6f6f6;padding:1em;font-size:12px;overflow
 <h2>Nesting</h2><p>%d pieces on %d boards of %.0f &times; %.0f mm (kerf %.0f mm): material yield %.1f %%.</p>
 <h2>Files</h2><ul>%s</ul>
 <h2>Report</h2><pre>%s</pre></body></html>""" % (
-        rep["roof"]["x_m"], rep["roof"]["y_m"], rep["roof"]["area_m2"], rep["seconds"], table(pr),
-        spacing_svg(rep["spacing_profiles"], rep["patterns"][0]["mean"] if False else 1500.0), table(pa),
-        html.escape(a["material"]), a["thickness"], a["C"], "admissible" if a["admissible"] else "not admissible",
-        a["max_utilisation"], a["admissible_width"], table(a["table"]), n["pieces"], n["boards"], n["board"][0],
-        n["board"][1], n["kerf"], 100 * n["yield"],
+        rep["roof"]["x_m"],
+        rep["roof"]["y_m"],
+        rep["roof"]["area_m2"],
+        rep["seconds"],
+        table(pr),
+        spacing_svg(rep["spacing_profiles"], rep["patterns"][0]["mean"] if False else 1500.0),
+        table(pa),
+        html.escape(a["material"]),
+        a["thickness"],
+        a["C"],
+        "admissible" if a["admissible"] else "not admissible",
+        a["max_utilisation"],
+        a["admissible_width"],
+        table(a["table"]),
+        n["pieces"],
+        n["boards"],
+        n["board"][0],
+        n["board"][1],
+        n["kerf"],
+        100 * n["yield"],
         "".join('<li><a href="%s">%s</a></li>' % (html.escape(f), html.escape(f)) for f in files),
-        html.escape("\n".join(rep["lines"])))
+        html.escape("\n".join(rep["lines"])),
+    )
     with open(os.path.join(OUT, "report.html"), "w") as f:
         f.write(body)
 
@@ -129,10 +178,18 @@ def run():
         files = api.export_pages(pages, os.path.join(OUT, "sheets"))
         pdf = os.path.join(OUT, "sheets.pdf")
         os.replace(os.path.join(OUT, "sheets", "sheets.pdf"), pdf)
-        log("[gui 2/3] shop drawings: %s (%d pages, %.0f kB) and %d SVG pages in sheets/"
-            % (os.path.basename(pdf), len(pages), os.path.getsize(pdf) / 1024, len([f for f in files if f.endswith(".svg")])))
-        write_report(rep, ["demo.FCStd", "panels.dxf", "sheets.pdf", "schedule.csv", "report.txt", "panels.png",
-                           "flat.png"])
+        log(
+            "[gui 2/3] shop drawings: %s (%d pages, %.0f kB) and %d SVG pages in sheets/"
+            % (
+                os.path.basename(pdf),
+                len(pages),
+                os.path.getsize(pdf) / 1024,
+                len([f for f in files if f.endswith(".svg")]),
+            )
+        )
+        write_report(
+            rep, ["demo.FCStd", "panels.dxf", "sheets.pdf", "schedule.csv", "report.txt", "panels.png", "flat.png"]
+        )
         log("[gui 3/3] report.html (%.1f s for the GUI stage)" % (time.perf_counter() - t0))
     except Exception:
         log("GUI stage failed:\n" + traceback.format_exc())

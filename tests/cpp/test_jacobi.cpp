@@ -133,5 +133,6 @@ TEST(Jacobi, PredictsNeighbouringGeodesicsOnASaddleToFirstOrder) {
 TEST(Jacobi, BadInput) {
   SurfaceMesh m = makeGrid(3, 3, 1, 1);
   EXPECT_THROW(jacobiField(m, {SurfacePoint{0, {0.2, 0.3, 0.5}}}), InvalidInput);
-  EXPECT_THROW(jacobiField(m, {SurfacePoint{0, {0.2, 0.3, 0.5}}, SurfacePoint{1, {0.2, 0.3, 0.5}}}, {1.0}), InvalidInput);
+  EXPECT_THROW(jacobiField(m, {SurfacePoint{0, {0.2, 0.3, 0.5}}, SurfacePoint{1, {0.2, 0.3, 0.5}}}, {1.0}),
+               InvalidInput);
 }

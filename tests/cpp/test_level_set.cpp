@@ -111,7 +111,8 @@ TEST_P(CylinderLevels, BecomeGeodesicsAtTheWidth) {
   const LevelSetResult res = levelSetPattern(m, phi0, o);
   std::printf("cylinder, %d faces, %s: F %.3e -> %.3e, %d %s, %.3f s\n", m.numFaces(),
               o.solver == LevelSetSolver::GaussNewton ? "Gauss-Newton" : "L-BFGS", res.initial.total, res.final.total,
-              res.iterations, o.solver == LevelSetSolver::GaussNewton ? "iterations" : "evaluations", res.seconds.back());
+              res.iterations, o.solver == LevelSetSolver::GaussNewton ? "iterations" : "evaluations",
+              res.seconds.back());
   EXPECT_LT(res.final.total, 1e-6 * res.initial.total);
   ASSERT_EQ(res.levels.size(), 1u);
   const auto& levels = res.levels[0];
@@ -126,7 +127,8 @@ TEST_P(CylinderLevels, BecomeGeodesicsAtTheWidth) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, CylinderLevels, ::testing::Values(LevelSetSolver::GaussNewton, LevelSetSolver::LBFGS));
+INSTANTIATE_TEST_SUITE_P(Solvers, CylinderLevels,
+                         ::testing::Values(LevelSetSolver::GaussNewton, LevelSetSolver::LBFGS));
 
 TEST(LevelSet, GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls) {
   const double W = 0.5;
@@ -139,9 +141,10 @@ TEST(LevelSet, GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls) {
   o.solver = LevelSetSolver::LBFGS;
   o.maxIterations = 500;
   const LevelSetResult lb = levelSetPattern(m, phi0, o);
-  std::printf("cylinder, %d faces: Gauss-Newton F %.3e in %d iterations (%.3f s); L-BFGS F %.3e after %d evaluations (%.3f s)\n",
-              m.numFaces(), gn.final.total, gn.iterations, gn.seconds.back(), lb.final.total, lb.iterations,
-              lb.seconds.back());
+  std::printf(
+      "cylinder, %d faces: Gauss-Newton F %.3e in %d iterations (%.3f s); L-BFGS F %.3e after %d evaluations (%.3f "
+      "s)\n",
+      m.numFaces(), gn.final.total, gn.iterations, gn.seconds.back(), lb.final.total, lb.iterations, lb.seconds.back());
   EXPECT_LT(gn.final.total, 1e-8 * gn.initial.total);
   EXPECT_LT(gn.final.total, 1e-3 * lb.final.total);
 }
@@ -150,14 +153,16 @@ TEST(LevelSet, CuttyEnergyFallsMonotonicallyAndTheCurvatureTermCollapses) {
   const SurfaceMesh m = cutty();
   const double W = 1.0;
   // start: planes across the roof, whose sections are not geodesics
-  const Eigen::VectorXd phi0 = directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()),
-                                              Eigen::Vector3d(1, 0.3, 0), W);
+  const Eigen::VectorXd phi0 =
+      directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()), Eigen::Vector3d(1, 0.3, 0), W);
   LevelSetOptions o;
   o.width = W;
   const LevelSetResult res = levelSetPattern(m, phi0, o);
-  std::printf("cutty.off, %d vertices, Gauss-Newton: F %.4e -> %.4e, F_k %.4e -> %.4e, F_w %.4e -> %.4e, %d iterations, %.3f s, %zu levels, coverage %.3f\n",
-              m.numVertices(), res.initial.total, res.final.total, res.initial.curvature, res.final.curvature,
-              res.initial.width, res.final.width, res.iterations, res.seconds.back(), res.levels[0].size(), res.coverage[0]);
+  std::printf(
+      "cutty.off, %d vertices, Gauss-Newton: F %.4e -> %.4e, F_k %.4e -> %.4e, F_w %.4e -> %.4e, %d iterations, %.3f "
+      "s, %zu levels, coverage %.3f\n",
+      m.numVertices(), res.initial.total, res.final.total, res.initial.curvature, res.final.curvature,
+      res.initial.width, res.final.width, res.iterations, res.seconds.back(), res.levels[0].size(), res.coverage[0]);
   for (size_t i = 1; i < res.energy.size(); ++i) EXPECT_LE(res.energy[i], res.energy[i - 1]);
   EXPECT_LT(res.final.total, 0.2 * res.initial.total);
   EXPECT_LT(res.final.curvature, 0.05 * res.initial.curvature);
@@ -184,8 +189,10 @@ TEST(LevelSet, DistanceFieldIsTheSignedDistanceToTheSource) {
     const int s = y > 0;
     lo[s] = std::min(lo[s], phi[v] - y / W), hi[s] = std::max(hi[s], phi[v] - y / W);
   }
-  std::printf("signed heat distance on an 8 x 6 grid (h = 0.1), W = %.1f: phi - y/W in [%.4f, %.4f] (right), [%.4f, %.4f] (left)\n",
-              W, lo[0], hi[0], lo[1], hi[1]);
+  std::printf(
+      "signed heat distance on an 8 x 6 grid (h = 0.1), W = %.1f: phi - y/W in [%.4f, %.4f] (right), [%.4f, %.4f] "
+      "(left)\n",
+      W, lo[0], hi[0], lo[1], hi[1]);
   EXPECT_EQ(wrongSide, 0);
   EXPECT_LT(hi[0] - lo[0], 0.05);
   EXPECT_LT(hi[1] - lo[1], 0.05);
@@ -230,8 +237,9 @@ TEST(GeodesicWeb, TwoFamiliesCrossAtRightAnglesOnACylinder) {
   const SurfaceMesh half = [&] {
     std::vector<int> keep;
     for (int f = 0; f < m.numFaces(); ++f) {
-      const Eigen::Vector3d c = (m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) +
-                                 m.vertices().row(m.faces()(f, 2))) / 3;
+      const Eigen::Vector3d c =
+          (m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) + m.vertices().row(m.faces()(f, 2))) /
+          3;
       if (c.y() > 0.1) keep.push_back(f);
     }
     Eigen::MatrixX3i F(keep.size(), 3);
@@ -239,10 +247,12 @@ TEST(GeodesicWeb, TwoFamiliesCrossAtRightAnglesOnACylinder) {
     return SurfaceMesh(m.vertices(), F);
   }();
   const WebResult web = webPattern(half, phi0, o);
-  std::printf("two-family web on a half cylinder: F %.3e -> %.3e (angle term %.3e -> %.3e), %zu nodes, angle %.3f +- %.3f deg (%.3f..%.3f)\n",
-              web.fields.initial.total, web.fields.final.total, web.fields.initial.angle, web.fields.final.angle,
-              web.nodes.size(), web.meanAngle * 180 / M_PI, web.angleStd * 180 / M_PI, web.minAngle * 180 / M_PI,
-              web.maxAngle * 180 / M_PI);
+  std::printf(
+      "two-family web on a half cylinder: F %.3e -> %.3e (angle term %.3e -> %.3e), %zu nodes, angle %.3f +- %.3f deg "
+      "(%.3f..%.3f)\n",
+      web.fields.initial.total, web.fields.final.total, web.fields.initial.angle, web.fields.final.angle,
+      web.nodes.size(), web.meanAngle * 180 / M_PI, web.angleStd * 180 / M_PI, web.minAngle * 180 / M_PI,
+      web.maxAngle * 180 / M_PI);
   EXPECT_LT(web.fields.final.total, 1e-4 * web.fields.initial.total);
   EXPECT_NEAR(web.meanAngle, M_PI / 2, 0.5 * M_PI / 180);
   EXPECT_GT(web.minAngle, 87 * M_PI / 180);
@@ -261,8 +271,7 @@ TEST(GeodesicWeb, ThreeFamiliesCrossAtSixtyDegreesOnAPlane) {
   std::vector<Eigen::VectorXd> phi0(3, Eigen::VectorXd(nv));
   for (int i = 0; i < 3; ++i) {
     const double a = 0.2 + i * 65 * M_PI / 180;  // directions of the gradients, 65 degrees apart
-    for (int v = 0; v < nv; ++v)
-      phi0[i][v] = (m.vertices()(v, 0) * std::cos(a) + m.vertices()(v, 1) * std::sin(a)) / W;
+    for (int v = 0; v < nv; ++v) phi0[i][v] = (m.vertices()(v, 0) * std::cos(a) + m.vertices()(v, 1) * std::sin(a)) / W;
   }
   WebOptions o;
   o.families = 3;

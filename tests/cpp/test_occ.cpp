@@ -109,8 +109,8 @@ TEST(Tessellation, SphereFaceWeldsSeamAndPoles) {
   // remeshed in the domain cut open along the seam: no needles at the poles
   EXPECT_GE(fractionWellShaped(m, 20), 0.98);
   for (int f = 0; f < m.numFaces(); f += 11) {
-    const Eigen::Vector3d c = m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) +
-                              m.vertices().row(m.faces()(f, 2));
+    const Eigen::Vector3d c =
+        m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) + m.vertices().row(m.faces()(f, 2));
     EXPECT_GT(m.faceNormals().row(f).dot(c), 0);  // oriented outward, like the face
     const Eigen::Vector3d y = m.exactPosition(SurfacePoint{f, Eigen::Vector3d(0.2, 0.3, 0.5)});
     EXPECT_NEAR(y.norm(), R, 1e-9 * R);
@@ -150,10 +150,11 @@ TEST(Tessellation, TrimmedFacesAreRemeshedIsotropically) {
     ASSERT_EQ(raw.method, "brepmesh") << file;
     SurfaceMesh before(raw.V, raw.F);
     const SurfaceMesh m = meshFromBrep(brep, opt);
-    std::printf("%s at 400 mm: BRepMesh %.1f %% of triangles with all angles >= 20 deg (mean edge %.0f), "
-                "remeshed %.1f %% (mean edge %.0f), area change %.1e\n", file, 100 * fractionWellShaped(before, 20),
-                before.meanEdgeLength(), 100 * fractionWellShaped(m, 20), m.meanEdgeLength(),
-                m.totalArea() / before.totalArea() - 1);
+    std::printf(
+        "%s at 400 mm: BRepMesh %.1f %% of triangles with all angles >= 20 deg (mean edge %.0f), "
+        "remeshed %.1f %% (mean edge %.0f), area change %.1e\n",
+        file, 100 * fractionWellShaped(before, 20), before.meanEdgeLength(), 100 * fractionWellShaped(m, 20),
+        m.meanEdgeLength(), m.totalArea() / before.totalArea() - 1);
     EXPECT_LT(fractionWellShaped(before, 20), 0.7) << file;
     EXPECT_GE(fractionWellShaped(m, 20), 0.99) << file;
     EXPECT_NEAR(m.meanEdgeLength(), 400, 0.1 * 400) << file;
@@ -233,7 +234,8 @@ double offChart(const SurfaceMesh& m) {
   for (int f = 0; f < m.numFaces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector2d uv(m.cornerParameters()(f, 2 * k), m.cornerParameters()(f, 2 * k + 1));
-      worst = std::max(worst, (m.exactSurface(f)->point(uv[0], uv[1]) - m.vertices().row(m.faces()(f, k)).transpose()).norm());
+      worst = std::max(worst,
+                       (m.exactSurface(f)->point(uv[0], uv[1]) - m.vertices().row(m.faces()(f, k)).transpose()).norm());
     }
   return worst;
 }

@@ -22,10 +22,11 @@ MeshCurve geodesicThrough(const SurfaceMesh& m, const Eigen::Vector3d& p, const 
 
 void expectDevelopableAndIsometric(const Panel& p, const FlatPanel& f, const char* what) {
   const double K = stripGaussianCurvature(p);
-  std::printf("%s: %zu rulings, |K| max %.2e, twist %.2e, flat: length %.4f, centreline off its chord %.2e of it, "
-              "edge lengths within %.2e, width %.6f..%.6f, %zu capped, centreline %.2e from the curve\n",
-              what, p.centre.size(), K, p.maxTwist, f.length, f.centrelineDeviation, f.lengthError, f.minWidth,
-              f.maxWidth, p.capped.size(), p.centreOffset);
+  std::printf(
+      "%s: %zu rulings, |K| max %.2e, twist %.2e, flat: length %.4f, centreline off its chord %.2e of it, "
+      "edge lengths within %.2e, width %.6f..%.6f, %zu capped, centreline %.2e from the curve\n",
+      what, p.centre.size(), K, p.maxTwist, f.length, f.centrelineDeviation, f.lengthError, f.minWidth, f.maxWidth,
+      p.capped.size(), p.centreOffset);
   EXPECT_LT(K, 1e-9) << what;
   EXPECT_LT(f.lengthError, 1e-4) << what;
   EXPECT_TRUE(p.regression.empty()) << what;
@@ -136,8 +137,10 @@ TEST(TangentDevelopablePanels, GapsOnCuttyAgreeWithADirectMeasurement) {
     worstK = std::max(worstK, stripGaussianCurvature(p));
     worstLen = std::max(worstLen, unroll(p).lengthError);
   }
-  std::printf("cutty.off, tangent-developable panels from %zu curves at W/2 = %.1f: %zu panels, |K| max %.2e, "
-              "edge lengths within %.2e\n", pat.curves.size(), W / 2, panels.size(), worstK, worstLen);
+  std::printf(
+      "cutty.off, tangent-developable panels from %zu curves at W/2 = %.1f: %zu panels, |K| max %.2e, "
+      "edge lengths within %.2e\n",
+      pat.curves.size(), W / 2, panels.size(), worstK, worstLen);
   EXPECT_LT(worstK, 1e-9);
   EXPECT_LT(worstLen, 1e-4);
   // the gap between neighbours, against a dense direct measurement
@@ -165,8 +168,10 @@ TEST(TangentDevelopablePanels, GapsOnCuttyAgreeWithADirectMeasurement) {
         }
       if (!atEnd) direct = std::max(direct, best);
     }
-    std::printf("  panels %zu-%zu: largest gap %.4f, largest overlap %.4f, gap area %.3f, overlap area %.3f; direct largest distance %.4f\n",
-                k, k + 1, g.maxGap, g.maxOverlap, g.gapArea, g.overlapArea, direct);
+    std::printf(
+        "  panels %zu-%zu: largest gap %.4f, largest overlap %.4f, gap area %.3f, overlap area %.3f; direct largest "
+        "distance %.4f\n",
+        k, k + 1, g.maxGap, g.maxOverlap, g.gapArea, g.overlapArea, direct);
     EXPECT_NEAR(std::max(g.maxGap, g.maxOverlap), direct, 1e-3 * W + 1e-6);
   }
 }
@@ -197,8 +202,10 @@ TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
     area += 0.5 * (u.x() * v.y() - u.y() * v.x());
   }
   const double exact = d * 10 / std::cos(a);  // the strip between the square's sides x = 0 and x = 10
-  std::printf("square: panel trimmed at the border, ends off the square by %.2e at most; flat area %.4f against %.4f "
-              "(the strip's part inside)\n", outside, std::abs(area), exact);
+  std::printf(
+      "square: panel trimmed at the border, ends off the square by %.2e at most; flat area %.4f against %.4f "
+      "(the strip's part inside)\n",
+      outside, std::abs(area), exact);
   EXPECT_LT(outside, 1e-6);
   EXPECT_NEAR(std::abs(area), exact, 0.03 * exact);
   EXPECT_LT(stripGaussianCurvature(p), 1e-9);

@@ -16,8 +16,9 @@ template <class Keep>
 SurfaceMesh cut(const SurfaceMesh& m, Keep keep) {
   std::vector<Eigen::Vector3i> F;
   for (int f = 0; f < m.numFaces(); ++f) {
-    const Eigen::Vector3d c = (m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) +
-                               m.vertices().row(m.faces()(f, 2))) / 3.0;
+    const Eigen::Vector3d c =
+        (m.vertices().row(m.faces()(f, 0)) + m.vertices().row(m.faces()(f, 1)) + m.vertices().row(m.faces()(f, 2))) /
+        3.0;
     if (keep(c)) F.push_back(m.faces().row(f));
   }
   Eigen::MatrixX3i FM(F.size(), 3);
@@ -53,7 +54,7 @@ TEST(ParallelTransportMethod, SphereCapWidestAtTheSource) {
   for (size_t i = 0; i < p.spacing.size(); ++i) {
     const SpacingProfile& sp = p.spacing[i];
     ASSERT_GT(sp.hits, 3);
-    EXPECT_NEAR(sp.max, W, 0.01 * W) << i;                                 // the widest spacing is W
+    EXPECT_NEAR(sp.max, W, 0.01 * W) << i;                                     // the widest spacing is W
     EXPECT_NEAR(sp.sMax, p.stationOnCurve[i], 2 * cap.meanEdgeLength()) << i;  // found at the source
     EXPECT_LT(sp.min, sp.max);
   }
@@ -198,7 +199,8 @@ TEST(GeodesicFit, SnapsACurveToTheNearestGeodesic) {
   // points of a great circle on a sphere, perturbed off it: the fit recovers the circle
   const double R = 10;
   const SurfaceMesh m = makeIcosphere(R, 5);
-  const Eigen::Vector3d a = Eigen::Vector3d(1, 0.2, 0.1).normalized(), b = a.cross(Eigen::Vector3d(0, 0, 1)).normalized();
+  const Eigen::Vector3d a = Eigen::Vector3d(1, 0.2, 0.1).normalized(),
+                        b = a.cross(Eigen::Vector3d(0, 0, 1)).normalized();
   std::vector<Eigen::Vector3d> pts;
   for (int i = 0; i <= 40; ++i) {
     const double t = -0.6 + 1.2 * i / 40;

@@ -56,7 +56,8 @@ TEST(ShortestPath, BendsAtTheCornersOfAHole) {
   std::vector<Eigen::Vector3i> keep;
   for (int f = 0; f < full.numFaces(); ++f) {
     const Eigen::Vector3d c = (full.vertices().row(full.faces()(f, 0)) + full.vertices().row(full.faces()(f, 1)) +
-                               full.vertices().row(full.faces()(f, 2))) / 3.0;
+                               full.vertices().row(full.faces()(f, 2))) /
+                              3.0;
     if (c.x() > 4 && c.x() < 6 && c.y() > 2 && c.y() < 8) continue;
     keep.push_back(full.faces().row(f));
   }
@@ -89,7 +90,9 @@ TEST(ShortestPath, CylinderMatchesItsDevelopment) {
     const Eigen::Vector2d pa = develop(m.position(a)), pb = develop(m.position(b));
     double exact = 1e300;
     for (int w = -1; w <= 1; ++w) exact = std::min(exact, (pb + Eigen::Vector2d(w * perimeter, 0) - pa).norm());
-    EXPECT_NEAR(r.length, exact, 1e-9 * exact) << (pb - pa).norm() << " " << (pb + Eigen::Vector2d(perimeter, 0) - pa).norm() << " " << (pb - Eigen::Vector2d(perimeter, 0) - pa).norm() << " iters " << r.iterations;
+    EXPECT_NEAR(r.length, exact, 1e-9 * exact)
+        << (pb - pa).norm() << " " << (pb + Eigen::Vector2d(perimeter, 0) - pa).norm() << " "
+        << (pb - Eigen::Vector2d(perimeter, 0) - pa).norm() << " iters " << r.iterations;
   }
 }
 
@@ -139,7 +142,8 @@ TEST(ShortestPath, CuttyPathsAreLocallyShortest) {
     for (size_t k = 1; k + 1 < r.points.size(); ++k) {
       const int v = r.vertices[k];
       if (v < 0 || m.isBoundaryVertex(v)) continue;
-      const Eigen::Vector3d in = (r.points[k - 1] - r.points[k]).normalized(), out = (r.points[k + 1] - r.points[k]).normalized();
+      const Eigen::Vector3d in = (r.points[k - 1] - r.points[k]).normalized(),
+                            out = (r.points[k + 1] - r.points[k]).normalized();
       // the 3D angle between the two segments never exceeds the smaller side's angle
       const double theta = m.angleSums()[v];
       const double bend = std::acos(std::clamp(in.dot(out), -1.0, 1.0));

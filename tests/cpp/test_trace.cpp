@@ -125,7 +125,8 @@ TEST(Trace, CylinderHelixDevelopsStraight) {
     const Eigen::Vector2d d = (flat.back() - flat.front()).normalized();
     EXPECT_NEAR(std::atan2(d.y(), d.x()), a, 1e-3) << angleDeg;
     // and stays on the cylinder's radius up to the chord sag
-    for (const auto& p : res.points) EXPECT_LT(std::abs(std::hypot(p.x(), p.y()) - r), r * (1 - std::cos(M_PI / n)) + 1e-12);
+    for (const auto& p : res.points)
+      EXPECT_LT(std::abs(std::hypot(p.x(), p.y()) - r), r * (1 - std::cos(M_PI / n)) + 1e-12);
   }
 }
 
@@ -176,7 +177,8 @@ TEST(Trace, ConeDevelopsStraight) {
   const Eigen::Vector3d apex(0, 0, r0 * h / (r0 - r1));
   // Each face sector spans the angle between two neighbouring generators.
   const Eigen::Vector3d g0 = (Eigen::Vector3d(r0, 0, 0) - apex).normalized();
-  const Eigen::Vector3d g1 = (Eigen::Vector3d(r0 * std::cos(2 * M_PI / n), r0 * std::sin(2 * M_PI / n), 0) - apex).normalized();
+  const Eigen::Vector3d g1 =
+      (Eigen::Vector3d(r0 * std::cos(2 * M_PI / n), r0 * std::sin(2 * M_PI / n), 0) - apex).normalized();
   const double beta = std::acos(g0.dot(g1));
   for (double a : {0.3, 0.9, 1.4}) {
     const SurfacePoint s = pointNear(m, {2.5 * std::cos(0.05), 2.5 * std::sin(0.05), 1.0});
@@ -190,7 +192,8 @@ TEST(Trace, ConeDevelopsStraight) {
     for (size_t k = 0; k < res.points.size(); ++k) {
       const Eigen::Vector3d& p = res.points[k];
       const double i = sector[k];
-      const Eigen::Vector3d gen = (Eigen::Vector3d(r0 * std::cos(2 * M_PI * i / n), r0 * std::sin(2 * M_PI * i / n), 0) - apex).normalized();
+      const Eigen::Vector3d gen =
+          (Eigen::Vector3d(r0 * std::cos(2 * M_PI * i / n), r0 * std::sin(2 * M_PI * i / n), 0) - apex).normalized();
       const Eigen::Vector3d q = p - apex;
       const double rho = q.norm();
       const double within = std::atan2(gen.cross(q).norm(), gen.dot(q));
@@ -290,7 +293,9 @@ TEST(Trace, VertexPassSplitsAngleInHalves) {
   // angle from `back` to `fwd` going through faces 0, 1, 2...: sum of full corner angles in
   // between plus the partial angles in the first and last face.
   const Eigen::Vector3d e1 = (V.row(2) - V.row(0)).normalized();  // face 0's far edge
-  auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); };
+  auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::atan2(a.cross(b).norm(), a.dot(b));
+  };
   double side = angle(back, e1);
   int f = 1;
   Eigen::Vector3d eCur = e1;
@@ -321,7 +326,10 @@ TEST(Trace, BadInput) {
   bool called = false;
   EXPECT_THROW(traceGeodesics(m, {SurfacePoint{0, {0.2, 0.3, 0.5}}, SurfacePoint{1, {0.2, 0.3, 0.5}}},
                               {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)}, {}, 1,
-                              [&](double) { called = true; return false; }),
+                              [&](double) {
+                                called = true;
+                                return false;
+                              }),
                Cancelled);
   EXPECT_TRUE(called);
 }

@@ -39,7 +39,8 @@ TEST(Transport, SphereLoopRotatesByEnclosedAreaOverRSquared) {
     const int N = 240;
     for (int i = 0; i < N; ++i) {
       const double t = 2 * M_PI * i / N;  // counter-clockwise seen from +z: the cap on the left
-      pts.push_back(m.closestPoint(R * Eigen::Vector3d(std::sin(phi) * std::cos(t), std::sin(phi) * std::sin(t), std::cos(phi))));
+      pts.push_back(
+          m.closestPoint(R * Eigen::Vector3d(std::sin(phi) * std::cos(t), std::sin(phi) * std::sin(t), std::cos(phi))));
     }
     const std::vector<SurfacePoint> loop = joinWithShortestPaths(m, pts, true);
     const TransportResult r = transportAlong(m, loop, m.layout(loop[0].face).ex);

@@ -62,8 +62,9 @@ TEST(GeodesicVectorField, ParallelFieldOnACylinderHasNoResidual) {
     const Eigen::Vector3d n = m.faceNormals().row(f);
     const Eigen::Vector3d P[3] = {m.vertices().row(F(f, 0)), m.vertices().row(F(f, 1)), m.vertices().row(F(f, 2))};
     const double A2 = (P[1] - P[0]).cross(P[2] - P[0]).norm();
-    const Eigen::Vector3d g =
-        (phi[F(f, 0)] * n.cross(P[2] - P[1]) + phi[F(f, 1)] * n.cross(P[0] - P[2]) + phi[F(f, 2)] * n.cross(P[1] - P[0])) / A2;
+    const Eigen::Vector3d g = (phi[F(f, 0)] * n.cross(P[2] - P[1]) + phi[F(f, 1)] * n.cross(P[0] - P[2]) +
+                               phi[F(f, 2)] * n.cross(P[1] - P[0])) /
+                              A2;
     const Eigen::Vector3d target = n.cross(Eigen::Vector3d(v.vectors.row(f))) / 0.5;
     worst = std::max(worst, (g - target).norm() / target.norm());
   }
@@ -88,8 +89,9 @@ TEST(Segmentation, SeparatesACylinderFromTheConeAtTheirCrease) {
   SegmentationOptions o;
   o.width = 1.0;
   const Segmentation seg = segmentSurface(m, v, o);
-  std::printf("cylinder + cone: Q %.3e -> %.3e, spread on the cylinder %.4f, on the cone %.4f; %d patches, %d cut edges\n",
-              v.initialResidual, v.finalResidual, v.spread[0], v.spread[m.numFaces() - 1], seg.count, seg.cutEdges);
+  std::printf(
+      "cylinder + cone: Q %.3e -> %.3e, spread on the cylinder %.4f, on the cone %.4f; %d patches, %d cut edges\n",
+      v.initialResidual, v.finalResidual, v.spread[0], v.spread[m.numFaces() - 1], seg.count, seg.cutEdges);
   ASSERT_EQ(seg.count, 2);
   // Every face is on its side of the crease except, at most, the corner faces at the crease's two
   // ends: with one edge on the boundary and one on the crease, their spread is an average of the

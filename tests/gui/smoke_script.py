@@ -52,8 +52,12 @@ def run():
         spin[0].setValue(15.0)
         Gui.updateGui()
         result["angle_after_edit"] = geo.Angle.Value
-        ok = [b for box in mw.findChildren(QtGui.QDialogButtonBox) for b in box.buttons()
-              if box.buttonRole(b) == QtGui.QDialogButtonBox.AcceptRole]
+        ok = [
+            b
+            for box in mw.findChildren(QtGui.QDialogButtonBox)
+            for b in box.buttons()
+            if box.buttonRole(b) == QtGui.QDialogButtonBox.AcceptRole
+        ]
         result["ok_button"] = bool(ok)
         ok[0].click()
         Gui.updateGui()
@@ -63,7 +67,8 @@ def run():
         result["stop"] = geo.StopReason
         result["edge_count"] = len(geo.Shape.Edges)
         result["distance_to_face"] = max(
-            face.distToShape(Part_vertex(geo.Shape.Edges[0], k / 20.0))[0] for k in range(21))
+            face.distToShape(Part_vertex(geo.Shape.Edges[0], k / 20.0))[0] for k in range(21)
+        )
         Gui.SendMsgToActiveView("ViewFit")
         Gui.ActiveDocument.ActiveView.viewIsometric()
         Gui.SendMsgToActiveView("ViewFit")
@@ -82,8 +87,12 @@ def run():
         result["shortest_panel"] = bool(Gui.Control.activeDialog())
         Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", b.x, b.y, b.z)  # the pick
         Gui.updateGui()
-        ok = [bt for box in mw.findChildren(QtGui.QDialogButtonBox) for bt in box.buttons()
-              if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole]
+        ok = [
+            bt
+            for box in mw.findChildren(QtGui.QDialogButtonBox)
+            for bt in box.buttons()
+            if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole
+        ]
         ok[0].click()
         Gui.updateGui()
         sg = [o for o in doc.Objects if o.Name.startswith("ShortestGeodesic")]
@@ -106,15 +115,20 @@ def run():
             Gui.runCommand(command)
             Gui.updateGui()
             opened = bool(Gui.Control.activeDialog())
-            ok = [bt for box in mw.findChildren(QtGui.QDialogButtonBox) for bt in box.buttons()
-                  if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole]
+            ok = [
+                bt
+                for box in mw.findChildren(QtGui.QDialogButtonBox)
+                for bt in box.buttons()
+                if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole
+            ]
             ok[0].click()
             Gui.updateGui()
             return opened
 
         def run_on_face_and_accept(command):
-            return run_and_accept(lambda: Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z),
-                                  command)
+            return run_and_accept(
+                lambda: Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", c.x, c.y, c.z), command
+            )
 
         def run_command_on(obj, command, prefix):
             """Selects obj, runs a command without a task panel; how many objects named prefix* exist then."""
@@ -177,6 +191,7 @@ def run():
             result["nesting"] = run_command_on(flats[0], "GeodesicPatterns_Nest", "Nesting")
             result["drawings"] = run_command_on(flats[0], "GeodesicPatterns_ShopDrawings", "Sheet")
             from freecad.geodesic_patterns import api
+
             nest = doc.getObject("Nesting")
             pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
             files = api.export_pages(pages, os.path.join(OUT, "sheets"))
@@ -194,6 +209,7 @@ def run():
         box.Length, box.Width, box.Height = 1000, 600, 400
         mesh = doc.addObject("Mesh::Feature", "Scan")
         import Mesh
+
         mesh.Mesh = Mesh.Mesh(os.path.join(os.environ["GEOPAT_TEST_DATA"], "cutty.off"))
         doc.recompute()
 
@@ -203,8 +219,9 @@ def run():
 
         result["shell_panel"] = run_and_accept(pick_two_faces, "GeodesicPatterns_Pattern")
         shell_pats = [o for o in doc.Objects if o.Name.startswith("GeodesicPattern") and o.Face[0] == box]
-        result["shell_pattern"] = (list(shell_pats[0].Face[1]), shell_pats[0].Curves, list(shell_pats[0].State)) \
-            if shell_pats else None
+        result["shell_pattern"] = (
+            (list(shell_pats[0].Face[1]), shell_pats[0].Curves, list(shell_pats[0].State)) if shell_pats else None
+        )
         result["mesh_panel"] = run_and_accept(lambda: Gui.Selection.addSelection(mesh), "GeodesicPatterns_Geodesic")
         mesh_geos = [o for o in doc.Objects if o.Name.startswith("Geodesic") and o.Face[0] == mesh]
         result["mesh_geodesic"] = (mesh_geos[0].TracedLength.Value, list(mesh_geos[0].State)) if mesh_geos else None

@@ -24,14 +24,28 @@ def gui_result():
     os.symlink(MOD, os.path.join(home, "Mod", "GeodesicPatterns"))
     out = os.path.join(OUT, "gui")
     shutil.rmtree(out, ignore_errors=True)
-    env = dict(os.environ, FREECAD_USER_HOME=home, GEOPAT_GUI_OUT=out, GEOPAT_TEST_DATA=os.path.join(ROOT, "tests", "data"),
-               QTWEBENGINE_DISABLE_SANDBOX="1", QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox", QT_QPA_PLATFORM="xcb")
-    proc = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad",
-                           os.path.join(HERE, "smoke_script.py")],
-                          env=env, capture_output=True, text=True, timeout=300)
+    env = dict(
+        os.environ,
+        FREECAD_USER_HOME=home,
+        GEOPAT_GUI_OUT=out,
+        GEOPAT_TEST_DATA=os.path.join(ROOT, "tests", "data"),
+        QTWEBENGINE_DISABLE_SANDBOX="1",
+        QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox",
+        QT_QPA_PLATFORM="xcb",
+    )
+    proc = subprocess.run(
+        ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", os.path.join(HERE, "smoke_script.py")],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     path = os.path.join(out, "result.json")
     assert os.path.exists(path), "FreeCAD wrote no result (exit %s):\n%s\n%s" % (
-        proc.returncode, proc.stdout[-3000:], proc.stderr[-3000:])
+        proc.returncode,
+        proc.stdout[-3000:],
+        proc.stderr[-3000:],
+    )
     with open(path) as f:
         return json.load(f)
 

@@ -4,11 +4,11 @@ import math
 import os
 import tempfile
 
+import FreeCAD as App
 import numpy as np
+import Part
 import pytest
 
-import FreeCAD as App
-import Part
 from freecad.geodesic_patterns import api
 
 
@@ -288,8 +288,7 @@ def test_pattern_bad_input(doc):
 
 def test_piecewise_pattern_and_automatic_source(doc):
     roof = api.make_example_roof(doc)
-    p = api.make_pattern(roof, "Face1", width=1500.0, method="piecewise evolution", source_angle=None,
-                         tolerance=0.03)
+    p = api.make_pattern(roof, "Face1", width=1500.0, method="piecewise evolution", source_angle=None, tolerance=0.03)
     doc.recompute()
     assert "Invalid" not in p.State and p.AutoSource
     assert p.Pieces >= p.Curves >= 15 and len(p.Shape.Edges) == p.Pieces
@@ -311,6 +310,7 @@ def test_pattern_from_an_edge_snapped_to_a_geodesic(doc):
     face = roof.Shape.Face1
     # a wiggly curve drawn on the roof, roughly along u at v = 0.5
     import Part
+
     pts = [face.valueAt(0.1 + 0.8 * k / 30, 0.5 + 0.01 * math.sin(k)) for k in range(31)]
     drawn = doc.addObject("Part::Feature", "Drawn")
     drawn.Shape = Part.BSplineCurve(pts).toShape()
@@ -421,8 +421,9 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
         s = f.Surface
         u0, u1, v0, v1 = s.bounds()
         along = [s.vIso(v) for v in (v0, v1)] if s.VDegree == 1 else [s.uIso(u) for u in (u0, u1)]
-        flat_lengths = [float(np.sum(np.linalg.norm(np.diff(np.asarray(fl[k]), axis=0), axis=1)))
-                        for k in ("left", "right")]
+        flat_lengths = [
+            float(np.sum(np.linalg.norm(np.diff(np.asarray(fl[k]), axis=0), axis=1))) for k in ("left", "right")
+        ]
         for c in along:
             rel = min(abs(c.length() - L) for L in flat_lengths) / c.length()
             worst_face_vs_flat = max(worst_face_vs_flat, rel)
@@ -510,5 +511,6 @@ def test_panels_bad_input(doc):
     with pytest.raises(ValueError, match="unknown panel method"):
         api.make_panels(pat, method="origami")
     from freecad.geodesic_patterns import panels
+
     with pytest.raises(ValueError, match="ruling angle"):
         panels.panels_on_face(roof.Shape.Face1, 1500.0, min_ruling_angle=95.0)

@@ -5,9 +5,9 @@ import os
 
 import numpy as np
 import pytest
+from conftest import DATA, RESOURCES
 
 import geopat
-from conftest import DATA, RESOURCES
 
 
 def quad():

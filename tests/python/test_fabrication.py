@@ -5,11 +5,11 @@ import math
 import os
 import tempfile
 
+import FreeCAD as App
 import numpy as np
+import Part
 import pytest
 
-import FreeCAD as App
-import Part
 from freecad.geodesic_patterns import api, fabrication
 
 
@@ -25,8 +25,21 @@ def test_material_constants_of_the_thesis():
 def test_user_materials_file_adds_and_checks_entries():
     path = os.path.join(tempfile.mkdtemp(), "mine.json")
     with open(path, "w") as f:
-        json.dump({"materials": {"Bamboo": {"E": 17000, "G": 1000, "sigma_max": 120, "tau_max": 10,
-                                            "thicknesses": [10], "source": "test"}}}, f)
+        json.dump(
+            {
+                "materials": {
+                    "Bamboo": {
+                        "E": 17000,
+                        "G": 1000,
+                        "sigma_max": 120,
+                        "tau_max": 10,
+                        "thicknesses": [10],
+                        "source": "test",
+                    }
+                }
+            },
+            f,
+        )
     m = fabrication.load_materials(path)
     assert "Bamboo" in m and "Timber" in m
     with open(path, "w") as f:
@@ -53,7 +66,7 @@ def test_sphere_strain_and_admissible_width_match_the_closed_forms(doc):
     timber = fabrication.load_materials()["Timber"]
     C = fabrication.material_constant(timber)
     for r in adm.Proxy.result.rows:
-        assert r["K_max"] == pytest.approx(1 / R ** 2, rel=1e-3)
+        assert r["K_max"] == pytest.approx(1 / R**2, rel=1e-3)
         assert r["rho_min"] == pytest.approx(R, rel=1e-3)
         assert r["strain"] == pytest.approx(0.5 * (d / (2 * R)) ** 2, rel=1e-2)
         assert r["d_max"] == pytest.approx(2 * R * C, rel=1e-3)
@@ -77,8 +90,10 @@ def test_a_failing_design_becomes_admissible(doc):
     assert not adm.Admissible and adm.Failing and adm.MaxUtilisation > 1
     utilisation_before = adm.MaxUtilisation
     width = api.make_admissible(adm)
-    print("make admissible: 6000 mm (utilisation %.2f before) -> %.1f mm (utilisation %.3f)"
-          % (utilisation_before, width, adm.MaxUtilisation))
+    print(
+        "make admissible: 6000 mm (utilisation %.2f before) -> %.1f mm (utilisation %.3f)"
+        % (utilisation_before, width, adm.MaxUtilisation)
+    )
     assert adm.Admissible and adm.MaxUtilisation <= 1.0
     assert 1000.0 < width < 6000.0 and pat.Width.Value == pytest.approx(width)
     # a plank far too thick cannot pass at any width: a clear error, the document intact
@@ -110,8 +125,9 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
     pieces = [p for b in boards for p in b.pieces]
     assert nest.Pieces == len(pieces) > pan.Panels  # the 30 m planks need several 6 m pieces
     # the pieces make up the planks: areas add up, none longer than the stock
-    flat_area = sum(export.polygon_area(np.vstack([np.asarray(f["left"]), np.asarray(f["right"])[::-1]]))
-                    for f in res.flats)
+    flat_area = sum(
+        export.polygon_area(np.vstack([np.asarray(f["left"]), np.asarray(f["right"])[::-1]])) for f in res.flats
+    )
     assert sum(p.area for p in pieces) == pytest.approx(flat_area, rel=1e-9)
     assert max(p.length for p in pieces) <= 6000.0 - 10.0 + 1e-6
     # inside their boards, kerf apart, never overlapping
@@ -123,8 +139,12 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
             assert lo[0] >= 5.0 - 1e-6 and lo[1] >= 5.0 - 1e-6
             assert hi[0] <= b.length - 5.0 + 1e-6 and hi[1] <= b.width - 5.0 + 1e-6
             for a0, a1 in boxes:
-                assert hi[0] + 5.0 <= a0[0] + 1e-6 or a1[0] + 5.0 <= lo[0] + 1e-6 or \
-                    hi[1] + 5.0 <= a0[1] + 1e-6 or a1[1] + 5.0 <= lo[1] + 1e-6
+                assert (
+                    hi[0] + 5.0 <= a0[0] + 1e-6
+                    or a1[0] + 5.0 <= lo[0] + 1e-6
+                    or hi[1] + 5.0 <= a0[1] + 1e-6
+                    or a1[1] + 5.0 <= lo[1] + 1e-6
+                )
             boxes.append((lo, hi))
     assert nest.Boards >= math.ceil(flat_area / (6000.0 * 2000.0))
     assert 0 < nest.Yield <= 1 and nest.Yield == pytest.approx(export.material_yield(boards))
@@ -157,6 +177,7 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
     assert sorted(t.dxf.text for t in texts) == sorted(nest.PieceLabels)
     # the cut outlines keep the pieces' areas
     from freecad.geodesic_patterns import export
+
     areas = sorted(export.polygon_area(np.array([(x, y) for x, y, *_ in e.get_points()])) for e in cut)
     pieces = sorted(p.area for b in nest.Proxy.nested_boards(nest) for p in b.pieces)
     assert areas == pytest.approx(pieces, rel=1e-9)
@@ -245,9 +266,11 @@ def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
     for p in res.raw:
         for q in list(p["left"])[::3] + list(p["right"])[::3]:
             worst = max(worst, face.distToShape(Part.Vertex(App.Vector(*q)))[0])
-    print("roof with a hole, %s: %d panels, ruling ends off the face by %.1f mm at most, largest centreline "
-          "move %.1f mm, largest offset from the surface %.1f mm"
-          % (method, pan.Panels, worst, max(p["centre_offset"] for p in res.raw), pan.MaxDeviation.Value))
+    print(
+        "roof with a hole, %s: %d panels, ruling ends off the face by %.1f mm at most, largest centreline "
+        "move %.1f mm, largest offset from the surface %.1f mm"
+        % (method, pan.Panels, worst, max(p["centre_offset"] for p in res.raw), pan.MaxDeviation.Value)
+    )
     # the planks' ends stay on the face: off it by their offset from the surface, not over the hole
     # (a straight plank on a level set's slightly curved line stands further off than on a geodesic)
     assert worst <= max(100.0, 1.05 * pan.MaxDeviation.Value)

@@ -11,8 +11,13 @@ from conftest import MOD
 PACKAGE = os.path.join(MOD, "freecad", "geodesic_patterns")
 NAME = "freecad.geodesic_patterns"
 # modules kept at their old paths for saved documents and scripts: each is the module it names
-SHIMS = {"panels": "compute.panels", "fabrication": "compute.fabrication", "export": "compute.export",
-         "examples": "compute.examples", "drawings": "features.drawings"}
+SHIMS = {
+    "panels": "compute.panels",
+    "fabrication": "compute.fabrication",
+    "export": "compute.export",
+    "examples": "compute.examples",
+    "drawings": "features.drawings",
+}
 # the one way down-to-up: FreeCAD restoring a GUI document saved by 0.1.0 asks features.<module>
 # for its view providers, which features.base hands over from gui.view_providers
 COMPAT_EDGE = ("features.base", "gui.view_providers")
@@ -25,7 +30,7 @@ def modules():
             if f.endswith(".py"):
                 path = os.path.join(root, f)
                 rel = os.path.relpath(path, PACKAGE)[:-3].replace(os.sep, ".")
-                name = rel[:-len(".__init__")] if rel.endswith(".__init__") else ("" if rel == "__init__" else rel)
+                name = rel[: -len(".__init__")] if rel.endswith(".__init__") else ("" if rel == "__init__" else rel)
                 out[name] = path
     return out
 
@@ -43,14 +48,14 @@ def imports_of(name, path):
             if node.level == 0:
                 base = node.module or ""
                 if base.startswith(NAME):
-                    base = base[len(NAME) + 1:]
+                    base = base[len(NAME) + 1 :]
                     found += [((base + "." + a.name).strip(".") if not base else base, node.lineno) for a in node.names]
                 else:
                     found.append((base, node.lineno))
                 continue
             parts = [p for p in package if p]
             if node.level > 1:
-                parts = parts[:len(parts) - (node.level - 1)]
+                parts = parts[: len(parts) - (node.level - 1)]
             base = ".".join(parts + ([node.module] if node.module else []))
             for a in node.names:
                 candidate = (base + "." + a.name).strip(".")
@@ -107,7 +112,7 @@ def test_no_import_circles():
 
     def visit(n):
         if n in stack:
-            cycles.append(stack[stack.index(n):] + [n])
+            cycles.append(stack[stack.index(n) :] + [n])
             return
         if n in seen:
             return

@@ -7,15 +7,14 @@ import math
 import os
 import time
 
-import numpy as np
-import pytest
-
 import FreeCAD as App
+import numpy as np
 import Part
+import pytest
+from conftest import DATA
+
 import geopat
 from freecad.geodesic_patterns import api, panels
-
-from conftest import DATA
 
 FACES = sorted(glob.glob(os.path.join(DATA, "faces", "*.brep")))
 
@@ -27,11 +26,11 @@ AMBIGUOUS = {
     "1.stp_face1015.brep": 0.02,
     "1.stp_face691.brep": 0.02,
     "bug28385_circ_face_hole.brep": 0.01,  # the hole crosses the outer wire (quadrature: 941.99)
-    "face_with_gap_3.brep": 0.01,          # a wire with a gap (quadrature: 7182)
+    "face_with_gap_3.brep": 0.01,  # a wire with a gap (quadrature: 7182)
     "OCC21415-face_bad_meshed.brep": 0.01,  # the seam edge occurs once; BRepMesh makes 160 %
-    "bug23184_tessface.brep": 0.01,        # edges with a tolerance of 0.59
-    "bug23886_face_01.brep": 0.01,         # edge tolerance 0.01
-    "bug25044_face9.brep": 0.01,           # a sliver 0.0024 wide
+    "bug23184_tessface.brep": 0.01,  # edges with a tolerance of 0.59
+    "bug23886_face_01.brep": 0.01,  # edge tolerance 0.01
+    "bug25044_face9.brep": 0.01,  # a sliver 0.0024 wide
 }
 # Faces narrower than the tolerance of their edges: refused with a message that says so.
 REFUSED = {"bug25044_face12.brep": "tolerance of its edges"}
@@ -86,8 +85,10 @@ def test_real_face_is_meshed_right(path, index):
     # area
     area, fine = face.Area, fine_brepmesh_area(face)
     ratio = mesh.total_area() / area
-    print("%s#%d: %d vertices in %.2f s, area %.5f x Face.Area (fine BRepMesh %.5f x)"
-          % (name, index, mesh.n_vertices, seconds, ratio, fine / area))
+    print(
+        "%s#%d: %d vertices in %.2f s, area %.5f x Face.Area (fine BRepMesh %.5f x)"
+        % (name, index, mesh.n_vertices, seconds, ratio, fine / area)
+    )
     if name in AMBIGUOUS:
         assert abs(fine / area - 1) > 0.005  # still ambiguous: else it belongs with the rest
         closer = min((area, fine), key=lambda ref: abs(mesh.total_area() / ref - 1))
@@ -124,8 +125,16 @@ def test_the_step_faces_keep_their_area():
         assert mesh.total_area() / shape.Faces[0].Area > 0.98
 
 
-@pytest.mark.parametrize("name", ["OCC26629-face.brep", "bug23886_face_02.brep", "bug24347_face.brep",
-                                  "bug24496_face2.brep", "IR2_TuyoPipeBSpline_20_draw2.brep"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "OCC26629-face.brep",
+        "bug23886_face_02.brep",
+        "bug24347_face.brep",
+        "bug24496_face2.brep",
+        "IR2_TuyoPipeBSpline_20_draw2.brep",
+    ],
+)
 def test_pattern_and_panels_on_real_faces(name):
     shape = shape_of(os.path.join(DATA, "faces", name))
     face = max(shape.Faces, key=lambda f: f.Area)
@@ -140,8 +149,9 @@ def test_pattern_and_panels_on_real_faces(name):
 
 def revolved_bspline():
     prof = Part.BSplineCurve()
-    prof.interpolate([App.Vector(1000, 0, 0), App.Vector(1400, 0, 1000), App.Vector(900, 0, 2000),
-                      App.Vector(1200, 0, 3000)])
+    prof.interpolate(
+        [App.Vector(1000, 0, 0), App.Vector(1400, 0, 1000), App.Vector(900, 0, 2000), App.Vector(1200, 0, 3000)]
+    )
     return prof.toShape().revolve(App.Vector(), App.Vector(0, 0, 1), 360).Faces[0]
 
 
@@ -160,8 +170,9 @@ def test_geodesic_across_the_seam_is_one_edge_of_the_right_length(name):
     u0, u1, v0, v1 = face.ParameterRange
     mesh = api.mesh_from_face(face)
     # start just before the seam, heading across it
-    res = api.trace_on_face(face, (u0 + 0.9 * (u1 - u0), 0.5 * (v0 + v1)), 40.0, 0.7 * face.BoundBox.DiagonalLength,
-                            mesh=mesh)
+    res = api.trace_on_face(
+        face, (u0 + 0.9 * (u1 - u0), 0.5 * (v0 + v1)), 40.0, 0.7 * face.BoundBox.DiagonalLength, mesh=mesh
+    )
     du = np.abs(np.diff(res.uv[:, 0]))
     assert du.max() > 0.5 * (u1 - u0)  # the curve does cross the seam
     polyline = np.linalg.norm(np.diff(res.points, axis=0), axis=1).sum()

@@ -8,10 +8,8 @@ nesting, shop drawings), view providers included (tests/gui checks those)."""
 
 import os
 
-import pytest
-
 import FreeCAD as App
-
+import pytest
 from conftest import DATA
 
 SAVED = os.path.join(DATA, "documents", "workbench_0.1.0.FCStd")
@@ -25,8 +23,15 @@ def saved():
 
 
 def test_a_document_saved_by_version_0_1_0_opens_and_recomputes(saved):
-    before = {o.Name: (getattr(o, "TracedLength", None), getattr(o, "Curves", None), getattr(o, "Panels", None),
-                       getattr(o, "Boards", None)) for o in saved.Objects}
+    before = {
+        o.Name: (
+            getattr(o, "TracedLength", None),
+            getattr(o, "Curves", None),
+            getattr(o, "Panels", None),
+            getattr(o, "Boards", None),
+        )
+        for o in saved.Objects
+    }
     proxied = [o for o in saved.Objects if hasattr(o, "Proxy")]
     assert len(proxied) >= 25
     for o in proxied:

@@ -6,15 +6,14 @@ used as they are, bad ones refused with a message; every command's document obje
 import math
 import os
 
-import numpy as np
-import pytest
-
 import FreeCAD as App
 import Mesh
+import numpy as np
 import Part
-from freecad.geodesic_patterns import api, examples, panels
-
+import pytest
 from conftest import DATA
+
+from freecad.geodesic_patterns import api, examples, panels
 
 MESHES = os.path.join(DATA, "meshes")
 
@@ -117,8 +116,9 @@ def test_a_sewn_shell_of_one_surface_gives_the_geodesic_of_the_whole_face():
     assert abs(mesh.total_area() - roof.Area) < 5e-3 * roof.Area
     uv = (0.2, 0.5)
     whole = api.trace_on_face(roof, uv, 10.0, 30000.0, max_edge_length=500.0)
-    on_shell = api.trace_on_face(shell, api.as_surface(shell).uv_of_point(tuple(roof.valueAt(*uv))), 10.0, 30000.0,
-                                 mesh=mesh)
+    on_shell = api.trace_on_face(
+        shell, api.as_surface(shell).uv_of_point(tuple(roof.valueAt(*uv))), 10.0, 30000.0, mesh=mesh
+    )
     assert np.linalg.norm(whole.points[-1] - on_shell.points[-1]) < 1e-3 * 30000.0
     assert len(on_shell.edge.Edges) == 2
     # the edges' length differs from the traced length as much as the single face's edge does
@@ -192,9 +192,14 @@ def test_an_stl_file_is_a_base_too(tmp_path):
     assert len(pat.edges) >= 5
 
 
-@pytest.mark.parametrize("name, message", [("meshes/moebius.obj", "orientation is inconsistent"),
-                                           ("meshes/hourglass_ico.obj", "non-manifold"),
-                                           ("meshes/triple_vierbein.obj", "more than two faces")])
+@pytest.mark.parametrize(
+    "name, message",
+    [
+        ("meshes/moebius.obj", "orientation is inconsistent"),
+        ("meshes/hourglass_ico.obj", "non-manifold"),
+        ("meshes/triple_vierbein.obj", "more than two faces"),
+    ],
+)
 def test_bad_meshes_are_refused_with_what_is_wrong(name, message):
     with pytest.raises(ValueError, match=message):
         api.as_surface(mesh_file(name))
@@ -217,8 +222,9 @@ def test_every_command_object_works_on_a_mesh_object_and_a_shell_and_reopens(doc
     doc.recompute()
     p = np.array(scan.Mesh.Points[100].Vector)
     geo = api.make_geodesic(scan, point=tuple(p), angle=15.0)
-    sg = api.make_shortest_geodesic(scan, point_a=tuple(scan.Mesh.Points[10].Vector),
-                                    point_b=tuple(scan.Mesh.Points[900].Vector))
+    sg = api.make_shortest_geodesic(
+        scan, point_a=tuple(scan.Mesh.Points[10].Vector), point_b=tuple(scan.Mesh.Points[900].Vector)
+    )
     pat = api.make_pattern(scan, width=4.0)
     web = api.make_web(scan, width=5.0)
     pan = api.make_panels(pat)

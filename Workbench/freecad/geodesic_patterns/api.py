@@ -18,11 +18,28 @@ Lower level, without document objects::
 import FreeCAD as App
 
 from .compute import examples, export
-from .compute.geodesics import (GeodesicResult, ShortestResult, direction_at, longest_direction, mesh_from_face,
-                                mesh_from_mesh_object, shortest_on_face, snap_to_geodesic, source_curve,
-                                trace_on_face)
-from .compute.patterns import (LEVEL_SET_STARTS, PATTERN_METHODS, PatternResult, WebResult, default_uv,
-                               level_set_start_field, pattern_on_face, web_on_face)
+from .compute.geodesics import (
+    GeodesicResult,
+    ShortestResult,
+    direction_at,
+    longest_direction,
+    mesh_from_face,
+    mesh_from_mesh_object,
+    shortest_on_face,
+    snap_to_geodesic,
+    source_curve,
+    trace_on_face,
+)
+from .compute.patterns import (
+    LEVEL_SET_STARTS,
+    PATTERN_METHODS,
+    PatternResult,
+    WebResult,
+    default_uv,
+    level_set_start_field,
+    pattern_on_face,
+    web_on_face,
+)
 from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
 from .features.admissibility import create_admissibility
 from .features.admissibility import make_admissible as run_make_admissible
@@ -73,6 +90,7 @@ __all__ = [
     "snap_to_geodesic",
 ]
 
+
 def _shown(obj, provider):
     """The new object with its view provider (named in gui/view_providers.py) when the GUI is up:
     the make_* functions are where the floors meet, as in FreeCAD's Draft workbench."""
@@ -83,33 +101,72 @@ def _shown(obj, provider):
     return obj
 
 
-def make_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None,
-                           name="ShortestGeodesic"):
+def make_shortest_geodesic(
+    base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None, name="ShortestGeodesic"
+):
     """Creates a parametric ShortestGeodesic object on face ``sub_name`` of ``base`` between two
     points, each given as parameters (uv_a, uv_b) or as 3D points on the base (point_a,
     point_b, projected onto it); the base as for make_geodesic. Returns the object; call
     doc.recompute() to compute it."""
-    return _shown(create_shortest_geodesic(base, sub_name, uv_a=uv_a, uv_b=uv_b, point_a=point_a, point_b=point_b,
-                                           doc=doc, name=name), "ViewProviderShortestGeodesic")
+    return _shown(
+        create_shortest_geodesic(
+            base, sub_name, uv_a=uv_a, uv_b=uv_b, point_a=point_a, point_b=point_b, doc=doc, name=name
+        ),
+        "ViewProviderShortestGeodesic",
+    )
 
 
-def make_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, point=None,
-             doc=None, name="GeodesicWeb"):
+def make_web(
+    base,
+    sub_name="Face1",
+    width=1000.0,
+    families=2,
+    angle=None,
+    uv=None,
+    source_angle=0.0,
+    point=None,
+    doc=None,
+    name="GeodesicWeb",
+):
     """Creates a parametric GeodesicWeb object on face ``sub_name`` of ``base``; see web_on_face.
     The first source passes through ``uv`` or the 3D ``point`` on the base (the base as for
     make_geodesic). Returns the object; call doc.recompute()."""
-    return _shown(create_web(base, sub_name, width=width, families=families, angle=angle, uv=uv,
-                             source_angle=source_angle, point=point, doc=doc, name=name), "ViewProviderGeodesicWeb")
+    return _shown(
+        create_web(
+            base,
+            sub_name,
+            width=width,
+            families=families,
+            angle=angle,
+            uv=uv,
+            source_angle=source_angle,
+            point=point,
+            doc=doc,
+            name=name,
+        ),
+        "ViewProviderGeodesicWeb",
+    )
 
 
-def make_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None,
-                name="Panels"):
+def make_panels(
+    pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None, name="Panels"
+):
     """Creates a parametric Panels object along a GeodesicPattern object: "binormal" (rectifying
     developables, ``panel_width`` wide, 0: the pattern's width) or "tangent developable" (thesis
     Algorithm 5). One B-spline ruled face per panel within ``tolerance``; gaps, overlaps and
     offsets from the surface as results. Returns the object; call doc.recompute()."""
-    return _shown(create_panels(pattern, method=method, panel_width=panel_width, min_ruling_angle=min_ruling_angle,
-                                tolerance=tolerance, doc=doc, name=name), "ViewProviderPanels")
+    return _shown(
+        create_panels(
+            pattern,
+            method=method,
+            panel_width=panel_width,
+            min_ruling_angle=min_ruling_angle,
+            tolerance=tolerance,
+            doc=doc,
+            name=name,
+        ),
+        "ViewProviderPanels",
+    )
 
 
 def make_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
@@ -132,13 +189,24 @@ def make_admissible(admissibility_obj):
     return run_make_admissible(admissibility_obj)
 
 
-def make_nesting(flat_panels, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None,
-                 name="Nesting"):
+def make_nesting(
+    flat_panels, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None, name="Nesting"
+):
     """Creates a parametric Nesting object: the flat planks of a FlatPanels object cut into pieces
     no longer than ``stock_length`` (0: the board length less two kerfs) and placed onto boards
     (first-fit decreasing on shelves). Results: Boards, Pieces, Yield, PieceLabels."""
-    return _shown(create_nesting(flat_panels, board_length=board_length, board_width=board_width, kerf=kerf,
-                                 stock_length=stock_length, doc=doc, name=name), "ViewProviderNesting")
+    return _shown(
+        create_nesting(
+            flat_panels,
+            board_length=board_length,
+            board_width=board_width,
+            kerf=kerf,
+            stock_length=stock_length,
+            doc=doc,
+            name=name,
+        ),
+        "ViewProviderNesting",
+    )
 
 
 def export_dxf(nesting, path, per_board=False):
@@ -166,25 +234,50 @@ def export_pages(pages, folder, stem="sheets"):
     page otherwise) and one SVG a page. Needs FreeCAD's GUI (xvfb-run freecad ... where there is
     no display). Returns the files written."""
     if not App.GuiUp:
-        raise RuntimeError("PDF and SVG export of TechDraw pages needs FreeCAD's GUI: run under the GUI "
-                           "(xvfb-run freecad ... where there is no display)")
+        raise RuntimeError(
+            "PDF and SVG export of TechDraw pages needs FreeCAD's GUI: run under the GUI "
+            "(xvfb-run freecad ... where there is no display)"
+        )
     from .gui import sheets
 
     return sheets.export_pages(pages, folder, stem)
 
 
-def make_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
-                 angle=90.0, tolerance=0.05, point=None, doc=None, name="GeodesicPattern"):
+def make_pattern(
+    base,
+    sub_name="Face1",
+    width=1000.0,
+    method="parallel transport",
+    uv=None,
+    source_angle=0.0,
+    angle=90.0,
+    tolerance=0.05,
+    point=None,
+    doc=None,
+    name="GeodesicPattern",
+):
     """Creates a parametric GeodesicPattern object on face ``sub_name`` of ``base``; see
     pattern_on_face for the parameters. The source passes through ``uv`` or the 3D ``point`` on
     the base (the base as for make_geodesic). Returns the object; call doc.recompute()."""
-    obj = create_pattern(base, sub_name, width=width, method=method, uv=uv, source_angle=source_angle, angle=angle,
-                         tolerance=tolerance, point=point, doc=doc, name=name)
+    obj = create_pattern(
+        base,
+        sub_name,
+        width=width,
+        method=method,
+        uv=uv,
+        source_angle=source_angle,
+        angle=angle,
+        tolerance=tolerance,
+        point=point,
+        doc=doc,
+        name=name,
+    )
     return _shown(obj, "ViewProviderGeodesicPattern")
 
 
-def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,
-                  name="Geodesic"):
+def make_geodesic(
+    base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None, name="Geodesic"
+):
     """Creates a parametric Geodesic object on face ``sub_name`` of object ``base``.
 
     Give the start either as parameters ``uv`` or as a 3D ``point`` on the base (projected
@@ -197,8 +290,12 @@ def make_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point
     degrees from the face's u direction, ``length`` in mm (default: the face's diagonal);
     ``both_ways`` traces backwards too. Returns the new object; call doc.recompute().
     """
-    return _shown(create_geodesic(base, sub_name, uv=uv, angle=angle, length=length, point=point, both_ways=both_ways,
-                                  doc=doc, name=name), "ViewProviderGeodesic")
+    return _shown(
+        create_geodesic(
+            base, sub_name, uv=uv, angle=angle, length=length, point=point, both_ways=both_ways, doc=doc, name=name
+        ),
+        "ViewProviderGeodesic",
+    )
 
 
 def make_example_roof(doc, name="Roof"):

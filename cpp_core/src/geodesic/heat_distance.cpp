@@ -21,9 +21,9 @@ struct HeatDistanceSolver::Impl {
   std::vector<int> interiorIndex;  // vertex -> row of the Dirichlet system, -1 on the boundary
   bool dirichlet = false;
   std::vector<char> used;
-  int nv = 0;                      // vertices of the (refined) triangulation
-  int levels = 0;                  // midpoint subdivisions (0 with the intrinsic Delaunay option)
-  std::vector<char> boundary;      // per vertex of the triangulation
+  int nv = 0;                  // vertices of the (refined) triangulation
+  int levels = 0;              // midpoint subdivisions (0 with the intrinsic Delaunay option)
+  std::vector<char> boundary;  // per vertex of the triangulation
   Impl(const SurfaceMesh& m) : mesh(m) {}
 };
 
@@ -198,7 +198,8 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
   for (int v = 0; v < nMesh; ++v) {
     const int c = vertexComponent[v];
     // (near the sources the shifted values can dip a little below zero: clamp)
-    out[v] = (c >= 0 && sourceComponent[c]) ? std::max(phi[v] - shift[c], 0.0) : std::numeric_limits<double>::infinity();
+    out[v] =
+        (c >= 0 && sourceComponent[c]) ? std::max(phi[v] - shift[c], 0.0) : std::numeric_limits<double>::infinity();
   }
   return out;
 }

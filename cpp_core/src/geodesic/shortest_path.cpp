@@ -441,7 +441,8 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
   const auto& V = mesh.vertices();
   std::vector<std::pair<Eigen::Vector2d, int>> pts;  // unfolded point, portal index (-1: start)
   pts.push_back({u.portals.front().left, 0});
-  for (const Corner& c : corners) pts.push_back({c.left ? u.portals[c.portal].left : u.portals[c.portal].right, c.portal});
+  for (const Corner& c : corners)
+    pts.push_back({c.left ? u.portals[c.portal].left : u.portals[c.portal].right, c.portal});
   pts.push_back({u.portals.back().left, static_cast<int>(u.portals.size()) - 1});
   auto add = [&](const Eigen::Vector3d& x, const SurfacePoint& sp, int vertex) {
     if (vertex >= 0 && !res.vertices.empty() && res.vertices.back() == vertex) return;  // same vertex again
@@ -459,12 +460,13 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
     const Eigen::Vector2d P = pts[s].first, Q = pts[s + 1].first;
     res.length += (Q - P).norm();
     const int vFrom = res.vertices.back();
-    const int vTo = s + 2 < pts.size() ? (corners[s].left ? u.portals[pts[s + 1].second].leftV
-                                                           : u.portals[pts[s + 1].second].rightV)
-                                       : vertexAt(b);
+    const int vTo = s + 2 < pts.size()
+                        ? (corners[s].left ? u.portals[pts[s + 1].second].leftV : u.portals[pts[s + 1].second].rightV)
+                        : vertexAt(b);
     for (int i = pts[s].second + 1; i < pts[s + 1].second; ++i) {
       const Portal& po = u.portals[i];  // joins strip[i-1] and strip[i]
-      if ((vFrom >= 0 && (po.leftV == vFrom || po.rightV == vFrom)) || (vTo >= 0 && (po.leftV == vTo || po.rightV == vTo)))
+      if ((vFrom >= 0 && (po.leftV == vFrom || po.rightV == vFrom)) ||
+          (vTo >= 0 && (po.leftV == vTo || po.rightV == vTo)))
         continue;  // the path passes this portal at the corner vertex itself
       const Eigen::Vector2d e = po.left - po.right;
       const double den = cross2(e, Q - P);

@@ -14,16 +14,19 @@ namespace geopat {
 
 const char* toString(TraceStop s) {
   switch (s) {
-    case TraceStop::Length: return "length";
-    case TraceStop::Boundary: return "boundary";
-    case TraceStop::StepLimit: return "step_limit";
-    case TraceStop::Closed: return "closed";
+    case TraceStop::Length:
+      return "length";
+    case TraceStop::Boundary:
+      return "boundary";
+    case TraceStop::StepLimit:
+      return "step_limit";
+    case TraceStop::Closed:
+      return "closed";
   }
   return "unknown";
 }
 
 namespace {
-
 
 inline Eigen::Vector2d rotate(const Eigen::Vector2d& d, const Eigen::Vector2d& cs) {
   return {cs.x() * d.x() - cs.y() * d.y(), cs.y() * d.x() + cs.x() * d.y()};
@@ -134,8 +137,10 @@ class Tracer {
       } else {
         best = std::max(best, 0.0);
         bestT = std::clamp(bestT, 0.0, 1.0);
-        if (bestT < tol) exitCorner = exitEdge;
-        else if (bestT > 1.0 - tol) exitCorner = (exitEdge + 1) % 3;
+        if (bestT < tol)
+          exitCorner = exitEdge;
+        else if (bestT > 1.0 - tol)
+          exitCorner = (exitEdge + 1) % 3;
       }
       if (closing_ && res_.length > minLength_) {
         const Eigen::Vector3d a = L.toWorld(s.p), dir3 = s.d.x() * L.ex + s.d.y() * L.ey;
@@ -215,8 +220,7 @@ void checkOptions(const TraceOptions& o) {
   if (o.maxSteps <= 0) throw InvalidInput("maxSteps must be positive");
   if (!(o.closeRadius >= 0) || !std::isfinite(o.closeRadius))
     throw InvalidInput("closeRadius must be >= 0 (0: the mean edge length)");
-  if (!(o.vertexTolerance >= 0 && o.vertexTolerance < 0.5))
-    throw InvalidInput("vertexTolerance must lie in [0, 0.5)");
+  if (!(o.vertexTolerance >= 0 && o.vertexTolerance < 0.5)) throw InvalidInput("vertexTolerance must lie in [0, 0.5)");
 }
 
 }  // namespace
@@ -373,8 +377,9 @@ std::vector<TraceResult> traceGeodesics(const SurfaceMesh& mesh, const std::vect
     for (auto& t : pool) t.join();
   }
   if (!firstError.empty()) throw InvalidInput(firstError);
-  if (cancelled) throw Cancelled("geodesic tracing cancelled after " + std::to_string(done.load()) + " of " +
-                                 std::to_string(n) + " traces");
+  if (cancelled)
+    throw Cancelled("geodesic tracing cancelled after " + std::to_string(done.load()) + " of " + std::to_string(n) +
+                    " traces");
   return out;
 }
 

@@ -105,7 +105,7 @@ IntrinsicTriangulation subdivide(const IntrinsicTriangulation& t, int& numVertic
     // m[k]: midpoint of the edge opposite corner k (between corners k+1 and k+2)
     const int m[3] = {midpoint(T[1], T[2]), midpoint(T[2], T[0]), midpoint(T[0], T[1])};
     for (int k = 0; k < 3; ++k) {
-      // corner triangle (T[k], m[k+2], m[k+1]): sides opposite: T[k] -> l[k]/2, m[k+2] -> l[k+2]/2... 
+      // corner triangle (T[k], m[k+2], m[k+1]): sides opposite: T[k] -> l[k]/2, m[k+2] -> l[k+2]/2...
       const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
       out.T.emplace_back(T[k], m[k2], m[k1]);
       // opposite T[k]: segment m[k2]-m[k1], half of the side opposite k (midline); opposite m[k2]

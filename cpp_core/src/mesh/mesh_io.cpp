@@ -109,7 +109,8 @@ Raw readObj(const std::string& path, std::istream& in) {
       while (s >> item) {
         int id = 0;
         std::istringstream is(item.substr(0, item.find('/')));
-        if (!(is >> id) || id == 0) bad(path, "line " + std::to_string(lineNo) + ": '" + item + "' is not a vertex index");
+        if (!(is >> id) || id == 0)
+          bad(path, "line " + std::to_string(lineNo) + ": '" + item + "' is not a vertex index");
         ids.push_back(id > 0 ? id - 1 : static_cast<int>(r.V.size()) + id);  // negative: relative
       }
       if (ids.size() < 3) bad(path, "line " + std::to_string(lineNo) + ": a face needs at least 3 vertices");
@@ -175,10 +176,14 @@ SurfaceMesh readMesh(const std::string& path) {
   if (!in.good()) throw InvalidInput("cannot open mesh file '" + path + "': check the path");
   const std::string ext = lower(path.substr(path.find_last_of('.') + 1));
   Raw r;
-  if (ext == "off") r = readOff(path, in);
-  else if (ext == "obj") r = readObj(path, in);
-  else if (ext == "stl") r = readStl(path);
-  else throw InvalidInput("mesh file '" + path + "': use a .off, .obj or .stl file");
+  if (ext == "off")
+    r = readOff(path, in);
+  else if (ext == "obj")
+    r = readObj(path, in);
+  else if (ext == "stl")
+    r = readStl(path);
+  else
+    throw InvalidInput("mesh file '" + path + "': use a .off, .obj or .stl file");
   Eigen::MatrixX3d V(r.V.size(), 3);
   for (size_t i = 0; i < r.V.size(); ++i) V.row(i) = r.V[i];
   Eigen::MatrixX3i F(r.F.size(), 3);

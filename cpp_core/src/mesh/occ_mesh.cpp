@@ -18,7 +18,9 @@ std::vector<int> weld(const Eigen::MatrixX3d& V, const Eigen::VectorXi& weldable
   const int n = static_cast<int>(V.rows());
   std::vector<int> rep(n);
   std::unordered_map<long long, std::vector<int>> grid;
-  auto key = [](long long x, long long y, long long z) { return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL); };
+  auto key = [](long long x, long long y, long long z) {
+    return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL);
+  };
   for (int i = 0; i < n; ++i) {
     rep[i] = i;
     if (!weldable[i]) continue;
@@ -202,7 +204,8 @@ SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& opt
   return meshFromBrepFaces(brep, {options.faceIndex}, options);
 }
 
-SurfaceMesh meshFromBrepFaces(const std::string& brep, const std::vector<int>& faces, const TessellationOptions& options) {
+SurfaceMesh meshFromBrepFaces(const std::string& brep, const std::vector<int>& faces,
+                              const TessellationOptions& options) {
   // A mesh that folds over is refined (half the edge length) before it is given up on; a
   // defective face (a wire with a gap) may keep a few folded slivers, never 0.5 % of its area.
   TessellationOptions o = options;

@@ -21,8 +21,7 @@ std::string faceStr(const Eigen::MatrixX3i& F, int f) {
 }
 
 std::uint64_t edgeKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
 }
 
 struct UnionFind {
@@ -45,12 +44,25 @@ SurfaceMesh::~SurfaceMesh() = default;
 SurfaceMesh::SurfaceMesh(SurfaceMesh&&) noexcept = default;
 SurfaceMesh& SurfaceMesh::operator=(SurfaceMesh&&) noexcept = default;
 SurfaceMesh::SurfaceMesh(const SurfaceMesh& o)
-    : V_(o.V_), F_(o.F_), om_(std::make_unique<OM>(*o.om_)), numEdges_(o.numEdges_),
-      numComponents_(o.numComponents_), meanEdgeLength_(o.meanEdgeLength_), adj_(o.adj_), adjEdge_(o.adjEdge_),
-      faceComponent_(o.faceComponent_), vertexFace_(o.vertexFace_),
-      boundaryVertex_(o.boundaryVertex_), layout_(o.layout_), slot_(o.slot_), faceNormals_(o.faceNormals_),
-      cornerAngles_(o.cornerAngles_), angleSums_(o.angleSums_), cornerUV_(o.cornerUV_),
-      charts_(o.charts_), faceChart_(o.faceChart_) {}
+    : V_(o.V_),
+      F_(o.F_),
+      om_(std::make_unique<OM>(*o.om_)),
+      numEdges_(o.numEdges_),
+      numComponents_(o.numComponents_),
+      meanEdgeLength_(o.meanEdgeLength_),
+      adj_(o.adj_),
+      adjEdge_(o.adjEdge_),
+      faceComponent_(o.faceComponent_),
+      vertexFace_(o.vertexFace_),
+      boundaryVertex_(o.boundaryVertex_),
+      layout_(o.layout_),
+      slot_(o.slot_),
+      faceNormals_(o.faceNormals_),
+      cornerAngles_(o.cornerAngles_),
+      angleSums_(o.angleSums_),
+      cornerUV_(o.cornerUV_),
+      charts_(o.charts_),
+      faceChart_(o.faceChart_) {}
 SurfaceMesh& SurfaceMesh::operator=(const SurfaceMesh& o) {
   if (this != &o) *this = SurfaceMesh(o);
   return *this;
@@ -64,16 +76,16 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
     for (int c = 0; c < 3; ++c)
       if (!std::isfinite(V(v, c))) {
         std::ostringstream s;
-        s << "vertex " << v << " has a non-finite coordinate (" << V(v, 0) << ", " << V(v, 1) << ", "
-          << V(v, 2) << "): fix or remove it";
+        s << "vertex " << v << " has a non-finite coordinate (" << V(v, 0) << ", " << V(v, 1) << ", " << V(v, 2)
+          << "): fix or remove it";
         throw InvalidInput(s.str());
       }
   for (int f = 0; f < nf; ++f)
     for (int c = 0; c < 3; ++c)
       if (F(f, c) < 0 || F(f, c) >= nv) {
         std::ostringstream s;
-        s << faceStr(F, f) << " refers to vertex " << F(f, c) << ", but vertex indices must lie in [0, "
-          << nv - 1 << "]";
+        s << faceStr(F, f) << " refers to vertex " << F(f, c) << ", but vertex indices must lie in [0, " << nv - 1
+          << "]";
         throw InvalidInput(s.str());
       }
   for (int f = 0; f < nf; ++f)
@@ -84,7 +96,8 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
     const double twiceArea = (b - a).cross(c - a).norm();
     const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     if (!(twiceArea > 1e-12 * longest))
-      throw InvalidInput(faceStr(F, f) + " has zero area (its vertices are collinear or coincide): remove it or merge its vertices");
+      throw InvalidInput(faceStr(F, f) +
+                         " has zero area (its vertices are collinear or coincide): remove it or merge its vertices");
   }
   // Undirected edge use: more than two faces on an edge is non-manifold.
   {
@@ -156,7 +169,10 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
         const int gc = (adjEdge_[3 * f + c] + 1) % 3;  // corner of v in g
         f = g;
         c = gc;
-        if (f == f0) { closed = true; break; }
+        if (f == f0) {
+          closed = true;
+          break;
+        }
       }
       // Walk counter-clockwise from (f, c), marking the fan.
       const int startF = f, startC = c;
@@ -327,15 +343,14 @@ Eigen::VectorXd SurfaceMesh::vertexAreas() const {
       // Voronoi part at corner k: (|e_k|^2 cot(angle at k+2) + |e_{k+2}|^2 cot(angle at k+1)) / 8
       const Eigen::Vector3d P0 = V_.row(F_(f, k)), P1 = V_.row(F_(f, (k + 1) % 3)), P2 = V_.row(F_(f, (k + 2) % 3));
       A[F_(f, k)] += ((P1 - P0).squaredNorm() / std::tan(ang[(k + 2) % 3]) +
-                      (P2 - P0).squaredNorm() / std::tan(ang[(k + 1) % 3])) / 8.0;
+                      (P2 - P0).squaredNorm() / std::tan(ang[(k + 1) % 3])) /
+                     8.0;
     }
   }
   return A;
 }
 
-double SurfaceMesh::boundingBoxDiagonal() const {
-  return (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm();
-}
+double SurfaceMesh::boundingBoxDiagonal() const { return (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm(); }
 
 std::vector<std::vector<int>> SurfaceMesh::boundaryLoops() const {
   const auto& m = om_->mesh;
@@ -376,7 +391,8 @@ SurfacePoint SurfaceMesh::pointInFace(int f, const Eigen::Vector3d& x) const {
 
 SurfacePoint SurfaceMesh::pointAtVertex(int v) const {
   if (v < 0 || v >= numVertices())
-    throw InvalidInput("vertex " + std::to_string(v) + " is out of range [0, " + std::to_string(numVertices() - 1) + "]");
+    throw InvalidInput("vertex " + std::to_string(v) + " is out of range [0, " + std::to_string(numVertices() - 1) +
+                       "]");
   const int f = vertexFace_[2 * v], c = vertexFace_[2 * v + 1];
   if (f < 0) throw InvalidInput("vertex " + std::to_string(v) + " belongs to no triangle");
   SurfacePoint p{f, Eigen::Vector3d::Zero()};
@@ -481,8 +497,8 @@ SurfaceMesh SurfaceMesh::submesh(const std::vector<int>& faces, std::vector<int>
 void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV, std::shared_ptr<const ExactSurface> exact) {
   if (cornerUV.rows() != F_.rows() || cornerUV.cols() != 6) {
     std::ostringstream s;
-    s << "surface parameters must be an F x 6 array (u0 v0 u1 v1 u2 v2 per face); got " << cornerUV.rows()
-      << " x " << cornerUV.cols() << " for " << F_.rows() << " faces";
+    s << "surface parameters must be an F x 6 array (u0 v0 u1 v1 u2 v2 per face); got " << cornerUV.rows() << " x "
+      << cornerUV.cols() << " for " << F_.rows() << " faces";
     throw InvalidInput(s.str());
   }
   if (!cornerUV.allFinite()) throw InvalidInput("surface parameters contain non-finite values");
@@ -491,7 +507,8 @@ void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV, std::shared_ptr
   faceChart_.resize(0);
 }
 
-void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV, std::vector<std::shared_ptr<const ExactSurface>> charts,
+void SurfaceMesh::setParameters(const Eigen::MatrixXd& cornerUV,
+                                std::vector<std::shared_ptr<const ExactSurface>> charts,
                                 const Eigen::VectorXi& faceChart) {
   if (charts.empty()) throw InvalidInput("surface parameters need at least one chart");
   if (faceChart.size() != F_.rows())

@@ -45,7 +45,7 @@ namespace {
 
 Eigen::Vector3d toEigen(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
 Eigen::Vector3d toEigen(const gp_Vec& p) { return {p.X(), p.Y(), p.Z()}; }
-double principalCurvature(const Handle(Geom_Surface)& S, double u, double v) {
+double principalCurvature(const Handle(Geom_Surface) & S, double u, double v) {
   if (!(std::isfinite(u) && std::isfinite(v))) return 0;
   GeomLProp_SLProps props(S, u, v, 2, 1e-9);
   if (!props.IsCurvatureDefined()) return 0;
@@ -161,8 +161,7 @@ TopoDS_Shape readBrep(const std::string& brep) {
   } catch (const Standard_Failure& e) {
     throw InvalidInput(std::string("cannot read the BREP string: ") + e.GetMessageString());
   }
-  if (shape.IsNull())
-    throw InvalidInput("cannot read the BREP string: pass the text of shape.exportBrepToString()");
+  if (shape.IsNull()) throw InvalidInput("cannot read the BREP string: pass the text of shape.exportBrepToString()");
   return shape;
 }
 int countFaces(const TopoDS_Shape& shape) {
@@ -222,7 +221,8 @@ std::vector<BoundaryCurve> boundaryCurves(const TopoDS_Face& face) {
     BoundaryCurve b;
     b.edge = TopoDS::Edge(ex.Current());
     b.pcurve = BRep_Tool::CurveOnSurface(b.edge, face, b.first, b.last);
-    if (b.pcurve.IsNull()) throw InvalidInput("an edge of the face has no curve on its surface: repair the face (Part > Check geometry)");
+    if (b.pcurve.IsNull())
+      throw InvalidInput("an edge of the face has no curve on its surface: repair the face (Part > Check geometry)");
     b.weldable = BRep_Tool::Degenerated(b.edge) || BRep_Tool::IsClosed(b.edge, face);
     out.push_back(b);
   }
@@ -241,12 +241,12 @@ struct FaceSizing {
   double estimate = 0;        // vertices expected
 };
 
-Eigen::Vector3d surfacePoint(const Handle(Geom_Surface)& S, const Eigen::Vector2d& uv) {
+Eigen::Vector3d surfacePoint(const Handle(Geom_Surface) & S, const Eigen::Vector2d& uv) {
   return toEigen(S->Value(uv[0], uv[1]));
 }
 
 // The samples of a boundary curve used to size and to split it: parameters, 3D points.
-void sampleCurve(const Handle(Geom_Surface)& S, const BoundaryCurve& b, double t0, double t1, int n,
+void sampleCurve(const Handle(Geom_Surface) & S, const BoundaryCurve& b, double t0, double t1, int n,
                  std::vector<double>& ts, std::vector<Eigen::Vector3d>& ps) {
   ts.resize(n + 1);
   ps.resize(n + 1);
@@ -273,8 +273,8 @@ void checkBudget(const FaceSizing& z, const TessellationOptions& opt, const std:
   const double scale = std::sqrt(z.estimate / opt.maxVertices) * 1.1;
   const double hLocal = e.at(z.kmax);
   std::ostringstream s;
-  s << "meshing " << what << " would make about " << fmt(z.estimate) << " vertices, more than max_vertices = "
-    << opt.maxVertices << ": ";
+  s << "meshing " << what << " would make about " << fmt(z.estimate)
+    << " vertices, more than max_vertices = " << opt.maxVertices << ": ";
   if (opt.deflection > 0 && z.kmax > 0 && std::sqrt(8 * opt.deflection / z.kmax) <= hLocal * 1.0001)
     s << "deflection " << fmt(opt.deflection) << " on curvature radii down to " << fmt(1 / z.kmax)
       << " asks for edges of " << fmt(hLocal) << "; use deflection >= " << fmt(opt.deflection * scale * scale)
@@ -283,12 +283,12 @@ void checkBudget(const FaceSizing& z, const TessellationOptions& opt, const std:
     s << "max_edge_length " << fmt(e.maxLength) << " is too small for an area of " << fmt(z.area)
       << "; use max_edge_length >= " << fmt(e.maxLength * scale) << " (model units), or raise max_vertices";
   else
-    s << "the surface curves down to a radius of " << fmt(1 / z.kmax) << ", which needs edges of "
-      << fmt(hLocal) << " there to keep its area; raise max_vertices or mesh a smaller face";
+    s << "the surface curves down to a radius of " << fmt(1 / z.kmax) << ", which needs edges of " << fmt(hLocal)
+      << " there to keep its area; raise max_vertices or mesh a smaller face";
   throw InvalidInput(s.str());
 }
 
-FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const std::vector<BoundaryCurve>& curves,
+FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface) & S, const std::vector<BoundaryCurve>& curves,
                     double u0, double u1, double v0, double v1, bool covers, const TessellationOptions& opt) {
   FaceSizing z;
   GProp_GProps props;
@@ -327,8 +327,8 @@ FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, cons
       sampledArea += dA;
       sampledCount += 0.6 * dA / (0.4330127 * L * L);
     }
-  z.estimate = sampledArea > 0 ? sampledCount * z.area / sampledArea
-                               : 0.6 * z.area / (0.4330127 * e.maxLength * e.maxLength);
+  z.estimate =
+      sampledArea > 0 ? sampledCount * z.area / sampledArea : 0.6 * z.area / (0.4330127 * e.maxLength * e.maxLength);
   std::vector<double> ts;
   std::vector<Eigen::Vector3d> ps;
   for (const auto& b : curves) {
@@ -353,7 +353,8 @@ FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, cons
   if (z.boundaryStep < e.maxLength) z.estimate += 2.0 * z.boundaryLength / z.boundaryStep;
   if (tolerance > 0.5 * meanWidth)
     throw InvalidInput("the face is about " + fmt(meanWidth) + " wide, less than twice the tolerance of its edges (" +
-                       fmt(tolerance) + "): its shape is not defined to that precision; repair or remove it "
+                       fmt(tolerance) +
+                       "): its shape is not defined to that precision; repair or remove it "
                        "(Part > Check geometry, Part > Refine shape) or pick another face");
   checkBudget(z, opt, "this face");
   return z;
@@ -361,8 +362,8 @@ FaceSizing sizeFace(const TopoDS_Face& face, const Handle(Geom_Surface)& S, cons
 
 // Does the face cover its whole parameter rectangle? Then it has one wire and every boundary
 // curve runs along the rectangle's border.
-bool coversRectangle(const TopoDS_Face& face, const std::vector<BoundaryCurve>& curves, double u0, double u1,
-                     double v0, double v1) {
+bool coversRectangle(const TopoDS_Face& face, const std::vector<BoundaryCurve>& curves, double u0, double u1, double v0,
+                     double v1) {
   int wires = 0;
   for (TopExp_Explorer ex(face, TopAbs_WIRE); ex.More(); ex.Next()) ++wires;
   if (wires != 1) return false;
@@ -380,7 +381,7 @@ bool coversRectangle(const TopoDS_Face& face, const std::vector<BoundaryCurve>& 
 // An arc-length adapted parameter grid: the lines of each family are spaced so that no cell is
 // longer, along that family, than the local edge length (from the normal curvature in that
 // direction) on any row.
-RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0, double v1, const EdgeSizing& e,
+RawMesh gridMesh(const Handle(Geom_Surface) & S, double u0, double u1, double v0, double v1, const EdgeSizing& e,
                  const TessellationOptions& opt) {
   const int np = 97;
   std::vector<double> us(np), vs(np);
@@ -438,8 +439,9 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
   const double nuD = std::max(2.0, std::ceil(cu.back() - 1e-9)), nvD = std::max(2.0, std::ceil(cv.back() - 1e-9));
   if (!((nuD + 1) * (nvD + 1) <= opt.maxVertices)) {
     std::ostringstream s;
-    s << "meshing this face would make about " << fmt((nuD + 1) * (nvD + 1)) << " vertices, more than max_vertices = "
-      << opt.maxVertices << ": raise max_edge_length (now " << fmt(e.maxLength) << ") or deflection, or raise max_vertices";
+    s << "meshing this face would make about " << fmt((nuD + 1) * (nvD + 1))
+      << " vertices, more than max_vertices = " << opt.maxVertices << ": raise max_edge_length (now "
+      << fmt(e.maxLength) << ") or deflection, or raise max_vertices";
     throw InvalidInput(s.str());
   }
   const int nu = static_cast<int>(nuD), nvv = static_cast<int>(nvD);
@@ -466,7 +468,6 @@ RawMesh gridMesh(const Handle(Geom_Surface)& S, double u0, double u1, double v0,
     }
   return m;
 }
-
 
 Eigen::Vector2d onCurve(const BoundaryCurve& b, double t) {
   const gp_Pnt2d q = b.pcurve->Value(t);
@@ -500,7 +501,7 @@ class DirectedEdges {
 // the triangle on the segment becomes a fan. Where the fan would fold, the new points are pulled
 // towards the chord (m.deviation records how far from their curve). Returns the new vertices
 // in order from a to c; none when no triangle runs along a - c.
-std::vector<int> splitBoundarySegment(RawMesh& m, DirectedEdges& edges, const Handle(Geom_Surface)& S, int a, int c,
+std::vector<int> splitBoundarySegment(RawMesh& m, DirectedEdges& edges, const Handle(Geom_Surface) & S, int a, int c,
                                       std::vector<Eigen::Vector2d> inner, char tag) {
   int t = edges.find(a, c);
   const bool forward = t >= 0;
@@ -551,7 +552,7 @@ std::vector<int> splitBoundarySegment(RawMesh& m, DirectedEdges& edges, const Ha
 
 // BRepMesh's triangulation of the trimmed face as a seed, then every boundary segment split on
 // its trimming curve until no piece is longer than h or turns by more than the angle limit.
-RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const std::vector<BoundaryCurve>& curves,
+RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface) & S, const std::vector<BoundaryCurve>& curves,
                  const FaceSizing& z, const TessellationOptions& opt) {
   const double h = z.sizing.at(z.kmax);  // the finest edge the face asks for
   TopoDS_Face f = face;
@@ -597,7 +598,7 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
     if (!poly.IsNull() && BRep_Tool::IsClosed(b.edge, f) && !BRep_Tool::Degenerated(b.edge)) {
       // A seam has a polygon per side; which one OCC returns depends on orientations that the
       // face's own may flip. Take the one whose nodes lie on this side's curve.
-      auto offCurve = [&](const Handle(Poly_PolygonOnTriangulation)& P) {
+      auto offCurve = [&](const Handle(Poly_PolygonOnTriangulation) & P) {
         if (P.IsNull() || !P->HasParameters()) return std::numeric_limits<double>::infinity();
         double worst = 0;
         for (int i = 1; i <= P->NbNodes(); ++i) {
@@ -613,18 +614,22 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
       if (offCurve(other) < offCurve(poly)) poly = other;
     }
     if (poly.IsNull())
-      throw InvalidInput("OpenCASCADE meshed the face but not its boundary: check that it is valid (Part > Check geometry)");
+      throw InvalidInput(
+          "OpenCASCADE meshed the face but not its boundary: check that it is valid (Part > Check geometry)");
     const int nn = poly->NbNodes();
     std::vector<int> nodes(nn);
     std::vector<double> params(nn);
     for (int i = 1; i <= nn; ++i) {
       nodes[i - 1] = poly->Node(i) - 1;
-      if (nodes[i - 1] < 0 || nodes[i - 1] >= n0) throw InvalidInput("OpenCASCADE returned a broken boundary polygon for this face");
+      if (nodes[i - 1] < 0 || nodes[i - 1] >= n0)
+        throw InvalidInput("OpenCASCADE returned a broken boundary polygon for this face");
       if (poly->HasParameters()) {
         params[i - 1] = poly->Parameter(i);
       } else {
-        Geom2dAPI_ProjectPointOnCurve proj(gp_Pnt2d(m.UV[nodes[i - 1]][0], m.UV[nodes[i - 1]][1]), b.pcurve, b.first, b.last);
-        params[i - 1] = proj.NbPoints() > 0 ? proj.LowerDistanceParameter() : b.first + (b.last - b.first) * (i - 1) / std::max(1, nn - 1);
+        Geom2dAPI_ProjectPointOnCurve proj(gp_Pnt2d(m.UV[nodes[i - 1]][0], m.UV[nodes[i - 1]][1]), b.pcurve, b.first,
+                                           b.last);
+        params[i - 1] = proj.NbPoints() > 0 ? proj.LowerDistanceParameter()
+                                            : b.first + (b.last - b.first) * (i - 1) / std::max(1, nn - 1);
       }
       if (b.weldable) m.weldable[nodes[i - 1]] = kSeamVertex;
     }
@@ -632,7 +637,8 @@ RawMesh brepMesh(const TopoDS_Face& face, const Handle(Geom_Surface)& S, const s
     for (int i = 0; i + 1 < nn; ++i) {
       const int a = nodes[i], c = nodes[i + 1];
       const double ta = params[i], tc = params[i + 1];
-      const auto k = std::make_tuple(static_cast<const void*>(b.edge.TShape().get()), std::min(ta, tc), std::max(ta, tc));
+      const auto k =
+          std::make_tuple(static_cast<const void*>(b.edge.TShape().get()), std::min(ta, tc), std::max(ta, tc));
       auto it = splitsOf.find(k);
       if (it == splitsOf.end()) {
         const int ns = 32;
@@ -676,10 +682,12 @@ namespace {
 
 void checkOptions(const TessellationOptions& opt) {
   if (!(opt.maxEdgeLength >= 0) || !std::isfinite(opt.maxEdgeLength))
-    throw InvalidInput("max_edge_length must be >= 0 (got " + fmt(opt.maxEdgeLength) + "; 0 chooses it from the face's size)");
+    throw InvalidInput("max_edge_length must be >= 0 (got " + fmt(opt.maxEdgeLength) +
+                       "; 0 chooses it from the face's size)");
   if (!(opt.deflection >= 0) || !std::isfinite(opt.deflection))
     throw InvalidInput("deflection must be >= 0 (got " + fmt(opt.deflection) + "; 0: no chord limit)");
-  if (opt.maxVertices < 3) throw InvalidInput("max_vertices must be at least 3 (got " + std::to_string(opt.maxVertices) + ")");
+  if (opt.maxVertices < 3)
+    throw InvalidInput("max_vertices must be at least 3 (got " + std::to_string(opt.maxVertices) + ")");
   if (!(opt.maxTurningAngle > 0 && opt.maxTurningAngle <= 1.0))
     throw InvalidInput("the turning angle per edge must be in (0, 1] radians (got " + fmt(opt.maxTurningAngle) + ")");
 }
@@ -894,7 +902,8 @@ std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::
         area += std::abs(props.Mass());
         BRepBndLib::Add(f, box, Standard_False);
       }
-      if (area > 0 && !box.IsVoid()) o.maxEdgeLength = std::min(std::sqrt(box.SquareExtent()) / 50.0, std::sqrt(area / 200.0));
+      if (area > 0 && !box.IsVoid())
+        o.maxEdgeLength = std::min(std::sqrt(box.SquareExtent()) / 50.0, std::sqrt(area / 200.0));
     }
     std::vector<FaceWork> works;
     FaceSizing total;  // the selection's size, for the budget

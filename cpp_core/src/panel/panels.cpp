@@ -125,7 +125,8 @@ void fillTwist(Panel& p) {
       if (den > 1e-12 * A * Cc) {
         const double a = (B * E - Cc * D) / den, b = (A * E - B * D) / den;  // on each ruling, 0..1 from right to left
         const double gapBetween = (w + a * r1 - b * r2).norm();
-        if (a > 0 && a < 1 && b > 0 && b < 1 && gapBetween < 1e-6 * std::sqrt(A)) p.regression.push_back(static_cast<int>(i));
+        if (a > 0 && a < 1 && b > 0 && b < 1 && gapBetween < 1e-6 * std::sqrt(A))
+          p.regression.push_back(static_cast<int>(i));
       }
     }
     const V3 a = p.left[i], b = p.right[i], c = p.right[i + 1], d = p.left[i + 1];
@@ -137,7 +138,8 @@ void fillTwist(Panel& p) {
 }
 
 // Closest parameter t on the line c + t r to a polyline, within [tMin, tMax]; its distance.
-std::pair<double, double> closestOnLine(const V3& c, const V3& r, const std::vector<V3>& poly, double tMin, double tMax) {
+std::pair<double, double> closestOnLine(const V3& c, const V3& r, const std::vector<V3>& poly, double tMin,
+                                        double tMax) {
   double bestT = std::numeric_limits<double>::quiet_NaN(), bestD = std::numeric_limits<double>::infinity();
   for (size_t k = 0; k + 1 < poly.size(); ++k) {
     const V3 a = poly[k], b = poly[k + 1], w = b - a;
@@ -226,7 +228,8 @@ std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curv
 
 std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves,
                                             const PanelOptions& o) {
-  if (curves.size() < 2) throw InvalidInput("the tangent-developable method needs a pattern of at least two curves (traced at W/2)");
+  if (curves.size() < 2)
+    throw InvalidInput("the tangent-developable method needs a pattern of at least two curves (traced at W/2)");
   std::vector<std::vector<V3>> pts(curves.size());
   for (size_t k = 0; k < curves.size(); ++k) pts[k] = curvePoints(mesh, curves[k], o);
   const double sinMin = std::sin(o.minRulingAngle);
@@ -259,8 +262,10 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
         flush();
         continue;
       }
-      double tl = leftN ? closestOnLine(R.C[i], R.r[i], *leftN, 0, reach).first : std::numeric_limits<double>::quiet_NaN();
-      double tr = rightN ? -closestOnLine(R.C[i], -R.r[i], *rightN, 0, reach).first : std::numeric_limits<double>::quiet_NaN();
+      double tl =
+          leftN ? closestOnLine(R.C[i], R.r[i], *leftN, 0, reach).first : std::numeric_limits<double>::quiet_NaN();
+      double tr =
+          rightN ? -closestOnLine(R.C[i], -R.r[i], *rightN, 0, reach).first : std::numeric_limits<double>::quiet_NaN();
       if (std::isnan(tl)) tl = std::isnan(tr) ? 0.25 * o.width / std::sin(R.alpha[i]) : -tr;  // a border panel: mirror
       if (std::isnan(tr)) tr = -tl;
       p.s.push_back(R.s[i]);
@@ -318,7 +323,8 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
       double lo = 0, hi = 1;
       for (int k = 1; k <= 8; ++k) {
         const double t = k / 8.0;
-        if (over(C + t * (E - C))) lo = t;
+        if (over(C + t * (E - C)))
+          lo = t;
         else {
           hi = t;
           break;
@@ -384,9 +390,11 @@ FlatPanel unroll(const Panel& p) {
       // (C_{i+1}, C_{i+2}, L_{i+1}) on the left, or on the right when the left ruling has no
       // length there (a ruling cut at the border)
       if (d3(p.left[i + 1], p.centre[i + 1]) >= d3(p.right[i + 1], p.centre[i + 1]))
-        f.centre[i + 2] = place(f.centre[i + 1], f.left[i + 1], p.centre[i + 1], p.left[i + 1], p.centre[i + 2], N[i + 1]);
+        f.centre[i + 2] =
+            place(f.centre[i + 1], f.left[i + 1], p.centre[i + 1], p.left[i + 1], p.centre[i + 2], N[i + 1]);
       else
-        f.centre[i + 2] = place(f.centre[i + 1], f.right[i + 1], p.centre[i + 1], p.right[i + 1], p.centre[i + 2], N[i + 1]);
+        f.centre[i + 2] =
+            place(f.centre[i + 1], f.right[i + 1], p.centre[i + 1], p.right[i + 1], p.centre[i + 2], N[i + 1]);
     }
   }
   // every edge of the triangulation, the closing ones included (flat strips keep them all)
@@ -425,9 +433,9 @@ double stripGaussianCurvature(const Panel& p) {
   double worst = 0;
   for (size_t i = 1; i + 1 < p.centre.size(); ++i) {
     const V3 &C = p.centre[i], &Cp = p.centre[i - 1], &Cn = p.centre[i + 1];
-    const double sum = angleAt(C, Cp, p.left[i - 1]) + angleAt(C, p.left[i - 1], p.left[i]) +  // quad i-1, left
+    const double sum = angleAt(C, Cp, p.left[i - 1]) + angleAt(C, p.left[i - 1], p.left[i]) +     // quad i-1, left
                        angleAt(C, Cp, p.right[i - 1]) + angleAt(C, p.right[i - 1], p.right[i]) +  // quad i-1, right
-                       angleAt(C, p.left[i], Cn) + angleAt(C, p.right[i], Cn);                 // quad i
+                       angleAt(C, p.left[i], Cn) + angleAt(C, p.right[i], Cn);                    // quad i
     worst = std::max(worst, std::abs(2 * M_PI - sum));
   }
   return worst;
@@ -468,8 +476,8 @@ PanelGap measureGap(const Panel& a, const Panel& b) {
       const V3 q = B[k] + t * w;
       if ((q - A[i]).norm() < bd) {
         bd = (q - A[i]).norm(), best = q;
-        atEnd = (k == 0 && raw < 0) || (k + 2 == B.size() && raw > 1) || trimmed(b, bLeft, k) ||
-                trimmed(b, bLeft, k + 1);
+        atEnd =
+            (k == 0 && raw < 0) || (k + 2 == B.size() && raw > 1) || trimmed(b, bLeft, k) || trimmed(b, bLeft, k + 1);
       }
     }
     if (atEnd) continue;
@@ -492,7 +500,8 @@ SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& p) {
   int n = 0;
   for (size_t i = 0; i < p.centre.size(); ++i)
     for (double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
-      const V3 x = t < 0 ? V3(p.centre[i] + (-t) * (p.right[i] - p.centre[i])) : V3(p.centre[i] + t * (p.left[i] - p.centre[i]));
+      const V3 x =
+          t < 0 ? V3(p.centre[i] + (-t) * (p.right[i] - p.centre[i])) : V3(p.centre[i] + t * (p.left[i] - p.centre[i]));
       // offset along the surface normal at the closest point: a panel reaching past the
       // surface's border overhangs it, it does not stand off it
       const SurfacePoint q = mesh.closestPoint(x);

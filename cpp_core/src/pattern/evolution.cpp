@@ -85,7 +85,8 @@ MeshCurve offsetGeodesic(const SurfaceMesh& m, const SurfacePoint& p, const Eige
 }
 
 // Mean squared distance of the points to a curve.
-double meanSquaredDistance(const SurfaceMesh& m, const std::vector<const Eigen::Vector3d*>& points, const MeshCurve& c) {
+double meanSquaredDistance(const SurfaceMesh& m, const std::vector<const Eigen::Vector3d*>& points,
+                           const MeshCurve& c) {
   const std::vector<Eigen::Vector3d> X = positions(m, c);
   double sum = 0;
   for (const Eigen::Vector3d* p : points) {
@@ -188,7 +189,8 @@ EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& s
       minimize2(
           [&](double d, double theta) {
             Candidate c;
-            c.curve = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, std::min(o.maxLength, longestCurve(mesh, W)));
+            c.curve = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side,
+                                     std::min(o.maxLength, longestCurve(mesh, W)));
             c.cost = meanSquaredDistance(mesh, tp, c.curve);
             const double cost = c.cost;
             if (cost < best.cost) best = std::move(c);
@@ -294,7 +296,8 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
         std::vector<Station> sc = stations(mesh, c, step);
         for (auto& x : sc) x.s += offset, st.push_back(x);
         double len = 0;
-        for (size_t i = 1; i < c.points.size(); ++i) len += (mesh.position(c.points[i]) - mesh.position(c.points[i - 1])).norm();
+        for (size_t i = 1; i < c.points.size(); ++i)
+          len += (mesh.position(c.points[i]) - mesh.position(c.points[i - 1])).norm();
         offset += len;
       }
       // on a closed surface rows never run out of room: stop once they would cover it
@@ -328,7 +331,8 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
         double bestCost = std::numeric_limits<double>::infinity();
         minimize2(
             [&](double d, double theta) {
-              MeshCurve c = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side, std::min(o.maxLength, longestCurve(mesh, W)));
+              MeshCurve c = offsetGeodesic(mesh, mid.p, mid.T, perpDir, d, theta, side,
+                                           std::min(o.maxLength, longestCurve(mesh, W)));
               const double cost = meanSquaredDistance(mesh, tp, c);
               if (cost < bestCost) bestCost = cost, curve = std::move(c);
               return cost;

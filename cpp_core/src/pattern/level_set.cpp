@@ -22,14 +22,14 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 struct LevelSetEnergy::Impl {
   const SurfaceMesh& mesh;
   LevelSetOptions opt;
-  int m = 1;                           // families
-  double cosB = 1, sinB = 0;           // the rotation R_{pi/2 - alpha}
+  int m = 1;                  // families
+  double cosB = 1, sinB = 0;  // the rotation R_{pi/2 - alpha}
   double angleWeight = 1;
   std::vector<std::pair<int, int>> pairs;
   std::vector<Eigen::Vector3d> gradB;  // 3 per face: gradient of corner k's hat function
   std::vector<Eigen::Vector3d> divC;   // 3 per face: integrated divergence weight of corner k
   Eigen::VectorXd faceArea, vertexArea;
-  std::vector<int> interiorRow;        // per vertex: its index among the interior vertices, or -1
+  std::vector<int> interiorRow;  // per vertex: its index among the interior vertices, or -1
   int numInterior = 0;
   Eigen::SparseMatrix<double, Eigen::RowMajor> L;  // cotangent Laplacian, positive semi-definite
   double totalArea = 0;
@@ -135,8 +135,9 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
       // (the Jacobian's pattern stays the same at every phi, so that its ordering is reused)
       for (int b = 0; b < 3; ++b) {
         // d x / d phi_b = (I - x x^T) gradB_b / |g|
-        const Eigen::Vector3d dx = gn > 1e-300 ? Eigen::Vector3d((I.gradB[3 * f + b] - x.dot(I.gradB[3 * f + b]) * x) / gn)
-                                               : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d dx = gn > 1e-300
+                                       ? Eigen::Vector3d((I.gradB[3 * f + b] - x.dot(I.gradB[3 * f + b]) * x) / gn)
+                                       : Eigen::Vector3d::Zero();
         for (int a = 0; a < 3; ++a) {
           const int row = I.interiorRow[F(f, a)];
           if (row >= 0)
@@ -353,13 +354,16 @@ void nloptMinimise(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOp
   if (ctx.cancelled) throw Cancelled("level-set optimisation cancelled");
   x = ctx.best;  // nlopt may stop (round-off, limits) away from the best point it saw
   res.iterations = ctx.evals;
-  res.stopReason = rc == nlopt::MAXTIME_REACHED ? "time limit" : rc == nlopt::MAXEVAL_REACHED ? "iteration limit" : "converged";
+  res.stopReason = rc == nlopt::MAXTIME_REACHED   ? "time limit"
+                   : rc == nlopt::MAXEVAL_REACHED ? "iteration limit"
+                                                  : "converged";
 }
 
 // Minimises E from x0 and fills the optimisation part of a result.
 LevelSetResult minimise(const LevelSetEnergy& E, const Eigen::VectorXd& x0, const LevelSetOptions& o) {
   if (x0.size() != E.variables()) throw InvalidInput("the initial field needs one value per vertex and family");
-  if (!x0.allFinite()) throw InvalidInput("the initial field has non-finite values: give a source that reaches every part of the surface");
+  if (!x0.allFinite())
+    throw InvalidInput("the initial field has non-finite values: give a source that reaches every part of the surface");
   if (o.maxIterations < 1) throw InvalidInput("the level-set iteration limit must be at least 1");
   const auto t0 = Clock::now();
   LevelSetResult res;
@@ -426,7 +430,9 @@ Eigen::VectorXd distanceField(const SurfaceMesh& mesh, const HeatDistanceSolver&
   Eigen::VectorXd d = heat.fromPoints(source.points);
   // The sides of the curve: components of the vertex graph without the edges the curve crosses
   // and without the vertices it passes through.
-  auto key = [](int a, int b) { return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b)); };
+  auto key = [](int a, int b) {
+    return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b));
+  };
   std::unordered_set<uint64_t> cut;
   std::vector<char> onCurve(nv, 0);
   struct Crossing {
@@ -449,7 +455,8 @@ Eigen::VectorXd distanceField(const SurfaceMesh& mesh, const HeatDistanceSolver&
     const int a = F(sp.face, (zk + 1) % 3), b = F(sp.face, (zk + 2) % 3);
     cut.insert(key(a, b));
     const Eigen::Vector3d p = mesh.position(sp);
-    const Eigen::Vector3d T = mesh.position(source.points[std::min(i + 1, np - 1)]) - mesh.position(source.points[i > 0 ? i - 1 : 0]);
+    const Eigen::Vector3d T =
+        mesh.position(source.points[std::min(i + 1, np - 1)]) - mesh.position(source.points[i > 0 ? i - 1 : 0]);
     const Eigen::Vector3d n = mesh.faceNormals().row(sp.face);
     crossings.push_back({a, b, p, n.cross(T)});
   }
@@ -498,7 +505,8 @@ Eigen::VectorXd directionField(const SurfaceMesh& mesh, const SurfacePoint& p, c
   across.normalize();
   const Eigen::Vector3d x0 = mesh.position(p);
   Eigen::VectorXd phi(mesh.numVertices());
-  for (int v = 0; v < mesh.numVertices(); ++v) phi[v] = (Eigen::Vector3d(mesh.vertices().row(v)) - x0).dot(across) / width;
+  for (int v = 0; v < mesh.numVertices(); ++v)
+    phi[v] = (Eigen::Vector3d(mesh.vertices().row(v)) - x0).dot(across) / width;
   return phi;
 }
 

@@ -91,7 +91,8 @@ MeshCurve traceBothWays(const SurfaceMesh& mesh, const SurfacePoint& start, cons
     c.points.push_back(mesh.pointInFace(f, back.points[nb - 1 - j]));
   }
   if (startArc) *startArc = back.length;
-  c.points.push_back(nb > 1 ? mesh.pointInFace(back.surfacePoints[1].face, fwd.points.front()) : fwd.surfacePoints.front());
+  c.points.push_back(nb > 1 ? mesh.pointInFace(back.surfacePoints[1].face, fwd.points.front())
+                            : fwd.surfacePoints.front());
   for (size_t k = 1; k < fwd.points.size(); ++k) c.points.push_back(fwd.surfacePoints[k]);
   return c;
 }

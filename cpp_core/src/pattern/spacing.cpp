@@ -11,7 +11,6 @@
 namespace geopat {
 namespace {
 
-
 inline Eigen::Vector2d local(const FaceLayout& L, const Eigen::Vector3d& x) {
   const Eigen::Vector3d d = x - L.origin;
   return {d.dot(L.ex), d.dot(L.ey)};
@@ -67,50 +66,50 @@ SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCur
   TraceOptions to;
   to.length = options.maxDistance;
   for (const MeshCurve& a : rowA)
-  for (size_t i = 1; i < a.points.size(); ++i) {
-    const int f = a.points[i].face;
-    const FaceLayout& L = mesh.layout(f);
-    const Eigen::Vector2d p0 = local(L, mesh.position(a.points[i - 1])), p1 = local(L, mesh.position(a.points[i]));
-    const double len = (p1 - p0).norm();
-    if (len <= 0) continue;
-    const Eigen::Vector2d T = (p1 - p0) / len;
-    while (sNext <= sAcc + len + 1e-12) {
-      const Eigen::Vector2d x = p0 + (sNext - sAcc) * T;
-      const SurfacePoint station = mesh.pointInFace(f, L.toWorld(x));
-      double best = std::numeric_limits<double>::quiet_NaN();
-      for (int side : {+1, -1}) {
-        if (options.side != 0 && side != options.side) continue;
-        const Eigen::Vector2d d2(-side * T.y(), side * T.x());  // +1: left of the curve
-        const Eigen::Vector3d d = d2.x() * L.ex + d2.y() * L.ey;
-        const TraceResult tr = traceGeodesic(mesh, station, d, to);
-        double arc = 0;
-        for (size_t k = 1; k < tr.points.size(); ++k) {
-          const double segLen = (tr.points[k] - tr.points[k - 1]).norm();
-          if (!(std::isnan(best)) && arc >= best) break;
-          auto it = index.byFace.find(tr.surfacePoints[k].face);
-          if (it != index.byFace.end()) {
-            const FaceLayout& G = mesh.layout(tr.surfacePoints[k].face);
-            const Eigen::Vector2d q0 = local(G, tr.points[k - 1]), q1 = local(G, tr.points[k]);
-            double tmin = 2;
-            for (const auto& [sa, sb] : it->second) {
-              const double t = intersect(q0, q1, sa, sb);
-              if (t >= 0 && t < tmin) tmin = t;
+    for (size_t i = 1; i < a.points.size(); ++i) {
+      const int f = a.points[i].face;
+      const FaceLayout& L = mesh.layout(f);
+      const Eigen::Vector2d p0 = local(L, mesh.position(a.points[i - 1])), p1 = local(L, mesh.position(a.points[i]));
+      const double len = (p1 - p0).norm();
+      if (len <= 0) continue;
+      const Eigen::Vector2d T = (p1 - p0) / len;
+      while (sNext <= sAcc + len + 1e-12) {
+        const Eigen::Vector2d x = p0 + (sNext - sAcc) * T;
+        const SurfacePoint station = mesh.pointInFace(f, L.toWorld(x));
+        double best = std::numeric_limits<double>::quiet_NaN();
+        for (int side : {+1, -1}) {
+          if (options.side != 0 && side != options.side) continue;
+          const Eigen::Vector2d d2(-side * T.y(), side * T.x());  // +1: left of the curve
+          const Eigen::Vector3d d = d2.x() * L.ex + d2.y() * L.ey;
+          const TraceResult tr = traceGeodesic(mesh, station, d, to);
+          double arc = 0;
+          for (size_t k = 1; k < tr.points.size(); ++k) {
+            const double segLen = (tr.points[k] - tr.points[k - 1]).norm();
+            if (!(std::isnan(best)) && arc >= best) break;
+            auto it = index.byFace.find(tr.surfacePoints[k].face);
+            if (it != index.byFace.end()) {
+              const FaceLayout& G = mesh.layout(tr.surfacePoints[k].face);
+              const Eigen::Vector2d q0 = local(G, tr.points[k - 1]), q1 = local(G, tr.points[k]);
+              double tmin = 2;
+              for (const auto& [sa, sb] : it->second) {
+                const double t = intersect(q0, q1, sa, sb);
+                if (t >= 0 && t < tmin) tmin = t;
+              }
+              if (tmin <= 1) {
+                const double dist = arc + tmin * segLen;
+                if (dist > 1e-12 && (std::isnan(best) || dist < best)) best = dist;
+                break;
+              }
             }
-            if (tmin <= 1) {
-              const double dist = arc + tmin * segLen;
-              if (dist > 1e-12 && (std::isnan(best) || dist < best)) best = dist;
-              break;
-            }
+            arc += segLen;
           }
-          arc += segLen;
         }
+        prof.s.push_back(sNext);
+        prof.width.push_back(best);
+        sNext += step;
       }
-      prof.s.push_back(sNext);
-      prof.width.push_back(best);
-      sNext += step;
+      sAcc += len;
     }
-    sAcc += len;
-  }
   summarize(prof);
   return prof;
 }

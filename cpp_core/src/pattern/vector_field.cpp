@@ -118,7 +118,8 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
     const FaceLayout& L = mesh.layout(f);
     const Eigen::Vector3d v = initial.row(f);
     const double x = v.dot(L.ex), y = v.dot(L.ey);
-    if (!(std::hypot(x, y) > 1e-12)) throw InvalidInput("an initial direction is normal to its face or zero: give tangent directions");
+    if (!(std::hypot(x, y) > 1e-12))
+      throw InvalidInput("an initial direction is normal to its face or zero: give tangent directions");
     theta0[f] = std::atan2(y, x);
   }
   FieldSystem S(mesh, options, theta0);
@@ -149,9 +150,10 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
         throw Cancelled("vector-field optimisation cancelled");
       return true;
     };
-    out.iterations += levenbergMarquardt(
-        [&S](const Eigen::VectorXd& x, Eigen::VectorXd& res, Eigen::SparseMatrix<double>* J) { S.residuals(x, res, J); },
-        z, lo).iterations;
+    out.iterations += levenbergMarquardt([&S](const Eigen::VectorXd& x, Eigen::VectorXd& res,
+                                              Eigen::SparseMatrix<double>* J) { S.residuals(x, res, J); },
+                                         z, lo)
+                          .iterations;
   }
   S.residuals(z, r, nullptr);
   out.finalResidual = S.geodesicResidual(r);
@@ -308,8 +310,10 @@ Segmentation segmentSurface(const SurfaceMesh& mesh, const GeodesicVectorField& 
       for (int k = 0; k < 3; ++k) {
         const int g = mesh.neighbor(f, k);
         if (g < 0) continue;
-        if (root[g] == root[f]) ++nOwn;
-        else if (other < 0 || root[g] == other) other = root[g], ++nOther;
+        if (root[g] == root[f])
+          ++nOwn;
+        else if (other < 0 || root[g] == other)
+          other = root[g], ++nOther;
       }
       if (nOther > nOwn) root[f] = other, ++changed;
     }
@@ -328,7 +332,8 @@ Segmentation segmentSurface(const SurfaceMesh& mesh, const GeodesicVectorField& 
 
 std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicVectorField& field,
                                         const Segmentation& segmentation, const LevelSetOptions& options) {
-  if (static_cast<int>(segmentation.patch.size()) != mesh.numFaces()) throw InvalidInput("the segmentation is of another mesh");
+  if (static_cast<int>(segmentation.patch.size()) != mesh.numFaces())
+    throw InvalidInput("the segmentation is of another mesh");
   std::vector<std::vector<int>> faces(segmentation.count);
   for (int f = 0; f < mesh.numFaces(); ++f) faces[segmentation.patch[f]].push_back(f);
   std::vector<PatchPattern> out;

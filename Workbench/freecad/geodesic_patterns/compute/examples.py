@@ -1,8 +1,5 @@
 """Example surfaces bundled with the workbench (built in code, no file needed)."""
 
-import os
-
-
 
 def roof_surface():
     """The bundled example: a doubly curved B-spline roof, 40 m x 30 m, in millimetres.
@@ -26,9 +23,14 @@ def roof_surface():
     surf = Part.BSplineSurface()
     surf.buildFromPolesMultsKnots(
         poles,
-        [4, 1, 1, 4], [4, 1, 4],
-        [0.0, 1.0 / 3, 2.0 / 3, 1.0], [0.0, 0.5, 1.0],
-        False, False, 3, 3,
+        [4, 1, 1, 4],
+        [4, 1, 4],
+        [0.0, 1.0 / 3, 2.0 / 3, 1.0],
+        [0.0, 0.5, 1.0],
+        False,
+        False,
+        3,
+        3,
     )
     return surf
 

@@ -29,12 +29,12 @@ class Piece:
         self.outline = outline
         self.centre = centre
         self.marks = marks
-        self.x0 = x0                                  # where it starts along its plank
+        self.x0 = x0  # where it starts along its plank
         lo, hi = outline.min(axis=0), outline.max(axis=0)
         self.length, self.width = float(hi[0] - lo[0]), float(hi[1] - lo[1])
         self.area = polygon_area(outline)
         self.board = -1
-        self.offset = np.zeros(2)                     # placement: translation on its board
+        self.offset = np.zeros(2)  # placement: translation on its board
 
     def placed(self, pts):
         return np.asarray(pts) + self.offset
@@ -90,19 +90,30 @@ def plank_pieces(flats, ids, max_length, equal=False):
         centre = np.asarray(f["centre"])
         lo, hi = outline[:, 0].min(), outline[:, 0].max()
         n = max(1, int(math.ceil((hi - lo) / max_length - 1e-9)))
-        cuts = ([lo + k * max_length for k in range(n)] + [hi]) if not equal else \
-            [lo + k * (hi - lo) / n for k in range(n + 1)]
+        cuts = (
+            ([lo + k * max_length for k in range(n)] + [hi])
+            if not equal
+            else [lo + k * (hi - lo) / n for k in range(n + 1)]
+        )
         for k in range(n):
             x0, x1 = cuts[k], cuts[k + 1]
             poly = _clip(_clip(outline, x0, True), x1, False)
             if len(poly) < 3 or polygon_area(poly) < MIN_PIECE_AREA:
                 continue  # nothing there (a plank end trimmed to a point)
             cl = [s for s in (_clip_segment(centre[i], centre[i + 1], x0, x1) for i in range(len(centre) - 1)) if s]
-            marks = [s for s in (_clip_segment(np.asarray(l), np.asarray(r), x0, x1)
-                                 for l, r in zip(f["left"], f["right"])) if s]
+            marks = [
+                s
+                for s in (_clip_segment(np.asarray(l), np.asarray(r), x0, x1) for l, r in zip(f["left"], f["right"]))
+                if s
+            ]
             label = pid if n == 1 else "%s-%d" % (pid, k + 1)
-            pc = Piece(label, poly - [x0, 0.0], [(a - [x0, 0.0], b - [x0, 0.0]) for a, b in cl],
-                       [(a - [x0, 0.0], b - [x0, 0.0]) for a, b in marks], x0)
+            pc = Piece(
+                label,
+                poly - [x0, 0.0],
+                [(a - [x0, 0.0], b - [x0, 0.0]) for a, b in cl],
+                [(a - [x0, 0.0], b - [x0, 0.0]) for a, b in marks],
+                x0,
+            )
             pieces.append(pc)
     return pieces
 
@@ -127,8 +138,10 @@ def nest(pieces, board_length=6000.0, board_width=2000.0, kerf=5.0):
     boards = []
     for p in sorted(pieces, key=lambda q: (-q.length, -q.width)):
         if p.length + 2 * kerf > board_length + 1e-9 or p.width + 2 * kerf > board_width + 1e-9:
-            raise ValueError("piece %s (%.0f x %.0f mm) does not fit on a %.0f x %.0f mm board: use larger boards "
-                             "or a shorter stock length" % (p.label, p.length, p.width, board_length, board_width))
+            raise ValueError(
+                "piece %s (%.0f x %.0f mm) does not fit on a %.0f x %.0f mm board: use larger boards "
+                "or a shorter stock length" % (p.label, p.length, p.width, board_length, board_width)
+            )
         done = False
         for b in boards:
             for sh in b.shelves:
@@ -184,8 +197,11 @@ def write_dxf(path, boards, per_board=False, text_height=None):
         return d
 
     def draw(msp, b, dy):
-        msp.add_lwpolyline([(0, dy), (b.length, dy), (b.length, dy + b.width), (0, dy + b.width)], close=True,
-                           dxfattribs={"layer": "MARK"})
+        msp.add_lwpolyline(
+            [(0, dy), (b.length, dy), (b.length, dy + b.width), (0, dy + b.width)],
+            close=True,
+            dxfattribs={"layer": "MARK"},
+        )
         for p in b.pieces:
             off = np.array([0.0, dy])
             msp.add_lwpolyline([tuple(q + off) for q in p.placed(p.outline)], close=True, dxfattribs={"layer": "CUT"})
@@ -220,8 +236,17 @@ def write_dxf(path, boards, per_board=False, text_height=None):
     return paths
 
 
-SCHEDULE_HEADER = ["Panel", "Length mm", "Min width mm", "Max width mm", "Area m2", "Material", "Utilisation",
-                   "Pieces", "Boards"]
+SCHEDULE_HEADER = [
+    "Panel",
+    "Length mm",
+    "Min width mm",
+    "Max width mm",
+    "Area m2",
+    "Material",
+    "Utilisation",
+    "Pieces",
+    "Boards",
+]
 
 
 def schedule_rows(ids, flats, pieces=None, material="", utilisation=None):
@@ -231,10 +256,19 @@ def schedule_rows(ids, flats, pieces=None, material="", utilisation=None):
     for i, (pid, f) in enumerate(zip(ids, flats)):
         outline = np.vstack([np.asarray(f["left"]), np.asarray(f["right"])[::-1]])
         mine = [p for p in (pieces or []) if p.label == pid or p.label.startswith(pid + "-")]
-        rows.append([pid, "%.1f" % f["length"], "%.1f" % f["min_width"], "%.1f" % f["max_width"],
-                     "%.4f" % (polygon_area(outline) / 1e6), material,
-                     "%.3f" % utilisation[i] if utilisation is not None else "",
-                     str(len(mine)), " ".join(str(b) for b in sorted({p.board + 1 for p in mine}))])
+        rows.append(
+            [
+                pid,
+                "%.1f" % f["length"],
+                "%.1f" % f["min_width"],
+                "%.1f" % f["max_width"],
+                "%.4f" % (polygon_area(outline) / 1e6),
+                material,
+                "%.3f" % utilisation[i] if utilisation is not None else "",
+                str(len(mine)),
+                " ".join(str(b) for b in sorted({p.board + 1 for p in mine})),
+            ]
+        )
     return rows
 
 

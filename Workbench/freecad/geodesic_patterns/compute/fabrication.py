@@ -123,17 +123,28 @@ def admissibility(K, kappa, theta, width, thickness, m):
     kappa_max, theta_max = float(np.max(kappa, initial=0.0)), float(np.max(theta, initial=0.0))
     sigma_b = m["E"] * kappa_max * thickness / 2.0
     tau = m["G"] * thickness * theta_max
-    combined = math.sqrt((sigma_t + sigma_b) ** 2 + 3.0 * tau ** 2) / m["sigma_max"]
+    combined = math.sqrt((sigma_t + sigma_b) ** 2 + 3.0 * tau**2) / m["sigma_max"]
     util = max(combined, tau / m["tau_max"])
     # the widest plank the combined check allows: the edge stress left for E eps after bending and shear
-    room = math.sqrt(max(0.0, m["sigma_max"] ** 2 - 3.0 * tau ** 2)) - sigma_b
+    room = math.sqrt(max(0.0, m["sigma_max"] ** 2 - 3.0 * tau**2)) - sigma_b
     if tau > m["tau_max"] or room <= 0:
         d_allow = 0.0  # no width passes: the thickness (bending, shear) fails on its own
     else:
         d_allow = min(d_max, 2.0 * rho_min * math.sqrt(2.0 * room / m["E"])) if math.isfinite(rho_min) else math.inf
-    return dict(K_max=k_max, rho_min=rho_min, strain=eps, d_max=d_max, d_allow=d_allow, kappa_max=kappa_max,
-                theta_max=theta_max, sigma_t=sigma_t,
-                sigma_b=sigma_b, tau=tau, utilisation=util, admissible=util <= 1.0 and width <= d_max)
+    return dict(
+        K_max=k_max,
+        rho_min=rho_min,
+        strain=eps,
+        d_max=d_max,
+        d_allow=d_allow,
+        kappa_max=kappa_max,
+        theta_max=theta_max,
+        sigma_t=sigma_t,
+        sigma_b=sigma_b,
+        tau=tau,
+        utilisation=util,
+        admissible=util <= 1.0 and width <= d_max,
+    )
 
 
 class AdmissibilityResult:
@@ -150,13 +161,40 @@ class AdmissibilityResult:
 
     def table(self):
         """The thesis' Tab. 2 and the stresses, as rows of strings (header first)."""
-        head = ["Panel", "Material", "Width mm", "|K|max 1/m2", "rho_min m", "d_max mm", "Admissible",
-                "Admissible width mm", "Strain", "sigma_t N/mm2", "sigma_b N/mm2", "tau N/mm2", "Utilisation"]
+        head = [
+            "Panel",
+            "Material",
+            "Width mm",
+            "|K|max 1/m2",
+            "rho_min m",
+            "d_max mm",
+            "Admissible",
+            "Admissible width mm",
+            "Strain",
+            "sigma_t N/mm2",
+            "sigma_b N/mm2",
+            "tau N/mm2",
+            "Utilisation",
+        ]
         out = [head]
         for r in self.rows:
-            out.append([r["id"], self.material, "%.1f" % r["width"], "%.4g" % (r["K_max"] * 1e6),
-                        "%.2f" % (r["rho_min"] / 1000.0), "%.1f" % r["d_max"], "yes" if r["admissible"] else "no",
-                        "%.1f" % r["d_allow"], "%.3g" % r["strain"], "%.2f" % r["sigma_t"], "%.2f" % r["sigma_b"], "%.3f" % r["tau"], "%.3f" % r["utilisation"]])
+            out.append(
+                [
+                    r["id"],
+                    self.material,
+                    "%.1f" % r["width"],
+                    "%.4g" % (r["K_max"] * 1e6),
+                    "%.2f" % (r["rho_min"] / 1000.0),
+                    "%.1f" % r["d_max"],
+                    "yes" if r["admissible"] else "no",
+                    "%.1f" % r["d_allow"],
+                    "%.3g" % r["strain"],
+                    "%.2f" % r["sigma_t"],
+                    "%.2f" % r["sigma_b"],
+                    "%.3f" % r["tau"],
+                    "%.3f" % r["utilisation"],
+                ]
+            )
         return out
 
 

@@ -2,8 +2,6 @@
 shortest geodesics, source curves, the longest direction, the geodesic nearest to a drawn curve.
 Headless: Part, Mesh and geopat only."""
 
-import math
-
 import numpy
 
 import geopat
@@ -39,9 +37,9 @@ class GeodesicResult:
 
     def __init__(self, trace, uv, points, edge):
         self.trace = trace
-        self.uv = uv              # N x 2 surface parameters of the polyline points
-        self.points = points      # N x 3 points on the exact surface
-        self.edge = edge          # Part.Edge: B-spline lying on the face's surface
+        self.uv = uv  # N x 2 surface parameters of the polyline points
+        self.points = points  # N x 3 points on the exact surface
+        self.edge = edge  # Part.Edge: B-spline lying on the face's surface
         self.length = trace.length
         self.stop = trace.stop
         self.crossings = trace.crossings
@@ -77,8 +75,9 @@ def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, defle
         faces = np.concatenate([back.faces[::-1], faces[1:]])
         bary = np.vstack([back.barycentric[::-1], bary[1:]])
         trace = _JoinedTrace(back, trace)
-    return GeodesicResult(trace, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary),
-                          surface.curve(mesh, faces, bary))
+    return GeodesicResult(
+        trace, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary), surface.curve(mesh, faces, bary)
+    )
 
 
 class _JoinedTrace:
@@ -95,10 +94,10 @@ class ShortestResult:
     """A shortest geodesic between two points of a face: the core's path and its edge."""
 
     def __init__(self, path, uv, points, edge):
-        self.path = path          # dict from geopat.ShortestPathSolver.solve
-        self.uv = uv              # N x 2 surface parameters of the polyline points
-        self.points = points      # N x 3 points on the exact surface
-        self.edge = edge          # Part.Edge: B-spline lying on the face's surface
+        self.path = path  # dict from geopat.ShortestPathSolver.solve
+        self.uv = uv  # N x 2 surface parameters of the polyline points
+        self.points = points  # N x 3 points on the exact surface
+        self.edge = edge  # Part.Edge: B-spline lying on the face's surface
         self.length = path["length"]
         self.iterations = path["iterations"]
 
@@ -119,8 +118,9 @@ def shortest_on_face(face, uv_a, uv_b, mesh=None, solver=None, max_edge_length=0
         solver = geopat.ShortestPathSolver(mesh)
     path = solver.solve(surface.start(mesh, ua), surface.start(mesh, ub, "end"))
     faces, bary = path["faces"], path["barycentric"]
-    return ShortestResult(path, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary),
-                          surface.curve(mesh, faces, bary))
+    return ShortestResult(
+        path, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary), surface.curve(mesh, faces, bary)
+    )
 
 
 def source_curve(mesh, start, direction, max_length=None):
@@ -133,8 +133,9 @@ def source_curve(mesh, start, direction, max_length=None):
     fwd = geopat.trace_geodesic(mesh, start, direction, length=float(max_length), stop_when_closed=True)
     if fwd.stop == "closed":
         return fwd.faces, fwd.barycentric
-    back = geopat.trace_geodesic(mesh, start, -numpy.asarray(direction, dtype=float), length=float(max_length),
-                                 stop_when_closed=True)
+    back = geopat.trace_geodesic(
+        mesh, start, -numpy.asarray(direction, dtype=float), length=float(max_length), stop_when_closed=True
+    )
     faces = numpy.concatenate([back.faces[::-1], fwd.faces[1:]])
     bary = numpy.concatenate([back.barycentric[::-1], fwd.barycentric[1:]])
     return faces, bary
@@ -156,8 +157,9 @@ def longest_direction(face, uv, mesh, samples=18):
         a = 180.0 * k / samples
         d = surface.direction_at(uv, a)
         # bounded (and stopped where it closes) so that closed faces do not trace for ever
-        length = sum(geopat.trace_geodesic(mesh, start, s * d, length=limit, stop_when_closed=True).length
-                     for s in (1.0, -1.0))
+        length = sum(
+            geopat.trace_geodesic(mesh, start, s * d, length=limit, stop_when_closed=True).length for s in (1.0, -1.0)
+        )
         if length > best:
             best, best_angle = length, a
     return best_angle

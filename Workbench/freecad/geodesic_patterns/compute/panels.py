@@ -28,9 +28,9 @@ class PanelsResult:
         self.raw = raw
         self.faces = faces
         self.flats = flats
-        self.gaps = gaps                    # per neighbour pair (i, i + 1): the core's gap dict
-        self.deviation = deviation          # per panel: (max, mean)
-        self.pattern = pattern              # the api.PatternResult the panels follow
+        self.gaps = gaps  # per neighbour pair (i, i + 1): the core's gap dict
+        self.deviation = deviation  # per panel: (max, mean)
+        self.pattern = pattern  # the api.PatternResult the panels follow
         self.ids = ["P%02d" % (i + 1) for i in range(len(raw))]
         self.pair_ids = [(self.ids[a], self.ids[b]) for a, b in pairs]  # the neighbours each gap is between
         self.splits = [tuple(p) for p in splits]  # centre points of the rulings left out
@@ -50,7 +50,11 @@ class PanelsResult:
 
     def __repr__(self):
         return "<PanelsResult %d panels, gap <= %.4g, overlap <= %.4g, off the surface <= %.4g>" % (
-            len(self.raw), self.max_gap, self.max_overlap, self.max_deviation)
+            len(self.raw),
+            self.max_gap,
+            self.max_overlap,
+            self.max_deviation,
+        )
 
 
 def ruled_face(panel, tolerance):
@@ -65,8 +69,7 @@ def ruled_face(panel, tolerance):
     left, right = (panel["full_left"], panel["full_right"]) if trimmed else (panel["left"], panel["right"])
     rows = [[Vector(*l), Vector(*r)] for l, r in zip(left, right)]
     surf = Part.BSplineSurface()
-    surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance),
-                     ParamType="ChordLength")
+    surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance), ParamType="ChordLength")
     if not trimmed:
         return surf.toShape()
     ring = [surf.parameter(Vector(*x)) for x in list(panel["left"]) + list(panel["right"])[::-1]]
@@ -81,9 +84,21 @@ def ruled_face(panel, tolerance):
     return face
 
 
-def panels_on_face(face, width, method="binormal", pattern_method="parallel transport", panel_width=None,
-                   min_ruling_angle=20.0, tolerance=0.1, mesh=None, max_edge_length=0.0, deflection=0.0,
-                   trim=False, pattern=None, **pattern_kwargs):
+def panels_on_face(
+    face,
+    width,
+    method="binormal",
+    pattern_method="parallel transport",
+    panel_width=None,
+    min_ruling_angle=20.0,
+    tolerance=0.1,
+    mesh=None,
+    max_edge_length=0.0,
+    deflection=0.0,
+    trim=False,
+    pattern=None,
+    **pattern_kwargs,
+):
     """Panels along a geodesic pattern of spacing ``width`` on a face.
 
     method "binormal": along each curve the rectifying developable, ``panel_width`` wide
@@ -118,14 +133,18 @@ def panels_on_face(face, width, method="binormal", pattern_method="parallel tran
     if half:
         rows = pat.raw.get("rows")
         if rows is not None and any(len(r) != 1 for r in rows):
-            raise ValueError("tangent-developable panels need one curve per row: use the parallel transport, "
-                             "evolution or level-set method for the pattern")
+            raise ValueError(
+                "tangent-developable panels need one curve per row: use the parallel transport, "
+                "evolution or level-set method for the pattern"
+            )
         curves = pat.raw["curves"]
-        out = geopat.tangent_developable_panels(mesh, curves, float(width), math.radians(min_ruling_angle),
-                                                trim=bool(trim))
+        out = geopat.tangent_developable_panels(
+            mesh, curves, float(width), math.radians(min_ruling_angle), trim=bool(trim)
+        )
     else:
-        out = geopat.binormal_panels(mesh, pat.raw["curves"], float(panel_width or width),
-                                     math.radians(min_ruling_angle), trim=bool(trim))
+        out = geopat.binormal_panels(
+            mesh, pat.raw["curves"], float(panel_width or width), math.radians(min_ruling_angle), trim=bool(trim)
+        )
     raw = [p for p in out["panels"] if len(p["centre"]) >= 2]
     if not raw:
         raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
@@ -153,8 +172,9 @@ def label_wires(text, at, height):
 
     if not os.path.exists(LABEL_FONT):
         return []
-    chars = Part.makeWireString(text, os.path.dirname(LABEL_FONT) + "/", os.path.basename(LABEL_FONT),
-                                float(height), 0.0)
+    chars = Part.makeWireString(
+        text, os.path.dirname(LABEL_FONT) + "/", os.path.basename(LABEL_FONT), float(height), 0.0
+    )
     wires = [w.copy() for char in chars for w in char]
     for w in wires:
         w.translate(at)

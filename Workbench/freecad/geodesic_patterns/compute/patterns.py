@@ -3,13 +3,10 @@ their curves as shapes on the base. Headless: Part, Mesh and geopat only."""
 
 import math
 
-import numpy
-
 import geopat
 
-from .geodesics import _diagonal, longest_direction, snap_to_geodesic, source_curve
+from .geodesics import longest_direction, snap_to_geodesic, source_curve
 from .surfaces import as_surface
-
 
 PATTERN_METHODS = ("parallel transport", "evolution", "piecewise evolution", "level set", "segmented level set")
 
@@ -21,9 +18,9 @@ class PatternResult:
     """A geodesic pattern on a face: its curves as edges on the exact surface and its spacing."""
 
     def __init__(self, raw, edges, uvs):
-        self.raw = raw              # dict from geopat.parallel_transport_pattern / evolution_pattern
-        self.edges = edges          # Part.Edge per curve, ordered across the surface
-        self.uv = uvs               # (N x 2) parameters per curve
+        self.raw = raw  # dict from geopat.parallel_transport_pattern / evolution_pattern
+        self.edges = edges  # Part.Edge per curve, ordered across the surface
+        self.uv = uvs  # (N x 2) parameters per curve
         self.spacing = raw["spacing"]
         self.coverage = raw["coverage"]
         self.stop_reason = raw.get("stop_reason", "")
@@ -35,13 +32,36 @@ class PatternResult:
 
     def __repr__(self):
         return "<PatternResult %d curves, spacing %.4g..%.4g, coverage %.2f>" % (
-            len(self.edges), self.min_spacing, self.max_spacing, self.coverage)
+            len(self.edges),
+            self.min_spacing,
+            self.max_spacing,
+            self.coverage,
+        )
 
 
-def pattern_on_face(face, width, method="parallel transport", uv=None, source_angle=None, angle=90.0, mesh=None,
-                    max_edge_length=0.0, deflection=0.0, max_curves=1000, tolerance=0.05, min_piece_length=0.0,
-                    alignment=1.0, source_edge=None, level_set_start="distance", lambda_=0.01, nu=1.0,
-                    max_iterations=100, solver="gauss-newton", progress=None, heat=None):
+def pattern_on_face(
+    face,
+    width,
+    method="parallel transport",
+    uv=None,
+    source_angle=None,
+    angle=90.0,
+    mesh=None,
+    max_edge_length=0.0,
+    deflection=0.0,
+    max_curves=1000,
+    tolerance=0.05,
+    min_piece_length=0.0,
+    alignment=1.0,
+    source_edge=None,
+    level_set_start="distance",
+    lambda_=0.01,
+    nu=1.0,
+    max_iterations=100,
+    solver="gauss-newton",
+    progress=None,
+    heat=None,
+):
     """A geodesic pattern on a face at spacing ``width`` (mm).
 
     method: "parallel transport" (geodesics leaving the source geodesic every ``width`` of its
@@ -76,18 +96,40 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
     elif method == "evolution":
         raw = geopat.evolution_pattern(mesh, start, direction, float(width), max_curves=int(max_curves))
     elif method == "piecewise evolution":
-        raw = geopat.piecewise_evolution_pattern(mesh, start, direction, float(width), tolerance=float(tolerance),
-                                                 min_piece_length=float(min_piece_length),
-                                                 alignment=float(alignment), max_rows=int(max_curves))
+        raw = geopat.piecewise_evolution_pattern(
+            mesh,
+            start,
+            direction,
+            float(width),
+            tolerance=float(tolerance),
+            min_piece_length=float(min_piece_length),
+            alignment=float(alignment),
+            max_rows=int(max_curves),
+        )
     elif method == "level set":
         phi0 = level_set_start_field(mesh, start, direction, float(width), level_set_start, heat)
-        raw = geopat.level_set_pattern(mesh, phi0, float(width), lambda_=float(lambda_), nu=float(nu),
-                                       solver=solver, max_iterations=int(max_iterations), progress=progress)
+        raw = geopat.level_set_pattern(
+            mesh,
+            phi0,
+            float(width),
+            lambda_=float(lambda_),
+            nu=float(nu),
+            solver=solver,
+            max_iterations=int(max_iterations),
+            progress=progress,
+        )
         raw["rows"] = raw["levels"]
     else:
-        raw = geopat.segmented_level_set(mesh, direction, float(width), tolerance=float(tolerance),
-                                         lambda_=float(lambda_), nu=float(nu), max_iterations=int(max_iterations),
-                                         progress=progress)
+        raw = geopat.segmented_level_set(
+            mesh,
+            direction,
+            float(width),
+            tolerance=float(tolerance),
+            lambda_=float(lambda_),
+            nu=float(nu),
+            max_iterations=int(max_iterations),
+            progress=progress,
+        )
         areas = mesh.face_areas()
         raw["rows"] = [row for patch in raw["patches"] for row in patch["levels"]]
         raw["spacing"] = [sp for patch in raw["patches"] for sp in patch["spacing"]]
@@ -100,7 +142,8 @@ def pattern_on_face(face, width, method="parallel transport", uv=None, source_an
         # Every method assumes a family of disjoint geodesics, which a closed surface does not
         # have: say so where the user reads the pattern's outcome.
         raw["stop_reason"] = "; ".join(
-            r for r in (raw.get("stop_reason", ""), "closed surface: the curves meet or wind round it") if r)
+            r for r in (raw.get("stop_reason", ""), "closed surface: the curves meet or wind round it") if r
+        )
     edges, uvs = _edges_on_face(face, mesh, raw["curves"])
     result = PatternResult(raw, edges, uvs)
     result.mesh = mesh  # the tessellation its curves (faces, barycentric) refer to
@@ -160,12 +203,30 @@ class WebResult:
 
     def __repr__(self):
         return "<WebResult %s curves, %d nodes, crossing %.2f +- %.2f deg>" % (
-            "+".join(str(len(e)) for e in self.family_edges), len(self.nodes), self.mean_angle, self.angle_std)
+            "+".join(str(len(e)) for e in self.family_edges),
+            len(self.nodes),
+            self.mean_angle,
+            self.angle_std,
+        )
 
 
-def web_on_face(face, width, families=2, angle=None, uv=None, source_angle=None, mesh=None, angle_weight=1.0,
-                lambda_=0.01, nu=1.0, max_iterations=100, max_edge_length=0.0, deflection=0.0, progress=None,
-                heat=None):
+def web_on_face(
+    face,
+    width,
+    families=2,
+    angle=None,
+    uv=None,
+    source_angle=None,
+    mesh=None,
+    angle_weight=1.0,
+    lambda_=0.01,
+    nu=1.0,
+    max_iterations=100,
+    max_edge_length=0.0,
+    deflection=0.0,
+    progress=None,
+    heat=None,
+):
     """A geodesic web on a face: ``families`` (2 or 3) level-set families at spacing ``width`` (mm)
     optimised together so that they cross at ``angle`` degrees (default 90 for two families, 60
     for three). Family i starts from the signed distance to the geodesic through ``uv`` at
@@ -185,11 +246,20 @@ def web_on_face(face, width, families=2, angle=None, uv=None, source_angle=None,
     for i in range(families):
         start, direction, source_angle = _source(face, mesh, uv, source_angle, turn=i * float(angle))
         phis.append(level_set_start_field(mesh, start, direction, float(width), "distance", heat))
-    raw = geopat.geodesic_web(mesh, phis, float(width), angle=math.radians(angle), angle_weight=float(angle_weight),
-                              lambda_=float(lambda_), nu=float(nu), max_iterations=int(max_iterations),
-                              progress=progress)
-    family_edges = [_edges_on_face(face, mesh, [p for level in fam["levels"] for p in level])[0]
-                    for fam in raw["families"]]
+    raw = geopat.geodesic_web(
+        mesh,
+        phis,
+        float(width),
+        angle=math.radians(angle),
+        angle_weight=float(angle_weight),
+        lambda_=float(lambda_),
+        nu=float(nu),
+        max_iterations=int(max_iterations),
+        progress=progress,
+    )
+    family_edges = [
+        _edges_on_face(face, mesh, [p for level in fam["levels"] for p in level])[0] for fam in raw["families"]
+    ]
     nf, nb = raw["nodes"]["points"]
     from FreeCAD import Vector
 

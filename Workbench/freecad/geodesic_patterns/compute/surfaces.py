@@ -133,8 +133,9 @@ class _OnAFace(Surface):
     def _face_and_uv(self, uv, what="start"):
         k = int(uv[2]) if len(uv) > 2 else 0
         if not 0 <= k < len(self.faces):
-            raise ValueError("%s face %d does not exist: the selection has %d face(s), numbered from 0"
-                             % (what, k, len(self.faces)))
+            raise ValueError(
+                "%s face %d does not exist: the selection has %d face(s), numbered from 0" % (what, k, len(self.faces))
+            )
         return self.faces[k], k
 
     def check_uv(self, uv, what):
@@ -184,8 +185,9 @@ class FaceSurface(_OnAFace):
 
     def tessellate(self, max_edge_length=0.0, deflection=0.0):
         _check_sizes(max_edge_length, deflection)
-        return geopat.SurfaceMesh.from_brep(self.face.exportBrepToString(), max_edge_length=float(max_edge_length),
-                                           deflection=float(deflection))
+        return geopat.SurfaceMesh.from_brep(
+            self.face.exportBrepToString(), max_edge_length=float(max_edge_length), deflection=float(deflection)
+        )
 
     def key(self):
         return hashlib.sha1(self.face.exportBrepToString().encode()).hexdigest()
@@ -235,8 +237,12 @@ class ShellSurface(_OnAFace):
 
     def tessellate(self, max_edge_length=0.0, deflection=0.0):
         _check_sizes(max_edge_length, deflection)
-        return geopat.SurfaceMesh.from_brep(self.shape.exportBrepToString(), max_edge_length=float(max_edge_length),
-                                           deflection=float(deflection), faces=list(self.indices))
+        return geopat.SurfaceMesh.from_brep(
+            self.shape.exportBrepToString(),
+            max_edge_length=float(max_edge_length),
+            deflection=float(deflection),
+            faces=list(self.indices),
+        )
 
     def key(self):
         text = self.shape.exportBrepToString() + repr(self.indices)
@@ -375,8 +381,10 @@ class MeshSurface(Surface):
         if not (math.isfinite(u) and math.isfinite(v)):
             raise ValueError("%s coordinates (%r, %r) must be finite" % (what, u, v))
         if self._hit(u, v) is None:
-            raise ValueError("%s coordinates (%g, %g) mm from the mesh's centre lie beside the mesh: pick a point "
-                             "on it (0, 0 is its centre)" % (what, u, v))
+            raise ValueError(
+                "%s coordinates (%g, %g) mm from the mesh's centre lie beside the mesh: pick a point "
+                "on it (0, 0 is its centre)" % (what, u, v)
+            )
         return u, v
 
     def _hit(self, u, v):
@@ -439,8 +447,10 @@ class MeshSurface(Surface):
 
 def _check_sizes(max_edge_length, deflection):
     if not (max_edge_length >= 0 and deflection >= 0):
-        raise ValueError("max_edge_length and deflection must be >= 0 (got %r, %r; 0 chooses automatically)"
-                         % (max_edge_length, deflection))
+        raise ValueError(
+            "max_edge_length and deflection must be >= 0 (got %r, %r; 0 chooses automatically)"
+            % (max_edge_length, deflection)
+        )
 
 
 def check_face_uv(face, uv, what):
@@ -448,8 +458,10 @@ def check_face_uv(face, uv, what):
     u, v = float(uv[0]), float(uv[1])
     u0, u1, v0, v1 = face.ParameterRange
     if not (u0 - 1e-9 <= u <= u1 + 1e-9 and v0 - 1e-9 <= v <= v1 + 1e-9):
-        raise ValueError("%s parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
-                         % (what, u, v, u0, u1, v0, v1))
+        raise ValueError(
+            "%s parameters (%g, %g) lie outside the face's range u in [%g, %g], v in [%g, %g]"
+            % (what, u, v, u0, u1, v0, v1)
+        )
     if not face.isPartOfDomain(u, v):
         raise ValueError("%s parameters (%g, %g) lie outside the trimmed face: pick a point on the face" % (what, u, v))
     return u, v
@@ -496,8 +508,10 @@ def seam_pieces(surface, uv):
     if surface.isVPeriodic():
         uv[1:, 1] -= numpy.cumsum(numpy.round(numpy.diff(uv[:, 1]) / surface.VPeriod())) * surface.VPeriod()
     pieces = [uv]
-    for axis, periodic, closed, lo, hi in ((0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
-                                           (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1)):
+    for axis, periodic, closed, lo, hi in (
+        (0, surface.isUPeriodic(), surface.isUClosed(), u0, u1),
+        (1, surface.isVPeriodic(), surface.isVClosed(), v0, v1),
+    ):
         if periodic or not closed or not (math.isfinite(lo) and math.isfinite(hi)):
             continue
         span = hi - lo
@@ -575,6 +589,5 @@ def _edge_through(face, uv, max_samples):
         try:
             curve.interpolate(Points=pts, Parameters=[float(t) for t in stations])
         except Part.OCCError as e:
-            raise ValueError("OpenCASCADE cannot interpolate this curve (%s, %d points over %.3g mm)"
-                             % (e, n, s[-1]))
+            raise ValueError("OpenCASCADE cannot interpolate this curve (%s, %d points over %.3g mm)" % (e, n, s[-1]))
     return curve.toShape(face.Surface, curve.FirstParameter, curve.LastParameter)

@@ -1,8 +1,6 @@
 """The parametric Admissibility object: the material check of every panel of a Panels object
 (the thesis' Tab. 2 with the stresses) in a Spreadsheet, and "Make admissible"."""
 
-import FreeCAD as App
-
 from ..compute import fabrication
 from .base import Feature, add_enum, add_property
 
@@ -17,22 +15,37 @@ class AdmissibilityFeature(Feature):
     @staticmethod
     def setup(obj):
         add_property(obj, "App::PropertyLink", "Panels", GROUP, "The Panels object to check")
-        add_property(obj, "App::PropertyFile", "MaterialsFile", GROUP,
-                     "Optional: a materials file of your own (JSON, the format of Resources/materials)")
+        add_property(
+            obj,
+            "App::PropertyFile",
+            "MaterialsFile",
+            GROUP,
+            "Optional: a materials file of your own (JSON, the format of Resources/materials)",
+        )
         names = sorted(fabrication.load_materials(obj.MaterialsFile or None))
         add_enum(obj, "Material", GROUP, "The plank material", names)
-        add_property(obj, "App::PropertyLength", "Thickness", GROUP,
-                     "Plank thickness (0: the material's first typical thickness)", 0.0)
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "Thickness",
+            GROUP,
+            "Plank thickness (0: the material's first typical thickness)",
+            0.0,
+        )
         add_property(obj, "App::PropertyLink", "Table", GROUP, "The spreadsheet the table is written to")
         add_property(obj, "App::PropertyBool", "Admissible", RESULT, "Every panel passes", read_only=True)
         add_property(obj, "App::PropertyFloat", "MaxUtilisation", RESULT, "Largest utilisation ratio", read_only=True)
-        add_property(obj, "App::PropertyLength", "AdmissibleWidth", RESULT,
-                     "The widest plank every panel allows (tensile limit d_max and the combined check)",
-                     read_only=True)
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "AdmissibleWidth",
+            RESULT,
+            "The widest plank every panel allows (tensile limit d_max and the combined check)",
+            read_only=True,
+        )
         add_property(obj, "App::PropertyLength", "UsedThickness", RESULT, "The thickness checked", read_only=True)
         add_property(obj, "App::PropertyStringList", "Failing", RESULT, "Panels that fail", read_only=True)
-        add_property(obj, "App::PropertyFloat", "MaterialConstant", RESULT, "C = sqrt(2 sigma_max / E)",
-                     read_only=True)
+        add_property(obj, "App::PropertyFloat", "MaterialConstant", RESULT, "C = sqrt(2 sigma_max / E)", read_only=True)
 
     def execute(self, obj):
         pan = obj.Panels
@@ -104,9 +117,11 @@ def make_admissible(adm, max_rounds=8, shrink=0.97):
         res = adm.Proxy.result
         if adm.AdmissibleWidth.Value <= 0:
             worst = max(res.rows, key=lambda r: r["utilisation"])
-            raise ValueError("panel %s is not admissible at any width: bending %.1f and shear %.2f N/mm2 from the "
-                             "thickness %.1f mm (utilisation %.2f); choose a thinner plank or another material"
-                             % (worst["id"], worst["sigma_b"], worst["tau"], res.thickness, worst["utilisation"]))
+            raise ValueError(
+                "panel %s is not admissible at any width: bending %.1f and shear %.2f N/mm2 from the "
+                "thickness %.1f mm (utilisation %.2f); choose a thinner plank or another material"
+                % (worst["id"], worst["sigma_b"], worst["tau"], res.thickness, worst["utilisation"])
+            )
         width = shrink * min(adm.AdmissibleWidth.Value, pat.Width.Value)
         pat.Width = width
         if pan.PanelWidth.Value:

@@ -122,8 +122,10 @@ class Feature(PersistentProxy):
         since the document was opened."""
         value = getattr(self, attr, None)
         if value is None:
-            raise ValueError("%s has not been computed since the document was opened: recompute the document "
-                             "(its results are made on recompute, not saved)" % obj.Label)
+            raise ValueError(
+                "%s has not been computed since the document was opened: recompute the document "
+                "(its results are made on recompute, not saved)" % obj.Label
+            )
         return value
 
     @staticmethod
@@ -149,7 +151,7 @@ class TessellationCache:
                 return entry[1]
         mesh = surface.tessellate(key[1], key[2])
         self.entries.append((key, mesh, {}))
-        del self.entries[:-self.size]
+        del self.entries[: -self.size]
         return mesh
 
     def solver(self, kind, mesh):
@@ -199,12 +201,28 @@ def start_uv(surface, uv, point, what="start"):
 
 def add_uv_properties(obj, prefix, group, what):
     """StartU, StartV and StartFace (prefix "Start"): parameters of a point of the base."""
-    add_property(obj, "App::PropertyFloat", prefix + "U", group,
-                 "Surface parameter u of the %s (on a mesh: mm along its longest extent from its centre)" % what)
-    add_property(obj, "App::PropertyFloat", prefix + "V", group,
-                 "Surface parameter v of the %s (on a mesh: mm across its longest extent)" % what)
-    add_property(obj, "App::PropertyInteger", prefix + "Face", group,
-                 "Shells of several faces: the face of the selection (0: the first) the %s lies on" % what, 0)
+    add_property(
+        obj,
+        "App::PropertyFloat",
+        prefix + "U",
+        group,
+        "Surface parameter u of the %s (on a mesh: mm along its longest extent from its centre)" % what,
+    )
+    add_property(
+        obj,
+        "App::PropertyFloat",
+        prefix + "V",
+        group,
+        "Surface parameter v of the %s (on a mesh: mm across its longest extent)" % what,
+    )
+    add_property(
+        obj,
+        "App::PropertyInteger",
+        prefix + "Face",
+        group,
+        "Shells of several faces: the face of the selection (0: the first) the %s lies on" % what,
+        0,
+    )
 
 
 def uv_property(obj, prefix):
@@ -267,12 +285,20 @@ class CoreProgress:
 
 
 def add_mesh_properties(obj):
-    add_property(obj, "App::PropertyLength", "MaxEdgeLength", "Mesh",
-                 "Longest triangle edge of the tessellation (0: the face's diagonal / 50)", 0.0)
-    add_property(obj, "App::PropertyLength", "Deflection", "Mesh",
-                 "Largest chord error of the tessellation (0: no limit)", 0.0)
-    add_property(obj, "App::PropertyInteger", "MeshTriangles", "Result", "Triangles of the tessellation",
-                 read_only=True)
+    add_property(
+        obj,
+        "App::PropertyLength",
+        "MaxEdgeLength",
+        "Mesh",
+        "Longest triangle edge of the tessellation (0: the face's diagonal / 50)",
+        0.0,
+    )
+    add_property(
+        obj, "App::PropertyLength", "Deflection", "Mesh", "Largest chord error of the tessellation (0: no limit)", 0.0
+    )
+    add_property(
+        obj, "App::PropertyInteger", "MeshTriangles", "Result", "Triangles of the tessellation", read_only=True
+    )
 
 
 def saved_view_providers(module, names):

@@ -37,7 +37,6 @@ class FlatPanelPiece(Feature):
     def execute(self, obj):
         import Part
 
-
         src = obj.Source
         res = src.Source.Proxy.panels_result(src.Source)
         if not 0 <= obj.Index < len(res.flats):
@@ -93,14 +92,12 @@ def _template(doc, page, size, texts):
     return tpl
 
 
-def make_shop_drawings(flat_obj, project="Geodesic Patterns", size="A3", material="", schedule_rows=None,
-                       doc=None):
+def make_shop_drawings(flat_obj, project="Geodesic Patterns", size="A3", material="", schedule_rows=None, doc=None):
     """Pages of the flat planks of a FlatPanels object and a schedule page. Returns (pages,
     schedule_sheet). ``schedule_rows``: rows as export.schedule_rows gives them (default: made
     from the panels alone)."""
     import Part  # noqa: F401  (TechDraw needs Part loaded)
     import TechDraw  # noqa: F401
-
 
     if size not in TEMPLATES:
         raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(TEMPLATES)))
@@ -127,16 +124,28 @@ def make_shop_drawings(flat_obj, project="Geodesic Patterns", size="A3", materia
     rows_per_page = max(1, int((page_h - MARGIN - TITLE_BLOCK_HEIGHT) // row))
     n_pages = (len(pieces) + rows_per_page - 1) // rows_per_page + 1  # + the schedule
     today = datetime.date.today().strftime("%d/%m/%Y")
-    common = {"AUTHOR_NAME": "Geodesic Patterns", "FreeCAD_DRAWING": project, "PN": project, "FC-DATE": today,
-              "SI-1": ("Material: %s" % material) if material else "", "SI-2": "Panels: %d" % len(pieces),
-              "FC-SI": size}
+    common = {
+        "AUTHOR_NAME": "Geodesic Patterns",
+        "FreeCAD_DRAWING": project,
+        "PN": project,
+        "FC-DATE": today,
+        "SI-1": ("Material: %s" % material) if material else "",
+        "SI-2": "Panels: %d" % len(pieces),
+        "FC-SI": size,
+    }
     pages = []
     for k in range(0, len(pieces), rows_per_page):
-        chunk = pieces[k:k + rows_per_page]
+        chunk = pieces[k : k + rows_per_page]
         page = doc.addObject("TechDraw::DrawPage", "Sheet%d" % (len(pages) + 1))
-        texts = dict(common, DRAWING_TITLE="Planks %s to %s" % (chunk[0].PanelID, chunk[-1].PanelID),
-                     **{"FC-SH": "%d / %d" % (len(pages) + 1, n_pages), "FC-SC": "1:%d" % scale,
-                        "DN": "GP-%02d" % (len(pages) + 1)})
+        texts = dict(
+            common,
+            DRAWING_TITLE="Planks %s to %s" % (chunk[0].PanelID, chunk[-1].PanelID),
+            **{
+                "FC-SH": "%d / %d" % (len(pages) + 1, n_pages),
+                "FC-SC": "1:%d" % scale,
+                "DN": "GP-%02d" % (len(pages) + 1),
+            },
+        )
         _template(doc, page, size, texts)
         views = []
         for j, p in enumerate(chunk):
@@ -185,9 +194,16 @@ def make_shop_drawings(flat_obj, project="Geodesic Patterns", size="A3", materia
         sheet.setColumnWidth(chr(ord("A") + j), int(round(col_w * PX_PER_MM)))
     sheet.recompute()
     page = doc.addObject("TechDraw::DrawPage", "Sheet%d" % (len(pages) + 1))
-    _template(doc, page, size, dict(common, DRAWING_TITLE="Schedule of planks",
-                                    **{"FC-SH": "%d / %d" % (n_pages, n_pages), "FC-SC": "-",
-                                       "DN": "GP-%02d" % n_pages}))
+    _template(
+        doc,
+        page,
+        size,
+        dict(
+            common,
+            DRAWING_TITLE="Schedule of planks",
+            **{"FC-SH": "%d / %d" % (n_pages, n_pages), "FC-SC": "-", "DN": "GP-%02d" % n_pages},
+        ),
+    )
     table = doc.addObject("TechDraw::DrawViewSpreadsheet", "ScheduleTable")
     table.Source = sheet
     table.CellStart = "A1"

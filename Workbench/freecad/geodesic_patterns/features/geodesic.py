@@ -1,10 +1,18 @@
 """The parametric Geodesic object: a straightest geodesic on a face, as a B-spline edge."""
 
-import FreeCAD as App
-
 from ..compute import geodesics
-from .base import (MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties,
-                   base_surface, linked_surface, saved_view_providers, set_uv_property, start_uv, uv_property)
+from .base import (
+    MeshedFaceFeature,
+    add_mesh_properties,
+    add_property,
+    add_uv_properties,
+    base_surface,
+    linked_surface,
+    saved_view_providers,
+    set_uv_property,
+    start_uv,
+    uv_property,
+)
 
 GROUP = "Geodesic"
 RESULT = "Result"
@@ -17,28 +25,58 @@ class GeodesicFeature(MeshedFaceFeature):
 
     @staticmethod
     def setup(obj):
-        add_property(obj, "App::PropertyLinkSub", "Face", GROUP,
-                     "The face to trace on (several faces of one shape: a shell; or a mesh)")
+        add_property(
+            obj,
+            "App::PropertyLinkSub",
+            "Face",
+            GROUP,
+            "The face to trace on (several faces of one shape: a shell; or a mesh)",
+        )
         add_uv_properties(obj, "Start", GROUP, "start point")
-        add_property(obj, "App::PropertyAngle", "Angle", GROUP,
-                     "Start direction, from the face's u direction about its normal", 0.0)
-        add_property(obj, "App::PropertyLength", "Length", GROUP,
-                     "Length to trace; the geodesic stops earlier at the face's boundary", 1000.0)
-        add_property(obj, "App::PropertyBool", "BothWays", GROUP,
-                     "Trace backwards from the start too, and join the halves", False)
+        add_property(
+            obj,
+            "App::PropertyAngle",
+            "Angle",
+            GROUP,
+            "Start direction, from the face's u direction about its normal",
+            0.0,
+        )
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "Length",
+            GROUP,
+            "Length to trace; the geodesic stops earlier at the face's boundary",
+            1000.0,
+        )
+        add_property(
+            obj,
+            "App::PropertyBool",
+            "BothWays",
+            GROUP,
+            "Trace backwards from the start too, and join the halves",
+            False,
+        )
         add_property(obj, "App::PropertyLength", "TracedLength", RESULT, "Length actually traced", read_only=True)
-        add_property(obj, "App::PropertyString", "StopReason", RESULT,
-                     "Why the trace stopped: length, boundary or step_limit (backward/forward when both ways "
-                     "differ)", read_only=True)
-        add_property(obj, "App::PropertyInteger", "Crossings", RESULT, "Mesh edges and vertices crossed",
-                     read_only=True)
+        add_property(
+            obj,
+            "App::PropertyString",
+            "StopReason",
+            RESULT,
+            "Why the trace stopped: length, boundary or step_limit (backward/forward when both ways differ)",
+            read_only=True,
+        )
+        add_property(
+            obj, "App::PropertyInteger", "Crossings", RESULT, "Mesh edges and vertices crossed", read_only=True
+        )
         add_mesh_properties(obj)
 
     def execute(self, obj):
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
-        result = geodesics.trace_on_face(face, uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, mesh=mesh,
-                                   both_ways=obj.BothWays)
+        result = geodesics.trace_on_face(
+            face, uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, mesh=mesh, both_ways=obj.BothWays
+        )
         obj.Shape = result.edge
         obj.TracedLength = result.length
         obj.StopReason = result.stop
@@ -46,8 +84,9 @@ class GeodesicFeature(MeshedFaceFeature):
         obj.MeshTriangles = mesh.n_faces
 
 
-def create_geodesic(base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None,
-                    name="Geodesic"):
+def create_geodesic(
+    base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None, name="Geodesic"
+):
     """See api.make_geodesic."""
     surface, link = base_surface(base, sub_name)
     uv = start_uv(surface, uv, point)

@@ -20,14 +20,22 @@ class NestingFeature(Feature):
         add_property(obj, "App::PropertyLength", "BoardLength", GROUP, "Length of a stock board or sheet", 6000.0)
         add_property(obj, "App::PropertyLength", "BoardWidth", GROUP, "Width of a stock board or sheet", 2000.0)
         add_property(obj, "App::PropertyLength", "Kerf", GROUP, "Space between pieces and from the edges", 5.0)
-        add_property(obj, "App::PropertyLength", "StockLength", GROUP,
-                     "Longest piece a plank is cut into (0: the board length less two kerfs)", 0.0)
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "StockLength",
+            GROUP,
+            "Longest piece a plank is cut into (0: the board length less two kerfs)",
+            0.0,
+        )
         add_property(obj, "App::PropertyInteger", "Boards", RESULT, "Boards used", read_only=True)
         add_property(obj, "App::PropertyInteger", "Pieces", RESULT, "Pieces cut", read_only=True)
-        add_property(obj, "App::PropertyFloat", "Yield", RESULT, "Area of the pieces / area of the boards used",
-                     read_only=True)
-        add_property(obj, "App::PropertyStringList", "PieceLabels", RESULT, "Piece labels, board by board",
-                     read_only=True)
+        add_property(
+            obj, "App::PropertyFloat", "Yield", RESULT, "Area of the pieces / area of the boards used", read_only=True
+        )
+        add_property(
+            obj, "App::PropertyStringList", "PieceLabels", RESULT, "Piece labels, board by board", read_only=True
+        )
 
     def execute(self, obj):
         import Part
@@ -46,8 +54,11 @@ class NestingFeature(Feature):
         for b in boards:
             dy = -(b.index + 1) * b.width * 1.2
             V = App.Vector
-            shapes.append(Part.makePolygon([V(0, dy, 0), V(b.length, dy, 0), V(b.length, dy + b.width, 0),
-                                            V(0, dy + b.width, 0), V(0, dy, 0)]))
+            shapes.append(
+                Part.makePolygon(
+                    [V(0, dy, 0), V(b.length, dy, 0), V(b.length, dy + b.width, 0), V(0, dy + b.width, 0), V(0, dy, 0)]
+                )
+            )
             for p in b.pieces:
                 pts = [V(float(x), float(y) + dy, 0) for x, y in p.placed(p.outline)]
                 shapes.append(Part.makePolygon(pts + [pts[0]]))
@@ -62,8 +73,9 @@ class NestingFeature(Feature):
         return self.in_memory(obj, "boards")
 
 
-def create_nesting(flat_obj, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None,
-                   name="Nesting"):
+def create_nesting(
+    flat_obj, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None, name="Nesting"
+):
     """See api.make_nesting."""
     if flat_obj is None or not hasattr(flat_obj, "LabelPositions"):
         raise ValueError("flat panels must be a FlatPanels object")

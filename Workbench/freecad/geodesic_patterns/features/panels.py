@@ -5,8 +5,7 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 import FreeCAD as App
 
 from ..compute import panels
-from .base import (Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, saved_view_providers,
-                   uv_property)
+from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, saved_view_providers, uv_property
 
 GROUP = "Panels"
 RESULT = "Result"
@@ -16,11 +15,21 @@ def pattern_arguments(p):
     """The keyword arguments of api.pattern_on_face that reproduce a GeodesicPattern object."""
     from .pattern import source_edge
 
-    return dict(pattern_method=p.Method, uv=uv_property(p, "Source"),
-                source_angle=None if p.AutoSource else p.SourceAngle.Value, angle=p.Angle.Value,
-                max_curves=p.MaxCurves, piece_tolerance=p.Tolerance, min_piece_length=p.MinPieceLength.Value,
-                alignment=p.Alignment, source_edge=source_edge(p), level_set_start=p.LevelSetStart,
-                lambda_=p.Lambda, nu=p.Nu, max_iterations=p.MaxIterations)
+    return dict(
+        pattern_method=p.Method,
+        uv=uv_property(p, "Source"),
+        source_angle=None if p.AutoSource else p.SourceAngle.Value,
+        angle=p.Angle.Value,
+        max_curves=p.MaxCurves,
+        piece_tolerance=p.Tolerance,
+        min_piece_length=p.MinPieceLength.Value,
+        alignment=p.Alignment,
+        source_edge=source_edge(p),
+        level_set_start=p.LevelSetStart,
+        lambda_=p.Lambda,
+        nu=p.Nu,
+        max_iterations=p.MaxIterations,
+    )
 
 
 class PanelsFeature(MeshedFaceFeature):
@@ -31,41 +40,98 @@ class PanelsFeature(MeshedFaceFeature):
     def setup(obj):
         add_property(obj, "App::PropertyLink", "Pattern", GROUP, "The geodesic pattern the panels follow")
         add_enum(obj, "Method", GROUP, "How the developable strips are built", panels.PANEL_METHODS)
-        add_property(obj, "App::PropertyLength", "PanelWidth", GROUP,
-                     "Binormal method: the plank width (0: the pattern's width)", 0.0)
-        add_property(obj, "App::PropertyAngle", "MinRulingAngle", GROUP,
-                     "Rulings closer than this to the curve's tangent split the panel (binormal) or are dropped "
-                     "(tangent developable)", 20.0)
-        add_property(obj, "App::PropertyLength", "FitTolerance", GROUP,
-                     "Tolerance of the B-spline faces fitted through the rulings", 0.1)
-        add_property(obj, "App::PropertyBool", "TrimToBoundary", GROUP,
-                     "Cut the planks where they leave the face over its border", True)
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "PanelWidth",
+            GROUP,
+            "Binormal method: the plank width (0: the pattern's width)",
+            0.0,
+        )
+        add_property(
+            obj,
+            "App::PropertyAngle",
+            "MinRulingAngle",
+            GROUP,
+            "Rulings closer than this to the curve's tangent split the panel (binormal) or are dropped "
+            "(tangent developable)",
+            20.0,
+        )
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "FitTolerance",
+            GROUP,
+            "Tolerance of the B-spline faces fitted through the rulings",
+            0.1,
+        )
+        add_property(
+            obj,
+            "App::PropertyBool",
+            "TrimToBoundary",
+            GROUP,
+            "Cut the planks where they leave the face over its border",
+            True,
+        )
         add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of panels", read_only=True)
         add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, face by face", read_only=True)
-        for name, doc in (("MaxGap", "Largest gap between neighbouring panels"),
-                          ("MaxOverlap", "Largest overlap between neighbouring panels"),
-                          ("MaxDeviation", "Largest offset of a panel from the surface"),
-                          ("MeanDeviation", "Mean offset of the panels from the surface")):
+        for name, doc in (
+            ("MaxGap", "Largest gap between neighbouring panels"),
+            ("MaxOverlap", "Largest overlap between neighbouring panels"),
+            ("MaxDeviation", "Largest offset of a panel from the surface"),
+            ("MeanDeviation", "Mean offset of the panels from the surface"),
+        ):
             add_property(obj, "App::PropertyLength", name, RESULT, doc, read_only=True)
         add_property(obj, "App::PropertyVector", "MaxGapAt", RESULT, "Where the largest gap is", read_only=True)
-        add_property(obj, "App::PropertyFloatList", "PanelDeviation", RESULT,
-                     "Largest offset from the surface, panel by panel (mm)", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyFloatList",
+            "PanelDeviation",
+            RESULT,
+            "Largest offset from the surface, panel by panel (mm)",
+            read_only=True,
+        )
         add_property(obj, "App::PropertyArea", "GapArea", RESULT, "Total area of the gaps", read_only=True)
         add_property(obj, "App::PropertyArea", "OverlapArea", RESULT, "Total area of the overlaps", read_only=True)
-        add_property(obj, "App::PropertyInteger", "Splits", RESULT,
-                     "Rulings left out where a panel was split (near-tangent rulings)", read_only=True)
-        add_property(obj, "App::PropertyVectorList", "SplitPoints", RESULT,
-                     "Where the rulings left out are (on the pattern curves)", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyInteger",
+            "Splits",
+            RESULT,
+            "Rulings left out where a panel was split (near-tangent rulings)",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyVectorList",
+            "SplitPoints",
+            RESULT,
+            "Where the rulings left out are (on the pattern curves)",
+            read_only=True,
+        )
         add_property(obj, "App::PropertyStringList", "PairIDs", RESULT, "Neighbouring panel pairs", read_only=True)
-        for name, doc in (("PairMaxGap", "Largest gap, per pair (mm)"),
-                          ("PairMaxOverlap", "Largest overlap, per pair (mm)"),
-                          ("PairOverlapArea", "Overlap area, per pair (mm^2)")):
+        for name, doc in (
+            ("PairMaxGap", "Largest gap, per pair (mm)"),
+            ("PairMaxOverlap", "Largest overlap, per pair (mm)"),
+            ("PairOverlapArea", "Overlap area, per pair (mm^2)"),
+        ):
             add_property(obj, "App::PropertyFloatList", name, RESULT, doc, read_only=True)
-        add_property(obj, "App::PropertyFloat", "MaxTwist", RESULT,
-                     "Largest non-planarity of a quad between rulings (relative; 0 for developable strips)",
-                     read_only=True)
-        add_property(obj, "App::PropertyFloat", "LengthError", RESULT,
-                     "Largest relative length change of an edge in the developments", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "MaxTwist",
+            RESULT,
+            "Largest non-planarity of a quad between rulings (relative; 0 for developable strips)",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "LengthError",
+            RESULT,
+            "Largest relative length change of an edge in the developments",
+            read_only=True,
+        )
 
     def execute(self, obj):
         import Part
@@ -78,9 +144,18 @@ class PanelsFeature(MeshedFaceFeature):
         # needs the pattern at half its width, made here from the pattern's parameters
         follow = pat.Proxy.in_memory(pat, "result") if obj.Method == "binormal" else None
         mesh = follow.mesh if follow is not None else self.face_mesh(face, pat)
-        res = panels.panels_on_face(face, pat.Width.Value, method=obj.Method, panel_width=obj.PanelWidth.Value or None,
-                                    min_ruling_angle=obj.MinRulingAngle.Value, tolerance=obj.FitTolerance.Value,
-                                    mesh=mesh, trim=obj.TrimToBoundary, pattern=follow, **pattern_arguments(pat))
+        res = panels.panels_on_face(
+            face,
+            pat.Width.Value,
+            method=obj.Method,
+            panel_width=obj.PanelWidth.Value or None,
+            min_ruling_angle=obj.MinRulingAngle.Value,
+            tolerance=obj.FitTolerance.Value,
+            mesh=mesh,
+            trim=obj.TrimToBoundary,
+            pattern=follow,
+            **pattern_arguments(pat),
+        )
         self.result = res
         obj.Shape = Part.Compound(res.faces)
         obj.Panels = len(res.faces)
@@ -115,19 +190,37 @@ class FlatPanelsFeature(Feature):
     @staticmethod
     def setup(obj):
         add_property(obj, "App::PropertyLink", "Source", GROUP, "The Panels object to unroll")
-        add_property(obj, "App::PropertyLength", "Spacing", GROUP,
-                     "Space between the flat panels (0: a quarter of the widest)", 0.0)
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "Spacing",
+            GROUP,
+            "Space between the flat panels (0: a quarter of the widest)",
+            0.0,
+        )
         add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of flat panels", read_only=True)
-        add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, in layout order",
-                     read_only=True)
-        add_property(obj, "App::PropertyVectorList", "LabelPositions", RESULT, "Where each panel's ID goes",
-                     read_only=True)
+        add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, in layout order", read_only=True)
+        add_property(
+            obj, "App::PropertyVectorList", "LabelPositions", RESULT, "Where each panel's ID goes", read_only=True
+        )
         add_property(obj, "App::PropertyLength", "TotalLength", RESULT, "Sum of the panels' lengths", read_only=True)
         add_property(obj, "App::PropertyArea", "FlatArea", RESULT, "Area of the flat panels", read_only=True)
-        add_property(obj, "App::PropertyFloat", "LengthError", RESULT,
-                     "Largest relative length change of an edge against the 3D panel", read_only=True)
-        add_property(obj, "App::PropertyFloat", "Straightness", RESULT,
-                     "Largest distance of a centreline from its chord, relative to its length", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "LengthError",
+            RESULT,
+            "Largest relative length change of an edge against the 3D panel",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "Straightness",
+            RESULT,
+            "Largest distance of a centreline from its chord, relative to its length",
+            read_only=True,
+        )
 
     def execute(self, obj):
         import Part
@@ -149,8 +242,9 @@ class FlatPanelsFeature(Feature):
         obj.Straightness = res.straightness
 
 
-def create_panels(pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None,
-                  name="Panels"):
+def create_panels(
+    pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None, name="Panels"
+):
     """See api.make_panels."""
     if pattern is None or not hasattr(pattern, "Width") or not hasattr(pattern, "Method"):
         raise ValueError("pattern must be a GeodesicPattern object")

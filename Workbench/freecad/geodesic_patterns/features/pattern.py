@@ -1,11 +1,20 @@
 """The parametric GeodesicPattern object: a family of geodesics at nearly constant spacing on a
 face, as B-spline edges on the exact surface, with its spacing statistics."""
 
-import FreeCAD as App
-
 from ..compute import patterns
-from .base import (CoreProgress, MeshedFaceFeature, add_enum, add_mesh_properties, add_property, add_uv_properties,
-                   linked_surface, new_face_feature, saved_view_providers, set_uv_property, uv_property)
+from .base import (
+    CoreProgress,
+    MeshedFaceFeature,
+    add_enum,
+    add_mesh_properties,
+    add_property,
+    add_uv_properties,
+    linked_surface,
+    new_face_feature,
+    saved_view_providers,
+    set_uv_property,
+    uv_property,
+)
 
 GROUP = "Pattern"
 RESULT = "Result"
@@ -20,65 +29,144 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
         add_enum(obj, "Method", GROUP, "How the curves are found", patterns.PATTERN_METHODS)
         add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", 1000.0)
-        add_property(obj, "App::PropertyAngle", "Angle", GROUP,
-                     "Parallel transport method: angle of the curves to the source geodesic", 90.0)
+        add_property(
+            obj,
+            "App::PropertyAngle",
+            "Angle",
+            GROUP,
+            "Parallel transport method: angle of the curves to the source geodesic",
+            90.0,
+        )
         add_uv_properties(obj, "Source", GROUP, "source point")
-        add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
-                     "Direction of the source geodesic, from the face's u direction", 0.0)
-        add_property(obj, "App::PropertyLinkSub", "SourceEdge", GROUP,
-                     "Optional: an edge drawn on the face; the source is the geodesic nearest to it")
-        add_property(obj, "App::PropertyBool", "AutoSource", GROUP,
-                     "Orient the source geodesic along the face's longest extent (ignores SourceAngle)", False)
-        add_property(obj, "App::PropertyInteger", "MaxCurves", GROUP, "Evolution methods: most rows to each side",
-                     200)
-        add_property(obj, "App::PropertyFloat", "Tolerance", GROUP,
-                     "Piecewise evolution: largest deviation from the width, as a fraction of it", 0.05)
-        add_property(obj, "App::PropertyLength", "MinPieceLength", GROUP,
-                     "Piecewise evolution: shortest piece aimed at (0: three widths)", 0.0)
-        add_property(obj, "App::PropertyFloat", "Alignment", GROUP,
-                     "Piecewise evolution: how far (in widths) a breakpoint moves to line up with the row before",
-                     1.0)
+        add_property(
+            obj,
+            "App::PropertyAngle",
+            "SourceAngle",
+            GROUP,
+            "Direction of the source geodesic, from the face's u direction",
+            0.0,
+        )
+        add_property(
+            obj,
+            "App::PropertyLinkSub",
+            "SourceEdge",
+            GROUP,
+            "Optional: an edge drawn on the face; the source is the geodesic nearest to it",
+        )
+        add_property(
+            obj,
+            "App::PropertyBool",
+            "AutoSource",
+            GROUP,
+            "Orient the source geodesic along the face's longest extent (ignores SourceAngle)",
+            False,
+        )
+        add_property(obj, "App::PropertyInteger", "MaxCurves", GROUP, "Evolution methods: most rows to each side", 200)
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "Tolerance",
+            GROUP,
+            "Piecewise evolution: largest deviation from the width, as a fraction of it",
+            0.05,
+        )
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "MinPieceLength",
+            GROUP,
+            "Piecewise evolution: shortest piece aimed at (0: three widths)",
+            0.0,
+        )
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "Alignment",
+            GROUP,
+            "Piecewise evolution: how far (in widths) a breakpoint moves to line up with the row before",
+            1.0,
+        )
         add_enum(obj, "LevelSetStart", GROUP, "Level-set method: the initial field", patterns.LEVEL_SET_STARTS)
-        add_property(obj, "App::PropertyFloat", "Lambda", GROUP,
-                     "Level-set methods: weight of the regularity term F_Delta", 0.01)
-        add_property(obj, "App::PropertyFloat", "Nu", GROUP,
-                     "Level-set methods: weight of the constant-width term F_w", 1.0)
-        add_property(obj, "App::PropertyInteger", "MaxIterations", GROUP,
-                     "Level-set methods: most Gauss-Newton iterations", 100)
-        add_property(obj, "App::PropertyFloat", "FinalEnergy", RESULT,
-                     "Level-set method: the energy F after the optimisation", read_only=True)
+        add_property(
+            obj, "App::PropertyFloat", "Lambda", GROUP, "Level-set methods: weight of the regularity term F_Delta", 0.01
+        )
+        add_property(
+            obj, "App::PropertyFloat", "Nu", GROUP, "Level-set methods: weight of the constant-width term F_w", 1.0
+        )
+        add_property(
+            obj, "App::PropertyInteger", "MaxIterations", GROUP, "Level-set methods: most Gauss-Newton iterations", 100
+        )
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "FinalEnergy",
+            RESULT,
+            "Level-set method: the energy F after the optimisation",
+            read_only=True,
+        )
         add_property(obj, "App::PropertyInteger", "Pieces", RESULT, "Number of pieces (edges)", read_only=True)
-        for name, doc in (("MinSpacing", "Smallest spacing between neighbours"),
-                          ("MaxSpacing", "Largest spacing between neighbours"),
-                          ("MeanSpacing", "Mean spacing between neighbours")):
+        for name, doc in (
+            ("MinSpacing", "Smallest spacing between neighbours"),
+            ("MaxSpacing", "Largest spacing between neighbours"),
+            ("MeanSpacing", "Mean spacing between neighbours"),
+        ):
             add_property(obj, "App::PropertyLength", name, RESULT, doc, read_only=True)
-        add_property(obj, "App::PropertyFloat", "SpacingCV", RESULT,
-                     "Mean coefficient of variation of the spacing (standard deviation / mean)", read_only=True)
-        add_property(obj, "App::PropertyFloat", "Coverage", RESULT,
-                     "Fraction of the face's area inside the strips between curves", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "SpacingCV",
+            RESULT,
+            "Mean coefficient of variation of the spacing (standard deviation / mean)",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "Coverage",
+            RESULT,
+            "Fraction of the face's area inside the strips between curves",
+            read_only=True,
+        )
         add_property(obj, "App::PropertyInteger", "Curves", RESULT, "Number of curves", read_only=True)
         add_property(obj, "App::PropertyString", "StopReason", RESULT, "Why the evolution stopped", read_only=True)
-        add_property(obj, "App::PropertyFloatList", "EdgeDeviation", RESULT,
-                     "Per edge: deviation of its spacing from the width, as a fraction of it (the colours)",
-                     read_only=True)
+        add_property(
+            obj,
+            "App::PropertyFloatList",
+            "EdgeDeviation",
+            RESULT,
+            "Per edge: deviation of its spacing from the width, as a fraction of it (the colours)",
+            read_only=True,
+        )
         add_mesh_properties(obj)
 
     def execute(self, obj):
         import Part
+
         import geopat
 
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
-            res = patterns.pattern_on_face(face, obj.Width.Value, method=obj.Method, uv=uv_property(obj, "Source"),
-                                      source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
-                                      angle=obj.Angle.Value, mesh=mesh, max_curves=obj.MaxCurves,
-                                      tolerance=obj.Tolerance, min_piece_length=obj.MinPieceLength.Value,
-                                      alignment=obj.Alignment, source_edge=source_edge(obj),
-                                      level_set_start=obj.LevelSetStart, lambda_=obj.Lambda, nu=obj.Nu,
-                                      max_iterations=obj.MaxIterations, progress=progress,
-                                      heat=self.solver(geopat.HeatDistanceSolver, mesh)
-                                      if obj.Method == "level set" else None)
+            res = patterns.pattern_on_face(
+                face,
+                obj.Width.Value,
+                method=obj.Method,
+                uv=uv_property(obj, "Source"),
+                source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
+                angle=obj.Angle.Value,
+                mesh=mesh,
+                max_curves=obj.MaxCurves,
+                tolerance=obj.Tolerance,
+                min_piece_length=obj.MinPieceLength.Value,
+                alignment=obj.Alignment,
+                source_edge=source_edge(obj),
+                level_set_start=obj.LevelSetStart,
+                lambda_=obj.Lambda,
+                nu=obj.Nu,
+                max_iterations=obj.MaxIterations,
+                progress=progress,
+                heat=self.solver(geopat.HeatDistanceSolver, mesh) if obj.Method == "level set" else None,
+            )
         if not res.edges:
             raise ValueError("the pattern has no curves: check the source point and the width")
         obj.Shape = Part.Compound(res.edges)
@@ -102,9 +190,10 @@ class GeodesicPatternFeature(MeshedFaceFeature):
                 d = max([rowdev[j] for j in (r - 1, r) if 0 <= j < len(rowdev)] or [0.0])
                 per_edge += [d] * len(row)
         else:
-            per_edge = [max([rowdev[j] for j in (i - 1, i) if 0 <= j < len(rowdev)] or [0.0])
-                        for i in range(len(res.edges))]
-        obj.EdgeDeviation = per_edge[:len(res.edges)]
+            per_edge = [
+                max([rowdev[j] for j in (i - 1, i) if 0 <= j < len(rowdev)] or [0.0]) for i in range(len(res.edges))
+            ]
+        obj.EdgeDeviation = per_edge[: len(res.edges)]
 
 
 def source_edge(obj):
@@ -118,8 +207,19 @@ def source_edge(obj):
     return link[0].Shape.getElement(sub)
 
 
-def create_pattern(base, sub_name="Face1", width=1000.0, method="parallel transport", uv=None, source_angle=0.0,
-                   angle=90.0, tolerance=0.05, point=None, doc=None, name="GeodesicPattern"):
+def create_pattern(
+    base,
+    sub_name="Face1",
+    width=1000.0,
+    method="parallel transport",
+    uv=None,
+    source_angle=0.0,
+    angle=90.0,
+    tolerance=0.05,
+    point=None,
+    doc=None,
+    name="GeodesicPattern",
+):
     """See api.make_pattern."""
     if method not in patterns.PATTERN_METHODS:
         raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(patterns.PATTERN_METHODS)))

@@ -1,11 +1,18 @@
 """The parametric ShortestGeodesic object: the locally shortest geodesic between two points of a
 face, as a B-spline edge on the exact surface."""
 
-import FreeCAD as App
-
 from ..compute import geodesics
-from .base import (MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties, base_surface,
-                   linked_surface, saved_view_providers, set_uv_property, uv_property)
+from .base import (
+    MeshedFaceFeature,
+    add_mesh_properties,
+    add_property,
+    add_uv_properties,
+    base_surface,
+    linked_surface,
+    saved_view_providers,
+    set_uv_property,
+    uv_property,
+)
 
 GROUP = "Shortest geodesic"
 RESULT = "Result"
@@ -19,10 +26,12 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to run on")
         add_uv_properties(obj, "Start", GROUP, "start point")
         add_uv_properties(obj, "End", GROUP, "end point")
-        add_property(obj, "App::PropertyLength", "GeodesicLength", RESULT, "Length of the shortest geodesic",
-                     read_only=True)
-        add_property(obj, "App::PropertyInteger", "Iterations", RESULT, "Rerouting rounds the solver used",
-                     read_only=True)
+        add_property(
+            obj, "App::PropertyLength", "GeodesicLength", RESULT, "Length of the shortest geodesic", read_only=True
+        )
+        add_property(
+            obj, "App::PropertyInteger", "Iterations", RESULT, "Rerouting rounds the solver used", read_only=True
+        )
         add_mesh_properties(obj)
 
     def execute(self, obj):
@@ -30,8 +39,13 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
 
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
-        res = geodesics.shortest_on_face(face, uv_property(obj, "Start"), uv_property(obj, "End"), mesh=mesh,
-                                   solver=self.solver(geopat.ShortestPathSolver, mesh))
+        res = geodesics.shortest_on_face(
+            face,
+            uv_property(obj, "Start"),
+            uv_property(obj, "End"),
+            mesh=mesh,
+            solver=self.solver(geopat.ShortestPathSolver, mesh),
+        )
         obj.Shape = res.edge
         obj.GeodesicLength = res.length
         obj.Iterations = int(res.iterations)
@@ -48,8 +62,9 @@ def _uv(surface, uv, point, what):
     return tuple(float(x) for x in uv)
 
 
-def create_shortest_geodesic(base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None,
-                             name="ShortestGeodesic"):
+def create_shortest_geodesic(
+    base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None, name="ShortestGeodesic"
+):
     """See api.make_shortest_geodesic."""
     surface, link = base_surface(base, sub_name)
     a = _uv(surface, uv_a, point_a, "start")

@@ -1,11 +1,19 @@
 """The parametric GeodesicWeb object: two or three families of geodesics crossing at a given
 angle (a gridshell's beams), each family in its own colour, and the nodes where they cross."""
 
-import FreeCAD as App
-
 from ..compute import patterns
-from .base import (CoreProgress, MeshedFaceFeature, add_mesh_properties, add_property, add_uv_properties,
-                   linked_surface, new_face_feature, saved_view_providers, set_uv_property, uv_property)
+from .base import (
+    CoreProgress,
+    MeshedFaceFeature,
+    add_mesh_properties,
+    add_property,
+    add_uv_properties,
+    linked_surface,
+    new_face_feature,
+    saved_view_providers,
+    set_uv_property,
+    uv_property,
+)
 
 GROUP = "Web"
 RESULT = "Result"
@@ -18,57 +26,102 @@ class GeodesicWebFeature(MeshedFaceFeature):
     def setup(obj):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
         add_property(obj, "App::PropertyInteger", "Families", GROUP, "Number of families (2 or 3)", 2)
-        add_property(obj, "App::PropertyAngle", "CrossingAngle", GROUP,
-                     "Angle at which the families cross (0: 90 for two families, 60 for three)", 0.0)
+        add_property(
+            obj,
+            "App::PropertyAngle",
+            "CrossingAngle",
+            GROUP,
+            "Angle at which the families cross (0: 90 for two families, 60 for three)",
+            0.0,
+        )
         add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves of each family", 1000.0)
         add_uv_properties(obj, "Source", GROUP, "source point")
-        add_property(obj, "App::PropertyAngle", "SourceAngle", GROUP,
-                     "Direction of the first family's source geodesic, from the face's u direction", 0.0)
+        add_property(
+            obj,
+            "App::PropertyAngle",
+            "SourceAngle",
+            GROUP,
+            "Direction of the first family's source geodesic, from the face's u direction",
+            0.0,
+        )
         add_property(obj, "App::PropertyFloat", "AngleWeight", GROUP, "Weight of the crossing-angle term", 1.0)
         add_property(obj, "App::PropertyFloat", "Lambda", GROUP, "Weight of the regularity term F_Delta", 0.01)
         add_property(obj, "App::PropertyFloat", "Nu", GROUP, "Weight of the constant-width term F_w", 1.0)
         add_property(obj, "App::PropertyInteger", "MaxIterations", GROUP, "Most Gauss-Newton iterations", 100)
-        add_property(obj, "App::PropertyInteger", "Nodes", RESULT, "Number of nodes (curve crossings)",
-                     read_only=True)
-        add_property(obj, "App::PropertyIntegerList", "CurvesPerFamily", RESULT, "Curves of each family",
-                     read_only=True)
-        for name, doc in (("MeanCrossingAngle", "Mean crossing angle at the nodes"),
-                          ("MinCrossingAngle", "Smallest crossing angle at a node"),
-                          ("MaxCrossingAngle", "Largest crossing angle at a node")):
+        add_property(obj, "App::PropertyInteger", "Nodes", RESULT, "Number of nodes (curve crossings)", read_only=True)
+        add_property(
+            obj, "App::PropertyIntegerList", "CurvesPerFamily", RESULT, "Curves of each family", read_only=True
+        )
+        for name, doc in (
+            ("MeanCrossingAngle", "Mean crossing angle at the nodes"),
+            ("MinCrossingAngle", "Smallest crossing angle at a node"),
+            ("MaxCrossingAngle", "Largest crossing angle at a node"),
+        ):
             add_property(obj, "App::PropertyAngle", name, RESULT, doc, read_only=True)
-        add_property(obj, "App::PropertyFloat", "FinalEnergy", RESULT, "The energy after the optimisation",
-                     read_only=True)
-        add_property(obj, "App::PropertyIntegerList", "EdgeFamily", RESULT,
-                     "Per edge: the family it belongs to (0, 1, 2; the colours)", read_only=True)
+        add_property(
+            obj, "App::PropertyFloat", "FinalEnergy", RESULT, "The energy after the optimisation", read_only=True
+        )
+        add_property(
+            obj,
+            "App::PropertyIntegerList",
+            "EdgeFamily",
+            RESULT,
+            "Per edge: the family it belongs to (0, 1, 2; the colours)",
+            read_only=True,
+        )
         add_mesh_properties(obj)
 
     def execute(self, obj):
         import Part
+
         import geopat
 
         face = linked_surface(obj.Face)
         mesh = self.face_mesh(face, obj)
         with CoreProgress("Geodesic web") as progress:
-            res = patterns.web_on_face(face, obj.Width.Value, families=obj.Families,
-                                  angle=obj.CrossingAngle.Value or None, uv=uv_property(obj, "Source"),
-                                  source_angle=obj.SourceAngle.Value, mesh=mesh, angle_weight=obj.AngleWeight,
-                                  lambda_=obj.Lambda, nu=obj.Nu, max_iterations=obj.MaxIterations,
-                                  progress=progress, heat=self.solver(geopat.HeatDistanceSolver, mesh))
+            res = patterns.web_on_face(
+                face,
+                obj.Width.Value,
+                families=obj.Families,
+                angle=obj.CrossingAngle.Value or None,
+                uv=uv_property(obj, "Source"),
+                source_angle=obj.SourceAngle.Value,
+                mesh=mesh,
+                angle_weight=obj.AngleWeight,
+                lambda_=obj.Lambda,
+                nu=obj.Nu,
+                max_iterations=obj.MaxIterations,
+                progress=progress,
+                heat=self.solver(geopat.HeatDistanceSolver, mesh),
+            )
         edges = [e for fam in res.family_edges for e in fam]
         if not edges:
             raise ValueError("the web has no curves: check the source point and the width")
         obj.Shape = Part.Compound(edges + [Part.Vertex(p) for p in res.nodes])
         obj.Nodes = len(res.nodes)
         obj.CurvesPerFamily = [len(f) for f in res.family_edges]
-        obj.MeanCrossingAngle, obj.MinCrossingAngle, obj.MaxCrossingAngle = (res.mean_angle, res.min_angle,
-                                                                              res.max_angle)
+        obj.MeanCrossingAngle, obj.MinCrossingAngle, obj.MaxCrossingAngle = (
+            res.mean_angle,
+            res.min_angle,
+            res.max_angle,
+        )
         obj.FinalEnergy = res.raw["final"]["total"]
         obj.MeshTriangles = mesh.n_faces
         obj.EdgeFamily = [i for i, fam in enumerate(res.family_edges) for _ in fam]
 
 
-def create_web(base, sub_name="Face1", width=1000.0, families=2, angle=None, uv=None, source_angle=0.0, point=None,
-               doc=None, name="GeodesicWeb"):
+def create_web(
+    base,
+    sub_name="Face1",
+    width=1000.0,
+    families=2,
+    angle=None,
+    uv=None,
+    source_angle=0.0,
+    point=None,
+    doc=None,
+    name="GeodesicWeb",
+):
     """See api.make_web."""
     if families not in (2, 3):
         raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (families,))

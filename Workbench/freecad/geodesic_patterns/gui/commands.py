@@ -6,9 +6,9 @@ import FreeCADGui as Gui
 
 from .. import icon
 
-
-SELECT_HINT = ("select a face of a Part or PartDesign object first (several faces of one object make a shell), "
-               "or a Mesh object")
+SELECT_HINT = (
+    "select a face of a Part or PartDesign object first (several faces of one object make a shell), or a Mesh object"
+)
 
 
 def _selected_face():
@@ -60,8 +60,11 @@ def _create_and_edit(doc, title, call, panel):
 
 class ExampleRoofCommand:
     def GetResources(self):
-        return {"Pixmap": icon("ExampleRoof"), "MenuText": "Example roof",
-                "ToolTip": "Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m"}
+        return {
+            "Pixmap": icon("ExampleRoof"),
+            "MenuText": "Example roof",
+            "ToolTip": "Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m",
+        }
 
     def IsActive(self):
         return True
@@ -80,9 +83,12 @@ class ExampleRoofCommand:
 
 class GeodesicCommand:
     def GetResources(self):
-        return {"Pixmap": icon("Geodesic"), "MenuText": "Geodesic",
-                "ToolTip": "Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), "
-                           "then set the direction and length"}
+        return {
+            "Pixmap": icon("Geodesic"),
+            "MenuText": "Geodesic",
+            "ToolTip": "Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), "
+            "then set the direction and length",
+        }
 
     def IsActive(self):
         return App.ActiveDocument is not None and _selected_face() is not None
@@ -97,17 +103,22 @@ class GeodesicCommand:
         start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
         from .geodesic_panel import GeodesicTaskPanel
 
-        _create_and_edit(obj.Document, "Geodesic",
-                         "_geo = api.make_geodesic(%s%s, angle=0.0, length=%r)"
-                         % (_base_arguments(obj, subs), start, length),
-                         lambda o: GeodesicTaskPanel(o, created=True))
+        _create_and_edit(
+            obj.Document,
+            "Geodesic",
+            "_geo = api.make_geodesic(%s%s, angle=0.0, length=%r)" % (_base_arguments(obj, subs), start, length),
+            lambda o: GeodesicTaskPanel(o, created=True),
+        )
 
 
 class ShortestGeodesicCommand:
     def GetResources(self):
-        return {"Pixmap": icon("ShortestGeodesic"), "MenuText": "Shortest geodesic",
-                "ToolTip": "Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point "
-                           "is the start; a selected vertex, if any, is the end), then pick the end on the face"}
+        return {
+            "Pixmap": icon("ShortestGeodesic"),
+            "MenuText": "Shortest geodesic",
+            "ToolTip": "Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point "
+            "is the start; a selected vertex, if any, is the end), then pick the end on the face",
+        }
 
     def IsActive(self):
         return App.ActiveDocument is not None and _selected_face() is not None
@@ -130,10 +141,13 @@ class ShortestGeodesicCommand:
             end = _provisional_end(surface, start)
         from .shortest_panel import ShortestTaskPanel
 
-        _create_and_edit(obj.Document, "Shortest geodesic",
-                         "_sg = api.make_shortest_geodesic(%s, point_a=(%r, %r, %r), point_b=(%r, %r, %r))"
-                         % (_base_arguments(obj, subs), start.x, start.y, start.z, end.x, end.y, end.z),
-                         lambda o: ShortestTaskPanel(o, created=True, pick_end=pick_end))
+        _create_and_edit(
+            obj.Document,
+            "Shortest geodesic",
+            "_sg = api.make_shortest_geodesic(%s, point_a=(%r, %r, %r), point_b=(%r, %r, %r))"
+            % (_base_arguments(obj, subs), start.x, start.y, start.z, end.x, end.y, end.z),
+            lambda o: ShortestTaskPanel(o, created=True, pick_end=pick_end),
+        )
 
 
 def _provisional_end(surface, start):
@@ -178,15 +192,20 @@ class _FaceFeatureCommand:
         obj, subs, point = picked
         width = round(_surface(obj, subs).diagonal / self.WIDTH_DIVISOR, 0) or 1.0
         start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
-        _create_and_edit(obj.Document, self.TITLE,
-                         "_new = api.%s(%s, width=%r%s)" % (self.MAKE, _base_arguments(obj, subs), width, start),
-                         self.panel)
+        _create_and_edit(
+            obj.Document,
+            self.TITLE,
+            "_new = api.%s(%s, width=%r%s)" % (self.MAKE, _base_arguments(obj, subs), width, start),
+            self.panel,
+        )
 
 
 class GeodesicPatternCommand(_FaceFeatureCommand):
     TITLE, ICON, MAKE = "Geodesic pattern", "GeodesicPattern", "make_pattern"
-    TOOLTIP = ("A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the "
-               "source geodesic), then choose the method and the width")
+    TOOLTIP = (
+        "A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the "
+        "source geodesic), then choose the method and the width"
+    )
 
     def panel(self, obj):
         from .pattern_panel import PatternTaskPanel
@@ -196,8 +215,10 @@ class GeodesicPatternCommand(_FaceFeatureCommand):
 
 class GeodesicWebCommand(_FaceFeatureCommand):
     TITLE, ICON, MAKE = "Geodesic web", "GeodesicWeb", "make_web"
-    TOOLTIP = ("Two or three families of geodesics crossing at a given angle (a gridshell's beams and joints): "
-               "select a face, several faces or a mesh (the click point is on the first source geodesic)")
+    TOOLTIP = (
+        "Two or three families of geodesics crossing at a given angle (a gridshell's beams and joints): "
+        "select a face, several faces or a mesh (the click point is on the first source geodesic)"
+    )
     WIDTH_DIVISOR = 20.0
 
     def panel(self, obj):
@@ -235,14 +256,20 @@ class _DerivedFeatureCommand:
             App.Console.PrintError("%s: select a %s object first\n" % (self.TITLE, self.SELECT))
             return
         doc = src.Document
-        _create_and_edit(doc, self.TITLE, "_new = api.%s(App.getDocument(%r).getObject(%r))"
-                         % (self.MAKE, doc.Name, src.Name), self.panel)
+        _create_and_edit(
+            doc,
+            self.TITLE,
+            "_new = api.%s(App.getDocument(%r).getObject(%r))" % (self.MAKE, doc.Name, src.Name),
+            self.panel,
+        )
 
 
 class PanelsCommand(_DerivedFeatureCommand):
     TITLE, ICON, MAKE, NEEDS, SELECT = "Panels", "Panels", "make_panels", "SpacingCV", "Geodesic pattern"
-    TOOLTIP = ("Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset "
-               "from the surface: select a geodesic pattern")
+    TOOLTIP = (
+        "Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset "
+        "from the surface: select a geodesic pattern"
+    )
 
     def panel(self, obj):
         from .panels_panel import PanelsTaskPanel
@@ -285,9 +312,12 @@ class AdmissibilityCommand:
     """Checks the selected Panels against a material; the table goes to a spreadsheet."""
 
     def GetResources(self):
-        return {"Pixmap": icon("Admissibility"), "MenuText": "Admissibility",
-                "ToolTip": "Checks every panel against a material (strain, width limit, bending, shear): select a "
-                           "Panels object; the thesis' Tab. 2 goes to a spreadsheet"}
+        return {
+            "Pixmap": icon("Admissibility"),
+            "MenuText": "Admissibility",
+            "ToolTip": "Checks every panel against a material (strain, width limit, bending, shear): select a "
+            "Panels object; the thesis' Tab. 2 goes to a spreadsheet",
+        }
 
     def IsActive(self):
         obj = _selected_object("FitTolerance")
@@ -296,18 +326,26 @@ class AdmissibilityCommand:
     def Activated(self):
         pan = _selected_object("FitTolerance")
         doc = pan.Document
-        _run_in_transaction(doc, "Admissibility",
-                            ["_adm = api.make_admissibility(App.getDocument(%r).getObject(%r))" % (doc.Name, pan.Name),
-                             "App.getDocument(%r).recompute()" % doc.Name])
+        _run_in_transaction(
+            doc,
+            "Admissibility",
+            [
+                "_adm = api.make_admissibility(App.getDocument(%r).getObject(%r))" % (doc.Name, pan.Name),
+                "App.getDocument(%r).recompute()" % doc.Name,
+            ],
+        )
 
 
 class MakeAdmissibleCommand:
     """Recomputes the pattern and panels of the selected Admissibility at the widest width that passes."""
 
     def GetResources(self):
-        return {"Pixmap": icon("MakeAdmissible"), "MenuText": "Make admissible",
-                "ToolTip": "Narrows the pattern and its panels to the widest width every panel passes: select an "
-                           "Admissibility object"}
+        return {
+            "Pixmap": icon("MakeAdmissible"),
+            "MenuText": "Make admissible",
+            "ToolTip": "Narrows the pattern and its panels to the widest width every panel passes: select an "
+            "Admissibility object",
+        }
 
     def IsActive(self):
         return App.ActiveDocument is not None and _selected_object("MaxUtilisation") is not None
@@ -315,19 +353,27 @@ class MakeAdmissibleCommand:
     def Activated(self):
         adm = _selected_object("MaxUtilisation")
         doc = adm.Document
-        _run_in_transaction(doc, "Make admissible",
-                            ["_w = api.make_admissible(App.getDocument(%r).getObject(%r))" % (doc.Name, adm.Name),
-                             "App.Console.PrintMessage('Make admissible: width %.1f mm\\n' % _w)"])
+        _run_in_transaction(
+            doc,
+            "Make admissible",
+            [
+                "_w = api.make_admissible(App.getDocument(%r).getObject(%r))" % (doc.Name, adm.Name),
+                "App.Console.PrintMessage('Make admissible: width %.1f mm\\n' % _w)",
+            ],
+        )
 
 
 class NestCommand:
     """Cuts the selected flat planks to stock length and nests them onto boards."""
 
     def GetResources(self):
-        return {"Pixmap": icon("Nesting"), "MenuText": "Nest on boards",
-                "ToolTip": "Cuts the flat planks into stock-length pieces and places them onto boards or sheets "
-                           "(first-fit decreasing); board size, kerf and stock length in the properties: select a "
-                           "FlatPanels object"}
+        return {
+            "Pixmap": icon("Nesting"),
+            "MenuText": "Nest on boards",
+            "ToolTip": "Cuts the flat planks into stock-length pieces and places them onto boards or sheets "
+            "(first-fit decreasing); board size, kerf and stock length in the properties: select a "
+            "FlatPanels object",
+        }
 
     def IsActive(self):
         return App.ActiveDocument is not None and _selected_object("LabelPositions") is not None
@@ -335,18 +381,26 @@ class NestCommand:
     def Activated(self):
         flat = _selected_object("LabelPositions")
         doc = flat.Document
-        _run_in_transaction(doc, "Nest on boards",
-                            ["_nest = api.make_nesting(App.getDocument(%r).getObject(%r))" % (doc.Name, flat.Name),
-                             "App.getDocument(%r).recompute()" % doc.Name])
+        _run_in_transaction(
+            doc,
+            "Nest on boards",
+            [
+                "_nest = api.make_nesting(App.getDocument(%r).getObject(%r))" % (doc.Name, flat.Name),
+                "App.getDocument(%r).recompute()" % doc.Name,
+            ],
+        )
 
 
 class ShopDrawingsCommand:
     """TechDraw pages of the selected flat planks, with a schedule page."""
 
     def GetResources(self):
-        return {"Pixmap": icon("ShopDrawings"), "MenuText": "Shop drawings",
-                "ToolTip": "TechDraw pages (A3) of the flat planks, each dimensioned with its ID and ruling marks, "
-                           "and a schedule page: select a FlatPanels object"}
+        return {
+            "Pixmap": icon("ShopDrawings"),
+            "MenuText": "Shop drawings",
+            "ToolTip": "TechDraw pages (A3) of the flat planks, each dimensioned with its ID and ruling marks, "
+            "and a schedule page: select a FlatPanels object",
+        }
 
     def IsActive(self):
         return App.ActiveDocument is not None and _selected_object("LabelPositions") is not None
@@ -354,19 +408,27 @@ class ShopDrawingsCommand:
     def Activated(self):
         flat = _selected_object("LabelPositions")
         doc = flat.Document
-        _run_in_transaction(doc, "Shop drawings",
-                            ["from freecad.geodesic_patterns import drawings",
-                             "_pages, _sheet = drawings.make_shop_drawings(App.getDocument(%r).getObject(%r), "
-                             "project=%r)" % (doc.Name, flat.Name, doc.Label)])
+        _run_in_transaction(
+            doc,
+            "Shop drawings",
+            [
+                "from freecad.geodesic_patterns import drawings",
+                "_pages, _sheet = drawings.make_shop_drawings(App.getDocument(%r).getObject(%r), "
+                "project=%r)" % (doc.Name, flat.Name, doc.Label),
+            ],
+        )
 
 
 class ExportCommand:
     """Writes the workshop's files for the selected nesting: DXF, CSV schedule, PDF and SVG pages."""
 
     def GetResources(self):
-        return {"Pixmap": icon("Export"), "MenuText": "Export for the workshop",
-                "ToolTip": "Writes panels.dxf (CUT, MARK, TEXT), schedule.csv and the shop drawings as PDF and "
-                           "SVG into a folder: select a Nesting object"}
+        return {
+            "Pixmap": icon("Export"),
+            "MenuText": "Export for the workshop",
+            "ToolTip": "Writes panels.dxf (CUT, MARK, TEXT), schedule.csv and the shop drawings as PDF and "
+            "SVG into a folder: select a Nesting object",
+        }
 
     def IsActive(self):
         return App.ActiveDocument is not None and _selected_object("Yield") is not None
@@ -380,14 +442,17 @@ class ExportCommand:
             return
         doc = nest.Document
         pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
-        lines = ["App.getDocument(%r).recompute()" % doc.Name,  # results are made on recompute, not saved
-                 "api.export_dxf(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name,
-                                                                         folder + "/panels.dxf"),
-                 "api.export_schedule(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name,
-                                                                              folder + "/schedule.csv")]
+        lines = [
+            "App.getDocument(%r).recompute()" % doc.Name,  # results are made on recompute, not saved
+            "api.export_dxf(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name, folder + "/panels.dxf"),
+            "api.export_schedule(App.getDocument(%r).getObject(%r), %r)"
+            % (doc.Name, nest.Name, folder + "/schedule.csv"),
+        ]
         if pages:
-            lines.append("api.export_pages([App.getDocument(%r).getObject(n) for n in %r], %r)"
-                         % (doc.Name, [p.Name for p in pages], folder))
+            lines.append(
+                "api.export_pages([App.getDocument(%r).getObject(n) for n in %r], %r)"
+                % (doc.Name, [p.Name for p in pages], folder)
+            )
         _run_in_transaction(doc, "Export for the workshop", lines)
 
 
@@ -405,10 +470,20 @@ COMMANDS = {
     "GeodesicPatterns_ShopDrawings": ShopDrawingsCommand(),
     "GeodesicPatterns_Export": ExportCommand(),
 }
-TOOLBAR = ["GeodesicPatterns_ExampleRoof", "GeodesicPatterns_Geodesic", "GeodesicPatterns_ShortestGeodesic",
-           "GeodesicPatterns_Pattern", "GeodesicPatterns_Web", "GeodesicPatterns_Panels",
-           "GeodesicPatterns_Unroll", "GeodesicPatterns_Admissibility", "GeodesicPatterns_MakeAdmissible",
-           "GeodesicPatterns_Nest", "GeodesicPatterns_ShopDrawings", "GeodesicPatterns_Export"]
+TOOLBAR = [
+    "GeodesicPatterns_ExampleRoof",
+    "GeodesicPatterns_Geodesic",
+    "GeodesicPatterns_ShortestGeodesic",
+    "GeodesicPatterns_Pattern",
+    "GeodesicPatterns_Web",
+    "GeodesicPatterns_Panels",
+    "GeodesicPatterns_Unroll",
+    "GeodesicPatterns_Admissibility",
+    "GeodesicPatterns_MakeAdmissible",
+    "GeodesicPatterns_Nest",
+    "GeodesicPatterns_ShopDrawings",
+    "GeodesicPatterns_Export",
+]
 MENU = TOOLBAR
 
 

@@ -30,4 +30,8 @@ class GeodesicTaskPanel(EditPanel):
 
     def result_text(self, o):
         return "Traced %.3f mm, %d crossings of %d triangles; stopped at the %s." % (
-            o.TracedLength.Value, o.Crossings, o.MeshTriangles, o.StopReason.replace("_", " "))
+            o.TracedLength.Value,
+            o.Crossings,
+            o.MeshTriangles,
+            o.StopReason.replace("_", " "),
+        )

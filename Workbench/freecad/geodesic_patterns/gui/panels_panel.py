@@ -13,8 +13,11 @@ class PanelsTaskPanel(EditPanel):
         f = self.form
         f.method.addItems(list(panels.PANEL_METHODS))
         f.method.setCurrentIndex(list(panels.PANEL_METHODS).index(obj.Method))
-        for w, v in ((f.panelWidth, obj.PanelWidth.Value), (f.minRulingAngle, obj.MinRulingAngle.Value),
-                     (f.fitTolerance, obj.FitTolerance.Value)):
+        for w, v in (
+            (f.panelWidth, obj.PanelWidth.Value),
+            (f.minRulingAngle, obj.MinRulingAngle.Value),
+            (f.fitTolerance, obj.FitTolerance.Value),
+        ):
             w.setValue(v)
         self.connect((f.panelWidth, f.minRulingAngle, f.fitTolerance))
         f.method.currentIndexChanged.connect(self.update)
@@ -28,10 +31,11 @@ class PanelsTaskPanel(EditPanel):
         obj.FitTolerance = f.fitTolerance.value()
 
     def result_text(self, o):
-        return ("%d panels; largest gap %.1f mm, largest overlap %.1f mm; off the surface %.1f mm at most "
-                "(mean %.1f); %d rulings left out where panels split."
-                % (o.Panels, o.MaxGap.Value, o.MaxOverlap.Value, o.MaxDeviation.Value, o.MeanDeviation.Value,
-                   o.Splits))
+        return (
+            "%d panels; largest gap %.1f mm, largest overlap %.1f mm; off the surface %.1f mm at most "
+            "(mean %.1f); %d rulings left out where panels split."
+            % (o.Panels, o.MaxGap.Value, o.MaxOverlap.Value, o.MaxDeviation.Value, o.MeanDeviation.Value, o.Splits)
+        )
 
 
 class UnrollTaskPanel(EditPanel):
@@ -47,6 +51,8 @@ class UnrollTaskPanel(EditPanel):
         obj.Spacing = self.form.spacing.value()
 
     def result_text(self, o):
-        return ("%d flat panels, total length %.0f mm, area %.2f m²; lengths kept to %.1e, centrelines straight "
-                "to %.1e of their length." % (o.Panels, o.TotalLength.Value, o.FlatArea.Value / 1e6, o.LengthError,
-                                              o.Straightness))
+        return (
+            "%d flat panels, total length %.0f mm, area %.2f m²; lengths kept to %.1e, centrelines straight "
+            "to %.1e of their length."
+            % (o.Panels, o.TotalLength.Value, o.FlatArea.Value / 1e6, o.LengthError, o.Straightness)
+        )

@@ -14,15 +14,36 @@ class PatternTaskPanel(EditPanel):
         f.method.setCurrentIndex(list(PATTERN_METHODS).index(obj.Method))
         f.levelSetStart.addItems(list(LEVEL_SET_STARTS))
         f.levelSetStart.setCurrentIndex(list(LEVEL_SET_STARTS).index(obj.LevelSetStart))
-        for w, v in ((f.patternWidth, obj.Width.Value), (f.angle, obj.Angle.Value), (f.sourceU, obj.SourceU),
-                     (f.sourceV, obj.SourceV), (f.sourceAngle, obj.SourceAngle.Value),
-                     (f.maxEdgeLength, obj.MaxEdgeLength.Value), (f.tolerance, 100 * obj.Tolerance),
-                     (f.alignment, obj.Alignment), (f.lambdaWeight, obj.Lambda), (f.nuWeight, obj.Nu),
-                     (f.maxIterations, obj.MaxIterations)):
+        for w, v in (
+            (f.patternWidth, obj.Width.Value),
+            (f.angle, obj.Angle.Value),
+            (f.sourceU, obj.SourceU),
+            (f.sourceV, obj.SourceV),
+            (f.sourceAngle, obj.SourceAngle.Value),
+            (f.maxEdgeLength, obj.MaxEdgeLength.Value),
+            (f.tolerance, 100 * obj.Tolerance),
+            (f.alignment, obj.Alignment),
+            (f.lambdaWeight, obj.Lambda),
+            (f.nuWeight, obj.Nu),
+            (f.maxIterations, obj.MaxIterations),
+        ):
             w.setValue(v)
         f.autoSource.setChecked(obj.AutoSource)
-        self.connect((f.patternWidth, f.angle, f.sourceU, f.sourceV, f.sourceAngle, f.maxEdgeLength, f.tolerance,
-                      f.alignment, f.lambdaWeight, f.nuWeight, f.maxIterations))
+        self.connect(
+            (
+                f.patternWidth,
+                f.angle,
+                f.sourceU,
+                f.sourceV,
+                f.sourceAngle,
+                f.maxEdgeLength,
+                f.tolerance,
+                f.alignment,
+                f.lambdaWeight,
+                f.nuWeight,
+                f.maxIterations,
+            )
+        )
         f.levelSetStart.currentIndexChanged.connect(self.update)
         f.method.currentIndexChanged.connect(self.update)
         f.autoSource.toggled.connect(self.update)
@@ -44,7 +65,13 @@ class PatternTaskPanel(EditPanel):
         obj.MaxIterations = f.maxIterations.value()
 
     def result_text(self, o):
-        text = ("%d rows of %d pieces, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%."
-                % (o.Curves, o.Pieces, o.MinSpacing.Value, o.MaxSpacing.Value, o.MeanSpacing.Value, 100 * o.SpacingCV,
-                   100 * o.Coverage))
+        text = "%d rows of %d pieces, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%." % (
+            o.Curves,
+            o.Pieces,
+            o.MinSpacing.Value,
+            o.MaxSpacing.Value,
+            o.MeanSpacing.Value,
+            100 * o.SpacingCV,
+            100 * o.Coverage,
+        )
         return text + (" Stopped: %s." % o.StopReason if o.StopReason else "")

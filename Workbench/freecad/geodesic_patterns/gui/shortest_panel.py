@@ -15,8 +15,13 @@ class ShortestTaskPanel(EditPanel):
     def __init__(self, obj, created, pick_end=False):
         super().__init__(obj, created)
         f = self.form
-        for w, v in ((f.startU, obj.StartU), (f.startV, obj.StartV), (f.endU, obj.EndU), (f.endV, obj.EndV),
-                     (f.maxEdgeLength, obj.MaxEdgeLength.Value)):
+        for w, v in (
+            (f.startU, obj.StartU),
+            (f.startV, obj.StartV),
+            (f.endU, obj.EndU),
+            (f.endV, obj.EndV),
+            (f.maxEdgeLength, obj.MaxEdgeLength.Value),
+        ):
             w.setValue(v)
         self.connect((f.startU, f.startV, f.endU, f.endV, f.maxEdgeLength))
         f.pickStart.toggled.connect(lambda on: self._pick("start", on))
@@ -68,7 +73,10 @@ class ShortestTaskPanel(EditPanel):
 
     def result_text(self, o):
         return "Shortest geodesic %.3f mm on %d triangles (%d rerouting rounds)." % (
-            o.GeodesicLength.Value, o.MeshTriangles, o.Iterations)
+            o.GeodesicLength.Value,
+            o.MeshTriangles,
+            o.Iterations,
+        )
 
     def cleanup(self):
         Gui.Selection.removeObserver(self)

@@ -10,13 +10,30 @@ class WebTaskPanel(EditPanel):
         super().__init__(obj, created)
         f = self.form
         f.families.setValue(obj.Families)
-        for w, v in ((f.crossingAngle, obj.CrossingAngle.Value), (f.webWidth, obj.Width.Value),
-                     (f.sourceU, obj.SourceU), (f.sourceV, obj.SourceV), (f.sourceAngle, obj.SourceAngle.Value),
-                     (f.angleWeight, obj.AngleWeight), (f.maxIterations, obj.MaxIterations),
-                     (f.maxEdgeLength, obj.MaxEdgeLength.Value)):
+        for w, v in (
+            (f.crossingAngle, obj.CrossingAngle.Value),
+            (f.webWidth, obj.Width.Value),
+            (f.sourceU, obj.SourceU),
+            (f.sourceV, obj.SourceV),
+            (f.sourceAngle, obj.SourceAngle.Value),
+            (f.angleWeight, obj.AngleWeight),
+            (f.maxIterations, obj.MaxIterations),
+            (f.maxEdgeLength, obj.MaxEdgeLength.Value),
+        ):
             w.setValue(v)
-        self.connect((f.families, f.crossingAngle, f.webWidth, f.sourceU, f.sourceV, f.sourceAngle, f.angleWeight,
-                      f.maxIterations, f.maxEdgeLength))
+        self.connect(
+            (
+                f.families,
+                f.crossingAngle,
+                f.webWidth,
+                f.sourceU,
+                f.sourceV,
+                f.sourceAngle,
+                f.angleWeight,
+                f.maxIterations,
+                f.maxEdgeLength,
+            )
+        )
         self.show_result()
 
     def write(self, obj):
@@ -31,6 +48,11 @@ class WebTaskPanel(EditPanel):
         obj.MaxEdgeLength = f.maxEdgeLength.value()
 
     def result_text(self, o):
-        return ("%s curves, %d nodes, crossing angle %.1f° (%.1f° to %.1f°), energy %.3g."
-                % (" + ".join(str(n) for n in o.CurvesPerFamily), o.Nodes, o.MeanCrossingAngle.Value,
-                   o.MinCrossingAngle.Value, o.MaxCrossingAngle.Value, o.FinalEnergy))
+        return "%s curves, %d nodes, crossing angle %.1f° (%.1f° to %.1f°), energy %.3g." % (
+            " + ".join(str(n) for n in o.CurvesPerFamily),
+            o.Nodes,
+            o.MeanCrossingAngle.Value,
+            o.MinCrossingAngle.Value,
+            o.MaxCrossingAngle.Value,
+            o.FinalEnergy,
+        )

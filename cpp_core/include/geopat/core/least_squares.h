@@ -9,7 +9,8 @@ namespace geopat {
 
 /// r(x), and its Jacobian dr/dx when J is not null. The Jacobian's sparsity pattern should not
 /// change with x (the factorisation's ordering is then computed once).
-using ResidualFunction = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J)>;
+using ResidualFunction =
+    std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J)>;
 
 struct LeastSquaresOptions {
   int maxIterations = 100;

@@ -19,12 +19,12 @@ struct DarbouxOptions {
 /// Along the curve: T' = κ_g u - κ_n n and n' = κ_n T + τ_g u with u = n × T, the sign of κ_n
 /// chosen like the mesh's principal curvatures (positive on a sphere with outward normals).
 struct DarbouxFrame {
-  std::vector<double> s;                    ///< arc length
-  std::vector<Eigen::Vector3d> points;      ///< curve points (on the exact surface if exact)
-  std::vector<Eigen::Vector3d> T, n, u;     ///< tangent, surface normal, n × T
-  std::vector<double> geodesicCurvature;    ///< κ_g (positive: turning towards u, to the left)
-  std::vector<double> normalCurvature;      ///< κ_n
-  std::vector<double> geodesicTorsion;      ///< τ_g (zero along lines of curvature)
+  std::vector<double> s;                  ///< arc length
+  std::vector<Eigen::Vector3d> points;    ///< curve points (on the exact surface if exact)
+  std::vector<Eigen::Vector3d> T, n, u;   ///< tangent, surface normal, n × T
+  std::vector<double> geodesicCurvature;  ///< κ_g (positive: turning towards u, to the left)
+  std::vector<double> normalCurvature;    ///< κ_n
+  std::vector<double> geodesicTorsion;    ///< τ_g (zero along lines of curvature)
 };
 
 /// The Darboux frame of a curve given as surface points (a trace, a shortest path, or any

@@ -16,13 +16,13 @@ struct JacobiOptions {
 };
 
 struct JacobiField {
-  std::vector<double> s;   ///< arc length at the curve's points
-  std::vector<double> K;   ///< Gaussian curvature there
-  std::vector<double> w1;  ///< solution with w(0) = 1, w'(0) = 0
-  std::vector<double> w2;  ///< solution with w(0) = 0, w'(0) = 1
-  double a = 0, b = 0;     ///< least-squares combination a w1 + b w2 of the target width
-  std::vector<double> fit; ///< a w1 + b w2 at the points (empty without a target)
-  double rmsError = 0;     ///< root mean square of fit - target, weighted by arc length
+  std::vector<double> s;    ///< arc length at the curve's points
+  std::vector<double> K;    ///< Gaussian curvature there
+  std::vector<double> w1;   ///< solution with w(0) = 1, w'(0) = 0
+  std::vector<double> w2;   ///< solution with w(0) = 0, w'(0) = 1
+  double a = 0, b = 0;      ///< least-squares combination a w1 + b w2 of the target width
+  std::vector<double> fit;  ///< a w1 + b w2 at the points (empty without a target)
+  double rmsError = 0;      ///< root mean square of fit - target, weighted by arc length
 };
 
 /// Both fundamental solutions of the Jacobi equation along a geodesic given as surface points

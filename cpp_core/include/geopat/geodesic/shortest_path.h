@@ -18,14 +18,14 @@ struct ShortestPathOptions {
 };
 
 struct ShortestPathResult {
-  std::vector<Eigen::Vector3d> points;      ///< start, every edge crossing and vertex corner, end
+  std::vector<Eigen::Vector3d> points;  ///< start, every edge crossing and vertex corner, end
   /// The surface point of every polyline point. Consecutive points share a face, an edge or a
   /// vertex (each crossing is given in the face the path leaves), as transportAlong needs.
   std::vector<SurfacePoint> surfacePoints;
-  std::vector<int> vertices;                ///< mesh vertex at each point, or -1
-  std::vector<int> faces;                   ///< the strip of faces the path runs through, in order
+  std::vector<int> vertices;  ///< mesh vertex at each point, or -1
+  std::vector<int> faces;     ///< the strip of faces the path runs through, in order
   double length = 0;
-  int iterations = 0;                       ///< rerouting rounds used
+  int iterations = 0;  ///< rerouting rounds used
 };
 
 /// Prefactored solver for many queries on one mesh: builds the search graph (mesh edges and

@@ -34,14 +34,14 @@ struct TraceOptions {
 };
 
 struct TraceResult {
-  std::vector<Eigen::Vector3d> points;      ///< polyline: start, every crossing, end
-  std::vector<SurfacePoint> surfacePoints;  ///< the surface point of every polyline point
-  std::vector<int> vertices;                ///< mesh vertex passed at each point, or -1
-  double length = 0;                        ///< arc length traced
-  SurfacePoint finalPoint;                  ///< where the trace stopped
+  std::vector<Eigen::Vector3d> points;                       ///< polyline: start, every crossing, end
+  std::vector<SurfacePoint> surfacePoints;                   ///< the surface point of every polyline point
+  std::vector<int> vertices;                                 ///< mesh vertex passed at each point, or -1
+  double length = 0;                                         ///< arc length traced
+  SurfacePoint finalPoint;                                   ///< where the trace stopped
   Eigen::Vector3d finalDirection = Eigen::Vector3d::Zero();  ///< unit tangent there
   TraceStop stop = TraceStop::Length;
-  long crossings = 0;                       ///< edges and vertices crossed
+  long crossings = 0;  ///< edges and vertices crossed
 };
 
 /// Traces the straightest geodesic from `start` in the tangent `direction` (a 3D vector,

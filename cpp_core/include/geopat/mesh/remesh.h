@@ -12,7 +12,7 @@ struct RemeshOptions {
   /// Target length L per vertex (maxLength > 0), from the surface's curvature there: an edge
   /// ends up within [4/5 L, 4/3 L] of the smaller of its two ends' targets.
   EdgeSizing sizing;
-  int iterations = 8;           ///< split / collapse / flip / relax rounds
+  int iterations = 8;  ///< split / collapse / flip / relax rounds
 };
 
 struct ParameterisedMesh {

@@ -137,7 +137,8 @@ class SurfaceMesh {
   SurfaceMesh submesh(const std::vector<int>& faces, std::vector<int>* vertexMap = nullptr) const;
   /// (u, v) of a surface point in its triangle's chart: interpolated, then refined by Newton
   /// projection onto the exact surface when there is one; a point on a boundary edge, or on an
-  /// edge between two charts, goes onto the chart's boundary curve. Throws InvalidInput when the mesh has no parameters.
+  /// edge between two charts, goes onto the chart's boundary curve. Throws InvalidInput when the mesh has no
+  /// parameters.
   Eigen::Vector2d parameters(const SurfacePoint& p) const;
   /// The exact-surface point of a surface point (its position on the mesh when there is no
   /// exact surface).

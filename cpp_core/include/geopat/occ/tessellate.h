@@ -29,11 +29,11 @@ struct TessellationOptions {
 };
 
 struct FaceTessellation {
-  Eigen::MatrixX3d V;         ///< vertices, each on the exact surface at its (u, v)
+  Eigen::MatrixX3d V;  ///< vertices, each on the exact surface at its (u, v)
   /// Triangles, counter-clockwise in the parameter plane; `reversed` tells whether the face's
   /// outward side needs them flipped.
   Eigen::MatrixX3i F;
-  Eigen::MatrixXd cornerUV;   ///< F x 6: (u, v) of each triangle corner
+  Eigen::MatrixXd cornerUV;                     ///< F x 6: (u, v) of each triangle corner
   std::shared_ptr<const ExactSurface> surface;  ///< the face's exact surface
   /// "grid": an arc-length adapted parameter grid (the face covers its parameter rectangle);
   /// "brepmesh": OpenCASCADE's BRepMesh with the boundary refined on the trimming curves.
@@ -45,11 +45,11 @@ struct FaceTessellation {
   /// surface (a seam side, a pole): it is merged with the coincident vertex of the other side;
   /// 2 for a vertex on an edge shared with another face meshed with it (tessellateBrepFaces).
   Eigen::VectorXi weldable;
-  double weldTolerance = 0;       ///< distance below which weldable vertices are merged
-  bool reversed = false;          ///< the face is reversed: flip F for its outward side
-  bool remesh = false;            ///< the triangles need isotropic remeshing (boundary kept)
-  EdgeSizing sizing;              ///< the edge length aimed at, from the local curvature
-  double exactArea = 0;           ///< the face's area by OpenCASCADE (BRepGProp)
+  double weldTolerance = 0;  ///< distance below which weldable vertices are merged
+  bool reversed = false;     ///< the face is reversed: flip F for its outward side
+  bool remesh = false;       ///< the triangles need isotropic remeshing (boundary kept)
+  EdgeSizing sizing;         ///< the edge length aimed at, from the local curvature
+  double exactArea = 0;      ///< the face's area by OpenCASCADE (BRepGProp)
   /// Largest distance of a boundary vertex from its trimming curve (0 unless a boundary point
   /// had to be pulled towards its chord to keep the triangles unfolded).
   double boundaryDeviation = 0;

@@ -22,14 +22,13 @@ struct PanelOptions {
   bool trimToBoundary = false;
 };
 
-
 /// A developable strip: rulings left[i] - centre[i] - right[i] (one straight line each) along
 /// its centreline; "left" is the side of u = n x T. Consecutive rulings span planar quads.
 struct Panel {
-  std::vector<double> s;                              ///< arc length of the centre points
+  std::vector<double> s;  ///< arc length of the centre points
   std::vector<Eigen::Vector3d> centre, left, right;
-  std::vector<double> rulingAngle;                    ///< angle of each ruling to the tangent, radians
-  std::vector<int> capped;                            ///< binormal method: the rulings capped
+  std::vector<double> rulingAngle;  ///< angle of each ruling to the tangent, radians
+  std::vector<int> capped;          ///< binormal method: the rulings capped
   /// Binormal method: largest distance between the panel's centreline (the strip's geodesic,
   /// straight when unrolled) and the pattern curve it was built on.
   double centreOffset = 0;
@@ -39,7 +38,8 @@ struct Panel {
   /// Quads i (between rulings i and i+1) whose rulings cross inside the panel: the developable's
   /// edge of regression runs through it there (a fold: narrow the panel or split the pattern).
   std::vector<int> regression;
-  double maxTwist = 0;  ///< largest distance of a quad's corner from the plane of the other three, / the quad's diagonal
+  double maxTwist =
+      0;  ///< largest distance of a quad's corner from the plane of the other three, / the quad's diagonal
 };
 
 /// Cuts each ruling of a panel where it leaves the mesh over the boundary (a point is over the
@@ -71,9 +71,9 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
 /// A panel unrolled into the plane: the same rulings, centreline from the origin along +x.
 struct FlatPanel {
   std::vector<Eigen::Vector2d> centre, left, right;
-  double length = 0;             ///< centreline length (equal to the 3D one)
-  double centrelineDeviation = 0;  ///< largest distance of the centreline from its chord, / its length
-  double lengthError = 0;        ///< largest relative change of a boundary or centreline length
+  double length = 0;                  ///< centreline length (equal to the 3D one)
+  double centrelineDeviation = 0;     ///< largest distance of the centreline from its chord, / its length
+  double lengthError = 0;             ///< largest relative change of a boundary or centreline length
   double minWidth = 0, maxWidth = 0;  ///< width across the centreline, left to right
 };
 
@@ -89,10 +89,10 @@ double stripGaussianCurvature(const Panel& panel);
 /// end cut at the surface's border), the distance to b's boundary, a gap where they part, an
 /// overlap where b's strip covers it.
 struct PanelGap {
-  double maxGap = 0;               ///< largest gap width (0 if none)
+  double maxGap = 0;                                ///< largest gap width (0 if none)
   Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< where it is (on a's boundary)
   double gapArea = 0, overlapArea = 0;
-  double maxOverlap = 0;           ///< largest overlap width
+  double maxOverlap = 0;  ///< largest overlap width
 };
 PanelGap measureGap(const Panel& a, const Panel& b);
 

@@ -10,11 +10,11 @@
 namespace geopat {
 
 struct EvolutionOptions {
-  double width = 1.0;        ///< W: the spacing aimed at
-  int side = 0;              ///< 0: evolve to both sides of the source; +1 left only; -1 right only
+  double width = 1.0;  ///< W: the spacing aimed at
+  int side = 0;        ///< 0: evolve to both sides of the source; +1 left only; -1 right only
   /// Longest stretch of each geodesic each way from its start.
   double maxLength = std::numeric_limits<double>::infinity();
-  int maxCurves = 1000;      ///< most curves to each side
+  int maxCurves = 1000;  ///< most curves to each side
   /// Stop when fewer than this fraction of the stations reach distance W on the surface (the
   /// rest of the surface is narrower than a strip: covered).
   double minStations = 0.25;
@@ -25,8 +25,8 @@ struct EvolutionOptions {
 };
 
 struct EvolutionPattern {
-  Pattern pattern;          ///< the curves, ordered across the surface, with their spacing
-  std::string stopReason;   ///< per side: "covered", "no fit" or "max curves"
+  Pattern pattern;                ///< the curves, ordered across the surface, with their spacing
+  std::string stopReason;         ///< per side: "covered", "no fit" or "max curves"
   std::vector<double> residuals;  ///< RMS fit deviation from W of each evolved curve
 };
 
@@ -48,9 +48,9 @@ struct PiecewiseEvolutionOptions {
 };
 
 struct PiecewisePattern {
-  std::vector<std::vector<MeshCurve>> rows;       ///< rows[0]: the source; then the pieces of each row
-  std::vector<std::vector<double>> breakpoints;   ///< per row: arc lengths of the junctions between its pieces
-  std::vector<std::vector<double>> deviation;     ///< per row, per piece: largest target distance / W
+  std::vector<std::vector<MeshCurve>> rows;      ///< rows[0]: the source; then the pieces of each row
+  std::vector<std::vector<double>> breakpoints;  ///< per row: arc lengths of the junctions between its pieces
+  std::vector<std::vector<double>> deviation;    ///< per row, per piece: largest target distance / W
   /// Between rows i and i + 1, measured from the one nearer the source; the statistics (hits,
   /// min, max, mean, cv) keep to the stretches that the other row's pieces were fitted to (not
   /// the ends beyond the last target, where a piece may run off).
@@ -72,10 +72,10 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
 namespace geopat {
 
 struct GeodesicFit {
-  SurfacePoint start;          ///< a point of the fitted geodesic (near the middle of the points)
-  Eigen::Vector3d direction;   ///< its tangent there
-  MeshCurve curve;             ///< the geodesic, traced both ways
-  double rms = 0;              ///< root mean square distance of the points to it
+  SurfacePoint start;         ///< a point of the fitted geodesic (near the middle of the points)
+  Eigen::Vector3d direction;  ///< its tangent there
+  MeshCurve curve;            ///< the geodesic, traced both ways
+  double rms = 0;             ///< root mean square distance of the points to it
 };
 
 /// The geodesic nearest to a curve given by points on the surface (for example an edge the user

@@ -22,9 +22,9 @@ enum class LevelSetSolver {
 };
 
 struct LevelSetOptions {
-  double width = 1.0;      ///< W: the spacing of the level sets phi = k (so |grad phi| = 1/W)
-  double lambda = 0.01;    ///< weight of the regularity term F_Delta
-  double nu = 1.0;         ///< weight of the constant-width term F_w
+  double width = 1.0;    ///< W: the spacing of the level sets phi = k (so |grad phi| = 1/W)
+  double lambda = 0.01;  ///< weight of the regularity term F_Delta
+  double nu = 1.0;       ///< weight of the constant-width term F_w
   LevelSetSolver solver = LevelSetSolver::GaussNewton;
   /// Gauss-Newton: iterations; L-BFGS and BOBYQA: energy evaluations.
   int maxIterations = 100;
@@ -48,8 +48,8 @@ struct LevelSetOptions {
 /// F is also a sum of squares r.r; residuals() gives r and its sparse Jacobian.
 class LevelSetEnergy {
  public:
-  LevelSetEnergy(const SurfaceMesh& mesh, const LevelSetOptions& options, int families = 1,
-                 double angle = M_PI / 2, double angleWeight = 1.0);
+  LevelSetEnergy(const SurfaceMesh& mesh, const LevelSetOptions& options, int families = 1, double angle = M_PI / 2,
+                 double angleWeight = 1.0);
   ~LevelSetEnergy();
   LevelSetEnergy(const LevelSetEnergy&) = delete;
   LevelSetEnergy& operator=(const LevelSetEnergy&) = delete;
@@ -70,22 +70,23 @@ class LevelSetEnergy {
 };
 
 struct LevelSetResult {
-  Eigen::VectorXd phi;                 ///< the optimised field(s), stacked
-  std::vector<double> energy;          ///< the best F so far, after each iteration (GN) or improving evaluation
-  std::vector<double> seconds;         ///< when each entry of `energy` was reached, from the start
+  Eigen::VectorXd phi;          ///< the optimised field(s), stacked
+  std::vector<double> energy;   ///< the best F so far, after each iteration (GN) or improving evaluation
+  std::vector<double> seconds;  ///< when each entry of `energy` was reached, from the start
   LevelSetEnergy::Terms initial, final;
-  int iterations = 0;                  ///< iterations (GN) or evaluations (nlopt)
-  std::string stopReason;              ///< "converged", "iteration limit", "time limit"
+  int iterations = 0;      ///< iterations (GN) or evaluations (nlopt)
+  std::string stopReason;  ///< "converged", "iteration limit", "time limit"
   // Per family (a single pattern has one): the levels phi_i = k, ascending, as joined polylines.
   std::vector<std::vector<std::vector<MeshCurve>>> levels;
   std::vector<std::vector<int>> levelValues;
   /// Spacing from each level to the next (per family), measured as for the other patterns.
   std::vector<std::vector<SpacingProfile>> spacing;
-  std::vector<double> coverage;        ///< per family: strip area / surface area
+  std::vector<double> coverage;  ///< per family: strip area / surface area
 };
 
 /// Minimises the energy from phi0 with the chosen solver, then extracts and measures the levels.
-LevelSetResult levelSetPattern(const SurfaceMesh& mesh, const Eigen::VectorXd& phi0, const LevelSetOptions& options = {});
+LevelSetResult levelSetPattern(const SurfaceMesh& mesh, const Eigen::VectorXd& phi0,
+                               const LevelSetOptions& options = {});
 
 /// The joined polylines of the level set phi = value (each a MeshCurve in the tracers' convention),
 /// ordered along the level: open ones start on the boundary, closed ones repeat their first point.
@@ -122,7 +123,7 @@ struct WebNode {
 };
 
 struct WebResult {
-  LevelSetResult fields;         ///< phi of every family stacked; levels and spacing per family
+  LevelSetResult fields;  ///< phi of every family stacked; levels and spacing per family
   std::vector<WebNode> nodes;
   double meanAngle = 0, minAngle = 0, maxAngle = 0, angleStd = 0;  ///< crossing angles, radians
 };

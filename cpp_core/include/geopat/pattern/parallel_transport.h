@@ -10,7 +10,7 @@
 namespace geopat {
 
 struct ParallelTransportOptions {
-  double width = 1.0;     ///< W: the arc-length spacing of the stations on the source
+  double width = 1.0;       ///< W: the arc-length spacing of the stations on the source
   double angle = M_PI / 2;  ///< α, radians: angle of the traced geodesics to the source
   /// Longest stretch of the source and of each traced geodesic, each way from its start.
   double maxLength = std::numeric_limits<double>::infinity();
@@ -20,12 +20,12 @@ struct ParallelTransportOptions {
 };
 
 struct Pattern {
-  MeshCurve source;                    ///< the source geodesic (joined both ways)
-  std::vector<MeshCurve> curves;       ///< the family, ordered along the source
-  std::vector<double> stations;        ///< arc length on the source where each curve starts
-  std::vector<double> stationOnCurve;  ///< arc length on each curve where it meets the source
-  std::vector<SpacingProfile> spacing; ///< from curve i to curve i + 1
-  double coverage = 0;                 ///< strip area (integrated spacing) / surface area, at most 1
+  MeshCurve source;                     ///< the source geodesic (joined both ways)
+  std::vector<MeshCurve> curves;        ///< the family, ordered along the source
+  std::vector<double> stations;         ///< arc length on the source where each curve starts
+  std::vector<double> stationOnCurve;   ///< arc length on each curve where it meets the source
+  std::vector<SpacingProfile> spacing;  ///< from curve i to curve i + 1
+  double coverage = 0;                  ///< strip area (integrated spacing) / surface area, at most 1
 };
 
 /// Fills pat.spacing (between consecutive curves, neighbours farther than 3 W ignored: on a

@@ -56,14 +56,14 @@ Eigen::VectorXd integrateField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& 
 std::vector<int> fieldSingularities(const SurfaceMesh& mesh, const GeodesicVectorField& field);
 
 struct SegmentationOptions {
-  double width = 1.0;          ///< W of the patterns the patches will get
-  double tolerance = 0.05;     ///< epsilon: relative spacing drift allowed over one width
+  double width = 1.0;               ///< W of the patterns the patches will get
+  double tolerance = 0.05;          ///< epsilon: relative spacing drift allowed over one width
   double residualTolerance = 0.05;  ///< radians: larger edge residuals cut
   double minPatchFraction = 0.02;   ///< patches smaller than this share of the faces are merged
 };
 
 struct Segmentation {
-  std::vector<int> patch;          ///< per face, its patch in [0, count)
+  std::vector<int> patch;  ///< per face, its patch in [0, count)
   int count = 0;
   std::vector<int> singularities;  ///< vertices (their faces are cut apart)
   int cutEdges = 0;
@@ -73,13 +73,14 @@ struct Segmentation {
 /// above the tolerance, where its spread jumps (spacing drift over one width above epsilon: a
 /// crease, or a change of family) and around singularities. Small patches are merged into the
 /// neighbour they share the longest boundary with.
-Segmentation segmentSurface(const SurfaceMesh& mesh, const GeodesicVectorField& field, const SegmentationOptions& options = {});
+Segmentation segmentSurface(const SurfaceMesh& mesh, const GeodesicVectorField& field,
+                            const SegmentationOptions& options = {});
 
 struct PatchPattern {
-  std::vector<int> faces;       ///< faces of the patch in the whole mesh
-  SurfaceMesh mesh;             ///< the patch as a mesh (with the parameters and the exact surface)
-  std::vector<int> vertexMap;   ///< its vertices' indices in the whole mesh
-  LevelSetResult pattern;       ///< its level-set pattern, started from the integrated field
+  std::vector<int> faces;      ///< faces of the patch in the whole mesh
+  SurfaceMesh mesh;            ///< the patch as a mesh (with the parameters and the exact surface)
+  std::vector<int> vertexMap;  ///< its vertices' indices in the whole mesh
+  LevelSetResult pattern;      ///< its level-set pattern, started from the integrated field
 };
 
 /// A level-set pattern on every patch, each started from the field integrated on the patch.
