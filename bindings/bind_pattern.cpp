@@ -223,15 +223,14 @@ void bindPattern(py::module_& m) {
         so.tolerance = tolerance;
         so.residualTolerance = residualTolerance;
         const LevelSetOptions lo = levelSetOptions(width, lambda, nu, "gauss-newton", maxIterations, 0.0, py::none());
-        GeodesicVectorField field;
-        Segmentation seg;
-        std::vector<PatchPattern> pats;
+        SegmentedLevelSet r;
         {
           py::gil_scoped_release nogil;
-          field = geodesicVectorField(mesh, projectedDirections(mesh, direction), vo);
-          seg = segmentSurface(mesh, field, so);
-          pats = patchPatterns(mesh, field, seg, lo);
+          r = segmentedLevelSet(mesh, direction, vo, so, lo);
         }
+        const GeodesicVectorField& field = r.field;
+        const Segmentation& seg = r.segmentation;
+        const std::vector<PatchPattern>& pats = r.patches;
         py::dict d;
         d["vectors"] = RowMatX3d(field.vectors);
         d["spread"] = field.spread;

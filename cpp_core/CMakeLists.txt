@@ -23,6 +23,7 @@ add_library(geopat_core STATIC
   src/geodesic/jacobi.cpp
   src/geodesic/heat_distance.cpp
   src/pattern/spacing.cpp
+  src/pattern/pattern.cpp
   src/pattern/parallel_transport.cpp
   src/pattern/evolution.cpp
   src/pattern/level_set.cpp

@@ -350,4 +350,14 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
   return out;
 }
 
+SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector3d& direction,
+                                    const VectorFieldOptions& fieldOptions, const SegmentationOptions& segmentOptions,
+                                    const LevelSetOptions& levelSetOptions) {
+  SegmentedLevelSet out;
+  out.field = geodesicVectorField(mesh, projectedDirections(mesh, direction), fieldOptions);
+  out.segmentation = segmentSurface(mesh, out.field, segmentOptions);
+  out.patches = patchPatterns(mesh, out.field, out.segmentation, levelSetOptions);
+  return out;
+}
+
 }  // namespace geopat

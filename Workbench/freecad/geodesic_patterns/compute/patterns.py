@@ -12,6 +12,9 @@ PATTERN_METHODS = ("parallel transport", "evolution", "piecewise evolution", "le
 
 
 LEVEL_SET_STARTS = ("distance", "direction", "random")
+# The evolution methods' most rows to each side of the source: the default of pattern_on_face and
+# of the GeodesicPattern object's MaxCurves (one source for both).
+MAX_ROWS = 200
 
 
 class PatternResult:
@@ -49,7 +52,7 @@ def pattern_on_face(
     mesh=None,
     max_edge_length=0.0,
     deflection=0.0,
-    max_curves=1000,
+    max_curves=MAX_ROWS,
     tolerance=0.05,
     min_piece_length=0.0,
     alignment=1.0,

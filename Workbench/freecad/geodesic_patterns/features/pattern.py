@@ -61,7 +61,14 @@ class GeodesicPatternFeature(MeshedFaceFeature):
             "Orient the source geodesic along the face's longest extent (ignores SourceAngle)",
             False,
         )
-        add_property(obj, "App::PropertyInteger", "MaxCurves", GROUP, "Evolution methods: most rows to each side", 200)
+        add_property(
+            obj,
+            "App::PropertyInteger",
+            "MaxCurves",
+            GROUP,
+            "Evolution methods: most rows to each side",
+            patterns.MAX_ROWS,
+        )
         add_property(
             obj,
             "App::PropertyFloat",

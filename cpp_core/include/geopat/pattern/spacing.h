@@ -7,14 +7,9 @@
 #include <vector>
 
 #include "geopat/mesh/surface_mesh.h"
+#include "geopat/pattern/mesh_curve.h"
 
 namespace geopat {
-
-/// A curve on the mesh as the tracers return it: consecutive points lie in one face or in
-/// faces sharing an edge or a vertex, and the segment ending at a point lies in that point's face.
-struct MeshCurve {
-  std::vector<SurfacePoint> points;
-};
 
 struct SpacingOptions {
   /// Arc-length step between the stations on the first curve (0: the mesh's mean edge length).

@@ -87,4 +87,15 @@ struct PatchPattern {
 std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicVectorField& field,
                                         const Segmentation& segmentation, const LevelSetOptions& options);
 
+/// The segmented level-set method, start to end: the field from `direction` (projected on every
+/// face), the segmentation, and a level-set pattern per patch.
+struct SegmentedLevelSet {
+  GeodesicVectorField field;
+  Segmentation segmentation;
+  std::vector<PatchPattern> patches;
+};
+SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector3d& direction,
+                                    const VectorFieldOptions& fieldOptions, const SegmentationOptions& segmentOptions,
+                                    const LevelSetOptions& levelSetOptions);
+
 }  // namespace geopat
