@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
-project(GeodesicPatterns VERSION 0.1.0 LANGUAGES CXX)
+# The version is written once, in the workbench's package.xml (FreeCAD's Addon Manager reads it).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/Workbench/package.xml GEOPAT_PACKAGE_XML)
+string(REGEX MATCH "<version>([0-9.]+)</version>" _ "${GEOPAT_PACKAGE_XML}")
+project(GeodesicPatterns VERSION ${CMAKE_MATCH_1} LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

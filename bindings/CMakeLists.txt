@@ -7,6 +7,7 @@ find_package(pybind11 CONFIG REQUIRED)
 set(GEOPAT_MOD_DIR ${CMAKE_BINARY_DIR}/Mod/GeodesicPatterns)
 pybind11_add_module(geopat module.cpp bind_mesh.cpp bind_geodesic.cpp bind_pattern.cpp bind_panel.cpp)
 target_link_libraries(geopat PRIVATE geopat_core)
+target_compile_definitions(geopat PRIVATE GEOPAT_VERSION="${PROJECT_VERSION}")
 set_target_properties(geopat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GEOPAT_MOD_DIR})
 
 # The ready workbench folder: the same content the install copies.

@@ -181,7 +181,7 @@ void bindMesh(py::module_& m) {
   m.def("make_torus", &makeTorus, py::arg("R"), py::arg("r"), py::arg("n"), py::arg("m"), "Torus mesh.");
   m.def("make_saddle", &makeSaddle, py::arg("a"), py::arg("c"), py::arg("n"),
         "Hyperbolic paraboloid z = (x^2 - y^2) / (2c) over [-a, a]^2.");
-  m.attr("__version__") = "0.1.0";
+  m.attr("__version__") = GEOPAT_VERSION;
 }
 
 }  // namespace geopat::bind

@@ -134,3 +134,16 @@ def test_the_floors_test_can_fail():
     assert ("compute.geodesics", 5) in found or any(t == "compute.geodesics" for t, _ in found)
     found = imports_of("features.base", os.path.join(PACKAGE, "features", "base.py"))
     assert any(t == "gui.view_providers" for t, _ in found)  # the compat edge, inside a function
+
+
+def test_the_version_is_written_once():
+    """package.xml holds it; the core module and the package read it from there."""
+    import re
+
+    import freecad.geodesic_patterns as package
+    import geopat
+
+    with open(os.path.join(MOD, "package.xml")) as f:
+        version = re.search(r"<version>([0-9.]+)</version>", f.read()).group(1)
+    assert geopat.__version__ == version
+    assert package.__version__ == version

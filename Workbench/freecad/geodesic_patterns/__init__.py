@@ -8,9 +8,22 @@ with FreeCAD's library folder on ``sys.path``).
 
 import os
 
-__version__ = "0.1.0"
-
 PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
+def _version():
+    """The version, written once: in the workbench folder's package.xml."""
+    import re
+
+    try:
+        with open(os.path.join(PACKAGE_DIR, "..", "..", "package.xml")) as f:
+            match = re.search(r"<version>([0-9.]+)</version>", f.read())
+    except OSError:
+        return "unknown"
+    return match.group(1) if match else "unknown"
+
+
+__version__ = _version()
 RESOURCES = os.path.join(PACKAGE_DIR, "Resources")
 ICONS = os.path.join(RESOURCES, "icons")
 UI = os.path.join(RESOURCES, "ui")
