@@ -45,14 +45,17 @@ demo: install
 test-cpp: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# The C++ tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+# The C++ tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer. The convergence
+# tests at fine sizes are left out there (each runs the code paths of a smaller test under the
+# sanitizers, at 10-70 s apiece; together half the sanitized run); the plain run keeps them.
+ASAN_SKIP := Darboux.LatitudeCircleOnTheExactSphere|LevelSet.GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls|Jacobi.PredictsNeighbouringGeodesicsOnASaddleToFirstOrder|HeatDistance.RefinementReducesTheError|HeatDistance.SphereMeanErrorBelowOnePercent|Jacobi.SphereIsCosineAndSine
 test-asan: deps
 	@cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGEOPAT_SANITIZE=ON -DGEOPAT_PYTHON=OFF \
 	  > $(BUILD_ASAN).configure.log 2>&1 || (cat $(BUILD_ASAN).configure.log; exit 1)
 	@cmake --build $(BUILD_ASAN) -j $(JOBS) --target geopat_tests
 	@cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -E '$(ASAN_SKIP)'
 
 test-python: install
 	@mkdir -p $(OUT)/test

@@ -109,10 +109,11 @@ void bindGeodesic(py::module_& m) {
       "around an interior vertex whose other side spans less than pi, the strip is rerouted, until\n"
       "the path is straight across every edge and bends only at saddle or boundary vertices.")
       .def(py::init([](std::shared_ptr<SurfaceMesh> mesh) {
-             auto p = new PyShortestPaths{mesh, nullptr};
+             const SurfaceMesh& m = requireMesh(mesh, "ShortestPathSolver");
+             auto p = std::make_unique<PyShortestPaths>(PyShortestPaths{mesh, nullptr});
              py::gil_scoped_release nogil;
-             p->solver = std::make_unique<ShortestPathSolver>(*mesh);
-             return p;
+             p->solver = std::make_unique<ShortestPathSolver>(m);
+             return p.release();
            }),
            py::arg("mesh"))
       .def(
@@ -144,6 +145,7 @@ void bindGeodesic(py::module_& m) {
                      "Geodesic distance by the heat method, factorised once and reused for every query.")
       .def(py::init([](std::shared_ptr<SurfaceMesh> mesh, double timeFactor, bool intrinsicDelaunay,
                        bool averageBoundaryConditions, int refinements) {
+             requireMesh(mesh, "HeatDistanceSolver");
              HeatDistanceOptions o;
              o.refinements = refinements;
              o.timeFactor = timeFactor;

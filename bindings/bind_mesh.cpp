@@ -69,7 +69,15 @@ void bindMesh(py::module_& m) {
       .def("total_area", &SurfaceMesh::totalArea, "Surface area.")
       .def("mean_edge_length", &SurfaceMesh::meanEdgeLength, "Mean length of the edges.")
       .def("boundary_loops", &SurfaceMesh::boundaryLoops, "Boundary loops as vertex lists, surface on their left.")
-      .def("is_boundary_vertex", &SurfaceMesh::isBoundaryVertex, py::arg("v"), "True if vertex v lies on the boundary.")
+      .def(
+          "is_boundary_vertex",
+          [](const SurfaceMesh& s, long long v) {
+            if (v < 0 || v >= s.numVertices())
+              throw InvalidInput("vertex index " + std::to_string(v) + " is out of range: the mesh has " +
+                                 std::to_string(s.numVertices()) + " vertices");
+            return s.isBoundaryVertex(static_cast<int>(v));
+          },
+          py::arg("v"), "True if vertex v lies on the boundary.")
       .def(
           "curvature",
           [](const SurfaceMesh& s, int passes) {

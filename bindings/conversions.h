@@ -91,6 +91,12 @@ inline RowMatX3d rows(const std::vector<Eigen::Vector3d>& v) {
 }
 
 // Solvers that keep the mesh they were built on alive.
+// The mesh a solver is built on: None is refused (a null mesh would be dereferenced).
+inline const SurfaceMesh& requireMesh(const std::shared_ptr<SurfaceMesh>& mesh, const char* what) {
+  if (!mesh) throw InvalidInput(std::string(what) + ": mesh must be a geopat.SurfaceMesh, got None");
+  return *mesh;
+}
+
 struct PyShortestPaths {
   std::shared_ptr<SurfaceMesh> mesh;
   std::unique_ptr<ShortestPathSolver> solver;
@@ -144,7 +150,12 @@ inline ProgressCallback progressOf(const py::object& fn) {
   if (fn.is_none()) return {};
   return [fn](double x) {
     py::gil_scoped_acquire gil;
-    return fn(x).cast<bool>();
+    const py::object r = fn(x);
+    if (r.is_none()) return true;  // a callback that only reports
+    if (!py::isinstance<py::bool_>(r))
+      throw InvalidInput("progress must return True (go on), False (cancel) or None; it returned " +
+                         std::string(py::repr(r)));
+    return r.cast<bool>();
   };
 }
 
@@ -252,9 +263,13 @@ inline Panel panelOf(const py::dict& d) {
   if (d.contains("full_left")) {
     p.fullLeft = points3(d["full_left"].cast<RowMatX3d>());
     p.fullRight = points3(d["full_right"].cast<RowMatX3d>());
+    if (p.fullLeft.size() != p.centre.size() || p.fullRight.size() != p.centre.size())
+      throw InvalidInput("a panel's full_left and full_right need one row per centre point");
   }
   if (d.contains("s")) {
     const Eigen::VectorXd s = d["s"].cast<Eigen::VectorXd>();
+    if (static_cast<size_t>(s.size()) != p.centre.size())
+      throw InvalidInput("a panel's s needs one arc length per centre point");
     p.s.assign(s.data(), s.data() + s.size());
   } else {
     p.s.assign(p.centre.size(), 0.0);

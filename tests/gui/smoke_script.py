@@ -49,6 +49,7 @@ def run():
         # edit the angle in the task panel, as a user would, then press OK
         spin = [w for w in mw.findChildren(QtGui.QDoubleSpinBox) if w.objectName() == "angle"]
         result["angle_widget"] = bool(spin)
+        result["angle_keyboard_tracking"] = spin[0].keyboardTracking() if spin else None
         spin[0].setValue(15.0)
         Gui.updateGui()
         result["angle_after_edit"] = geo.Angle.Value

@@ -61,6 +61,8 @@ def test_geodesic_command_makes_an_edge_on_the_face(gui_result):
     assert gui_result["task_panel"]
     assert gui_result["geodesics"] == 1
     assert gui_result["angle_widget"] and gui_result["angle_after_edit"] == 15.0
+    # typed numbers recompute on Enter, not on every keystroke (issue 13)
+    assert gui_result["angle_keyboard_tracking"] is False
     assert gui_result["ok_button"] and not gui_result["dialog_open_after_ok"]
     assert gui_result["state"] == ["Up-to-date"] or gui_result["state"] == []
     assert gui_result["edge_count"] == 1

@@ -378,6 +378,7 @@ def test_cancelled_optimisation_keeps_the_previous_result(doc, monkeypatch):
 def test_geodesic_web_on_the_roof(doc):
     roof = api.make_example_roof(doc)
     w = api.make_web(roof, "Face1", width=2500.0)
+    w.MaxEdgeLength = 1200.0  # (the default, 1000 mm, takes five times as long and checks nothing more)
     doc.recompute()
     assert "Invalid" not in w.State
     assert len(w.CurvesPerFamily) == 2 and min(w.CurvesPerFamily) >= 8

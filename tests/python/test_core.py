@@ -171,3 +171,68 @@ def test_an_error_in_a_progress_callback_is_raised_not_swallowed(solver):
     # a callback that returns False still cancels
     with pytest.raises(geopat.Cancelled):
         geopat.level_set_pattern(m, phi, 0.2, solver=solver, max_iterations=20, progress=lambda f: False)
+
+
+def test_solvers_on_no_mesh_out_of_range_vertices_and_huge_primitives_are_refused():
+    """These crashed the interpreter (a null mesh dereferenced, an unchecked index, n m overflowing)."""
+    with pytest.raises(ValueError, match="got None"):
+        geopat.HeatDistanceSolver(None)
+    with pytest.raises(ValueError, match="got None"):
+        geopat.ShortestPathSolver(None)
+    m = geopat.make_grid(3, 3, 1.0, 1.0)
+    for v in (-1, 10**9):
+        with pytest.raises(ValueError, match="out of range"):
+            m.is_boundary_vertex(v)
+    assert m.is_boundary_vertex(0)
+    with pytest.raises(ValueError, match="fewer divisions"):
+        geopat.make_torus(3, 1, 60000, 60000)
+    with pytest.raises(ValueError, match="fewer divisions"):
+        geopat.make_grid(100000, 100000, 1.0, 1.0)
+
+
+def test_nan_and_negative_weights_are_refused_naming_the_parameter():
+    m = geopat.make_grid(8, 8, 1.0, 1.0)
+    phi = geopat.random_field(m, 0.25)
+    for kw, name in (({"lambda_": float("nan")}, "lambda_"), ({"nu": -1.0}, "nu")):
+        with pytest.raises(ValueError, match=name + r" must be >= 0 \(got"):
+            geopat.level_set_pattern(m, phi, 0.25, max_iterations=2, **kw)
+    start = (0, (1 / 3, 1 / 3, 1 / 3))
+    with pytest.raises(ValueError, match=r"alignment must be >= 0 \(got nan"):
+        geopat.piecewise_evolution_pattern(m, start, (1.0, 0.0, 0.0), 0.25, alignment=float("nan"))
+
+
+def test_a_point_too_far_away_is_refused_not_read_as_face_minus_one():
+    m = geopat.make_grid(4, 4, 1.0, 1.0)
+    with pytest.raises(ValueError, match="too far from the mesh"):
+        m.closest_point((1e160, 0.0, 0.0))
+    with pytest.raises(ValueError, match="too far from the mesh"):
+        geopat.fit_geodesic(m, np.array([[1e160, 0.0, 0.0], [2e160, 0.0, 0.0], [3e160, 1.0, 0.0]]), 10.0)
+    f, _b = m.closest_point((0.5, 0.5, 10.0))
+    assert 0 <= f < m.n_faces
+
+
+def test_a_progress_callback_that_returns_none_goes_on_and_other_values_are_refused():
+    m = geopat.make_grid(8, 8, 1.0, 1.0)
+    phi = geopat.random_field(m, 0.25)
+    seen = []
+    r = geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=lambda f: seen.append(f))
+    assert seen and r["iterations"] >= 1
+    with pytest.raises(ValueError, match="progress must return True"):
+        geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=lambda f: "yes")
+
+
+def test_panel_arrays_of_different_lengths_are_refused():
+    centre = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0]])
+    panel = {"centre": centre, "left": centre + [0, 1, 0], "right": centre - [0, 1, 0]}
+    assert (
+        geopat.panel_gap(
+            panel, dict(panel, centre=centre + [0, 2, 0], left=centre + [0, 3, 0], right=centre + [0, 1, 0])
+        )["max_gap"]
+        >= 0
+    )
+    short = dict(panel, s=np.array([0.0, 1.0]))
+    with pytest.raises(ValueError, match="one arc length per centre point"):
+        geopat.panel_gap(short, panel)
+    short = dict(panel, full_left=centre[:2], full_right=centre[:2])
+    with pytest.raises(ValueError, match="one row per centre point"):
+        geopat.panel_gap(short, panel)

@@ -36,7 +36,7 @@ std::vector<Eigen::Vector3d> derivative(const std::vector<double>& s, const std:
 DarbouxFrame darbouxFrame(const SurfaceMesh& mesh, const std::vector<SurfacePoint>& curve,
                           const DarbouxOptions& options) {
   if (curve.size() < 3) throw InvalidInput("a Darboux frame needs a curve of at least three points");
-  if (options.spacing < 0) throw InvalidInput("the resampling spacing must be >= 0");
+  requireNonNegative(options.spacing, "the resampling spacing", " (0: no resampling)");
   for (const auto& p : curve) mesh.checkSurfacePoint(p, "Darboux frame curve");
   const bool exact = options.exact && mesh.hasExactSurface();
   const Eigen::MatrixX3d VN = exact ? Eigen::MatrixX3d() : mesh.vertexNormals();

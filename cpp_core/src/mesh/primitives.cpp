@@ -16,10 +16,19 @@ void requirePositive(double x, const char* name) {
 void requireCount(int n, int least, const char* name) {
   if (n < least) throw InvalidInput(std::string(name) + " must be at least " + std::to_string(least));
 }
+// n x m cells make 2 n m triangles: refused before anything is allocated past 20 million (and
+// before n m overflows an int).
+void requireCells(int n, int m) {
+  const long long cells = static_cast<long long>(n) * m;
+  if (cells > 10'000'000)
+    throw InvalidInput("a mesh of " + std::to_string(n) + " x " + std::to_string(m) + " cells would have " +
+                       std::to_string(2 * cells) + " triangles, more than 20,000,000: use fewer divisions");
+}
 
 // A grid of (n+1) x (m+1) points; `wrapU` welds column n to column 0.
 SurfaceMesh gridSurface(int n, int m, bool wrapU, bool alternate,
                         const std::function<Eigen::Vector3d(double, double)>& at) {
+  requireCells(n, m);
   const int cols = wrapU ? n : n + 1;
   Eigen::MatrixX3d V((m + 1) * cols, 3);
   for (int j = 0; j <= m; ++j)
@@ -79,6 +88,7 @@ SurfaceMesh makeTorus(double R, double r, int n, int m) {
   if (!(r < R)) throw InvalidInput("the minor radius must be smaller than the major radius");
   requireCount(n, 3, "n");
   requireCount(m, 3, "m");
+  requireCells(n, m);
   // Wrap both directions: build on an (n x m) periodic grid.
   Eigen::MatrixX3d V(n * m, 3);
   for (int j = 0; j < m; ++j)

@@ -267,7 +267,8 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
   const EvolutionOptions& o = po.evolution;
   if (!(o.width > 0)) throw InvalidInput("the pattern width W must be positive");
   if (!(po.tolerance > 0)) throw InvalidInput("the piecewise tolerance must be positive");
-  if (po.minPieceLength < 0 || po.alignment < 0) throw InvalidInput("minPieceLength and alignment must be >= 0");
+  requireNonNegative(po.minPieceLength, "min_piece_length", " (0: three widths)");
+  requireNonNegative(po.alignment, "alignment", " (in widths)");
   mesh.checkSurfacePoint(start, "pattern start");
   const double W = o.width, eps = po.tolerance * W;
   const double step = o.step > 0 ? o.step : 2 * mesh.meanEdgeLength();

@@ -42,7 +42,9 @@ LevelSetEnergy::LevelSetEnergy(const SurfaceMesh& mesh, const LevelSetOptions& o
                                double angleWeight)
     : impl_(std::make_unique<Impl>(mesh, options)) {
   if (!(options.width > 0)) throw InvalidInput("the level-set width W must be positive");
-  if (options.lambda < 0 || options.nu < 0 || angleWeight < 0) throw InvalidInput("the level-set weights must be >= 0");
+  requireNonNegative(options.lambda, "the regularity weight lambda_");
+  requireNonNegative(options.nu, "the width weight nu");
+  requireNonNegative(angleWeight, "the angle weight angle_weight");
   if (families < 1 || families > 3) throw InvalidInput("a geodesic web has 2 or 3 families (a pattern 1)");
   if (families > 1 && !(angle > 0 && angle <= M_PI / 2 + 1e-12))
     throw InvalidInput("the web's crossing angle must be in (0, 90] degrees");

@@ -49,7 +49,7 @@ SpacingProfile measureSpacing(const SurfaceMesh& mesh, const MeshCurve& a, const
 
 SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCurve>& rowA,
                               const std::vector<MeshCurve>& rowB, const SpacingOptions& options) {
-  if (options.step < 0) throw InvalidInput("the spacing step must be >= 0");
+  requireNonNegative(options.step, "the spacing step", " (0: the mean edge length)");
   for (const auto* row : {&rowA, &rowB}) {
     bool any = false;
     for (const MeshCurve& c : *row) {

@@ -112,7 +112,8 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
                                         const VectorFieldOptions& options) {
   const int nf = mesh.numFaces();
   if (initial.rows() != nf) throw InvalidInput("the initial field needs one direction per face");
-  if (options.smoothness < 0 || options.anchor < 0) throw InvalidInput("the vector-field weights must be >= 0");
+  requireNonNegative(options.smoothness, "the vector field's smoothness weight");
+  requireNonNegative(options.anchor, "the vector field's anchor weight");
   Eigen::VectorXd theta0(nf);
   for (int f = 0; f < nf; ++f) {
     const FaceLayout& L = mesh.layout(f);

@@ -26,6 +26,10 @@ class EditPanel:
 
     def connect(self, widgets):
         for w in widgets:
+            # a typed number takes effect on Enter or when the field is left, not at every
+            # keystroke ("1200" would recompute at 1, 12 and 120 mm first); arrows still step live
+            if hasattr(w, "setKeyboardTracking"):
+                w.setKeyboardTracking(False)
             w.valueChanged.connect(self.update)
 
     def update(self, *_):
