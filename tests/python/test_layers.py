@@ -131,7 +131,7 @@ def test_the_floors_test_can_fail():
     """The checks see imports inside functions and resolve relative imports (so a circle hidden
     in a function, as features -> api -> features was, would be found)."""
     found = imports_of("features.geodesic", os.path.join(PACKAGE, "features", "geodesic.py"))
-    assert ("compute.geodesics", 5) in found or any(t == "compute.geodesics" for t, _ in found)
+    assert any(t == "compute.geodesics" for t, _ in found)
     found = imports_of("features.base", os.path.join(PACKAGE, "features", "base.py"))
     assert any(t == "gui.view_providers" for t, _ in found)  # the compat edge, inside a function
 

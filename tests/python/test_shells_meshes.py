@@ -89,6 +89,7 @@ def test_filleted_box_shell_keeps_its_area_and_a_geodesic_over_a_fillet_its_leng
     surface = api.as_surface(shape)
     mesh = surface.tessellate(25.0)
     assert not mesh.boundary_loops() and mesh.n_components == 1
+    print("filleted box at 25 mm: area / Face.Area - 1 = %.2e" % (mesh.total_area() / shape.Area - 1))  # pytest -s
     assert abs(mesh.total_area() - shape.Area) < 5e-3 * shape.Area
     # every vertex lies on its own face's surface
     F = mesh.faces
@@ -119,7 +120,9 @@ def test_a_sewn_shell_of_one_surface_gives_the_geodesic_of_the_whole_face():
     on_shell = api.trace_on_face(
         shell, api.as_surface(shell).uv_of_point(tuple(roof.valueAt(*uv))), 10.0, 30000.0, mesh=mesh
     )
-    assert np.linalg.norm(whole.points[-1] - on_shell.points[-1]) < 1e-3 * 30000.0
+    gap = np.linalg.norm(whole.points[-1] - on_shell.points[-1])
+    print("sewn roof: the 30 m geodesic ends %.2f mm from the single face's" % gap)  # pytest -s
+    assert gap < 1e-3 * 30000.0
     assert len(on_shell.edge.Edges) == 2
     # the edges' length differs from the traced length as much as the single face's edge does
     # (the mesh's chords, 2e-5 at 500 mm): the junction adds nothing
@@ -144,8 +147,7 @@ def test_both_panel_methods_run_on_a_shell(method):
     res = panels.panels_on_face(shell, 3000.0, method=method, max_edge_length=800.0)
     assert len(res.faces) >= 4
     assert max(d[0] for d in res.deviation) < 300.0  # strips of 3 m lie on the roof
-    for flat in res.flats:  # developments keep their lengths
-        assert flat["length"] > 0
+    assert res.length_error < 1e-4  # developments keep their edges' lengths across the shared edge
 
 
 def test_faces_that_share_no_edge_are_refused():

@@ -81,11 +81,13 @@ SurfaceMesh weldAndBuild(const std::vector<FaceTessellation>& ts) {
   for (const auto& t : ts) total += t.V.rows(), tol = std::max(tol, t.weldTolerance);
   Eigen::MatrixX3d allV(total, 3);
   Eigen::VectorXi allTag(total);
-  std::vector<Eigen::Index> offset;
+  std::vector<Eigen::Index> offset;  // of each tessellation's vertices in allV
+  Eigen::Index next = 0;
   for (const auto& t : ts) {
-    offset.push_back(offset.empty() ? 0 : offset.back() + ts[offset.size() - 1].V.rows());
-    allV.middleRows(offset.back(), t.V.rows()) = t.V;
-    allTag.segment(offset.back(), t.V.rows()) = t.weldable;
+    offset.push_back(next);
+    allV.middleRows(next, t.V.rows()) = t.V;
+    allTag.segment(next, t.V.rows()) = t.weldable;
+    next += t.V.rows();
   }
   // Close the seams and poles, join the faces; drop the triangles that collapse with them.
   const std::vector<int> rep = weld(allV, allTag, tol);

@@ -450,14 +450,6 @@ Eigen::Vector3d closestBary(const Eigen::Vector3d& p, const Eigen::Vector3d& a, 
 
 SurfacePoint SurfaceMesh::closestPoint(const Eigen::Vector3d& q) const {
   if (!q.allFinite()) throw InvalidInput("closestPoint: the query point has a non-finite coordinate");
-  // Squared distances overflow past about 1e154: such a point is no point near the surface.
-  const Eigen::Vector3d lo = V_.colwise().minCoeff(), hi = V_.colwise().maxCoeff();
-  if ((q - 0.5 * (lo + hi)).norm() > 1e100 * (1.0 + (hi - lo).norm())) {
-    std::ostringstream s;
-    s << "the point (" << q.x() << ", " << q.y() << ", " << q.z() << ") lies too far from the mesh to be projected "
-      << "onto it: give a point near the surface";
-    throw InvalidInput(s.str());
-  }
   SurfacePoint best;
   double bestD = std::numeric_limits<double>::infinity();
   for (int f = 0; f < numFaces(); ++f) {
@@ -469,6 +461,12 @@ SurfacePoint SurfaceMesh::closestPoint(const Eigen::Vector3d& q) const {
       best.face = f;
       best.bary = w;
     }
+  }
+  if (best.face < 0) {  // every squared distance overflowed (past about 1e154): no point near the surface
+    std::ostringstream s;
+    s << "the point (" << q.x() << ", " << q.y() << ", " << q.z() << ") lies too far from the mesh to be projected "
+      << "onto it: give a point near the surface";
+    throw InvalidInput(s.str());
   }
   return best;
 }

@@ -234,6 +234,11 @@ class ShellSurface(_OnAFace):
             self.indices.append(k)
         self.faces = [all_faces[k] for k in self.indices]
         self.face = self.faces[0]
+        self._diagonal = Part.Compound(self.faces).BoundBox.DiagonalLength
+        # how far off its own surface a point of a face may be: twice its edges' tolerance
+        self._on_face_tolerance = [
+            max(1e-7 * self._diagonal, 2 * max((e.Tolerance for e in f.Edges), default=0.0)) for f in self.faces
+        ]
 
     def tessellate(self, max_edge_length=0.0, deflection=0.0):
         _check_sizes(max_edge_length, deflection)
@@ -250,9 +255,7 @@ class ShellSurface(_OnAFace):
 
     @property
     def diagonal(self):
-        import Part
-
-        return Part.Compound(self.faces).BoundBox.DiagonalLength
+        return self._diagonal
 
     def charts_of(self, mesh, faces):
         """The face of the selection (0-based) each point lies on."""
@@ -310,11 +313,9 @@ class ShellSurface(_OnAFace):
         """Does the 3D point x lie on the surface of face ``chart`` (within its edges' tolerance)?"""
         import FreeCAD
 
-        face = self.faces[chart]
-        u, v = face.Surface.parameter(FreeCAD.Vector(*[float(c) for c in x]))
-        p = face.Surface.value(u, v)
-        tol = max(1e-7 * self.diagonal, max((e.Tolerance for e in face.Edges), default=0.0) * 2)
-        return (p - FreeCAD.Vector(*[float(c) for c in x])).Length <= tol
+        surface = self.faces[chart].Surface
+        q = FreeCAD.Vector(*[float(c) for c in x])
+        return (surface.value(*surface.parameter(q)) - q).Length <= self._on_face_tolerance[chart]
 
     def _uv_on(self, chart, x, near):
         """The parameters of x on face ``chart``, the period chosen nearest to ``near``."""
@@ -360,6 +361,7 @@ class MeshSurface(Surface):
             e3 = -e3
         self.axes = (e1, numpy.cross(e3, e1), e3)
         self._key = None
+        self._hits = {}  # (u, v) -> the hit: a call checks, places and orients one start point
         self.mesh = geopat.SurfaceMesh(self.V, self.F)  # validated here: a bad mesh is refused at once
 
     def tessellate(self, max_edge_length=0.0, deflection=0.0):
@@ -389,7 +391,16 @@ class MeshSurface(Surface):
 
     def _hit(self, u, v):
         """Where the line through (u, v) along the third axis meets the mesh (the farthest hit
-        along it), or None."""
+        along it), or None; remembered for the last few (u, v)."""
+        if (u, v) not in self._hits:
+            if len(self._hits) > 16:
+                self._hits.clear()
+            self._hits[(u, v)] = self._cast(u, v)
+        hit = self._hits[(u, v)]
+        return None if hit is None else hit.copy()
+
+    def _cast(self, u, v):
+        """_hit without the memory: the line against every triangle at once."""
         e1, e2, e3 = self.axes
         o = self.centre + u * e1 + v * e2
         a, b, c = self.V[self.F[:, 0]], self.V[self.F[:, 1]], self.V[self.F[:, 2]]

@@ -91,14 +91,6 @@ def linked_surface(link):
     return ShellSurface(faces, shape=shape)
 
 
-def linked_face(link):
-    """The Part face named by a one-face link (object, [FaceN])."""
-    surface = linked_surface(link)
-    if surface.kind != "face":
-        raise ValueError("this needs one face; the link names a %s" % surface.kind)
-    return surface.face
-
-
 class Feature(PersistentProxy):
     """A proxy whose subclasses define setup(obj), which adds their properties (rerun on
     restore, so that old documents gain new properties)."""

@@ -5,6 +5,7 @@ import FreeCAD as App
 import FreeCADGui as Gui
 
 from .. import icon
+from ..features.base import linked_surface
 
 SELECT_HINT = (
     "select a face of a Part or PartDesign object first (several faces of one object make a shell), or a Mesh object"
@@ -33,8 +34,6 @@ def _base_arguments(obj, subs):
 
 
 def _surface(obj, subs):
-    from ..features.base import linked_surface
-
     return linked_surface((obj, subs))
 
 

@@ -3,6 +3,7 @@
 import FreeCAD as App
 import FreeCADGui as Gui
 
+from ..features.base import linked_surface
 from .panel_base import EditPanel, base_label
 
 
@@ -46,8 +47,6 @@ class ShortestTaskPanel(EditPanel):
     def addSelection(self, doc, obj_name, sub, pnt):
         if self.picking is None:
             return
-        from ..features.base import linked_surface
-
         base, subs = self.obj.Face
         if obj_name != base.Name or (subs and sub not in subs):
             App.Console.PrintWarning("Shortest geodesic: click on %s\n" % base_label(self.obj.Face))
