@@ -7,6 +7,8 @@
 #include <string>
 
 #include "geopat/mesh/mesh_io.h"
+#include "geopat/pattern/geodesic_web.h"
+#include "geopat/pattern/initial_fields.h"
 #include "geopat/pattern/level_set.h"
 
 using namespace geopat;

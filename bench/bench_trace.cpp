@@ -11,6 +11,8 @@
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/pattern/evolution.h"
+#include "geopat/pattern/fit_geodesic.h"
+#include "geopat/pattern/piecewise_evolution.h"
 #include "geopat/pattern/parallel_transport.h"
 
 #include <fstream>

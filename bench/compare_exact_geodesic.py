@@ -35,7 +35,7 @@ def report(name, mesh, sources, rng):
             if exact[t] < 3 * mesh.mean_edge_length():
                 continue
             r = paths.solve(tuple(V[s]), tuple(V[t]))
-            sp_err.append(abs(r["length"] - exact[t]) / exact[t])
+            sp_err.append(abs(r.length - exact[t]) / exact[t])
             heat_err.append(abs(h[t] - exact[t]) / exact[t])
     sp_err, heat_err = np.array(sp_err), np.array(heat_err)
     print(

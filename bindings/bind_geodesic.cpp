@@ -3,7 +3,47 @@
 
 namespace geopat::bind {
 
+namespace {
+
+// The results of the geodesic tools as read-only classes.
+void bindGeodesicResults(py::module_& m) {
+  py::class_<ShortestPathResult> sp(m, "ShortestPath", "A locally shortest geodesic between two surface points.");
+  field(sp, "points", &ShortestPathResult::points, "polyline: start, every edge crossing and vertex corner, end");
+  field(sp, "surface_points", &ShortestPathResult::surfacePoints, "(faces, barycentric) of every point");
+  sp.def_property_readonly(
+        "faces", [](const ShortestPathResult& r) { return facesOf(r.surfacePoints); }, "face of each point")
+      .def_property_readonly(
+          "barycentric", [](const ShortestPathResult& r) { return barycentricOf(r.surfacePoints); },
+          "barycentric coordinates of each point");
+  field(sp, "vertices", &ShortestPathResult::vertices, "mesh vertex at each point, or -1");
+  field(sp, "strip", &ShortestPathResult::faces, "the faces the path runs through, in order");
+  sp.def_readonly("length", &ShortestPathResult::length)
+      .def_readonly("iterations", &ShortestPathResult::iterations, "rerouting rounds used");
+
+  py::class_<DarbouxFrame> fr(m, "DarbouxFrame", "The Darboux frame along a curve on the surface.");
+  field(fr, "s", &DarbouxFrame::s, "arc length");
+  field(fr, "points", &DarbouxFrame::points, "curve points (on the exact surface if exact)");
+  field(fr, "T", &DarbouxFrame::T, "unit tangent");
+  field(fr, "n", &DarbouxFrame::n, "surface normal");
+  field(fr, "u", &DarbouxFrame::u, "n x T");
+  field(fr, "geodesic_curvature", &DarbouxFrame::geodesicCurvature, "positive: turning towards u");
+  field(fr, "normal_curvature", &DarbouxFrame::normalCurvature, "positive on a sphere with outward normals");
+  field(fr, "geodesic_torsion", &DarbouxFrame::geodesicTorsion, "zero along lines of curvature");
+
+  py::class_<JacobiField> jf(m, "JacobiField", "Jacobi fields along a geodesic and their fit to a target width.");
+  field(jf, "s", &JacobiField::s, "arc length");
+  field(jf, "K", &JacobiField::K, "Gaussian curvature");
+  field(jf, "w1", &JacobiField::w1, "w(0) = 1, w'(0) = 0");
+  field(jf, "w2", &JacobiField::w2, "w(0) = 0, w'(0) = 1");
+  jf.def_readonly("a", &JacobiField::a).def_readonly("b", &JacobiField::b);
+  field(jf, "fit", &JacobiField::fit, "a w1 + b w2 (empty without a target)");
+  jf.def_readonly("rms_error", &JacobiField::rmsError);
+}
+
+}  // namespace
+
 void bindGeodesic(py::module_& m) {
+  bindGeodesicResults(m);
   py::class_<PyTrace>(m, "Trace", "A traced straightest geodesic. Its arrays are read-only views.")
       .def_property_readonly(
           "points",
@@ -125,21 +165,11 @@ void bindGeodesic(py::module_& m) {
               py::gil_scoped_release nogil;
               r = s.solver->solve(pa, pb);
             }
-            py::dict d;
-            d["points"] = rows(r.points);
-            auto fbary = surfacePointArrays(r.surfacePoints);
-            d["faces"] = fbary[0];
-            d["barycentric"] = fbary[1];
-            d["vertices"] = Eigen::VectorXi(Eigen::Map<const Eigen::VectorXi>(r.vertices.data(), r.vertices.size()));
-            d["strip"] = Eigen::VectorXi(Eigen::Map<const Eigen::VectorXi>(r.faces.data(), r.faces.size()));
-            d["length"] = r.length;
-            d["iterations"] = r.iterations;
-            return d;
+            return r;
           },
           py::arg("a"), py::arg("b"),
           "The shortest geodesic between two surface points, each a 3D point (snapped to the closest\n"
-          "surface point) or (face, barycentric), as a dict: points (N x 3), faces,\n"
-          "barycentric, vertices (-1 off vertices), strip (faces passed), length, iterations.");
+          "surface point) or (face, barycentric): a ShortestPath.");
 
   py::class_<PyHeat>(m, "HeatDistanceSolver",
                      "Geodesic distance by the heat method, factorised once and reused for every query.")
@@ -233,16 +263,7 @@ void bindGeodesic(py::module_& m) {
           py::gil_scoped_release nogil;
           fr = darbouxFrame(mesh, pts, o);
         }
-        py::dict d;
-        d["s"] = vec(fr.s);
-        d["points"] = rows(fr.points);
-        d["T"] = rows(fr.T);
-        d["n"] = rows(fr.n);
-        d["u"] = rows(fr.u);
-        d["geodesic_curvature"] = vec(fr.geodesicCurvature);
-        d["normal_curvature"] = vec(fr.normalCurvature);
-        d["geodesic_torsion"] = vec(fr.geodesicTorsion);
-        return d;
+        return fr;
       },
       py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("exact") = true, py::arg("spacing") = 0.0,
       "The Darboux frame (T, n, u = n x T) of a curve of surface points and its geodesic curvature,\n"
@@ -261,16 +282,7 @@ void bindGeodesic(py::module_& m) {
           py::gil_scoped_release nogil;
           J = jacobiField(mesh, pts, target, o);
         }
-        py::dict d;
-        d["s"] = vec(J.s);
-        d["K"] = vec(J.K);
-        d["w1"] = vec(J.w1);
-        d["w2"] = vec(J.w2);
-        d["a"] = J.a;
-        d["b"] = J.b;
-        d["fit"] = vec(J.fit);
-        d["rms_error"] = J.rmsError;
-        return d;
+        return J;
       },
       py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("target") = std::vector<double>{},
       py::arg("exact") = true,

@@ -4,6 +4,13 @@
 namespace geopat::bind {
 
 void bindMesh(py::module_& m) {
+  py::class_<CurvatureResult>(m, "Curvature", "Vertex curvatures of a mesh.")
+      .def_readonly("gaussian", &CurvatureResult::gaussian, "angle defect / mixed area")
+      .def_readonly("mean", &CurvatureResult::mean, "from the cotangent Laplacian")
+      .def_readonly("k1", &CurvatureResult::k1, "principal curvatures, k1 >= k2")
+      .def_readonly("k2", &CurvatureResult::k2)
+      .def_readonly("d1", &CurvatureResult::d1, "unit principal directions (V x 3)")
+      .def_readonly("d2", &CurvatureResult::d2);
   py::class_<SurfaceMesh, std::shared_ptr<SurfaceMesh>>(
       m, "SurfaceMesh",
       "A validated, consistently oriented, manifold triangle mesh.\n\n"
@@ -88,17 +95,10 @@ void bindMesh(py::module_& m) {
               py::gil_scoped_release nogil;
               r = computeCurvature(s, o);
             }
-            py::dict d;
-            d["gaussian"] = r.gaussian;
-            d["mean"] = r.mean;
-            d["k1"] = r.k1;
-            d["k2"] = r.k2;
-            d["d1"] = RowMatX3d(r.d1);
-            d["d2"] = RowMatX3d(r.d2);
-            return d;
+            return r;
           },
           py::arg("smoothing_passes") = 0,
-          "Vertex curvatures as a dict: gaussian (angle defect / area), mean (cotangent Laplacian),\n"
+          "Vertex curvatures (a Curvature): gaussian (angle defect / area), mean (cotangent Laplacian),\n"
           "k1 >= k2 and unit directions d1, d2 (least-squares fit of the shape operator).")
       .def(
           "closest_point",

@@ -3,36 +3,93 @@
 
 namespace geopat::bind {
 
+namespace {
+
+std::vector<Eigen::Vector3d> optionalPoints(const std::optional<RowMatX3d>& m) {
+  return m ? points3(*m) : std::vector<Eigen::Vector3d>{};
+}
+
+void bindPanelResults(py::module_& m) {
+  py::class_<Panel> panel(m, "Panel",
+                          "A developable strip of planar quads: its rulings' centre, left and right ends (N x 3).");
+  panel.def(py::init([](const RowMatX3d& centre, const RowMatX3d& left, const RowMatX3d& right,
+                        const std::optional<Eigen::VectorXd>& s, const std::optional<RowMatX3d>& fullLeft,
+                        const std::optional<RowMatX3d>& fullRight) {
+              std::vector<double> arc;
+              if (s) arc.assign(s->data(), s->data() + s->size());
+              return makePanel(points3(centre), points3(left), points3(right), std::move(arc), optionalPoints(fullLeft),
+                               optionalPoints(fullRight));
+            }),
+            py::arg("centre"), py::arg("left"), py::arg("right"), py::arg("s") = py::none(),
+            py::arg("full_left") = py::none(), py::arg("full_right") = py::none(),
+            "A panel from its rulings (checked; s, the centre's arc length, computed when left out).");
+  field(panel, "s", &Panel::s, "arc length of the centre points");
+  field(panel, "centre", &Panel::centre, "centre points of the rulings (N x 3)");
+  field(panel, "left", &Panel::left, "left ends (N x 3)");
+  field(panel, "right", &Panel::right, "right ends (N x 3)");
+  field(panel, "ruling_angle", &Panel::rulingAngle, "angle of each ruling to the tangent, radians");
+  field(panel, "capped", &Panel::capped, "rulings whose length was limited (binormal method)");
+  field(panel, "regression", &Panel::regression, "quads the edge of regression runs through (a fold)");
+  field(panel, "full_left", &Panel::fullLeft, "a trimmed panel's left ends before the cut (empty: not trimmed)");
+  field(panel, "full_right", &Panel::fullRight, "a trimmed panel's right ends before the cut");
+  panel
+      .def_property_readonly(
+          "trimmed", [](const Panel& p) { return !p.fullLeft.empty(); }, "cut at the border")
+      .def_readonly("max_twist", &Panel::maxTwist, "largest quad non-planarity / the quad's diagonal")
+      .def_readonly("centre_offset", &Panel::centreOffset, "largest distance of the centreline from the curve")
+      .def_readonly("curve", &Panel::curve, "index of the pattern curve it follows")
+      .def("__len__", [](const Panel& p) { return p.centre.size(); })
+      .def("__repr__", [](const Panel& p) {
+        return "<geopat.Panel " + std::to_string(p.centre.size()) + " rulings, curve " + std::to_string(p.curve) + ">";
+      });
+
+  py::class_<PanelSet> set(m, "PanelSet", "The panels of a pattern and the points where they were split.");
+  set.def_readonly("panels", &PanelSet::panels, "Panel list, along each curve, curve after curve");
+  field(set, "splits", &PanelSet::splits, "centre points of the rulings left out (N x 3)");
+
+  py::class_<FlatPanel> flat(m, "FlatPanel", "A panel unrolled into the plane, centreline from the origin along +x.");
+  field(flat, "centre", &FlatPanel::centre, "N x 2");
+  field(flat, "left", &FlatPanel::left, "N x 2");
+  field(flat, "right", &FlatPanel::right, "N x 2");
+  flat.def_readonly("length", &FlatPanel::length, "centreline length (equal to the 3D one)")
+      .def_readonly("centreline_deviation", &FlatPanel::centrelineDeviation,
+                    "largest distance of the centreline from its chord / its length")
+      .def_readonly("length_error", &FlatPanel::lengthError, "largest relative change of a length")
+      .def_readonly("min_width", &FlatPanel::minWidth)
+      .def_readonly("max_width", &FlatPanel::maxWidth)
+      .def_readonly("gaussian_curvature", &FlatPanel::gaussianCurvature,
+                    "angle defect of the 3D strip (0: developable)");
+
+  py::class_<PanelGap>(m, "PanelGap", "Gap and overlap between the facing boundaries of two neighbouring panels.")
+      .def_readonly("max_gap", &PanelGap::maxGap)
+      .def_readonly("where", &PanelGap::where, "where the largest gap is, on the first panel's boundary")
+      .def_readonly("gap_area", &PanelGap::gapArea)
+      .def_readonly("overlap_area", &PanelGap::overlapArea)
+      .def_readonly("max_overlap", &PanelGap::maxOverlap);
+
+  py::class_<SurfaceDeviation>(m, "SurfaceDeviation", "Distance of a panel to the reference surface.")
+      .def_readonly("max", &SurfaceDeviation::max)
+      .def_readonly("mean", &SurfaceDeviation::mean)
+      .def_readonly("where", &SurfaceDeviation::where);
+}
+
+}  // namespace
+
 void bindPanel(py::module_& m) {
+  bindPanelResults(m);
   m.def(
       "binormal_panels",
       [](const SurfaceMesh& mesh, const py::list& curves, double width, double minRulingAngle, double spacing,
          bool trim) {
         const auto cs = curvesOf(mesh, curves);
         const PanelOptions o = panelOptions(width, minRulingAngle, spacing, trim);
-        std::vector<std::vector<Panel>> ps;
-        std::vector<Eigen::Vector3d> splits;
-        {
-          py::gil_scoped_release nogil;
-          for (const auto& c : cs) ps.push_back(binormalPanels(mesh, c, o, &splits));
-        }
-        py::list out;
-        for (size_t k = 0; k < ps.size(); ++k)
-          for (const auto& p : ps[k]) {
-            py::dict d = panelDict(p);
-            d["curve"] = static_cast<int>(k);
-            out.append(d);
-          }
-        py::dict res;
-        res["panels"] = out;
-        res["splits"] = rows(splits);
-        return res;
+        py::gil_scoped_release nogil;
+        return binormalPanels(mesh, cs, o);
       },
       py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
       py::arg("spacing") = 0.0, py::arg("trim") = false,
-      "The binormal method along each curve ((faces, barycentric)), width `width`: a dict with panels (each\n"
-      "a dict: s, centre, left, right, ruling_angle, capped, regression, max_twist, centre_offset, curve)\n"
-      "and splits (N x 3: centre points of rulings left out, within min_ruling_angle of the tangent).\n"
+      "The binormal method along each curve (MeshCurve or (faces, barycentric)), width `width`: a PanelSet\n"
+      "(splits: centre points of rulings left out, within min_ruling_angle of the tangent).\n"
       "trim: cut the rulings where they leave the surface over its border.");
   m.def(
       "tangent_developable_panels",
@@ -40,67 +97,20 @@ void bindPanel(py::module_& m) {
          bool trim) {
         const auto cs = curvesOf(mesh, curves);
         const PanelOptions o = panelOptions(width, minRulingAngle, spacing, trim);
-        std::vector<Panel> ps;
-        {
-          py::gil_scoped_release nogil;
-          ps = tangentDevelopablePanels(mesh, cs, o);
-        }
-        py::list out;
-        for (const auto& p : ps) out.append(panelDict(p));
-        py::dict res;
-        res["panels"] = out;
-        res["splits"] = RowMatX3d(0, 3);
-        return res;
+        PanelSet set;
+        py::gil_scoped_release nogil;
+        set.panels = tangentDevelopablePanels(mesh, cs, o);
+        return set;
       },
       py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
       py::arg("spacing") = 0.0, py::arg("trim") = false,
       "Thesis Algorithm 5 on curves traced at width / 2: panels along the even curves trimmed at the odd\n"
-      "ones (strips split where near-tangent rulings are dropped). Returns a dict with panels and splits.");
-  m.def(
-      "unroll_panel",
-      [](const py::dict& panel) {
-        const Panel p = panelOf(panel);
-        const FlatPanel f = unroll(p);
-        py::dict d;
-        auto rows2 = [](const std::vector<Eigen::Vector2d>& v) {
-          Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> m(v.size(), 2);
-          for (size_t i = 0; i < v.size(); ++i) m.row(i) = v[i].transpose();
-          return m;
-        };
-        d["centre"] = rows2(f.centre);
-        d["left"] = rows2(f.left);
-        d["right"] = rows2(f.right);
-        d["length"] = f.length;
-        d["centreline_deviation"] = f.centrelineDeviation;
-        d["length_error"] = f.lengthError;
-        d["min_width"] = f.minWidth;
-        d["max_width"] = f.maxWidth;
-        d["gaussian_curvature"] = stripGaussianCurvature(p);
-        return d;
-      },
-      py::arg("panel"),
-      "The exact development of a panel dict: centre, left, right (N x 2), length, "
-      "centreline_deviation, length_error, min_width, max_width, gaussian_curvature (of the 3D strip).");
-  m.def(
-      "panel_gap",
-      [](const py::dict& a, const py::dict& b) {
-        const PanelGap g = measureGap(panelOf(a), panelOf(b));
-        py::dict d;
-        d["max_gap"] = g.maxGap;
-        d["where"] = g.where;
-        d["gap_area"] = g.gapArea;
-        d["overlap_area"] = g.overlapArea;
-        d["max_overlap"] = g.maxOverlap;
-        return d;
-      },
-      py::arg("a"), py::arg("b"), "Gap and overlap between the facing boundaries of two neighbouring panels.");
-  m.def(
-      "panel_surface_distance",
-      [](const SurfaceMesh& mesh, const py::dict& panel) {
-        const SurfaceDeviation d = distanceToSurface(mesh, panelOf(panel));
-        return py::make_tuple(d.max, d.mean, d.where);
-      },
-      py::arg("mesh"), py::arg("panel"), "(max, mean, where) distance of the panel to the mesh.");
+      "ones (strips split where near-tangent rulings are dropped). Returns a PanelSet.");
+  m.def("unroll_panel", &unroll, py::arg("panel"), "The exact development of a Panel: a FlatPanel.");
+  m.def("panel_gap", &measureGap, py::arg("a"), py::arg("b"),
+        "Gap and overlap between the facing boundaries of two neighbouring panels: a PanelGap.");
+  m.def("panel_surface_distance", &distanceToSurface, py::arg("mesh"), py::arg("panel"),
+        "Distance of the panel to the mesh: a SurfaceDeviation.");
 }
 
 }  // namespace geopat::bind

@@ -3,7 +3,166 @@
 
 namespace geopat::bind {
 
+// The results of the pattern methods as read-only classes.
+void bindPatternResults(py::module_& m) {
+  py::enum_<PatternStop>(m, "PatternStop", "Why a pattern method stopped (the evolution methods: per side).")
+      .value("not_run", PatternStop::NotRun, "this side was not evolved")
+      .value("covered", PatternStop::Covered, "the surface is covered")
+      .value("no_fit", PatternStop::NoFit, "no geodesic keeps the next targets within the allowed residual")
+      .value("max_curves", PatternStop::MaxCurves, "the limit of curves (rows) to a side was reached")
+      .value("converged", PatternStop::Converged, "the energy no longer falls")
+      .value("iteration_limit", PatternStop::IterationLimit, "the iterations ran out first")
+      .value("time_limit", PatternStop::TimeLimit, "the time limit was reached first");
+
+  py::class_<MeshCurve> curve(m, "MeshCurve",
+                              "A curve on a mesh as surface points (faces, barycentric), in the tracers' convention.");
+  curve
+      .def(py::init([](const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+             if (faces.size() != bary.rows())
+               throw InvalidInput("a MeshCurve's faces and barycentric coordinates need the same length");
+             MeshCurve c;
+             for (Eigen::Index i = 0; i < faces.size(); ++i) c.points.push_back({faces[i], bary.row(i).transpose()});
+             return c;
+           }),
+           py::arg("faces"), py::arg("barycentric"),
+           "A curve from its points' faces and barycentric coordinates (checked on the mesh where it is used).")
+      .def_property_readonly(
+          "faces", [](const MeshCurve& c) { return facesOf(c.points); }, "face of each point")
+      .def_property_readonly(
+          "barycentric", [](const MeshCurve& c) { return barycentricOf(c.points); },
+          "barycentric coordinates of each point (N x 3)")
+      .def("__len__", [](const MeshCurve& c) { return c.points.size(); })
+      .def("__repr__",
+           [](const MeshCurve& c) { return "<geopat.MeshCurve " + std::to_string(c.points.size()) + " points>"; });
+
+  py::class_<SpacingProfile> sp(m, "SpacingProfile",
+                                "The spacing between two neighbouring curves, measured along perpendicular geodesics.");
+  field(sp, "s", &SpacingProfile::s, "arc length of the stations along the first curve");
+  field(sp, "width", &SpacingProfile::width, "geodesic distance to the second curve at each station (NaN: no hit)");
+  sp.def_readonly("hits", &SpacingProfile::hits, "stations whose perpendicular met the second curve")
+      .def_readonly("min", &SpacingProfile::min)
+      .def_readonly("max", &SpacingProfile::max)
+      .def_readonly("mean", &SpacingProfile::mean)
+      .def_readonly("cv", &SpacingProfile::cv, "coefficient of variation: standard deviation / mean")
+      .def_readonly("s_min", &SpacingProfile::sMin, "where the minimum occurs")
+      .def_readonly("s_max", &SpacingProfile::sMax, "where the maximum occurs")
+      .def("__repr__", [](const SpacingProfile& p) {
+        return "<geopat.SpacingProfile " + std::to_string(p.hits) + " hits, mean " + std::to_string(p.mean) + ">";
+      });
+
+  py::class_<Pattern> pat(m, "Pattern", "A family of curves with its source and measured spacing.");
+  part(pat, "source", &Pattern::source, "the source geodesic (joined both ways)");
+  pat.def_readonly("curves", &Pattern::curves, "the family, ordered across the surface (MeshCurve each)");
+  field(pat, "stations", &Pattern::stations, "arc length on the source where each curve starts");
+  field(pat, "station_on_curve", &Pattern::stationOnCurve, "arc length on each curve where it meets the source");
+  pat.def_readonly("spacing", &Pattern::spacing, "SpacingProfile from curve i to curve i + 1")
+      .def_readonly("coverage", &Pattern::coverage, "strip area / surface area, at most 1");
+
+  py::class_<EvolutionPattern> ev(m, "EvolutionPattern", "The evolution method's pattern and why each side stopped.");
+  part(ev, "pattern", &EvolutionPattern::pattern, "the curves (a Pattern)");
+  ev.def_property_readonly(
+        "stop", [](const EvolutionPattern& e) { return py::make_tuple(e.stop[0], e.stop[1]); },
+        "(left, right): PatternStop of each side")
+      .def_property_readonly(
+          "stop_reason", [](const EvolutionPattern& e) { return describeSides(e.stop); },
+          "\"left: covered; right: no fit\" and the like");
+  field(ev, "residuals", &EvolutionPattern::residuals, "RMS fit deviation / W of each evolved curve");
+
+  py::class_<PiecewisePattern> pw(m, "PiecewisePattern", "Rows of geodesic pieces (the piecewise evolution method).");
+  pw.def_readonly("rows", &PiecewisePattern::rows, "per row its pieces (MeshCurve each), the source's row included")
+      .def_readonly("breakpoints", &PiecewisePattern::breakpoints, "per row: arc lengths of its junctions")
+      .def_readonly("deviation", &PiecewisePattern::deviation, "per row, per piece: largest target distance / W")
+      .def_readonly("spacing", &PiecewisePattern::spacing, "SpacingProfile between rows i and i + 1")
+      .def_readonly("coverage", &PiecewisePattern::coverage)
+      .def_readonly("pieces", &PiecewisePattern::pieces)
+      .def_property_readonly(
+          "stop", [](const PiecewisePattern& e) { return py::make_tuple(e.stop[0], e.stop[1]); },
+          "(left, right): PatternStop of each side")
+      .def_property_readonly(
+          "stop_reason", [](const PiecewisePattern& e) { return describeSides(e.stop); }, "as for EvolutionPattern");
+
+  py::class_<GeodesicFit> fit(m, "GeodesicFit", "The geodesic nearest to a curve given by points.");
+  fit.def_property_readonly(
+         "start", [](const GeodesicFit& f) { return py::make_tuple(f.start.face, f.start.bary); },
+         "(face, barycentric) of a point of the geodesic near the middle of the points")
+      .def_readonly("direction", &GeodesicFit::direction, "its tangent there");
+  part(fit, "curve", &GeodesicFit::curve, "the geodesic, traced both ways (a MeshCurve)");
+  fit.def_readonly("rms", &GeodesicFit::rms, "root mean square distance of the points to it");
+
+  py::class_<LevelSetEnergy::Terms>(m, "EnergyTerms", "The terms of the level-set energy F.")
+      .def_readonly("curvature", &LevelSetEnergy::Terms::curvature, "F_k")
+      .def_readonly("regularity", &LevelSetEnergy::Terms::regularity, "F_Delta")
+      .def_readonly("width", &LevelSetEnergy::Terms::width, "F_w")
+      .def_readonly("angle", &LevelSetEnergy::Terms::angle, "F_angle (webs)")
+      .def_readonly("total", &LevelSetEnergy::Terms::total, "F");
+
+  py::class_<LevelSetResult> ls(m, "LevelSetResult",
+                                "An optimised level-set field (or a web's fields, stacked) and its levels per family.");
+  ls.def_readonly("phi", &LevelSetResult::phi, "the field(s), one value per vertex and family");
+  field(ls, "energy", &LevelSetResult::energy, "the best F after each iteration");
+  field(ls, "seconds", &LevelSetResult::seconds, "when each entry of energy was reached");
+  ls.def_readonly("initial", &LevelSetResult::initial, "EnergyTerms at the start")
+      .def_readonly("final", &LevelSetResult::final, "EnergyTerms at the end")
+      .def_readonly("iterations", &LevelSetResult::iterations)
+      .def_readonly("stop", &LevelSetResult::stop, "PatternStop: converged, iteration_limit or time_limit")
+      .def_readonly("levels", &LevelSetResult::levels, "per family, per level: its polylines (MeshCurve each)")
+      .def_readonly("level_values", &LevelSetResult::levelValues, "per family: the value k of each level")
+      .def_readonly("spacing", &LevelSetResult::spacing, "per family: SpacingProfile from each level to the next")
+      .def_readonly("coverage", &LevelSetResult::coverage, "per family: strip area / surface area");
+
+  py::class_<WebNode>(m, "WebNode", "Where a level of one family crosses a level of another (a gridshell joint).")
+      .def_property_readonly(
+          "point", [](const WebNode& n) { return py::make_tuple(n.point.face, n.point.bary); }, "(face, barycentric)")
+      .def_readonly("family_a", &WebNode::familyA)
+      .def_readonly("family_b", &WebNode::familyB)
+      .def_readonly("level_a", &WebNode::levelA)
+      .def_readonly("level_b", &WebNode::levelB)
+      .def_readonly("angle", &WebNode::angle, "crossing angle, radians in [0, pi/2]");
+
+  py::class_<WebResult> web(m, "WebResult",
+                            "A geodesic web: its fields and their levels, the nodes, the crossing angles.");
+  part(web, "fields", &WebResult::fields, "the LevelSetResult of every family (levels, spacing per family)");
+  web.def_property_readonly(
+      "node_points",
+      [](const WebResult& w) {
+        std::vector<SurfacePoint> pts;
+        for (const WebNode& n : w.nodes) pts.push_back(n.point);
+        return surfacePointArrays(pts);
+      },
+      "(faces, barycentric) of every node");
+  parts(web, "nodes", &WebResult::nodes, "the WebNode list");
+  web.def_readonly("mean_angle", &WebResult::meanAngle, "radians")
+      .def_readonly("min_angle", &WebResult::minAngle)
+      .def_readonly("max_angle", &WebResult::maxAngle)
+      .def_readonly("angle_std", &WebResult::angleStd);
+
+  py::class_<GeodesicVectorField> gvf(m, "GeodesicVectorField",
+                                      "A unit vector per face whose integral curves are geodesics.");
+  gvf.def_readonly("vectors", &GeodesicVectorField::vectors, "per face (F x 3)")
+      .def_readonly("spread", &GeodesicVectorField::spread, "per face: the field's spread across itself")
+      .def_readonly("initial_residual", &GeodesicVectorField::initialResidual)
+      .def_readonly("final_residual", &GeodesicVectorField::finalResidual)
+      .def_readonly("iterations", &GeodesicVectorField::iterations);
+
+  py::class_<Segmentation> seg(m, "Segmentation", "The surface cut into patches where one family no longer fits.");
+  field(seg, "patch", &Segmentation::patch, "per face, its patch");
+  seg.def_readonly("count", &Segmentation::count);
+  field(seg, "singularities", &Segmentation::singularities, "vertices");
+  seg.def_readonly("cut_edges", &Segmentation::cutEdges);
+
+  py::class_<PatchPattern> pp(m, "PatchPattern", "The level-set pattern of one patch.");
+  field(pp, "faces", &PatchPattern::faces, "the patch's faces in the whole mesh");
+  part(pp, "pattern", &PatchPattern::pattern, "its LevelSetResult (faces numbered in the patch)");
+  pp.def_property_readonly("levels", &levelsInWholeMesh, "its levels with faces numbered in the whole mesh");
+
+  py::class_<SegmentedLevelSet> sls(m, "SegmentedLevelSet", "The segmented level-set method's result.");
+  part(sls, "field", &SegmentedLevelSet::field, "the GeodesicVectorField");
+  part(sls, "segmentation", &SegmentedLevelSet::segmentation, "the Segmentation");
+  parts(sls, "patches", &SegmentedLevelSet::patches, "a PatchPattern per patch");
+}
+
 void bindPattern(py::module_& m) {
+  bindPatternResults(m);
   m.def(
       "parallel_transport_pattern",
       [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction, double width, double angle,
@@ -18,14 +177,12 @@ void bindPattern(py::module_& m) {
           py::gil_scoped_release nogil;
           pat = parallelTransportPattern(mesh, s, direction, o);
         }
-        return patternDict(pat);
+        return pat;
       },
       py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("angle") = M_PI / 2,
       py::arg("max_length") = std::numeric_limits<double>::infinity(),
       "The parallel transport method: geodesics leaving the source geodesic (through start, along\n"
-      "direction) every `width` of its arc length at `angle` (radians) to it. Returns a dict: curves\n"
-      "(list of (faces, barycentric)), source, stations, spacing (per neighbour pair: s, width, min,\n"
-      "max, mean, cv, s_min, s_max, hits), coverage.");
+      "direction) every `width` of its arc length at `angle` (radians) to it. Returns a Pattern.");
 
   m.def(
       "evolution_pattern",
@@ -43,10 +200,7 @@ void bindPattern(py::module_& m) {
           py::gil_scoped_release nogil;
           ev = evolutionPattern(mesh, s, direction, o);
         }
-        py::dict d = patternDict(ev.pattern);
-        d["stop_reason"] = ev.stopReason;
-        d["residuals"] = vec(ev.residuals);
-        return d;
+        return ev;
       },
       py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("side") = 0,
       py::arg("max_length") = std::numeric_limits<double>::infinity(), py::arg("max_curves") = 1000,
@@ -54,7 +208,7 @@ void bindPattern(py::module_& m) {
       "The evolution method: from the source geodesic, each next geodesic best fits (nlopt BOBYQA,\n"
       "from the Jacobi-field prediction) the points at distance `width` along perpendiculars from\n"
       "the previous one; it stops when the surface is covered or no fit is within max_residual * width.\n"
-      "Returns the dict of parallel_transport_pattern plus stop_reason and residuals.");
+      "Returns an EvolutionPattern.");
 
   m.def(
       "piecewise_evolution_pattern",
@@ -74,24 +228,7 @@ void bindPattern(py::module_& m) {
           py::gil_scoped_release nogil;
           pw = piecewiseEvolutionPattern(mesh, s, direction, o);
         }
-        py::dict d;
-        py::list rows, spacing, breaks, devs;
-        for (size_t i = 0; i < pw.rows.size(); ++i) {
-          py::list pieces;
-          for (const auto& c : pw.rows[i]) pieces.append(surfacePointArrays(c.points));
-          rows.append(pieces);
-          breaks.append(vec(pw.breakpoints[i]));
-          devs.append(vec(pw.deviation[i]));
-        }
-        for (const auto& sp : pw.spacing) spacing.append(spacingDict(sp));
-        d["rows"] = rows;
-        d["breakpoints"] = breaks;
-        d["deviation"] = devs;
-        d["spacing"] = spacing;
-        d["coverage"] = pw.coverage;
-        d["pieces"] = pw.pieces;
-        d["stop_reason"] = pw.stopReason;
-        return d;
+        return pw;
       },
       py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = 0.05,
       py::arg("min_piece_length") = 0.0, py::arg("alignment") = 1.0, py::arg("side") = 0,
@@ -99,8 +236,7 @@ void bindPattern(py::module_& m) {
       "The piecewise evolution method: rows of geodesic pieces, each keeping the points at distance\n"
       "`width` from the previous row within tolerance * width; rows split where one geodesic cannot.\n"
       "min_piece_length (0: 3 * width) is aimed at; alignment * width is how far a breakpoint moves to\n"
-      "line up with the previous row's. Returns a dict: rows (list of lists of (faces, barycentric)),\n"
-      "breakpoints, deviation (per piece, / width), spacing (per row pair), coverage, pieces, stop_reason.");
+      "line up with the previous row's. Returns a PiecewisePattern.");
 
   m.def(
       "fit_geodesic",
@@ -112,16 +248,10 @@ void bindPattern(py::module_& m) {
           py::gil_scoped_release nogil;
           f = fitGeodesic(mesh, pts, maxLength);
         }
-        py::dict d;
-        d["start"] = py::make_tuple(f.start.face, f.start.bary);
-        d["direction"] = f.direction;
-        d["curve"] = surfacePointArrays(f.curve.points);
-        d["rms"] = f.rms;
-        return d;
+        return f;
       },
       py::arg("mesh"), py::arg("points"), py::arg("max_length") = std::numeric_limits<double>::infinity(),
-      "The geodesic nearest to a curve given by points on the surface (N x 3): a dict with start\n"
-      "(face, barycentric), direction, curve (faces, barycentric) and rms distance of the points.");
+      "The geodesic nearest to a curve given by points on the surface (N x 3): a GeodesicFit.");
 
   m.def(
       "level_set_pattern",
@@ -133,16 +263,14 @@ void bindPattern(py::module_& m) {
           py::gil_scoped_release nogil;
           r = levelSetPattern(mesh, phi0, o);
         }
-        return levelSetDict(r);
+        return r;
       },
       py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("lambda_") = 0.01, py::arg("nu") = 1.0,
       py::arg("solver") = "gauss-newton", py::arg("max_iterations") = 100, py::arg("time_limit") = 0.0,
       py::arg("progress") = py::none(),
       "The level-set method: minimises F = F_k + lambda F_Delta + nu F_w from phi0 (one value per\n"
       "vertex) with 'gauss-newton', 'lbfgs' or 'bobyqa' (the thesis' baseline). progress(fraction)\n"
-      "returning False cancels (geopat.Cancelled). Returns a dict: phi, energy and seconds (the trace),\n"
-      "initial and final terms, iterations, stop_reason, levels (per level k: its polylines as (faces,\n"
-      "barycentric)), level_values, spacing (per neighbour pair), coverage.");
+      "returning False cancels (geopat.Cancelled). Returns a LevelSetResult (one family).");
 
   m.def(
       "distance_field",
@@ -178,39 +306,12 @@ void bindPattern(py::module_& m) {
           py::gil_scoped_release nogil;
           w = webPattern(mesh, phi0, o);
         }
-        py::dict d;
-        py::list fams;
-        for (size_t i = 0; i < w.fields.levels.size(); ++i) fams.append(familyDict(w.fields, i));
-        d["families"] = fams;
-        d["phi"] = w.fields.phi;
-        d["initial"] = termsDict(w.fields.initial);
-        d["final"] = termsDict(w.fields.final);
-        d["iterations"] = w.fields.iterations;
-        d["stop_reason"] = w.fields.stopReason;
-        std::vector<SurfacePoint> pts;
-        Eigen::VectorXi fa(w.nodes.size()), fb(w.nodes.size()), la(w.nodes.size()), lb(w.nodes.size());
-        Eigen::VectorXd ang(w.nodes.size());
-        for (size_t i = 0; i < w.nodes.size(); ++i) {
-          pts.push_back(w.nodes[i].point);
-          fa[i] = w.nodes[i].familyA, fb[i] = w.nodes[i].familyB;
-          la[i] = w.nodes[i].levelA, lb[i] = w.nodes[i].levelB;
-          ang[i] = w.nodes[i].angle;
-        }
-        py::dict nodes;
-        nodes["points"] = surfacePointArrays(pts);
-        nodes["family_a"] = fa, nodes["family_b"] = fb, nodes["level_a"] = la, nodes["level_b"] = lb;
-        nodes["angle"] = ang;
-        d["nodes"] = nodes;
-        d["mean_angle"] = w.meanAngle, d["min_angle"] = w.minAngle, d["max_angle"] = w.maxAngle;
-        d["angle_std"] = w.angleStd;
-        return d;
+        return w;
       },
       py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("angle") = M_PI / 2, py::arg("angle_weight") = 1.0,
       py::arg("lambda_") = 0.01, py::arg("nu") = 1.0, py::arg("max_iterations") = 100, py::arg("progress") = py::none(),
       "A geodesic web: 2 or 3 fields (phi0, one value per vertex each) optimised together with the\n"
-      "angle term for crossing angle `angle` (radians). Returns families (each as level_set_pattern's\n"
-      "levels, level_values, spacing, coverage), phi, terms, nodes (points, family_a/b, level_a/b,\n"
-      "angle) and the crossing angles' mean, min, max and std.");
+      "angle term for crossing angle `angle` (radians). Returns a WebResult.");
 
   m.def(
       "segmented_level_set",
@@ -228,24 +329,7 @@ void bindPattern(py::module_& m) {
           py::gil_scoped_release nogil;
           r = segmentedLevelSet(mesh, direction, vo, so, lo);
         }
-        const GeodesicVectorField& field = r.field;
-        const Segmentation& seg = r.segmentation;
-        const std::vector<PatchPattern>& pats = r.patches;
-        py::dict d;
-        d["vectors"] = RowMatX3d(field.vectors);
-        d["spread"] = field.spread;
-        d["field_residual"] = py::make_tuple(field.initialResidual, field.finalResidual);
-        d["patch"] = seg.patch;
-        d["patch_count"] = seg.count;
-        d["singularities"] = seg.singularities;
-        py::list patches;
-        for (const PatchPattern& p : pats) {
-          py::dict pd = levelSetDict(p.pattern, p.faces);
-          pd["faces"] = p.faces;
-          patches.append(pd);
-        }
-        d["patches"] = patches;
-        return d;
+        return r;
       },
       py::arg("mesh"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = 0.05,
       py::arg("residual_tolerance") = 0.05, py::arg("lambda_") = 0.01, py::arg("nu") = 1.0,
@@ -253,8 +337,7 @@ void bindPattern(py::module_& m) {
       "Geodesic vector field from `direction` (projected on every face), segmentation where one family\n"
       "no longer fits (spacing drift over one width above tolerance, residual above residual_tolerance\n"
       "radians, singularities), and a level-set pattern per patch started from the integrated field.\n"
-      "Returns vectors, spread, field_residual (initial, final), patch (per face), patch_count,\n"
-      "singularities, patches (each level_set_pattern's dict, faces in the whole mesh, plus faces).");
+      "Returns a SegmentedLevelSet.");
 }
 
 }  // namespace geopat::bind

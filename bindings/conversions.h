@@ -1,5 +1,5 @@
-// Conversions between the core's types and Python's (numpy arrays, surface points, callbacks,
-// the dicts that results still travel as), shared by the bindings of every area.
+// Conversions between the core's types and Python's (numpy arrays, surface points, callbacks) and
+// the helpers that bind the core's result structs as read-only classes, shared by every area.
 #pragma once
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
@@ -20,7 +20,11 @@
 #include "geopat/mesh/primitives.h"
 #include "geopat/panel/panels.h"
 #include "geopat/pattern/evolution.h"
+#include "geopat/pattern/fit_geodesic.h"
+#include "geopat/pattern/geodesic_web.h"
+#include "geopat/pattern/initial_fields.h"
 #include "geopat/pattern/level_set.h"
+#include "geopat/pattern/piecewise_evolution.h"
 #include "geopat/pattern/parallel_transport.h"
 #include "geopat/pattern/vector_field.h"
 
@@ -74,14 +78,26 @@ inline std::vector<SurfacePoint> toSurfacePoints(const SurfaceMesh& m, const Eig
   return pts;
 }
 
-inline py::tuple surfacePointArrays(const std::vector<SurfacePoint>& pts) {
+inline Eigen::VectorXi facesOf(const std::vector<SurfacePoint>& pts) {
   Eigen::VectorXi faces(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) faces[i] = pts[i].face;
+  return faces;
+}
+
+inline RowMatX3d barycentricOf(const std::vector<SurfacePoint>& pts) {
   RowMatX3d bary(pts.size(), 3);
-  for (size_t i = 0; i < pts.size(); ++i) {
-    faces[i] = pts[i].face;
-    bary.row(i) = pts[i].bary.transpose();
-  }
-  return py::make_tuple(faces, bary);
+  for (size_t i = 0; i < pts.size(); ++i) bary.row(i) = pts[i].bary.transpose();
+  return bary;
+}
+
+inline py::tuple surfacePointArrays(const std::vector<SurfacePoint>& pts) {
+  return py::make_tuple(facesOf(pts), barycentricOf(pts));
+}
+
+inline std::vector<Eigen::Vector3d> points3(const RowMatX3d& m) {
+  std::vector<Eigen::Vector3d> v(m.rows());
+  for (Eigen::Index i = 0; i < m.rows(); ++i) v[i] = m.row(i).transpose();
+  return v;
 }
 
 inline RowMatX3d rows(const std::vector<Eigen::Vector3d>& v) {
@@ -108,33 +124,6 @@ struct PyHeat {
 
 inline Eigen::VectorXd vec(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size());
-}
-
-inline py::dict spacingDict(const SpacingProfile& p) {
-  py::dict d;
-  d["s"] = vec(p.s);
-  d["width"] = vec(p.width);
-  d["hits"] = p.hits;
-  d["min"] = p.min;
-  d["max"] = p.max;
-  d["mean"] = p.mean;
-  d["cv"] = p.cv;
-  d["s_min"] = p.sMin;
-  d["s_max"] = p.sMax;
-  return d;
-}
-
-inline py::dict patternDict(const Pattern& pat) {
-  py::dict d;
-  py::list curves, spacing;
-  for (const auto& c : pat.curves) curves.append(surfacePointArrays(c.points));
-  for (const auto& sp : pat.spacing) spacing.append(spacingDict(sp));
-  d["curves"] = curves;
-  d["source"] = surfacePointArrays(pat.source.points);
-  d["spacing"] = spacing;
-  d["stations"] = vec(pat.stations);
-  d["coverage"] = pat.coverage;
-  return d;
 }
 
 inline TraceOptions traceOptions(double length, long maxSteps, double vertexTolerance) {
@@ -166,56 +155,6 @@ inline LevelSetSolver solverOf(const std::string& name) {
   throw InvalidInput("solver must be 'gauss-newton', 'lbfgs' or 'bobyqa', not '" + name + "'");
 }
 
-inline py::dict termsDict(const LevelSetEnergy::Terms& t) {
-  py::dict d;
-  d["curvature"] = t.curvature;
-  d["regularity"] = t.regularity;
-  d["width"] = t.width;
-  d["angle"] = t.angle;
-  d["total"] = t.total;
-  return d;
-}
-
-// Level curves as (faces, barycentric) arrays; faceMap (if not empty) renumbers the faces.
-inline py::list levelsList(const std::vector<std::vector<MeshCurve>>& levels, const std::vector<int>& faceMap = {}) {
-  py::list out;
-  for (const auto& level : levels) {
-    py::list pieces;
-    for (const MeshCurve& c : level) {
-      MeshCurve m = c;
-      if (!faceMap.empty())
-        for (auto& p : m.points) p.face = faceMap[p.face];
-      pieces.append(surfacePointArrays(m.points));
-    }
-    out.append(pieces);
-  }
-  return out;
-}
-
-// One family of a level-set result (its levels, their values, the spacing between them).
-inline py::dict familyDict(const LevelSetResult& r, size_t i, const std::vector<int>& faceMap = {}) {
-  py::dict d;
-  d["levels"] = levelsList(r.levels[i], faceMap);
-  d["level_values"] = r.levelValues[i];
-  py::list spacing;
-  for (const auto& sp : r.spacing[i]) spacing.append(spacingDict(sp));
-  d["spacing"] = spacing;
-  d["coverage"] = r.coverage[i];
-  return d;
-}
-
-inline py::dict levelSetDict(const LevelSetResult& r, const std::vector<int>& faceMap = {}) {
-  py::dict d = familyDict(r, 0, faceMap);
-  d["phi"] = r.phi;
-  d["energy"] = vec(r.energy);
-  d["seconds"] = vec(r.seconds);
-  d["initial"] = termsDict(r.initial);
-  d["final"] = termsDict(r.final);
-  d["iterations"] = r.iterations;
-  d["stop_reason"] = r.stopReason;
-  return d;
-}
-
 inline LevelSetOptions levelSetOptions(double width, double lambda, double nu, const std::string& solver,
                                        int maxIterations, double timeLimit, const py::object& progress) {
   LevelSetOptions o;
@@ -229,62 +168,78 @@ inline LevelSetOptions levelSetOptions(double width, double lambda, double nu, c
   return o;
 }
 
-inline py::dict panelDict(const Panel& p) {
-  py::dict d;
-  d["s"] = vec(p.s);
-  d["centre"] = rows(p.centre);
-  d["left"] = rows(p.left);
-  d["right"] = rows(p.right);
-  d["ruling_angle"] = vec(p.rulingAngle);
-  d["capped"] = p.capped;
-  d["regression"] = p.regression;
-  d["max_twist"] = p.maxTwist;
-  d["centre_offset"] = p.centreOffset;
-  if (!p.fullLeft.empty()) {
-    d["full_left"] = rows(p.fullLeft);
-    d["full_right"] = rows(p.fullRight);
-  }
-  return d;
-}
-
-inline std::vector<Eigen::Vector3d> points3(const RowMatX3d& m) {
-  std::vector<Eigen::Vector3d> v(m.rows());
-  for (Eigen::Index i = 0; i < m.rows(); ++i) v[i] = m.row(i).transpose();
-  return v;
-}
-
-inline Panel panelOf(const py::dict& d) {
-  Panel p;
-  p.centre = points3(d["centre"].cast<RowMatX3d>());
-  p.left = points3(d["left"].cast<RowMatX3d>());
-  p.right = points3(d["right"].cast<RowMatX3d>());
-  if (p.left.size() != p.centre.size() || p.right.size() != p.centre.size())
-    throw InvalidInput("a panel's centre, left and right need the same number of rows");
-  if (d.contains("full_left")) {
-    p.fullLeft = points3(d["full_left"].cast<RowMatX3d>());
-    p.fullRight = points3(d["full_right"].cast<RowMatX3d>());
-    if (p.fullLeft.size() != p.centre.size() || p.fullRight.size() != p.centre.size())
-      throw InvalidInput("a panel's full_left and full_right need one row per centre point");
-  }
-  if (d.contains("s")) {
-    const Eigen::VectorXd s = d["s"].cast<Eigen::VectorXd>();
-    if (static_cast<size_t>(s.size()) != p.centre.size())
-      throw InvalidInput("a panel's s needs one arc length per centre point");
-    p.s.assign(s.data(), s.data() + s.size());
-  } else {
-    p.s.assign(p.centre.size(), 0.0);
-    for (size_t i = 1; i < p.centre.size(); ++i) p.s[i] = p.s[i - 1] + (p.centre[i] - p.centre[i - 1]).norm();
-  }
-  return p;
-}
-
+// Curves given as geopat.MeshCurve objects or (faces, barycentric) pairs, checked on the mesh.
 inline std::vector<MeshCurve> curvesOf(const SurfaceMesh& mesh, const py::list& curves) {
   std::vector<MeshCurve> out;
   for (const auto& c : curves) {
+    if (py::isinstance<MeshCurve>(c)) {
+      const MeshCurve& mc = c.cast<const MeshCurve&>();
+      for (const SurfacePoint& p : mc.points) mesh.checkSurfacePoint(p, "curve point");
+      out.push_back(mc);
+      continue;
+    }
+    if (!py::isinstance<py::tuple>(c) || py::len(c) != 2)
+      throw InvalidInput("each curve must be a geopat.MeshCurve or a (faces, barycentric) pair");
     const auto t = c.cast<py::tuple>();
     out.push_back(MeshCurve{toSurfacePoints(mesh, t[0].cast<Eigen::VectorXi>(), t[1].cast<RowMatX3d>())});
   }
   return out;
+}
+
+inline Eigen::VectorXi ints(const std::vector<int>& v) { return Eigen::Map<const Eigen::VectorXi>(v.data(), v.size()); }
+
+inline Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> rows2(const std::vector<Eigen::Vector2d>& v) {
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> m(v.size(), 2);
+  for (size_t i = 0; i < v.size(); ++i) m.row(i) = v[i].transpose();
+  return m;
+}
+
+// Read-only members of a bound result struct S, each a fresh numpy array (or tuple of arrays):
+// field(c, "name", &S::member, "doc") for vectors of doubles, ints, 2D and 3D points and surface points.
+template <class S>
+void field(py::class_<S>& c, const char* name, std::vector<double> S::*m, const char* doc) {
+  c.def_property_readonly(
+      name, [m](const S& s) { return vec(s.*m); }, doc);
+}
+template <class S>
+void field(py::class_<S>& c, const char* name, std::vector<int> S::*m, const char* doc) {
+  c.def_property_readonly(
+      name, [m](const S& s) { return ints(s.*m); }, doc);
+}
+template <class S>
+void field(py::class_<S>& c, const char* name, std::vector<Eigen::Vector3d> S::*m, const char* doc) {
+  c.def_property_readonly(
+      name, [m](const S& s) { return rows(s.*m); }, doc);
+}
+template <class S>
+void field(py::class_<S>& c, const char* name, std::vector<Eigen::Vector2d> S::*m, const char* doc) {
+  c.def_property_readonly(
+      name, [m](const S& s) { return rows2(s.*m); }, doc);
+}
+template <class S>
+void field(py::class_<S>& c, const char* name, std::vector<SurfacePoint> S::*m, const char* doc) {
+  c.def_property_readonly(
+      name, [m](const S& s) { return surfacePointArrays(s.*m); }, doc);
+}
+
+// A member struct or list of structs, seen from Python as a part of its owner (no copy; the owner
+// stays alive while it is used).
+template <class S, class T>
+void part(py::class_<S>& c, const char* name, T S::*m, const char* doc) {
+  c.def_property_readonly(
+      name, [m](const S& s) -> const T& { return s.*m; }, py::return_value_policy::reference_internal, doc);
+}
+template <class S, class T>
+void parts(py::class_<S>& c, const char* name, std::vector<T> S::*m, const char* doc) {
+  c.def_property_readonly(
+      name,
+      [m](const py::object& self) {
+        py::list out;
+        for (const T& x : self.cast<const S&>().*m)
+          out.append(py::cast(&x, py::return_value_policy::reference_internal, self));
+        return out;
+      },
+      doc);
 }
 
 inline PanelOptions panelOptions(double width, double minRulingAngle, double spacing, bool trim) {

@@ -25,8 +25,15 @@ add_library(geopat_core STATIC
   src/pattern/spacing.cpp
   src/pattern/pattern.cpp
   src/pattern/parallel_transport.cpp
+  src/pattern/evolution_steps.cpp
   src/pattern/evolution.cpp
+  src/pattern/piecewise_evolution.cpp
+  src/pattern/fit_geodesic.cpp
+  src/pattern/level_set_energy.cpp
+  src/pattern/level_curves.cpp
   src/pattern/level_set.cpp
+  src/pattern/initial_fields.cpp
+  src/pattern/geodesic_web.cpp
   src/pattern/vector_field.cpp
   src/panel/panels.cpp
 )

@@ -60,7 +60,7 @@ def main():
     )
     say(
         "      Gaussian curvature from %.3g to %.3g 1/m2 (a dome and a saddle)"
-        % (curv["gaussian"].min() * 1e6, curv["gaussian"].max() * 1e6)
+        % (curv.gaussian.min() * 1e6, curv.gaussian.max() * 1e6)
     )
 
     t0 = time.perf_counter()
@@ -213,7 +213,7 @@ def main():
     # spacing along some curves of the parallel transport pattern the panels follow, for the report
     lsp = doc.getObject("Pattern_parallel_transport").Proxy.result
     report["spacing_profiles"] = [
-        {"s": [float(x) for x in sp["s"]], "width": [float(x) for x in sp["width"]]} for sp in lsp.spacing[::4]
+        {"s": [float(x) for x in sp.s], "width": [float(x) for x in sp.width]} for sp in lsp.spacing[::4]
     ]
 
     t1 = time.perf_counter()
@@ -233,10 +233,10 @@ def main():
             "admissible" if adm.Admissible else "NOT admissible: " + ", ".join(adm.Failing),
             adm.MaxUtilisation,
             adm.AdmissibleWidth.Value,
-            max(r["K_max"] for r in rows) * 1e6,
-            min(r["rho_min"] for r in rows) / 1000,
-            max(r["sigma_b"] for r in rows),
-            max(r["tau"] for r in rows),
+            max(r.K_max for r in rows) * 1e6,
+            min(r.rho_min for r in rows) / 1000,
+            max(r.sigma_b for r in rows),
+            max(r.tau for r in rows),
             time.perf_counter() - t1,
         )
     )
@@ -282,7 +282,7 @@ def main():
     t1 = time.perf_counter()
     from freecad.geodesic_patterns import drawings, export
 
-    util = [r["utilisation"] for r in rows]
+    util = [r.utilisation for r in rows]
     pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
     res = pan.Proxy.panels_result(pan)
     pages, sheet = drawings.make_shop_drawings(

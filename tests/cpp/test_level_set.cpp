@@ -9,6 +9,8 @@
 #include "geopat/geodesic/heat_distance.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/primitives.h"
+#include "geopat/pattern/geodesic_web.h"
+#include "geopat/pattern/initial_fields.h"
 #include "geopat/pattern/level_set.h"
 #include "geopat/pattern/parallel_transport.h"
 

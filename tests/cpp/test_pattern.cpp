@@ -88,6 +88,8 @@ TEST(ParallelTransportMethod, BadInput) {
 
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/pattern/evolution.h"
+#include "geopat/pattern/fit_geodesic.h"
+#include "geopat/pattern/piecewise_evolution.h"
 
 TEST(EvolutionMethod, CylinderKeepsTheWidth) {
   const SurfaceMesh m = makeCylinder(2.0, 8.0, 96, 60);
@@ -96,7 +98,7 @@ TEST(EvolutionMethod, CylinderKeepsTheWidth) {
   o.maxCurves = 6;
   const SurfacePoint s = m.closestPoint({2, 0, 4});
   const EvolutionPattern ev = evolutionPattern(m, s, {0, 0.5, 0.866}, o);  // a helix at 60° to the rim
-  ASSERT_GE(ev.pattern.curves.size(), 5u) << ev.stopReason;
+  ASSERT_GE(ev.pattern.curves.size(), 5u) << describeSides(ev.stop);
   for (const auto& sp : ev.pattern.spacing) {
     ASSERT_GT(sp.hits, 5);
     EXPECT_NEAR(sp.mean, 0.5, 0.005 * 0.5);
@@ -114,7 +116,7 @@ TEST(EvolutionMethod, ConesKeepTheWidth) {
     o.maxLength = 2.5;  // within one turn around the axis
     const SurfacePoint s = m.closestPoint({0.5 * (3.0 + r1), 0, 2});
     const EvolutionPattern ev = evolutionPattern(m, s, {0, 0.8, 0.6}, o);
-    ASSERT_GE(ev.pattern.curves.size(), 3u) << ev.stopReason;
+    ASSERT_GE(ev.pattern.curves.size(), 3u) << describeSides(ev.stop);
     for (const auto& sp : ev.pattern.spacing) {
       ASSERT_GT(sp.hits, 5);
       EXPECT_NEAR(sp.min, 0.4, 0.005 * 0.4) << r1 << " residuals " << ev.residuals[0];
@@ -130,7 +132,8 @@ TEST(EvolutionMethod, CuttyCoversTheRoofAndSaysWhyItStopped) {
   const SurfacePoint s = m.closestPoint(m.vertices().colwise().mean().transpose());
   const EvolutionPattern ev = evolutionPattern(m, s, {1, 0.2, 0}, o);
   EXPECT_GE(ev.pattern.curves.size(), 10u);
-  EXPECT_NE(ev.stopReason.find("left: "), std::string::npos);
+  EXPECT_NE(ev.stop[0], PatternStop::NotRun);
+  EXPECT_EQ(describeSides(ev.stop).rfind("left: ", 0), 0u);
   for (const auto& sp : ev.pattern.spacing) {
     if (sp.hits < 5) continue;
     EXPECT_NEAR(sp.mean, 2.0, 0.1 * 2.0);
@@ -147,7 +150,9 @@ TEST(PiecewiseEvolutionMethod, CuttyPiecesKeepTheTolerance) {
   const PiecewisePattern pw = piecewiseEvolutionPattern(m, s, {1, 0.2, 0}, o);
   // where one geodesic per row stopped after 20 rows, pieces cover the roof
   EXPECT_GE(pw.rows.size(), 30u);
-  EXPECT_EQ(pw.stopReason, "left: covered; right: covered");
+  EXPECT_EQ(pw.stop[0], PatternStop::Covered);
+  EXPECT_EQ(pw.stop[1], PatternStop::Covered);
+  EXPECT_EQ(describeSides(pw.stop), "left: covered; right: covered");
   EXPECT_GT(pw.coverage, 0.8);
   EXPECT_GT(pw.pieces, static_cast<int>(pw.rows.size()));
   for (const auto& row : pw.deviation)

@@ -239,6 +239,16 @@ def run():
         result["saved_pattern_colours"] = len(pat.ViewObject.LineColorArray) if pat else 0
         result["saved_pattern_edges"] = len(pat.Shape.Edges) if pat else -1
         App.closeDocument(saved.Name)
+        # a document made without the GUI: its objects get the view providers when it opens
+        headless = App.openDocument(os.environ["GEOPAT_HEADLESS_DOC"])
+        result["headless_view_providers"] = {
+            o.Name: type(o.ViewObject.Proxy).__name__ for o in headless.Objects if o.TypeId.endswith("Python")
+        }
+        headless.recompute()
+        Gui.updateGui()
+        hpan = headless.getObject("Panels")
+        result["headless_panel_colours"] = (len(hpan.ViewObject.DiffuseColor), len(hpan.Shape.Faces)) if hpan else None
+        App.closeDocument(headless.Name)
         result["report"] = report_text()
         result["ok"] = True
     except Exception:

@@ -33,6 +33,13 @@ def gui_result():
         QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox",
         QT_QPA_PLATFORM="xcb",
     )
+    # a document made by a script without the GUI, for the GUI to open
+    env["GEOPAT_HEADLESS_DOC"] = os.path.join(out, "headless.FCStd")
+    os.makedirs(out, exist_ok=True)
+    made = subprocess.run(
+        ["freecadcmd", os.path.join(HERE, "headless_document.py")], env=env, capture_output=True, text=True, timeout=300
+    )
+    assert os.path.exists(env["GEOPAT_HEADLESS_DOC"]), made.stdout + made.stderr
     proc = subprocess.run(
         ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", os.path.join(HERE, "smoke_script.py")],
         env=env,
@@ -142,3 +149,13 @@ def test_view_providers_of_a_document_saved_by_0_1_0_restore(gui_result):
         assert vps.get(name, "").startswith("ViewProvider"), (name, vps)
     # after a recompute the pattern colours itself from its results, one colour per edge
     assert gui_result["saved_pattern_colours"] == gui_result["saved_pattern_edges"] > 0
+
+
+def test_a_document_made_without_the_gui_gets_view_providers_when_opened(gui_result):
+    assert gui_result["ok"], gui_result.get("error")
+    vps = gui_result["headless_view_providers"]
+    assert vps.get("GeodesicPattern") == "ViewProviderGeodesicPattern", vps
+    assert vps.get("Panels") == "ViewProviderPanels", vps
+    # and the panels colour themselves by their offset from the surface, one colour per face
+    colours, faces = gui_result["headless_panel_colours"]
+    assert colours == faces > 0

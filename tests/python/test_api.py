@@ -1,5 +1,6 @@
 """The workbench's Python API headless: parametric Geodesic objects on exact surfaces."""
 
+import dataclasses
 import math
 import os
 import tempfile
@@ -9,6 +10,7 @@ import numpy as np
 import Part
 import pytest
 
+import geopat
 from freecad.geodesic_patterns import api
 
 
@@ -294,7 +296,10 @@ def test_piecewise_pattern_and_automatic_source(doc):
     assert p.Pieces >= p.Curves >= 15 and len(p.Shape.Edges) == p.Pieces
     assert "covered" in p.StopReason and p.Coverage > 0.9
     res = api.pattern_on_face(roof.Shape.Face1, 1500.0, method="piecewise evolution", tolerance=0.03)
-    assert all(d <= 0.03 + 1e-9 for row in res.raw["deviation"] for d in row)
+    assert all(d <= 0.03 + 1e-9 for row in res.core.deviation for d in row)
+    assert isinstance(res.core, geopat.PiecewisePattern) and [len(r) for r in res.rows] == [
+        len(r) for r in res.core.rows
+    ]
     # the automatic source runs along the roof's longest extent
     face = roof.Shape.Face1
     angle = api.longest_direction(face, (0.5, 0.5), api.mesh_from_face(face))
@@ -316,7 +321,7 @@ def test_pattern_from_an_edge_snapped_to_a_geodesic(doc):
     drawn.Shape = Part.BSplineCurve(pts).toShape()
     doc.recompute()
     snapped = api.snap_to_geodesic(face, drawn.Shape.Edges[0])
-    assert snapped["rms"] < 200.0  # mm: the wiggle's size, not a wrong fit
+    assert isinstance(snapped, geopat.GeodesicFit) and snapped.rms < 200.0  # mm: the wiggle's size, not a wrong fit
     p = api.make_pattern(roof, "Face1", width=2000.0, method="evolution")
     p.SourceEdge = (drawn, ["Edge1"])
     doc.recompute()
@@ -341,10 +346,15 @@ def test_level_set_pattern_on_the_roof(doc, start):
 def test_level_set_direct_call_reports_the_optimisation(doc):
     roof = api.make_example_roof(doc)
     res = api.pattern_on_face(roof.Shape.Face1, 1500.0, method="level set", source_angle=0.0)
-    e = res.raw["energy"]
+    e = res.core.energy
     assert all(b <= a for a, b in zip(e, e[1:]))  # monotone
-    assert res.raw["final"]["curvature"] < res.raw["initial"]["curvature"]
-    assert res.raw["stop_reason"] in ("converged", "iteration limit")
+    assert res.core.final.curvature < res.core.initial.curvature
+    assert res.core.stop in (geopat.PatternStop.converged, geopat.PatternStop.iteration_limit)
+    assert res.stop_reason == res.core.stop.name.replace("_", " ")
+    assert res.final_energy == res.core.final.total
+    # the result is frozen: a script cannot change it behind the document's back
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        res.coverage = 0.0
 
 
 def test_segmented_level_set_on_the_roof(doc):
@@ -410,10 +420,10 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
     assert pan.MaxDeviation.Value < 100.0 and pan.MaxGap.Value < 1500.0
     # every face is a B-spline of degree 1 across (its rulings), through the rulings within the tolerance
     res = pan.Proxy.panels_result(pan)
-    for f, p in list(zip(pan.Shape.Faces, res.raw))[::7]:
+    for f, p in list(zip(pan.Shape.Faces, res.panels))[::7]:
         s = f.Surface
         assert min(s.UDegree, s.VDegree) == 1
-        for q in list(p["left"])[::5] + list(p["right"])[::5]:
+        for q in list(p.left)[::5] + list(p.right)[::5]:
             assert f.distToShape(Part.Vertex(App.Vector(*q)))[0] < 2 * pan.FitTolerance.Value
     # developments: rectangles of the plank width, lengths kept, also against the B-spline faces'
     # long edges (the iso-lines at the ends of their straight direction)
@@ -423,7 +433,7 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
         u0, u1, v0, v1 = s.bounds()
         along = [s.vIso(v) for v in (v0, v1)] if s.VDegree == 1 else [s.uIso(u) for u in (u0, u1)]
         flat_lengths = [
-            float(np.sum(np.linalg.norm(np.diff(np.asarray(fl[k]), axis=0), axis=1))) for k in ("left", "right")
+            float(np.sum(np.linalg.norm(np.diff(getattr(fl, k), axis=0), axis=1))) for k in ("left", "right")
         ]
         for c in along:
             rel = min(abs(c.length() - L) for L in flat_lengths) / c.length()
@@ -435,7 +445,7 @@ def test_binormal_panels_and_their_developments_on_the_roof(doc):
     assert flat.FlatArea.Value == pytest.approx(1500.0 * flat.TotalLength.Value, rel=1e-3)
     assert all(abs(v.Point.z) < 1e-9 for v in flat.Shape.Vertexes)
     # each panel's ID as outline text inside its flat panel, after the outline, centreline and rulings
-    rulings = sum(len(p["centre"]) for p in res.raw)
+    rulings = sum(len(p) for p in res.panels)
     assert len(flat.Shape.Edges) > 2 * flat.Panels + rulings
     # gaps per neighbour pair
     assert len(pan.PairIDs) == len(pan.PairMaxGap) == len(pan.PairOverlapArea) >= pan.Panels - 3
@@ -468,8 +478,8 @@ def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
     face = roof.Shape.Face1
     u0, u1, v0, v1 = face.ParameterRange
     res = pan.Proxy.panels_result(pan)
-    for p in res.raw[::4]:
-        for q in list(p["left"]) + list(p["right"]):
+    for p in res.panels[::4]:
+        for q in list(p.left) + list(p.right):
             u, v = face.Surface.parameter(App.Vector(*q))
             assert u0 - 1e-6 <= u <= u1 + 1e-6 and v0 - 1e-6 <= v <= v1 + 1e-6
 

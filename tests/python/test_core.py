@@ -96,9 +96,9 @@ def test_cutty_from_file():
     m = geopat.SurfaceMesh.from_file(os.path.join(DATA, "cutty.off"))
     assert m.n_vertices == 1272
     c = m.curvature()
-    assert set(c) == {"gaussian", "mean", "k1", "k2", "d1", "d2"}
-    assert c["gaussian"].shape == (1272,)
-    assert np.all(c["k1"] >= c["k2"])
+    assert c.d1.shape == c.d2.shape == (1272, 3) and c.mean.shape == (1272,)
+    assert c.gaussian.shape == (1272,)
+    assert np.all(c.k1 >= c.k2)
 
 
 def test_brep_mesh_maps_back_to_exact_surface():
@@ -123,8 +123,8 @@ def test_shortest_paths_transport_frames_jacobi_heat():
     m = geopat.make_icosphere(R, 4)
     sp = geopat.ShortestPathSolver(m)
     r = sp.solve((R, 0.0, 0.0), (0.0, R, 0.0))
-    assert r["length"] == pytest.approx(R * math.pi / 2, rel=2e-3)
-    assert r["points"].shape[1] == 3 and len(r["faces"]) == len(r["points"])
+    assert r.length == pytest.approx(R * math.pi / 2, rel=2e-3)
+    assert r.points.shape[1] == 3 and len(r.faces) == len(r.points)
     with pytest.raises(ValueError, match="coincide"):
         sp.solve((R, 0.0, 0.0), (R, 0.0, 0.0))
     # transport around a geodesic triangle (an octant, turned off the mesh's symmetry lines):
@@ -142,10 +142,10 @@ def test_shortest_paths_transport_frames_jacobi_heat():
     assert hol == pytest.approx(math.pi / 2, rel=0.03)
     t = geopat.trace_geodesic(m, (R, 0.0, 0.0), (0.0, 0.6, 0.8), length=10.0)
     fr = geopat.darboux_frame(m, t.faces, t.barycentric, spacing=1.0)
-    assert np.abs(fr["geodesic_curvature"][2:-2]).max() < 0.05 / R
-    assert fr["normal_curvature"][2:-2] == pytest.approx(1 / R, rel=0.05)
+    assert np.abs(fr.geodesic_curvature[2:-2]).max() < 0.05 / R
+    assert fr.normal_curvature[2:-2] == pytest.approx(1 / R, rel=0.05)
     J = geopat.jacobi_field(m, t.faces, t.barycentric)
-    np.testing.assert_allclose(J["w1"], np.cos(J["s"] / R), atol=0.03)
+    np.testing.assert_allclose(J.w1, np.cos(J.s / R), atol=0.03)
     h = geopat.HeatDistanceSolver(m)
     d = h.from_vertices([0])
     p0 = m.vertices[0]
@@ -216,23 +216,32 @@ def test_a_progress_callback_that_returns_none_goes_on_and_other_values_are_refu
     phi = geopat.random_field(m, 0.25)
     seen = []
     r = geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=lambda f: seen.append(f))
-    assert seen and r["iterations"] >= 1
+    assert seen and r.iterations >= 1
     with pytest.raises(ValueError, match="progress must return True"):
         geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=lambda f: "yes")
 
 
-def test_panel_arrays_of_different_lengths_are_refused():
+def test_panels_made_in_python_are_checked_and_measured_exactly():
     centre = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0]])
-    panel = {"centre": centre, "left": centre + [0, 1, 0], "right": centre - [0, 1, 0]}
-    assert (
-        geopat.panel_gap(
-            panel, dict(panel, centre=centre + [0, 2, 0], left=centre + [0, 3, 0], right=centre + [0, 1, 0])
-        )["max_gap"]
-        >= 0
-    )
-    short = dict(panel, s=np.array([0.0, 1.0]))
+    panel = geopat.Panel(centre, centre + [0, 1, 0], centre - [0, 1, 0])
+    np.testing.assert_allclose(panel.s, [0.0, 1.0, 2.0])
+    np.testing.assert_allclose(panel.ruling_angle, math.pi / 2)
+    assert not panel.trimmed and len(panel) == 3
+    # two flat strips 2 wide whose facing edges are 1 apart: the gap is 1, no overlap
+    other = geopat.Panel(centre + [0, 3, 0], centre + [0, 4, 0], centre + [0, 2, 0])
+    gap = geopat.panel_gap(panel, other)
+    assert gap.max_gap == pytest.approx(1.0) and gap.max_overlap == 0.0
+    flat = geopat.unroll_panel(panel)
+    assert flat.length == pytest.approx(2.0) and flat.min_width == pytest.approx(2.0)
+    assert flat.gaussian_curvature == pytest.approx(0.0, abs=1e-12)
     with pytest.raises(ValueError, match="one arc length per centre point"):
-        geopat.panel_gap(short, panel)
-    short = dict(panel, full_left=centre[:2], full_right=centre[:2])
+        geopat.Panel(centre, centre + [0, 1, 0], centre - [0, 1, 0], s=np.array([0.0, 1.0]))
     with pytest.raises(ValueError, match="one row per centre point"):
-        geopat.panel_gap(short, panel)
+        geopat.Panel(centre, centre + [0, 1, 0], centre - [0, 1, 0], full_left=centre[:2], full_right=centre[:2])
+    with pytest.raises(ValueError, match="same number of rows"):
+        geopat.Panel(centre, centre[:2], centre)
+    with pytest.raises(ValueError, match="finite"):
+        geopat.Panel(centre, centre + [0, float("nan"), 0], centre)
+    # results cannot be changed from Python
+    with pytest.raises(AttributeError):
+        flat.length = 0.0

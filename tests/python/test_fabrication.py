@@ -19,7 +19,7 @@ def test_material_constants_of_the_thesis():
     assert fabrication.material_constant(m["Timber"]) == pytest.approx(0.11, abs=0.005)
     assert fabrication.material_constant(m["Structural steel"]) == pytest.approx(0.05, abs=0.001)
     for entry in m.values():
-        assert entry["source"] and entry["thicknesses"]
+        assert entry.source and entry.thicknesses and entry.name in m
 
 
 def test_user_materials_file_adds_and_checks_entries():
@@ -66,14 +66,14 @@ def test_sphere_strain_and_admissible_width_match_the_closed_forms(doc):
     timber = fabrication.load_materials()["Timber"]
     C = fabrication.material_constant(timber)
     for r in adm.Proxy.result.rows:
-        assert r["K_max"] == pytest.approx(1 / R**2, rel=1e-3)
-        assert r["rho_min"] == pytest.approx(R, rel=1e-3)
-        assert r["strain"] == pytest.approx(0.5 * (d / (2 * R)) ** 2, rel=1e-2)
-        assert r["d_max"] == pytest.approx(2 * R * C, rel=1e-3)
+        assert r.K_max == pytest.approx(1 / R**2, rel=1e-3)
+        assert r.rho_min == pytest.approx(R, rel=1e-3)
+        assert r.strain == pytest.approx(0.5 * (d / (2 * R)) ** 2, rel=1e-2)
+        assert r.d_max == pytest.approx(2 * R * C, rel=1e-3)
     # the source row runs along a great circle: bending E h / 2R, no twist
     mid = adm.Proxy.result.rows[len(adm.Proxy.result.rows) // 2]
-    assert mid["sigma_b"] == pytest.approx(timber["E"] * h / (2 * R), rel=0.05)
-    assert mid["tau"] < 0.05 * timber["tau_max"]
+    assert mid.sigma_b == pytest.approx(timber.E * h / (2 * R), rel=0.05)
+    assert mid.tau < 0.05 * timber.tau_max
     assert adm.Admissible and adm.MaterialConstant == pytest.approx(C)
     # the table in the spreadsheet: a header and a row per panel
     sheet = adm.Table
@@ -125,9 +125,7 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
     pieces = [p for b in boards for p in b.pieces]
     assert nest.Pieces == len(pieces) > pan.Panels  # the 30 m planks need several 6 m pieces
     # the pieces make up the planks: areas add up, none longer than the stock
-    flat_area = sum(
-        export.polygon_area(np.vstack([np.asarray(f["left"]), np.asarray(f["right"])[::-1]])) for f in res.flats
-    )
+    flat_area = sum(export.polygon_area(export.flat_outline(f)) for f in res.flats)
     assert sum(p.area for p in pieces) == pytest.approx(flat_area, rel=1e-9)
     assert max(p.length for p in pieces) <= 6000.0 - 10.0 + 1e-6
     # inside their boards, kerf apart, never overlapping
@@ -263,13 +261,13 @@ def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
     face = obj.Shape.Face1
     res = pan.Proxy.panels_result(pan)
     worst = 0.0
-    for p in res.raw:
-        for q in list(p["left"])[::3] + list(p["right"])[::3]:
+    for p in res.panels:
+        for q in list(p.left)[::3] + list(p.right)[::3]:
             worst = max(worst, face.distToShape(Part.Vertex(App.Vector(*q)))[0])
     print(
         "roof with a hole, %s: %d panels, ruling ends off the face by %.1f mm at most, largest centreline "
         "move %.1f mm, largest offset from the surface %.1f mm"
-        % (method, pan.Panels, worst, max(p["centre_offset"] for p in res.raw), pan.MaxDeviation.Value)
+        % (method, pan.Panels, worst, max(p.centre_offset for p in res.panels), pan.MaxDeviation.Value)
     )
     # the planks' ends stay on the face: off it by their offset from the surface, not over the hole
     # (a straight plank on a level set's slightly curved line stands further off than on a geodesic)

@@ -135,7 +135,7 @@ def test_every_pattern_method_runs_across_the_shared_edge(method):
     mesh = api.mesh_from_face(shell, 800.0)
     pat = api.pattern_on_face(shell, 2500.0, method=method, mesh=mesh, max_iterations=30)
     assert len(pat.edges) >= 5
-    crossing = [c for c in pat.raw["curves"] if len(set(mesh.chart_of(c[0]))) == 2]
+    crossing = [c for c in pat.curves if len(set(mesh.chart_of(c.faces))) == 2]
     assert crossing, "no curve crosses from one face to the other"
     assert on_shape(shell, [e for shape in pat.edges for e in shape.Edges], 4) < 1e-4
     assert 0.7 * 2500.0 < pat.mean_spacing < 1.3 * 2500.0
@@ -146,7 +146,7 @@ def test_both_panel_methods_run_on_a_shell(method):
     _roof, shell = sewn_roof_halves()
     res = panels.panels_on_face(shell, 3000.0, method=method, max_edge_length=800.0)
     assert len(res.faces) >= 4
-    assert max(d[0] for d in res.deviation) < 300.0  # strips of 3 m lie on the roof
+    assert max(d.max for d in res.deviation) < 300.0  # strips of 3 m lie on the roof
     assert res.length_error < 1e-4  # developments keep their edges' lengths across the shared edge
 
 

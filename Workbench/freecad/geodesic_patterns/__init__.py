@@ -29,6 +29,23 @@ ICONS = os.path.join(RESOURCES, "icons")
 UI = os.path.join(RESOURCES, "ui")
 
 
+# Set by the gui floor when FreeCAD's GUI starts (init_gui.py): given a restored document object
+# whose view provider has no proxy (the document was made without the GUI: freecadcmd, a script),
+# it gives the object the workbench's view provider. None without the GUI.
+_view_provider_restorer = None
+
+
+def set_view_provider_restorer(fn):
+    global _view_provider_restorer
+    _view_provider_restorer = fn
+
+
+def restore_view_provider(obj):
+    """Gives ``obj`` its view provider when the GUI is up and it has none (see above)."""
+    if _view_provider_restorer is not None:
+        _view_provider_restorer(obj)
+
+
 def icon(name):
     """Path of an SVG icon in Resources/icons."""
     return os.path.join(ICONS, name + ".svg")

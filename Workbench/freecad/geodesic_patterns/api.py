@@ -91,13 +91,13 @@ __all__ = [
 ]
 
 
-def _shown(obj, provider):
-    """The new object with its view provider (named in gui/view_providers.py) when the GUI is up:
-    the make_* functions are where the floors meet, as in FreeCAD's Draft workbench."""
+def _shown(obj):
+    """The new object with its view provider (gui/view_providers.py) when the GUI is up: the
+    make_* functions are where the floors meet, as in FreeCAD's Draft workbench."""
     if App.GuiUp:
         from .gui import view_providers
 
-        getattr(view_providers, provider)(obj.ViewObject)
+        view_providers.give_view_provider(obj)
     return obj
 
 
@@ -111,8 +111,7 @@ def make_shortest_geodesic(
     return _shown(
         create_shortest_geodesic(
             base, sub_name, uv_a=uv_a, uv_b=uv_b, point_a=point_a, point_b=point_b, doc=doc, name=name
-        ),
-        "ViewProviderShortestGeodesic",
+        )
     )
 
 
@@ -143,8 +142,7 @@ def make_web(
             point=point,
             doc=doc,
             name=name,
-        ),
-        "ViewProviderGeodesicWeb",
+        )
     )
 
 
@@ -164,15 +162,14 @@ def make_panels(
             tolerance=tolerance,
             doc=doc,
             name=name,
-        ),
-        "ViewProviderPanels",
+        )
     )
 
 
 def make_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
     """Creates a parametric FlatPanels object: the exact developments of a Panels object side by
     side in the XY plane (outline, centreline and ruling marks, labels at LabelPositions)."""
-    return _shown(create_flat_panels(panels_obj, spacing=spacing, doc=doc, name=name), "ViewProviderFlatPanels")
+    return _shown(create_flat_panels(panels_obj, spacing=spacing, doc=doc, name=name))
 
 
 def make_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, name="Admissibility"):
@@ -204,8 +201,7 @@ def make_nesting(
             stock_length=stock_length,
             doc=doc,
             name=name,
-        ),
-        "ViewProviderNesting",
+        )
     )
 
 
@@ -224,7 +220,7 @@ def export_schedule(nesting, path, admissibility=None):
     material, util = "", None
     if admissibility is not None:
         material = admissibility.Material
-        util = [r["utilisation"] for r in admissibility.Proxy.result.rows]
+        util = [r.utilisation for r in admissibility.Proxy.result.rows]
     pieces = [p for b in nesting.Proxy.nested_boards(nesting) for p in b.pieces]
     return export.write_schedule_csv(path, export.schedule_rows(res.ids, res.flats, pieces, material, util))
 
@@ -272,7 +268,7 @@ def make_pattern(
         doc=doc,
         name=name,
     )
-    return _shown(obj, "ViewProviderGeodesicPattern")
+    return _shown(obj)
 
 
 def make_geodesic(
@@ -293,8 +289,7 @@ def make_geodesic(
     return _shown(
         create_geodesic(
             base, sub_name, uv=uv, angle=angle, length=length, point=point, both_ways=both_ways, doc=doc, name=name
-        ),
-        "ViewProviderGeodesic",
+        )
     )
 
 

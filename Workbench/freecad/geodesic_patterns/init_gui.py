@@ -2,7 +2,17 @@
 
 import FreeCADGui as Gui
 
-from freecad.geodesic_patterns import icon
+from freecad.geodesic_patterns import icon, set_view_provider_restorer
+
+
+def _give_view_provider(obj):
+    """Objects of a document made without the GUI get their view providers when it opens."""
+    from freecad.geodesic_patterns.gui import view_providers
+
+    view_providers.give_view_provider(obj)
+
+
+set_view_provider_restorer(_give_view_provider)
 
 
 class GeodesicPatternsWorkbench(Gui.Workbench):

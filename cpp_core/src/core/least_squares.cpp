@@ -14,7 +14,6 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   double F = r.squaredNorm(), mu = 1e-6;
   LeastSquaresReport rep;
   rep.initial = F;
-  rep.stopReason = "iteration limit";
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
   Eigen::Index analysed = -1;
   for (int it = 0; it < o.maxIterations; ++it) {
@@ -51,11 +50,11 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
     rep.iterations = it + 1;
     const bool goOn = !o.iterationDone || o.iterationDone(it + 1, F);
     if (!accepted || stalled) {
-      rep.stopReason = "converged";
+      rep.stop = LeastSquaresStop::Converged;
       break;
     }
     if (!goOn) {
-      rep.stopReason = "stopped";
+      rep.stop = LeastSquaresStop::Stopped;
       break;
     }
     residuals(x, r, &J);

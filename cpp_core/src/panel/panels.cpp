@@ -235,6 +235,7 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
   const double sinMin = std::sin(o.minRulingAngle);
   std::vector<Panel> out;
   for (size_t k = 0; k < curves.size(); k += 2) {
+    const size_t firstPanel = out.size();
     const Rulings R = rulingsAlong(mesh, curves[k], o);
     const size_t n = R.C.size(), mid = n / 2;
     // which neighbour is on the left (u side), which on the right
@@ -275,8 +276,52 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
       p.right.push_back(R.C[i] + tr * R.r[i]);
     }
     flush();
+    for (size_t i = firstPanel; i < out.size(); ++i) out[i].curve = static_cast<int>(k);
   }
   return out;
+}
+
+PanelSet binormalPanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves, const PanelOptions& options) {
+  PanelSet set;
+  for (size_t k = 0; k < curves.size(); ++k)
+    for (Panel& p : binormalPanels(mesh, curves[k], options, &set.splits)) {
+      p.curve = static_cast<int>(k);
+      set.panels.push_back(std::move(p));
+    }
+  return set;
+}
+
+Panel makePanel(std::vector<Eigen::Vector3d> centre, std::vector<Eigen::Vector3d> left,
+                std::vector<Eigen::Vector3d> right, std::vector<double> s, std::vector<Eigen::Vector3d> fullLeft,
+                std::vector<Eigen::Vector3d> fullRight) {
+  const size_t n = centre.size();
+  if (n < 2) throw InvalidInput("a panel needs at least two rulings (got " + std::to_string(n) + ")");
+  if (left.size() != n || right.size() != n)
+    throw InvalidInput("a panel's centre, left and right need the same number of rows (got " + std::to_string(n) +
+                       ", " + std::to_string(left.size()) + ", " + std::to_string(right.size()) + ")");
+  if (fullLeft.size() != fullRight.size() || (!fullLeft.empty() && fullLeft.size() != n))
+    throw InvalidInput("a panel's full_left and full_right need one row per centre point (or none)");
+  if (!s.empty() && s.size() != n) throw InvalidInput("a panel's s needs one arc length per centre point");
+  for (const auto* v : {&centre, &left, &right, &fullLeft, &fullRight})
+    for (const Eigen::Vector3d& x : *v)
+      if (!x.allFinite()) throw InvalidInput("a panel's points must be finite");
+  for (double x : s)
+    if (!std::isfinite(x)) throw InvalidInput("a panel's arc lengths s must be finite");
+  Panel p;
+  if (s.empty()) {
+    s.assign(n, 0.0);
+    for (size_t i = 1; i < n; ++i) s[i] = s[i - 1] + (centre[i] - centre[i - 1]).norm();
+  }
+  p.s = std::move(s);
+  p.rulingAngle.resize(n);
+  for (size_t i = 0; i < n; ++i) {  // the angle of each ruling to the centreline's chord there
+    const Eigen::Vector3d T = centre[std::min(i + 1, n - 1)] - centre[i > 0 ? i - 1 : 0], r = left[i] - right[i];
+    const double c = std::abs(T.dot(r)) / std::max(T.norm() * r.norm(), 1e-300);
+    p.rulingAngle[i] = std::acos(std::min(1.0, c));
+  }
+  p.centre = std::move(centre), p.left = std::move(left), p.right = std::move(right);
+  p.fullLeft = std::move(fullLeft), p.fullRight = std::move(fullRight);
+  return p;
 }
 
 int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
@@ -426,6 +471,7 @@ FlatPanel unroll(const Panel& p) {
     const double w = std::abs(dir.x() * lr.y() - dir.y() * lr.x());
     f.minWidth = std::min(f.minWidth, w), f.maxWidth = std::max(f.maxWidth, w);
   }
+  f.gaussianCurvature = stripGaussianCurvature(p);
   return f;
 }
 

@@ -4,6 +4,38 @@
 
 namespace geopat {
 
+const char* toString(PatternStop s) {
+  switch (s) {
+    case PatternStop::NotRun:
+      return "not run";
+    case PatternStop::Covered:
+      return "covered";
+    case PatternStop::NoFit:
+      return "no fit";
+    case PatternStop::MaxCurves:
+      return "max curves";
+    case PatternStop::Converged:
+      return "converged";
+    case PatternStop::IterationLimit:
+      return "iteration limit";
+    case PatternStop::TimeLimit:
+      return "time limit";
+  }
+  return "unknown";
+}
+
+std::string describeSides(const std::array<PatternStop, 2>& sides) {
+  std::string s;
+  const char* names[2] = {"left: ", "right: "};
+  for (int i = 0; i < 2; ++i) {
+    if (sides[i] == PatternStop::NotRun) continue;
+    if (!s.empty()) s += "; ";
+    s += names[i];
+    s += toString(sides[i]);
+  }
+  return s;
+}
+
 void measurePattern(const SurfaceMesh& mesh, Pattern& pat, double width) {
   pat.spacing.clear();
   double strip = 0;

@@ -361,4 +361,14 @@ SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector
   return out;
 }
 
+std::vector<std::vector<MeshCurve>> levelsInWholeMesh(const PatchPattern& patch) {
+  std::vector<std::vector<MeshCurve>> out;
+  if (patch.pattern.levels.empty()) return out;
+  out = patch.pattern.levels[0];
+  for (auto& level : out)
+    for (MeshCurve& c : level)
+      for (SurfacePoint& p : c.points) p.face = patch.faces[p.face];
+  return out;
+}
+
 }  // namespace geopat

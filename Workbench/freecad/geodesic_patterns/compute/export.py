@@ -78,16 +78,22 @@ def _clip_segment(a, b, x0, x1):
     return (inside[0], inside[-1]) if len(inside) >= 2 else None
 
 
+def flat_outline(flat):
+    """The closed outline of a flat plank (a geopat.FlatPanel): its left edge, then its right edge
+    backwards (N x 2)."""
+    return np.vstack([flat.left, flat.right[::-1]])
+
+
 def plank_pieces(flats, ids, max_length, equal=False):
-    """Every flat plank (unroll_panel dicts, centreline along +X from the origin) cut square to
+    """Every flat plank (geopat.FlatPanel, centreline along +X from the origin) cut square to
     its centreline into the fewest pieces no longer than ``max_length``: full stock lengths and
     the rest (or, with ``equal``, pieces of equal length), labelled ID-1, ID-2, ..."""
     if not max_length > 0:
         raise ValueError("the stock length must be positive (got %r)" % (max_length,))
     pieces = []
     for f, pid in zip(flats, ids):
-        outline = np.vstack([np.asarray(f["left"]), np.asarray(f["right"])[::-1]])
-        centre = np.asarray(f["centre"])
+        outline = flat_outline(f)
+        centre = f.centre
         lo, hi = outline[:, 0].min(), outline[:, 0].max()
         n = max(1, int(math.ceil((hi - lo) / max_length - 1e-9)))
         cuts = (
@@ -102,9 +108,7 @@ def plank_pieces(flats, ids, max_length, equal=False):
                 continue  # nothing there (a plank end trimmed to a point)
             cl = [s for s in (_clip_segment(centre[i], centre[i + 1], x0, x1) for i in range(len(centre) - 1)) if s]
             marks = [
-                s
-                for s in (_clip_segment(np.asarray(l), np.asarray(r), x0, x1) for l, r in zip(f["left"], f["right"]))
-                if s
+                s for s in (_clip_segment(np.asarray(l), np.asarray(r), x0, x1) for l, r in zip(f.left, f.right)) if s
             ]
             label = pid if n == 1 else "%s-%d" % (pid, k + 1)
             pc = Piece(
@@ -254,14 +258,14 @@ def schedule_rows(ids, flats, pieces=None, material="", utilisation=None):
     its pieces and the boards they are on."""
     rows = []
     for i, (pid, f) in enumerate(zip(ids, flats)):
-        outline = np.vstack([np.asarray(f["left"]), np.asarray(f["right"])[::-1]])
+        outline = flat_outline(f)
         mine = [p for p in (pieces or []) if p.label == pid or p.label.startswith(pid + "-")]
         rows.append(
             [
                 pid,
-                "%.1f" % f["length"],
-                "%.1f" % f["min_width"],
-                "%.1f" % f["max_width"],
+                "%.1f" % f.length,
+                "%.1f" % f.min_width,
+                "%.1f" % f.max_width,
                 "%.4f" % (polygon_area(outline) / 1e6),
                 material,
                 "%.3f" % utilisation[i] if utilisation is not None else "",

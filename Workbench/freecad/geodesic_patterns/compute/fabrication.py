@@ -17,6 +17,7 @@ admissible width is the widest plank this allows (at most d_max; zero when the t
 import json
 import math
 import os
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -37,10 +38,24 @@ def user_materials_file():
         return os.path.join(os.path.expanduser("~"), ".GeodesicPatterns", "materials.json")
 
 
+@dataclass(frozen=True)
+class Material:
+    """A material of the admissibility check: moduli and admissible stresses in N/mm2, typical
+    thicknesses in mm, and where the values come from."""
+
+    name: str
+    E: float
+    G: float
+    sigma_max: float
+    tau_max: float
+    thicknesses: tuple = ()
+    source: str = ""
+
+
 def load_materials(path=None):
     """The material table: the bundled one, updated by the user's file and by ``path`` when given
-    (entries with the same name replace the bundled ones). Each entry: E, G, sigma_max,
-    tau_max (N/mm2), thicknesses (mm), source."""
+    (entries with the same name replace the bundled ones): a dict from name to Material. Each
+    entry of a file: E, G, sigma_max, tau_max (N/mm2), thicknesses (mm), source."""
     table = {}
     for p in (MATERIALS_FILE, user_materials_file(), path):
         if not p or not os.path.exists(p):
@@ -56,15 +71,24 @@ def load_materials(path=None):
             missing = [k for k in ("E", "G", "sigma_max", "tau_max") if k not in m]
             if missing:
                 raise ValueError("material %r in %r lacks %s" % (name, p, ", ".join(missing)))
-            if min(m["E"], m["G"], m["sigma_max"], m["tau_max"]) <= 0:
-                raise ValueError("material %r in %r: E, G, sigma_max and tau_max must be positive" % (name, p))
-            table[name] = dict(m)
+            try:
+                values = [float(m[k]) for k in ("E", "G", "sigma_max", "tau_max")]
+                thicknesses = tuple(float(t) for t in m.get("thicknesses", ()))
+            except (TypeError, ValueError):
+                raise ValueError(
+                    "material %r in %r: E, G, sigma_max, tau_max and thicknesses must be numbers" % (name, p)
+                )
+            if not all(v > 0 and math.isfinite(v) for v in values + list(thicknesses)):
+                raise ValueError(
+                    "material %r in %r: E, G, sigma_max, tau_max and thicknesses must be positive" % (name, p)
+                )
+            table[name] = Material(name, *values, thicknesses=thicknesses, source=str(m.get("source", "")))
     return table
 
 
 def material_constant(m):
     """C = sqrt(2 sigma_max / E): the tensile limit is d / 2 rho <= C."""
-    return math.sqrt(2.0 * m["sigma_max"] / m["E"])
+    return math.sqrt(2.0 * m.sigma_max / m.E)
 
 
 def strain(d, rho):
@@ -78,12 +102,10 @@ def max_width(rho_min, m):
 
 
 def panel_geometry(panel, mesh):
-    """Along a panel (a core panel dict, model units): |K| of the reference surface at its centre
+    """Along a panel (a geopat.Panel, model units): |K| of the reference surface at its centre
     points, the curvature kappa of its centreline and its twist rate theta (the turning rate of
     the strip's normal about the centreline), as numpy arrays."""
-    C = np.asarray(panel["centre"], float)
-    L = np.asarray(panel["left"], float)
-    R = np.asarray(panel["right"], float)
+    C, L, R = panel.centre, panel.left, panel.right
     faces, bary = [], []
     for q in C:
         f, b = mesh.closest_point(q)
@@ -111,27 +133,50 @@ def panel_geometry(panel, mesh):
     return K, kappa, theta
 
 
-def admissibility(K, kappa, theta, width, thickness, m):
+@dataclass(frozen=True)
+class PanelCheck:
+    """The admissibility of one panel (N/mm2, mm, 1/mm2): the largest |K| along it and its radius
+    of Gaussian curvature, the edge strain, the tensile limit of the width d_max and the widest
+    plank the combined check allows d_allow, the centreline's largest curvature and twist rate,
+    the stresses, the utilisation and the verdict."""
+
+    K_max: float
+    rho_min: float
+    strain: float
+    d_max: float
+    d_allow: float
+    kappa_max: float
+    theta_max: float
+    sigma_t: float
+    sigma_b: float
+    tau: float
+    utilisation: float
+    admissible: bool
+    id: str = ""
+    width: float = 0.0
+
+
+def admissibility(K, kappa, theta, width, thickness, m, panel_id=""):
     """The check of one panel (|K|, kappa, theta along it; width d and thickness h in mm, the
-    material m). Returns a dict with K_max, rho_min, strain, d_max, sigma_t, sigma_b, tau,
-    utilisation and admissible (width, tensile, bending and shear all within the limits)."""
+    Material m): a PanelCheck (admissible when width, tensile, bending and shear are all within
+    the limits)."""
     k_max = float(np.max(K)) if len(K) else 0.0
     rho_min = 1.0 / math.sqrt(k_max) if k_max > 0 else math.inf
     eps = strain(width, rho_min) if math.isfinite(rho_min) else 0.0
     d_max = max_width(rho_min, m)
-    sigma_t = m["E"] * eps
+    sigma_t = m.E * eps
     kappa_max, theta_max = float(np.max(kappa, initial=0.0)), float(np.max(theta, initial=0.0))
-    sigma_b = m["E"] * kappa_max * thickness / 2.0
-    tau = m["G"] * thickness * theta_max
-    combined = math.sqrt((sigma_t + sigma_b) ** 2 + 3.0 * tau**2) / m["sigma_max"]
-    util = max(combined, tau / m["tau_max"])
+    sigma_b = m.E * kappa_max * thickness / 2.0
+    tau = m.G * thickness * theta_max
+    combined = math.sqrt((sigma_t + sigma_b) ** 2 + 3.0 * tau**2) / m.sigma_max
+    util = max(combined, tau / m.tau_max)
     # the widest plank the combined check allows: the edge stress left for E eps after bending and shear
-    room = math.sqrt(max(0.0, m["sigma_max"] ** 2 - 3.0 * tau**2)) - sigma_b
-    if tau > m["tau_max"] or room <= 0:
+    room = math.sqrt(max(0.0, m.sigma_max**2 - 3.0 * tau**2)) - sigma_b
+    if tau > m.tau_max or room <= 0:
         d_allow = 0.0  # no width passes: the thickness (bending, shear) fails on its own
     else:
-        d_allow = min(d_max, 2.0 * rho_min * math.sqrt(2.0 * room / m["E"])) if math.isfinite(rho_min) else math.inf
-    return dict(
+        d_allow = min(d_max, 2.0 * rho_min * math.sqrt(2.0 * room / m.E)) if math.isfinite(rho_min) else math.inf
+    return PanelCheck(
         K_max=k_max,
         rho_min=rho_min,
         strain=eps,
@@ -144,20 +189,34 @@ def admissibility(K, kappa, theta, width, thickness, m):
         tau=tau,
         utilisation=util,
         admissible=util <= 1.0 and width <= d_max,
+        id=panel_id,
+        width=float(width),
     )
 
 
+@dataclass(frozen=True)
 class AdmissibilityResult:
-    """Per panel the check's dict (plus its ID and width), and the whole design's figures."""
+    """The PanelCheck of every panel, and the whole design's figures."""
 
-    def __init__(self, rows, material_name, thickness):
-        self.rows = rows
-        self.material = material_name
-        self.thickness = thickness
-        self.admissible = all(r["admissible"] for r in rows)
-        self.max_utilisation = max((r["utilisation"] for r in rows), default=0.0)
-        self.admissible_width = min((r["d_allow"] for r in rows), default=math.inf)
-        self.failing = [r["id"] for r in rows if not r["admissible"]]
+    rows: tuple  # PanelCheck per panel
+    material: str
+    thickness: float
+    failing: tuple = field(init=False)
+
+    def __post_init__(self):
+        object.__setattr__(self, "failing", tuple(r.id for r in self.rows if not r.admissible))
+
+    @property
+    def admissible(self):
+        return not self.failing
+
+    @property
+    def max_utilisation(self):
+        return max((r.utilisation for r in self.rows), default=0.0)
+
+    @property
+    def admissible_width(self):
+        return min((r.d_allow for r in self.rows), default=math.inf)
 
     def table(self):
         """The thesis' Tab. 2 and the stresses, as rows of strings (header first)."""
@@ -180,19 +239,19 @@ class AdmissibilityResult:
         for r in self.rows:
             out.append(
                 [
-                    r["id"],
+                    r.id,
                     self.material,
-                    "%.1f" % r["width"],
-                    "%.4g" % (r["K_max"] * 1e6),
-                    "%.2f" % (r["rho_min"] / 1000.0),
-                    "%.1f" % r["d_max"],
-                    "yes" if r["admissible"] else "no",
-                    "%.1f" % r["d_allow"],
-                    "%.3g" % r["strain"],
-                    "%.2f" % r["sigma_t"],
-                    "%.2f" % r["sigma_b"],
-                    "%.3f" % r["tau"],
-                    "%.3f" % r["utilisation"],
+                    "%.1f" % r.width,
+                    "%.4g" % (r.K_max * 1e6),
+                    "%.2f" % (r.rho_min / 1000.0),
+                    "%.1f" % r.d_max,
+                    "yes" if r.admissible else "no",
+                    "%.1f" % r.d_allow,
+                    "%.3g" % r.strain,
+                    "%.2f" % r.sigma_t,
+                    "%.2f" % r.sigma_b,
+                    "%.3f" % r.tau,
+                    "%.3f" % r.utilisation,
                 ]
             )
         return out
@@ -204,14 +263,11 @@ def check_panels(panels_result, mesh, material_name, thickness=None, materials=N
     if material_name not in materials:
         raise ValueError("unknown material %r: use one of %s" % (material_name, ", ".join(sorted(materials))))
     m = materials[material_name]
-    h = float(thickness or m.get("thicknesses", [10.0])[0])
+    h = float(thickness or (m.thicknesses or (10.0,))[0])
     if not h > 0:
         raise ValueError("the plank thickness must be positive (got %r)" % (thickness,))
     rows = []
-    for pid, p, f in zip(panels_result.ids, panels_result.raw, panels_result.flats):
+    for pid, p, f in zip(panels_result.ids, panels_result.panels, panels_result.flats):
         K, kappa, theta = panel_geometry(p, mesh)
-        width = float(f["max_width"])
-        r = admissibility(K, kappa, theta, width, h, m)
-        r.update(id=pid, width=width)
-        rows.append(r)
-    return AdmissibilityResult(rows, material_name, h)
+        rows.append(admissibility(K, kappa, theta, float(f.max_width), h, m, pid))
+    return AdmissibilityResult(tuple(rows), material_name, h)

@@ -2,6 +2,8 @@
 shortest geodesics, source curves, the longest direction, the geodesic nearest to a drawn curve.
 Headless: Part, Mesh and geopat only."""
 
+from dataclasses import dataclass
+
 import numpy
 
 import geopat
@@ -32,17 +34,27 @@ def direction_at(face, uv, angle):
     return as_surface(face).direction_at(uv, angle)
 
 
+@dataclass(frozen=True)
 class GeodesicResult:
-    """A traced geodesic: the core's trace, its points on the exact surface and its edge."""
+    """A traced geodesic: the core's trace (a geopat.Trace, or a JoinedTrace of two), its points
+    on the exact surface and its shape on the base."""
 
-    def __init__(self, trace, uv, points, edge):
-        self.trace = trace
-        self.uv = uv  # N x 2 surface parameters of the polyline points
-        self.points = points  # N x 3 points on the exact surface
-        self.edge = edge  # Part.Edge: B-spline lying on the face's surface
-        self.length = trace.length
-        self.stop = trace.stop
-        self.crossings = trace.crossings
+    trace: object
+    uv: object  # N x 2 surface parameters of the polyline points
+    points: object  # N x 3 points on the exact surface
+    edge: object  # Part.Edge: B-spline lying on the face's surface (a wire on a shell)
+
+    @property
+    def length(self):
+        return self.trace.length
+
+    @property
+    def stop(self):
+        return self.trace.stop
+
+    @property
+    def crossings(self):
+        return self.trace.crossings
 
     def __repr__(self):
         return "<GeodesicResult length %.6g, %d points, stop %s>" % (self.length, len(self.points), self.stop)
@@ -74,32 +86,49 @@ def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, defle
         back = geopat.trace_geodesic(mesh, start, -direction, length=float(length))
         faces = np.concatenate([back.faces[::-1], faces[1:]])
         bary = np.vstack([back.barycentric[::-1], bary[1:]])
-        trace = _JoinedTrace(back, trace)
+        trace = JoinedTrace(back, trace)
     return GeodesicResult(
         trace, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary), surface.curve(mesh, faces, bary)
     )
 
 
-class _JoinedTrace:
+@dataclass(frozen=True)
+class JoinedTrace:
     """Two traces from one start, backwards and forwards, seen as one."""
 
-    def __init__(self, back, forward):
-        self.length = back.length + forward.length
-        self.crossings = back.crossings + forward.crossings
-        self.stop = back.stop if back.stop == forward.stop else "%s/%s" % (back.stop, forward.stop)
-        self.back, self.forward = back, forward
+    back: object  # geopat.Trace
+    forward: object
+
+    @property
+    def length(self):
+        return self.back.length + self.forward.length
+
+    @property
+    def crossings(self):
+        return self.back.crossings + self.forward.crossings
+
+    @property
+    def stop(self):
+        b, f = self.back.stop, self.forward.stop
+        return b if b == f else "%s/%s" % (b, f)
 
 
+@dataclass(frozen=True)
 class ShortestResult:
-    """A shortest geodesic between two points of a face: the core's path and its edge."""
+    """A shortest geodesic between two points of a base: the core's geopat.ShortestPath and its shape."""
 
-    def __init__(self, path, uv, points, edge):
-        self.path = path  # dict from geopat.ShortestPathSolver.solve
-        self.uv = uv  # N x 2 surface parameters of the polyline points
-        self.points = points  # N x 3 points on the exact surface
-        self.edge = edge  # Part.Edge: B-spline lying on the face's surface
-        self.length = path["length"]
-        self.iterations = path["iterations"]
+    path: object  # geopat.ShortestPath
+    uv: object  # N x 2 surface parameters of the polyline points
+    points: object  # N x 3 points on the exact surface
+    edge: object  # Part.Edge: B-spline lying on the face's surface
+
+    @property
+    def length(self):
+        return self.path.length
+
+    @property
+    def iterations(self):
+        return self.path.iterations
 
     def __repr__(self):
         return "<ShortestResult length %.6g, %d points>" % (self.length, len(self.points))
@@ -117,7 +146,7 @@ def shortest_on_face(face, uv_a, uv_b, mesh=None, solver=None, max_edge_length=0
     if solver is None:
         solver = geopat.ShortestPathSolver(mesh)
     path = solver.solve(surface.start(mesh, ua), surface.start(mesh, ub, "end"))
-    faces, bary = path["faces"], path["barycentric"]
+    faces, bary = path.faces, path.barycentric
     return ShortestResult(
         path, surface.uv_of(mesh, faces, bary), mesh.exact_positions(faces, bary), surface.curve(mesh, faces, bary)
     )
@@ -167,7 +196,7 @@ def longest_direction(face, uv, mesh, samples=18):
 
 def snap_to_geodesic(face, edge, mesh=None, samples=60):
     """The geodesic of a base nearest to an edge or curve drawn on it (a Part.Edge, projected
-    onto the base): a dict with start, direction, curve and rms (mm) from geopat.fit_geodesic."""
+    onto the base): a geopat.GeodesicFit (start, direction, curve, rms in mm)."""
     surface = as_surface(face)
     if mesh is None:
         mesh = surface.tessellate()

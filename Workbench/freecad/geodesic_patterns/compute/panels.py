@@ -10,6 +10,7 @@ Used by the parametric Panels and FlatPanels objects; callable headless:
 """
 
 import math
+from dataclasses import dataclass
 
 import geopat
 
@@ -19,38 +20,83 @@ from .surfaces import as_surface
 PANEL_METHODS = ("binormal", "tangent developable")
 
 
+@dataclass(frozen=True)
 class PanelsResult:
-    """Panels on a face: the core's panel dicts, a B-spline ruled face per panel, the exact
-    developments, the gap between each pair of neighbours and each panel's distance to the
-    surface (model units)."""
+    """Panels on a base: the core's geopat.Panel of each, a B-spline ruled face per panel, the
+    exact developments (geopat.FlatPanel), the gap between each pair of neighbours
+    (geopat.PanelGap, between the panels named in pair_ids) and each panel's distance to the
+    surface (geopat.SurfaceDeviation), in model units."""
 
-    def __init__(self, raw, faces, flats, gaps, pairs, deviation, pattern, splits):
-        self.raw = raw
-        self.faces = faces
-        self.flats = flats
-        self.gaps = gaps  # per neighbour pair (i, i + 1): the core's gap dict
-        self.deviation = deviation  # per panel: (max, mean)
-        self.pattern = pattern  # the api.PatternResult the panels follow
-        self.ids = ["P%02d" % (i + 1) for i in range(len(raw))]
-        self.pair_ids = [(self.ids[a], self.ids[b]) for a, b in pairs]  # the neighbours each gap is between
-        self.splits = [tuple(p) for p in splits]  # centre points of the rulings left out
-        self.max_gap = max((g["max_gap"] for g in gaps), default=0.0)
-        self.max_overlap = max((g["max_overlap"] for g in gaps), default=0.0)
-        worst = max(gaps, key=lambda g: g["max_gap"], default=None)
-        self.max_gap_where = tuple(worst["where"]) if worst is not None else None
-        self.gap_area = sum(g["gap_area"] for g in gaps)
-        self.overlap_area = sum(g["overlap_area"] for g in gaps)
-        self.max_deviation = max((d[0] for d in deviation), default=0.0)
-        self.mean_deviation = (sum(d[1] for d in deviation) / len(deviation)) if deviation else 0.0
-        self.max_twist = max((p["max_twist"] for p in raw), default=0.0)
-        self.capped = sum(len(p["capped"]) for p in raw)
-        self.regression = sum(len(p["regression"]) for p in raw)
-        self.length_error = max((f["length_error"] for f in flats), default=0.0)
-        self.straightness = max((f["centreline_deviation"] for f in flats), default=0.0)
+    panels: tuple
+    faces: tuple
+    flats: tuple
+    gaps: tuple
+    pairs: tuple  # per gap: the indices (i, i + 1) of the two panels
+    deviation: tuple
+    pattern: object  # the PatternResult the panels follow
+    splits: tuple  # centre points of the rulings left out, (x, y, z) each
+
+    @property
+    def ids(self):
+        return ["P%02d" % (i + 1) for i in range(len(self.panels))]
+
+    @property
+    def pair_ids(self):
+        ids = self.ids
+        return [(ids[a], ids[b]) for a, b in self.pairs]
+
+    @property
+    def max_gap(self):
+        return max((g.max_gap for g in self.gaps), default=0.0)
+
+    @property
+    def max_overlap(self):
+        return max((g.max_overlap for g in self.gaps), default=0.0)
+
+    @property
+    def max_gap_where(self):
+        worst = max(self.gaps, key=lambda g: g.max_gap, default=None)
+        return tuple(worst.where) if worst is not None else None
+
+    @property
+    def gap_area(self):
+        return sum(g.gap_area for g in self.gaps)
+
+    @property
+    def overlap_area(self):
+        return sum(g.overlap_area for g in self.gaps)
+
+    @property
+    def max_deviation(self):
+        return max((d.max for d in self.deviation), default=0.0)
+
+    @property
+    def mean_deviation(self):
+        return (sum(d.mean for d in self.deviation) / len(self.deviation)) if self.deviation else 0.0
+
+    @property
+    def max_twist(self):
+        return max((p.max_twist for p in self.panels), default=0.0)
+
+    @property
+    def capped(self):
+        return sum(len(p.capped) for p in self.panels)
+
+    @property
+    def regression(self):
+        return sum(len(p.regression) for p in self.panels)
+
+    @property
+    def length_error(self):
+        return max((f.length_error for f in self.flats), default=0.0)
+
+    @property
+    def straightness(self):
+        return max((f.centreline_deviation for f in self.flats), default=0.0)
 
     def __repr__(self):
         return "<PanelsResult %d panels, gap <= %.4g, overlap <= %.4g, off the surface <= %.4g>" % (
-            len(self.raw),
+            len(self.panels),
             self.max_gap,
             self.max_overlap,
             self.max_deviation,
@@ -65,14 +111,14 @@ def ruled_face(panel, tolerance):
     import Part
     from FreeCAD import Base, Vector
 
-    trimmed = "full_left" in panel
-    left, right = (panel["full_left"], panel["full_right"]) if trimmed else (panel["left"], panel["right"])
+    trimmed = panel.trimmed
+    left, right = (panel.full_left, panel.full_right) if trimmed else (panel.left, panel.right)
     rows = [[Vector(*l), Vector(*r)] for l, r in zip(left, right)]
     surf = Part.BSplineSurface()
     surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance), ParamType="ChordLength")
     if not trimmed:
         return surf.toShape()
-    ring = [surf.parameter(Vector(*x)) for x in list(panel["left"]) + list(panel["right"])[::-1]]
+    ring = [surf.parameter(Vector(*x)) for x in list(panel.left) + list(panel.right)[::-1]]
     edges = []
     for a, b in zip(ring, ring[1:] + ring[:1]):
         if (a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 > 1e-18:
@@ -131,33 +177,40 @@ def panels_on_face(
     else:
         pat = pattern_on_face(face, width / 2.0 if half else width, method=pattern_method, mesh=mesh, **pattern_kwargs)
     if half:
-        rows = pat.raw.get("rows")
-        if rows is not None and any(len(r) != 1 for r in rows):
+        if any(len(row) != 1 for row in pat.rows):
             raise ValueError(
                 "tangent-developable panels need one curve per row: use the parallel transport, "
                 "evolution or level-set method for the pattern"
             )
-        curves = pat.raw["curves"]
         out = geopat.tangent_developable_panels(
-            mesh, curves, float(width), math.radians(min_ruling_angle), trim=bool(trim)
+            mesh, list(pat.curves), float(width), math.radians(min_ruling_angle), trim=bool(trim)
         )
     else:
         out = geopat.binormal_panels(
-            mesh, pat.raw["curves"], float(panel_width or width), math.radians(min_ruling_angle), trim=bool(trim)
+            mesh, list(pat.curves), float(panel_width or width), math.radians(min_ruling_angle), trim=bool(trim)
         )
-    raw = [p for p in out["panels"] if len(p["centre"]) >= 2]
-    if not raw:
+    found = tuple(p for p in out.panels if len(p) >= 2)
+    if not found:
         raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
-    faces = [ruled_face(p, tolerance) for p in raw]
-    flats = [geopat.unroll_panel(p) for p in raw]
+    faces = tuple(ruled_face(p, tolerance) for p in found)
+    flats = tuple(geopat.unroll_panel(p) for p in found)
     gaps, pairs = [], []
-    for k, (a, b) in enumerate(zip(raw, raw[1:])):
+    for k, (a, b) in enumerate(zip(found, found[1:])):
         g = geopat.panel_gap(a, b)
-        if g["max_gap"] < 3 * width and g["max_overlap"] < 3 * width:  # neighbours, not across a break
+        if g.max_gap < 3 * width and g.max_overlap < 3 * width:  # neighbours, not across a break
             gaps.append(g)
             pairs.append((k, k + 1))
-    deviation = [geopat.panel_surface_distance(mesh, p)[:2] for p in raw]
-    return PanelsResult(raw, faces, flats, gaps, pairs, deviation, pat, out["splits"])
+    deviation = tuple(geopat.panel_surface_distance(mesh, p) for p in found)
+    return PanelsResult(
+        panels=found,
+        faces=faces,
+        flats=flats,
+        gaps=tuple(gaps),
+        pairs=tuple(pairs),
+        deviation=deviation,
+        pattern=pat,
+        splits=tuple(tuple(float(x) for x in p) for p in out.splits),
+    )
 
 
 LABEL_FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # Debian's fonts-dejavu-core
@@ -192,22 +245,23 @@ def flat_layout(flats, ids, spacing, texts=True):
     outlines, centres, rulings, labels, text_wires = [], [], [], [], []
     y = 0.0
     for f, pid in zip(flats, ids):
-        lo = min(min(p[1] for p in f["left"]), min(p[1] for p in f["right"]))
-        hi = max(max(p[1] for p in f["left"]), max(p[1] for p in f["right"]))
+        left, right, centre = f.left, f.right, f.centre
+        lo = min(left[:, 1].min(), right[:, 1].min())
+        hi = max(left[:, 1].max(), right[:, 1].max())
         dy = y - lo
 
         def v(p):
             return Vector(float(p[0]), float(p[1]) + dy, 0.0)
 
-        ring = [v(p) for p in f["left"]] + [v(p) for p in reversed(f["right"])]
+        ring = [v(p) for p in left] + [v(p) for p in right[::-1]]
         outlines.append(Part.makePolygon(ring + [ring[0]]))
-        centres.append(Part.makePolygon([v(p) for p in f["centre"]]))
-        rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(f["left"], f["right"])]
-        mid = f["centre"][len(f["centre"]) // 2]
+        centres.append(Part.makePolygon([v(p) for p in centre]))
+        rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(left, right)]
+        mid = centre[len(centre) // 2]
         labels.append(v(mid))
-        h = 0.4 * f["min_width"]
-        start = v(f["centre"][0])
+        h = 0.4 * f.min_width
+        start = v(centre[0])
         if texts:
-            text_wires += label_wires(pid, start + Vector(0.02 * f["length"] + 0.3 * h, -0.5 * h, 0.0), h)
+            text_wires += label_wires(pid, start + Vector(0.02 * f.length + 0.3 * h, -0.5 * h, 0.0), h)
         y += hi - lo + spacing
     return outlines, centres, rulings, labels, text_wires

@@ -2,6 +2,7 @@
 their curves as shapes on the base. Headless: Part, Mesh and geopat only."""
 
 import math
+from dataclasses import dataclass
 
 import geopat
 
@@ -17,24 +18,72 @@ LEVEL_SET_STARTS = ("distance", "direction", "random")
 MAX_ROWS = 200
 
 
-class PatternResult:
-    """A geodesic pattern on a face: its curves as edges on the exact surface and its spacing."""
+# The methods whose curves come in rows (of pieces, or of a level's polylines); the others give
+# one curve per row.
+ROW_METHODS = ("piecewise evolution", "level set", "segmented level set")
 
-    def __init__(self, raw, edges, uvs):
-        self.raw = raw  # dict from geopat.parallel_transport_pattern / evolution_pattern
-        self.edges = edges  # Part.Edge per curve, ordered across the surface
-        self.uv = uvs  # (N x 2) parameters per curve
-        self.spacing = raw["spacing"]
-        self.coverage = raw["coverage"]
-        self.stop_reason = raw.get("stop_reason", "")
-        hits = [sp for sp in self.spacing if sp["hits"] > 0]
-        self.min_spacing = min((sp["min"] for sp in hits), default=float("nan"))
-        self.max_spacing = max((sp["max"] for sp in hits), default=float("nan"))
-        self.mean_spacing = (sum(sp["mean"] for sp in hits) / len(hits)) if hits else float("nan")
-        self.mean_cv = (sum(sp["cv"] for sp in hits) / len(hits)) if hits else float("nan")
+
+def _stat(values, reduce):
+    values = list(values)
+    return reduce(values) if values else float("nan")
+
+
+@dataclass(frozen=True)
+class PatternResult:
+    """A geodesic pattern on a base, whatever the method: its curves in rows (a row is one curve,
+    or the pieces of a piecewise row, or the polylines of one level), the spacing between
+    neighbouring rows, the shapes on the base, and the core's own result (``core``: a
+    geopat.Pattern, EvolutionPattern, PiecewisePattern, LevelSetResult or SegmentedLevelSet)."""
+
+    method: str
+    rows: tuple  # per row: a tuple of geopat.MeshCurve on ``mesh``
+    spacing: tuple  # geopat.SpacingProfile from each row to the next
+    coverage: float  # strip area / surface area
+    stop_reason: str  # why the method stopped, in words (with a note on closed surfaces)
+    edges: tuple  # one shape on the base per curve or piece long enough (a B-spline edge on a face)
+    uv: tuple  # per edge: its points' parameters on the base
+    edge_rows: tuple  # per edge: the row it belongs to
+    mesh: object  # the geopat.SurfaceMesh the curves refer to
+    source_angle: float  # degrees from the base's reference direction (None for a snapped source)
+    core: object
+
+    @property
+    def curves(self):
+        """Every curve or piece, row after row (geopat.MeshCurve)."""
+        return tuple(c for row in self.rows for c in row)
+
+    @property
+    def curve_count(self):
+        """Rows for the methods with rows of pieces or polylines, else the curves drawn."""
+        return len(self.rows) if self.method in ROW_METHODS else len(self.edges)
+
+    def _measured(self):
+        return [sp for sp in self.spacing if sp.hits > 0]
+
+    @property
+    def min_spacing(self):
+        return _stat((sp.min for sp in self._measured()), min)
+
+    @property
+    def max_spacing(self):
+        return _stat((sp.max for sp in self._measured()), max)
+
+    @property
+    def mean_spacing(self):
+        return _stat((sp.mean for sp in self._measured()), lambda v: sum(v) / len(v))
+
+    @property
+    def mean_cv(self):
+        return _stat((sp.cv for sp in self._measured()), lambda v: sum(v) / len(v))
+
+    @property
+    def final_energy(self):
+        """The level-set energy at the end (the level-set method only; None otherwise)."""
+        return self.core.final.total if isinstance(self.core, geopat.LevelSetResult) else None
 
     def __repr__(self):
-        return "<PatternResult %d curves, spacing %.4g..%.4g, coverage %.2f>" % (
+        return "<PatternResult %s: %d curves, spacing %.4g..%.4g, coverage %.2f>" % (
+            self.method,
             len(self.edges),
             self.min_spacing,
             self.max_spacing,
@@ -94,63 +143,80 @@ def pattern_on_face(
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection)
     start, direction, source_angle = _source(face, mesh, uv, source_angle, source_edge)
+    width = float(width)
     if method == "parallel transport":
-        raw = geopat.parallel_transport_pattern(mesh, start, direction, float(width), math.radians(angle))
+        core = geopat.parallel_transport_pattern(mesh, start, direction, width, math.radians(angle))
+        rows, spacing, coverage, stop = [(c,) for c in core.curves], core.spacing, core.coverage, ""
     elif method == "evolution":
-        raw = geopat.evolution_pattern(mesh, start, direction, float(width), max_curves=int(max_curves))
+        core = geopat.evolution_pattern(mesh, start, direction, width, max_curves=int(max_curves))
+        pat = core.pattern
+        rows, spacing, coverage, stop = [(c,) for c in pat.curves], pat.spacing, pat.coverage, core.stop_reason
     elif method == "piecewise evolution":
-        raw = geopat.piecewise_evolution_pattern(
+        core = geopat.piecewise_evolution_pattern(
             mesh,
             start,
             direction,
-            float(width),
+            width,
             tolerance=float(tolerance),
             min_piece_length=float(min_piece_length),
             alignment=float(alignment),
             max_rows=int(max_curves),
         )
+        rows, spacing, coverage, stop = core.rows, core.spacing, core.coverage, core.stop_reason
     elif method == "level set":
-        phi0 = level_set_start_field(mesh, start, direction, float(width), level_set_start, heat)
-        raw = geopat.level_set_pattern(
+        phi0 = level_set_start_field(mesh, start, direction, width, level_set_start, heat)
+        core = geopat.level_set_pattern(
             mesh,
             phi0,
-            float(width),
+            width,
             lambda_=float(lambda_),
             nu=float(nu),
             solver=solver,
             max_iterations=int(max_iterations),
             progress=progress,
         )
-        raw["rows"] = raw["levels"]
+        rows, spacing, coverage, stop = core.levels[0], core.spacing[0], core.coverage[0], _words(core.stop)
     else:
-        raw = geopat.segmented_level_set(
+        core = geopat.segmented_level_set(
             mesh,
             direction,
-            float(width),
+            width,
             tolerance=float(tolerance),
             lambda_=float(lambda_),
             nu=float(nu),
             max_iterations=int(max_iterations),
             progress=progress,
         )
+        patches = core.patches
         areas = mesh.face_areas()
-        raw["rows"] = [row for patch in raw["patches"] for row in patch["levels"]]
-        raw["spacing"] = [sp for patch in raw["patches"] for sp in patch["spacing"]]
-        raw["coverage"] = sum(patch["coverage"] * areas[patch["faces"]].sum() for patch in raw["patches"]) / areas.sum()
-        raw["stop_reason"] = "%d patch%s" % (raw["patch_count"], "" if raw["patch_count"] == 1 else "es")
-    if "rows" in raw:
-        raw["curves"] = [piece for row in raw["rows"] for piece in row]
-    raw["source_angle"] = source_angle
+        rows = [row for patch in patches for row in patch.levels]
+        spacing = [sp for patch in patches for sp in patch.pattern.spacing[0]]
+        coverage = sum(patch.pattern.coverage[0] * areas[patch.faces].sum() for patch in patches) / areas.sum()
+        stop = "%d patch%s" % (len(patches), "" if len(patches) == 1 else "es")
     if not mesh.boundary_loops():
         # Every method assumes a family of disjoint geodesics, which a closed surface does not
         # have: say so where the user reads the pattern's outcome.
-        raw["stop_reason"] = "; ".join(
-            r for r in (raw.get("stop_reason", ""), "closed surface: the curves meet or wind round it") if r
-        )
-    edges, uvs = _edges_on_face(face, mesh, raw["curves"])
-    result = PatternResult(raw, edges, uvs)
-    result.mesh = mesh  # the tessellation its curves (faces, barycentric) refer to
-    return result
+        stop = "; ".join(r for r in (stop, "closed surface: the curves meet or wind round it") if r)
+    rows = tuple(tuple(row) for row in rows)
+    edges, uvs, edge_rows = _edges_on_face(face, mesh, rows)
+    return PatternResult(
+        method=method,
+        rows=rows,
+        spacing=tuple(spacing),
+        coverage=float(coverage),
+        stop_reason=stop,
+        edges=tuple(edges),
+        uv=tuple(uvs),
+        edge_rows=tuple(edge_rows),
+        mesh=mesh,
+        source_angle=source_angle,
+        core=core,
+    )
+
+
+def _words(stop):
+    """A geopat.PatternStop in words: "iteration limit"."""
+    return stop.name.replace("_", " ")
 
 
 def default_uv(face):
@@ -167,7 +233,7 @@ def _source(surface, mesh, uv, source_angle, source_edge=None, turn=0.0):
     ``turn`` (None: the longest extent), or the geodesic nearest to ``source_edge``."""
     if source_edge is not None:
         snapped = snap_to_geodesic(surface, source_edge, mesh)
-        return snapped["start"], snapped["direction"], source_angle
+        return snapped.start, snapped.direction, source_angle
     if uv is None:
         uv = surface.default_uv()
     uv = surface.check_uv(uv, "source")
@@ -177,32 +243,41 @@ def _source(surface, mesh, uv, source_angle, source_edge=None, turn=0.0):
     return start, surface.direction_at(uv, source_angle + turn), source_angle
 
 
-def _edges_on_face(surface, mesh, curves):
-    """Shapes on the base (and their uv) of curves given as (faces, barycentric)."""
-    edges, uvs = [], []
-    for faces, bary in curves:
-        if len(faces) < 2:
-            continue
-        try:
-            edges.append(surface.curve(mesh, faces, bary))
-            uvs.append(surface.uv_of(mesh, faces, bary))
-        except ValueError:  # a curve too short to make an edge
-            continue
-    return edges, uvs
+def _edges_on_face(surface, mesh, rows):
+    """Shapes on the base, their uv and the row of each, of rows of curves (geopat.MeshCurve);
+    curves too short for a shape are left out."""
+    edges, uvs, edge_rows = [], [], []
+    for r, row in enumerate(rows):
+        for c in row:
+            if len(c) < 2:
+                continue
+            faces, bary = c.faces, c.barycentric
+            try:
+                edges.append(surface.curve(mesh, faces, bary))
+                uvs.append(surface.uv_of(mesh, faces, bary))
+                edge_rows.append(r)
+            except ValueError:  # a curve too short to make an edge
+                continue
+    return edges, uvs, edge_rows
 
 
+@dataclass(frozen=True)
 class WebResult:
-    """A geodesic web on a face: the edges of each family, the nodes (curve crossings) as points
-    on the exact surface, and the crossing angles (degrees)."""
+    """A geodesic web on a base: the edges of each family, the nodes (curve crossings) as points on
+    the exact surface, the crossing angles (degrees) and the core's geopat.WebResult."""
 
-    def __init__(self, raw, family_edges, nodes):
-        self.raw = raw
-        self.family_edges = family_edges
-        self.nodes = nodes
-        self.mean_angle = math.degrees(raw["mean_angle"])
-        self.min_angle = math.degrees(raw["min_angle"])
-        self.max_angle = math.degrees(raw["max_angle"])
-        self.angle_std = math.degrees(raw["angle_std"])
+    family_edges: tuple  # per family: a tuple of shapes on the base
+    nodes: tuple  # FreeCAD vectors
+    mean_angle: float
+    min_angle: float
+    max_angle: float
+    angle_std: float
+    mesh: object
+    core: object
+
+    @property
+    def final_energy(self):
+        return self.core.fields.final.total
 
     def __repr__(self):
         return "<WebResult %s curves, %d nodes, crossing %.2f +- %.2f deg>" % (
@@ -249,7 +324,7 @@ def web_on_face(
     for i in range(families):
         start, direction, source_angle = _source(face, mesh, uv, source_angle, turn=i * float(angle))
         phis.append(level_set_start_field(mesh, start, direction, float(width), "distance", heat))
-    raw = geopat.geodesic_web(
+    core = geopat.geodesic_web(
         mesh,
         phis,
         float(width),
@@ -260,14 +335,21 @@ def web_on_face(
         max_iterations=int(max_iterations),
         progress=progress,
     )
-    family_edges = [
-        _edges_on_face(face, mesh, [p for level in fam["levels"] for p in level])[0] for fam in raw["families"]
-    ]
-    nf, nb = raw["nodes"]["points"]
+    family_edges = tuple(tuple(_edges_on_face(face, mesh, levels)[0]) for levels in core.fields.levels)
+    nf, nb = core.node_points
     from FreeCAD import Vector
 
-    nodes = [Vector(*p) for p in mesh.exact_positions(nf, nb)] if len(nf) else []
-    return WebResult(raw, family_edges, nodes)
+    nodes = tuple(Vector(*p) for p in mesh.exact_positions(nf, nb)) if len(nf) else ()
+    return WebResult(
+        family_edges=family_edges,
+        nodes=nodes,
+        mean_angle=math.degrees(core.mean_angle),
+        min_angle=math.degrees(core.min_angle),
+        max_angle=math.degrees(core.max_angle),
+        angle_std=math.degrees(core.angle_std),
+        mesh=mesh,
+        core=core,
+    )
 
 
 def level_set_start_field(mesh, start, direction, width, kind="distance", heat=None):

@@ -116,11 +116,11 @@ def make_admissible(adm, max_rounds=8, shrink=0.97):
             return pat.Width.Value
         res = adm.Proxy.result
         if adm.AdmissibleWidth.Value <= 0:
-            worst = max(res.rows, key=lambda r: r["utilisation"])
+            worst = max(res.rows, key=lambda r: r.utilisation)
             raise ValueError(
                 "panel %s is not admissible at any width: bending %.1f and shear %.2f N/mm2 from the "
                 "thickness %.1f mm (utilisation %.2f); choose a thinner plank or another material"
-                % (worst["id"], worst["sigma_b"], worst["tau"], res.thickness, worst["utilisation"])
+                % (worst.id, worst.sigma_b, worst.tau, res.thickness, worst.utilisation)
             )
         width = shrink * min(adm.AdmissibleWidth.Value, pat.Width.Value)
         pat.Width = width

@@ -2,6 +2,7 @@
 
 import FreeCAD as App
 
+from .. import restore_view_provider
 from ..compute.surfaces import MeshSurface, ShellSurface, as_surface
 
 
@@ -106,6 +107,7 @@ class Feature(PersistentProxy):
 
     def onDocumentRestored(self, obj):
         self.setup(obj)
+        restore_view_provider(obj)  # a document made without the GUI, opened in it
         if self.RESULTS_IN_MEMORY:
             obj.touch()
 

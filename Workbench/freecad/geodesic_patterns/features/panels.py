@@ -164,13 +164,13 @@ class PanelsFeature(MeshedFaceFeature):
         obj.MaxGapAt = App.Vector(*res.max_gap_where) if res.max_gap_where else App.Vector()
         obj.GapArea, obj.OverlapArea = res.gap_area, res.overlap_area
         obj.MaxDeviation, obj.MeanDeviation = res.max_deviation, res.mean_deviation
-        obj.PanelDeviation = [d[0] for d in res.deviation]
+        obj.PanelDeviation = [d.max for d in res.deviation]
         obj.Splits = len(res.splits)
         obj.SplitPoints = [App.Vector(*p) for p in res.splits]
         obj.PairIDs = ["%s-%s" % (a, b) for a, b in res.pair_ids]
-        obj.PairMaxGap = [g["max_gap"] for g in res.gaps]
-        obj.PairMaxOverlap = [g["max_overlap"] for g in res.gaps]
-        obj.PairOverlapArea = [g["overlap_area"] for g in res.gaps]
+        obj.PairMaxGap = [g.max_gap for g in res.gaps]
+        obj.PairMaxOverlap = [g.max_overlap for g in res.gaps]
+        obj.PairOverlapArea = [g.overlap_area for g in res.gaps]
         obj.MaxTwist = res.max_twist
         obj.LengthError = res.length_error
 
@@ -229,14 +229,14 @@ class FlatPanelsFeature(Feature):
         if src is None or not hasattr(src, "PanelIDs"):
             raise ValueError("FlatPanels: link a Panels object in the Source property")
         res = src.Proxy.panels_result(src)
-        widest = max((f["max_width"] for f in res.flats), default=0.0)
+        widest = max((f.max_width for f in res.flats), default=0.0)
         spacing = obj.Spacing.Value or 0.25 * widest
         outlines, centres, rulings, labels, texts = panels.flat_layout(res.flats, res.ids, spacing)
         obj.Shape = Part.Compound(outlines + centres + rulings + texts)
         obj.Panels = len(outlines)
         obj.PanelIDs = res.ids
         obj.LabelPositions = labels
-        obj.TotalLength = sum(f["length"] for f in res.flats)
+        obj.TotalLength = sum(f.length for f in res.flats)
         obj.FlatArea = sum(Part.Face(w).Area for w in outlines)
         obj.LengthError = res.length_error
         obj.Straightness = res.straightness

@@ -182,25 +182,18 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         obj.MeanSpacing = res.mean_spacing if res.mean_spacing == res.mean_spacing else 0.0
         obj.SpacingCV = res.mean_cv if res.mean_cv == res.mean_cv else 0.0
         obj.Coverage = res.coverage
-        obj.Curves = len(res.raw["rows"]) if "rows" in res.raw else len(res.edges)
+        obj.Curves = res.curve_count
         obj.Pieces = len(res.edges)
         obj.StopReason = res.stop_reason
         self.result = res  # the api.PatternResult (curves, spacing profiles), for scripts
-        obj.FinalEnergy = res.raw["final"]["total"] if "final" in res.raw else 0.0
+        obj.FinalEnergy = res.final_energy or 0.0
         obj.MeshTriangles = mesh.n_faces
-        # per-curve deviation of the spacing from the width, for the colours
-        # per edge: deviation of the spacing from the width (for rows of pieces, the row's)
-        rowdev = [abs(sp["mean"] - obj.Width.Value) / obj.Width.Value if sp["hits"] else 0.0 for sp in res.spacing]
-        if "rows" in res.raw:
-            per_edge = []
-            for r, row in enumerate(res.raw["rows"]):
-                d = max([rowdev[j] for j in (r - 1, r) if 0 <= j < len(rowdev)] or [0.0])
-                per_edge += [d] * len(row)
-        else:
-            per_edge = [
-                max([rowdev[j] for j in (i - 1, i) if 0 <= j < len(rowdev)] or [0.0]) for i in range(len(res.edges))
-            ]
-        obj.EdgeDeviation = per_edge[: len(res.edges)]
+        # per edge, for the colours: the larger deviation of the spacing from the width on either
+        # side of its row
+        rowdev = [abs(sp.mean - obj.Width.Value) / obj.Width.Value if sp.hits else 0.0 for sp in res.spacing]
+        obj.EdgeDeviation = [
+            max([rowdev[j] for j in (r - 1, r) if 0 <= j < len(rowdev)] or [0.0]) for r in res.edge_rows
+        ]
 
 
 def source_edge(obj):

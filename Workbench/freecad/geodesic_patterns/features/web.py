@@ -105,7 +105,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
             res.min_angle,
             res.max_angle,
         )
-        obj.FinalEnergy = res.raw["final"]["total"]
+        obj.FinalEnergy = res.final_energy
         obj.MeshTriangles = mesh.n_faces
         obj.EdgeFamily = [i for i, fam in enumerate(res.family_edges) for _ in fam]
 

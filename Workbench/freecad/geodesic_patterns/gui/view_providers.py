@@ -161,3 +161,28 @@ class ViewProviderNesting(ViewProviderEdgeFeature):
 
     def doubleClicked(self, vobj):
         return True
+
+
+# The view provider of each kind of document object (by its proxy's class), for the objects that
+# come without one: made by api.make_* under the GUI, or restored from a document made without it.
+BY_FEATURE = {
+    "GeodesicFeature": ViewProviderGeodesic,
+    "ShortestGeodesicFeature": ViewProviderShortestGeodesic,
+    "GeodesicPatternFeature": ViewProviderGeodesicPattern,
+    "GeodesicWebFeature": ViewProviderGeodesicWeb,
+    "PanelsFeature": ViewProviderPanels,
+    "FlatPanelsFeature": ViewProviderFlatPanels,
+    "NestingFeature": ViewProviderNesting,
+}
+
+
+def give_view_provider(obj):
+    """Gives a document object of the workbench its view provider when it has none (its proxy is
+    kept when it has one: a document saved by the GUI), and colours it from its results."""
+    vobj = getattr(obj, "ViewObject", None)
+    provider = BY_FEATURE.get(type(getattr(obj, "Proxy", None)).__name__)
+    if vobj is None or provider is None or vobj.Proxy:
+        return
+    provider(vobj)
+    vobj.Proxy.attach(vobj)
+    vobj.Proxy.updateData(obj, "Shape")

@@ -3,7 +3,6 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <functional>
-#include <string>
 
 namespace geopat {
 
@@ -19,14 +18,20 @@ struct LeastSquaresOptions {
   /// ...or F falls to this value (a zero-residual problem at round-off).
   double absoluteTolerance = 0;
   /// Called after each iteration with its number (from 1) and F; returning false stops the
-  /// minimisation (stopReason "stopped"); it may throw (Cancelled) to abandon it.
+  /// minimisation (LeastSquaresStop::Stopped); it may throw (Cancelled) to abandon it.
   std::function<bool(int iteration, double F)> iterationDone;
+};
+
+enum class LeastSquaresStop {
+  Converged,       ///< an iteration lowered F by less than the tolerance, or no step was accepted
+  IterationLimit,  ///< maxIterations were made
+  Stopped,         ///< iterationDone returned false
 };
 
 struct LeastSquaresReport {
   int iterations = 0;
   double initial = 0, final = 0;  ///< F at the start and at the end
-  std::string stopReason;         ///< "converged", "iteration limit" or "stopped"
+  LeastSquaresStop stop = LeastSquaresStop::IterationLimit;
 };
 
 /// Levenberg-Marquardt: (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal Cholesky

@@ -38,9 +38,18 @@ struct Panel {
   /// Quads i (between rulings i and i+1) whose rulings cross inside the panel: the developable's
   /// edge of regression runs through it there (a fold: narrow the panel or split the pattern).
   std::vector<int> regression;
-  double maxTwist =
-      0;  ///< largest distance of a quad's corner from the plane of the other three, / the quad's diagonal
+  /// Largest distance of a quad's corner from the plane of the other three, / the quad's diagonal.
+  double maxTwist = 0;
+  /// The index of the pattern curve it follows (in the curves given to the method).
+  int curve = 0;
 };
+
+/// A panel from its rulings' centre, left and right ends (one row each), checked: the three of
+/// the same length (at least two rulings), finite; s (arc length of the centre points) computed
+/// when empty; fullLeft and fullRight (a trimmed panel's uncut ends) empty or one per ruling.
+Panel makePanel(std::vector<Eigen::Vector3d> centre, std::vector<Eigen::Vector3d> left,
+                std::vector<Eigen::Vector3d> right, std::vector<double> s = {},
+                std::vector<Eigen::Vector3d> fullLeft = {}, std::vector<Eigen::Vector3d> fullRight = {});
 
 /// Cuts each ruling of a panel where it leaves the mesh over the boundary (a point is over the
 /// surface when its closest surface point lies below or above it, not beside it). Rulings whose
@@ -60,6 +69,16 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& panel);
 std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& options,
                                   std::vector<Eigen::Vector3d>* splitAt = nullptr);
 
+/// The panels of a whole pattern, in order along each curve and curve after curve (each panel's
+/// `curve` is its curve's index), and the centre points of the rulings left out where they split.
+struct PanelSet {
+  std::vector<Panel> panels;
+  std::vector<Eigen::Vector3d> splits;
+};
+
+/// The binormal method along every curve of a pattern.
+PanelSet binormalPanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves, const PanelOptions& options);
+
 /// Thesis Algorithm 5: from a pattern traced at W/2 (curves ordered across the surface), the
 /// tangent developables of the even curves, each ruling trimmed at its points closest to the odd
 /// neighbours. Rulings within minRulingAngle of the tangent are dropped and the strip is split
@@ -75,6 +94,7 @@ struct FlatPanel {
   double centrelineDeviation = 0;     ///< largest distance of the centreline from its chord, / its length
   double lengthError = 0;             ///< largest relative change of a boundary or centreline length
   double minWidth = 0, maxWidth = 0;  ///< width across the centreline, left to right
+  double gaussianCurvature = 0;       ///< stripGaussianCurvature of the 3D strip it was unrolled from
 };
 
 /// The exact development of a panel (its triangulation L-C-R unfolded triangle by triangle).

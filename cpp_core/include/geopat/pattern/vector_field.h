@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "geopat/pattern/initial_fields.h"
 #include "geopat/pattern/level_set.h"
 
 namespace geopat {
@@ -82,6 +83,9 @@ struct PatchPattern {
   std::vector<int> vertexMap;  ///< its vertices' indices in the whole mesh
   LevelSetResult pattern;      ///< its level-set pattern, started from the integrated field
 };
+
+/// A patch's levels (pattern.levels[0]) with their faces numbered in the whole mesh.
+std::vector<std::vector<MeshCurve>> levelsInWholeMesh(const PatchPattern& patch);
 
 /// A level-set pattern on every patch, each started from the field integrated on the patch.
 std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicVectorField& field,
