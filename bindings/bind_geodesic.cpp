@@ -44,6 +44,10 @@ void bindGeodesicResults(py::module_& m) {
 
 void bindGeodesic(py::module_& m) {
   bindGeodesicResults(m);
+  // the defaults of the arguments: the core's option structs
+  const TraceOptions tr0;
+  const HeatDistanceOptions heat0;
+  const DarbouxOptions fr0;
   py::class_<PyTrace>(m, "Trace", "A traced straightest geodesic. Its arrays are read-only views.")
       .def_property_readonly(
           "points",
@@ -110,9 +114,9 @@ void bindGeodesic(py::module_& m) {
         }
         return t;
       },
-      py::arg("mesh"), py::arg("start"), py::arg("direction"),
-      py::arg("length") = std::numeric_limits<double>::infinity(), py::arg("max_steps") = 10000000L,
-      py::arg("vertex_tolerance") = 1e-9, py::arg("stop_when_closed") = false,
+      py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("length") = tr0.length,
+      py::arg("max_steps") = tr0.maxSteps, py::arg("vertex_tolerance") = tr0.vertexTolerance,
+      py::arg("stop_when_closed") = tr0.stopWhenClosed,
       "Traces a straightest geodesic (Polthier and Schmies 1998).\n\n"
       "start: a 3D point (snapped to the closest surface point) or (face, barycentric).\n"
       "direction: a 3D tangent vector (projected onto the surface). The trace stops at the\n"
@@ -136,9 +140,8 @@ void bindGeodesic(py::module_& m) {
         for (size_t i = 0; i < rs.size(); ++i) out[i] = py::cast(PyTrace{std::move(rs[i])});
         return out;
       },
-      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("directions"),
-      py::arg("length") = std::numeric_limits<double>::infinity(), py::arg("max_steps") = 10000000L,
-      py::arg("vertex_tolerance") = 1e-9, py::arg("threads") = 0,
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("directions"), py::arg("length") = tr0.length,
+      py::arg("max_steps") = tr0.maxSteps, py::arg("vertex_tolerance") = tr0.vertexTolerance, py::arg("threads") = 0,
       "Many traces at once on `threads` threads (0: all cores), without the GIL.");
 
   py::class_<PyShortestPaths>(
@@ -186,8 +189,10 @@ void bindGeodesic(py::module_& m) {
              p->solver = std::make_unique<HeatDistanceSolver>(*mesh, o);
              return p;
            }),
-           py::arg("mesh"), py::arg("time_factor") = 1.0, py::arg("intrinsic_delaunay") = false,
-           py::arg("average_boundary_conditions") = true, py::arg("refinements") = 1,
+           py::arg("mesh"), py::arg("time_factor") = heat0.timeFactor,
+           py::arg("intrinsic_delaunay") = heat0.intrinsicDelaunay,
+           py::arg("average_boundary_conditions") = heat0.averageBoundaryConditions,
+           py::arg("refinements") = heat0.refinements,
            "time_factor: t = time_factor * h^2 (h the mean edge length); intrinsic_delaunay: build the\n"
            "operators on the intrinsic Delaunay triangulation; average_boundary_conditions: average the\n"
            "Neumann and Dirichlet heat flows on meshes with boundary; refinements: intrinsic midpoint\n"
@@ -265,7 +270,8 @@ void bindGeodesic(py::module_& m) {
         }
         return fr;
       },
-      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("exact") = true, py::arg("spacing") = 0.0,
+      py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("exact") = fr0.exact,
+      py::arg("spacing") = fr0.spacing,
       "The Darboux frame (T, n, u = n x T) of a curve of surface points and its geodesic curvature,\n"
       "normal curvature (positive on a sphere with outward normals) and geodesic torsion, on the exact\n"
       "surface when there is one. spacing > 0 resamples the curve at that arc length first.");
@@ -285,7 +291,7 @@ void bindGeodesic(py::module_& m) {
         return J;
       },
       py::arg("mesh"), py::arg("faces"), py::arg("barycentric"), py::arg("target") = std::vector<double>{},
-      py::arg("exact") = true,
+      py::arg("exact") = JacobiOptions{}.exact,
       "Jacobi fields along a geodesic of surface points: w1 (w=1, w'=0), w2 (w=0, w'=1) solving\n"
       "w'' + K w = 0, and for a target width per point the least-squares fit a*w1 + b*w2.");
 }

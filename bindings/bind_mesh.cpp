@@ -42,7 +42,7 @@ void bindMesh(py::module_& m) {
             return std::make_shared<SurfaceMesh>(meshFromBrep(brep, o));
           },
           py::arg("brep"), py::arg("max_edge_length") = 0.0, py::arg("deflection") = 0.0, py::arg("face_index") = 0,
-          py::arg("max_vertices") = 2000000, py::arg("faces") = py::none(),
+          py::arg("max_vertices") = TessellationOptions{}.maxVertices, py::arg("faces") = py::none(),
           "Tessellates face `face_index` of a BREP string (shape.exportBrepToString()), or the faces\n"
           "listed in `faces` (0-based; [] for all) joined along the edges they share into one mesh\n"
           "with a chart per face (chart_of).\n\n"

@@ -77,6 +77,7 @@ void bindPanelResults(py::module_& m) {
 
 void bindPanel(py::module_& m) {
   bindPanelResults(m);
+  const PanelOptions po0;  // the defaults of the arguments
   m.def(
       "binormal_panels",
       [](const SurfaceMesh& mesh, const py::list& curves, double width, double minRulingAngle, double spacing,
@@ -86,8 +87,8 @@ void bindPanel(py::module_& m) {
         py::gil_scoped_release nogil;
         return binormalPanels(mesh, cs, o);
       },
-      py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
-      py::arg("spacing") = 0.0, py::arg("trim") = false,
+      py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = po0.minRulingAngle,
+      py::arg("spacing") = po0.spacing, py::arg("trim") = po0.trimToBoundary,
       "The binormal method along each curve (MeshCurve or (faces, barycentric)), width `width`: a PanelSet\n"
       "(splits: centre points of rulings left out, within min_ruling_angle of the tangent).\n"
       "trim: cut the rulings where they leave the surface over its border.");
@@ -102,8 +103,8 @@ void bindPanel(py::module_& m) {
         set.panels = tangentDevelopablePanels(mesh, cs, o);
         return set;
       },
-      py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = 20.0 * M_PI / 180,
-      py::arg("spacing") = 0.0, py::arg("trim") = false,
+      py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("min_ruling_angle") = po0.minRulingAngle,
+      py::arg("spacing") = po0.spacing, py::arg("trim") = po0.trimToBoundary,
       "Thesis Algorithm 5 on curves traced at width / 2: panels along the even curves trimmed at the odd\n"
       "ones (strips split where near-tangent rulings are dropped). Returns a PanelSet.");
   m.def("unroll_panel", &unroll, py::arg("panel"), "The exact development of a Panel: a FlatPanel.");

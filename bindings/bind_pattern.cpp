@@ -163,6 +163,13 @@ void bindPatternResults(py::module_& m) {
 
 void bindPattern(py::module_& m) {
   bindPatternResults(m);
+  // the defaults of the arguments: the core's option structs (one source for each)
+  const ParallelTransportOptions pt0;
+  const EvolutionOptions ev0;
+  const PiecewiseEvolutionOptions pw0;
+  const LevelSetOptions ls0;
+  const WebOptions web0;
+  const SegmentationOptions seg0;
   m.def(
       "parallel_transport_pattern",
       [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction, double width, double angle,
@@ -179,8 +186,8 @@ void bindPattern(py::module_& m) {
         }
         return pat;
       },
-      py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("angle") = M_PI / 2,
-      py::arg("max_length") = std::numeric_limits<double>::infinity(),
+      py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("angle") = pt0.angle,
+      py::arg("max_length") = pt0.maxLength,
       "The parallel transport method: geodesics leaving the source geodesic (through start, along\n"
       "direction) every `width` of its arc length at `angle` (radians) to it. Returns a Pattern.");
 
@@ -202,9 +209,9 @@ void bindPattern(py::module_& m) {
         }
         return ev;
       },
-      py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("side") = 0,
-      py::arg("max_length") = std::numeric_limits<double>::infinity(), py::arg("max_curves") = 1000,
-      py::arg("max_residual") = 0.1,
+      py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("side") = ev0.side,
+      py::arg("max_length") = ev0.maxLength, py::arg("max_curves") = ev0.maxCurves,
+      py::arg("max_residual") = ev0.maxResidual,
       "The evolution method: from the source geodesic, each next geodesic best fits (nlopt BOBYQA,\n"
       "from the Jacobi-field prediction) the points at distance `width` along perpendiculars from\n"
       "the previous one; it stops when the surface is covered or no fit is within max_residual * width.\n"
@@ -230,9 +237,10 @@ void bindPattern(py::module_& m) {
         }
         return pw;
       },
-      py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = 0.05,
-      py::arg("min_piece_length") = 0.0, py::arg("alignment") = 1.0, py::arg("side") = 0,
-      py::arg("max_length") = std::numeric_limits<double>::infinity(), py::arg("max_rows") = 1000,
+      py::arg("mesh"), py::arg("start"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = pw0.tolerance,
+      py::arg("min_piece_length") = pw0.minPieceLength, py::arg("alignment") = pw0.alignment,
+      py::arg("side") = pw0.evolution.side, py::arg("max_length") = pw0.evolution.maxLength,
+      py::arg("max_rows") = pw0.evolution.maxCurves,
       "The piecewise evolution method: rows of geodesic pieces, each keeping the points at distance\n"
       "`width` from the previous row within tolerance * width; rows split where one geodesic cannot.\n"
       "min_piece_length (0: 3 * width) is aimed at; alignment * width is how far a breakpoint moves to\n"
@@ -265,9 +273,9 @@ void bindPattern(py::module_& m) {
         }
         return r;
       },
-      py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("lambda_") = 0.01, py::arg("nu") = 1.0,
-      py::arg("solver") = "gauss-newton", py::arg("max_iterations") = 100, py::arg("time_limit") = 0.0,
-      py::arg("progress") = py::none(),
+      py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("lambda_") = ls0.lambda, py::arg("nu") = ls0.nu,
+      py::arg("solver") = "gauss-newton", py::arg("max_iterations") = ls0.maxIterations,
+      py::arg("time_limit") = ls0.timeLimit, py::arg("progress") = py::none(),
       "The level-set method: minimises F = F_k + lambda F_Delta + nu F_w from phi0 (one value per\n"
       "vertex) with 'gauss-newton', 'lbfgs' or 'bobyqa' (the thesis' baseline). progress(fraction)\n"
       "returning False cancels (geopat.Cancelled). Returns a LevelSetResult (one family).");
@@ -308,8 +316,9 @@ void bindPattern(py::module_& m) {
         }
         return w;
       },
-      py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("angle") = M_PI / 2, py::arg("angle_weight") = 1.0,
-      py::arg("lambda_") = 0.01, py::arg("nu") = 1.0, py::arg("max_iterations") = 100, py::arg("progress") = py::none(),
+      py::arg("mesh"), py::arg("phi0"), py::arg("width"), py::arg("angle") = web0.angle,
+      py::arg("angle_weight") = web0.angleWeight, py::arg("lambda_") = ls0.lambda, py::arg("nu") = ls0.nu,
+      py::arg("max_iterations") = ls0.maxIterations, py::arg("progress") = py::none(),
       "A geodesic web: 2 or 3 fields (phi0, one value per vertex each) optimised together with the\n"
       "angle term for crossing angle `angle` (radians). Returns a WebResult.");
 
@@ -331,9 +340,9 @@ void bindPattern(py::module_& m) {
         }
         return r;
       },
-      py::arg("mesh"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = 0.05,
-      py::arg("residual_tolerance") = 0.05, py::arg("lambda_") = 0.01, py::arg("nu") = 1.0,
-      py::arg("max_iterations") = 100, py::arg("progress") = py::none(),
+      py::arg("mesh"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = seg0.tolerance,
+      py::arg("residual_tolerance") = seg0.residualTolerance, py::arg("lambda_") = ls0.lambda, py::arg("nu") = ls0.nu,
+      py::arg("max_iterations") = ls0.maxIterations, py::arg("progress") = py::none(),
       "Geodesic vector field from `direction` (projected on every face), segmentation where one family\n"
       "no longer fits (spacing drift over one width above tolerance, residual above residual_tolerance\n"
       "radians, singularities), and a level-set pattern per patch started from the integrated field.\n"

@@ -286,6 +286,39 @@ def test_pattern_bad_input(doc):
         api.make_pattern(roof, "Face1", method="simulated annealing")
     with pytest.raises(ValueError, match="width must be positive"):
         api.pattern_on_face(roof.Shape.Face1, 0.0)
+    with pytest.raises(ValueError, match="width must be positive"):
+        api.pattern_on_face(roof.Shape.Face1, float("nan"))
+    with pytest.raises(TypeError, match="widht"):  # a misspelt parameter is no silent default
+        api.pattern_on_face(roof.Shape.Face1, 1000.0, widht=2.0)
+
+
+def test_one_pattern_specification_from_the_object_to_the_panels(doc):
+    """The GeodesicPattern object's property defaults are PatternSpec's, the object's properties
+    make one PatternSpec, and panels remaking the pattern (tangent developable) use it at half the
+    width: the same curves as the pattern computed headless from that specification."""
+    from freecad.geodesic_patterns.compute.patterns import PatternSpec
+    from freecad.geodesic_patterns.features.pattern import pattern_spec
+
+    roof = api.make_example_roof(doc)
+    p = api.make_pattern(roof, "Face1", width=3000.0, method="evolution", source_angle=None)
+    defaults = PatternSpec(width=1.0)
+    assert (p.MaxCurves, p.Tolerance, p.Alignment, p.Lambda, p.Nu, p.MaxIterations) == (
+        defaults.max_curves,
+        defaults.tolerance,
+        defaults.alignment,
+        defaults.lambda_,
+        defaults.nu,
+        defaults.max_iterations,
+    )
+    assert p.AutoSource and p.Angle.Value == defaults.angle
+    spec = pattern_spec(p)
+    assert spec.width == 3000.0 and spec.method == "evolution" and spec.source_angle is None
+    pan = api.make_panels(p, method="tangent developable")
+    doc.recompute()
+    assert "Invalid" not in pan.State
+    half = api.pattern_on_face(roof.Shape.Face1, spec=spec.at_width(1500.0), mesh=pan.Proxy.panels_mesh(pan))
+    assert pan.Proxy.panels_result(pan).pattern.spec == half.spec
+    assert len(pan.Proxy.panels_result(pan).pattern.curves) == len(half.curves)
 
 
 def test_piecewise_pattern_and_automatic_source(doc):

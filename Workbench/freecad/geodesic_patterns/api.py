@@ -46,6 +46,7 @@ from .features.admissibility import make_admissible as run_make_admissible
 from .features.geodesic import create_geodesic
 from .features.nesting import create_nesting
 from .features.panels import create_flat_panels, create_panels
+from .features.pattern import DEFAULTS as PATTERN_DEFAULTS
 from .features.pattern import create_pattern
 from .features.shortest import create_shortest_geodesic
 from .features.web import create_web
@@ -242,18 +243,20 @@ def export_pages(pages, folder, stem="sheets"):
 def make_pattern(
     base,
     sub_name="Face1",
-    width=1000.0,
-    method="parallel transport",
+    width=PATTERN_DEFAULTS.width,
+    method=PATTERN_DEFAULTS.method,
     uv=None,
     source_angle=0.0,
-    angle=90.0,
-    tolerance=0.05,
+    angle=PATTERN_DEFAULTS.angle,
+    tolerance=PATTERN_DEFAULTS.tolerance,
     point=None,
     doc=None,
     name="GeodesicPattern",
 ):
     """Creates a parametric GeodesicPattern object on face ``sub_name`` of ``base``; see
-    pattern_on_face for the parameters. The source passes through ``uv`` or the 3D ``point`` on
+    PatternSpec for the parameters and their defaults, but for the source's direction: the
+    object starts along the face's u direction (source_angle 0); None sets AutoSource, the
+    longest extent, which is PatternSpec's default. The source passes through ``uv`` or the 3D ``point`` on
     the base (the base as for make_geodesic). Returns the object; call doc.recompute()."""
     obj = create_pattern(
         base,

@@ -311,160 +311,156 @@ ShortestPathResult shortestPath(const SurfaceMesh& mesh, const SurfacePoint& a, 
   return ShortestPathSolver(mesh).solve(a, b, options);
 }
 
-ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const SurfacePoint& b0,
-                                             const ShortestPathOptions& options) const {
-  const SurfaceMesh& mesh = mesh_;
-  mesh.checkSurfacePoint(a0, "shortest path start");
-  mesh.checkSurfacePoint(b0, "shortest path end");
-  SurfacePoint a = a0, b = b0;
-  a.bary = a.bary.cwiseMax(0.0) / a.bary.cwiseMax(0.0).sum();
-  b.bary = b.bary.cwiseMax(0.0) / b.bary.cwiseMax(0.0).sum();
-  const Eigen::Vector3d xa = mesh.position(a), xb = mesh.position(b);
-  if ((xa - xb).norm() <= 1e-12 * mesh.boundingBoxDiagonal())
-    throw InvalidInput("the two points of the shortest path coincide: give two different points");
-  if (mesh.componentOfFace(a.face) != mesh.componentOfFace(b.face))
-    throw InvalidInput("the two points lie on different connected components of the mesh: no path joins them");
-  ShortestPathResult res;
-  std::vector<int> strip;
-  if (a.face == b.face) {
-    strip = {a.face};
-  } else {
-    const std::vector<Step> vp = dijkstraPath(mesh, graph_->adj, a, b);
-    if (vp.empty()) throw InvalidInput("no path joins the two points");
-    std::vector<int> walk;
-    int f = a.face;
-    strip.push_back(f);
-    for (size_t i = 0; i + 1 < vp.size(); ++i) {
-      if (vp[i].via >= 0) {  // across a diagonal: around the vertex to the first face, then the second
-        walk = walkAroundEitherWay(mesh, vp[i].to, f, vp[i].via);
-        if (walk.empty()) throw Error("internal: could not reach a diagonal's face around its vertex");
-        strip.insert(strip.end(), walk.begin() + 1, walk.end());
-        strip.push_back(vp[i].next);
-        f = vp[i].next;
-        continue;
-      }
-      f = faceWithEdge(mesh, vp[i].to, vp[i + 1].to, f, walk);
-      if (f < 0) throw Error("internal: no face around a Dijkstra vertex holds the next edge");
+namespace {
+
+// The faces a path from a to b crosses, from the Dijkstra path on the edge graph (vertices and
+// the diagonals of adjacent faces), walked face to face; without loops.
+std::vector<int> initialStrip(const SurfaceMesh& mesh, const std::vector<std::vector<Arc>>& adj, const SurfacePoint& a,
+                              const SurfacePoint& b) {
+  if (a.face == b.face) return {a.face};
+  const std::vector<Step> vp = dijkstraPath(mesh, adj, a, b);
+  if (vp.empty()) throw InvalidInput("no path joins the two points");
+  std::vector<int> strip, walk;
+  int f = a.face;
+  strip.push_back(f);
+  for (size_t i = 0; i + 1 < vp.size(); ++i) {
+    if (vp[i].via >= 0) {  // across a diagonal: around the vertex to the first face, then the second
+      walk = walkAroundEitherWay(mesh, vp[i].to, f, vp[i].via);
+      if (walk.empty()) throw Error("internal: could not reach a diagonal's face around its vertex");
       strip.insert(strip.end(), walk.begin() + 1, walk.end());
+      strip.push_back(vp[i].next);
+      f = vp[i].next;
+      continue;
     }
-    const std::vector<int> last = walkAroundEitherWay(mesh, vp.back().to, f, b.face);
-    if (last.empty()) throw Error("internal: could not reach the end face around its vertex");
-    strip.insert(strip.end(), last.begin() + 1, last.end());
-    removeLoops(strip);
+    f = faceWithEdge(mesh, vp[i].to, vp[i + 1].to, f, walk);
+    if (f < 0) throw Error("internal: no face around a Dijkstra vertex holds the next edge");
+    strip.insert(strip.end(), walk.begin() + 1, walk.end());
   }
-  const auto& ang = mesh.cornerAngles();
+  const std::vector<int> last = walkAroundEitherWay(mesh, vp.back().to, f, b.face);
+  if (last.empty()) throw Error("internal: could not reach the end face around its vertex");
+  strip.insert(strip.end(), last.begin() + 1, last.end());
+  removeLoops(strip);
+  return strip;
+}
+
+// The shortest path inside a strip of faces: the strip (its ends trimmed), the end points in its
+// end faces, the unfolding, the funnel's corners and the length.
+struct StripPath {
+  std::vector<int> strip;
+  SurfacePoint a, b;
   Unfolding u;
   std::vector<Corner> corners;
-  auto pathLength = [](const Unfolding& uf, const std::vector<Corner>& cs) {
-    double len = 0;
-    Eigen::Vector2d prev = uf.portals.front().left;
-    for (const Corner& c : cs) {
-      const Eigen::Vector2d x = c.left ? uf.portals[c.portal].left : uf.portals[c.portal].right;
-      len += (x - prev).norm();
-      prev = x;
-    }
-    return len + (uf.portals.back().left - prev).norm();
-  };
-  trimEnds(mesh, strip, a, b);
-  u = unfold(mesh, strip, a, b);
-  corners = funnel(u.portals);
-  double length = pathLength(u, corners);
-  while (res.iterations < options.maxIterations) {
-    // corners whose other side spans less than π, most bent first
-    struct Candidate {
-      double other;
-      int r0, r1, v;
-    };
-    std::vector<Candidate> cands;
-    for (size_t ci = 0; ci < corners.size(); ++ci) {
-      const Corner& c = corners[ci];
-      const int v = c.left ? u.portals[c.portal].leftV : u.portals[c.portal].rightV;
-      if (v < 0 || mesh.isBoundaryVertex(v)) continue;
-      auto has = [&](int i) {
-        return i >= 1 && i + 1 < static_cast<int>(u.portals.size()) &&
-               (c.left ? u.portals[i].leftV : u.portals[i].rightV) == v;
-      };
-      int r0 = c.portal, r1 = c.portal;
-      while (has(r0 - 1)) --r0;
-      while (has(r1 + 1)) ++r1;
-      const Eigen::Vector2d V = c.left ? u.portals[c.portal].left : u.portals[c.portal].right;
-      auto pathPoint = [&](int k) {  // k-th point of the path: start, corners, end
-        if (k < 0) return u.portals.front().left;
-        if (k >= static_cast<int>(corners.size())) return u.portals.back().left;
-        const Corner& cc = corners[k];
-        return cc.left ? u.portals[cc.portal].left : u.portals[cc.portal].right;
-      };
-      const Eigen::Vector2d Pp = pathPoint(static_cast<int>(ci) - 1), Pn = pathPoint(static_cast<int>(ci) + 1);
-      const Eigen::Vector2d W0 = c.left ? u.portals[r0].right : u.portals[r0].left;
-      const Eigen::Vector2d W1 = c.left ? u.portals[r1].right : u.portals[r1].left;
-      double alpha = angleBetween(Pp - V, W0 - V) + angleBetween(W1 - V, Pn - V);
-      for (int j = r0; j < r1; ++j) alpha += ang(strip[j], cornerOf(mesh, strip[j], v));
-      const double other = mesh.angleSums()[v] - alpha;
-      if (other < M_PI - options.angleTolerance) cands.push_back({other, r0, r1, v});
-    }
-    std::sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.other < y.other; });
-    // reroute around the first candidate that shortens the path (each accepted round strictly
-    // shortens it, so the loop ends)
-    bool improved = false;
-    for (const Candidate& cd : cands) {
-      // faces strip[r0-1] .. strip[r1] touch v; go around v the other way
-      const int fin = strip[cd.r0 - 1], fout = strip[cd.r1];
-      const int c = cornerOf(mesh, fin, cd.v);
-      const int sense = mesh.neighbor(fin, (c + 2) % 3) == strip[cd.r0] ? -1 : +1;
-      const std::vector<int> around = walkAround(mesh, cd.v, fin, fout, sense);
-      if (around.empty()) continue;
-      std::vector<int> next(strip.begin(), strip.begin() + cd.r0 - 1);
-      next.insert(next.end(), around.begin(), around.end());
-      next.insert(next.end(), strip.begin() + cd.r1 + 1, strip.end());
-      removeLoops(next);
-      SurfacePoint na = a, nb = b;
-      trimEnds(mesh, next, na, nb);
-      Unfolding un = unfold(mesh, next, na, nb);
-      std::vector<Corner> cn = funnel(un.portals);
-      const double ln = pathLength(un, cn);
-      if (ln < length * (1 - 1e-13)) {
-        strip.swap(next);
-        a = na;
-        b = nb;
-        u = std::move(un);
-        corners = std::move(cn);
-        length = ln;
-        improved = true;
-        break;
-      }
-    }
-    if (!improved) break;
-    ++res.iterations;
+  double length = 0;
+
+  Eigen::Vector2d cornerPoint(const Corner& c) const {
+    return c.left ? u.portals[c.portal].left : u.portals[c.portal].right;
   }
-  // The path: start, crossings of the portals, corners, end.
-  const auto& F = mesh.faces();
+  int cornerVertex(const Corner& c) const { return c.left ? u.portals[c.portal].leftV : u.portals[c.portal].rightV; }
+  // k-th point of the path: start (k < 0), corners, end (k >= corners)
+  Eigen::Vector2d point(int k) const {
+    if (k < 0) return u.portals.front().left;
+    if (k >= static_cast<int>(corners.size())) return u.portals.back().left;
+    return cornerPoint(corners[k]);
+  }
+};
+
+StripPath straighten(const SurfaceMesh& mesh, std::vector<int> strip, SurfacePoint a, SurfacePoint b) {
+  StripPath p;
+  trimEnds(mesh, strip, a, b);
+  p.u = unfold(mesh, strip, a, b);
+  p.corners = funnel(p.u.portals);
+  p.strip = std::move(strip);
+  p.a = a, p.b = b;
+  Eigen::Vector2d prev = p.u.portals.front().left;
+  for (const Corner& c : p.corners) {
+    const Eigen::Vector2d x = p.cornerPoint(c);
+    p.length += (x - prev).norm();
+    prev = x;
+  }
+  p.length += (p.u.portals.back().left - prev).norm();
+  return p;
+}
+
+// A corner of the path at interior vertex v whose other side spans `other` < π: the path passes
+// v along faces strip[r0-1] .. strip[r1].
+struct Reroute {
+  double other;
+  int r0, r1, v;
+};
+
+// The corners a shorter path may go round the other way, most bent first.
+std::vector<Reroute> reroutes(const SurfaceMesh& mesh, const StripPath& p, double angleTolerance) {
+  const auto& ang = mesh.cornerAngles();
+  const auto& portals = p.u.portals;
+  std::vector<Reroute> out;
+  for (size_t ci = 0; ci < p.corners.size(); ++ci) {
+    const Corner& c = p.corners[ci];
+    const int v = p.cornerVertex(c);
+    if (v < 0 || mesh.isBoundaryVertex(v)) continue;
+    auto has = [&](int i) {
+      return i >= 1 && i + 1 < static_cast<int>(portals.size()) && (c.left ? portals[i].leftV : portals[i].rightV) == v;
+    };
+    int r0 = c.portal, r1 = c.portal;
+    while (has(r0 - 1)) --r0;
+    while (has(r1 + 1)) ++r1;
+    const Eigen::Vector2d V = p.cornerPoint(c);
+    const Eigen::Vector2d Pp = p.point(static_cast<int>(ci) - 1), Pn = p.point(static_cast<int>(ci) + 1);
+    const Eigen::Vector2d W0 = c.left ? portals[r0].right : portals[r0].left;
+    const Eigen::Vector2d W1 = c.left ? portals[r1].right : portals[r1].left;
+    double alpha = angleBetween(Pp - V, W0 - V) + angleBetween(W1 - V, Pn - V);
+    for (int j = r0; j < r1; ++j) alpha += ang(p.strip[j], cornerOf(mesh, p.strip[j], v));
+    const double other = mesh.angleSums()[v] - alpha;
+    if (other < M_PI - angleTolerance) out.push_back({other, r0, r1, v});
+  }
+  std::sort(out.begin(), out.end(), [](const Reroute& x, const Reroute& y) { return x.other < y.other; });
+  return out;
+}
+
+// The path through the strip that goes round r's vertex the other way; false when there is none.
+bool rerouted(const SurfaceMesh& mesh, const StripPath& p, const Reroute& r, StripPath* out) {
+  const int fin = p.strip[r.r0 - 1], fout = p.strip[r.r1];
+  const int c = cornerOf(mesh, fin, r.v);
+  const int sense = mesh.neighbor(fin, (c + 2) % 3) == p.strip[r.r0] ? -1 : +1;
+  const std::vector<int> around = walkAround(mesh, r.v, fin, fout, sense);
+  if (around.empty()) return false;
+  std::vector<int> next(p.strip.begin(), p.strip.begin() + r.r0 - 1);
+  next.insert(next.end(), around.begin(), around.end());
+  next.insert(next.end(), p.strip.begin() + r.r1 + 1, p.strip.end());
+  removeLoops(next);
+  *out = straighten(mesh, std::move(next), p.a, p.b);
+  return true;
+}
+
+int vertexAt(const SurfaceMesh& mesh, const SurfacePoint& p) {
+  for (int c = 0; c < 3; ++c)
+    if (p.bary[c] >= 1.0 - 1e-12) return mesh.faces()(p.face, c);
+  return -1;
+}
+
+// The polyline of a straightened path: start, crossings of the portals, corners, end.
+ShortestPathResult polylineOf(const SurfaceMesh& mesh, const StripPath& p) {
   const auto& V = mesh.vertices();
-  std::vector<std::pair<Eigen::Vector2d, int>> pts;  // unfolded point, portal index (-1: start)
-  pts.push_back({u.portals.front().left, 0});
-  for (const Corner& c : corners)
-    pts.push_back({c.left ? u.portals[c.portal].left : u.portals[c.portal].right, c.portal});
-  pts.push_back({u.portals.back().left, static_cast<int>(u.portals.size()) - 1});
+  const auto& portals = p.u.portals;
+  ShortestPathResult res;
+  std::vector<std::pair<Eigen::Vector2d, int>> pts;  // unfolded point, portal index
+  pts.push_back({portals.front().left, 0});
+  for (const Corner& c : p.corners) pts.push_back({p.cornerPoint(c), c.portal});
+  pts.push_back({portals.back().left, static_cast<int>(portals.size()) - 1});
   auto add = [&](const Eigen::Vector3d& x, const SurfacePoint& sp, int vertex) {
     if (vertex >= 0 && !res.vertices.empty() && res.vertices.back() == vertex) return;  // same vertex again
     res.points.push_back(x);
     res.surfacePoints.push_back(sp);
     res.vertices.push_back(vertex);
   };
-  auto vertexAt = [&](const SurfacePoint& p) {
-    for (int c = 0; c < 3; ++c)
-      if (p.bary[c] >= 1.0 - 1e-12) return F(p.face, c);
-    return -1;
-  };
-  add(xa, a, vertexAt(a));
+  const int vb = vertexAt(mesh, p.b);
+  add(mesh.position(p.a), p.a, vertexAt(mesh, p.a));
   for (size_t s = 0; s + 1 < pts.size(); ++s) {
     const Eigen::Vector2d P = pts[s].first, Q = pts[s + 1].first;
     res.length += (Q - P).norm();
     const int vFrom = res.vertices.back();
-    const int vTo = s + 2 < pts.size()
-                        ? (corners[s].left ? u.portals[pts[s + 1].second].leftV : u.portals[pts[s + 1].second].rightV)
-                        : vertexAt(b);
+    const int vTo = s + 2 < pts.size() ? p.cornerVertex(p.corners[s]) : vb;
     for (int i = pts[s].second + 1; i < pts[s + 1].second; ++i) {
-      const Portal& po = u.portals[i];  // joins strip[i-1] and strip[i]
+      const Portal& po = portals[i];  // joins strip[i-1] and strip[i]
       if ((vFrom >= 0 && (po.leftV == vFrom || po.rightV == vFrom)) ||
           (vTo >= 0 && (po.leftV == vTo || po.rightV == vTo)))
         continue;  // the path passes this portal at the corner vertex itself
@@ -473,39 +469,42 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
       double t = std::abs(den) > 0 ? cross2(P - po.right, Q - P) / den : 0.5;  // along right -> left
       t = std::clamp(t, 0.0, 1.0);
       // the face the path leaves: then consecutive points always share a face, an edge or a vertex
-      const int g = strip[i - 1];
+      const int g = p.strip[i - 1];
       SurfacePoint sp{g, Eigen::Vector3d::Zero()};
-      const int cr = cornerOf(mesh, g, po.rightV), cl = cornerOf(mesh, g, po.leftV);
-      sp.bary[cr] = 1.0 - t;
-      sp.bary[cl] = t;
+      sp.bary[cornerOf(mesh, g, po.rightV)] = 1.0 - t;
+      sp.bary[cornerOf(mesh, g, po.leftV)] = t;
       const int vtx = t <= 0.0 ? po.rightV : (t >= 1.0 ? po.leftV : -1);
       add((1.0 - t) * V.row(po.rightV).transpose() + t * V.row(po.leftV).transpose(), sp, vtx);
     }
     if (s + 2 < pts.size()) {  // a corner
       const int pi = pts[s + 1].second;
-      const Corner& c = corners[s];
-      const int v = c.left ? u.portals[pi].leftV : u.portals[pi].rightV;
+      const Corner& c = p.corners[s];
+      const int v = p.cornerVertex(c);
       int r0 = pi;  // the first face of v's fan on the path: it shares an edge with the point before
-      while (r0 - 1 >= 1 && (c.left ? u.portals[r0 - 1].leftV : u.portals[r0 - 1].rightV) == v) --r0;
-      const int g = strip[r0 - 1];
+      while (r0 - 1 >= 1 && (c.left ? portals[r0 - 1].leftV : portals[r0 - 1].rightV) == v) --r0;
+      const int g = p.strip[r0 - 1];
       SurfacePoint sp{g, Eigen::Vector3d::Zero()};
       sp.bary[cornerOf(mesh, g, v)] = 1.0;
       add(V.row(v).transpose(), sp, v);
     }
   }
-  if (res.vertices.back() >= 0 && res.vertices.back() == vertexAt(b)) {  // ends at the last corner's vertex
+  if (res.vertices.back() >= 0 && res.vertices.back() == vb) {  // ends at the last corner's vertex
     res.points.pop_back();
     res.surfacePoints.pop_back();
     res.vertices.pop_back();
   }
-  add(xb, b, vertexAt(b));
-  res.faces = strip;
-  // Consecutive points must share a face, an edge or a vertex (transportAlong relies on it): a
-  // point on a vertex is given in a face of its fan next to the point before, and an edge
-  // crossing right after a vertex in the face of that edge that holds the vertex.
-  auto& P = res.surfacePoints;
+  add(mesh.position(p.b), p.b, vb);
+  res.faces = p.strip;
+  return res;
+}
+
+// Consecutive points must share a face, an edge or a vertex (transportAlong relies on it): a
+// point on a vertex is given in a face of its fan next to the point before, and an edge crossing
+// right after a vertex in the face of that edge that holds the vertex.
+void joinNeighbours(const SurfaceMesh& mesh, std::vector<SurfacePoint>& P) {
+  const auto& F = mesh.faces();
   for (size_t k = 1; k < P.size(); ++k) {
-    const int w = vertexAt(P[k]);
+    const int w = vertexAt(mesh, P[k]);
     if (w >= 0 && cornerOf(mesh, P[k - 1].face, w) < 0) {
       auto [f0, c0] = mesh.vertexFace(w);
       for (int f = f0, c = c0, guard = 0; f >= 0 && guard < 10000; ++guard) {
@@ -521,7 +520,7 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
         f = g;
       }
     }
-    const int wp = vertexAt(P[k - 1]);
+    const int wp = vertexAt(mesh, P[k - 1]);
     if (wp >= 0 && w < 0 && cornerOf(mesh, P[k].face, wp) < 0) {
       for (int z = 0; z < 3; ++z) {
         if (P[k].bary[z] > 1e-15) continue;
@@ -536,6 +535,41 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
       }
     }
   }
+}
+
+}  // namespace
+
+ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const SurfacePoint& b0,
+                                             const ShortestPathOptions& options) const {
+  const SurfaceMesh& mesh = mesh_;
+  mesh.checkSurfacePoint(a0, "shortest path start");
+  mesh.checkSurfacePoint(b0, "shortest path end");
+  SurfacePoint a = a0, b = b0;
+  a.bary = a.bary.cwiseMax(0.0) / a.bary.cwiseMax(0.0).sum();
+  b.bary = b.bary.cwiseMax(0.0) / b.bary.cwiseMax(0.0).sum();
+  if ((mesh.position(a) - mesh.position(b)).norm() <= 1e-12 * mesh.boundingBoxDiagonal())
+    throw InvalidInput("the two points of the shortest path coincide: give two different points");
+  if (mesh.componentOfFace(a.face) != mesh.componentOfFace(b.face))
+    throw InvalidInput("the two points lie on different connected components of the mesh: no path joins them");
+  StripPath path = straighten(mesh, initialStrip(mesh, graph_->adj, a, b), a, b);
+  // reroute around the first corner that shortens the path (each accepted round strictly
+  // shortens it, so the loop ends), until none does
+  int iterations = 0;
+  for (; iterations < options.maxIterations; ++iterations) {
+    bool improved = false;
+    for (const Reroute& r : reroutes(mesh, path, options.angleTolerance)) {
+      StripPath next;
+      if (rerouted(mesh, path, r, &next) && next.length < path.length * (1 - 1e-13)) {
+        path = std::move(next);
+        improved = true;
+        break;
+      }
+    }
+    if (!improved) break;
+  }
+  ShortestPathResult res = polylineOf(mesh, path);
+  res.iterations = iterations;
+  joinNeighbours(mesh, res.surfacePoints);
   return res;
 }
 

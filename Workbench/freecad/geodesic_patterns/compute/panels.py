@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import geopat
 
-from .patterns import pattern_on_face
+from .patterns import PatternSpec, pattern_on_face
 from .surfaces import as_surface
 
 PANEL_METHODS = ("binormal", "tangent developable")
@@ -143,6 +143,7 @@ def panels_on_face(
     deflection=0.0,
     trim=False,
     pattern=None,
+    pattern_spec=None,
     **pattern_kwargs,
 ):
     """Panels along a geodesic pattern of spacing ``width`` on a face.
@@ -157,6 +158,8 @@ def panels_on_face(
     rulings where they leave the face over its border (the plank ends follow the border; their
     faces are cut to match). ``pattern``: a PatternResult at ``width`` on this base (its mesh) for
     the binormal panels to follow instead of computing one (the pattern keywords then unused).
+    ``pattern_spec``: the PatternSpec of the pattern instead of the keywords (its width is
+    replaced by ``width``, or width / 2 for the tangent-developable method).
     """
     face = as_surface(face)
     if method not in PANEL_METHODS:
@@ -175,7 +178,11 @@ def panels_on_face(
     if pattern is not None and not half:
         pat = pattern
     else:
-        pat = pattern_on_face(face, width / 2.0 if half else width, method=pattern_method, mesh=mesh, **pattern_kwargs)
+        if pattern_spec is None:
+            pattern_spec = PatternSpec(width=width, method=pattern_method, **pattern_kwargs)
+        elif pattern_kwargs:
+            raise ValueError("give the pattern as pattern_spec or as keywords, not both")
+        pat = pattern_on_face(face, spec=pattern_spec.at_width(width / 2.0 if half else width), mesh=mesh)
     if half:
         if any(len(row) != 1 for row in pat.rows):
             raise ValueError(

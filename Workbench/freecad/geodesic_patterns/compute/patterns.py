@@ -2,7 +2,7 @@
 their curves as shapes on the base. Headless: Part, Mesh and geopat only."""
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import geopat
 
@@ -35,6 +35,7 @@ class PatternResult:
     neighbouring rows, the shapes on the base, and the core's own result (``core``: a
     geopat.Pattern, EvolutionPattern, PiecewisePattern, LevelSetResult or SegmentedLevelSet)."""
 
+    spec: object  # the PatternSpec asked for
     method: str
     rows: tuple  # per row: a tuple of geopat.MeshCurve on ``mesh``
     spacing: tuple  # geopat.SpacingProfile from each row to the next
@@ -91,64 +92,95 @@ class PatternResult:
         )
 
 
-def pattern_on_face(
-    face,
-    width,
-    method="parallel transport",
-    uv=None,
-    source_angle=None,
-    angle=90.0,
-    mesh=None,
-    max_edge_length=0.0,
-    deflection=0.0,
-    max_curves=MAX_ROWS,
-    tolerance=0.05,
-    min_piece_length=0.0,
-    alignment=1.0,
-    source_edge=None,
-    level_set_start="distance",
-    lambda_=0.01,
-    nu=1.0,
-    max_iterations=100,
-    solver="gauss-newton",
-    progress=None,
-    heat=None,
-):
-    """A geodesic pattern on a face at spacing ``width`` (mm).
+@dataclass(frozen=True)
+class PatternSpec:
+    """Everything that defines a geodesic pattern on a base, with its defaults: the one source of
+    them for pattern_on_face, the GeodesicPattern object's properties and the panels that remake
+    a pattern at another width (lengths in mm, angles in degrees).
 
     method: "parallel transport" (geodesics leaving the source geodesic every ``width`` of its
-    length at ``angle`` degrees to it), "evolution" (each next geodesic fitted to the points at
-    distance ``width`` from the previous one) or "piecewise evolution" (rows of geodesic pieces,
-    each within ``tolerance`` * width of those points; ``min_piece_length`` in mm, 0: 3 widths;
-    breakpoints moved up to ``alignment`` * width to line up with the previous row's). The
-    source geodesic runs through the face parameters ``uv`` (default: the middle of the face) at
-    ``source_angle`` degrees from the u direction (default: along the face's longest extent);
-    or, given ``source_edge`` (a Part.Edge drawn on the face), it is the geodesic nearest to it.
+    length at ``angle`` to it), "evolution" (each next geodesic fitted to the points at distance
+    ``width`` from the previous one, at most ``max_curves`` to each side) or "piecewise
+    evolution" (rows of geodesic pieces, each within ``tolerance`` * width of those points;
+    ``min_piece_length``, 0: three widths; breakpoints moved up to ``alignment`` * width to line
+    up with the previous row's). The source geodesic runs through the base's parameters ``uv``
+    (None: the middle of the base) at ``source_angle`` from the reference direction (None: along
+    the longest extent); or, given ``source_edge`` (a Part.Edge drawn on the base), it is the
+    geodesic nearest to it.
 
-    "level set": the level sets of a scalar optimised (Gauss-Newton; ``solver`` "lbfgs" or
-    "bobyqa" for comparison) for F = F_k + lambda_ F_Delta + nu F_w, started from the signed
-    heat-method distance to the source geodesic (``level_set_start`` "distance"), from planes
-    across the source direction ("direction") or at random ("random"). "segmented level set": a
-    geodesic vector field from the source direction, the face cut into patches where one family
-    no longer fits (spacing drift over one width above ``tolerance``), a level-set pattern on
-    each. ``progress(fraction)`` returning False cancels (geopat.Cancelled).
-    The base is a face, a shell or a mesh (see as_surface). Returns a PatternResult with one
-    shape on the base per curve or piece (a B-spline edge on a face).
+    "level set": the level sets of a scalar optimised (``solver`` "gauss-newton"; "lbfgs" or
+    "bobyqa" for comparison; at most ``max_iterations``) for F = F_k + lambda_ F_Delta + nu F_w,
+    started from the signed heat-method distance to the source geodesic (``level_set_start``
+    "distance"), from planes across the source direction ("direction") or at random ("random").
+    "segmented level set": a geodesic vector field from the source direction, the base cut into
+    patches where one family no longer fits (spacing drift over one width above ``tolerance``),
+    a level-set pattern on each.
     """
-    face = as_surface(face)
-    if method not in PATTERN_METHODS:
-        raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(PATTERN_METHODS)))
-    if not width > 0:
-        raise ValueError("the pattern width must be positive (got %r)" % (width,))
+
+    width: float
+    method: str = "parallel transport"
+    uv: tuple = None
+    source_angle: float = None
+    angle: float = 90.0
+    max_curves: int = MAX_ROWS
+    tolerance: float = 0.05
+    min_piece_length: float = 0.0
+    alignment: float = 1.0
+    source_edge: object = None
+    level_set_start: str = "distance"
+    lambda_: float = 0.01
+    nu: float = 1.0
+    max_iterations: int = 100
+    solver: str = "gauss-newton"
+
+    def __post_init__(self):
+        if self.method not in PATTERN_METHODS:
+            raise ValueError("unknown pattern method %r: use one of %s" % (self.method, ", ".join(PATTERN_METHODS)))
+        try:
+            width = float(self.width)
+        except (TypeError, ValueError):
+            width = float("nan")
+        if not (math.isfinite(width) and width > 0):
+            raise ValueError("the pattern width must be positive, in mm (got %r)" % (self.width,))
+        object.__setattr__(self, "width", width)
+        if self.level_set_start not in LEVEL_SET_STARTS:
+            raise ValueError(
+                "unknown level-set start %r: use one of %s" % (self.level_set_start, ", ".join(LEVEL_SET_STARTS))
+            )
+
+    def at_width(self, width):
+        """The same pattern at another spacing."""
+        return replace(self, width=width)
+
+
+def pattern_on_face(
+    face, width=None, mesh=None, max_edge_length=0.0, deflection=0.0, progress=None, heat=None, spec=None, **parameters
+):
+    """A geodesic pattern on a base (a face, a shell or a mesh; see as_surface) at spacing
+    ``width`` (mm): ``parameters`` are the fields of PatternSpec (method, uv, source_angle, angle,
+    max_curves, tolerance, min_piece_length, alignment, source_edge, level_set_start, lambda_,
+    nu, max_iterations, solver), or give a whole ``spec``. ``mesh``: a tessellation of the base
+    to use (else made from max_edge_length and deflection); ``heat``: a HeatDistanceSolver on it
+    to reuse; ``progress(fraction)`` returning False cancels (geopat.Cancelled).
+    Returns a PatternResult with one shape on the base per curve or piece (a B-spline edge on a face).
+    """
+    if spec is None:
+        spec = PatternSpec(width=width, **parameters)
+    elif width is not None or parameters:
+        raise ValueError("give the pattern as spec or as width and parameters, not both")
+    return _pattern(as_surface(face), spec, mesh, max_edge_length, deflection, progress, heat)
+
+
+def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
+    method, width = spec.method, float(spec.width)
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection)
-    start, direction, source_angle = _source(face, mesh, uv, source_angle, source_edge)
-    width = float(width)
+    start, direction, source_angle = _source(face, mesh, spec.uv, spec.source_angle, spec.source_edge)
     if method == "parallel transport":
-        core = geopat.parallel_transport_pattern(mesh, start, direction, width, math.radians(angle))
+        core = geopat.parallel_transport_pattern(mesh, start, direction, width, math.radians(spec.angle))
         rows, spacing, coverage, stop = [(c,) for c in core.curves], core.spacing, core.coverage, ""
     elif method == "evolution":
-        core = geopat.evolution_pattern(mesh, start, direction, width, max_curves=int(max_curves))
+        core = geopat.evolution_pattern(mesh, start, direction, width, max_curves=int(spec.max_curves))
         pat = core.pattern
         rows, spacing, coverage, stop = [(c,) for c in pat.curves], pat.spacing, pat.coverage, core.stop_reason
     elif method == "piecewise evolution":
@@ -157,22 +189,22 @@ def pattern_on_face(
             start,
             direction,
             width,
-            tolerance=float(tolerance),
-            min_piece_length=float(min_piece_length),
-            alignment=float(alignment),
-            max_rows=int(max_curves),
+            tolerance=float(spec.tolerance),
+            min_piece_length=float(spec.min_piece_length),
+            alignment=float(spec.alignment),
+            max_rows=int(spec.max_curves),
         )
         rows, spacing, coverage, stop = core.rows, core.spacing, core.coverage, core.stop_reason
     elif method == "level set":
-        phi0 = level_set_start_field(mesh, start, direction, width, level_set_start, heat)
+        phi0 = level_set_start_field(mesh, start, direction, width, spec.level_set_start, heat)
         core = geopat.level_set_pattern(
             mesh,
             phi0,
             width,
-            lambda_=float(lambda_),
-            nu=float(nu),
-            solver=solver,
-            max_iterations=int(max_iterations),
+            lambda_=float(spec.lambda_),
+            nu=float(spec.nu),
+            solver=spec.solver,
+            max_iterations=int(spec.max_iterations),
             progress=progress,
         )
         rows, spacing, coverage, stop = core.levels[0], core.spacing[0], core.coverage[0], _words(core.stop)
@@ -181,10 +213,10 @@ def pattern_on_face(
             mesh,
             direction,
             width,
-            tolerance=float(tolerance),
-            lambda_=float(lambda_),
-            nu=float(nu),
-            max_iterations=int(max_iterations),
+            tolerance=float(spec.tolerance),
+            lambda_=float(spec.lambda_),
+            nu=float(spec.nu),
+            max_iterations=int(spec.max_iterations),
             progress=progress,
         )
         patches = core.patches
@@ -200,6 +232,7 @@ def pattern_on_face(
     rows = tuple(tuple(row) for row in rows)
     edges, uvs, edge_rows = _edges_on_face(face, mesh, rows)
     return PatternResult(
+        spec=spec,
         method=method,
         rows=rows,
         spacing=tuple(spacing),

@@ -5,31 +5,11 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 import FreeCAD as App
 
 from ..compute import panels
-from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, saved_view_providers, uv_property
+from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, saved_view_providers
+from .pattern import pattern_spec
 
 GROUP = "Panels"
 RESULT = "Result"
-
-
-def pattern_arguments(p):
-    """The keyword arguments of api.pattern_on_face that reproduce a GeodesicPattern object."""
-    from .pattern import source_edge
-
-    return dict(
-        pattern_method=p.Method,
-        uv=uv_property(p, "Source"),
-        source_angle=None if p.AutoSource else p.SourceAngle.Value,
-        angle=p.Angle.Value,
-        max_curves=p.MaxCurves,
-        piece_tolerance=p.Tolerance,
-        min_piece_length=p.MinPieceLength.Value,
-        alignment=p.Alignment,
-        source_edge=source_edge(p),
-        level_set_start=p.LevelSetStart,
-        lambda_=p.Lambda,
-        nu=p.Nu,
-        max_iterations=p.MaxIterations,
-    )
 
 
 class PanelsFeature(MeshedFaceFeature):
@@ -141,7 +121,7 @@ class PanelsFeature(MeshedFaceFeature):
             raise ValueError("Panels: link a GeodesicPattern object in the Pattern property")
         face = linked_surface(pat.Face)
         # the binormal method follows the pattern's own curves; the tangent-developable method
-        # needs the pattern at half its width, made here from the pattern's parameters
+        # needs the pattern at half its width, made here from the pattern's specification
         follow = pat.Proxy.in_memory(pat, "result") if obj.Method == "binormal" else None
         mesh = follow.mesh if follow is not None else self.face_mesh(face, pat)
         res = panels.panels_on_face(
@@ -154,7 +134,7 @@ class PanelsFeature(MeshedFaceFeature):
             mesh=mesh,
             trim=obj.TrimToBoundary,
             pattern=follow,
-            **pattern_arguments(pat),
+            pattern_spec=pattern_spec(pat),
         )
         self.result = res
         obj.Shape = Part.Compound(res.faces)

@@ -16,6 +16,8 @@ from .base import (
     uv_property,
 )
 
+# the properties' defaults: PatternSpec's (one source for them)
+DEFAULTS = patterns.PatternSpec(width=1000.0)
 GROUP = "Pattern"
 RESULT = "Result"
 
@@ -28,14 +30,16 @@ class GeodesicPatternFeature(MeshedFaceFeature):
     def setup(obj):
         add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
         add_enum(obj, "Method", GROUP, "How the curves are found", patterns.PATTERN_METHODS)
-        add_property(obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", 1000.0)
+        add_property(
+            obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", DEFAULTS.width
+        )
         add_property(
             obj,
             "App::PropertyAngle",
             "Angle",
             GROUP,
             "Parallel transport method: angle of the curves to the source geodesic",
-            90.0,
+            DEFAULTS.angle,
         )
         add_uv_properties(obj, "Source", GROUP, "source point")
         add_property(
@@ -67,7 +71,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
             "MaxCurves",
             GROUP,
             "Evolution methods: most rows to each side",
-            patterns.MAX_ROWS,
+            DEFAULTS.max_curves,
         )
         add_property(
             obj,
@@ -75,7 +79,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
             "Tolerance",
             GROUP,
             "Piecewise evolution: largest deviation from the width, as a fraction of it",
-            0.05,
+            DEFAULTS.tolerance,
         )
         add_property(
             obj,
@@ -83,7 +87,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
             "MinPieceLength",
             GROUP,
             "Piecewise evolution: shortest piece aimed at (0: three widths)",
-            0.0,
+            DEFAULTS.min_piece_length,
         )
         add_property(
             obj,
@@ -91,17 +95,32 @@ class GeodesicPatternFeature(MeshedFaceFeature):
             "Alignment",
             GROUP,
             "Piecewise evolution: how far (in widths) a breakpoint moves to line up with the row before",
-            1.0,
+            DEFAULTS.alignment,
         )
         add_enum(obj, "LevelSetStart", GROUP, "Level-set method: the initial field", patterns.LEVEL_SET_STARTS)
         add_property(
-            obj, "App::PropertyFloat", "Lambda", GROUP, "Level-set methods: weight of the regularity term F_Delta", 0.01
+            obj,
+            "App::PropertyFloat",
+            "Lambda",
+            GROUP,
+            "Level-set methods: weight of the regularity term F_Delta",
+            DEFAULTS.lambda_,
         )
         add_property(
-            obj, "App::PropertyFloat", "Nu", GROUP, "Level-set methods: weight of the constant-width term F_w", 1.0
+            obj,
+            "App::PropertyFloat",
+            "Nu",
+            GROUP,
+            "Level-set methods: weight of the constant-width term F_w",
+            DEFAULTS.nu,
         )
         add_property(
-            obj, "App::PropertyInteger", "MaxIterations", GROUP, "Level-set methods: most Gauss-Newton iterations", 100
+            obj,
+            "App::PropertyInteger",
+            "MaxIterations",
+            GROUP,
+            "Level-set methods: most Gauss-Newton iterations",
+            DEFAULTS.max_iterations,
         )
         add_property(
             obj,
@@ -156,21 +175,8 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
             res = patterns.pattern_on_face(
                 face,
-                obj.Width.Value,
-                method=obj.Method,
-                uv=uv_property(obj, "Source"),
-                source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
-                angle=obj.Angle.Value,
+                spec=pattern_spec(obj),
                 mesh=mesh,
-                max_curves=obj.MaxCurves,
-                tolerance=obj.Tolerance,
-                min_piece_length=obj.MinPieceLength.Value,
-                alignment=obj.Alignment,
-                source_edge=source_edge(obj),
-                level_set_start=obj.LevelSetStart,
-                lambda_=obj.Lambda,
-                nu=obj.Nu,
-                max_iterations=obj.MaxIterations,
                 progress=progress,
                 heat=self.solver(geopat.HeatDistanceSolver, mesh) if obj.Method == "level set" else None,
             )
@@ -196,6 +202,26 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         ]
 
 
+def pattern_spec(obj):
+    """The PatternSpec a GeodesicPattern object's properties say (the one place they are read)."""
+    return patterns.PatternSpec(
+        width=obj.Width.Value,
+        method=obj.Method,
+        uv=uv_property(obj, "Source"),
+        source_angle=None if obj.AutoSource else obj.SourceAngle.Value,
+        angle=obj.Angle.Value,
+        max_curves=obj.MaxCurves,
+        tolerance=obj.Tolerance,
+        min_piece_length=obj.MinPieceLength.Value,
+        alignment=obj.Alignment,
+        source_edge=source_edge(obj),
+        level_set_start=obj.LevelSetStart,
+        lambda_=obj.Lambda,
+        nu=obj.Nu,
+        max_iterations=obj.MaxIterations,
+    )
+
+
 def source_edge(obj):
     """The edge named by the SourceEdge link, or None."""
     link = obj.SourceEdge
@@ -210,12 +236,12 @@ def source_edge(obj):
 def create_pattern(
     base,
     sub_name="Face1",
-    width=1000.0,
-    method="parallel transport",
+    width=DEFAULTS.width,
+    method=DEFAULTS.method,
     uv=None,
     source_angle=0.0,
-    angle=90.0,
-    tolerance=0.05,
+    angle=DEFAULTS.angle,
+    tolerance=DEFAULTS.tolerance,
     point=None,
     doc=None,
     name="GeodesicPattern",
