@@ -197,7 +197,7 @@ def test_an_stl_file_is_a_base_too(tmp_path):
 @pytest.mark.parametrize(
     "name, message",
     [
-        ("meshes/moebius.obj", "orientation is inconsistent"),
+        ("meshes/moebius.obj", "one-sided"),
         ("meshes/hourglass_ico.obj", "non-manifold"),
         ("meshes/triple_vierbein.obj", "more than two faces"),
     ],

@@ -68,7 +68,10 @@ SurfaceMesh& SurfaceMesh::operator=(const SurfaceMesh& o) {
   return *this;
 }
 
-SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) : V_(V), F_(F) {
+namespace {
+
+// Finite coordinates, indices in range, three distinct vertices, a positive area per triangle.
+void checkVerticesAndTriangles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) {
   const int nv = static_cast<int>(V.rows()), nf = static_cast<int>(F.rows());
   if (nv == 0) throw InvalidInput("empty mesh: no vertices were given; pass an N x 3 array of points");
   if (nf == 0) throw InvalidInput("empty mesh: no triangles were given; pass an M x 3 array of vertex indices");
@@ -99,23 +102,69 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
       throw InvalidInput(faceStr(F, f) +
                          " has zero area (its vertices are collinear or coincide): remove it or merge its vertices");
   }
-  // Undirected edge use: more than two faces on an edge is non-manifold.
-  {
-    std::unordered_map<std::uint64_t, int> uses;
-    uses.reserve(3 * nf);
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int a = F(f, k), b = F(f, (k + 1) % 3);
-        if (++uses[edgeKey(std::min(a, b), std::max(a, b))] > 2) {
-          std::ostringstream s;
-          s << "edge (" << std::min(a, b) << ", " << std::max(a, b) << ") is shared by more than two faces ("
-            << faceStr(F, f) << " is the third): the mesh is non-manifold there; split the edge or remove "
-            << "the extra faces";
-          throw InvalidInput(s.str());
+}
+
+// More than two faces on an undirected edge is non-manifold.
+void checkManifoldEdges(const Eigen::MatrixX3i& F) {
+  const int nf = static_cast<int>(F.rows());
+  std::unordered_map<std::uint64_t, int> uses;
+  uses.reserve(3 * nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (++uses[edgeKey(std::min(a, b), std::max(a, b))] > 2) {
+        std::ostringstream s;
+        s << "edge (" << std::min(a, b) << ", " << std::max(a, b) << ") is shared by more than two faces ("
+          << faceStr(F, f) << " is the third): the mesh is non-manifold there; split the edge or remove "
+          << "the extra faces";
+        throw InvalidInput(s.str());
+      }
+    }
+}
+
+// Whether the faces can be oriented consistently by flipping some of them (edge-manifold meshes):
+// faces are given signs across each edge so that neighbours agree; a contradiction means the
+// surface is one-sided (a Moebius strip).
+bool orientable(const Eigen::MatrixX3i& F) {
+  const int nf = static_cast<int>(F.rows());
+  std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> byEdge;  // (face, direction)
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      byEdge[edgeKey(std::min(a, b), std::max(a, b))].push_back({f, a < b ? +1 : -1});
+    }
+  std::vector<std::vector<std::pair<int, int>>> links(nf);  // neighbour, +1: same orientation needed
+  for (const auto& [key, uses] : byEdge)
+    if (uses.size() == 2) {
+      const int same = uses[0].second != uses[1].second ? +1 : -1;  // opposite directions agree
+      links[uses[0].first].push_back({uses[1].first, same});
+      links[uses[1].first].push_back({uses[0].first, same});
+    }
+  std::vector<int> sign(nf, 0), stack;
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if (sign[f0]) continue;
+    sign[f0] = 1;
+    stack.assign(1, f0);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (const auto& [g, same] : links[f]) {
+        const int want = sign[f] * same;
+        if (!sign[g]) {
+          sign[g] = want;
+          stack.push_back(g);
+        } else if (sign[g] != want) {
+          return false;
         }
       }
+    }
   }
-  // Directed edges: two faces running along an edge the same way have opposite orientations.
+  return true;
+}
+
+// The directed edges (a, b) -> face; two faces running along an edge the same way is refused.
+std::unordered_map<std::uint64_t, int> directedEdges(const Eigen::MatrixX3i& F) {
+  const int nf = static_cast<int>(F.rows());
   std::unordered_map<std::uint64_t, int> directed;
   directed.reserve(3 * nf);
   for (int f = 0; f < nf; ++f)
@@ -125,11 +174,32 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
       if (!fresh) {
         std::ostringstream s;
         s << "faces " << it->second << " and " << f << " both run along edge (" << a << ", " << b
-          << ") in the same direction: the orientation is inconsistent; flip one of them "
-          << "(reverse its vertex order) so that neighbours agree";
+          << ") in the same direction: ";
+        if (orientable(F))
+          s << "the orientation is inconsistent; flip one of them (reverse its vertex order) so that neighbours agree";
+        else
+          s << "the surface is one-sided (like a Moebius strip): no flipping of faces orients it; cut it open "
+            << "into a two-sided piece";
         throw InvalidInput(s.str());
       }
     }
+  return directed;
+}
+
+}  // namespace
+
+SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) : V_(V), F_(F) {
+  checkVerticesAndTriangles(V, F);
+  checkManifoldEdges(F);
+  linkNeighbours(directedEdges(F));
+  buildFans();
+  buildTopology();
+  buildGeometry();
+}
+
+void SurfaceMesh::linkNeighbours(const std::unordered_map<std::uint64_t, int>& directed) {
+  const int nf = numFaces();
+  const auto& F = F_;
   adj_.assign(3 * nf, -1);
   adjEdge_.assign(3 * nf, -1);
   numEdges_ = 0;
@@ -148,13 +218,16 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
         ++numEdges_;
       }
     }
+}
+
+void SurfaceMesh::buildFans() {
+  const int nv = numVertices(), nf = numFaces();
+  const auto& F = F_;
   // Non-manifold vertices: the faces around a vertex must form one fan.
-  std::vector<int> fanCount(nv, 0), vertexFaceCount(nv, 0);
+  std::vector<int> fanCount(nv, 0);
   vertexFace_.assign(2 * nv, -1);
   boundaryVertex_.assign(nv, 0);
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) ++vertexFaceCount[F(f, k)];
-  // Walk each fan clockwise to its start (boundary) or around (closed), count faces reached.
+  // Walk each fan clockwise to its start (boundary) or around (closed).
   std::vector<char> seenCorner(3 * nf, 0);
   for (int f0 = 0; f0 < nf; ++f0)
     for (int c0 = 0; c0 < 3; ++c0) {
@@ -176,10 +249,8 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
       }
       // Walk counter-clockwise from (f, c), marking the fan.
       const int startF = f, startC = c;
-      int count = 0;
       for (;;) {
         seenCorner[3 * f + c] = 1;
-        ++count;
         const int e = (c + 2) % 3;  // edge v_{c+2} -> v
         const int g = adj_[3 * f + e];
         if (g < 0) break;
@@ -188,8 +259,7 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
         c = gc;
         if (f == startF && c == startC) break;
       }
-      ++fanCount[v];
-      if (fanCount[v] > 1) {
+      if (++fanCount[v] > 1) {
         std::ostringstream s;
         s << "vertex " << v << " is non-manifold: its faces form more than one fan (the surface touches itself "
           << "there); duplicate the vertex for each fan or remove faces";
@@ -198,10 +268,7 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
       vertexFace_[2 * v] = startF;
       vertexFace_[2 * v + 1] = startC;
       if (!closed) boundaryVertex_[v] = 1;
-      (void)count;
     }
-  buildTopology();
-  buildGeometry();
 }
 
 void SurfaceMesh::buildTopology() {

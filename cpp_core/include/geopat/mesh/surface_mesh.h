@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "geopat/core/huge_page_allocator.h"
@@ -151,6 +153,8 @@ class SurfaceMesh {
  private:
   friend struct SurfaceMeshAccess;
   struct OM;  // OpenMesh half-edge structure, hidden
+  void linkNeighbours(const std::unordered_map<std::uint64_t, int>& directedEdges);  ///< adj_, adjEdge_, numEdges_
+  void buildFans();  ///< vertexFace_, boundaryVertex_; refuses non-manifold vertices
   void buildTopology();
   void buildGeometry();
 
