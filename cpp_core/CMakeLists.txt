@@ -35,7 +35,12 @@ add_library(geopat_core STATIC
   src/pattern/initial_fields.cpp
   src/pattern/geodesic_web.cpp
   src/pattern/vector_field.cpp
-  src/panel/panels.cpp
+  src/panel/strips.cpp
+  src/panel/binormal.cpp
+  src/panel/tangent_developable.cpp
+  src/panel/panel.cpp
+  src/panel/development.cpp
+  src/panel/panel_quality.cpp
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)
