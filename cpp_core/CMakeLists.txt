@@ -35,6 +35,7 @@ add_library(geopat_core STATIC
   src/pattern/initial_fields.cpp
   src/pattern/geodesic_web.cpp
   src/pattern/vector_field.cpp
+  src/pattern/segmentation.cpp
   src/panel/strips.cpp
   src/panel/binormal.cpp
   src/panel/tangent_developable.cpp
