@@ -120,12 +120,13 @@ void bindGeodesic(py::module_& m) {
       "Traces a straightest geodesic (Polthier and Schmies 1998).\n\n"
       "start: a 3D point (snapped to the closest surface point) or (face, barycentric).\n"
       "direction: a 3D tangent vector (projected onto the surface). The trace stops at the\n"
-      "boundary, at `length`, after `max_steps` face crossings or, with stop_when_closed, where\n"
-      "it passes its start again heading the same way (\"closed\"), and says which in `stop`.");
+      "boundary, at `length`, after `max_steps` face crossings (0: 10 million, or 20 per face when\n"
+      "the length is infinite) or, with stop_when_closed, where it passes its start again heading\n"
+      "the same way (\"closed\"), and says which in `stop`.");
 
   m.def(
       "trace_geodesics",
-      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, const RowMatX3d& directions,
+      [](const SurfaceMesh& mesh, const Indices& faces, const RowMatX3d& bary, const RowMatX3d& directions,
          double length, long maxSteps, double vertexTolerance, int threads) {
         const auto starts = toSurfacePoints(mesh, faces, bary);
         std::vector<Eigen::Vector3d> dirs(directions.rows());
@@ -206,7 +207,7 @@ void bindGeodesic(py::module_& m) {
           py::arg("vertices"), "Distance per vertex from a set of source vertices (inf where unreachable).")
       .def(
           "from_points",
-          [](const PyHeat& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+          [](const PyHeat& s, const Indices& faces, const RowMatX3d& bary) {
             const auto pts = toSurfacePoints(*s.mesh, faces, bary);
             py::gil_scoped_release nogil;
             return s.solver->fromPoints(pts);
@@ -218,7 +219,7 @@ void bindGeodesic(py::module_& m) {
 
   m.def(
       "transport",
-      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, const Eigen::Vector3d& v0) {
+      [](const SurfaceMesh& mesh, const Indices& faces, const RowMatX3d& bary, const Eigen::Vector3d& v0) {
         const auto pts = toSurfacePoints(mesh, faces, bary);
         TransportResult r;
         {
@@ -234,7 +235,7 @@ void bindGeodesic(py::module_& m) {
 
   m.def(
       "join_with_shortest_paths",
-      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, bool closed) {
+      [](const SurfaceMesh& mesh, const Indices& faces, const RowMatX3d& bary, bool closed) {
         const auto pts = toSurfacePoints(mesh, faces, bary);
         std::vector<SurfacePoint> out;
         {
@@ -248,7 +249,7 @@ void bindGeodesic(py::module_& m) {
 
   m.def(
       "gaussian_curvature_at",
-      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+      [](const SurfaceMesh& mesh, const Indices& faces, const RowMatX3d& bary) {
         const auto pts = toSurfacePoints(mesh, faces, bary);
         return vec(gaussianCurvatureAt(mesh, pts));
       },
@@ -258,7 +259,7 @@ void bindGeodesic(py::module_& m) {
 
   m.def(
       "darboux_frame",
-      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary, bool exact, double spacing) {
+      [](const SurfaceMesh& mesh, const Indices& faces, const RowMatX3d& bary, bool exact, double spacing) {
         const auto pts = toSurfacePoints(mesh, faces, bary);
         DarbouxOptions o;
         o.exact = exact;
@@ -278,8 +279,8 @@ void bindGeodesic(py::module_& m) {
 
   m.def(
       "jacobi_field",
-      [](const SurfaceMesh& mesh, const Eigen::VectorXi& faces, const RowMatX3d& bary,
-         const std::vector<double>& target, bool exact) {
+      [](const SurfaceMesh& mesh, const Indices& faces, const RowMatX3d& bary, const std::vector<double>& target,
+         bool exact) {
         const auto pts = toSurfacePoints(mesh, faces, bary);
         JacobiOptions o;
         o.exact = exact;

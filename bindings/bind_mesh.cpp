@@ -17,7 +17,7 @@ void bindMesh(py::module_& m) {
       "Build it from arrays with SurfaceMesh(V, F), from a file with SurfaceMesh.from_file(path), or\n"
       "from an OpenCASCADE face with SurfaceMesh.from_brep(brep_string, ...). Invalid input raises\n"
       "ValueError naming the first offending element.")
-      .def(py::init([](const RowMatX3d& V, const RowMatX3i& F) {
+      .def(py::init([](const RowMatX3d& V, const IndexRows& F) {
              return std::make_shared<SurfaceMesh>(Eigen::MatrixX3d(V), Eigen::MatrixX3i(F));
            }),
            py::arg("V"), py::arg("F"), "Mesh from an N x 3 float array of points and an M x 3 int array of triangles.")
@@ -137,7 +137,7 @@ void bindMesh(py::module_& m) {
                              "Number of charts (CAD faces) the parameters belong to; 0 without parameters.")
       .def(
           "chart_of",
-          [](const SurfaceMesh& s, const Eigen::VectorXi& faces) {
+          [](const SurfaceMesh& s, const Indices& faces) {
             Eigen::VectorXi out(faces.size());
             for (Eigen::Index i = 0; i < faces.size(); ++i) {
               s.checkSurfacePoint(SurfacePoint{faces[i], Eigen::Vector3d(1, 0, 0)}, "chart_of");
@@ -151,7 +151,7 @@ void bindMesh(py::module_& m) {
       .def("corner_parameters", &SurfaceMesh::cornerParameters, "M x 6 (u, v) per triangle corner.")
       .def(
           "parameters",
-          [](const SurfaceMesh& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+          [](const SurfaceMesh& s, const Indices& faces, const RowMatX3d& bary) {
             const auto pts = toSurfacePoints(s, faces, bary);
             Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> uv(pts.size(), 2);
             {
@@ -164,7 +164,7 @@ void bindMesh(py::module_& m) {
           "(u, v) of surface points, refined by Newton projection onto the exact surface.")
       .def(
           "exact_positions",
-          [](const SurfaceMesh& s, const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+          [](const SurfaceMesh& s, const Indices& faces, const RowMatX3d& bary) {
             const auto pts = toSurfacePoints(s, faces, bary);
             RowMatX3d X(pts.size(), 3);
             {

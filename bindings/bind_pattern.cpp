@@ -17,7 +17,7 @@ void bindPatternResults(py::module_& m) {
   py::class_<MeshCurve> curve(m, "MeshCurve",
                               "A curve on a mesh as surface points (faces, barycentric), in the tracers' convention.");
   curve
-      .def(py::init([](const Eigen::VectorXi& faces, const RowMatX3d& bary) {
+      .def(py::init([](const Indices& faces, const RowMatX3d& bary) {
              if (faces.size() != bary.rows())
                throw InvalidInput("a MeshCurve's faces and barycentric coordinates need the same length");
              MeshCurve c;
@@ -282,7 +282,7 @@ void bindPattern(py::module_& m) {
 
   m.def(
       "distance_field",
-      [](const PyHeat& heat, const Eigen::VectorXi& faces, const RowMatX3d& bary, double width) {
+      [](const PyHeat& heat, const Indices& faces, const RowMatX3d& bary, double width) {
         const auto pts = toSurfacePoints(*heat.mesh, faces, bary);
         MeshCurve c{pts};
         py::gil_scoped_release nogil;

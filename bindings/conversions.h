@@ -3,6 +3,7 @@
 #pragma once
 #include <pybind11/eigen.h>
 #include <pybind11/functional.h>
+#include <limits>
 #include <optional>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -34,6 +35,72 @@ namespace geopat::bind {
 
 using RowMatX3d = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using RowMatX3i = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+// Index arrays from Python (faces of surface points, a mesh's triangles): any integer dtype, each
+// value within the int32 range; a float array is refused instead of truncated (0.7 -> 0), an
+// int64 value past 2^31 instead of wrapped to a valid index.
+struct Indices : Eigen::VectorXi {
+  Indices() = default;
+  explicit Indices(Eigen::VectorXi v) : Eigen::VectorXi(std::move(v)) {}
+};
+struct IndexRows : RowMatX3i {
+  IndexRows() = default;
+  explicit IndexRows(RowMatX3i v) : RowMatX3i(std::move(v)) {}
+};
+
+// The values of an integer array of `columns` columns (0: one dimension), checked as above.
+inline std::vector<int> checkedIndices(const py::handle& h, int columns, const char* what) {
+  py::array a = py::array::ensure(h);
+  if (!a) throw InvalidInput(std::string(what) + " must be an array of integers");
+  const bool shaped = columns == 0 ? a.ndim() == 1 : (a.ndim() == 2 && a.shape(1) == columns);
+  if (a.size() > 0 && !shaped)
+    throw InvalidInput(
+        std::string(what) + (columns == 0 ? " must be one-dimensional" : " must have 3 columns") +
+        " (got an array of shape " +
+        std::string(py::str(py::tuple(py::cast(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()))))) + ")");
+  if (a.size() == 0) return {};
+  const char kind = a.dtype().kind();
+  if (kind != 'i' && kind != 'u')
+    throw InvalidInput(std::string(what) + " must hold integers (got " + std::string(py::str(a.dtype())) +
+                       " values; indices are not rounded)");
+  const auto v = py::array_t<long long, py::array::forcecast | py::array::c_style>::ensure(a);
+  std::vector<int> out(v.size());
+  const long long* data = v.data();
+  for (py::ssize_t i = 0; i < v.size(); ++i) {
+    if (data[i] < std::numeric_limits<int>::min() || data[i] > std::numeric_limits<int>::max() ||
+        (kind == 'u' && data[i] < 0))
+      throw InvalidInput(std::string(what) + " holds " + std::to_string(static_cast<unsigned long long>(data[i])) +
+                         ", beyond the range of indices");
+    out[i] = static_cast<int>(data[i]);
+  }
+  return out;
+}
+
+}  // namespace geopat::bind
+
+namespace pybind11::detail {
+template <>
+struct type_caster<geopat::bind::Indices> {
+  PYBIND11_TYPE_CASTER(geopat::bind::Indices, const_name("numpy.ndarray[int]"));
+  bool load(handle src, bool) {
+    const std::vector<int> v = geopat::bind::checkedIndices(src, 0, "an index array");
+    value = geopat::bind::Indices(Eigen::Map<const Eigen::VectorXi>(v.data(), v.size()));
+    return true;
+  }
+};
+template <>
+struct type_caster<geopat::bind::IndexRows> {
+  PYBIND11_TYPE_CASTER(geopat::bind::IndexRows, const_name("numpy.ndarray[int, M x 3]"));
+  bool load(handle src, bool) {
+    const std::vector<int> v = geopat::bind::checkedIndices(src, 3, "the triangles' vertex indices");
+    using Rows = geopat::bind::RowMatX3i;
+    value = geopat::bind::IndexRows(Eigen::Map<const Rows>(v.data(), v.size() / 3, 3));
+    return true;
+  }
+};
+}  // namespace pybind11::detail
+
+namespace geopat::bind {
 
 // A trace owned by Python; its arrays are read-only numpy views of the C++ vectors (no copy).
 struct PyTrace {
@@ -134,16 +201,17 @@ inline TraceOptions traceOptions(double length, long maxSteps, double vertexTole
   return o;
 }
 
-// A Python progress callable (fraction -> bool, False cancels) as a core callback.
+// A Python progress callable (fraction -> bool: True goes on, False cancels) as a core callback;
+// any other return value (None included) is an error, so that a callback that forgot its return
+// neither cancels nor is taken for a yes.
 inline ProgressCallback progressOf(const py::object& fn) {
   if (fn.is_none()) return {};
   return [fn](double x) {
     py::gil_scoped_acquire gil;
     const py::object r = fn(x);
-    if (r.is_none()) return true;  // a callback that only reports
     if (!py::isinstance<py::bool_>(r))
-      throw InvalidInput("progress must return True (go on), False (cancel) or None; it returned " +
-                         std::string(py::repr(r)));
+      throw InvalidInput("progress must return True (go on) or False (cancel); it returned " +
+                         std::string(py::repr(r)) + ": return True to go on");
     return r.cast<bool>();
   };
 }

@@ -211,14 +211,79 @@ def test_a_point_too_far_away_is_refused_not_read_as_face_minus_one():
     assert 0 <= f < m.n_faces
 
 
-def test_a_progress_callback_that_returns_none_goes_on_and_other_values_are_refused():
+def test_a_progress_callback_must_return_a_bool():
     m = geopat.make_grid(8, 8, 1.0, 1.0)
     phi = geopat.random_field(m, 0.25)
     seen = []
-    r = geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=lambda f: seen.append(f))
+    r = geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=lambda f: seen.append(f) or True)
     assert seen and r.iterations >= 1
-    with pytest.raises(ValueError, match="progress must return True"):
-        geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=lambda f: "yes")
+    for bad in (lambda f: None, lambda f: "yes"):
+        with pytest.raises(ValueError, match="return True to go on"):
+            geopat.level_set_pattern(m, phi, 0.25, max_iterations=3, progress=bad)
+
+
+def test_index_arrays_are_integers_within_range_never_rounded_or_wrapped():
+    m = geopat.make_grid(4, 4, 1.0, 1.0)
+    bary = np.array([[0.2, 0.3, 0.5]])
+    for faces in (np.array([1]), np.array([1], dtype=np.int64), np.array([1], dtype=np.uint16), [1]):
+        assert geopat.gaussian_curvature_at(m, faces, bary).shape == (1,)
+    with pytest.raises(ValueError, match="must hold integers"):
+        geopat.gaussian_curvature_at(m, np.array([0.7]), bary)
+    with pytest.raises(ValueError, match="beyond the range of indices"):
+        geopat.gaussian_curvature_at(m, np.array([2**31 + 1], dtype=np.int64), bary)
+    with pytest.raises(ValueError, match="must hold integers"):
+        geopat.SurfaceMesh(np.eye(3), np.array([[0.0, 1.0, 2.0]]))
+    with pytest.raises(ValueError, match="3 columns"):
+        geopat.SurfaceMesh(np.eye(3), np.array([[0, 1, 2, 0]]))
+    assert geopat.SurfaceMesh(np.eye(3), np.array([[0, 1, 2]], dtype=np.int64)).n_faces == 1
+
+
+def test_mesh_files_are_read_as_written_and_lying_headers_refused(tmp_path):
+    tri = "0 0 0\n1 0 0\n0 1 0\n"
+    plain = tmp_path / "t.off"
+    plain.write_text("OFF\n3 1 0\n" + tri + "3 0 1 2\n")
+    coff = tmp_path / "c.off"  # colours after every vertex and face
+    coff.write_text("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 9 9 9\n")
+    noff = tmp_path / "n.off"  # normals after every vertex
+    noff.write_text("NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n")
+    ref = geopat.SurfaceMesh.from_file(str(plain))
+    for f in (coff, noff):
+        got = geopat.SurfaceMesh.from_file(str(f))
+        np.testing.assert_array_equal(got.vertices, ref.vertices)
+        np.testing.assert_array_equal(got.faces, ref.faces)
+    huge = tmp_path / "huge.off"  # 60 bytes that claim two billion vertices
+    huge.write_text("OFF\n2000000000 1 0\n" + tri + "3 0 1 2\n")
+    with pytest.raises(ValueError, match="claims 2000000000 vertices"):
+        geopat.SurfaceMesh.from_file(str(huge))
+    noise = tmp_path / "noise.stl"
+    noise.write_bytes(bytes(range(256)) * 3)
+    with pytest.raises(ValueError, match="no triangles could be read"):
+        geopat.SurfaceMesh.from_file(str(noise))
+
+
+def test_work_is_bounded_before_it_starts():
+    sphere = geopat.make_icosphere(1.0, 3)  # closed: an unbounded trace never ends by itself
+    t = geopat.trace_geodesic(sphere, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0))
+    assert t.stop == "step_limit" and len(t.points) <= max(100000, 20 * sphere.n_faces) + 2
+    with pytest.raises(ValueError, match="max_steps must be positive"):
+        geopat.trace_geodesic(sphere, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), max_steps=-1)
+    faces, bary = t.faces[:50], t.barycentric[:50]
+    with pytest.raises(ValueError, match="choose a spacing of at least"):
+        geopat.darboux_frame(sphere, faces, bary, spacing=1e-9)
+    big = geopat.make_icosphere(1.0, 6)  # 81,920 triangles: four refinements would be 21 million
+    with pytest.raises(ValueError, match="use refinements = 2"):
+        geopat.HeatDistanceSolver(big, refinements=4)
+    with pytest.raises(ValueError, match="no two curves fit"):
+        geopat.parallel_transport_pattern(sphere, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), 100.0)
+
+
+def test_angles_of_the_core_are_radians_and_messages_say_so():
+    m = geopat.make_grid(8, 8, 1.0, 1.0)
+    phi = [geopat.random_field(m, 0.25, seed=s) for s in (1, 2)]
+    with pytest.raises(ValueError, match=r"radians .*got 60 rad \(3437"):
+        geopat.geodesic_web(m, phi, 0.25, angle=60.0)
+    with pytest.raises(ValueError, match="min_ruling_angle must lie in .* radians"):
+        geopat.binormal_panels(m, [], 0.5, min_ruling_angle=30.0)
 
 
 def test_panels_made_in_python_are_checked_and_measured_exactly():

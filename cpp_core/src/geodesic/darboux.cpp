@@ -70,7 +70,15 @@ DarbouxFrame darbouxFrame(const SurfaceMesh& mesh, const std::vector<SurfacePoin
   for (size_t i = 1; i < keep.size(); ++i) s.push_back(s.back() + (X[keep[i]] - X[keep[i - 1]]).norm());
   DarbouxFrame fr;
   if (options.spacing > 0 && s.back() > 2 * options.spacing) {
-    const int m = static_cast<int>(std::ceil(s.back() / options.spacing));
+    // the resampled curve is bounded before it is made: a million points at most
+    const double count = std::ceil(s.back() / options.spacing);
+    if (!(count <= 1e6)) {
+      std::ostringstream msg;
+      msg << "the resampling spacing " << options.spacing << " would put " << count << " points on a curve " << s.back()
+          << " long (a million at most): choose a spacing of at least " << s.back() / 1e6;
+      throw InvalidInput(msg.str());
+    }
+    const int m = static_cast<int>(count);
     size_t j = 0;
     for (int k = 0; k <= m; ++k) {
       const double t = s.back() * k / m;

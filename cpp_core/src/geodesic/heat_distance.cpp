@@ -31,7 +31,19 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
     : impl_(std::make_unique<Impl>(mesh)) {
   if (!(options.timeFactor > 0)) throw InvalidInput("the heat method's time factor must be positive");
   if (options.refinements < 0 || options.refinements > 4)
-    throw InvalidInput("the heat method's refinements must lie in [0, 4]");
+    throw InvalidInput("the heat method's refinements must lie in [0, 4] (got " + std::to_string(options.refinements) +
+                       ")");
+  // each refinement multiplies the triangles by 4: the factorisation is bounded before it starts
+  // (one refinement, the default, always; more up to 4 million triangles)
+  const double mostTriangles = std::max(4e6, 4.0 * mesh.numFaces());
+  if (static_cast<double>(mesh.numFaces()) * std::pow(4.0, options.refinements) > mostTriangles) {
+    int fits = options.refinements;
+    while (fits > 0 && static_cast<double>(mesh.numFaces()) * std::pow(4.0, fits) > mostTriangles) --fits;
+    throw InvalidInput(
+        "the heat method's refinements = " + std::to_string(options.refinements) + " would solve on " +
+        std::to_string(static_cast<long long>(mesh.numFaces() * std::pow(4.0, options.refinements))) +
+        " triangles (at most 4 million, or 4 times the mesh's): use refinements = " + std::to_string(fits));
+  }
   Impl& I = *impl_;
   I.tr = options.intrinsicDelaunay ? intrinsicDelaunay(mesh) : intrinsicTriangulation(mesh);
   I.nv = mesh.numVertices();

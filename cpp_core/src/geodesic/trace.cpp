@@ -28,6 +28,14 @@ const char* toString(TraceStop s) {
 
 namespace {
 
+// TraceOptions::maxSteps, 0 resolved (see trace.h).
+long stepBudget(const SurfaceMesh& m, const TraceOptions& o) {
+  constexpr long most = 10'000'000;
+  if (o.maxSteps > 0) return o.maxSteps;
+  if (std::isfinite(o.length) || !o.recordPath) return most;
+  return std::clamp<long>(20L * m.numFaces(), 100'000, most);
+}
+
 inline Eigen::Vector2d rotate(const Eigen::Vector2d& d, const Eigen::Vector2d& cs) {
   return {cs.x() * d.x() - cs.y() * d.y(), cs.y() * d.x() + cs.x() * d.y()};
 }
@@ -50,7 +58,8 @@ struct State {
 
 class Tracer {
  public:
-  Tracer(const SurfaceMesh& m, const TraceOptions& o, TraceResult& r) : mesh_(m), opt_(o), res_(r) {}
+  Tracer(const SurfaceMesh& m, const TraceOptions& o, TraceResult& r)
+      : mesh_(m), opt_(o), res_(r), maxSteps_(stepBudget(m, o)) {}
 
   /// Watch for the curve passing x0 again heading along d0 (both 3D).
   void closeAt(const Eigen::Vector3d& x0, const Eigen::Vector3d& d0) {
@@ -105,7 +114,7 @@ class Tracer {
     double remaining = opt_.length;
     const double tol = opt_.vertexTolerance;
     for (;;) {
-      if (res_.crossings >= opt_.maxSteps) {
+      if (res_.crossings >= maxSteps_) {
         finish(s, TraceStop::StepLimit);
         return;
       }
@@ -210,6 +219,7 @@ class Tracer {
   const SurfaceMesh& mesh_;
   const TraceOptions& opt_;
   TraceResult& res_;
+  const long maxSteps_;
   bool closing_ = false;
   Eigen::Vector3d x0_, d0_;
   double radius_ = 0, minLength_ = 0;
@@ -217,7 +227,9 @@ class Tracer {
 
 void checkOptions(const TraceOptions& o) {
   if (!(o.length > 0)) throw InvalidInput("trace length must be positive (got " + std::to_string(o.length) + ")");
-  if (o.maxSteps <= 0) throw InvalidInput("maxSteps must be positive");
+  if (o.maxSteps < 0)
+    throw InvalidInput("max_steps must be positive, or 0 for the automatic budget (got " + std::to_string(o.maxSteps) +
+                       ")");
   if (!(o.closeRadius >= 0) || !std::isfinite(o.closeRadius))
     throw InvalidInput("closeRadius must be >= 0 (0: the mean edge length)");
   if (!(o.vertexTolerance >= 0 && o.vertexTolerance < 0.5)) throw InvalidInput("vertexTolerance must lie in [0, 0.5)");

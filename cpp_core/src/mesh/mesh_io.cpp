@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -46,12 +48,25 @@ bool token(std::istream& in, std::string& t) {
   return false;
 }
 
-Raw readOff(const std::string& path, std::istream& in) {
+// The next line that holds something (not blank, not a comment); false at the end of the file.
+bool contentLine(std::istream& in, std::string& line) {
+  while (std::getline(in, line)) {
+    const size_t k = line.find_first_not_of(" \t\r");
+    if (k != std::string::npos && line[k] != '#') return true;
+  }
+  return false;
+}
+
+// OFF, COFF (colours after each vertex and face) and NOFF (normals after each vertex): the first
+// three numbers of a vertex line are its position, the rest is ignored. The counts of the header
+// are checked against the file's size before anything is allocated.
+Raw readOff(const std::string& path, std::istream& in, std::uintmax_t fileBytes) {
   Raw r;
   std::string t;
   if (!token(in, t) || t.find("OFF") == std::string::npos) bad(path, "an OFF file starts with 'OFF'");
+  if (t != "OFF" && t != "COFF" && t != "NOFF" && t != "CNOFF" && t != "NCOFF")
+    bad(path, "'" + t + "' files are not supported: use OFF, COFF or NOFF");
   long nv = 0, nf = 0, ne = 0;
-  if (t.size() > 3 && t != "COFF" && t != "NOFF") bad(path, "only plain OFF files are supported");
   auto num = [&](auto& x) {
     if (!token(in, t)) bad(path, "the file ends early");
     std::istringstream s(t);
@@ -61,30 +76,31 @@ Raw readOff(const std::string& path, std::istream& in) {
   num(nf);
   num(ne);
   if (nv < 0 || nf < 0) bad(path, "negative vertex or face count");
-  const bool colour = t == "COFF";
+  // a vertex takes at least 6 bytes ("0 0 0\n"), a face at least 8 ("3 0 1 2\n")
+  if (static_cast<double>(nv) * 6 + static_cast<double>(nf) * 8 > static_cast<double>(fileBytes))
+    bad(path, "its header claims " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                  " faces, more than a file of " + std::to_string(fileBytes) +
+                  " bytes can hold: it is truncated or not an OFF file");
+  std::string line;
+  std::getline(in, line);  // the rest of the counts' line
   r.V.resize(nv);
   for (long i = 0; i < nv; ++i) {
-    for (int c = 0; c < 3; ++c) num(r.V[i][c]);
-    if (colour)
-      for (int c = 0; c < 4; ++c) {
-        double x;
-        num(x);
-      }
-  }
-  std::string line;
-  std::getline(in, line);
-  for (long f = 0; f < nf; ++f) {
-    if (!std::getline(in, line)) bad(path, "the file ends before face " + std::to_string(f));
+    if (!contentLine(in, line)) bad(path, "the file ends before vertex " + std::to_string(i));
     std::istringstream s(line);
-    int n;
-    if (!(s >> n)) {
-      --f;  // blank or comment line
-      continue;
-    }
-    std::vector<int> ids(std::max(n, 0));
+    if (!(s >> r.V[i][0] >> r.V[i][1] >> r.V[i][2]))
+      bad(path, "vertex " + std::to_string(i) + " needs three coordinates (line '" + line + "')");
+  }
+  for (long f = 0; f < nf; ++f) {
+    if (!contentLine(in, line)) bad(path, "the file ends before face " + std::to_string(f));
+    std::istringstream s(line);
+    long n = 0;
+    if (!(s >> n)) bad(path, "face " + std::to_string(f) + " does not start with its vertex count");
+    if (n < 3) bad(path, "face " + std::to_string(f) + " has fewer than 3 vertices");
+    if (n > nv)
+      bad(path, "face " + std::to_string(f) + " lists " + std::to_string(n) + " vertices, more than the file has");
+    std::vector<int> ids(n);
     for (int& id : ids)
       if (!(s >> id)) bad(path, "face " + std::to_string(f) + " lists fewer than " + std::to_string(n) + " vertices");
-    if (n < 3) bad(path, "face " + std::to_string(f) + " has fewer than 3 vertices");
     r.polygon(ids);
   }
   return r;
@@ -176,14 +192,18 @@ SurfaceMesh readMesh(const std::string& path) {
   if (!in.good()) throw InvalidInput("cannot open mesh file '" + path + "': check the path");
   const std::string ext = lower(path.substr(path.find_last_of('.') + 1));
   Raw r;
-  if (ext == "off")
-    r = readOff(path, in);
-  else if (ext == "obj")
+  if (ext == "off") {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    r = readOff(path, in, ec ? UINTMAX_MAX : bytes);
+  } else if (ext == "obj") {
     r = readObj(path, in);
-  else if (ext == "stl")
+  } else if (ext == "stl")
     r = readStl(path);
   else
     throw InvalidInput("mesh file '" + path + "': use a .off, .obj or .stl file");
+  if (r.V.empty() || r.F.empty())
+    bad(path, "no triangles could be read from it: the file is empty, truncated or not a ." + ext + " file");
   Eigen::MatrixX3d V(r.V.size(), 3);
   for (size_t i = 0; i < r.V.size(); ++i) V.row(i) = r.V[i];
   Eigen::MatrixX3i F(r.F.size(), 3);

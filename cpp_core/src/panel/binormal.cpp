@@ -16,8 +16,7 @@ using namespace strip;
 std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& o,
                                   std::vector<Eigen::Vector3d>* splitAt) {
   if (!(o.width > 0)) throw InvalidInput("the panel width must be positive");
-  if (!(o.minRulingAngle > 0 && o.minRulingAngle < M_PI / 2))
-    throw InvalidInput("the smallest ruling angle must be between 0 and 90 degrees");
+  requireAngle(o.minRulingAngle, 0, M_PI / 2, false, "the smallest ruling angle min_ruling_angle");
   const Rulings all = rulingsAlong(mesh, curve, o);
   const size_t n = all.C.size();
   const double sinMin = std::sin(o.minRulingAngle);
@@ -68,6 +67,8 @@ std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curv
 }
 
 PanelSet binormalPanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves, const PanelOptions& options) {
+  if (!(options.width > 0)) throw InvalidInput("the panel width must be positive");
+  requireAngle(options.minRulingAngle, 0, M_PI / 2, false, "the smallest ruling angle min_ruling_angle");
   PanelSet set;
   for (size_t k = 0; k < curves.size(); ++k)
     for (Panel& p : binormalPanels(mesh, curves[k], options, &set.splits)) {

@@ -65,7 +65,7 @@ PatternStop evolveSide(const SurfaceMesh& mesh, const MeshCurve& source, int sid
 
 EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
                                   const EvolutionOptions& o) {
-  if (!(o.width > 0)) throw InvalidInput("the pattern width W must be positive");
+  requirePatternWidth(mesh, o.width);
   if (o.side < -1 || o.side > 1) throw InvalidInput("side must be -1, 0 or +1");
   mesh.checkSurfacePoint(start, "pattern start");
   const double W = o.width;

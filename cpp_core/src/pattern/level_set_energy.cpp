@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geopat/core/error.h"
+#include "geopat/pattern/pattern.h"
 
 namespace geopat {
 
@@ -29,13 +30,12 @@ struct LevelSetEnergy::Impl {
 LevelSetEnergy::LevelSetEnergy(const SurfaceMesh& mesh, const LevelSetOptions& options, int families, double angle,
                                double angleWeight)
     : impl_(std::make_unique<Impl>(mesh, options)) {
-  if (!(options.width > 0)) throw InvalidInput("the level-set width W must be positive");
+  requirePatternWidth(mesh, options.width);
   requireNonNegative(options.lambda, "the regularity weight lambda_");
   requireNonNegative(options.nu, "the width weight nu");
   requireNonNegative(angleWeight, "the angle weight angle_weight");
   if (families < 1 || families > 3) throw InvalidInput("a geodesic web has 2 or 3 families (a pattern 1)");
-  if (families > 1 && !(angle > 0 && angle <= M_PI / 2 + 1e-12))
-    throw InvalidInput("the web's crossing angle must be in (0, 90] degrees");
+  if (families > 1) requireAngle(angle, 0, M_PI / 2 + 1e-12, true, "the web's crossing angle");
   Impl& I = *impl_;
   I.m = families;
   I.cosB = std::cos(M_PI / 2 - angle);

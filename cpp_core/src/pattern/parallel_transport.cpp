@@ -99,7 +99,8 @@ MeshCurve traceBothWays(const SurfaceMesh& mesh, const SurfacePoint& start, cons
 
 Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
                                  const ParallelTransportOptions& options) {
-  if (!(options.width > 0)) throw InvalidInput("the pattern width W must be positive");
+  requirePatternWidth(mesh, options.width);
+  requireAngle(options.angle, 0, M_PI, false, "the angle of the curves to the source, angle");
   if (!(options.maxLength > 0)) throw InvalidInput("the longest geodesic must be positive");
   mesh.checkSurfacePoint(start, "pattern start");
   Pattern pat;

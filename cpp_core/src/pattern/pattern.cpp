@@ -1,6 +1,9 @@
 #include "geopat/pattern/pattern.h"
 
 #include <algorithm>
+#include <sstream>
+
+#include "geopat/core/error.h"
 
 namespace geopat {
 
@@ -34,6 +37,15 @@ std::string describeSides(const std::array<PatternStop, 2>& sides) {
     s += toString(sides[i]);
   }
   return s;
+}
+
+void requirePatternWidth(const SurfaceMesh& mesh, double width) {
+  const double diagonal = mesh.boundingBoxDiagonal();
+  if (width > 0 && width <= diagonal) return;
+  std::ostringstream s;
+  s << "the pattern width W must be positive and at most the surface's size (its bounding-box diagonal, " << diagonal
+    << " in the mesh's units); got " << width << (width > diagonal ? ": no two curves fit" : "");
+  throw InvalidInput(s.str());
 }
 
 void measurePattern(const SurfaceMesh& mesh, Pattern& pat, double width) {

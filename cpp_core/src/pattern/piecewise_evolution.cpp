@@ -232,7 +232,7 @@ void assemble(const SurfaceMesh& mesh, const MeshCurve& source, const Side (&sid
 PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& start,
                                            const Eigen::Vector3d& direction, const PiecewiseEvolutionOptions& po) {
   const EvolutionOptions& o = po.evolution;
-  if (!(o.width > 0)) throw InvalidInput("the pattern width W must be positive");
+  requirePatternWidth(mesh, o.width);
   if (!(po.tolerance > 0)) throw InvalidInput("the piecewise tolerance must be positive");
   requireNonNegative(po.minPieceLength, "min_piece_length", " (0: three widths)");
   requireNonNegative(po.alignment, "alignment", " (in widths)");

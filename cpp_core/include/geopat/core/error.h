@@ -26,6 +26,18 @@ inline void requireNonNegative(double x, const char* name, const char* hint = ""
   throw InvalidInput(s.str());
 }
 
+/// Throws InvalidInput unless lo < x < hi, or lo < x <= hi with closedAbove (NaN fails): the core's
+/// angles are radians, so the message gives the value in radians and in degrees:
+/// "<name> must lie in (0, 1.5708] radians (0 to 90 degrees), got 60 rad (3437.75 deg)<hint>".
+inline void requireAngle(double x, double lo, double hi, bool closedAbove, const char* name, const char* hint = "") {
+  if (x > lo && (x < hi || (closedAbove && x <= hi))) return;
+  constexpr double deg = 57.29577951308232;
+  std::ostringstream s;
+  s << name << " must lie in (" << lo << ", " << hi << (closedAbove ? "]" : ")") << " radians (" << lo * deg << " to "
+    << hi * deg << " degrees), got " << x << " rad (" << x * deg << " deg)" << hint;
+  throw InvalidInput(s.str());
+}
+
 /// A long computation was cancelled through its progress callback.
 class Cancelled : public Error {
  public:

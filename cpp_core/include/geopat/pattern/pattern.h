@@ -36,6 +36,10 @@ struct Pattern {
   double coverage = 0;                  ///< strip area (integrated spacing) / surface area, at most 1
 };
 
+/// Throws InvalidInput unless 0 < W <= the mesh's bounding-box diagonal: a wider spacing fits no
+/// two curves, and measuring it would trace perpendiculars round a closed surface for ever.
+void requirePatternWidth(const SurfaceMesh& mesh, double width);
+
 /// Fills pat.spacing (between consecutive curves, neighbours farther than 3 W ignored: on a
 /// closed surface that may be a curve around the back) and pat.coverage.
 void measurePattern(const SurfaceMesh& mesh, Pattern& pat, double width);
