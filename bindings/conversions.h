@@ -2,6 +2,7 @@
 // the helpers that bind the core's result structs as read-only classes, shared by every area.
 #pragma once
 #include <pybind11/eigen.h>
+#include <pybind11/eval.h>
 #include <pybind11/functional.h>
 #include <limits>
 #include <optional>
@@ -317,6 +318,40 @@ inline PanelOptions panelOptions(double width, double minRulingAngle, double spa
   o.minRulingAngle = minRulingAngle;
   o.spacing = spacing;
   return o;
+}
+
+// pybind11 2.10 (Debian's) hands out raw storage when an object made by a direct cls.__new__(cls)
+// is used without its constructor having run (pybind11 issue 6153, fixed after 2.13): a crash.
+// Every class of the module gets a __new__ that runs the constructor itself (so cls(...) works
+// as before and cls.__new__(cls) raises TypeError unless its arguments construct it) and an
+// __init__ that has nothing left to do. Objects the core returns are made without __new__.
+inline void guardConstruction(py::module_& m) {
+  py::dict scope;
+  scope["module"] = m;
+  py::exec(R"(
+def _guard(cls):
+    construct = cls.__init__
+    make = cls.__new__
+
+    def __new__(c, *args, **kwargs):
+        obj = make(c)
+        construct(obj, *args, **kwargs)  # TypeError when nothing constructs it
+        return obj
+
+    def __init__(self, *args, **kwargs):
+        pass  # constructed in __new__
+
+    cls.__new__ = staticmethod(__new__)
+    cls.__init__ = __init__
+    cls.__init__.__doc__ = construct.__doc__
+
+for _name in dir(module):
+    _cls = getattr(module, _name)
+    if isinstance(_cls, type) and not issubclass(_cls, BaseException) and _cls.__module__ == module.__name__:
+        if not hasattr(_cls, "__members__"):  # enums keep their own construction
+            _guard(_cls)
+)",
+           scope);
 }
 
 // The bindings of each area (bind_<area>.cpp), called in this order by PYBIND11_MODULE.

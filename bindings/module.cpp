@@ -23,4 +23,5 @@ PYBIND11_MODULE(geopat, m) {
   bind::bindGeodesic(m);
   bind::bindPattern(m);
   bind::bindPanel(m);
+  bind::guardConstruction(m);
 }

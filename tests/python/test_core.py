@@ -310,3 +310,17 @@ def test_panels_made_in_python_are_checked_and_measured_exactly():
     # results cannot be changed from Python
     with pytest.raises(AttributeError):
         flat.length = 0.0
+
+
+def test_objects_made_by_new_without_their_constructor_are_refused_not_crashed():
+    """pybind11 2.10 hands out raw storage for cls.__new__(cls) (a crash on first use): every class
+    of geopat constructs in __new__, so a bare __new__ raises TypeError; construction is unchanged."""
+    classes = [c for c in vars(geopat).values() if isinstance(c, type) and c.__module__ == "geopat"]
+    classes = [c for c in classes if not issubclass(c, BaseException) and not hasattr(c, "__members__")]
+    assert len(classes) >= 25
+    for cls in classes:
+        with pytest.raises(TypeError):
+            cls.__new__(cls)
+    m = geopat.SurfaceMesh(np.eye(3), [[0, 1, 2]])
+    assert m.n_faces == 1 and geopat.MeshCurve([0, 0], np.full((2, 3), 1 / 3)).faces.tolist() == [0, 0]
+    assert isinstance(geopat.HeatDistanceSolver(m), geopat.HeatDistanceSolver)
