@@ -558,3 +558,28 @@ def test_panels_bad_input(doc):
 
     with pytest.raises(ValueError, match="ruling angle"):
         panels.panels_on_face(roof.Shape.Face1, 1500.0, min_ruling_angle=95.0)
+
+
+def test_negative_lengths_are_refused_by_name_not_clamped_to_zero(doc):
+    """FreeCAD's length properties clamp negative values to 0: the make_* functions check first."""
+    roof = api.make_example_roof(doc)
+    with pytest.raises(ValueError, match=r"the pattern width must be positive, in mm \(got -100"):
+        api.make_pattern(roof, "Face1", width=-100.0)
+    with pytest.raises(ValueError, match="the web width must be positive"):
+        api.make_web(roof, "Face1", width=float("nan"))
+    with pytest.raises(ValueError, match="length must be positive"):
+        api.make_geodesic(roof, "Face1", length=-1.0)
+    pat = api.make_pattern(roof, "Face1", width=3000.0)
+    with pytest.raises(ValueError, match="panel_width must be >= 0"):
+        api.make_panels(pat, panel_width=-5.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    with pytest.raises(ValueError, match=r"kerf must be >= 0 \(0: no kerf\), in mm \(got -5"):
+        api.make_nesting(flat, kerf=-5.0)
+    with pytest.raises(ValueError, match="board_width must be positive"):
+        api.make_nesting(flat, board_width=0.0)
+    with pytest.raises(ValueError, match="the plank thickness must be >= 0"):
+        api.make_admissibility(pan, "Timber", thickness=-24.0)
+    # a refused call leaves nothing behind: roof, pattern, panels and flat panels only
+    assert [o.TypeId for o in doc.Objects].count("Part::FeaturePython") == 3
+    assert api.make_nesting(flat, kerf=0.0).Kerf.Value == 0.0

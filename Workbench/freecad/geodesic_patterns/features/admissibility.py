@@ -2,7 +2,7 @@
 (the thesis' Tab. 2 with the stresses) in a Spreadsheet, and "Make admissible"."""
 
 from ..compute import fabrication
-from .base import Feature, add_enum, add_property
+from .base import Feature, add_enum, add_property, length_argument
 
 GROUP = "Admissibility"
 RESULT = "Result"
@@ -93,11 +93,14 @@ def create_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None,
     if material not in materials:
         raise ValueError("unknown material %r: use one of %s" % (material, ", ".join(sorted(materials))))
     doc = doc or panels_obj.Document
+    checked_thickness = length_argument(
+        thickness or 0.0, "the plank thickness", "the material's first typical thickness"
+    )
     obj = doc.addObject("App::FeaturePython", name)
     AdmissibilityFeature(obj)
     obj.Panels = panels_obj
     obj.Material = material
-    obj.Thickness = float(thickness or 0.0)
+    obj.Thickness = checked_thickness
     obj.Table = doc.addObject("Spreadsheet::Sheet", name + "Table")
     return obj
 

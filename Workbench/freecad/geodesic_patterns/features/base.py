@@ -1,5 +1,7 @@
 """What every proxy of the workbench shares: JSON-safe persistence and property set-up."""
 
+import math
+
 import FreeCAD as App
 
 from .. import restore_view_provider
@@ -36,6 +38,21 @@ def add_property(obj, kind, name, group, doc, default=None, read_only=False):
             setattr(obj, name, default)
     if read_only:
         obj.setEditorMode(name, 1)
+
+
+def length_argument(value, name, zero_means=None):
+    """A length given to a create_* function (mm), checked before it goes into a FreeCAD length
+    property, which would clamp a negative value to 0 (a width of -100 then failing as 'got 0.0',
+    a kerf of -5 silently becoming 0): finite and positive, or >= 0 when ``zero_means`` says what
+    0 stands for."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError("%s must be a length in mm (got %r)" % (name, value))
+    if not math.isfinite(v) or v < 0 or (v == 0 and zero_means is None):
+        wanted = "positive" if zero_means is None else ">= 0 (0: %s)" % zero_means
+        raise ValueError("%s must be %s, in mm (got %r)" % (name, wanted, value))
+    return v
 
 
 def add_enum(obj, name, group, doc, values):

@@ -7,6 +7,7 @@ from .base import (
     add_property,
     add_uv_properties,
     base_surface,
+    length_argument,
     linked_surface,
     saved_view_providers,
     set_uv_property,
@@ -93,12 +94,13 @@ def create_geodesic(
     if length is None:
         length = surface.diagonal
     doc = doc or base.Document
+    checked_length = length_argument(length, "length")
     obj = doc.addObject("Part::FeaturePython", name)
     GeodesicFeature(obj)
     obj.Face = link
     set_uv_property(obj, "Start", uv)
     obj.Angle = float(angle)
-    obj.Length = float(length)
+    obj.Length = checked_length
     obj.BothWays = bool(both_ways)
     return obj
 

@@ -4,7 +4,7 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 import FreeCAD as App
 
 from ..compute import export
-from .base import Feature, add_property, saved_view_providers
+from .base import Feature, add_property, length_argument, saved_view_providers
 
 GROUP = "Nesting"
 RESULT = "Result"
@@ -79,11 +79,17 @@ def create_nesting(
     """See api.make_nesting."""
     if flat_obj is None or not hasattr(flat_obj, "LabelPositions"):
         raise ValueError("flat panels must be a FlatPanels object")
+    checked_boardlength = length_argument(board_length, "board_length")
+    checked_boardwidth = length_argument(board_width, "board_width")
+    checked_kerf = length_argument(kerf, "kerf", "no kerf")
+    checked_stocklength = length_argument(stock_length or 0.0, "stock_length", "the board length less two kerfs")
     obj = (doc or flat_obj.Document).addObject("Part::FeaturePython", name)
     NestingFeature(obj)
     obj.Source = flat_obj
-    obj.BoardLength, obj.BoardWidth, obj.Kerf = float(board_length), float(board_width), float(kerf)
-    obj.StockLength = float(stock_length or 0.0)
+    obj.BoardLength = checked_boardlength
+    obj.BoardWidth = checked_boardwidth
+    obj.Kerf = checked_kerf
+    obj.StockLength = checked_stocklength
     return obj
 
 

@@ -5,7 +5,15 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 import FreeCAD as App
 
 from ..compute import panels
-from .base import Feature, MeshedFaceFeature, add_enum, add_property, linked_surface, saved_view_providers
+from .base import (
+    Feature,
+    MeshedFaceFeature,
+    add_enum,
+    add_property,
+    length_argument,
+    linked_surface,
+    saved_view_providers,
+)
 from .pattern import pattern_spec
 
 GROUP = "Panels"
@@ -230,13 +238,15 @@ def create_panels(
         raise ValueError("pattern must be a GeodesicPattern object")
     if method not in panels.PANEL_METHODS:
         raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(panels.PANEL_METHODS)))
+    checked_panelwidth = length_argument(panel_width or 0.0, "panel_width", "the pattern's width")
+    checked_fittolerance = length_argument(tolerance, "the fitting tolerance")
     obj = (doc or pattern.Document).addObject("Part::FeaturePython", name)
     PanelsFeature(obj)
     obj.Pattern = pattern
     obj.Method = method
-    obj.PanelWidth = float(panel_width or 0.0)
+    obj.PanelWidth = checked_panelwidth
     obj.MinRulingAngle = float(min_ruling_angle)
-    obj.FitTolerance = float(tolerance)
+    obj.FitTolerance = checked_fittolerance
     return obj
 
 
@@ -244,10 +254,11 @@ def create_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
     """See api.make_flat_panels."""
     if panels_obj is None or not hasattr(panels_obj, "PanelIDs"):
         raise ValueError("panels must be a Panels object")
+    checked_spacing = length_argument(spacing or 0.0, "the spacing of the flat panels", "a quarter of the widest")
     obj = (doc or panels_obj.Document).addObject("Part::FeaturePython", name)
     FlatPanelsFeature(obj)
     obj.Source = panels_obj
-    obj.Spacing = float(spacing or 0.0)
+    obj.Spacing = checked_spacing
     return obj
 
 

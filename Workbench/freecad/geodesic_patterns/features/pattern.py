@@ -9,6 +9,7 @@ from .base import (
     add_mesh_properties,
     add_property,
     add_uv_properties,
+    length_argument,
     linked_surface,
     new_face_feature,
     saved_view_providers,
@@ -249,9 +250,10 @@ def create_pattern(
     """See api.make_pattern."""
     if method not in patterns.PATTERN_METHODS:
         raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(patterns.PATTERN_METHODS)))
+    checked_width = length_argument(width, "the pattern width")
     obj, uv = new_face_feature(GeodesicPatternFeature, base, sub_name, uv, doc, name, point)
     obj.Method = method
-    obj.Width = float(width)
+    obj.Width = checked_width
     obj.Angle = float(angle)
     set_uv_property(obj, "Source", uv)
     if source_angle is None:

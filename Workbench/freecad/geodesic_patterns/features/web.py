@@ -8,6 +8,7 @@ from .base import (
     add_mesh_properties,
     add_property,
     add_uv_properties,
+    length_argument,
     linked_surface,
     new_face_feature,
     saved_view_providers,
@@ -125,8 +126,9 @@ def create_web(
     """See api.make_web."""
     if families not in (2, 3):
         raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (families,))
+    checked_width = length_argument(width, "the web width")
     obj, uv = new_face_feature(GeodesicWebFeature, base, sub_name, uv, doc, name, point)
-    obj.Width = float(width)
+    obj.Width = checked_width
     obj.Families = int(families)
     obj.CrossingAngle = float(angle or 0.0)
     set_uv_property(obj, "Source", uv)
