@@ -71,6 +71,7 @@ test: install
 	@$(PYTHON) -m pytest -q tests/python tests/gui
 
 bench: build
+	@cmake --build $(BUILD) -j $(JOBS) --target geopat_bench geopat_bench_level_set geopat_bench_tessellate
 	@echo "== core tracer (C++) =="
 	@$(BUILD)/bench/geopat_bench
 	@echo "== tessellation of OpenCASCADE faces against BRepMesh (C++) =="

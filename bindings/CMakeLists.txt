@@ -7,6 +7,10 @@ find_package(pybind11 CONFIG REQUIRED)
 set(GEOPAT_MOD_DIR ${CMAKE_BINARY_DIR}/Mod/GeodesicPatterns)
 pybind11_add_module(geopat module.cpp bind_mesh.cpp bind_geodesic.cpp bind_pattern.cpp bind_panel.cpp)
 target_link_libraries(geopat PRIVATE geopat_core)
+# pybind11 links with -flto, whose partitions GCC then compiles one after the other: use the cores.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(geopat PRIVATE -flto=auto)
+endif()
 target_compile_definitions(geopat PRIVATE GEOPAT_VERSION="${PROJECT_VERSION}")
 set_target_properties(geopat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GEOPAT_MOD_DIR})
 

@@ -324,3 +324,13 @@ def test_objects_made_by_new_without_their_constructor_are_refused_not_crashed()
     m = geopat.SurfaceMesh(np.eye(3), [[0, 1, 2]])
     assert m.n_faces == 1 and geopat.MeshCurve([0, 0], np.full((2, 3), 1 / 3)).faces.tolist() == [0, 0]
     assert isinstance(geopat.HeatDistanceSolver(m), geopat.HeatDistanceSolver)
+
+
+@pytest.mark.parametrize("scale", [1e150, 1e-150])
+def test_a_mesh_beyond_the_range_of_the_arithmetic_is_refused_with_its_scale(scale):
+    m = geopat.make_grid(3, 3, 1.0, 1.0)
+    with pytest.raises(ValueError, match="rescale the mesh"):
+        geopat.SurfaceMesh(m.vertices * scale, m.faces)
+    # within the range the same mesh is accepted, its area scaled exactly
+    big = geopat.SurfaceMesh(m.vertices * 1e50, m.faces)
+    assert big.face_areas().sum() == pytest.approx(m.face_areas().sum() * 1e100, rel=1e-12)

@@ -83,6 +83,16 @@ void checkVerticesAndTriangles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i
           << "): fix or remove it";
         throw InvalidInput(s.str());
       }
+  // The geometry is computed from squared lengths and cross products: beyond about 1e150 they
+  // overflow and below 1e-150 they underflow, so a mesh far outside that range is refused with its
+  // scale instead of being called degenerate.
+  const double extent = V.cwiseAbs().maxCoeff();
+  if (extent > 1e100 || (extent > 0 && extent < 1e-100)) {
+    std::ostringstream s;
+    s << "the mesh's coordinates reach " << extent << ": the core works between 1e-100 and 1e100; "
+      << "rescale the mesh (to millimetres or metres) before using it";
+    throw InvalidInput(s.str());
+  }
   for (int f = 0; f < nf; ++f)
     for (int c = 0; c < 3; ++c)
       if (F(f, c) < 0 || F(f, c) >= nv) {
