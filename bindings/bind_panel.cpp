@@ -65,7 +65,8 @@ void bindPanelResults(py::module_& m) {
       .def_readonly("where", &PanelGap::where, "where the largest gap is, on the first panel's boundary")
       .def_readonly("gap_area", &PanelGap::gapArea)
       .def_readonly("overlap_area", &PanelGap::overlapArea)
-      .def_readonly("max_overlap", &PanelGap::maxOverlap);
+      .def_readonly("max_overlap", &PanelGap::maxOverlap)
+      .def_readonly("alongside", &PanelGap::alongside, "ruling ends measured (0: the panels do not face each other)");
 
   py::class_<SurfaceDeviation>(m, "SurfaceDeviation", "Distance of a panel to the reference surface.")
       .def_readonly("max", &SurfaceDeviation::max)

@@ -583,3 +583,19 @@ def test_negative_lengths_are_refused_by_name_not_clamped_to_zero(doc):
     # a refused call leaves nothing behind: roof, pattern, panels and flat panels only
     assert [o.TypeId for o in doc.Objects].count("Part::FeaturePython") == 3
     assert api.make_nesting(flat, kerf=0.0).Kerf.Value == 0.0
+
+
+def test_overlaps_of_planks_wider_than_their_spacing_are_reported_not_hidden(doc):
+    """Planks d wide on curves W apart overlap by about d - W: a 60 m plank on a 1.5 m pattern
+    used to report no overlap at all (pairs were dropped when the overlap exceeded 3 W)."""
+    from freecad.geodesic_patterns.compute import panels as panel_compute
+
+    roof = api.make_example_roof(doc)
+    face = roof.Shape.Face1
+    wide = panel_compute.panels_on_face(face, 1500.0, panel_width=60000.0)
+    assert wide.max_overlap > 0.9 * (60000.0 - 1500.0)
+    assert all(g.alongside > 0 for g in wide.gaps) and all(
+        wide.panels[i].curve != wide.panels[j].curve for i, j in wide.pairs
+    )
+    normal = panel_compute.panels_on_face(face, 1500.0)
+    assert normal.max_overlap < 0.5 * 1500.0 and len(normal.gaps) >= 10

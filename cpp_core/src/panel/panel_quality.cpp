@@ -53,6 +53,7 @@ PanelGap measureGap(const Panel& a, const Panel& b) {
       }
     }
     if (atEnd) continue;
+    ++g.alongside;
     const V3 outward = (A[i] - a.centre[i]).normalized();
     const double signedWidth = (best - A[i]).dot(outward) >= 0 ? bd : -bd;
     const double ds = 0.5 * ((i + 1 < A.size() ? a.s[i + 1] - a.s[i] : 0) + (i > 0 ? a.s[i] - a.s[i - 1] : 0));

@@ -31,7 +31,7 @@ class PanelsResult:
     faces: tuple
     flats: tuple
     gaps: tuple
-    pairs: tuple  # per gap: the indices (i, i + 1) of the two panels
+    pairs: tuple  # per gap: the indices (i, i + 1) of the two panels (on different curves, facing)
     deviation: tuple
     pattern: object  # the PatternResult the panels follow
     splits: tuple  # centre points of the rulings left out, (x, y, z) each
@@ -202,11 +202,15 @@ def panels_on_face(
     faces = tuple(ruled_face(p, tolerance) for p in found)
     flats = tuple(geopat.unroll_panel(p) for p in found)
     gaps, pairs = [], []
+    # neighbours: consecutive panels on different curves that face each other, whatever their gap
+    # or overlap (a filter on its size hid the overlaps of panels wider than three pattern widths,
+    # reported as none); the pieces of one curve split at a near-tangent ruling are no neighbours
     for k, (a, b) in enumerate(zip(found, found[1:])):
-        g = geopat.panel_gap(a, b)
-        if g.max_gap < 3 * width and g.max_overlap < 3 * width:  # neighbours, not across a break
-            gaps.append(g)
-            pairs.append((k, k + 1))
+        if a.curve != b.curve:
+            g = geopat.panel_gap(a, b)
+            if g.alongside > 0:
+                gaps.append(g)
+                pairs.append((k, k + 1))
     deviation = tuple(geopat.panel_surface_distance(mesh, p) for p in found)
     return PanelsResult(
         panels=found,

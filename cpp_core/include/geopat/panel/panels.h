@@ -113,6 +113,7 @@ struct PanelGap {
   Eigen::Vector3d where = Eigen::Vector3d::Zero();  ///< where it is (on a's boundary)
   double gapArea = 0, overlapArea = 0;
   double maxOverlap = 0;  ///< largest overlap width
+  int alongside = 0;      ///< ruling ends of a measured (alongside b): 0 when the panels do not face each other
 };
 PanelGap measureGap(const Panel& a, const Panel& b);
 
