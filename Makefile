@@ -46,9 +46,10 @@ test-cpp: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # The C++ tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer. The convergence
-# tests at fine sizes are left out there (each runs the code paths of a smaller test under the
-# sanitizers, at 10-70 s apiece; together half the sanitized run); the plain run keeps them.
-ASAN_SKIP := Darboux.LatitudeCircleOnTheExactSphere|LevelSet.GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls|Jacobi.PredictsNeighbouringGeodesicsOnASaddleToFirstOrder|HeatDistance.RefinementReducesTheError|HeatDistance.SphereMeanErrorBelowOnePercent|Jacobi.SphereIsCosineAndSine
+# tests at fine sizes and the four slowest sanitized tests (a trimmed-face and a sphere-face remesh,
+# a sphere holonomy loop, a two-family web: 17-26 s apiece there, their code paths run by smaller
+# tests) are left out there; the plain run keeps them.
+ASAN_SKIP := Darboux.LatitudeCircleOnTheExactSphere|LevelSet.GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls|Jacobi.PredictsNeighbouringGeodesicsOnASaddleToFirstOrder|HeatDistance.RefinementReducesTheError|HeatDistance.SphereMeanErrorBelowOnePercent|Jacobi.SphereIsCosineAndSine|Tessellation.TrimmedFacesAreRemeshedIsotropically|Tessellation.SphereFaceWeldsSeamAndPoles|Transport.SphereLoopRotatesByEnclosedAreaOverRSquared|GeodesicWeb.TwoFamiliesCrossAtRightAnglesOnACylinder
 test-asan: deps
 	@cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGEOPAT_SANITIZE=ON -DGEOPAT_PYTHON=OFF \
 	  > $(BUILD_ASAN).configure.log 2>&1 || (cat $(BUILD_ASAN).configure.log; exit 1)
