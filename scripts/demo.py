@@ -280,20 +280,13 @@ def main():
     }
 
     t1 = time.perf_counter()
-    from freecad.geodesic_patterns import drawings, export
-
-    util = [r.utilisation for r in rows]
-    pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
-    res = pan.Proxy.panels_result(pan)
-    pages, sheet = drawings.make_shop_drawings(
-        flat,
-        project="Example roof",
-        material="%s %.0f mm" % (MATERIAL, THICKNESS),
-        schedule_rows=export.schedule_rows(res.ids, res.flats, pieces, MATERIAL, util),
-    )
+    sd = api.make_shop_drawings(flat, project="Example roof", nesting=nest, admissibility=adm)
+    doc.recompute()
+    pages = list(sd.Pages)
     say(
-        "[8/9] shop drawings: %d TechDraw pages (A3, planks at %s, a schedule page) (%.3f s); PDF and SVG are "
-        "written by the GUI stage" % (len(pages), pages[0].Template.EditableTexts["FC-SC"], time.perf_counter() - t1)
+        "[8/9] shop drawings: %d TechDraw pages (A3, planks at 1:%d, a schedule page), %d dimensions measured "
+        "and checked against the planks (%.3f s); PDF and SVG are written by the GUI stage"
+        % (len(pages), sd.Scale, 2 * sd.Planks, time.perf_counter() - t1)
     )
     report["pages"] = [p.Name for p in pages]
     path = os.path.join(OUT, "demo.FCStd")

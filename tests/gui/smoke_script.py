@@ -190,12 +190,17 @@ def run():
         if pans and flats:
             result["admissibility"] = run_command_on(pans[0], "GeodesicPatterns_Admissibility", "Admissibility")
             result["nesting"] = run_command_on(flats[0], "GeodesicPatterns_Nest", "Nesting")
-            result["drawings"] = run_command_on(flats[0], "GeodesicPatterns_ShopDrawings", "Sheet")
+            result["drawings"] = run_command_on(flats[0], "GeodesicPatterns_ShopDrawings", "ShopSheet")
             from freecad.geodesic_patterns import api
 
+            # a second run makes no second set: the drawings follow the planks
+            result["drawings_again"] = run_command_on(flats[0], "GeodesicPatterns_ShopDrawings", "ShopSheet")
+            sd = doc.getObject("ShopDrawings")
+            result["drawings_pages"] = len(sd.Pages)
+            result["drawings_children"] = len(sd.ViewObject.Proxy.claimChildren()) - sd.Planks
+            result["drawings_schedule_boards"] = sd.ScheduleSheet.get("I2")
             nest = doc.getObject("Nesting")
-            pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
-            files = api.export_pages(pages, os.path.join(OUT, "sheets"))
+            files = api.export_pages(sd, os.path.join(OUT, "sheets"))
             files += api.export_dxf(nest, os.path.join(OUT, "sheets", "panels.dxf"))
             result["exported"] = [os.path.basename(f) for f in files if os.path.getsize(f) > 0]
         if flats:

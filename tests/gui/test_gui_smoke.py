@@ -129,6 +129,10 @@ def test_panels_and_unroll_commands(gui_result):
 def test_fabrication_commands_and_pdf_export(gui_result):
     assert gui_result["admissibility"] >= 1 and gui_result["nesting"] == 1  # (and its table)
     assert gui_result["drawings"] >= 2  # plank pages and the schedule
+    assert gui_result["drawings_again"] == gui_result["drawings"]  # no second set
+    # the tree shows its sheets, the schedule's spreadsheet and the planks' shapes under it
+    assert gui_result["drawings_children"] == gui_result["drawings_pages"] + 1
+    assert gui_result["drawings_schedule_boards"]  # the nesting's boards, found by the command
     assert "sheets.pdf" in gui_result["exported"] and "panels.dxf" in gui_result["exported"]
     assert any(f.endswith(".svg") for f in gui_result["exported"])
 

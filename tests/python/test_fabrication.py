@@ -197,51 +197,6 @@ def test_schedule_csv_lists_every_panel(doc):
     assert all(r[5] == "Timber" and float(r[6]) > 0 and int(r[7]) >= 1 for r in rows[1:])
 
 
-def test_shop_drawings_dimension_every_plank_and_fill_the_title_block(doc):
-    from freecad.geodesic_patterns import drawings
-
-    pan, flat, nest = _nested_roof(doc)
-    pages, sheet = drawings.make_shop_drawings(flat, project="Test roof", material="Timber 24 mm")
-    bad = [o.Name for o in doc.Objects if "Invalid" in o.State or "Error" in o.State]
-    assert not bad
-    assert len(pages) >= 2 and pages[-1].Views[0].TypeId == "TechDraw::DrawViewSpreadsheet"
-    planks = [o for o in doc.Objects if o.Name.startswith("Plank_")]
-    assert len(planks) == pan.Panels
-    for p in planks:  # the dimensions read the planks' overall length and width
-        length = doc.getObject("Length_%s" % p.PanelID).getRawValue()
-        width = doc.getObject("Width_%s" % p.PanelID).getRawValue()
-        assert length == pytest.approx(p.PlankLength.Value, rel=1e-6)
-        assert width == pytest.approx(p.PlankWidth.Value, rel=1e-6)
-    texts = pages[0].Template.EditableTexts
-    assert texts["FC-SH"] == "1 / %d" % len(pages) and texts["FC-SC"].startswith("1:")
-    assert texts["FreeCAD_DRAWING"] == "Test roof" and "Timber" in texts["SI-1"]
-    assert sheet.get("A1") == "Panel" and sheet.get("A%d" % (pan.Panels + 1)) == pan.PanelIDs[-1]
-    # the views follow the panels: a wider plank gives a wider view
-    pan.PanelWidth = 1200.0
-    doc.recompute()
-    assert all(p.PlankWidth.Value <= 1200.0 * (1 + 1e-6) for p in planks)  # (trimmed ends may be narrower)
-    assert max(p.PlankWidth.Value for p in planks) == pytest.approx(1200.0, rel=1e-6)
-    with pytest.raises(RuntimeError, match="GUI"):
-        api.export_pages(pages, tempfile.mkdtemp())
-
-
-def test_shop_drawings_on_a1_sheets(doc):
-    from freecad.geodesic_patterns import drawings
-
-    assert drawings.choose_scale(33000.0, 370.0) == 100 and drawings.choose_scale(33000.0, 790.0) == 50
-    roof = api.make_example_roof(doc)
-    pat = api.make_pattern(roof, "Face1", width=3000.0, method="parallel transport", source_angle=0.0)
-    pan = api.make_panels(pat)
-    flat = api.make_flat_panels(pan)
-    doc.recompute()
-    pages, _ = drawings.make_shop_drawings(flat, project="A1 roof", size="A1")
-    assert pages[0].Template.Template.endswith("A1_Landscape_ISO7200TD.svg")
-    assert pages[0].Template.EditableTexts["FC-SC"] == "1:50" and pages[0].Template.EditableTexts["FC-SI"] == "A1"
-    assert all("Invalid" not in o.State for o in doc.Objects)
-    with pytest.raises(ValueError, match="sheet size"):
-        drawings.make_shop_drawings(flat, size="B5")
-
-
 @pytest.mark.parametrize("method", ["parallel transport", "level set"])
 def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
     """The trimmed roof of tests/data (a 4 m hole): every object computes, and the trimmed

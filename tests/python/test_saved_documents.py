@@ -52,3 +52,15 @@ def test_a_document_saved_by_version_0_1_0_opens_and_recomputes(saved):
             assert o.Panels == panels, o.Name
         if boards is not None:
             assert o.Boards == boards, o.Name
+
+
+def test_a_recompute_after_opening_makes_the_results_kept_in_memory(saved):
+    """Curves, panels and boards are not saved: the first recompute after opening must make them,
+    without the user touching anything (FreeCAD 0.20 purges what restoring touched)."""
+    pan = next(o for o in saved.Objects if hasattr(o, "PanelIDs") and hasattr(o, "Proxy") and hasattr(o, "Pattern"))
+    with pytest.raises(ValueError, match="recompute the document"):
+        pan.Proxy.panels_result(pan)
+    saved.recompute()
+    assert list(pan.Proxy.panels_result(pan).ids) == list(pan.PanelIDs)
+    nest = next(o for o in saved.Objects if hasattr(o, "Yield"))
+    assert len(nest.Proxy.nested_boards(nest)) == nest.Boards

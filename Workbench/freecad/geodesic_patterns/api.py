@@ -43,6 +43,7 @@ from .compute.patterns import (
 from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
 from .features.admissibility import create_admissibility
 from .features.admissibility import make_admissible as run_make_admissible
+from .features.drawings import create_shop_drawings
 from .features.geodesic import create_geodesic
 from .features.nesting import create_nesting
 from .features.panels import create_flat_panels, create_panels
@@ -82,6 +83,7 @@ __all__ = [
     "make_admissibility",
     "make_admissible",
     "make_nesting",
+    "make_shop_drawings",
     "export_dxf",
     "export_schedule",
     "export_pages",
@@ -206,6 +208,40 @@ def make_nesting(
     )
 
 
+def make_shop_drawings(
+    flat_panels,
+    project="",
+    size="A3",
+    material="",
+    nesting=None,
+    admissibility=None,
+    doc=None,
+    name="ShopDrawings",
+):
+    """Creates a parametric ShopDrawings object: TechDraw sheets (``size`` "A3" or "A1", ISO 7200
+    title blocks with ``project``, or the document's label) of the flat planks of a FlatPanels
+    object, each dimensioned (overall length and width) with its ID, rulings and centreline, and a
+    schedule sheet. ``nesting`` (a Nesting object of the same flat planks) adds each plank's pieces
+    and boards to the schedule; ``admissibility`` (an Admissibility object of the same panels) its
+    material, thickness and utilisation (``material`` is the text used without it). On every
+    recompute it follows the planks: views, dimensions and sheets are added and removed as planks
+    appear and vanish, every dimension is measured again and checked against the model, and the
+    title blocks and schedule are filled again. Results: Planks, Scale, Dimensions, Pages.
+    Returns the object; call doc.recompute()."""
+    return _shown(
+        create_shop_drawings(
+            flat_panels,
+            project=project,
+            size=size,
+            material=material,
+            nesting=nesting,
+            admissibility=admissibility,
+            doc=doc,
+            name=name,
+        )
+    )
+
+
 def export_dxf(nesting, path, per_board=False):
     """Writes the nested boards of a Nesting object as DXF (layers CUT, MARK, TEXT; lines,
     polylines and text only); one file per board with ``per_board``. Returns the paths."""
@@ -227,7 +263,7 @@ def export_schedule(nesting, path, admissibility=None):
 
 
 def export_pages(pages, folder, stem="sheets"):
-    """Writes TechDraw pages (the shop drawings) as PDF (one file when pdfunite is there, one a
+    """Writes TechDraw pages (the shop drawings: a ShopDrawings object or a list of pages) as PDF (one file when pdfunite is there, one a
     page otherwise) and one SVG a page. Needs FreeCAD's GUI (xvfb-run freecad ... where there is
     no display). Returns the files written."""
     if not App.GuiUp:
@@ -237,6 +273,8 @@ def export_pages(pages, folder, stem="sheets"):
         )
     from .gui import sheets
 
+    if hasattr(pages, "Pages"):  # a ShopDrawings object: its sheets, in order
+        pages = list(pages.Pages)
     return sheets.export_pages(pages, folder, stem)
 
 

@@ -10,7 +10,7 @@ RESULT = "Result"
 
 class AdmissibilityFeature(Feature):
     TYPE = "GeodesicPatterns::Admissibility"
-    RESULTS_IN_MEMORY = True
+    RESULTS_IN_MEMORY = "result"
 
     @staticmethod
     def setup(obj):

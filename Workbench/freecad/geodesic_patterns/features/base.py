@@ -117,16 +117,19 @@ class Feature(PersistentProxy):
         obj.Proxy = self
         self.setup(obj)
 
-    # True for proxies whose results live in memory only (curves, panels, boards): a restored
-    # document marks them touched, so that the next recompute makes them again in the order of
-    # FreeCAD's dependency graph (nothing is computed behind it from a getter).
-    RESULTS_IN_MEMORY = False
+    # The attribute under which a proxy whose results live in memory only (curves, panels,
+    # boards) keeps them; None for the others. Until it has computed them (in a document just
+    # opened), mustExecute says so, and the next recompute makes them again in the order of
+    # FreeCAD's dependency graph (nothing is computed behind it from a getter). Touching the
+    # object in onDocumentRestored would not last: FreeCAD 0.20 purges what restoring touched.
+    RESULTS_IN_MEMORY = None
 
     def onDocumentRestored(self, obj):
         self.setup(obj)
         restore_view_provider(obj)  # a document made without the GUI, opened in it
-        if self.RESULTS_IN_MEMORY:
-            obj.touch()
+
+    def mustExecute(self, obj):
+        return bool(self.RESULTS_IN_MEMORY) and getattr(self, self.RESULTS_IN_MEMORY, None) is None
 
     def in_memory(self, obj, attr):
         """The result kept in memory under ``attr``; a message when the object has not computed it

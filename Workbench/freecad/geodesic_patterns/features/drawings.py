@@ -1,9 +1,15 @@
-"""TechDraw shop drawings: the flat planks laid out on pages from FreeCAD's ISO 7200 templates
-(A3 or A1, title block filled in: project, material, sheet n of m, scale), each plank with its
-ID (page text), its overall length and width dimensioned and its ruling marks and centreline,
-and a schedule page. The
-views follow the panels when they change (per-plank source objects are parametric); when the
-number of panels changes, make the drawings again. PDF and SVG need the GUI (TechDrawGui).
+"""TechDraw shop drawings as one parametric object. A ShopDrawings object owns its sheets: each flat
+plank drawn at one scale with its ID, its overall length and width dimensioned, its ruling marks
+and centreline, on FreeCAD's ISO 7200 templates (A3 or A1, title block filled in: project,
+material, sheet n of m, scale), and a schedule sheet. On every recompute it lays the planks out
+again, adds and removes views, dimensions and sheets as planks appear and vanish, re-measures
+every dimension from the current planks (and refuses to finish when a dimension reads other than
+the model), and refills the title blocks and the schedule. PDF and SVG need the GUI
+(TechDrawGui, gui/sheets.py).
+
+The objects it owns are not linked to anything but their own plank shapes, so FreeCAD's recompute
+reaches them only through the ShopDrawings object, which brings them up to date in order (plank
+shapes, views, dimensions, sheets) and leaves none of them touched.
 """
 
 import datetime
@@ -11,18 +17,43 @@ import os
 
 import FreeCAD as App
 
-from ..compute import export, panels
-from .base import Feature, add_property
+from ..compute import export, panels, sheets
+from .base import Feature, add_enum, add_property
 
 TEMPLATE_DIR = os.path.join(App.getResourceDir(), "Mod", "TechDraw", "Templates")
-TEMPLATES = {"A3": ("A3_Landscape_ISO7200TD.svg", 420.0, 297.0), "A1": ("A1_Landscape_ISO7200TD.svg", 841.0, 594.0)}
-STANDARD_SCALES = (1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000)
-MARGIN, TITLE_BLOCK_HEIGHT, ROW_EXTRA = 20.0, 62.0, 16.0
+TEMPLATES = sheets.SHEETS  # the sheet sizes offered
+STANDARD_SCALES = sheets.STANDARD_SCALES
+choose_scale = sheets.choose_scale
 PX_PER_MM = 96 / 25.4  # spreadsheet cell sizes are in pixels at 96 dpi on a TechDraw page
+GROUP, RESULT, OWNED = "Drawings", "Result", "Owned"
+# a dimension may differ from the model by round-off of the projection only
+DIMENSION_TOLERANCE = 1e-6  # relative; and at least 1e-3 mm
+
+
+def _alive(o):
+    """True for an object still in its document (not deleted by the user or by undo)."""
+    try:
+        return o is not None and o.Document.getObject(o.Name) == o
+    except Exception:  # a deleted object's wrapper raises on every attribute
+        return False
+
+
+def plank_shape(flat, pid):
+    """A flat plank at the origin along +X, as it is drawn: outline, centreline and rulings (its
+    ID goes on the page as text: outline text would cost the hidden-line projection dearly).
+    Returns (shape, overall length, overall width)."""
+    import Part
+
+    outlines, centres, rulings, _, _ = panels.flat_layout([flat], [pid], 0.0, texts=False)
+    shape = Part.Compound(outlines + centres + rulings)
+    bb = outlines[0].BoundBox
+    shape.translate(App.Vector(-bb.XMin, -bb.YMin, 0))
+    return shape, bb.XLength, bb.YLength
 
 
 class FlatPanelPiece(Feature):
-    """One flat plank of a FlatPanels object, at the origin along +X: the source of its view."""
+    """One flat plank of a FlatPanels object, at the origin along +X: the source of its view in
+    the shop drawings of documents saved before the ShopDrawings object (kept so that they open)."""
 
     TYPE = "GeodesicPatterns::FlatPanelPiece"
 
@@ -35,29 +66,13 @@ class FlatPanelPiece(Feature):
         add_property(obj, "App::PropertyLength", "PlankWidth", "Plank", "Overall width", read_only=True)
 
     def execute(self, obj):
-        import Part
-
         src = obj.Source
         res = src.Source.Proxy.panels_result(src.Source)
         if not 0 <= obj.Index < len(res.flats):
             raise ValueError("plank %d does not exist any more: make the shop drawings again" % obj.Index)
-        f, pid = res.flats[obj.Index], res.ids[obj.Index]
-        # the ID goes on the page as text: outline text would cost the hidden-line projection dearly
-        outlines, centres, rulings, _, _ = panels.flat_layout([f], [pid], 0.0, texts=False)
-        shape = Part.Compound(outlines + centres + rulings)
-        bb = outlines[0].BoundBox
-        shape.translate(App.Vector(-bb.XMin, -bb.YMin, 0))
-        obj.Shape = shape
-        obj.PanelID = pid
-        obj.PlankLength, obj.PlankWidth = bb.XLength, bb.YLength
-
-
-def choose_scale(longest, usable):
-    """The smallest standard scale denominator at which `longest` (mm) fits in `usable` (mm)."""
-    for s in STANDARD_SCALES:
-        if longest / s <= usable:
-            return s
-    return STANDARD_SCALES[-1]
+        obj.Shape, length, width = plank_shape(res.flats[obj.Index], res.ids[obj.Index])
+        obj.PanelID = res.ids[obj.Index]
+        obj.PlankLength, obj.PlankWidth = length, width
 
 
 def _view_vertices(view):
@@ -70,151 +85,382 @@ def _view_vertices(view):
         i += 1
 
 
-def _dimension(doc, page, view, kind, a, b, name):
-    d = doc.addObject("TechDraw::DrawViewDimension", name)
-    d.Type = kind
-    d.MeasureType = "Projected"
-    d.References2D = [(view, "Vertex%d" % a), (view, "Vertex%d" % b)]
-    d.FormatSpec = "%.0f"
-    page.addView(d)
-    return d
+def _extreme_vertices(view):
+    """(left, right, bottom, top): indices of the view's vertices that the overall length (the
+    leftmost and rightmost) and width (the lowest, nearest below the highest, and the highest)
+    are measured between; None when the view has no geometry."""
+    pts = _view_vertices(view)
+    if len(pts) < 3:
+        return None
+    xs, ys = [q.x for q in pts], [q.y for q in pts]
+    a, b = xs.index(min(xs)), xs.index(max(xs))
+    top = ys.index(max(ys))
+    bottom = min(range(len(pts)), key=lambda i: (round(ys[i] - min(ys), 6), abs(xs[i] - xs[top])))
+    return a, b, bottom, top
 
 
-def _template(doc, page, size, texts):
-    tpl = doc.addObject("TechDraw::DrawSVGTemplate", page.Name + "Template")
-    tpl.Template = os.path.join(TEMPLATE_DIR, TEMPLATES[size][0])
-    page.Template = tpl
+def _template_path(size):
+    return os.path.join(TEMPLATE_DIR, TEMPLATES[size][0])
+
+
+def _fill_template(tpl, texts):
     et = tpl.EditableTexts
     for k, v in texts.items():
         if k in et:
             et[k] = v
     tpl.EditableTexts = et
-    return tpl
 
 
-def make_shop_drawings(flat_obj, project="Geodesic Patterns", size="A3", material="", schedule_rows=None, doc=None):
-    """Pages of the flat planks of a FlatPanels object and a schedule page. Returns (pages,
-    schedule_sheet). ``schedule_rows``: rows as export.schedule_rows gives them (default: made
-    from the panels alone)."""
-    import Part  # noqa: F401  (TechDraw needs Part loaded)
-    import TechDraw  # noqa: F401
+class _RemovalAfterRecompute:
+    """Removes the objects a ShopDrawings object dropped during a recompute as soon as that
+    recompute ends. FreeCAD defers the removal of an object that is part of the recompute under
+    way, and in 0.20 carries it out only when the next recompute ends: the pages the objects were
+    on, and the ShopDrawings object, would then be left touched. Removing the objects once the
+    recompute is over, from objects already taken off every page and list, leaves them as the
+    recompute did; anything the removal touches is purged again."""
 
+    def __init__(self):
+        self.pending = {}  # document name -> names of the objects to remove
+        self.registered = False
+
+    def add(self, obj):
+        if not self.registered:
+            App.addDocumentObserver(self)
+            self.registered = True
+        self.pending.setdefault(obj.Document.Name, []).append(obj.Name)
+
+    def slotRecomputedDocument(self, doc):
+        names = self.pending.pop(doc.Name, None)
+        if not names:
+            return
+        before = {o.Name for o in doc.Objects if "Touched" in o.State}
+        for name in names:
+            if doc.getObject(name) is not None:
+                doc.removeObject(name)
+        for o in doc.Objects:
+            if o.Name not in before and "Touched" in o.State:
+                o.purgeTouched()
+
+    def slotDeletedDocument(self, doc):
+        self.pending.pop(doc.Name, None)
+
+
+REMOVE_AFTER_RECOMPUTE = _RemovalAfterRecompute()
+
+
+class ShopDrawingsFeature(Feature):
+    """The shop drawings of a FlatPanels object (see the module's docstring)."""
+
+    TYPE = "GeodesicPatterns::ShopDrawings"
+
+    @staticmethod
+    def setup(obj):
+        add_property(obj, "App::PropertyLink", "Source", GROUP, "The FlatPanels object drawn")
+        add_property(
+            obj,
+            "App::PropertyLink",
+            "Nesting",
+            GROUP,
+            "Optional: a Nesting object of the same planks (its pieces and boards go into the schedule)",
+        )
+        add_property(
+            obj,
+            "App::PropertyLink",
+            "Admissibility",
+            GROUP,
+            "Optional: an Admissibility object of the same planks (material, thickness and utilisation)",
+        )
+        add_property(obj, "App::PropertyString", "Project", GROUP, "Project name in the title blocks")
+        add_property(
+            obj,
+            "App::PropertyString",
+            "Material",
+            GROUP,
+            "Material in the title blocks when no Admissibility is linked",
+        )
+        add_enum(obj, "SheetSize", GROUP, "ISO 7200 landscape sheet", list(TEMPLATES))
+        add_property(obj, "App::PropertyInteger", "Scale", RESULT, "Scale denominator of the planks", read_only=True)
+        add_property(obj, "App::PropertyInteger", "Planks", RESULT, "Planks drawn", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyStringList",
+            "Dimensions",
+            RESULT,
+            "Each plank's ID, overall length and width (mm) as its dimensions read them",
+            read_only=True,
+        )
+        for name, kind, doc in (
+            ("Pages", "App::PropertyLinkListHidden", "Its sheets: the planks', then the schedule's"),
+            ("PlankShapes", "App::PropertyLinkListHidden", "The planks' shapes its views project"),
+            ("PlankViews", "App::PropertyLinkListHidden", "The planks' views"),
+            ("LengthDimensions", "App::PropertyLinkListHidden", "The planks' overall lengths"),
+            ("WidthDimensions", "App::PropertyLinkListHidden", "The planks' overall widths"),
+            ("PlankLabels", "App::PropertyLinkListHidden", "The planks' IDs"),
+            ("ScheduleSheet", "App::PropertyLinkHidden", "The schedule's spreadsheet"),
+            ("ScheduleView", "App::PropertyLinkHidden", "The schedule's view"),
+        ):
+            add_property(obj, kind, name, OWNED, doc)
+            obj.setEditorMode(name, 2)
+
+    def owned(self, obj):
+        """Every object this one made (sheets, templates, views, dimensions, labels, shapes,
+        the schedule)."""
+        out = []
+        for name in ("LengthDimensions", "WidthDimensions", "PlankLabels", "PlankViews", "PlankShapes"):
+            out += [o for o in getattr(obj, name) if _alive(o)]
+        for name in ("ScheduleView", "ScheduleSheet"):
+            o = getattr(obj, name)
+            if _alive(o):
+                out.append(o)
+        for page in obj.Pages:
+            if _alive(page):
+                out.append(page)
+                tpl = page.Template
+                if _alive(tpl):
+                    out.append(tpl)
+        return out
+
+    def execute(self, obj):
+        import Part  # noqa: F401  (TechDraw needs Part loaded)
+        import TechDraw  # noqa: F401
+
+        flat = obj.Source
+        if flat is None or not hasattr(flat, "LabelPositions"):
+            raise ValueError("ShopDrawings: link a FlatPanels object in the Source property")
+        res = flat.Source.Proxy.panels_result(flat.Source)
+        if not res.flats:
+            raise ValueError("ShopDrawings: %s has no planks to draw" % flat.Label)
+        drawn = [plank_shape(f, pid) for f, pid in zip(res.flats, res.ids)]
+        lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize)
+        n = len(drawn)
+        doc = obj.Document
+        material, util, pieces = self._fabrication(obj, n)
+        pages = self._pages(obj, doc, lay.sheets + 1, lay.template)
+        shapes = self._slots(obj, doc, "PlankShapes", n, "Part::Feature", "PlankShape")
+        views = self._slots(obj, doc, "PlankViews", n, "TechDraw::DrawViewPart", "PlankView")
+        lengths = self._slots(obj, doc, "LengthDimensions", n, "TechDraw::DrawViewDimension", "PlankLength")
+        widths = self._slots(obj, doc, "WidthDimensions", n, "TechDraw::DrawViewDimension", "PlankWidth")
+        labels = self._slots(obj, doc, "PlankLabels", n, "TechDraw::DrawViewAnnotation", "PlankID")
+        # the planks' shapes and views, each on its sheet
+        for i, ((shape, length, width), pid, place) in enumerate(zip(drawn, res.ids, lay.places)):
+            s, v = shapes[i], views[i]
+            s.Shape = shape
+            s.Label = "Plank %s" % pid
+            if App.GuiUp and s.ViewObject is not None:
+                s.ViewObject.Visibility = False
+            s.recompute()
+            page = pages[place.sheet]
+            for item in (v, lengths[i], widths[i], labels[i]):
+                _put_on(item, page, pages)
+            if list(v.Source) != [s]:
+                v.Source = [s]
+            v.Direction, v.XDirection = App.Vector(0, 0, 1), App.Vector(1, 0, 0)
+            v.ScaleType = "Custom"
+            v.Scale = 1.0 / lay.scale
+            v.X, v.Y = place.x, place.y
+            v.Label = "View %s" % pid
+            v.recompute()
+        # the dimensions, between the extreme vertices of each view as it is now
+        read = []
+        for i, ((_, length, width), pid, place) in enumerate(zip(drawn, res.ids, lay.places)):
+            ends = _extreme_vertices(views[i])
+            if ends is None:
+                raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
+            a, b, bottom, top = ends
+            for d, kind, (p, q), label, want in (
+                (lengths[i], "DistanceX", (a, b), "Length %s" % pid, length),
+                (widths[i], "DistanceY", (bottom, top), "Width %s" % pid, width),
+            ):
+                d.Type = kind
+                d.MeasureType = "Projected"
+                d.References2D = [(views[i], "Vertex%d" % p), (views[i], "Vertex%d" % q)]
+                d.FormatSpec = "%.0f"
+                d.Label = label
+                d.recompute()
+                got = d.getRawValue()
+                if not abs(got - want) <= max(DIMENSION_TOLERANCE * want, 1e-3):
+                    raise ValueError(
+                        "ShopDrawings: the %s of plank %s reads %.3f mm on the drawing but the plank's is %.3f mm: "
+                        "the drawing is not written" % (kind == "DistanceX" and "length" or "width", pid, got, want)
+                    )
+                read.append(got)
+            # the length's text below the plank, the width's beyond its right end (page mm, from the view's centre)
+            lengths[i].X, lengths[i].Y = 0.0, -(0.5 * width / lay.scale + 5.0)
+            widths[i].X, widths[i].Y = 0.5 * length / lay.scale + 8.0, 0.0
+            lab = labels[i]
+            lab.Text = [pid]
+            lab.TextSize = 5.0
+            lab.Label = "ID %s" % pid
+            lab.X, lab.Y = place.x - 0.5 * length / lay.scale + 14.0, place.y  # inside its start
+            lab.recompute()
+        # the schedule
+        rows = export.schedule_rows(res.ids, res.flats, pieces, material, util)
+        self._schedule(obj, doc, pages[-1], rows, lay)
+        # the title blocks
+        common = {
+            "AUTHOR_NAME": "Geodesic Patterns",
+            "FreeCAD_DRAWING": obj.Project or doc.Label,
+            "PN": obj.Project or doc.Label,
+            "FC-DATE": datetime.date.today().strftime("%d/%m/%Y"),
+            "SI-1": ("Material: %s" % material) if material else "",
+            "SI-2": "Panels: %d" % n,
+            "FC-SI": lay.size,
+        }
+        for k, page in enumerate(pages):
+            chunk = [pid for pid, p in zip(res.ids, lay.places) if p.sheet == k]
+            last = k == len(pages) - 1
+            _fill_template(
+                page.Template,
+                dict(
+                    common,
+                    DRAWING_TITLE="Schedule of planks" if last else "Planks %s to %s" % (chunk[0], chunk[-1]),
+                    **{
+                        "FC-SH": "%d / %d" % (k + 1, len(pages)),
+                        "FC-SC": "-" if last else "1:%d" % lay.scale,
+                        "DN": "GP-%02d" % (k + 1),
+                    },
+                ),
+            )
+            page.Label = "Schedule" if last else "Sheet %d" % (k + 1)
+            page.Template.recompute()
+            page.recompute()
+        obj.Scale = lay.scale
+        obj.Planks = n
+        obj.Dimensions = ["%s %.1f x %.1f" % (pid, read[2 * i], read[2 * i + 1]) for i, pid in enumerate(res.ids)]
+        for o in self.owned(obj):  # brought up to date here: nothing left for FreeCAD to recompute
+            o.purgeTouched()
+
+    # --- what execute keeps in step with the planks
+
+    @staticmethod
+    def _fabrication(obj, n):
+        """(material text, utilisations or None, nested pieces or None) from the linked
+        Admissibility and Nesting objects, checked to be of the same planks."""
+        material, util, pieces = obj.Material, None, None
+        adm = obj.Admissibility
+        if adm is not None:
+            check = adm.Proxy.result if hasattr(adm.Proxy, "result") else None
+            if check is None:
+                raise ValueError("ShopDrawings: %s has not been computed: recompute the document" % adm.Label)
+            if len(check.rows) != n:
+                raise ValueError(
+                    "ShopDrawings: %s checks %d planks but %d are drawn: link the Admissibility object of the same "
+                    "Panels" % (adm.Label, len(check.rows), n)
+                )
+            material = "%s %.0f mm" % (adm.Material, check.thickness)
+            util = [r.utilisation for r in check.rows]
+        nest = obj.Nesting
+        if nest is not None:
+            if nest.Source != obj.Source:
+                raise ValueError(
+                    "ShopDrawings: %s nests %s, not %s: link the Nesting object of the same flat planks"
+                    % (nest.Label, nest.Source.Label if nest.Source else "nothing", obj.Source.Label)
+                )
+            pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
+        return material, util, pieces
+
+    @staticmethod
+    def _slots(obj, doc, prop, count, kind, name):
+        """The first ``count`` objects of list property ``prop``, made where missing; the surplus
+        (planks that vanished) removed from their sheets and from the document."""
+        have = [o for o in getattr(obj, prop) if _alive(o)]
+        while len(have) < count:
+            have.append(doc.addObject(kind, name))
+        for o in have[count:]:
+            for page in obj.Pages:
+                if _alive(page) and o in page.Views:
+                    page.removeView(o)
+            REMOVE_AFTER_RECOMPUTE.add(o)
+        have = have[:count]
+        if list(getattr(obj, prop)) != have:
+            setattr(obj, prop, have)
+        return have
+
+    @staticmethod
+    def _pages(obj, doc, count, template):
+        """``count`` sheets with their templates (the last is the schedule's)."""
+        pages = [p for p in obj.Pages if _alive(p)]
+        while len(pages) < count:
+            page = doc.addObject("TechDraw::DrawPage", "ShopSheet")
+            tpl = doc.addObject("TechDraw::DrawSVGTemplate", "ShopSheetTemplate")
+            page.Template = tpl
+            pages.append(page)
+        for page in pages[count:]:
+            tpl = page.Template
+            for v in list(page.Views):
+                page.removeView(v)
+            REMOVE_AFTER_RECOMPUTE.add(page)
+            if _alive(tpl):
+                REMOVE_AFTER_RECOMPUTE.add(tpl)
+        pages = pages[:count]
+        path = os.path.join(TEMPLATE_DIR, template)
+        for page in pages:
+            if page.Template.Template != path:
+                page.Template.Template = path
+        if list(obj.Pages) != pages:
+            obj.Pages = pages
+        return pages
+
+    @staticmethod
+    def _schedule(obj, doc, page, rows, lay):
+        """The schedule's spreadsheet, filled afresh, and its view fitted above the title block."""
+        sheet = obj.ScheduleSheet if _alive(obj.ScheduleSheet) else doc.addObject("Spreadsheet::Sheet", "Schedule")
+        obj.ScheduleSheet = sheet
+        sheet.clearAll()
+        rows = [export.SCHEDULE_HEADER] + rows
+        row_h, text = (7.0, 10.0) if lay.size == "A3" else (12.0, 17.0)  # TextSize renders at about a third
+        ncol = len(export.SCHEDULE_HEADER)
+        col_w = (lay.width - 2 * sheets.MARGIN - 20.0) / ncol
+        for i, r in enumerate(rows):
+            sheet.setRowHeight(str(i + 1), int(round(row_h * PX_PER_MM)))
+            for j, value in enumerate(r):
+                sheet.set("%s%d" % (chr(ord("A") + j), i + 1), "'" + str(value))
+        for j in range(ncol):
+            sheet.setColumnWidth(chr(ord("A") + j), int(round(col_w * PX_PER_MM)))
+        sheet.recompute()
+        table = obj.ScheduleView
+        if not _alive(table):
+            table = doc.addObject("TechDraw::DrawViewSpreadsheet", "ScheduleTable")
+            obj.ScheduleView = table
+        _put_on(table, page, obj.Pages)
+        table.Source = sheet
+        table.CellStart = "A1"
+        table.CellEnd = "%s%d" % (chr(ord("A") + ncol - 1), len(rows))
+        table.TextSize = text
+        height = len(rows) * row_h
+        room = lay.height - sheets.MARGIN - sheets.TITLE_BLOCK_HEIGHT - 5.0
+        table.Scale = min(1.0, room / height)
+        table.X, table.Y = lay.width / 2, lay.height - sheets.MARGIN - 0.5 * height * table.Scale
+        table.recompute()
+
+
+def _put_on(view, page, pages):
+    """Puts a view on ``page``, taking it off any other of ``pages``."""
+    for other in pages:
+        if other is not page and _alive(other) and view in other.Views:
+            other.removeView(view)
+    if view not in page.Views:
+        page.addView(view)
+
+
+def create_shop_drawings(
+    flat_obj, project="", size="A3", material="", nesting=None, admissibility=None, doc=None, name="ShopDrawings"
+):
+    """See api.make_shop_drawings."""
     if size not in TEMPLATES:
         raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(TEMPLATES)))
     if flat_obj is None or not hasattr(flat_obj, "LabelPositions"):
         raise ValueError("shop drawings need a FlatPanels object")
-    doc = doc or flat_obj.Document
-    res = flat_obj.Source.Proxy.panels_result(flat_obj.Source)
-    _, page_w, page_h = TEMPLATES[size]
-    group = doc.addObject("App::DocumentObjectGroup", "ShopDrawingPlanks")
-    pieces = []
-    for i in range(len(res.flats)):
-        p = doc.addObject("Part::FeaturePython", "Plank_%s" % res.ids[i])
-        FlatPanelPiece(p)
-        p.Source, p.Index = flat_obj, i
-        if App.GuiUp:
-            p.ViewObject.Visibility = False
-        group.addObject(p)
-        pieces.append(p)
-    doc.recompute()
-    longest = max(p.PlankLength.Value for p in pieces)
-    widest = max(p.PlankWidth.Value for p in pieces)
-    scale = choose_scale(longest, page_w - 2 * MARGIN - 10.0)
-    row = widest / scale + ROW_EXTRA
-    rows_per_page = max(1, int((page_h - MARGIN - TITLE_BLOCK_HEIGHT) // row))
-    n_pages = (len(pieces) + rows_per_page - 1) // rows_per_page + 1  # + the schedule
-    today = datetime.date.today().strftime("%d/%m/%Y")
-    common = {
-        "AUTHOR_NAME": "Geodesic Patterns",
-        "FreeCAD_DRAWING": project,
-        "PN": project,
-        "FC-DATE": today,
-        "SI-1": ("Material: %s" % material) if material else "",
-        "SI-2": "Panels: %d" % len(pieces),
-        "FC-SI": size,
-    }
-    pages = []
-    for k in range(0, len(pieces), rows_per_page):
-        chunk = pieces[k : k + rows_per_page]
-        page = doc.addObject("TechDraw::DrawPage", "Sheet%d" % (len(pages) + 1))
-        texts = dict(
-            common,
-            DRAWING_TITLE="Planks %s to %s" % (chunk[0].PanelID, chunk[-1].PanelID),
-            **{
-                "FC-SH": "%d / %d" % (len(pages) + 1, n_pages),
-                "FC-SC": "1:%d" % scale,
-                "DN": "GP-%02d" % (len(pages) + 1),
-            },
-        )
-        _template(doc, page, size, texts)
-        views = []
-        for j, p in enumerate(chunk):
-            v = doc.addObject("TechDraw::DrawViewPart", "View_%s" % p.PanelID)
-            page.addView(v)
-            v.Source = [p]
-            v.Direction = App.Vector(0, 0, 1)
-            v.XDirection = App.Vector(1, 0, 0)
-            v.ScaleType = "Custom"
-            v.Scale = 1.0 / scale
-            v.X = MARGIN + 5.0 + 0.5 * p.PlankLength.Value / scale
-            v.Y = page_h - MARGIN - (j + 0.5) * row
-            views.append((v, p))
-        doc.recompute()
-        for v, p in views:  # overall length and width, between the outline's extreme vertices
-            pts = _view_vertices(v)
-            if len(pts) < 3:
-                continue
-            xs = [q.x for q in pts]
-            ys = [q.y for q in pts]
-            a, b = xs.index(min(xs)), xs.index(max(xs))
-            top = ys.index(max(ys))
-            bottom = min(range(len(pts)), key=lambda i: (round(ys[i] - min(ys), 6), abs(xs[i] - xs[top])))
-            # the length's text below the plank, the width's beyond its right end (page mm, from the view's centre)
-            d = _dimension(doc, page, v, "DistanceX", a, b, "Length_%s" % p.PanelID)
-            d.X, d.Y = 0.0, -(0.5 * p.PlankWidth.Value / scale + 5.0)
-            d = _dimension(doc, page, v, "DistanceY", bottom, top, "Width_%s" % p.PanelID)
-            d.X, d.Y = 0.5 * p.PlankLength.Value / scale + 8.0, 0.0
-            label = doc.addObject("TechDraw::DrawViewAnnotation", "Label_%s" % p.PanelID)
-            label.Text = [p.PanelID]
-            label.TextSize = 5.0
-            page.addView(label)
-            label.X = float(v.X) - 0.5 * p.PlankLength.Value / scale + 14.0  # inside its start
-            label.Y = float(v.Y)
-        pages.append(page)
-    # the schedule
-    sheet = doc.addObject("Spreadsheet::Sheet", "Schedule")
-    rows = [export.SCHEDULE_HEADER] + (schedule_rows or export.schedule_rows(res.ids, res.flats, material=material))
-    row_h, text = (7.0, 10.0) if size == "A3" else (12.0, 17.0)  # TextSize renders at about a third
-    col_w = (page_w - 2 * MARGIN - 20.0) / len(export.SCHEDULE_HEADER)
-    for i, r in enumerate(rows):
-        sheet.setRowHeight(str(i + 1), int(round(row_h * PX_PER_MM)))
-        for j, value in enumerate(r):
-            sheet.set("%s%d" % (chr(ord("A") + j), i + 1), "'" + str(value))
-    for j in range(len(export.SCHEDULE_HEADER)):
-        sheet.setColumnWidth(chr(ord("A") + j), int(round(col_w * PX_PER_MM)))
-    sheet.recompute()
-    page = doc.addObject("TechDraw::DrawPage", "Sheet%d" % (len(pages) + 1))
-    _template(
-        doc,
-        page,
-        size,
-        dict(
-            common,
-            DRAWING_TITLE="Schedule of planks",
-            **{"FC-SH": "%d / %d" % (n_pages, n_pages), "FC-SC": "-", "DN": "GP-%02d" % n_pages},
-        ),
-    )
-    table = doc.addObject("TechDraw::DrawViewSpreadsheet", "ScheduleTable")
-    table.Source = sheet
-    table.CellStart = "A1"
-    table.CellEnd = "%s%d" % (chr(ord("A") + len(export.SCHEDULE_HEADER) - 1), len(rows))
-    table.TextSize = text
-    page.addView(table)
-    # fit the table above the title block
-    height = len(rows) * row_h
-    room = page_h - MARGIN - TITLE_BLOCK_HEIGHT - 5.0
-    table.Scale = min(1.0, room / height)
-    table.X, table.Y = page_w / 2, page_h - MARGIN - 0.5 * height * table.Scale
-    pages.append(page)
-    doc.recompute()
-    return pages, sheet
+    if nesting is not None and not hasattr(nesting, "Yield"):
+        raise ValueError("nesting must be a Nesting object (or None)")
+    if admissibility is not None and not hasattr(admissibility, "Admissible"):
+        raise ValueError("admissibility must be an Admissibility object (or None)")
+    obj = (doc or flat_obj.Document).addObject("App::FeaturePython", name)
+    ShopDrawingsFeature(obj)
+    obj.Source = flat_obj
+    obj.Nesting = nesting
+    obj.Admissibility = admissibility
+    obj.Project = project
+    obj.Material = material
+    obj.SheetSize = size
+    return obj

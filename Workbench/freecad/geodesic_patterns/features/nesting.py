@@ -12,7 +12,7 @@ RESULT = "Result"
 
 class NestingFeature(Feature):
     TYPE = "GeodesicPatterns::Nesting"
-    RESULTS_IN_MEMORY = True
+    RESULTS_IN_MEMORY = "boards"
 
     @staticmethod
     def setup(obj):

@@ -22,7 +22,7 @@ RESULT = "Result"
 
 class PanelsFeature(MeshedFaceFeature):
     TYPE = "GeodesicPatterns::Panels"
-    RESULTS_IN_MEMORY = True
+    RESULTS_IN_MEMORY = "result"
 
     @staticmethod
     def setup(obj):

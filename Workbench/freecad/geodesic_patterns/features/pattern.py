@@ -25,7 +25,7 @@ RESULT = "Result"
 
 class GeodesicPatternFeature(MeshedFaceFeature):
     TYPE = "GeodesicPatterns::GeodesicPattern"
-    RESULTS_IN_MEMORY = True
+    RESULTS_IN_MEMORY = "result"
 
     @staticmethod
     def setup(obj):

@@ -391,14 +391,14 @@ class NestCommand:
 
 
 class ShopDrawingsCommand:
-    """TechDraw pages of the selected flat planks, with a schedule page."""
+    """The parametric shop drawings of the selected flat planks: TechDraw sheets and a schedule."""
 
     def GetResources(self):
         return {
             "Pixmap": icon("ShopDrawings"),
             "MenuText": "Shop drawings",
-            "ToolTip": "TechDraw pages (A3) of the flat planks, each dimensioned with its ID and ruling marks, "
-            "and a schedule page: select a FlatPanels object",
+            "ToolTip": "TechDraw sheets (A3) of the flat planks, each dimensioned with its ID and ruling marks, "
+            "and a schedule sheet, kept up to date on every recompute: select a FlatPanels object",
         }
 
     def IsActive(self):
@@ -407,13 +407,34 @@ class ShopDrawingsCommand:
     def Activated(self):
         flat = _selected_object("LabelPositions")
         doc = flat.Document
+        mine = [
+            o for o in flat.InList if getattr(getattr(o, "Proxy", None), "TYPE", "") == "GeodesicPatterns::ShopDrawings"
+        ]
+        if mine:  # one set of drawings per flat planks: they follow the planks, there is no second to make
+            App.Console.PrintMessage(
+                "%s already has its shop drawings, %s (%d sheets); they follow every recompute\n"
+                % (flat.Label, mine[0].Label, len(mine[0].Pages))
+            )
+            Gui.Selection.clearSelection()
+            Gui.Selection.addSelection(mine[0])
+            return
+        # the fabrication objects of the same planks, when there are: boards, material, utilisation
+        nest = next((o for o in flat.InList if hasattr(o, "Yield") and o.Source == flat), None)
+        adm = next((o for o in flat.Source.InList if hasattr(o, "Admissible") and o.Panels == flat.Source), None)
         _run_in_transaction(
             doc,
             "Shop drawings",
             [
-                "from freecad.geodesic_patterns import drawings",
-                "_pages, _sheet = drawings.make_shop_drawings(App.getDocument(%r).getObject(%r), "
-                "project=%r)" % (doc.Name, flat.Name, doc.Label),
+                "_sd = api.make_shop_drawings(App.getDocument(%r).getObject(%r), project=%r, nesting=%s, "
+                "admissibility=%s)"
+                % (
+                    doc.Name,
+                    flat.Name,
+                    doc.Label,
+                    "App.getDocument(%r).getObject(%r)" % (doc.Name, nest.Name) if nest else None,
+                    "App.getDocument(%r).getObject(%r)" % (doc.Name, adm.Name) if adm else None,
+                ),
+                "App.getDocument(%r).recompute()" % doc.Name,
             ],
         )
 
@@ -440,7 +461,10 @@ class ExportCommand:
         if not folder:
             return
         doc = nest.Document
-        pages = [o for o in doc.Objects if o.TypeId == "TechDraw::DrawPage"]
+        drawings = [
+            o for o in doc.Objects if getattr(getattr(o, "Proxy", None), "TYPE", "") == "GeodesicPatterns::ShopDrawings"
+        ]
+        pages = [p for d in drawings if d.Source == nest.Source for p in d.Pages]
         lines = [
             "App.getDocument(%r).recompute()" % doc.Name,  # results are made on recompute, not saved
             "api.export_dxf(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name, folder + "/panels.dxf"),

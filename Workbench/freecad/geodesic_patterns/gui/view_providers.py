@@ -163,6 +163,44 @@ class ViewProviderNesting(ViewProviderEdgeFeature):
         return True
 
 
+class ViewProviderShopDrawings(PersistentProxy):
+    """The shop drawings in the tree: its sheets, the schedule's spreadsheet and the planks' shapes
+    under it; deleting it deletes what it made; double-click opens its first sheet."""
+
+    TYPE = "GeodesicPatterns::ViewProviderShopDrawings"
+
+    def __init__(self, vobj):
+        vobj.Proxy = self
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+
+    def getIcon(self):
+        return icon("ShopDrawings")
+
+    def updateData(self, obj, prop):
+        return None
+
+    def claimChildren(self):
+        obj = self.Object
+        owned = list(obj.Pages) + [obj.ScheduleSheet] + list(obj.PlankShapes)
+        return [o for o in owned if o is not None]
+
+    def onDelete(self, vobj, subelements):
+        obj = vobj.Object
+        doc = obj.Document
+        for o in obj.Proxy.owned(obj):
+            if doc.getObject(o.Name) is not None:
+                doc.removeObject(o.Name)
+        return True
+
+    def doubleClicked(self, vobj):
+        pages = [p for p in vobj.Object.Pages if p is not None]
+        if pages and getattr(pages[0], "ViewObject", None) is not None:
+            pages[0].ViewObject.doubleClicked()
+        return True
+
+
 # The view provider of each kind of document object (by its proxy's class), for the objects that
 # come without one: made by api.make_* under the GUI, or restored from a document made without it.
 BY_FEATURE = {
@@ -173,6 +211,7 @@ BY_FEATURE = {
     "PanelsFeature": ViewProviderPanels,
     "FlatPanelsFeature": ViewProviderFlatPanels,
     "NestingFeature": ViewProviderNesting,
+    "ShopDrawingsFeature": ViewProviderShopDrawings,
 }
 
 

@@ -1,0 +1,224 @@
+"""Shop drawings as parametric as the model (issue 14): after every change of width, method,
+material and surface the pages show what the model holds, no more and no less.
+
+The oracle for each dimension is the flat plank itself (the extent of its outline's points, taken
+from the Panels result), not the shapes the drawings made; the oracle for the sheets is the
+layout's arithmetic (planks a sheet from the scale and the widest plank)."""
+
+import math
+import os
+
+import FreeCAD as App
+import numpy as np
+import Part
+import pytest
+
+from freecad.geodesic_patterns import api
+from freecad.geodesic_patterns.compute import sheets
+
+
+def _roof_chain(doc, width=1500.0, method="parallel transport"):
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=width, method=method, source_angle=0.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    nest = api.make_nesting(flat, board_length=6000.0, board_width=2500.0, kerf=5.0)
+    adm = api.make_admissibility(pan, "Timber", thickness=24.0)
+    doc.recompute()
+    return roof, pat, pan, flat, nest, adm
+
+
+def _plank_extents(pan):
+    """(ids, overall lengths, overall widths) of the flat planks, from their outline points."""
+    res = pan.Proxy.panels_result(pan)
+    lengths, widths = [], []
+    for f in res.flats:
+        pts = np.vstack([f.left, f.right])
+        lengths.append(float(np.ptp(pts[:, 0])))
+        widths.append(float(np.ptp(pts[:, 1])))
+    return list(res.ids), lengths, widths
+
+
+def assert_drawings_show_the_model(sd, pan, material=None):
+    """Every number and every page of the ShopDrawings object `sd` agrees with the Panels `pan`."""
+    doc = sd.Document
+    assert "Invalid" not in sd.State and "Touched" not in sd.State, sd.State
+    ids, lengths, widths = _plank_extents(pan)
+    n = len(ids)
+    assert sd.Planks == n == len(sd.PlankViews) == len(sd.LengthDimensions) == len(sd.WidthDimensions)
+    assert len(sd.PlankLabels) == len(sd.PlankShapes) == n
+    # the sheets: as many as the layout's arithmetic asks for, plus the schedule's
+    scale = sheets.choose_scale(max(lengths), 420.0 - 2 * 20.0 - 15.0, max(widths), 297.0 - 82.0)
+    rows = int((297.0 - 82.0) // (max(widths) / scale + 16.0))
+    assert sd.Scale == scale
+    pages = list(sd.Pages)
+    assert len(pages) == math.ceil(n / rows) + 1
+    for i, pid in enumerate(ids):
+        view, dl, dw, label = sd.PlankViews[i], sd.LengthDimensions[i], sd.WidthDimensions[i], sd.PlankLabels[i]
+        page = pages[i // rows]
+        assert view in page.Views and dl in page.Views and dw in page.Views and label in page.Views, pid
+        assert all(view not in p.Views for p in pages if p != page), pid
+        # the dimensions read the plank (measured on the view as it is drawn now)
+        assert dl.getRawValue() == pytest.approx(lengths[i], rel=1e-6, abs=1e-3), pid
+        assert dw.getRawValue() == pytest.approx(widths[i], rel=1e-6, abs=1e-3), pid
+        assert dl.References2D[0][0] == view and dw.References2D[0][0] == view
+        assert list(label.Text) == [pid]
+        assert abs(float(view.Scale) - 1.0 / scale) < 1e-12
+    assert sd.Dimensions == ["%s %.1f x %.1f" % (p, a, b) for p, a, b in zip(ids, lengths, widths)]
+    # the title blocks
+    for k, page in enumerate(pages):
+        texts = page.Template.EditableTexts
+        assert texts["FC-SH"] == "%d / %d" % (k + 1, len(pages))
+        assert texts["SI-2"] == "Panels: %d" % n
+        assert texts["FC-SC"] == ("-" if k == len(pages) - 1 else "1:%d" % scale)
+        if material is not None:
+            assert texts["SI-1"] == "Material: %s" % material
+    first = [ids[i] for i in range(n) if i // rows == 0]
+    assert pages[0].Template.EditableTexts["DRAWING_TITLE"] == "Planks %s to %s" % (first[0], first[-1])
+    # the schedule: one row a plank, nothing left over from an earlier recompute
+    sheet = sd.ScheduleSheet
+    assert sheet.get("A1") == "Panel"
+    assert [sheet.get("A%d" % (i + 2)) for i in range(n)] == ids
+    assert sheet.get("B2") == "%.1f" % pan.Proxy.panels_result(pan).flats[0].length
+    with pytest.raises(Exception):
+        sheet.get("A%d" % (n + 2))
+    assert sd.ScheduleView in pages[-1].Views
+    # nothing stale anywhere: every TechDraw object of the document belongs to these drawings
+    owned = {o.Name for o in sd.Proxy.owned(sd)}
+    techdraw = {o.Name for o in doc.Objects if o.TypeId.startswith("TechDraw::")}
+    assert techdraw <= owned, techdraw - owned
+    bad = [o.Name for o in doc.Objects if "Invalid" in o.State or "Error" in o.State or "Touched" in o.State]
+    assert not bad, bad
+
+
+def test_shop_drawings_follow_width_material_and_method(doc, tmp_path):
+    roof, pat, pan, flat, nest, adm = _roof_chain(doc)
+    sd = api.make_shop_drawings(flat, project="Test roof", nesting=nest, admissibility=adm)
+    doc.recompute()
+    assert_drawings_show_the_model(sd, pan, material="Timber 24 mm")
+    assert sd.Pages[0].Template.EditableTexts["FreeCAD_DRAWING"] == "Test roof"
+    assert sd.Pages[0].Template.Template.endswith("A3_Landscape_ISO7200TD.svg")
+    n_before = pan.Panels
+    # the nesting's boards and the admissibility's utilisation are in the schedule
+    sheet = sd.ScheduleSheet
+    assert all(int(sheet.get("H%d" % (i + 2))) >= 1 for i in range(n_before))
+    assert all(float(sheet.get("G%d" % (i + 2))) > 0 for i in range(n_before))
+    # wider planks: fewer of them, other lengths; views, dimensions and sheets follow
+    pat.Width = 2000.0
+    doc.recompute()
+    assert pan.Panels < n_before
+    assert_drawings_show_the_model(sd, pan, material="Timber 24 mm")
+    # narrower: more planks than ever (new views and a new sheet)
+    pat.Width = 1000.0
+    doc.recompute()
+    assert pan.Panels > n_before
+    assert_drawings_show_the_model(sd, pan, material="Timber 24 mm")
+    # another material and thickness: every title block and the schedule
+    adm.Material = "Plywood"
+    adm.Thickness = 18.0
+    doc.recompute()
+    assert_drawings_show_the_model(sd, pan, material="Plywood 18 mm")
+    assert sd.ScheduleSheet.get("F2") == "Plywood 18 mm"
+    # another pattern method
+    pat.Method = "evolution"
+    doc.recompute()
+    assert_drawings_show_the_model(sd, pan, material="Plywood 18 mm")
+    # a bigger sheet: new templates, another scale
+    sd.SheetSize = "A1"
+    doc.recompute()
+    assert sd.Pages[0].Template.Template.endswith("A1_Landscape_ISO7200TD.svg")
+    assert sd.Pages[0].Template.EditableTexts["FC-SI"] == "A1"
+    with pytest.raises(RuntimeError, match="GUI"):
+        api.export_pages(sd, str(tmp_path))
+
+
+def test_shop_drawings_follow_another_surface(doc):
+    roof, pat, pan, flat, nest, adm = _roof_chain(doc, width=2000.0)
+    sd = api.make_shop_drawings(flat)
+    doc.recompute()
+    assert_drawings_show_the_model(sd, pan)
+    # the roof with a hole of tests/data: trimmed planks, other counts
+    shape = Part.Shape()
+    shape.read(os.path.join(os.path.dirname(__file__), "..", "data", "roof_hole.brep"))
+    roof.Shape = shape
+    pat.SourceU, pat.SourceV = 0.2, 0.5
+    doc.recompute()
+    assert_drawings_show_the_model(sd, pan)
+
+
+def test_undo_of_a_width_change_gives_back_the_drawings_of_the_old_width(doc):
+    doc.UndoMode = 1
+    roof, pat, pan, flat, nest, adm = _roof_chain(doc)
+    doc.openTransaction("drawings")
+    sd = api.make_shop_drawings(flat)
+    doc.recompute()
+    doc.commitTransaction()
+    names = sorted(o.Name for o in doc.Objects)
+    doc.openTransaction("width")
+    pat.Width = 2000.0
+    doc.recompute()
+    doc.commitTransaction()
+    assert_drawings_show_the_model(sd, pan)
+    doc.undo()
+    assert pat.Width.Value == 1500.0
+    doc.recompute()
+    assert_drawings_show_the_model(sd, pan)
+    assert sorted(o.Name for o in doc.Objects) == names
+    doc.redo()
+    doc.recompute()
+    assert pat.Width.Value == 2000.0
+    assert_drawings_show_the_model(sd, pan)
+
+
+def test_shop_drawings_survive_save_and_reopen(doc, tmp_path):
+    roof, pat, pan, flat, nest, adm = _roof_chain(doc, width=2000.0)
+    sd = api.make_shop_drawings(flat, nesting=nest)
+    doc.recompute()
+    path = str(tmp_path / "drawings.FCStd")
+    doc.saveAs(path)
+    names = (sd.Name, pan.Name, pat.Name)
+    App.closeDocument(doc.Name)
+    again = App.openDocument(path)
+    try:
+        sd2, pan2, pat2 = (again.getObject(n) for n in names)
+        again.recompute()
+        assert_drawings_show_the_model(sd2, pan2)
+        pat2.Width = 1500.0
+        again.recompute()
+        assert_drawings_show_the_model(sd2, pan2)
+    finally:
+        App.closeDocument(again.Name)
+
+
+def test_shop_drawings_refuse_bad_links_with_a_message(doc):
+    roof, pat, pan, flat, nest, adm = _roof_chain(doc, width=2000.0)
+    with pytest.raises(ValueError, match="FlatPanels"):
+        api.make_shop_drawings(pan)
+    with pytest.raises(ValueError, match="sheet size"):
+        api.make_shop_drawings(flat, size="B5")
+    with pytest.raises(ValueError, match="Nesting"):
+        api.make_shop_drawings(flat, nesting=adm)
+    # a nesting of other flat planks is refused at recompute, and the document keeps its objects
+    other = api.make_flat_panels(pan, spacing=100.0, name="OtherFlat")
+    nest.Source = other
+    sd = api.make_shop_drawings(flat, nesting=nest)
+    doc.recompute()
+    assert "Invalid" in sd.State or "Error" in sd.State
+    assert pat.Curves > 0 and "Invalid" not in pan.State
+
+
+def test_sheet_layout_arithmetic():
+    assert sheets.choose_scale(33000.0, 370.0) == 100 and sheets.choose_scale(33000.0, 790.0) == 50
+    lay = sheets.layout([30000.0, 20000.0, 10000.0], [1500.0, 1500.0, 800.0], "A3")
+    assert lay.scale == 100 and lay.rows_per_sheet == int(215.0 // 31.0) and lay.sheets == 1
+    assert [p.sheet for p in lay.places] == [0, 0, 0]
+    assert lay.places[0].x == pytest.approx(20.0 + 5.0 + 150.0)
+    # a plank too wide for one row at the length's scale takes a smaller scale
+    lay = sheets.layout([1000.0], [40000.0], "A3")
+    assert 40000.0 / lay.scale + 16.0 <= 215.0
+    with pytest.raises(ValueError, match="larger sheet"):
+        sheets.layout([1e9], [10.0], "A3")
+    with pytest.raises(ValueError, match="positive"):
+        sheets.layout([float("nan")], [10.0], "A3")
+    with pytest.raises(ValueError, match="sheet size"):
+        sheets.layout([10.0], [10.0], "B5")
