@@ -253,7 +253,7 @@ def main():
     t1 = time.perf_counter()
     nest = api.make_nesting(flat, board_length=BOARD[0], board_width=BOARD[1], kerf=KERF)
     nest.recompute()
-    dxf = api.export_dxf(nest, os.path.join(OUT, "panels.dxf"))[0]
+    dxf = api.export_dxf(nest, os.path.join(OUT, "panels.dxf"), admissibility=adm)[0]
     csv_path = api.export_schedule(nest, os.path.join(OUT, "schedule.csv"), admissibility=adm)
     say(
         "[7/9] nesting on %.0f x %.0f mm boards (kerf %.0f mm): %d planks cut into %d pieces on %d boards, yield "
@@ -279,6 +279,7 @@ def main():
         "yield": nest.Yield,
     }
 
+    doc.recompute()  # (what the stages above left touched: not the drawings' time)
     t1 = time.perf_counter()
     sd = api.make_shop_drawings(flat, project="Example roof", nesting=nest, admissibility=adm)
     doc.recompute()

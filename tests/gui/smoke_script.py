@@ -4,6 +4,7 @@ $GEOPAT_GUI_OUT/result.json with a screenshot of the 3D view. Launched by test_g
 
 import json
 import os
+import shutil
 import traceback
 
 import FreeCAD as App
@@ -198,10 +199,32 @@ def run():
             sd = doc.getObject("ShopDrawings")
             result["drawings_pages"] = len(sd.Pages)
             result["drawings_children"] = len(sd.ViewObject.Proxy.claimChildren()) - sd.Planks
-            result["drawings_schedule_boards"] = sd.ScheduleSheet.get("I2")
+            result["drawings_schedule_boards"] = sd.ScheduleSheet.get("J2")
             nest = doc.getObject("Nesting")
-            files = api.export_pages(sd, os.path.join(OUT, "sheets"))
-            files += api.export_dxf(nest, os.path.join(OUT, "sheets", "panels.dxf"))
+            files = api.export_pages(sd, os.path.join(OUT, "sheets"), overwrite=True)
+            files += api.export_dxf(nest, os.path.join(OUT, "sheets", "panels.dxf"), overwrite=True)
+            # the Export command: no undo step, lists its files, never replaces one unasked
+            from freecad.geodesic_patterns.gui.commands import ExportCommand
+
+            folder = os.path.join(OUT, "workshop")
+            shutil.rmtree(folder, ignore_errors=True)
+            undo_before = doc.UndoCount
+            result["export_first"] = ExportCommand.export(nest, folder)
+            written = sorted(os.listdir(folder))
+            stamp = os.path.getmtime(os.path.join(folder, "panels.dxf"))
+            result["export_unasked"] = ExportCommand.export(nest, folder)  # files exist, nobody asked: nothing
+            result["export_kept"] = os.path.getmtime(os.path.join(folder, "panels.dxf")) == stamp
+
+            class Yes:
+                Yes, No = 1, 0
+
+                @staticmethod
+                def question(*args):
+                    return 1
+
+            result["export_replaced"] = ExportCommand.export(nest, folder, ask=Yes)
+            result["export_files"] = written
+            result["export_undo_steps"] = doc.UndoCount - undo_before
             result["exported"] = [os.path.basename(f) for f in files if os.path.getsize(f) > 0]
         if flats:
             for o in doc.Objects:

@@ -134,6 +134,12 @@ def test_fabrication_commands_and_pdf_export(gui_result):
     assert gui_result["drawings_children"] == gui_result["drawings_pages"] + 1
     assert gui_result["drawings_schedule_boards"]  # the nesting's boards, found by the command
     assert "sheets.pdf" in gui_result["exported"] and "panels.dxf" in gui_result["exported"]
+    # Export for the workshop: the DXF, the schedule and the drawings' sheets; no undo step; asks first
+    assert gui_result["export_first"] is True
+    assert {"panels.dxf", "schedule.csv", "sheets"} <= set(gui_result["export_files"])
+    assert gui_result["export_unasked"] is None and gui_result["export_kept"]
+    assert gui_result["export_replaced"] is True
+    assert gui_result["export_undo_steps"] == 0
     assert any(f.endswith(".svg") for f in gui_result["exported"])
 
 

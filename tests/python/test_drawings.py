@@ -101,8 +101,12 @@ def test_shop_drawings_follow_width_material_and_method(doc, tmp_path):
     n_before = pan.Panels
     # the nesting's boards and the admissibility's utilisation are in the schedule
     sheet = sd.ScheduleSheet
-    assert all(int(sheet.get("H%d" % (i + 2))) >= 1 for i in range(n_before))
-    assert all(float(sheet.get("G%d" % (i + 2))) > 0 for i in range(n_before))
+    assert all(int(sheet.get("I%d" % (i + 2))) >= 1 for i in range(n_before))  # pieces
+    assert all(float(sheet.get("H%d" % (i + 2))) > 0 for i in range(n_before))  # utilisation
+    assert all(sheet.get("J%d" % (i + 2)).startswith("B") for i in range(n_before))  # boards
+    texts = sd.Pages[0].Template.EditableTexts
+    assert texts["SI-4"] == "Boards: %d, yield %.1f %%" % (nest.Boards, 100 * nest.Yield)
+    assert texts["SI-5"] == "Utilisation max %.2f" % adm.MaxUtilisation
     # wider planks: fewer of them, other lengths; views, dimensions and sheets follow
     pat.Width = 2000.0
     doc.recompute()
@@ -118,7 +122,7 @@ def test_shop_drawings_follow_width_material_and_method(doc, tmp_path):
     adm.Thickness = 18.0
     doc.recompute()
     assert_drawings_show_the_model(sd, pan, material="Plywood 18 mm")
-    assert sd.ScheduleSheet.get("F2") == "Plywood 18 mm"
+    assert (sd.ScheduleSheet.get("F2"), sd.ScheduleSheet.get("G2")) == ("Plywood", "18.0")
     # another pattern method
     pat.Method = "evolution"
     doc.recompute()

@@ -169,10 +169,17 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
     kinds = {e.dxftype() for e in msp}
     assert kinds <= {"LWPOLYLINE", "LINE", "TEXT", "ARC"}  # no splines
     cut = [e for e in msp if e.dxf.layer == "CUT"]
-    texts = [e for e in msp if e.dxftype() == "TEXT"]
-    assert len(cut) == len(texts) == nest.Pieces
+    texts = [e.dxf.text for e in msp if e.dxftype() == "TEXT"]
+    assert len(cut) == nest.Pieces and len(texts) == nest.Pieces + nest.Boards
     assert all(e.closed for e in cut)
-    assert sorted(t.dxf.text for t in texts) == sorted(nest.PieceLabels)
+    # every piece by its label, every board by its name with the pieces on it
+    boards = nest.Proxy.nested_boards(nest)
+    named = [t for t in texts if t.startswith("B") and " pieces " in t]
+    assert sorted(t for t in texts if t not in named) == sorted(nest.PieceLabels)
+    assert [t.split()[0] for t in named] == ["B%02d" % (i + 1) for i in range(nest.Boards)]
+    for t, b in zip(named, boards):
+        assert t.split(" pieces ")[1].split() == [p.label for p in b.pieces]
+        assert "6000 x 2000 mm" in t and "yield" in t
     # the cut outlines keep the pieces' areas
     from freecad.geodesic_patterns import export
 
@@ -182,6 +189,10 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
     # one file per board
     paths = api.export_dxf(nest, os.path.join(folder, "boards.dxf"), per_board=True)
     assert len(paths) == nest.Boards and all(os.path.exists(p) for p in paths)
+    # nothing is replaced unasked
+    with pytest.raises(FileExistsError, match="overwrite=True"):
+        api.export_dxf(nest, os.path.join(folder, "panels.dxf"))
+    assert api.export_dxf(nest, os.path.join(folder, "panels.dxf"), overwrite=True) == [path]
 
 
 def test_schedule_csv_lists_every_panel(doc):
@@ -194,7 +205,35 @@ def test_schedule_csv_lists_every_panel(doc):
     rows = list(csv.reader(open(path)))
     assert rows[0][0] == "Panel" and len(rows) == pan.Panels + 1
     assert [r[0] for r in rows[1:]] == list(pan.PanelIDs)
-    assert all(r[5] == "Timber" and float(r[6]) > 0 and int(r[7]) >= 1 for r in rows[1:])
+    assert rows[0][5:8] == ["Material", "Thickness mm", "Utilisation"]
+    assert all(r[5] == "Timber" and r[6] == "24.0" and float(r[7]) > 0 and int(r[8]) >= 1 for r in rows[1:])
+    boards = {b for r in rows[1:] for b in r[9].split()}
+    assert boards == {"B%02d" % (i + 1) for i in range(nest.Boards)}
+
+
+def test_export_workshop_writes_material_and_boards_and_replaces_nothing_unasked(doc, tmp_path):
+    import csv
+
+    import ezdxf
+
+    pan, flat, nest = _nested_roof(doc)
+    adm = api.make_admissibility(pan, "Timber", thickness=24.0)
+    doc.recompute()
+    folder = str(tmp_path / "shop")
+    files = api.export_workshop(nest, folder, admissibility=adm)
+    assert sorted(os.path.basename(f) for f in files) == ["panels.dxf", "schedule.csv"]
+    assert files == api.workshop_files(nest, folder)
+    boards = [
+        e.dxf.text for e in ezdxf.readfile(files[0]).modelspace() if e.dxftype() == "TEXT" and " pieces " in e.dxf.text
+    ]
+    assert len(boards) == nest.Boards and all("Timber 24 mm" in t for t in boards)
+    rows = list(csv.reader(open(files[1])))
+    assert all(r[5] == "Timber" and r[6] == "24.0" for r in rows[1:])
+    with pytest.raises(FileExistsError, match="panels.dxf"):
+        api.export_workshop(nest, folder, admissibility=adm)
+    assert api.export_workshop(nest, folder, admissibility=adm, overwrite=True) == files
+    with pytest.raises(RuntimeError, match="GUI"):
+        api.export_workshop(nest, folder, drawings=api.make_shop_drawings(flat), overwrite=True)
 
 
 @pytest.mark.parametrize("method", ["parallel transport", "level set"])

@@ -15,6 +15,8 @@ Lower level, without document objects::
     result.edge, result.points, result.stop
 """
 
+import os
+
 import FreeCAD as App
 
 from .compute import examples, export
@@ -43,7 +45,7 @@ from .compute.patterns import (
 from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
 from .features.admissibility import create_admissibility
 from .features.admissibility import make_admissible as run_make_admissible
-from .features.drawings import create_shop_drawings
+from .features.drawings import create_shop_drawings, workshop_data, workshop_files
 from .features.geodesic import create_geodesic
 from .features.nesting import create_nesting
 from .features.panels import create_flat_panels, create_panels
@@ -87,6 +89,8 @@ __all__ = [
     "export_dxf",
     "export_schedule",
     "export_pages",
+    "export_workshop",
+    "workshop_files",
     "pattern_on_face",
     "make_pattern",
     "longest_direction",
@@ -242,30 +246,41 @@ def make_shop_drawings(
     )
 
 
-def export_dxf(nesting, path, per_board=False):
-    """Writes the nested boards of a Nesting object as DXF (layers CUT, MARK, TEXT; lines,
-    polylines and text only); one file per board with ``per_board``. Returns the paths."""
-    return export.write_dxf(path, nesting.Proxy.nested_boards(nesting), per_board=per_board)
-
-
-def export_schedule(nesting, path, admissibility=None):
-    """Writes the CSV schedule of a Nesting object's panels (ID, length, widths, area, material,
-    utilisation, pieces, boards). Returns the path."""
+def _workshop(nesting, admissibility, material=""):
     flat = nesting.Source
-    pan = flat.Source
-    res = pan.Proxy.panels_result(pan)
-    material, util = "", None
-    if admissibility is not None:
-        material = admissibility.Material
-        util = [r.utilisation for r in admissibility.Proxy.result.rows]
-    pieces = [p for b in nesting.Proxy.nested_boards(nesting) for p in b.pieces]
-    return export.write_schedule_csv(path, export.schedule_rows(res.ids, res.flats, pieces, material, util))
+    return workshop_data(flat.Source.Panels, flat, nesting, admissibility, material, "export")
 
 
-def export_pages(pages, folder, stem="sheets"):
-    """Writes TechDraw pages (the shop drawings: a ShopDrawings object or a list of pages) as PDF (one file when pdfunite is there, one a
-    page otherwise) and one SVG a page. Needs FreeCAD's GUI (xvfb-run freecad ... where there is
-    no display). Returns the files written."""
+def export_dxf(nesting, path, per_board=False, admissibility=None, material="", overwrite=False):
+    """Writes the nested boards of a Nesting object as DXF (layers CUT, MARK, TEXT; lines,
+    polylines and text only): every piece with its label, every board with its name, material
+    (from ``admissibility``, an Admissibility object of the same panels, or ``material``), size,
+    yield and the pieces on it; one file per board with ``per_board``. Existing files are refused
+    (FileExistsError) unless ``overwrite``. Returns the paths written."""
+    shop = _workshop(nesting, admissibility, material)
+    return export.write_dxf(
+        path,
+        nesting.Proxy.nested_boards(nesting),
+        per_board=per_board,
+        material=shop.material_text,
+        overwrite=overwrite,
+    )
+
+
+def export_schedule(nesting, path, admissibility=None, material="", overwrite=False):
+    """Writes the CSV schedule of a Nesting object's panels (ID, length, widths, area, material,
+    thickness, utilisation, pieces, boards). An existing file is refused (FileExistsError) unless
+    ``overwrite``. Returns the path."""
+    res = nesting.Source.Source.Proxy.panels_result(nesting.Source.Source)
+    shop = _workshop(nesting, admissibility, material)
+    return export.write_schedule_csv(path, shop.schedule_rows(res.ids, res.flats), overwrite=overwrite)
+
+
+def export_pages(pages, folder, stem="sheets", overwrite=False):
+    """Writes TechDraw pages (the shop drawings: a ShopDrawings object or a list of pages) as PDF
+    (one file when pdfunite is there, one a page otherwise) and one SVG a page. Needs FreeCAD's
+    GUI (xvfb-run freecad ... where there is no display). Existing files are refused
+    (FileExistsError) unless ``overwrite``. Returns the files written."""
     if not App.GuiUp:
         raise RuntimeError(
             "PDF and SVG export of TechDraw pages needs FreeCAD's GUI: run under the GUI "
@@ -275,7 +290,30 @@ def export_pages(pages, folder, stem="sheets"):
 
     if hasattr(pages, "Pages"):  # a ShopDrawings object: its sheets, in order
         pages = list(pages.Pages)
-    return sheets.export_pages(pages, folder, stem)
+    return sheets.export_pages(pages, folder, stem, overwrite=overwrite)
+
+
+def export_workshop(nesting, folder, drawings=None, admissibility=None, per_board=False, overwrite=False):
+    """Writes what the workshop cuts from into ``folder``: panels.dxf (or one file a board with
+    ``per_board``), schedule.csv, and with ``drawings`` (a ShopDrawings object; needs the GUI) its
+    sheets as sheets/sheets.pdf and one SVG a sheet. Material, thickness and utilisation come from
+    ``admissibility``, or from the drawings' Admissibility. Nothing is written when a file exists
+    already, unless ``overwrite`` (FileExistsError names them). Returns the files written."""
+    if admissibility is None and drawings is not None:
+        admissibility = drawings.Admissibility
+    if drawings is not None and drawings.Source != nesting.Source:
+        raise ValueError(
+            "the drawings %s show %s, the nesting %s nests %s: export the drawings of the same flat planks"
+            % (drawings.Label, drawings.Source.Label, nesting.Label, nesting.Source.Label)
+        )
+    if drawings is not None and not App.GuiUp:
+        raise RuntimeError("the drawings' PDF and SVG need FreeCAD's GUI: export without drawings, or under the GUI")
+    export.refuse_overwrite(workshop_files(nesting, folder, drawings, per_board), overwrite)
+    files = export_dxf(nesting, os.path.join(folder, "panels.dxf"), per_board, admissibility, overwrite=True)
+    files.append(export_schedule(nesting, os.path.join(folder, "schedule.csv"), admissibility, overwrite=True))
+    if drawings is not None:
+        files += export_pages(drawings, os.path.join(folder, "sheets"), overwrite=True)
+    return files
 
 
 def make_pattern(

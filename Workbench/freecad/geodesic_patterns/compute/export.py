@@ -13,6 +13,7 @@ Headless:
 import csv
 import math
 import os
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -186,12 +187,60 @@ def material_yield(boards):
     return sum(b.used_area for b in boards) / total if total else 0.0
 
 
-def write_dxf(path, boards, per_board=False, text_height=None):
+def board_name(board):
+    """A board's name in every output: B01, B02, ..."""
+    return "B%02d" % (board.index + 1)
+
+
+def board_text(board, material=""):
+    """What a board's label says: its name, material, size, yield and the pieces on it."""
+    size = "%.0f x %.0f mm" % (board.length, board.width)
+    used = "yield %.1f %%" % (100.0 * board.used_area / (board.length * board.width))
+    pieces = "pieces " + " ".join(p.label for p in board.pieces)
+    return "  ".join(t for t in (board_name(board), material, size, used, pieces) if t)
+
+
+def dxf_paths(path, boards, per_board=False):
+    """The files write_dxf writes for ``boards``."""
+    if per_board:
+        stem = os.path.splitext(path)[0]
+        return ["%s_board%d.dxf" % (stem, b.index + 1) for b in boards]
+    return [path]
+
+
+def page_files(n, folder, stem="sheets"):
+    """The files gui/sheets.export_pages writes for ``n`` pages: one SVG a page, and one PDF (one
+    a page without pdfunite)."""
+    import shutil
+
+    svgs = [os.path.join(folder, "%s_%d.svg" % (stem, i + 1)) for i in range(n)]
+    if shutil.which("pdfunite") or n == 1:
+        return svgs + [os.path.join(folder, stem + ".pdf")]
+    return svgs + [os.path.join(folder, "%s_%d.pdf" % (stem, i + 1)) for i in range(n)]
+
+
+def refuse_overwrite(paths, overwrite):
+    """FileExistsError naming the files of ``paths`` that exist, unless ``overwrite``; nothing is
+    written before this check."""
+    there = [p for p in paths if os.path.exists(p)]
+    if there and not overwrite:
+        raise FileExistsError(
+            "%d file(s) exist already: %s; pass overwrite=True to replace them, or choose another folder"
+            % (len(there), ", ".join(there))
+        )
+
+
+def write_dxf(path, boards, per_board=False, text_height=None, material="", overwrite=False):
     """DXF for cutting: per piece its outline (closed LWPOLYLINE) on CUT, its centreline
     (LWPOLYLINE) and ruling marks (LINE) on MARK, its label (TEXT) on TEXT, and each board's
-    outline on MARK; boards side by side in Y. ``per_board``: one file per board, named
-    path's stem + "_board<N>" + ".dxf". Returns the paths written."""
+    outline on MARK with its label below it on TEXT (board_text: name, ``material``, size, yield,
+    its pieces); boards side by side in Y. ``per_board``: one file per board, named path's
+    stem + "_board<N>" + ".dxf". Existing files are refused unless ``overwrite``. Returns the
+    paths written."""
     import ezdxf
+
+    paths = dxf_paths(path, boards, per_board)
+    refuse_overwrite(paths, overwrite)
 
     def new_doc():
         d = ezdxf.new("R2010", setup=True)
@@ -217,18 +266,15 @@ def write_dxf(path, boards, per_board=False, text_height=None):
             h = text_height or 0.3 * p.width
             at = p.placed(p.outline.min(axis=0)) + off + [0.05 * p.length, 0.35 * p.width]
             msp.add_text(p.label, dxfattribs={"layer": "TEXT", "height": h, "insert": tuple(at)})
+        h = text_height or 0.05 * b.width
+        msp.add_text(board_text(b, material), dxfattribs={"layer": "TEXT", "height": h, "insert": (0.0, dy - 1.5 * h)})
 
-    paths = []
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     if per_board:
-        stem = os.path.splitext(path)[0]
-        for b in boards:
+        for b, p in zip(boards, paths):
             d = new_doc()
             draw(d.modelspace(), b, 0.0)
-            p = "%s_board%d.dxf" % (stem, b.index + 1)
             d.saveas(p)
-            paths.append(p)
     else:
         d = new_doc()
         dy = 0.0
@@ -236,8 +282,37 @@ def write_dxf(path, boards, per_board=False, text_height=None):
             draw(d.modelspace(), b, dy)
             dy += b.width * 1.2
         d.saveas(path)
-        paths.append(path)
     return paths
+
+
+@dataclass(frozen=True)
+class Workshop:
+    """What every workshop output (DXF, schedule, drawings) says of the planks besides their
+    shapes: the material and thickness (from an admissibility check, or a text of the user's),
+    each plank's utilisation (None: not checked) and the nested boards (empty: not nested)."""
+
+    material: str = ""
+    thickness: float = 0.0  # mm; 0: not known
+    utilisation: tuple = None
+    boards: tuple = ()
+
+    @property
+    def pieces(self):
+        return [p for b in self.boards for p in b.pieces] if self.boards else None
+
+    @property
+    def material_text(self):
+        """ "Timber 24 mm", or the material alone when the thickness is not known."""
+        if self.material and self.thickness:
+            return "%s %.0f mm" % (self.material, self.thickness)
+        return self.material
+
+    @property
+    def board_yield(self):
+        return material_yield(self.boards) if self.boards else None
+
+    def schedule_rows(self, ids, flats):
+        return schedule_rows(ids, flats, self.pieces, self.material, self.utilisation, self.thickness)
 
 
 SCHEDULE_HEADER = [
@@ -247,15 +322,16 @@ SCHEDULE_HEADER = [
     "Max width mm",
     "Area m2",
     "Material",
+    "Thickness mm",
     "Utilisation",
     "Pieces",
     "Boards",
 ]
 
 
-def schedule_rows(ids, flats, pieces=None, material="", utilisation=None):
-    """One row per panel: ID, length, smallest and largest width, area, material, utilisation,
-    its pieces and the boards they are on."""
+def schedule_rows(ids, flats, pieces=None, material="", utilisation=None, thickness=None):
+    """One row per panel: ID, length, smallest and largest width, area, material, thickness,
+    utilisation, its pieces and the boards they are on (by board_name)."""
     rows = []
     for i, (pid, f) in enumerate(zip(ids, flats)):
         outline = flat_outline(f)
@@ -268,16 +344,18 @@ def schedule_rows(ids, flats, pieces=None, material="", utilisation=None):
                 "%.1f" % f.max_width,
                 "%.4f" % (polygon_area(outline) / 1e6),
                 material,
+                "%.1f" % thickness if thickness else "",
                 "%.3f" % utilisation[i] if utilisation is not None else "",
                 str(len(mine)),
-                " ".join(str(b) for b in sorted({p.board + 1 for p in mine})),
+                " ".join("B%02d" % (b + 1) for b in sorted({p.board for p in mine})),
             ]
         )
     return rows
 
 
-def write_schedule_csv(path, rows):
-    """The schedule as CSV (header first)."""
+def write_schedule_csv(path, rows, overwrite=False):
+    """The schedule as CSV (header first); an existing file is refused unless ``overwrite``."""
+    refuse_overwrite([path], overwrite)
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)

@@ -111,6 +111,51 @@ def _fill_template(tpl, texts):
     tpl.EditableTexts = et
 
 
+def workshop_data(n, flat, nesting=None, admissibility=None, material="", who="export"):
+    """The export.Workshop of ``n`` flat planks of the FlatPanels ``flat``: material, thickness
+    and utilisation from an Admissibility object of the same planks (else ``material``, a text),
+    the boards of a Nesting object of them. Links to other planks are refused with a message
+    naming them (``who``: what is asking)."""
+    util, thickness, boards = None, 0.0, ()
+    if admissibility is not None:
+        check = getattr(admissibility.Proxy, "result", None)
+        if check is None:
+            raise ValueError("%s: %s has not been computed: recompute the document" % (who, admissibility.Label))
+        if admissibility.Panels != getattr(flat, "Source", None) or len(check.rows) != n:
+            raise ValueError(
+                "%s: %s checks %d planks of %s, not the %d planks drawn from %s: link the Admissibility object "
+                "of the same Panels"
+                % (
+                    who,
+                    admissibility.Label,
+                    len(check.rows),
+                    admissibility.Panels.Label if admissibility.Panels else "nothing",
+                    n,
+                    flat.Label,
+                )
+            )
+        material, thickness = admissibility.Material, check.thickness
+        util = tuple(r.utilisation for r in check.rows)
+    if nesting is not None:
+        if nesting.Source != flat:
+            raise ValueError(
+                "%s: %s nests %s, not %s: link the Nesting object of the same flat planks"
+                % (who, nesting.Label, nesting.Source.Label if nesting.Source else "nothing", flat.Label)
+            )
+        boards = tuple(nesting.Proxy.nested_boards(nesting))
+    return export.Workshop(material, thickness, util, boards)
+
+
+def workshop_files(nesting, folder, drawings=None, per_board=False):
+    """The files export_workshop writes into ``folder`` (to ask before overwriting them)."""
+    boards = nesting.Proxy.nested_boards(nesting)
+    files = export.dxf_paths(os.path.join(folder, "panels.dxf"), boards, per_board)
+    files.append(os.path.join(folder, "schedule.csv"))
+    if drawings is not None:
+        files += export.page_files(len(drawings.Pages), os.path.join(folder, "sheets"), "sheets")
+    return files
+
+
 class _RemovalAfterRecompute:
     """Removes the objects a ShopDrawings object dropped during a recompute as soon as that
     recompute ends. FreeCAD defers the removal of an object that is part of the recompute under
@@ -234,7 +279,7 @@ class ShopDrawingsFeature(Feature):
         lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize)
         n = len(drawn)
         doc = obj.Document
-        material, util, pieces = self._fabrication(obj, n)
+        shop = workshop_data(n, obj.Source, obj.Nesting, obj.Admissibility, obj.Material, "ShopDrawings")
         pages = self._pages(obj, doc, lay.sheets + 1, lay.template)
         shapes = self._slots(obj, doc, "PlankShapes", n, "Part::Feature", "PlankShape")
         views = self._slots(obj, doc, "PlankViews", n, "TechDraw::DrawViewPart", "PlankView")
@@ -294,7 +339,7 @@ class ShopDrawingsFeature(Feature):
             lab.X, lab.Y = place.x - 0.5 * length / lay.scale + 14.0, place.y  # inside its start
             lab.recompute()
         # the schedule
-        rows = export.schedule_rows(res.ids, res.flats, pieces, material, util)
+        rows = shop.schedule_rows(res.ids, res.flats)
         self._schedule(obj, doc, pages[-1], rows, lay)
         # the title blocks
         common = {
@@ -302,8 +347,10 @@ class ShopDrawingsFeature(Feature):
             "FreeCAD_DRAWING": obj.Project or doc.Label,
             "PN": obj.Project or doc.Label,
             "FC-DATE": datetime.date.today().strftime("%d/%m/%Y"),
-            "SI-1": ("Material: %s" % material) if material else "",
+            "SI-1": ("Material: %s" % shop.material_text) if shop.material_text else "",
             "SI-2": "Panels: %d" % n,
+            "SI-4": "Boards: %d, yield %.1f %%" % (len(shop.boards), 100 * shop.board_yield) if shop.boards else "",
+            "SI-5": "Utilisation max %.2f" % max(shop.utilisation) if shop.utilisation else "",
             "FC-SI": lay.size,
         }
         for k, page in enumerate(pages):
@@ -331,33 +378,6 @@ class ShopDrawingsFeature(Feature):
             o.purgeTouched()
 
     # --- what execute keeps in step with the planks
-
-    @staticmethod
-    def _fabrication(obj, n):
-        """(material text, utilisations or None, nested pieces or None) from the linked
-        Admissibility and Nesting objects, checked to be of the same planks."""
-        material, util, pieces = obj.Material, None, None
-        adm = obj.Admissibility
-        if adm is not None:
-            check = adm.Proxy.result if hasattr(adm.Proxy, "result") else None
-            if check is None:
-                raise ValueError("ShopDrawings: %s has not been computed: recompute the document" % adm.Label)
-            if len(check.rows) != n:
-                raise ValueError(
-                    "ShopDrawings: %s checks %d planks but %d are drawn: link the Admissibility object of the same "
-                    "Panels" % (adm.Label, len(check.rows), n)
-                )
-            material = "%s %.0f mm" % (adm.Material, check.thickness)
-            util = [r.utilisation for r in check.rows]
-        nest = obj.Nesting
-        if nest is not None:
-            if nest.Source != obj.Source:
-                raise ValueError(
-                    "ShopDrawings: %s nests %s, not %s: link the Nesting object of the same flat planks"
-                    % (nest.Label, nest.Source.Label if nest.Source else "nothing", obj.Source.Label)
-                )
-            pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
-        return material, util, pieces
 
     @staticmethod
     def _slots(obj, doc, prop, count, kind, name):

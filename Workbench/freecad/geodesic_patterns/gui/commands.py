@@ -1,6 +1,8 @@
 """Toolbar and menu commands. Each opens a transaction (undo works) and runs its action
 through FreeCADGui.doCommand, so the equivalent Python appears in the console."""
 
+import os
+
 import FreeCAD as App
 import FreeCADGui as Gui
 
@@ -407,16 +409,14 @@ class ShopDrawingsCommand:
     def Activated(self):
         flat = _selected_object("LabelPositions")
         doc = flat.Document
-        mine = [
-            o for o in flat.InList if getattr(getattr(o, "Proxy", None), "TYPE", "") == "GeodesicPatterns::ShopDrawings"
-        ]
-        if mine:  # one set of drawings per flat planks: they follow the planks, there is no second to make
+        mine = _shop_drawings_of(flat)
+        if mine is not None:  # one set of drawings per flat planks: they follow the planks, there is no second
             App.Console.PrintMessage(
                 "%s already has its shop drawings, %s (%d sheets); they follow every recompute\n"
-                % (flat.Label, mine[0].Label, len(mine[0].Pages))
+                % (flat.Label, mine.Label, len(mine.Pages))
             )
             Gui.Selection.clearSelection()
-            Gui.Selection.addSelection(mine[0])
+            Gui.Selection.addSelection(mine)
             return
         # the fabrication objects of the same planks, when there are: boards, material, utilisation
         nest = next((o for o in flat.InList if hasattr(o, "Yield") and o.Source == flat), None)
@@ -439,15 +439,25 @@ class ShopDrawingsCommand:
         )
 
 
+def _shop_drawings_of(flat):
+    """The ShopDrawings object of a FlatPanels object, or None."""
+    return next(
+        (o for o in flat.InList if getattr(getattr(o, "Proxy", None), "TYPE", "") == "GeodesicPatterns::ShopDrawings"),
+        None,
+    )
+
+
 class ExportCommand:
-    """Writes the workshop's files for the selected nesting: DXF, CSV schedule, PDF and SVG pages."""
+    """Writes the workshop's files for the selected nesting: DXF, CSV schedule, PDF and SVG pages.
+    Writing files changes nothing in the document: it is no undo step. It asks before replacing
+    files, and lists the files it wrote."""
 
     def GetResources(self):
         return {
             "Pixmap": icon("Export"),
             "MenuText": "Export for the workshop",
-            "ToolTip": "Writes panels.dxf (CUT, MARK, TEXT), schedule.csv and the shop drawings as PDF and "
-            "SVG into a folder: select a Nesting object",
+            "ToolTip": "Writes panels.dxf (CUT, MARK, TEXT; every board and piece named), schedule.csv and the shop "
+            "drawings as PDF and SVG into a folder: select a Nesting object",
         }
 
     def IsActive(self):
@@ -460,23 +470,47 @@ class ExportCommand:
         folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(), "Folder for the workshop's files")
         if not folder:
             return
+        self.export(nest, folder, ask=QtGui.QMessageBox)
+
+    @staticmethod
+    def export(nest, folder, ask=None):
+        """Exports into ``folder``; with ``ask`` (QMessageBox), asks before replacing files."""
+        from ..features.drawings import workshop_files
+
         doc = nest.Document
-        drawings = [
-            o for o in doc.Objects if getattr(getattr(o, "Proxy", None), "TYPE", "") == "GeodesicPatterns::ShopDrawings"
-        ]
-        pages = [p for d in drawings if d.Source == nest.Source for p in d.Pages]
-        lines = [
-            "App.getDocument(%r).recompute()" % doc.Name,  # results are made on recompute, not saved
-            "api.export_dxf(App.getDocument(%r).getObject(%r), %r)" % (doc.Name, nest.Name, folder + "/panels.dxf"),
-            "api.export_schedule(App.getDocument(%r).getObject(%r), %r)"
-            % (doc.Name, nest.Name, folder + "/schedule.csv"),
-        ]
-        if pages:
-            lines.append(
-                "api.export_pages([App.getDocument(%r).getObject(n) for n in %r], %r)"
-                % (doc.Name, [p.Name for p in pages], folder)
+        Gui.doCommand("from freecad.geodesic_patterns import api")
+        Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)  # results are made on recompute, not saved
+        sd = _shop_drawings_of(nest.Source)
+        adm = sd.Admissibility if sd is not None else None
+        if adm is None:
+            adm = next((o for o in nest.Source.Source.InList if hasattr(o, "Admissible")), None)
+        there = [f for f in workshop_files(nest, folder, sd) if os.path.exists(f)]
+        if there and ask is not None:
+            answer = ask.question(
+                Gui.getMainWindow(),
+                "Export for the workshop",
+                "%d file(s) exist in %s already:\n%s\n\nReplace them?"
+                % (len(there), folder, "\n".join(os.path.relpath(f, folder) for f in there[:12])),
+                ask.Yes | ask.No,
+                ask.No,
             )
-        _run_in_transaction(doc, "Export for the workshop", lines)
+            if answer != ask.Yes:
+                App.Console.PrintMessage("Export for the workshop: nothing written (%d files exist)\n" % len(there))
+                return None
+
+        def ref(o):
+            return "App.getDocument(%r).getObject(%r)" % (doc.Name, o.Name) if o is not None else "None"
+
+        try:  # (without anyone to ask, existing files are refused)
+            Gui.doCommand(
+                "_files = api.export_workshop(%s, %r, drawings=%s, admissibility=%s, overwrite=%r)"
+                % (ref(nest), folder, ref(sd), ref(adm), bool(there) and ask is not None)
+            )
+        except Exception as e:
+            App.Console.PrintError("Export for the workshop: %s\n" % e)
+            return None
+        Gui.doCommand("print('\\n'.join(_files))")
+        return True
 
 
 COMMANDS = {

@@ -5,15 +5,17 @@ import os
 import shutil
 import subprocess
 
-import FreeCADGui as Gui
+from ..compute.export import page_files, refuse_overwrite
 
 
-def export_pages(pages, folder, stem="sheets"):
+def export_pages(pages, folder, stem="sheets", overwrite=False):
     """PDF (all pages in one file when pdfunite is there, one file a page otherwise) and one SVG
     per page, through TechDrawGui (FreeCAD's GUI must be up: under Xvfb without a display).
-    Returns the files written."""
+    Existing files are refused unless ``overwrite``. Returns the files written."""
+    import FreeCADGui as Gui
     import TechDrawGui
 
+    refuse_overwrite(page_files(len(pages), folder, stem), overwrite)
     os.makedirs(folder, exist_ok=True)
     pdfs, out = [], []
     for i, page in enumerate(pages):
