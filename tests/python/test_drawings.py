@@ -62,7 +62,7 @@ def assert_drawings_show_the_model(sd, pan, material=None):
         assert dl.getRawValue() == pytest.approx(lengths[i], rel=1e-6, abs=1e-3), pid
         assert dw.getRawValue() == pytest.approx(widths[i], rel=1e-6, abs=1e-3), pid
         assert dl.References2D[0][0] == view and dw.References2D[0][0] == view
-        assert list(label.Text) == [pid]
+        assert label.Text[0] == pid
         assert abs(float(view.Scale) - 1.0 / scale) < 1e-12
     assert sd.Dimensions == ["%s %.1f x %.1f" % (p, a, b) for p, a, b in zip(ids, lengths, widths)]
     # the title blocks
@@ -83,6 +83,13 @@ def assert_drawings_show_the_model(sd, pan, material=None):
     with pytest.raises(Exception):
         sheet.get("A%d" % (n + 2))
     assert sd.ScheduleView in pages[-1].Views
+    # the joints of the nesting: on the plank's label and in the schedule
+    if sd.Nesting is not None:
+        for i, line in enumerate(sd.Nesting.Joints):
+            pid, xs = line.split(":")
+            assert sheet.get("K%d" % (i + 2)) == xs.strip() if xs.strip() else True
+            if xs.strip():
+                assert list(sd.PlankLabels[i].Text) == [pid, "joints " + xs.strip()]
     # nothing stale anywhere: every TechDraw object of the document belongs to these drawings
     owned = {o.Name for o in sd.Proxy.owned(sd)}
     techdraw = {o.Name for o in doc.Objects if o.TypeId.startswith("TechDraw::")}

@@ -170,6 +170,9 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
     assert kinds <= {"LWPOLYLINE", "LINE", "TEXT", "ARC"}  # no splines
     cut = [e for e in msp if e.dxf.layer == "CUT"]
     texts = [e.dxf.text for e in msp if e.dxftype() == "TEXT"]
+    joints = [t for t in texts if t.startswith("joint ")]
+    assert len(joints) == nest.Pieces - pan.Panels  # every piece but a plank's first starts at a joint
+    texts = [t for t in texts if t not in joints]
     assert len(cut) == nest.Pieces and len(texts) == nest.Pieces + nest.Boards
     assert all(e.closed for e in cut)
     # every piece by its label, every board by its name with the pieces on it
@@ -266,3 +269,70 @@ def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
     # the planks' ends stay on the face: off it by their offset from the surface, not over the hole
     # (a straight plank on a level set's slightly curved line stands further off than on a geodesic)
     assert worst <= max(100.0, 1.05 * pan.MaxDeviation.Value)
+
+
+def _joint_points(flat, panel, joints):
+    """3D points of a plank's joints on its centreline, with the plank's unit tangent there."""
+    lo = export_module().flat_outline(flat)[:, 0].min()
+    out = []
+    for x in joints:
+        X = lo + x
+        fx = flat.centre[:, 0]
+        k = int(np.clip(np.searchsorted(fx, X) - 1, 0, len(fx) - 2))
+        t = (X - fx[k]) / (fx[k + 1] - fx[k])
+        c = np.asarray(panel.centre)
+        tangent = (c[k + 1] - c[k]) / np.linalg.norm(c[k + 1] - c[k])
+        out.append((c[k] + t * (c[k + 1] - c[k]), tangent))
+    return out
+
+
+def export_module():
+    from freecad.geodesic_patterns import export
+
+    return export
+
+
+def _in_line(pan, nest):
+    """For every joint of a plank and every joint of its neighbour, the offset along the plank
+    between them (the joint's 3D point against the neighbour's, measured along the tangent):
+    the smallest per neighbouring pair of planks, and how many joints there are."""
+    res = pan.Proxy.panels_result(pan)
+    pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
+    joints = dict(export_module().joints_of(pieces, res.ids))
+    pts = [_joint_points(f, p, joints[pid]) for f, p, pid in zip(res.flats, res.panels, res.ids)]
+    offsets = []
+    for i, j in res.pairs:
+        for a, _ in pts[i]:
+            for b, t in pts[j]:
+                if np.linalg.norm(a - b) < 3 * pan.Proxy.panels_result(pan).flats[j].max_width:
+                    offsets.append(abs(float(np.dot(a - b, t))))
+    return offsets, sum(len(v) for v in joints.values())
+
+
+def test_joints_are_staggered_between_neighbouring_planks(doc):
+    """The stagger is measured in 3D, independently of how it was found: each joint's point on
+    the plank's centreline against every joint of the neighbouring plank, along the plank."""
+    pan, flat, nest = _nested_roof(doc)
+    in_line, n0 = _in_line(pan, nest)
+    assert nest.JointStagger.Value == 1000.0  # the default of a new Nesting
+    # (the stagger is kept along the neighbour's centreline from the nearest point; the tangent
+    # at a joint measures it a little differently on the curved roof)
+    assert min(in_line) >= 0.99 * 1000.0
+    # pieces stay within the stock, and the stagger costs at most one piece a plank
+    stock = nest.BoardLength.Value - 2 * nest.Kerf.Value
+    pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
+    assert max(p.length for p in pieces) <= stock + 1e-6
+    pieces_staggered = nest.Pieces
+    nest.JointStagger = 0.0
+    doc.recompute()
+    unstaggered, _ = _in_line(pan, nest)
+    assert min(unstaggered) < 200.0  # without it, joints fall nearly in line
+    assert pieces_staggered <= nest.Pieces + pan.Panels
+    # every plank's joints listed, in mm from its start
+    assert len(nest.Joints) == pan.Panels and nest.Joints[0].startswith("P01: ")
+    # too large a stagger is refused with the parameter's name and value
+    nest.JointStagger = 3500.0
+    doc.recompute()
+    assert "Invalid" in nest.State or "Error" in nest.State
+    with pytest.raises(ValueError, match="joint stagger"):
+        export_module().staggered_joints([], [], [], 6000.0, 3500.0)

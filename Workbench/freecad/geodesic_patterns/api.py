@@ -194,11 +194,20 @@ def make_admissible(admissibility_obj):
 
 
 def make_nesting(
-    flat_panels, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None, name="Nesting"
+    flat_panels,
+    board_length=6000.0,
+    board_width=2000.0,
+    kerf=5.0,
+    stock_length=0.0,
+    joint_stagger=1000.0,
+    doc=None,
+    name="Nesting",
 ):
     """Creates a parametric Nesting object: the flat planks of a FlatPanels object cut into pieces
-    no longer than ``stock_length`` (0: the board length less two kerfs) and placed onto boards
-    (first-fit decreasing on shelves). Results: Boards, Pieces, Yield, PieceLabels."""
+    no longer than ``stock_length`` (0: the board length less two kerfs), each joint at least
+    ``joint_stagger`` along the plank from its neighbours' joints (0: joints where they fall, in
+    line), and placed onto boards (first-fit decreasing on shelves). Results: Boards, Pieces,
+    Yield, PieceLabels, Joints."""
     return _shown(
         create_nesting(
             flat_panels,
@@ -206,6 +215,7 @@ def make_nesting(
             board_width=board_width,
             kerf=kerf,
             stock_length=stock_length,
+            joint_stagger=joint_stagger,
             doc=doc,
             name=name,
         )

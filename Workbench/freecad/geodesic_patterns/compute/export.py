@@ -31,6 +31,7 @@ class Piece:
         self.centre = centre
         self.marks = marks
         self.x0 = x0  # where it starts along its plank
+        self.plank, self.plank_start = label.rsplit("-", 1)[0], x0  # its plank's ID and start (set by plank_pieces)
         lo, hi = outline.min(axis=0), outline.max(axis=0)
         self.length, self.width = float(hi[0] - lo[0]), float(hi[1] - lo[1])
         self.area = polygon_area(outline)
@@ -85,23 +86,93 @@ def flat_outline(flat):
     return np.vstack([flat.left, flat.right[::-1]])
 
 
-def plank_pieces(flats, ids, max_length, equal=False):
+def _on_plank(flat, panel, x):
+    """The 3D point of the centreline of ``panel`` at flat abscissa ``x`` of its development
+    ``flat`` (the development keeps the centreline's points in order; beyond its ends, the end
+    segments go on straight)."""
+    fx = flat.centre[:, 0]
+    k = int(np.clip(np.searchsorted(fx, x) - 1, 0, len(fx) - 2))
+    t = (x - fx[k]) / (fx[k + 1] - fx[k]) if fx[k + 1] != fx[k] else 0.0
+    return panel.centre[k] + t * (panel.centre[k + 1] - panel.centre[k])
+
+
+def _along_plank(flat, panel, p):
+    """The flat abscissa of the point of the centreline of ``panel`` nearest to the 3D point p."""
+    c = np.asarray(panel.centre)
+    a, b = c[:-1], c[1:]
+    ab = b - a
+    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
+    d = np.linalg.norm(a + t[:, None] * ab - p, axis=1)
+    k = int(np.argmin(d))
+    fx = flat.centre[:, 0]
+    return float(fx[k] + t[k] * (fx[k + 1] - fx[k]))
+
+
+def staggered_joints(flats, panels, pairs, max_length, stagger, ids=None):
+    """Where each plank is cut into stock lengths (ascending flat abscissae of the joints), each
+    joint at least ``stagger`` away, along the plank, from every joint of its neighbour before it
+    (``pairs`` of neighbouring plank indices, each (i, j) with i < j; a joint of plank i is carried
+    over to plank j as the nearest point of j's centreline). Plank by plank, each joint is the
+    farthest from the last that keeps the piece within ``max_length`` and the stagger, so the
+    planks keep the fewest pieces the stagger allows. ValueError when the stagger leaves no room
+    (it must stay below half the stock length)."""
+    if not (max_length > 0 and 0 <= stagger < 0.5 * max_length):
+        raise ValueError(
+            "the joint stagger must be >= 0 and below half the stock length (got %r mm with a stock length of %r mm): "
+            "lower the stagger or use a longer stock" % (stagger, max_length)
+        )
+    ids = ids or ["P%02d" % (i + 1) for i in range(len(flats))]
+    before = {}
+    for i, j in pairs:
+        before.setdefault(max(i, j), []).append(min(i, j))
+    joints = []
+    for j, f in enumerate(flats):
+        outline = flat_outline(f)
+        lo, hi = float(outline[:, 0].min()), float(outline[:, 0].max())
+        forbidden = sorted(
+            _along_plank(f, panels[j], _on_plank(flats[i], panels[i], x)) for i in before.get(j, ()) for x in joints[i]
+        )
+        cuts, last = [], lo
+        while hi - last > max_length + 1e-9:
+            top = last + max_length
+            # the farthest point in [last + stagger, top] outside every (x - stagger, x + stagger)
+            candidates = [top] + [x - stagger for x in forbidden if last + stagger <= x - stagger <= top]
+            ok = [
+                c
+                for c in candidates
+                if c >= last + stagger - 1e-9 and all(abs(c - x) >= stagger - 1e-9 for x in forbidden)
+            ]
+            if not ok:
+                raise ValueError(
+                    "plank %s cannot be cut within %.0f mm of stock with its joints %.0f mm from its neighbours': "
+                    "lower the joint stagger" % (ids[j], max_length, stagger)
+                )
+            last = max(ok)
+            cuts.append(last)
+        joints.append(cuts)
+    return joints
+
+
+def plank_pieces(flats, ids, max_length, equal=False, joints=None):
     """Every flat plank (geopat.FlatPanel, centreline along +X from the origin) cut square to
     its centreline into the fewest pieces no longer than ``max_length``: full stock lengths and
-    the rest (or, with ``equal``, pieces of equal length), labelled ID-1, ID-2, ..."""
+    the rest (or, with ``equal``, pieces of equal length; or at ``joints``, each plank's flat
+    abscissae of its cuts, as staggered_joints gives them), labelled ID-1, ID-2, ..."""
     if not max_length > 0:
         raise ValueError("the stock length must be positive (got %r)" % (max_length,))
     pieces = []
-    for f, pid in zip(flats, ids):
+    for i, (f, pid) in enumerate(zip(flats, ids)):
         outline = flat_outline(f)
         centre = f.centre
         lo, hi = outline[:, 0].min(), outline[:, 0].max()
         n = max(1, int(math.ceil((hi - lo) / max_length - 1e-9)))
-        cuts = (
-            ([lo + k * max_length for k in range(n)] + [hi])
-            if not equal
-            else [lo + k * (hi - lo) / n for k in range(n + 1)]
-        )
+        if joints is not None:
+            cuts = [lo] + list(joints[i]) + [hi]
+            n = len(cuts) - 1
+        elif equal:
+            cuts = [lo + k * (hi - lo) / n for k in range(n + 1)]
+        else:
+            cuts = [lo + k * max_length for k in range(n)] + [hi]
         for k in range(n):
             x0, x1 = cuts[k], cuts[k + 1]
             poly = _clip(_clip(outline, x0, True), x1, False)
@@ -119,8 +190,19 @@ def plank_pieces(flats, ids, max_length, equal=False):
                 [(a - [x0, 0.0], b - [x0, 0.0]) for a, b in marks],
                 x0,
             )
+            pc.plank, pc.plank_start = pid, float(lo)
             pieces.append(pc)
     return pieces
+
+
+def joints_of(pieces, ids):
+    """(ID, joints) of each plank: where along it (mm from its start, the outline's first point)
+    its pieces meet, from the pieces plank_pieces cut."""
+    starts = {}
+    for p in pieces:
+        if p.x0 > p.plank_start + 1e-9:
+            starts.setdefault(p.plank, []).append(p.x0 - p.plank_start)
+    return [(pid, sorted(starts.get(pid, []))) for pid in ids]
 
 
 class Board:
@@ -185,6 +267,22 @@ def material_yield(boards):
     """Area of the pieces over the area of the boards used."""
     total = sum(b.length * b.width for b in boards)
     return sum(b.used_area for b in boards) / total if total else 0.0
+
+
+def joint_text(piece):
+    """The text at a piece's joint end: where along its plank it starts."""
+    return "joint %s at %.0f" % (piece.plank, piece.x0 - piece.plank_start)
+
+
+def cut_across(outline, x):
+    """(lowest, highest) y where the vertical line at ``x`` crosses the closed ``outline`` (N x 2),
+    or None where it misses it: the ends of a joint's line across a flat plank."""
+    a, b = outline, np.roll(outline, -1, axis=0)
+    cross = (a[:, 0] - x) * (b[:, 0] - x) <= 0
+    ys = []
+    for p, q in zip(a[cross], b[cross]):
+        ys.append(p[1] if q[0] == p[0] else p[1] + (x - p[0]) / (q[0] - p[0]) * (q[1] - p[1]))
+    return (min(ys), max(ys)) if ys else None
 
 
 def board_name(board):
@@ -266,6 +364,9 @@ def write_dxf(path, boards, per_board=False, text_height=None, material="", over
             h = text_height or 0.3 * p.width
             at = p.placed(p.outline.min(axis=0)) + off + [0.05 * p.length, 0.35 * p.width]
             msp.add_text(p.label, dxfattribs={"layer": "TEXT", "height": h, "insert": tuple(at)})
+            if p.x0 > p.plank_start + 1e-9:  # a joint: where along its plank this piece starts
+                at = p.placed(p.outline.min(axis=0)) + off + [0.05 * p.length, 0.1 * p.width]
+                msp.add_text(joint_text(p), dxfattribs={"layer": "TEXT", "height": 0.5 * h, "insert": tuple(at)})
         h = text_height or 0.05 * b.width
         msp.add_text(board_text(b, material), dxfattribs={"layer": "TEXT", "height": h, "insert": (0.0, dy - 1.5 * h)})
 
@@ -326,16 +427,19 @@ SCHEDULE_HEADER = [
     "Utilisation",
     "Pieces",
     "Boards",
+    "Joints mm",
 ]
 
 
 def schedule_rows(ids, flats, pieces=None, material="", utilisation=None, thickness=None):
     """One row per panel: ID, length, smallest and largest width, area, material, thickness,
-    utilisation, its pieces and the boards they are on (by board_name)."""
+    utilisation, its pieces, the boards they are on (by board_name) and its joints (mm from its
+    start, as joints_of gives them)."""
     rows = []
+    joints = dict(joints_of(pieces or [], ids))
     for i, (pid, f) in enumerate(zip(ids, flats)):
         outline = flat_outline(f)
-        mine = [p for p in (pieces or []) if p.label == pid or p.label.startswith(pid + "-")]
+        mine = [p for p in (pieces or []) if p.plank == pid]
         rows.append(
             [
                 pid,
@@ -348,6 +452,7 @@ def schedule_rows(ids, flats, pieces=None, material="", utilisation=None, thickn
                 "%.3f" % utilisation[i] if utilisation is not None else "",
                 str(len(mine)),
                 " ".join("B%02d" % (b + 1) for b in sorted({p.board for p in mine})),
+                " ".join("%.0f" % x for x in joints[pid]),
             ]
         )
     return rows

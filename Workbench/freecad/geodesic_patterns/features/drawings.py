@@ -38,15 +38,28 @@ def _alive(o):
         return False
 
 
-def plank_shape(flat, pid):
-    """A flat plank at the origin along +X, as it is drawn: outline, centreline and rulings (its
-    ID goes on the page as text: outline text would cost the hidden-line projection dearly).
-    Returns (shape, overall length, overall width)."""
+def plank_shape(flat, pid, joints=()):
+    """A flat plank at the origin along +X, as it is drawn: outline, centreline, rulings and a
+    line across it at each joint (mm from its start; its ID goes on the page as text: outline
+    text would cost the hidden-line projection dearly). Returns (shape, overall length, overall
+    width)."""
     import Part
 
     outlines, centres, rulings, _, _ = panels.flat_layout([flat], [pid], 0.0, texts=False)
-    shape = Part.Compound(outlines + centres + rulings)
     bb = outlines[0].BoundBox
+    outline = export.flat_outline(flat)
+    cuts = []
+    for x in joints:
+        ends = export.cut_across(outline, outline[:, 0].min() + x)
+        if ends is not None:
+            X = float(outline[:, 0].min() + x)
+            cuts.append(
+                Part.LineSegment(
+                    App.Vector(X, ends[0] + (bb.YMin - outline[:, 1].min()), 0),
+                    App.Vector(X, ends[1] + (bb.YMin - outline[:, 1].min()), 0),
+                ).toShape()
+            )
+    shape = Part.Compound(outlines + centres + rulings + cuts)
     shape.translate(App.Vector(-bb.XMin, -bb.YMin, 0))
     return shape, bb.XLength, bb.YLength
 
@@ -275,11 +288,12 @@ class ShopDrawingsFeature(Feature):
         res = flat.Source.Proxy.panels_result(flat.Source)
         if not res.flats:
             raise ValueError("ShopDrawings: %s has no planks to draw" % flat.Label)
-        drawn = [plank_shape(f, pid) for f, pid in zip(res.flats, res.ids)]
-        lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize)
-        n = len(drawn)
-        doc = obj.Document
+        n = len(res.flats)
         shop = workshop_data(n, obj.Source, obj.Nesting, obj.Admissibility, obj.Material, "ShopDrawings")
+        joints = dict(export.joints_of(shop.pieces or [], res.ids))
+        drawn = [plank_shape(f, pid, joints[pid]) for f, pid in zip(res.flats, res.ids)]
+        lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize)
+        doc = obj.Document
         pages = self._pages(obj, doc, lay.sheets + 1, lay.template)
         shapes = self._slots(obj, doc, "PlankShapes", n, "Part::Feature", "PlankShape")
         views = self._slots(obj, doc, "PlankViews", n, "TechDraw::DrawViewPart", "PlankView")
@@ -333,7 +347,7 @@ class ShopDrawingsFeature(Feature):
             lengths[i].X, lengths[i].Y = 0.0, -(0.5 * width / lay.scale + 5.0)
             widths[i].X, widths[i].Y = 0.5 * length / lay.scale + 8.0, 0.0
             lab = labels[i]
-            lab.Text = [pid]
+            lab.Text = [pid] + (["joints " + " ".join("%.0f" % x for x in joints[pid])] if joints[pid] else [])
             lab.TextSize = 5.0
             lab.Label = "ID %s" % pid
             lab.X, lab.Y = place.x - 0.5 * length / lay.scale + 14.0, place.y  # inside its start

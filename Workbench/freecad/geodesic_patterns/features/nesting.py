@@ -28,7 +28,23 @@ class NestingFeature(Feature):
             "Longest piece a plank is cut into (0: the board length less two kerfs)",
             0.0,
         )
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "JointStagger",
+            GROUP,
+            "Least distance along a plank between its joints and its neighbours' (0: joints where they fall)",
+            0.0,  # (documents saved before it keep their pieces; new objects get create_nesting's default)
+        )
         add_property(obj, "App::PropertyInteger", "Boards", RESULT, "Boards used", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyStringList",
+            "Joints",
+            RESULT,
+            "Each plank's joints: mm along the plank from its start",
+            read_only=True,
+        )
         add_property(obj, "App::PropertyInteger", "Pieces", RESULT, "Pieces cut", read_only=True)
         add_property(
             obj, "App::PropertyFloat", "Yield", RESULT, "Area of the pieces / area of the boards used", read_only=True
@@ -46,7 +62,10 @@ class NestingFeature(Feature):
         res = src.Source.Proxy.panels_result(src.Source)
         kerf = obj.Kerf.Value
         stock = obj.StockLength.Value or obj.BoardLength.Value - 2 * kerf
-        pieces = export.plank_pieces(res.flats, res.ids, stock)
+        joints = None
+        if obj.JointStagger.Value > 0:
+            joints = export.staggered_joints(res.flats, res.panels, res.pairs, stock, obj.JointStagger.Value, res.ids)
+        pieces = export.plank_pieces(res.flats, res.ids, stock, joints=joints)
         boards = export.nest(pieces, obj.BoardLength.Value, obj.BoardWidth.Value, kerf)
         self.boards = boards
         # boards side by side in Y, below the flat panels (negative Y)
@@ -67,6 +86,9 @@ class NestingFeature(Feature):
         obj.Pieces = len(pieces)
         obj.Yield = export.material_yield(boards)
         obj.PieceLabels = [p.label for b in boards for p in b.pieces]
+        obj.Joints = [
+            "%s: %s" % (pid, " ".join("%.0f" % x for x in xs)) for pid, xs in export.joints_of(pieces, res.ids)
+        ]
 
     def nested_boards(self, obj):
         """The boards of the last recompute."""
@@ -74,7 +96,14 @@ class NestingFeature(Feature):
 
 
 def create_nesting(
-    flat_obj, board_length=6000.0, board_width=2000.0, kerf=5.0, stock_length=0.0, doc=None, name="Nesting"
+    flat_obj,
+    board_length=6000.0,
+    board_width=2000.0,
+    kerf=5.0,
+    stock_length=0.0,
+    joint_stagger=1000.0,
+    doc=None,
+    name="Nesting",
 ):
     """See api.make_nesting."""
     if flat_obj is None or not hasattr(flat_obj, "LabelPositions"):
@@ -83,6 +112,7 @@ def create_nesting(
     checked_boardwidth = length_argument(board_width, "board_width")
     checked_kerf = length_argument(kerf, "kerf", "no kerf")
     checked_stocklength = length_argument(stock_length or 0.0, "stock_length", "the board length less two kerfs")
+    checked_stagger = length_argument(joint_stagger or 0.0, "joint_stagger", "joints where they fall")
     obj = (doc or flat_obj.Document).addObject("Part::FeaturePython", name)
     NestingFeature(obj)
     obj.Source = flat_obj
@@ -90,6 +120,7 @@ def create_nesting(
     obj.BoardWidth = checked_boardwidth
     obj.Kerf = checked_kerf
     obj.StockLength = checked_stocklength
+    obj.JointStagger = checked_stagger
     return obj
 
 
