@@ -27,7 +27,7 @@ ANGLES = [15.0 * k for k in range(12)]
 PATTERN_WIDTH = 1500.0  # mm, the plank width
 WEB_WIDTH = 2500.0  # mm, the beam spacing of the web
 MATERIAL, THICKNESS = "Timber", 24.0  # the planks
-BOARD, KERF = (6000.0, 3100.0), 5.0  # stock sheets (mm), two plank widths, and the saw's kerf
+KERF, STAGGER = 5.0, 1000.0  # the saw's kerf and the least offset between neighbouring joints (mm)
 
 
 def main():
@@ -251,32 +251,37 @@ def main():
     }
 
     t1 = time.perf_counter()
-    nest = api.make_nesting(flat, board_length=BOARD[0], board_width=BOARD[1], kerf=KERF)
+    nest = api.make_nesting(flat, kerf=KERF, joint_stagger=STAGGER)  # the board: the catalogue's best
     nest.recompute()
     dxf = api.export_dxf(nest, os.path.join(OUT, "panels.dxf"), admissibility=adm)[0]
     csv_path = api.export_schedule(nest, os.path.join(OUT, "schedule.csv"), admissibility=adm)
     say(
-        "[7/9] nesting on %.0f x %.0f mm boards (kerf %.0f mm): %d planks cut into %d pieces on %d boards, yield "
-        "%.1f %%; wrote %s and %s (%.3f s)"
+        "[7/9] nesting (kerf %.0f mm, joints %.0f mm apart): %d planks cut into %d pieces on %d boards of the "
+        "catalogue's best, %s; yield %.1f %% (at best %.1f %%, on %d boards, by area); wrote %s and %s (%.3f s)"
         % (
-            BOARD[0],
-            BOARD[1],
             KERF,
+            STAGGER,
             pan.Panels,
             nest.Pieces,
             nest.Boards,
+            nest.BoardUsed,
             100 * nest.Yield,
+            100 * nest.MaxYield,
+            nest.BoardsLowerBound,
             os.path.basename(dxf),
             os.path.basename(csv_path),
             time.perf_counter() - t1,
         )
     )
     report["nesting"] = {
-        "board": BOARD,
+        "board": nest.BoardUsed,
         "kerf": KERF,
+        "stagger": STAGGER,
         "pieces": nest.Pieces,
         "boards": nest.Boards,
         "yield": nest.Yield,
+        "boards_lower_bound": nest.BoardsLowerBound,
+        "max_yield": nest.MaxYield,
     }
 
     doc.recompute()  # (what the stages above left touched: not the drawings' time)

@@ -114,7 +114,7 @@ border:1px solid #ddd}pre{background:#f6f6f6;padding:1em;font-size:12px;overflow
 <h2>Admissibility</h2><p>%s, %.0f mm, C = %.3f: <b>%s</b>; largest utilisation %.3f; admissible width
 %.0f mm.</p>%s
 <h2>Flat layout</h2><img src="flat.png" alt="flat panels">
-<h2>Nesting</h2><p>%d pieces on %d boards of %.0f &times; %.0f mm (kerf %.0f mm): material yield %.1f %%.</p>
+<h2>Nesting</h2><p>%d pieces on %d boards, %s (kerf %.0f mm, joints at least %.0f mm apart): material yield %.1f %% (at best %.1f %% on %d boards, by area).</p>
 <h2>Files</h2><ul>%s</ul>
 <h2>Report</h2><pre>%s</pre></body></html>""" % (
         rep["roof"]["x_m"],
@@ -133,10 +133,12 @@ border:1px solid #ddd}pre{background:#f6f6f6;padding:1em;font-size:12px;overflow
         table(a["table"]),
         n["pieces"],
         n["boards"],
-        n["board"][0],
-        n["board"][1],
+        html.escape(n["board"]),
         n["kerf"],
+        n["stagger"],
         100 * n["yield"],
+        100 * n["max_yield"],
+        n["boards_lower_bound"],
         "".join('<li><a href="%s">%s</a></li>' % (html.escape(f), html.escape(f)) for f in files),
         html.escape("\n".join(rep["lines"])),
     )

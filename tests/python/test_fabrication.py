@@ -115,6 +115,11 @@ def _nested_roof(doc, width=1500.0):
     return pan, flat, nest
 
 
+def _face(pts):
+    v = [App.Vector(float(x), float(y), 0.0) for x, y in pts]
+    return Part.Face(Part.makePolygon(v + [v[0]]))
+
+
 def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
     from freecad.geodesic_patterns import export
 
@@ -128,22 +133,28 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
     flat_area = sum(export.polygon_area(export.flat_outline(f)) for f in res.flats)
     assert sum(p.area for p in pieces) == pytest.approx(flat_area, rel=1e-9)
     assert max(p.length for p in pieces) <= 6000.0 - 10.0 + 1e-6
-    # inside their boards, kerf apart, never overlapping
+    # inside their boards, kerf apart, never overlapping: measured by OpenCASCADE on the outlines
+    # wherever two bounding boxes come within a kerf (pieces slide past each other's slanted ends)
+    close = 0
     for b in boards:
-        boxes = []
+        placed = []
         for p in b.pieces:
             q = p.placed(p.outline)
             lo, hi = q.min(axis=0), q.max(axis=0)
             assert lo[0] >= 5.0 - 1e-6 and lo[1] >= 5.0 - 1e-6
             assert hi[0] <= b.length - 5.0 + 1e-6 and hi[1] <= b.width - 5.0 + 1e-6
-            for a0, a1 in boxes:
-                assert (
+            for other, (a0, a1) in placed:
+                if (
                     hi[0] + 5.0 <= a0[0] + 1e-6
                     or a1[0] + 5.0 <= lo[0] + 1e-6
                     or hi[1] + 5.0 <= a0[1] + 1e-6
                     or a1[1] + 5.0 <= lo[1] + 1e-6
-                )
-            boxes.append((lo, hi))
+                ):
+                    continue
+                close += 1
+                assert _face(q).distToShape(_face(other))[0] >= 5.0 - 1e-6, p.label
+            placed.append((q, (lo, hi)))
+    assert close > 0  # (some pieces do slide into each other's bounding boxes)
     assert nest.Boards >= math.ceil(flat_area / (6000.0 * 2000.0))
     assert 0 < nest.Yield <= 1 and nest.Yield == pytest.approx(export.material_yield(boards))
 
@@ -336,3 +347,92 @@ def test_joints_are_staggered_between_neighbouring_planks(doc):
     assert "Invalid" in nest.State or "Error" in nest.State
     with pytest.raises(ValueError, match="joint stagger"):
         export_module().staggered_joints([], [], [], 6000.0, 3500.0)
+
+
+def _parallelogram(label, length=2000.0, slant=1000.0, width=1000.0):
+    from freecad.geodesic_patterns import export
+
+    outline = np.array([(0.0, 0.0), (length - slant, 0.0), (length, width), (slant, width)])
+    return export.Piece(label, outline, [], [], 0.0)
+
+
+def test_nesting_on_outlines_slides_slanted_ends_past_each_other():
+    """Parallelograms 2000 mm long with 45-degree ends on a 5000 x 1010 mm board (one shelf):
+    on bounding boxes 2 fit; on their outlines each slides 1010 mm on from the last (its 1000 mm
+    base and twice the 5 mm kerf: a kerf in x within a kerf of height keeps them 5 mm apart), so
+    3 fit, and OpenCASCADE measures at least the kerf between them."""
+    from freecad.geodesic_patterns import export
+
+    pieces = [_parallelogram("S%d" % i) for i in range(6)]
+    boxed = export.nest(pieces, 5000.0, 1010.0, 5.0, slide=False)
+    assert [len(b.pieces) for b in boxed] == [2, 2, 2]
+    pieces = [_parallelogram("S%d" % i) for i in range(6)]
+    slid = export.nest(pieces, 5000.0, 1010.0, 5.0)
+    assert [len(b.pieces) for b in slid] == [3, 3]
+    xs = sorted(p.placed(p.outline)[:, 0].min() for p in slid[0].pieces)
+    assert np.diff(xs) == pytest.approx([1010.0, 1010.0], abs=1e-9)
+    faces = [_face(p.placed(p.outline)) for p in slid[0].pieces]
+    assert min(faces[i].distToShape(faces[j])[0] for i in range(3) for j in range(i)) >= 5.0 - 1e-9
+    assert export.material_yield(slid) == pytest.approx(1.5 * export.material_yield(boxed))
+
+
+def test_the_board_catalogue_and_the_best_board(doc, tmp_path):
+    from freecad.geodesic_patterns import export
+
+    catalogue = export.load_boards()
+    assert "Large-format panel 6000 x 3100" in catalogue and len(catalogue) >= 8
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    nest = api.make_nesting(flat)  # Board = auto
+    doc.recompute()
+    assert nest.Board == "auto" and "Invalid" not in nest.State
+    result = nest.Proxy.result
+    widest = max(float(np.ptp(export.flat_outline(f)[:, 1])) for f in pan.Proxy.panels_result(pan).flats)
+    assert result.board.width >= widest + 2 * nest.Kerf.Value
+    assert nest.BoardUsed.startswith(result.board.name)
+    narrow = [name for name, why in result.tried if why == "narrower than the widest plank"]
+    assert sorted(narrow) == sorted(n for n, b in catalogue.items() if b.width < widest + 10.0)
+    nested = [y for _, y in result.tried if not isinstance(y, str)]
+    assert len(nested) == export.NESTED_CANDIDATES
+    assert nest.Yield >= max(nested) - 1e-12  # the best of those nested (then on its outlines)
+    assert nest.BoardsLowerBound <= nest.Boards and nest.Yield <= nest.MaxYield <= 1.0
+    # a board of the user's own catalogue, chosen by name
+    path = tmp_path / "boards.json"
+    path.write_text('{"boards": {"Mill board 7000 x 3200": {"length": 7000, "width": 3200}}}')
+    nest.BoardsFile = str(path)
+    nest.Proxy.setup(nest)  # (the file's boards join the choices, as on restore)
+    nest.Board = "Mill board 7000 x 3200"
+    doc.recompute()
+    assert nest.BoardUsed == "Mill board 7000 x 3200 (7000 x 3200 mm)"
+    assert max(p.length for p in nest.Proxy.result.pieces) <= 7000.0 - 10.0 + 1e-6
+    # a board narrower than the planks: a message that says what to do
+    with pytest.raises(ValueError, match="no board takes the widest plank"):
+        export.nest_planks(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, [catalogue["Plywood 2500 x 1250"]])
+    with pytest.raises(ValueError, match="unknown board"):
+        api.make_nesting(flat, board="Gold leaf")
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"boards": {"X": {"length": -1, "width": 3}}}')
+    with pytest.raises(ValueError, match="positive"):
+        export.load_boards(str(bad))
+
+
+def test_nesting_turns_a_piece_end_for_end_to_pair_slanted_ends():
+    """Two trapezoids with one 45-degree end on a 3100 mm board: as cut, the second stands
+    behind the first's square end (4005 mm on); turned end for end its slant lies along the
+    first's, 1010 mm on (3010 mm), so both fit on one board."""
+    from freecad.geodesic_patterns import export
+
+    def trapezoid(label):
+        outline = np.array([(0.0, 0.0), (2000.0, 0.0), (1000.0, 1000.0), (0.0, 1000.0)])
+        return export.Piece(label, outline, [], [], 0.0)
+
+    assert len(export.nest([trapezoid("A"), trapezoid("B")], 3100.0, 1010.0, 5.0, turn=False)) == 2
+    (board,) = export.nest([trapezoid("A"), trapezoid("B")], 3100.0, 1010.0, 5.0)
+    a, b = board.pieces
+    assert not a.turned and b.turned
+    assert b.placed(b.outline)[:, 0].max() == pytest.approx(5.0 + 3010.0, abs=1e-9)  # (5: the kerf at the edge)
+    assert _face(a.placed(a.outline)).distToShape(_face(b.placed(b.outline)))[0] >= 5.0 - 1e-9
+    # the turned piece's marks and labels turn with it: the same rigid motion
+    assert export.polygon_area(b.placed(b.outline)) == pytest.approx(1.5e6)

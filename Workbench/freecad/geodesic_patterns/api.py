@@ -195,19 +195,24 @@ def make_admissible(admissibility_obj):
 
 def make_nesting(
     flat_panels,
-    board_length=6000.0,
-    board_width=2000.0,
+    board_length=None,
+    board_width=None,
     kerf=5.0,
     stock_length=0.0,
-    joint_stagger=1000.0,
+    joint_stagger=None,
+    board=None,
     doc=None,
     name="Nesting",
 ):
     """Creates a parametric Nesting object: the flat planks of a FlatPanels object cut into pieces
     no longer than ``stock_length`` (0: the board length less two kerfs), each joint at least
     ``joint_stagger`` along the plank from its neighbours' joints (0: joints where they fall, in
-    line), and placed onto boards (first-fit decreasing on shelves). Results: Boards, Pieces,
-    Yield, PieceLabels, Joints."""
+    line; None: 1000 mm, or a quarter of a custom board's length when that is less), and placed onto boards (first-fit decreasing on shelves, each piece slid along its
+    outline and turned end for end where that saves length). The board: ``board_length`` x
+    ``board_width`` (a custom board), or ``board``, a name of the catalogue
+    (Resources/stock/boards.json and the user's own), or "auto" (the default: the catalogue's
+    board with the best yield). Results: Boards, BoardUsed, Pieces, Yield, BoardsLowerBound,
+    MaxYield, PieceLabels, Joints."""
     return _shown(
         create_nesting(
             flat_panels,
@@ -216,6 +221,7 @@ def make_nesting(
             kerf=kerf,
             stock_length=stock_length,
             joint_stagger=joint_stagger,
+            board=board,
             doc=doc,
             name=name,
         )

@@ -17,6 +17,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import RESOURCES
+from .resources import layered_entries, user_file
+
+BOARDS_FILE = os.path.join(RESOURCES, "stock", "boards.json")
+
 LAYERS = {"CUT": 1, "MARK": 5, "TEXT": 3}  # AutoCAD colour indices: red, blue, green
 MIN_PIECE_AREA = 1.0  # mm^2: smaller pieces are not cut
 
@@ -37,9 +42,14 @@ class Piece:
         self.area = polygon_area(outline)
         self.board = -1
         self.offset = np.zeros(2)  # placement: translation on its board
+        self.turned = False  # placement: turned by 180 degrees about its bounding box's centre first
+        self.middle = 0.5 * (lo + hi)
 
     def placed(self, pts):
-        return np.asarray(pts) + self.offset
+        pts = np.asarray(pts, dtype=float)
+        if self.turned:
+            pts = 2.0 * self.middle - pts
+        return pts + self.offset
 
 
 def polygon_area(p):
@@ -115,11 +125,11 @@ def staggered_joints(flats, panels, pairs, max_length, stagger, ids=None):
     over to plank j as the nearest point of j's centreline). Plank by plank, each joint is the
     farthest from the last that keeps the piece within ``max_length`` and the stagger, so the
     planks keep the fewest pieces the stagger allows. ValueError when the stagger leaves no room
-    (it must stay below half the stock length)."""
-    if not (max_length > 0 and 0 <= stagger < 0.5 * max_length):
+    (it must stay within a third of the stock length)."""
+    if not (max_length > 0 and 0 <= stagger <= max_length / 3.0):
         raise ValueError(
-            "the joint stagger must be >= 0 and below half the stock length (got %r mm with a stock length of %r mm): "
-            "lower the stagger or use a longer stock" % (stagger, max_length)
+            "the joint stagger must be >= 0 and at most a third of the stock length (got %r mm with a stock length "
+            "of %r mm): lower the stagger or use a longer stock" % (stagger, max_length)
         )
     ids = ids or ["P%02d" % (i + 1) for i in range(len(flats))]
     before = {}
@@ -209,17 +219,91 @@ class Board:
     def __init__(self, index, length, width):
         self.index, self.length, self.width = index, length, width
         self.pieces = []
-        self.shelves = []  # [y, height, used length]
+        self.shelves = []  # Shelf each
 
     @property
     def used_area(self):
         return sum(p.area for p in self.pieces)
 
 
-def nest(pieces, board_length=6000.0, board_width=2000.0, kerf=5.0):
+class _Shelf:
+    """A row of pieces along a board: its lower edge y and height, and the pieces on it."""
+
+    def __init__(self, y, height):
+        self.y, self.height, self.pieces = y, height, []
+        # no piece can start left of this: the rightmost of the pieces' narrowest right extents
+        self.free_from = 0.0
+        self.box_end = 0.0  # the right end of the pieces' bounding boxes
+
+
+def _row_extents(poly, ys):
+    """Leftmost and rightmost x where the horizontal lines at ``ys`` cross the closed polygon
+    (N x 2); nan where a line misses it."""
+    a, b = poly, np.roll(poly, -1, axis=0)
+    ys = np.asarray(ys, dtype=float)[:, None]
+    ay, by = a[:, 1][None, :], b[:, 1][None, :]
+    cross = (ay - ys) * (by - ys) <= 0
+    dy = by - ay
+    flat = dy == 0
+    t = np.where(flat, 0.0, (ys - ay) / np.where(flat, 1.0, dy))
+    xs = a[:, 0][None, :] + t * (b[:, 0] - a[:, 0])[None, :]
+    lo = np.where(cross, xs, np.inf).min(axis=1)
+    hi = np.where(cross, xs, -np.inf).max(axis=1)
+    # a horizontal edge on the line: its far end counts too
+    hi = np.maximum(hi, np.where(cross & flat, b[:, 0][None, :], -np.inf).max(axis=1))
+    lo = np.minimum(lo, np.where(cross & flat, b[:, 0][None, :], np.inf).min(axis=1))
+    miss = ~cross.any(axis=1)
+    lo[miss], hi[miss] = np.nan, np.nan
+    return lo, hi
+
+
+def _slide_left(piece, turned, shelf, kerf):
+    """The smallest x offset at which ``piece`` (``turned`` or not), lying on ``shelf``, keeps
+    ``kerf`` from the board's left edge and from every piece on the shelf, measured on their
+    outlines (not their bounding boxes: slanted ends slide past each other). Each point of the
+    piece keeps ``kerf`` in x from every point of the others within ``kerf`` of its height, so
+    the outlines stay at least ``kerf`` apart (Euclidean). The extents are piecewise linear: the
+    horizontal lines through the vertices, and through the others' vertices shifted by
+    +-``kerf``, are where the clearance needed can peak, so testing them is exact."""
+    piece.turned = turned
+    piece.offset = np.zeros(2)
+    mine = piece.placed(piece.outline)
+    mine = mine + [-mine[:, 0].min(), shelf.y - mine[:, 1].min()]
+    x = kerf
+    # the others from the rightmost: one whose bounding box ends before x - kerf cannot push further
+    for other in sorted(shelf.pieces, key=lambda o: -o.box_end):
+        if other.box_end + kerf <= x:
+            break
+        theirs = other.placed_outline
+        y0 = max(mine[:, 1].min(), theirs[:, 1].min() - kerf)
+        y1 = min(mine[:, 1].max(), theirs[:, 1].max() + kerf)
+        if y1 < y0:
+            continue
+        tv = theirs[:, 1]
+        ys = np.concatenate([mine[:, 1], tv, tv - kerf, tv + kerf, [y0, y1]])
+        ys = np.unique(ys[(ys >= y0) & (ys <= y1)])
+        left, _ = _row_extents(mine, ys)
+        # the others' rightmost x within kerf of each height: at the window's ends or at a vertex in it
+        _, r_lo = _row_extents(theirs, ys - kerf)
+        _, r_hi = _row_extents(theirs, ys + kerf)
+        inside = np.abs(tv[None, :] - ys[:, None]) <= kerf
+        r_v = np.where(inside, theirs[:, 0][None, :], -np.inf).max(axis=1)
+        right = np.fmax(np.fmax(r_lo, r_hi), r_v)
+        need = right + kerf - left
+        need = need[np.isfinite(need)]
+        if need.size:
+            x = max(x, float(need.max()))
+    return mine, x
+
+
+def nest(pieces, board_length=6000.0, board_width=2000.0, kerf=5.0, turn=True, slide=True):
     """First-fit decreasing on shelves: pieces by decreasing length, each onto the first shelf of
     the first board where it fits (a new shelf on that board, or a new board, otherwise). Every
-    piece lies along its board's length, ``kerf`` apart and from the edges. Returns the boards."""
+    piece lies along its board's length, ``kerf`` apart and from the edges. On a shelf each piece
+    slides left until its outline comes within ``kerf`` of the pieces there, and, with ``turn``,
+    is turned end for end when that takes less length (a slanted end then pairs with its
+    neighbour's); without ``slide``, pieces stand at their bounding boxes (faster, for ranking
+    boards). Returns the boards."""
     if not (board_length > 0 and board_width > 0 and kerf >= 0):
         raise ValueError("the board length and width must be positive and the kerf not negative")
     boards = []
@@ -229,38 +313,220 @@ def nest(pieces, board_length=6000.0, board_width=2000.0, kerf=5.0):
                 "piece %s (%.0f x %.0f mm) does not fit on a %.0f x %.0f mm board: use larger boards "
                 "or a shorter stock length" % (p.label, p.length, p.width, board_length, board_width)
             )
-        done = False
+        placed = False
         for b in boards:
             for sh in b.shelves:
-                if p.width <= sh[1] + 1e-9 and sh[2] + p.length + kerf <= board_length + 1e-9:
-                    _place(p, b, sh, kerf)
-                    done = True
+                if p.width <= sh.height + 1e-9 and _place_on(p, b, sh, kerf, turn, slide):
+                    placed = True
                     break
-            if done:
+            if placed:
                 break
-            top = b.shelves[-1][0] + b.shelves[-1][1] + kerf if b.shelves else kerf
+            top = b.shelves[-1].y + b.shelves[-1].height + kerf if b.shelves else kerf
             if top + p.width + kerf <= board_width + 1e-9:
-                sh = [top, p.width, kerf]
+                sh = _Shelf(top, p.width)
                 b.shelves.append(sh)
-                _place(p, b, sh, kerf)
-                done = True
+                placed = _place_on(p, b, sh, kerf, turn, slide)
                 break
-        if not done:
+        if not placed:
             b = Board(len(boards), board_length, board_width)
             boards.append(b)
-            sh = [kerf, p.width, kerf]
+            sh = _Shelf(kerf, p.width)
             b.shelves.append(sh)
-            _place(p, b, sh, kerf)
+            _place_on(p, b, sh, kerf, turn, slide)
     return boards
 
 
-def _place(p, b, shelf, kerf):
-    """Puts piece p at the free end of the shelf (x, y of its lower left corner)."""
-    lo = p.outline.min(axis=0)
-    p.offset = np.array([shelf[2], shelf[0]]) - lo
+PROBE_STEP = 50.0  # mm: the heights _cannot_fit probes at are multiples of it (so they repeat)
+
+
+def _cannot_fit(p, turned, shelf, b, kerf):
+    """True when ``p`` (``turned`` or not) surely does not fit on the shelf's free length: the
+    clearance it needs from the rightmost piece at one height within both bounds the slide from
+    below. A cheap test before the exact slide; the extents at each height are kept."""
+    other = max(shelf.pieces, key=lambda o: o.box_end)
+    h = PROBE_STEP * max(1, int(0.5 * min(p.width, other.width) // PROBE_STEP))
+    if h >= min(p.width, other.width):
+        return False
+    probes = p.__dict__.setdefault("probes", {})
+    if (turned, h) not in probes:
+        p.turned, p.offset = turned, np.zeros(2)
+        mine = p.placed(p.outline)
+        mine = mine - mine.min(axis=0)
+        probes[(turned, h)] = _row_extents(mine, [h])[0][0]
+    theirs = other.__dict__.setdefault("probes_placed", {})
+    if h not in theirs:
+        theirs[h] = _row_extents(other.placed_outline, [shelf.y + h])[1][0]
+    left, right = probes[(turned, h)], theirs[h]
+    if not (np.isfinite(left) and np.isfinite(right)):
+        return False
+    return right + kerf - left + p.length > b.length - kerf + 1e-9
+
+
+def _place_on(p, b, shelf, kerf, turn, slide=True):
+    """Puts piece p on the shelf, as far left as its outline allows (turned end for end when that
+    is shorter); False, and p left unplaced, when it does not fit within the board's length."""
+    if shelf.free_from + kerf + p.length > b.length - kerf + 1e-9:
+        return False  # (a bound: at the height of p's leftmost point the shelf reaches free_from at least)
+    best = None
+    for turned in (False, True) if turn and slide else (False,):
+        if slide and shelf.pieces and _cannot_fit(p, turned, shelf, b, kerf):
+            continue
+        if slide:
+            outline, x = _slide_left(p, turned, shelf, kerf)
+        else:
+            p.turned, p.offset = False, np.zeros(2)
+            outline = p.outline - p.outline.min(axis=0)
+            x = shelf.box_end + kerf if shelf.pieces else kerf
+        end = x + outline[:, 0].max()
+        if end <= b.length - kerf + 1e-9 and (best is None or end < best[0] - 1e-9):
+            best = (end, turned, x, outline)
+    if best is None:
+        p.turned = False
+        return False
+    _, turned, x, _ = best
+    p.turned = turned
+    p.offset = np.zeros(2)
+    raw = p.placed(p.outline)
+    p.offset = np.array([x - raw[:, 0].min(), shelf.y - raw[:, 1].min()])
     p.board = b.index
-    shelf[2] += p.length + kerf
+    shelf.pieces.append(p)
     b.pieces.append(p)
+    placed = p.placed(p.outline)
+    p.placed_outline, p.box_end = placed, float(placed[:, 0].max())
+    p.probes_placed = {}
+    shelf.box_end = max(shelf.box_end, p.box_end)
+    if slide:
+        _, right = _row_extents(placed, np.unique(placed[:, 1]))
+        shelf.free_from = max(shelf.free_from, float(np.nanmin(right)))
+    else:
+        shelf.free_from = shelf.box_end
+    return True
+
+
+@dataclass(frozen=True)
+class StockBoard:
+    """A stock board or sheet of the catalogue (mm)."""
+
+    name: str
+    length: float
+    width: float
+
+
+def user_boards_file():
+    """Where a user's own board catalogue is looked for (the format of Resources/stock)."""
+    return user_file("boards.json")
+
+
+def load_boards(path=None):
+    """The board catalogue: the bundled one, updated by the user's file and by ``path`` when
+    given (same names replace bundled ones): a dict from name to StockBoard."""
+    table = {}
+    for p, name, b in layered_entries(BOARDS_FILE, user_boards_file(), path, "boards", "board catalogue"):
+        try:
+            length, width = float(b["length"]), float(b["width"])
+        except (KeyError, TypeError, ValueError):
+            raise ValueError("board %r in %r needs a length and a width in mm" % (name, p))
+        if not (math.isfinite(length) and math.isfinite(width) and length > 0 and width > 0):
+            raise ValueError("board %r in %r: length and width must be positive (mm)" % (name, p))
+        table[name] = StockBoard(name, length, width)
+    return table
+
+
+@dataclass(frozen=True)
+class NestingResult:
+    """The planks cut and nested onto one kind of board: the board, the pieces, the boards used
+    (Board, with the pieces placed), and the other boards tried with their yields."""
+
+    board: StockBoard
+    pieces: tuple
+    boards: tuple
+    tried: tuple = ()  # (board name, yield or the reason it was left out)
+
+    @property
+    def material_yield(self):
+        return material_yield(self.boards)
+
+    @property
+    def lower_bound(self):
+        """The fewest boards the pieces' area allows."""
+        area = sum(p.area for p in self.pieces)
+        return max(1, int(math.ceil(area / (self.board.length * self.board.width) - 1e-9)))
+
+    @property
+    def max_yield(self):
+        """The yield on lower_bound boards: no nesting can do better."""
+        return sum(p.area for p in self.pieces) / (self.lower_bound * self.board.length * self.board.width)
+
+
+NESTED_CANDIDATES = 3  # boards of the catalogue nested in full, the best estimated first
+
+
+def _estimated_yield(pieces, board, kerf):
+    """The yield ``board`` would give if its shelves were filled end to end: the pieces' lengths
+    (with a kerf each) over the shelves' lengths, as many shelves a board as the median piece's
+    width allows, and no fewer boards than their bounding boxes' area needs. A ranking, not a
+    result: only nest() says what fits."""
+    rows = max(1, int((board.width - kerf + 1e-9) // (float(np.median([p.width for p in pieces])) + kerf)))
+    shelves = sum(p.length + kerf for p in pieces) / (board.length - kerf)
+    boxes = sum((p.length + kerf) * (p.width + kerf) for p in pieces) / ((board.length - kerf) * (board.width - kerf))
+    n = max(1, math.ceil(max(shelves / rows, boxes) - 1e-9))
+    return sum(p.area for p in pieces) / (n * board.length * board.width)
+
+
+def nest_planks(flats, ids, choices, kerf=5.0, stock_length=0.0, stagger=0.0, panels=None, pairs=(), outlines=True):
+    """The planks cut into stock lengths (``stock_length``, 0: each board's length less two kerfs;
+    joints staggered by ``stagger`` between the neighbours ``pairs`` of ``panels``) and nested on
+    the board of ``choices`` (StockBoard each) that gives the best yield (the fewest boards on a
+    tie), on the pieces' ``outlines`` (else on their bounding boxes). Boards the widest plank does
+    not fit on are left out; ValueError when none is left."""
+    widest = max((float(np.ptp(flat_outline(f)[:, 1])) for f in flats), default=0.0)
+    tried, ranked = [], []
+    for board in choices:
+        if widest + 2 * kerf > board.width + 1e-9:
+            tried.append((board.name, "narrower than the widest plank"))
+            continue
+        stock = stock_length or board.length - 2 * kerf
+        try:
+            joints = staggered_joints(flats, panels, pairs, stock, stagger, ids) if stagger > 0 else None
+            pieces = plank_pieces(flats, ids, stock, joints=joints)
+        except ValueError as e:
+            if len(choices) == 1:
+                raise
+            tried.append((board.name, str(e)))
+            continue
+        ranked.append((_estimated_yield(pieces, board, kerf), board, pieces))
+    # the boards most likely to do best (by the shelves their pieces' lengths fill) are nested
+    ranked.sort(key=lambda r: -r[0])
+    best = None
+    for _, board, pieces in ranked[:NESTED_CANDIDATES]:
+        try:
+            alone = len(choices) == 1 and outlines
+            boards = nest(pieces, board.length, board.width, kerf, turn=alone, slide=alone)
+        except ValueError as e:
+            if len(choices) == 1:
+                raise
+            tried.append((board.name, str(e)))
+            continue
+        y = material_yield(boards)
+        tried.append((board.name, y))
+        if best is None or (y, -len(boards)) > (best[0], -len(best[3])):
+            best = (y, board, pieces, boards)
+    for estimate, board, _ in ranked[NESTED_CANDIDATES:]:
+        tried.append((board.name, "not nested: about %.0f %% by the shelves it would fill" % (100 * estimate)))
+    if best is None:
+        raise ValueError(
+            "no board takes the widest plank (%.0f mm, %.0f mm with the kerfs): the widest of %d is %.0f mm; add a "
+            "wider board to the catalogue (Resources/stock/boards.json, or a file of your own) or give the board's "
+            "size (Board = custom)"
+            % (widest, widest + 2 * kerf, len(choices), max((b.width for b in choices), default=0))
+        )
+    _, board, pieces, boards = best
+    if (
+        len(choices) > 1 and outlines
+    ):  # ranked on bounding boxes; the one kept is nested again on its outlines, if that is better
+        slid = nest(pieces, board.length, board.width, kerf, turn=True, slide=True)
+        boards = slid if len(slid) <= len(boards) else nest(pieces, board.length, board.width, kerf, slide=False)
+    return NestingResult(board, tuple(pieces), tuple(boards), tuple(tried))
 
 
 def material_yield(boards):

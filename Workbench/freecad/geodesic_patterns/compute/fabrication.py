@@ -14,7 +14,6 @@ Mises: utilisation = max(sqrt((E eps + sigma_b)^2 + 3 tau^2) / sigma_max, tau / 
 admissible width is the widest plank this allows (at most d_max; zero when the thickness alone fails).
 """
 
-import json
 import math
 import os
 from dataclasses import dataclass, field
@@ -24,18 +23,14 @@ import numpy as np
 import geopat
 
 from .. import RESOURCES
+from .resources import layered_entries, user_file
 
 MATERIALS_FILE = os.path.join(RESOURCES, "materials", "materials.json")
 
 
 def user_materials_file():
     """Where a user's own materials file is looked for (same format as the bundled one)."""
-    try:
-        import FreeCAD as App
-
-        return os.path.join(App.getUserAppDataDir(), "GeodesicPatterns", "materials.json")
-    except Exception:
-        return os.path.join(os.path.expanduser("~"), ".GeodesicPatterns", "materials.json")
+    return user_file("materials.json")
 
 
 @dataclass(frozen=True)
@@ -57,32 +52,18 @@ def load_materials(path=None):
     (entries with the same name replace the bundled ones): a dict from name to Material. Each
     entry of a file: E, G, sigma_max, tau_max (N/mm2), thicknesses (mm), source."""
     table = {}
-    for p in (MATERIALS_FILE, user_materials_file(), path):
-        if not p or not os.path.exists(p):
-            if p == path and path:
-                raise ValueError("materials file %r does not exist" % (path,))
-            continue
-        with open(p) as f:
-            try:
-                data = json.load(f)
-            except ValueError as e:
-                raise ValueError("materials file %r is not valid JSON: %s" % (p, e))
-        for name, m in data.get("materials", {}).items():
-            missing = [k for k in ("E", "G", "sigma_max", "tau_max") if k not in m]
-            if missing:
-                raise ValueError("material %r in %r lacks %s" % (name, p, ", ".join(missing)))
-            try:
-                values = [float(m[k]) for k in ("E", "G", "sigma_max", "tau_max")]
-                thicknesses = tuple(float(t) for t in m.get("thicknesses", ()))
-            except (TypeError, ValueError):
-                raise ValueError(
-                    "material %r in %r: E, G, sigma_max, tau_max and thicknesses must be numbers" % (name, p)
-                )
-            if not all(v > 0 and math.isfinite(v) for v in values + list(thicknesses)):
-                raise ValueError(
-                    "material %r in %r: E, G, sigma_max, tau_max and thicknesses must be positive" % (name, p)
-                )
-            table[name] = Material(name, *values, thicknesses=thicknesses, source=str(m.get("source", "")))
+    for p, name, m in layered_entries(MATERIALS_FILE, user_materials_file(), path, "materials", "materials file"):
+        missing = [k for k in ("E", "G", "sigma_max", "tau_max") if k not in m]
+        if missing:
+            raise ValueError("material %r in %r lacks %s" % (name, p, ", ".join(missing)))
+        try:
+            values = [float(m[k]) for k in ("E", "G", "sigma_max", "tau_max")]
+            thicknesses = tuple(float(t) for t in m.get("thicknesses", ()))
+        except (TypeError, ValueError):
+            raise ValueError("material %r in %r: E, G, sigma_max, tau_max and thicknesses must be numbers" % (name, p))
+        if not all(v > 0 and math.isfinite(v) for v in values + list(thicknesses)):
+            raise ValueError("material %r in %r: E, G, sigma_max, tau_max and thicknesses must be positive" % (name, p))
+        table[name] = Material(name, *values, thicknesses=thicknesses, source=str(m.get("source", "")))
     return table
 
 

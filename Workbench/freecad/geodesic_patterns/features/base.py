@@ -133,13 +133,22 @@ class Feature(PersistentProxy):
 
     def in_memory(self, obj, attr):
         """The result kept in memory under ``attr``; a message when the object has not computed it
-        since the document was opened."""
+        since the document was opened, when its last recompute failed, or when it has changed
+        since (what is kept would then be of other parameters: a workshop must not get it)."""
         value = getattr(self, attr, None)
         if value is None:
             raise ValueError(
                 "%s has not been computed since the document was opened: recompute the document "
                 "(its results are made on recompute, not saved)" % obj.Label
             )
+        state = obj.State
+        if "Invalid" in state or "Error" in state:
+            raise ValueError(
+                "%s failed at its last recompute (see the report view): what it holds is of an earlier one; fix it "
+                "and recompute" % obj.Label
+            )
+        if "Touched" in state:
+            raise ValueError("%s has changed since its last recompute: recompute the document" % obj.Label)
         return value
 
     @staticmethod

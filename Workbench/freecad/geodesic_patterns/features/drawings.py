@@ -131,9 +131,7 @@ def workshop_data(n, flat, nesting=None, admissibility=None, material="", who="e
     naming them (``who``: what is asking)."""
     util, thickness, boards = None, 0.0, ()
     if admissibility is not None:
-        check = getattr(admissibility.Proxy, "result", None)
-        if check is None:
-            raise ValueError("%s: %s has not been computed: recompute the document" % (who, admissibility.Label))
+        check = admissibility.Proxy.in_memory(admissibility, "result")
         if admissibility.Panels != getattr(flat, "Source", None) or len(check.rows) != n:
             raise ValueError(
                 "%s: %s checks %d planks of %s, not the %d planks drawn from %s: link the Admissibility object "

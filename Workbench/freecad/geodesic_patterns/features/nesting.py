@@ -4,9 +4,10 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 import FreeCAD as App
 
 from ..compute import export
-from .base import Feature, add_property, length_argument, saved_view_providers
+from .base import Feature, add_enum, add_property, length_argument, saved_view_providers
 
 GROUP = "Nesting"
+JOINT_STAGGER = 1000.0  # mm: a new Nesting's least offset between neighbouring joints
 RESULT = "Result"
 
 
@@ -16,9 +17,49 @@ class NestingFeature(Feature):
 
     @staticmethod
     def setup(obj):
+        saved_before_catalogue = "BoardLength" in obj.PropertiesList and "Board" not in obj.PropertiesList
         add_property(obj, "App::PropertyLink", "Source", GROUP, "The FlatPanels object to nest")
-        add_property(obj, "App::PropertyLength", "BoardLength", GROUP, "Length of a stock board or sheet", 6000.0)
-        add_property(obj, "App::PropertyLength", "BoardWidth", GROUP, "Width of a stock board or sheet", 2000.0)
+        add_property(
+            obj,
+            "App::PropertyFile",
+            "BoardsFile",
+            GROUP,
+            "Optional: a board catalogue of your own (JSON, the format of Resources/stock/boards.json)",
+        )
+        try:
+            names = sorted(export.load_boards(obj.BoardsFile or None))
+        except ValueError:
+            names = sorted(export.load_boards())
+        add_enum(
+            obj,
+            "Board",
+            GROUP,
+            "The stock board: auto (the catalogue's board with the best yield), custom (BoardLength x BoardWidth), "
+            "or one of the catalogue",
+            ["auto", "custom"] + names,
+        )
+        add_property(
+            obj,
+            "App::PropertyBool",
+            "NestOnOutlines",
+            GROUP,
+            "Pieces slide along their outlines and turn end for end (else they stand at their bounding boxes)",
+            True,
+        )
+        if saved_before_catalogue:  # a document saved before the catalogue keeps its boards and its nesting
+            obj.Board = "custom"
+            obj.NestOnOutlines = False
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "BoardLength",
+            GROUP,
+            "Length of a stock board or sheet (Board = custom)",
+            6000.0,
+        )
+        add_property(
+            obj, "App::PropertyLength", "BoardWidth", GROUP, "Width of a stock board or sheet (Board = custom)", 2000.0
+        )
         add_property(obj, "App::PropertyLength", "Kerf", GROUP, "Space between pieces and from the edges", 5.0)
         add_property(
             obj,
@@ -37,6 +78,25 @@ class NestingFeature(Feature):
             0.0,  # (documents saved before it keep their pieces; new objects get create_nesting's default)
         )
         add_property(obj, "App::PropertyInteger", "Boards", RESULT, "Boards used", read_only=True)
+        add_property(
+            obj, "App::PropertyString", "BoardUsed", RESULT, "The board the planks are cut from", read_only=True
+        )
+        add_property(
+            obj,
+            "App::PropertyInteger",
+            "BoardsLowerBound",
+            RESULT,
+            "The fewest boards the pieces' area allows",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "MaxYield",
+            RESULT,
+            "The yield on BoardsLowerBound boards: no nesting can do better",
+            read_only=True,
+        )
         add_property(
             obj,
             "App::PropertyStringList",
@@ -60,13 +120,26 @@ class NestingFeature(Feature):
         if src is None or not hasattr(src, "LabelPositions"):
             raise ValueError("Nesting: link a FlatPanels object in the Source property")
         res = src.Source.Proxy.panels_result(src.Source)
-        kerf = obj.Kerf.Value
-        stock = obj.StockLength.Value or obj.BoardLength.Value - 2 * kerf
-        joints = None
-        if obj.JointStagger.Value > 0:
-            joints = export.staggered_joints(res.flats, res.panels, res.pairs, stock, obj.JointStagger.Value, res.ids)
-        pieces = export.plank_pieces(res.flats, res.ids, stock, joints=joints)
-        boards = export.nest(pieces, obj.BoardLength.Value, obj.BoardWidth.Value, kerf)
+        if obj.Board == "custom":
+            choices = [export.StockBoard("custom", obj.BoardLength.Value, obj.BoardWidth.Value)]
+        else:
+            catalogue = export.load_boards(obj.BoardsFile or None)
+            if obj.Board != "auto" and obj.Board not in catalogue:
+                raise ValueError("Nesting: board %r is not in the catalogue any more: choose another Board" % obj.Board)
+            choices = list(catalogue.values()) if obj.Board == "auto" else [catalogue[obj.Board]]
+        result = export.nest_planks(
+            res.flats,
+            res.ids,
+            choices,
+            obj.Kerf.Value,
+            obj.StockLength.Value,
+            obj.JointStagger.Value,
+            res.panels,
+            res.pairs,
+            outlines=obj.NestOnOutlines,
+        )
+        self.result = result
+        pieces, boards = list(result.pieces), list(result.boards)
         self.boards = boards
         # boards side by side in Y, below the flat panels (negative Y)
         shapes = []
@@ -85,6 +158,9 @@ class NestingFeature(Feature):
         obj.Boards = len(boards)
         obj.Pieces = len(pieces)
         obj.Yield = export.material_yield(boards)
+        obj.BoardUsed = "%s (%.0f x %.0f mm)" % (result.board.name, result.board.length, result.board.width)
+        obj.BoardsLowerBound = result.lower_bound
+        obj.MaxYield = result.max_yield
         obj.PieceLabels = [p.label for b in boards for p in b.pieces]
         obj.Joints = [
             "%s: %s" % (pid, " ".join("%.0f" % x for x in xs)) for pid, xs in export.joints_of(pieces, res.ids)
@@ -97,22 +173,33 @@ class NestingFeature(Feature):
 
 def create_nesting(
     flat_obj,
-    board_length=6000.0,
-    board_width=2000.0,
+    board_length=None,
+    board_width=None,
     kerf=5.0,
     stock_length=0.0,
-    joint_stagger=1000.0,
+    joint_stagger=None,
+    board=None,
     doc=None,
     name="Nesting",
 ):
     """See api.make_nesting."""
     if flat_obj is None or not hasattr(flat_obj, "LabelPositions"):
         raise ValueError("flat panels must be a FlatPanels object")
-    checked_boardlength = length_argument(board_length, "board_length")
-    checked_boardwidth = length_argument(board_width, "board_width")
+    custom = board_length is not None or board_width is not None  # (the other is then 6000 or 2000)
+    checked_boardlength = length_argument(6000.0 if board_length is None else board_length, "board_length")
+    checked_boardwidth = length_argument(2000.0 if board_width is None else board_width, "board_width")
+    if board is None:
+        board = "custom" if custom else "auto"
+    elif custom and board != "custom":
+        raise ValueError("board=%r and a board size exclude each other: give one of them" % (board,))
+    offered = ["auto", "custom"] + sorted(export.load_boards())
+    if board not in offered:
+        raise ValueError("unknown board %r: use one of %s" % (board, ", ".join(offered)))
     checked_kerf = length_argument(kerf, "kerf", "no kerf")
     checked_stocklength = length_argument(stock_length or 0.0, "stock_length", "the board length less two kerfs")
-    checked_stagger = length_argument(joint_stagger or 0.0, "joint_stagger", "joints where they fall")
+    if joint_stagger is None:  # 1 m, or a quarter of a custom board's length on small boards
+        joint_stagger = min(JOINT_STAGGER, 0.25 * checked_boardlength) if custom else JOINT_STAGGER
+    checked_stagger = length_argument(joint_stagger, "joint_stagger", "joints where they fall")
     obj = (doc or flat_obj.Document).addObject("Part::FeaturePython", name)
     NestingFeature(obj)
     obj.Source = flat_obj
@@ -121,6 +208,7 @@ def create_nesting(
     obj.Kerf = checked_kerf
     obj.StockLength = checked_stocklength
     obj.JointStagger = checked_stagger
+    obj.Board = board
     return obj
 
 

@@ -371,9 +371,9 @@ class NestCommand:
         return {
             "Pixmap": icon("Nesting"),
             "MenuText": "Nest on boards",
-            "ToolTip": "Cuts the flat planks into stock-length pieces and places them onto boards or sheets "
-            "(first-fit decreasing); board size, kerf and stock length in the properties: select a "
-            "FlatPanels object",
+            "ToolTip": "Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and "
+            "places them onto boards or sheets of the stock catalogue (the one with the best yield unless you "
+            "choose); board, kerf, stock length and stagger in the properties: select a FlatPanels object",
         }
 
     def IsActive(self):
