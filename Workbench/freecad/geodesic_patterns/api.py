@@ -47,6 +47,7 @@ from .features.admissibility import create_admissibility
 from .features.admissibility import make_admissible as run_make_admissible
 from .features.drawings import create_shop_drawings, workshop_data, workshop_files
 from .features.geodesic import create_geodesic
+from .features.gridshell import create_gridshell_laths
 from .features.nesting import create_nesting
 from .features.panels import create_flat_panels, create_panels
 from .features.pattern import DEFAULTS as PATTERN_DEFAULTS
@@ -86,6 +87,8 @@ __all__ = [
     "make_admissible",
     "make_nesting",
     "make_shop_drawings",
+    "make_gridshell_laths",
+    "export_laths",
     "export_dxf",
     "export_schedule",
     "export_pages",
@@ -228,6 +231,32 @@ def make_nesting(
     )
 
 
+def make_gridshell_laths(web, lath_width=60.0, doc=None, name="GridshellLaths"):
+    """Creates a parametric GridshellLaths object: the laths of a GeodesicWeb for a timber
+    gridshell, ``lath_width`` wide, flat (a geodesic lath lies flat as a straight strip of its
+    length), laid out one above the other with a line across each at its nodes. Results: Laths,
+    LathIDs, Nodes, TotalLength, LongestLath, MaxBow (the largest bow of a lath's development:
+    the lateral bending it would need, 0 along a geodesic). Returns the object; call
+    doc.recompute()."""
+    return _shown(create_gridshell_laths(web, lath_width=lath_width, doc=doc, name=name))
+
+
+def export_laths(laths, folder, overwrite=False):
+    """Writes a GridshellLaths object's laths.dxf (each lath's outline on CUT, centreline and a
+    line across it at every node on MARK, lath and node IDs with crossing angles on TEXT) and
+    laths.csv (per lath: length, bow, nodes, the lengths between them, each node's position and
+    angle; then per node: its point, angle and laths). Existing files are refused
+    (FileExistsError) unless ``overwrite``. Returns the files written."""
+    from .compute import gridshell
+
+    shell = laths.Proxy.gridshell(laths)
+    dxf, csv_path = os.path.join(folder, "laths.dxf"), os.path.join(folder, "laths.csv")
+    export.refuse_overwrite([dxf, csv_path], overwrite)
+    return gridshell.write_lath_dxf(dxf, shell, overwrite=True) + gridshell.write_lath_schedule(
+        csv_path, shell, overwrite=True
+    )
+
+
 def make_shop_drawings(
     flat_panels,
     project="",
@@ -241,7 +270,7 @@ def make_shop_drawings(
     """Creates a parametric ShopDrawings object: TechDraw sheets (``size`` "A3" or "A1", ISO 7200
     title blocks with ``project``, or the document's label) of the flat planks of a FlatPanels
     object, each dimensioned (overall length and width) with its ID, rulings and centreline, and a
-    schedule sheet. ``nesting`` (a Nesting object of the same flat planks) adds each plank's pieces
+    schedule sheet; or of the laths of a GridshellLaths object, each with its nodes marked. ``nesting`` (a Nesting object of the same flat planks) adds each plank's pieces
     and boards to the schedule; ``admissibility`` (an Admissibility object of the same panels) its
     material, thickness and utilisation (``material`` is the text used without it). On every
     recompute it follows the planks: views, dimensions and sheets are added and removed as planks

@@ -14,10 +14,11 @@ shapes, views, dimensions, sheets) and leaves none of them touched.
 
 import datetime
 import os
+from dataclasses import dataclass
 
 import FreeCAD as App
 
-from ..compute import export, panels, sheets
+from ..compute import export, gridshell, panels, sheets
 from .base import Feature, add_enum, add_property
 
 TEMPLATE_DIR = os.path.join(App.getResourceDir(), "Mod", "TechDraw", "Templates")
@@ -86,6 +87,83 @@ class FlatPanelPiece(Feature):
         obj.Shape, length, width = plank_shape(res.flats[obj.Index], res.ids[obj.Index])
         obj.PanelID = res.ids[obj.Index]
         obj.PlankLength, obj.PlankWidth = length, width
+
+
+@dataclass(frozen=True)
+class DrawnItems:
+    """What a ShopDrawings object draws: the IDs, (shape, overall length, overall width) and
+    label lines of each item, the schedule (header, rows), the workshop data (export.Workshop)
+    and the words for them ("Plank", "Planks", "Panels")."""
+
+    ids: tuple
+    shapes: tuple
+    labels: tuple
+    header: tuple
+    rows: tuple
+    shop: object
+    noun: str
+    plural: str
+    count_noun: str
+
+
+def lath_shape(lath, width):
+    """A flat gridshell lath as it is drawn: its outline (a strip of its length by ``width``, from
+    the origin along +X) and a line across it at each node. Returns (shape, length, width)."""
+    import Part
+
+    V = App.Vector
+    pts = [V(0, 0, 0), V(lath.length, 0, 0), V(lath.length, width, 0), V(0, width, 0)]
+    edges = [Part.makePolygon(pts + [pts[0]])]
+    edges += [Part.LineSegment(V(nd.s, 0, 0), V(nd.s, width, 0)).toShape() for nd in lath.nodes]
+    return Part.Compound(edges), lath.length, width
+
+
+def drawn_items(obj):
+    """The DrawnItems of a ShopDrawings object's Source: the flat planks of a FlatPanels object
+    (with its Nesting's joints and boards, its Admissibility's material), or the laths of a
+    GridshellLaths object (their nodes marked)."""
+    src = obj.Source
+    if src is not None and hasattr(src, "LathWidth"):
+        if obj.Nesting is not None or obj.Admissibility is not None:
+            raise ValueError(
+                "ShopDrawings: gridshell laths are not nested nor checked here: unlink Nesting and Admissibility"
+            )
+        shell = src.Proxy.gridshell(src)
+        if not shell.laths:
+            raise ValueError("ShopDrawings: %s has no laths to draw" % src.Label)
+        return DrawnItems(
+            ids=tuple(lath.id for lath in shell.laths),
+            shapes=tuple(lath_shape(lath, shell.lath_width) for lath in shell.laths),
+            labels=tuple((lath.id, "%d nodes" % len(lath.nodes)) for lath in shell.laths),
+            header=tuple(gridshell.LATH_HEADER),
+            rows=tuple(shell.schedule_rows()),
+            shop=export.Workshop(obj.Material),
+            noun="Lath",
+            plural="Laths",
+            count_noun="Laths",
+        )
+    if src is None or not hasattr(src, "LabelPositions"):
+        raise ValueError("ShopDrawings: link a FlatPanels or a GridshellLaths object in the Source property")
+    res = src.Source.Proxy.panels_result(src.Source)
+    if not res.flats:
+        raise ValueError("ShopDrawings: %s has no planks to draw" % src.Label)
+    n = len(res.flats)
+    shop = workshop_data(n, src, obj.Nesting, obj.Admissibility, obj.Material, "ShopDrawings")
+    joints = dict(export.joints_of(shop.pieces or [], res.ids))
+    return DrawnItems(
+        ids=tuple(res.ids),
+        shapes=tuple(plank_shape(f, pid, joints[pid]) for f, pid in zip(res.flats, res.ids)),
+        labels=tuple(
+            (pid,) + (("joints " + " ".join("%.0f" % x for x in joints[pid]),) if joints[pid] else ())
+            for pid in res.ids
+        ),
+        header=tuple(export.SCHEDULE_HEADER),
+        rows=tuple(shop.schedule_rows(res.ids, res.flats)),
+        shop=shop,
+        noun="Plank",
+        plural="Planks",
+        count_noun="Panels",
+    )
 
 
 def _view_vertices(view):
@@ -211,7 +289,7 @@ class ShopDrawingsFeature(Feature):
 
     @staticmethod
     def setup(obj):
-        add_property(obj, "App::PropertyLink", "Source", GROUP, "The FlatPanels object drawn")
+        add_property(obj, "App::PropertyLink", "Source", GROUP, "The FlatPanels (or GridshellLaths) object drawn")
         add_property(
             obj,
             "App::PropertyLink",
@@ -280,16 +358,8 @@ class ShopDrawingsFeature(Feature):
         import Part  # noqa: F401  (TechDraw needs Part loaded)
         import TechDraw  # noqa: F401
 
-        flat = obj.Source
-        if flat is None or not hasattr(flat, "LabelPositions"):
-            raise ValueError("ShopDrawings: link a FlatPanels object in the Source property")
-        res = flat.Source.Proxy.panels_result(flat.Source)
-        if not res.flats:
-            raise ValueError("ShopDrawings: %s has no planks to draw" % flat.Label)
-        n = len(res.flats)
-        shop = workshop_data(n, obj.Source, obj.Nesting, obj.Admissibility, obj.Material, "ShopDrawings")
-        joints = dict(export.joints_of(shop.pieces or [], res.ids))
-        drawn = [plank_shape(f, pid, joints[pid]) for f, pid in zip(res.flats, res.ids)]
+        what = drawn_items(obj)
+        ids, drawn, n = what.ids, what.shapes, len(what.ids)
         lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize)
         doc = obj.Document
         pages = self._pages(obj, doc, lay.sheets + 1, lay.template)
@@ -299,10 +369,10 @@ class ShopDrawingsFeature(Feature):
         widths = self._slots(obj, doc, "WidthDimensions", n, "TechDraw::DrawViewDimension", "PlankWidth")
         labels = self._slots(obj, doc, "PlankLabels", n, "TechDraw::DrawViewAnnotation", "PlankID")
         # the planks' shapes and views, each on its sheet
-        for i, ((shape, length, width), pid, place) in enumerate(zip(drawn, res.ids, lay.places)):
+        for i, ((shape, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             s, v = shapes[i], views[i]
             s.Shape = shape
-            s.Label = "Plank %s" % pid
+            s.Label = "%s %s" % (what.noun, pid)
             if App.GuiUp and s.ViewObject is not None:
                 s.ViewObject.Visibility = False
             s.recompute()
@@ -319,7 +389,7 @@ class ShopDrawingsFeature(Feature):
             v.recompute()
         # the dimensions, between the extreme vertices of each view as it is now
         read = []
-        for i, ((_, length, width), pid, place) in enumerate(zip(drawn, res.ids, lay.places)):
+        for i, ((_, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             ends = _extreme_vertices(views[i])
             if ends is None:
                 raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
@@ -345,14 +415,14 @@ class ShopDrawingsFeature(Feature):
             lengths[i].X, lengths[i].Y = 0.0, -(0.5 * width / lay.scale + 5.0)
             widths[i].X, widths[i].Y = 0.5 * length / lay.scale + 8.0, 0.0
             lab = labels[i]
-            lab.Text = [pid] + (["joints " + " ".join("%.0f" % x for x in joints[pid])] if joints[pid] else [])
+            lab.Text = list(what.labels[i])
             lab.TextSize = 5.0
             lab.Label = "ID %s" % pid
             lab.X, lab.Y = place.x - 0.5 * length / lay.scale + 14.0, place.y  # inside its start
             lab.recompute()
         # the schedule
-        rows = shop.schedule_rows(res.ids, res.flats)
-        self._schedule(obj, doc, pages[-1], rows, lay)
+        self._schedule(obj, doc, pages[-1], what.header, what.rows, lay)
+        shop = what.shop
         # the title blocks
         common = {
             "AUTHOR_NAME": "Geodesic Patterns",
@@ -360,19 +430,21 @@ class ShopDrawingsFeature(Feature):
             "PN": obj.Project or doc.Label,
             "FC-DATE": datetime.date.today().strftime("%d/%m/%Y"),
             "SI-1": ("Material: %s" % shop.material_text) if shop.material_text else "",
-            "SI-2": "Panels: %d" % n,
+            "SI-2": "%s: %d" % (what.count_noun, n),
             "SI-4": "Boards: %d, yield %.1f %%" % (len(shop.boards), 100 * shop.board_yield) if shop.boards else "",
             "SI-5": "Utilisation max %.2f" % max(shop.utilisation) if shop.utilisation else "",
             "FC-SI": lay.size,
         }
         for k, page in enumerate(pages):
-            chunk = [pid for pid, p in zip(res.ids, lay.places) if p.sheet == k]
+            chunk = [pid for pid, p in zip(ids, lay.places) if p.sheet == k]
             last = k == len(pages) - 1
             _fill_template(
                 page.Template,
                 dict(
                     common,
-                    DRAWING_TITLE="Schedule of planks" if last else "Planks %s to %s" % (chunk[0], chunk[-1]),
+                    DRAWING_TITLE="Schedule of %s" % what.plural.lower()
+                    if last
+                    else "%s %s to %s" % (what.plural, chunk[0], chunk[-1]),
                     **{
                         "FC-SH": "%d / %d" % (k + 1, len(pages)),
                         "FC-SC": "-" if last else "1:%d" % lay.scale,
@@ -385,7 +457,7 @@ class ShopDrawingsFeature(Feature):
             page.recompute()
         obj.Scale = lay.scale
         obj.Planks = n
-        obj.Dimensions = ["%s %.1f x %.1f" % (pid, read[2 * i], read[2 * i + 1]) for i, pid in enumerate(res.ids)]
+        obj.Dimensions = ["%s %.1f x %.1f" % (pid, read[2 * i], read[2 * i + 1]) for i, pid in enumerate(ids)]
         for o in self.owned(obj):  # brought up to date here: nothing left for FreeCAD to recompute
             o.purgeTouched()
 
@@ -434,14 +506,14 @@ class ShopDrawingsFeature(Feature):
         return pages
 
     @staticmethod
-    def _schedule(obj, doc, page, rows, lay):
+    def _schedule(obj, doc, page, header, rows, lay):
         """The schedule's spreadsheet, filled afresh, and its view fitted above the title block."""
         sheet = obj.ScheduleSheet if _alive(obj.ScheduleSheet) else doc.addObject("Spreadsheet::Sheet", "Schedule")
         obj.ScheduleSheet = sheet
         sheet.clearAll()
-        rows = [export.SCHEDULE_HEADER] + rows
+        rows = [list(header)] + [list(r) for r in rows]
         row_h, text = (7.0, 10.0) if lay.size == "A3" else (12.0, 17.0)  # TextSize renders at about a third
-        ncol = len(export.SCHEDULE_HEADER)
+        ncol = len(header)
         col_w = (lay.width - 2 * sheets.MARGIN - 20.0) / ncol
         for i, r in enumerate(rows):
             sheet.setRowHeight(str(i + 1), int(round(row_h * PX_PER_MM)))
@@ -481,8 +553,8 @@ def create_shop_drawings(
     """See api.make_shop_drawings."""
     if size not in TEMPLATES:
         raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(TEMPLATES)))
-    if flat_obj is None or not hasattr(flat_obj, "LabelPositions"):
-        raise ValueError("shop drawings need a FlatPanels object")
+    if flat_obj is None or not (hasattr(flat_obj, "LabelPositions") or hasattr(flat_obj, "LathWidth")):
+        raise ValueError("shop drawings need a FlatPanels or a GridshellLaths object")
     if nesting is not None and not hasattr(nesting, "Yield"):
         raise ValueError("nesting must be a Nesting object (or None)")
     if admissibility is not None and not hasattr(admissibility, "Admissible"):

@@ -22,6 +22,11 @@ RESULT = "Result"
 
 class GeodesicWebFeature(MeshedFaceFeature):
     TYPE = "GeodesicPatterns::GeodesicWeb"
+    RESULTS_IN_MEMORY = "result"
+
+    def web_result(self, obj):
+        """The patterns.WebResult of the last recompute."""
+        return self.in_memory(obj, "result")
 
     @staticmethod
     def setup(obj):
@@ -95,6 +100,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
                 progress=progress,
                 heat=self.solver(geopat.HeatDistanceSolver, mesh),
             )
+        self.result = res  # the patterns.WebResult (levels, nodes), for the gridshell's laths
         edges = [e for fam in res.family_edges for e in fam]
         if not edges:
             raise ValueError("the web has no curves: check the source point and the width")

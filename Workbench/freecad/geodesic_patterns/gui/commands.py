@@ -364,32 +364,50 @@ class MakeAdmissibleCommand:
         )
 
 
-class NestCommand:
-    """Cuts the selected flat planks to stock length and nests them onto boards."""
+class _OneCallCommand:
+    """A command on the selected object (the one with property NEEDS) that runs one API call
+    (CALL, of "doc_name, obj_name" as text) and recomputes, in one transaction."""
+
+    ICON = MENU = TOOLTIP = NEEDS = CALL = ""
 
     def GetResources(self):
-        return {
-            "Pixmap": icon("Nesting"),
-            "MenuText": "Nest on boards",
-            "ToolTip": "Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and "
-            "places them onto boards or sheets of the stock catalogue (the one with the best yield unless you "
-            "choose); board, kerf, stock length and stagger in the properties: select a FlatPanels object",
-        }
+        return {"Pixmap": icon(self.ICON), "MenuText": self.MENU, "ToolTip": self.TOOLTIP}
 
     def IsActive(self):
-        return App.ActiveDocument is not None and _selected_object("LabelPositions") is not None
+        return App.ActiveDocument is not None and _selected_object(self.NEEDS) is not None
 
     def Activated(self):
-        flat = _selected_object("LabelPositions")
-        doc = flat.Document
+        obj = _selected_object(self.NEEDS)
+        doc = obj.Document
         _run_in_transaction(
             doc,
-            "Nest on boards",
+            self.MENU,
             [
-                "_nest = api.make_nesting(App.getDocument(%r).getObject(%r))" % (doc.Name, flat.Name),
+                self.CALL % ("App.getDocument(%r).getObject(%r)" % (doc.Name, obj.Name)),
                 "App.getDocument(%r).recompute()" % doc.Name,
             ],
         )
+
+
+class NestCommand(_OneCallCommand):
+    """Cuts the selected flat planks to stock length and nests them onto boards."""
+
+    ICON, MENU, NEEDS, CALL = "Nesting", "Nest on boards", "LabelPositions", "_nest = api.make_nesting(%s)"
+    TOOLTIP = (
+        "Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto "
+        "boards or sheets of the stock catalogue (the one with the best yield unless you choose); board, kerf, stock "
+        "length and stagger in the properties: select a FlatPanels object"
+    )
+
+
+class GridshellLathsCommand(_OneCallCommand):
+    """The laths of the selected geodesic web, flat, with their nodes: for a timber gridshell."""
+
+    ICON, MENU, NEEDS, CALL = "GeodesicWeb", "Gridshell laths", "Families", "_laths = api.make_gridshell_laths(%s)"
+    TOOLTIP = (
+        "The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and "
+        "crossing angles (export them with Export for the workshop): select a GeodesicWeb object"
+    )
 
 
 class ShopDrawingsCommand:
@@ -404,10 +422,12 @@ class ShopDrawingsCommand:
         }
 
     def IsActive(self):
-        return App.ActiveDocument is not None and _selected_object("LabelPositions") is not None
+        return App.ActiveDocument is not None and (
+            _selected_object("LabelPositions") is not None or _selected_object("LathWidth") is not None
+        )
 
     def Activated(self):
-        flat = _selected_object("LabelPositions")
+        flat = _selected_object("LabelPositions") or _selected_object("LathWidth")
         doc = flat.Document
         mine = _shop_drawings_of(flat)
         if mine is not None:  # one set of drawings per flat planks: they follow the planks, there is no second
@@ -421,6 +441,8 @@ class ShopDrawingsCommand:
         # the fabrication objects of the same planks, when there are: boards, material, utilisation
         nest = next((o for o in flat.InList if hasattr(o, "Yield") and o.Source == flat), None)
         adm = next((o for o in flat.Source.InList if hasattr(o, "Admissible") and o.Panels == flat.Source), None)
+        if hasattr(flat, "LathWidth"):  # gridshell laths: neither nested nor checked
+            nest = adm = None
         _run_in_transaction(
             doc,
             "Shop drawings",
@@ -461,11 +483,19 @@ class ExportCommand:
         }
 
     def IsActive(self):
-        return App.ActiveDocument is not None and _selected_object("Yield") is not None
+        return App.ActiveDocument is not None and (
+            _selected_object("Yield") is not None or _selected_object("LathWidth") is not None
+        )
 
     def Activated(self):
         from PySide import QtGui
 
+        laths = _selected_object("LathWidth")
+        if laths is not None:
+            folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(), "Folder for the laths' files")
+            if folder:
+                self.export_laths(laths, folder, ask=QtGui.QMessageBox)
+            return
         nest = _selected_object("Yield")
         folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(), "Folder for the workshop's files")
         if not folder:
@@ -512,6 +542,35 @@ class ExportCommand:
         Gui.doCommand("print('\\n'.join(_files))")
         return True
 
+    @staticmethod
+    def export_laths(laths, folder, ask=None):
+        """Writes laths.dxf and laths.csv into ``folder``; with ``ask`` (QMessageBox), asks before
+        replacing them."""
+        doc = laths.Document
+        Gui.doCommand("from freecad.geodesic_patterns import api")
+        Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
+        there = [f for f in (os.path.join(folder, "laths.dxf"), os.path.join(folder, "laths.csv")) if os.path.exists(f)]
+        if there and ask is not None:
+            answer = ask.question(
+                Gui.getMainWindow(),
+                "Export for the workshop",
+                "%s exist in %s already. Replace them?" % (" and ".join(os.path.basename(f) for f in there), folder),
+                ask.Yes | ask.No,
+                ask.No,
+            )
+            if answer != ask.Yes:
+                return None
+        try:
+            Gui.doCommand(
+                "_files = api.export_laths(App.getDocument(%r).getObject(%r), %r, overwrite=%r)"
+                % (doc.Name, laths.Name, folder, bool(there) and ask is not None)
+            )
+        except Exception as e:
+            App.Console.PrintError("Export for the workshop: %s\n" % e)
+            return None
+        Gui.doCommand("print('\\n'.join(_files))")
+        return True
+
 
 COMMANDS = {
     "GeodesicPatterns_ExampleRoof": ExampleRoofCommand(),
@@ -524,6 +583,7 @@ COMMANDS = {
     "GeodesicPatterns_Admissibility": AdmissibilityCommand(),
     "GeodesicPatterns_MakeAdmissible": MakeAdmissibleCommand(),
     "GeodesicPatterns_Nest": NestCommand(),
+    "GeodesicPatterns_GridshellLaths": GridshellLathsCommand(),
     "GeodesicPatterns_ShopDrawings": ShopDrawingsCommand(),
     "GeodesicPatterns_Export": ExportCommand(),
 }
@@ -538,6 +598,7 @@ TOOLBAR = [
     "GeodesicPatterns_Admissibility",
     "GeodesicPatterns_MakeAdmissible",
     "GeodesicPatterns_Nest",
+    "GeodesicPatterns_GridshellLaths",
     "GeodesicPatterns_ShopDrawings",
     "GeodesicPatterns_Export",
 ]

@@ -163,6 +163,16 @@ class ViewProviderNesting(ViewProviderEdgeFeature):
         return True
 
 
+class ViewProviderGridshellLaths(ViewProviderEdgeFeature):
+    TYPE = "GeodesicPatterns::ViewProviderGridshellLaths"
+    ICON = "GeodesicWeb"
+    LINE_COLOR, LINE_WIDTH = (0.45, 0.25, 0.05), 1.0
+    PANEL = None  # no task panel: double-click does nothing rather than FreeCAD's transform tool
+
+    def doubleClicked(self, vobj):
+        return True
+
+
 class ViewProviderShopDrawings(PersistentProxy):
     """The shop drawings in the tree: its sheets, the schedule's spreadsheet and the planks' shapes
     under it; deleting it deletes what it made; double-click opens its first sheet."""
@@ -212,6 +222,7 @@ BY_FEATURE = {
     "FlatPanelsFeature": ViewProviderFlatPanels,
     "NestingFeature": ViewProviderNesting,
     "ShopDrawingsFeature": ViewProviderShopDrawings,
+    "GridshellLathsFeature": ViewProviderGridshellLaths,
 }
 
 
