@@ -515,6 +515,16 @@ def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
         for q in list(p.left) + list(p.right):
             u, v = face.Surface.parameter(App.Vector(*q))
             assert u0 - 1e-6 <= u <= u1 + 1e-6 and v0 - 1e-6 <= v <= v1 + 1e-6
+    # and the planks' ends reach the border: a station where the centreline crosses it (before,
+    # the plank stopped at the last station inside, up to a ruling spacing, 2.2 m, short of it)
+    border = face.OuterWire
+    ends = [
+        d
+        for p in res.panels
+        for c in (p.centre[0], p.centre[-1])
+        for d in [border.distToShape(Part.Vertex(App.Vector(*c)))[0]]
+    ]
+    assert max(ends) < 0.02 * 2000.0, max(ends)
 
 
 def test_tangent_developable_panels_report_their_gaps(doc):

@@ -51,7 +51,9 @@ def test_a_document_saved_by_version_0_1_0_opens_and_recomputes(saved):
         if panels is not None:
             assert o.Panels == panels, o.Name
         if boards is not None:
-            assert o.Boards == boards, o.Name
+            # trimmed planks now reach the border at their ends (a station where the centreline
+            # crosses it, 2026-12-17): never fewer boards than saved, a few more for the longer ends
+            assert boards <= o.Boards <= 1.05 * boards + 1, (o.Name, boards, o.Boards)
 
 
 def test_a_recompute_after_opening_makes_the_results_kept_in_memory(saved):

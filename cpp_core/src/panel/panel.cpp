@@ -69,17 +69,45 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
     const V3 n = mesh.faceNormals().row(c.face).transpose();
     return (d - d.dot(n) * n).norm() <= tol + 1e-3 * d.norm();
   };
-  int cut = 0;
+  // Where the centreline leaves the surface between two stations, a station is put on the border
+  // (bisection along the chord between them; its ruling interpolated between theirs, so it lies in
+  // their planar quad and the development keeps it): the plank's end reaches the border instead
+  // of stopping at the last station inside, up to a ruling spacing short of it.
+  const size_t n0 = p.centre.size();
+  std::vector<char> inside(n0);
+  for (size_t i = 0; i < n0; ++i) inside[i] = over(p.centre[i]);
+  struct Station {
+    double s;
+    V3 C, L, R;
+    double angle;
+  };
+  std::vector<Station> stations;
+  auto at = [&](size_t i) {
+    return Station{p.s[i], p.centre[i], p.left[i], p.right[i], i < p.rulingAngle.size() ? p.rulingAngle[i] : 0.0};
+  };
+  for (size_t i = 0; i < n0; ++i) {
+    if (inside[i]) stations.push_back(at(i));
+    if (i + 1 < n0 && inside[i] != inside[i + 1]) {
+      const Station a = at(i), b = at(i + 1);
+      double lo = 0, hi = 1;  // lo: on a's side of the border
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (over(a.C + mid * (b.C - a.C)) == bool(inside[i]) ? lo : hi) = mid;
+      }
+      const double t = inside[i] ? lo : hi;  // the point just inside
+      auto lerp = [t](const V3& x, const V3& y) { return V3(x + t * (y - x)); };
+      stations.push_back(Station{a.s + t * (b.s - a.s), lerp(a.C, b.C), lerp(a.L, b.L), lerp(a.R, b.R),
+                                 a.angle + t * (b.angle - a.angle)});
+    }
+  }
+  int cut = static_cast<int>(std::count(inside.begin(), inside.end(), 0));
   Panel out;
   out.capped = p.capped;
   out.centreOffset = p.centreOffset;
-  for (size_t i = 0; i < p.centre.size(); ++i) {
-    const V3& C = p.centre[i];
-    if (!over(C)) {  // the centreline has left the surface here: the ruling goes
-      ++cut;
-      continue;
-    }
-    V3 ends[2] = {p.left[i], p.right[i]};
+  for (const Station& st : stations) {
+    const V3& C = st.C;
+    if (!over(C)) continue;  // (a border station a bisection left a hair outside)
+    V3 ends[2] = {st.L, st.R};
     bool any = false;
     for (V3& E : ends) {
       if (over(E)) {
@@ -106,13 +134,13 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
       ++cut;
     }
     if (!any && (ends[0] - C).norm() <= tol && (ends[1] - C).norm() <= tol) continue;  // nothing left
-    out.s.push_back(p.s[i]);
+    out.s.push_back(st.s);
     out.centre.push_back(C);
     out.left.push_back(ends[0]);
     out.right.push_back(ends[1]);
-    out.fullLeft.push_back(p.left[i]);
-    out.fullRight.push_back(p.right[i]);
-    if (i < p.rulingAngle.size()) out.rulingAngle.push_back(p.rulingAngle[i]);
+    out.fullLeft.push_back(st.L);
+    out.fullRight.push_back(st.R);
+    out.rulingAngle.push_back(st.angle);
   }
   fillTwist(out);
   if (cut == 0) out.fullLeft.clear(), out.fullRight.clear();
