@@ -29,21 +29,23 @@ def _roof_chain(doc, width=1500.0, method="parallel transport"):
 
 
 def _plank_extents(pan):
-    """(ids, overall lengths, overall widths) of the flat planks, from their outline points."""
+    """(ids, overall lengths, overall widths, end cuts' set-backs) of the flat planks, from their
+    outline points."""
     res = pan.Proxy.panels_result(pan)
-    lengths, widths = [], []
+    lengths, widths, cuts = [], [], []
     for f in res.flats:
         pts = np.vstack([f.left, f.right])
         lengths.append(float(np.ptp(pts[:, 0])))
         widths.append(float(np.ptp(pts[:, 1])))
-    return list(res.ids), lengths, widths
+        cuts.append((abs(f.left[0][0] - f.right[0][0]), abs(f.left[-1][0] - f.right[-1][0])))
+    return list(res.ids), lengths, widths, cuts
 
 
 def assert_drawings_show_the_model(sd, pan, material=None):
     """Every number and every page of the ShopDrawings object `sd` agrees with the Panels `pan`."""
     doc = sd.Document
     assert "Invalid" not in sd.State and "Touched" not in sd.State, sd.State
-    ids, lengths, widths = _plank_extents(pan)
+    ids, lengths, widths, cuts = _plank_extents(pan)
     n = len(ids)
     assert sd.Planks == n == len(sd.PlankViews) == len(sd.LengthDimensions) == len(sd.WidthDimensions)
     assert len(sd.PlankLabels) == len(sd.PlankShapes) == n
@@ -62,9 +64,17 @@ def assert_drawings_show_the_model(sd, pan, material=None):
         assert dl.getRawValue() == pytest.approx(lengths[i], rel=1e-6, abs=1e-3), pid
         assert dw.getRawValue() == pytest.approx(widths[i], rel=1e-6, abs=1e-3), pid
         assert dl.References2D[0][0] == view and dw.References2D[0][0] == view
+        # the end cuts: how far each is set back across the plank
+        assert sd.StartCutDimensions[i].getRawValue() == pytest.approx(cuts[i][0], abs=1e-3), pid
+        assert sd.EndCutDimensions[i].getRawValue() == pytest.approx(cuts[i][1], abs=1e-3), pid
+        assert sd.StartCutDimensions[i] in page.Views and sd.EndCutDimensions[i] in page.Views
         assert label.Text[0] == pid
         assert abs(float(view.Scale) - 1.0 / scale) < 1e-12
-    assert sd.Dimensions == ["%s %.1f x %.1f" % (p, a, b) for p, a, b in zip(ids, lengths, widths)]
+    assert sd.Dimensions == [
+        "%s %.1f x %.1f, end cuts %.1f and %.1f" % (p, a, b, c[0], c[1])
+        for p, a, b, c in zip(ids, lengths, widths, cuts)
+    ]
+    assert max(max(c) for c in cuts) > 100.0  # (the roof's border is oblique to the planks: real set-backs)
     # the title blocks
     for k, page in enumerate(pages):
         texts = page.Template.EditableTexts

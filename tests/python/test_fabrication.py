@@ -183,7 +183,16 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
     texts = [e.dxf.text for e in msp if e.dxftype() == "TEXT"]
     joints = [t for t in texts if t.startswith("joint ")]
     assert len(joints) == nest.Pieces - pan.Panels  # every piece but a plank's first starts at a joint
-    texts = [t for t in texts if t not in joints]
+    cuts = [t for t in texts if t.startswith("end cut ")]
+    assert len(cuts) == 2 * pan.Panels  # both end cuts of every plank, with their set-backs
+    flats = pan.Proxy.panels_result(pan).flats
+    expected = sorted(
+        "end cut %.0f" % abs(a[0] - b[0])
+        for f in flats
+        for a, b in ((f.left[0], f.right[0]), (f.left[-1], f.right[-1]))
+    )
+    assert sorted(cuts) == expected
+    texts = [t for t in texts if t not in joints and t not in cuts]
     assert len(cut) == nest.Pieces and len(texts) == nest.Pieces + nest.Boards
     assert all(e.closed for e in cut)
     # every piece by its label, every board by its name with the pieces on it

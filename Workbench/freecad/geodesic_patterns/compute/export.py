@@ -43,6 +43,7 @@ class Piece:
         self.board = -1
         self.offset = np.zeros(2)  # placement: translation on its board
         self.turned = False  # placement: turned by 180 degrees about its bounding box's centre first
+        self.start_cut = self.end_cut = None  # set-back of a plank end cut it carries (mm)
         self.middle = 0.5 * (lo + hi)
 
     def placed(self, pts):
@@ -201,6 +202,11 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
                 x0,
             )
             pc.plank, pc.plank_start = pid, float(lo)
+            # a plank's end cuts, on its first and last piece: how far each is set back across it
+            if k == 0:
+                pc.start_cut = abs(float(f.left[0][0] - f.right[0][0]))
+            if k == n - 1:
+                pc.end_cut = abs(float(f.left[-1][0] - f.right[-1][0]))
             pieces.append(pc)
     return pieces
 
@@ -535,6 +541,11 @@ def material_yield(boards):
     return sum(b.used_area for b in boards) / total if total else 0.0
 
 
+def end_cut_text(setback):
+    """The text at a plank's end cut: how far it is set back across the plank (mm)."""
+    return "end cut %.0f" % setback
+
+
 def joint_text(piece):
     """The text at a piece's joint end: where along its plank it starts."""
     return "joint %s at %.0f" % (piece.plank, piece.x0 - piece.plank_start)
@@ -630,6 +641,12 @@ def write_dxf(path, boards, per_board=False, text_height=None, material="", over
             h = text_height or 0.3 * p.width
             at = p.placed(p.outline.min(axis=0)) + off + [0.05 * p.length, 0.35 * p.width]
             msp.add_text(p.label, dxfattribs={"layer": "TEXT", "height": h, "insert": tuple(at)})
+            for cut, at_x in ((p.start_cut, 0.02), (p.end_cut, 0.75)):  # a plank's end cut: its set-back
+                if cut is not None:
+                    at = p.placed(p.outline.min(axis=0) + [at_x * p.length, 0.65 * p.width]) + off
+                    msp.add_text(
+                        end_cut_text(cut), dxfattribs={"layer": "TEXT", "height": 0.5 * h, "insert": tuple(at)}
+                    )
             if p.x0 > p.plank_start + 1e-9:  # a joint: where along its plank this piece starts
                 at = p.placed(p.outline.min(axis=0)) + off + [0.05 * p.length, 0.1 * p.width]
                 msp.add_text(joint_text(p), dxfattribs={"layer": "TEXT", "height": 0.5 * h, "insert": tuple(at)})

@@ -13,6 +13,7 @@ shapes, views, dimensions, sheets) and leaves none of them touched.
 """
 
 import datetime
+import math
 import os
 from dataclasses import dataclass
 
@@ -65,6 +66,20 @@ def plank_shape(flat, pid, joints=()):
     return shape, bb.XLength, bb.YLength
 
 
+def plank_end_corners(flat):
+    """The corners of a flat plank's two end cuts, in the coordinates of plank_shape:
+    ((left start, right start), (left end, right end)), (x, y) each. An end cut square to the
+    plank has its two corners at one x; one along an oblique border is set back by their
+    difference in x."""
+    outline = export.flat_outline(flat)
+    x0, y0 = float(outline[:, 0].min()), float(outline[:, 1].min())
+
+    def at(p):
+        return (float(p[0]) - x0, float(p[1]) - y0)
+
+    return (at(flat.left[0]), at(flat.right[0])), (at(flat.left[-1]), at(flat.right[-1]))
+
+
 class FlatPanelPiece(Feature):
     """One flat plank of a FlatPanels object, at the origin along +X: the source of its view in
     the shop drawings of documents saved before the ShopDrawings object (kept so that they open)."""
@@ -97,6 +112,7 @@ class DrawnItems:
 
     ids: tuple
     shapes: tuple
+    ends: tuple  # per item: the corners of its two end cuts, as plank_end_corners gives them
     labels: tuple
     header: tuple
     rows: tuple
@@ -134,6 +150,10 @@ def drawn_items(obj):
         return DrawnItems(
             ids=tuple(lath.id for lath in shell.laths),
             shapes=tuple(lath_shape(lath, shell.lath_width) for lath in shell.laths),
+            ends=tuple(
+                (((0.0, shell.lath_width), (0.0, 0.0)), ((lath.length, shell.lath_width), (lath.length, 0.0)))
+                for lath in shell.laths
+            ),
             labels=tuple((lath.id, "%d nodes" % len(lath.nodes)) for lath in shell.laths),
             header=tuple(gridshell.LATH_HEADER),
             rows=tuple(shell.schedule_rows()),
@@ -153,6 +173,7 @@ def drawn_items(obj):
     return DrawnItems(
         ids=tuple(res.ids),
         shapes=tuple(plank_shape(f, pid, joints[pid]) for f, pid in zip(res.flats, res.ids)),
+        ends=tuple(plank_end_corners(f) for f in res.flats),
         labels=tuple(
             (pid,) + (("joints " + " ".join("%.0f" % x for x in joints[pid]),) if joints[pid] else ())
             for pid in res.ids
@@ -174,6 +195,16 @@ def _view_vertices(view):
         except Exception:
             return pts
         i += 1
+
+
+def _nearest_vertex(pts, corner, length, width, pid):
+    """The index of the view vertex at a corner of the drawn shape (shape coordinates; a view's
+    vertices are about the centre of the shape's bounding box, in model mm)."""
+    x, y = corner[0] - 0.5 * length, corner[1] - 0.5 * width
+    k = min(range(len(pts)), key=lambda i: (pts[i].x - x) ** 2 + (pts[i].y - y) ** 2)
+    if math.hypot(pts[k].x - x, pts[k].y - y) > 1e-6 * length + 1e-3:
+        raise ValueError("ShopDrawings: the view of %s has no vertex at an end cut's corner" % pid)
+    return k
 
 
 def _extreme_vertices(view):
@@ -320,7 +351,7 @@ class ShopDrawingsFeature(Feature):
             "App::PropertyStringList",
             "Dimensions",
             RESULT,
-            "Each plank's ID, overall length and width (mm) as its dimensions read them",
+            "Each plank's ID, overall length and width and its end cuts' set-backs (mm), as its dimensions read them",
             read_only=True,
         )
         for name, kind, doc in (
@@ -330,6 +361,8 @@ class ShopDrawingsFeature(Feature):
             ("LengthDimensions", "App::PropertyLinkListHidden", "The planks' overall lengths"),
             ("WidthDimensions", "App::PropertyLinkListHidden", "The planks' overall widths"),
             ("PlankLabels", "App::PropertyLinkListHidden", "The planks' IDs"),
+            ("StartCutDimensions", "App::PropertyLinkListHidden", "How far the planks' start cuts are set back"),
+            ("EndCutDimensions", "App::PropertyLinkListHidden", "How far the planks' end cuts are set back"),
             ("ScheduleSheet", "App::PropertyLinkHidden", "The schedule's spreadsheet"),
             ("ScheduleView", "App::PropertyLinkHidden", "The schedule's view"),
         ):
@@ -340,7 +373,15 @@ class ShopDrawingsFeature(Feature):
         """Every object this one made (sheets, templates, views, dimensions, labels, shapes,
         the schedule)."""
         out = []
-        for name in ("LengthDimensions", "WidthDimensions", "PlankLabels", "PlankViews", "PlankShapes"):
+        for name in (
+            "LengthDimensions",
+            "WidthDimensions",
+            "StartCutDimensions",
+            "EndCutDimensions",
+            "PlankLabels",
+            "PlankViews",
+            "PlankShapes",
+        ):
             out += [o for o in getattr(obj, name) if _alive(o)]
         for name in ("ScheduleView", "ScheduleSheet"):
             o = getattr(obj, name)
@@ -368,6 +409,8 @@ class ShopDrawingsFeature(Feature):
         lengths = self._slots(obj, doc, "LengthDimensions", n, "TechDraw::DrawViewDimension", "PlankLength")
         widths = self._slots(obj, doc, "WidthDimensions", n, "TechDraw::DrawViewDimension", "PlankWidth")
         labels = self._slots(obj, doc, "PlankLabels", n, "TechDraw::DrawViewAnnotation", "PlankID")
+        starts = self._slots(obj, doc, "StartCutDimensions", n, "TechDraw::DrawViewDimension", "StartCut")
+        finishes = self._slots(obj, doc, "EndCutDimensions", n, "TechDraw::DrawViewDimension", "EndCut")
         # the planks' shapes and views, each on its sheet
         for i, ((shape, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             s, v = shapes[i], views[i]
@@ -377,7 +420,7 @@ class ShopDrawingsFeature(Feature):
                 s.ViewObject.Visibility = False
             s.recompute()
             page = pages[place.sheet]
-            for item in (v, lengths[i], widths[i], labels[i]):
+            for item in (v, lengths[i], widths[i], labels[i], starts[i], finishes[i]):
                 _put_on(item, page, pages)
             if list(v.Source) != [s]:
                 v.Source = [s]
@@ -388,7 +431,7 @@ class ShopDrawingsFeature(Feature):
             v.Label = "View %s" % pid
             v.recompute()
         # the dimensions, between the extreme vertices of each view as it is now
-        read = []
+        read, read_cuts = [], []
         for i, ((_, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             ends = _extreme_vertices(views[i])
             if ends is None:
@@ -411,6 +454,26 @@ class ShopDrawingsFeature(Feature):
                         "the drawing is not written" % (kind == "DistanceX" and "length" or "width", pid, got, want)
                     )
                 read.append(got)
+            # the end cuts: how far each is set back across the plank, between its two corners
+            pts = _view_vertices(views[i])
+            for d, (p, q), side, label in zip(
+                (starts[i], finishes[i]), what.ends[i], (-1.0, 1.0), ("Start cut %s" % pid, "End cut %s" % pid)
+            ):
+                a, b = (_nearest_vertex(pts, c, length, width, pid) for c in (p, q))
+                d.Type = "DistanceX"
+                d.MeasureType = "Projected"
+                d.References2D = [(views[i], "Vertex%d" % a), (views[i], "Vertex%d" % b)]
+                d.FormatSpec = "%.0f"
+                d.Label = label
+                d.recompute()
+                got, want = d.getRawValue(), abs(p[0] - q[0])
+                if not abs(got - want) <= max(DIMENSION_TOLERANCE * length, 1e-3):
+                    raise ValueError(
+                        "ShopDrawings: the %s of %s reads %.3f mm on the drawing but is %.3f mm: the drawing is not "
+                        "written" % (label.lower(), pid, got, want)
+                    )
+                d.X, d.Y = side * (0.5 * length / lay.scale - 12.0), 0.5 * width / lay.scale + 4.0
+                read_cuts.append(got)
             # the length's text below the plank, the width's beyond its right end (page mm, from the view's centre)
             lengths[i].X, lengths[i].Y = 0.0, -(0.5 * width / lay.scale + 5.0)
             widths[i].X, widths[i].Y = 0.5 * length / lay.scale + 8.0, 0.0
@@ -457,7 +520,11 @@ class ShopDrawingsFeature(Feature):
             page.recompute()
         obj.Scale = lay.scale
         obj.Planks = n
-        obj.Dimensions = ["%s %.1f x %.1f" % (pid, read[2 * i], read[2 * i + 1]) for i, pid in enumerate(ids)]
+        obj.Dimensions = [
+            "%s %.1f x %.1f, end cuts %.1f and %.1f"
+            % (pid, read[2 * i], read[2 * i + 1], read_cuts[2 * i], read_cuts[2 * i + 1])
+            for i, pid in enumerate(ids)
+        ]
         for o in self.owned(obj):  # brought up to date here: nothing left for FreeCAD to recompute
             o.purgeTouched()
 
