@@ -445,3 +445,17 @@ def test_nesting_turns_a_piece_end_for_end_to_pair_slanted_ends():
     assert _face(a.placed(a.outline)).distToShape(_face(b.placed(b.outline)))[0] >= 5.0 - 1e-9
     # the turned piece's marks and labels turn with it: the same rigid motion
     assert export.polygon_area(b.placed(b.outline)) == pytest.approx(1.5e6)
+
+
+def test_the_admissibility_table_reads_small_values_in_their_units(doc):
+    """|K|max in 1/m2 and the edge strain in per mille, to four significant digits: small values
+    read as what they are, never as 0.00."""
+    pan, flat, nest = _nested_roof(doc)
+    adm = api.make_admissibility(pan, "Timber", thickness=24.0)
+    doc.recompute()
+    table = adm.Proxy.result.table()
+    head = table[0]
+    k, e = head.index("|K|max 1/m2"), head.index("Strain per mille")
+    for row, r in zip(table[1:], adm.Proxy.result.rows):
+        assert float(row[k]) == pytest.approx(r.K_max * 1e6, rel=1e-3) and float(row[k]) > 0
+        assert float(row[e]) == pytest.approx(r.strain * 1e3, rel=1e-3) and float(row[e]) > 0
