@@ -292,7 +292,7 @@ def main():
     say(
         "[8/9] shop drawings: %d TechDraw pages (A3, planks at 1:%d, a schedule page), %d dimensions measured "
         "and checked against the planks (%.3f s); PDF and SVG are written by the GUI stage"
-        % (len(pages), sd.Scale, 2 * sd.Planks, time.perf_counter() - t1)
+        % (len(pages), sd.Scale, 4 * sd.Planks, time.perf_counter() - t1)
     )
     report["pages"] = [p.Name for p in pages]
     path = os.path.join(OUT, "demo.FCStd")

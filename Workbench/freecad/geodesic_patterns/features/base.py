@@ -133,8 +133,9 @@ class Feature(PersistentProxy):
 
     def in_memory(self, obj, attr):
         """The result kept in memory under ``attr``; a message when the object has not computed it
-        since the document was opened, when its last recompute failed, or when it has changed
-        since (what is kept would then be of other parameters: a workshop must not get it)."""
+        since the document was opened, or when its last recompute failed (what is kept would then
+        be of an earlier design: a workshop must not get it). (A touched object is not refused:
+        FreeCAD 0.20 leaves an object recomputed on its own, obj.recompute(), touched.)"""
         value = getattr(self, attr, None)
         if value is None:
             raise ValueError(
@@ -147,8 +148,6 @@ class Feature(PersistentProxy):
                 "%s failed at its last recompute (see the report view): what it holds is of an earlier one; fix it "
                 "and recompute" % obj.Label
             )
-        if "Touched" in state:
-            raise ValueError("%s has changed since its last recompute: recompute the document" % obj.Label)
         return value
 
     @staticmethod

@@ -481,7 +481,9 @@ class ShopDrawingsFeature(Feature):
             lab.Text = list(what.labels[i])
             lab.TextSize = 5.0
             lab.Label = "ID %s" % pid
-            lab.X, lab.Y = place.x - 0.5 * length / lay.scale + 14.0, place.y  # inside its start
+            # inside its start: an annotation is placed by its middle, its text about 0.6 of its size a character wide
+            half = 0.5 * 0.6 * lab.TextSize.Value * max(len(t) for t in lab.Text)
+            lab.X, lab.Y = place.x - 0.5 * length / lay.scale + 4.0 + half, place.y
             lab.recompute()
         # the schedule
         self._schedule(obj, doc, pages[-1], what.header, what.rows, lay)
