@@ -609,3 +609,20 @@ def test_overlaps_of_planks_wider_than_their_spacing_are_reported_not_hidden(doc
     )
     normal = panel_compute.panels_on_face(face, 1500.0)
     assert normal.max_overlap < 0.5 * 1500.0 and len(normal.gaps) >= 10
+
+
+def test_objects_recomputed_one_by_one_hand_on_their_results(doc):
+    """obj.recompute() object by object, as scripts (and the demo) do: FreeCAD 0.20 leaves each
+    touched, and the next object must still get the results; a failed one's are refused."""
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=2000.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    for o in (roof, pat, pan, flat):
+        o.recompute()
+    assert flat.Panels == pan.Panels > 0 and "Invalid" not in flat.State
+    pat.Width = -1.0  # (clamped to 0 by the length property: a failed recompute)
+    pat.recompute()
+    assert "Invalid" in pat.State or "Error" in pat.State
+    with pytest.raises(ValueError, match="failed at its last recompute"):
+        pat.Proxy.in_memory(pat, "result")
