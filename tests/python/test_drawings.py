@@ -97,9 +97,12 @@ def assert_drawings_show_the_model(sd, pan, material=None):
     if sd.Nesting is not None:
         for i, line in enumerate(sd.Nesting.Joints):
             pid, xs = line.split(":")
-            assert sheet.get("K%d" % (i + 2)) == xs.strip() if xs.strip() else True
-            if xs.strip():
-                assert list(sd.PlankLabels[i].Text) == [pid, "joints " + xs.strip()]
+            xs = xs.strip()
+            if xs:  # (a plank shorter than the stock has no joint: an empty cell, its ID alone)
+                assert sheet.get("K%d" % (i + 2)) == xs
+                assert list(sd.PlankLabels[i].Text) == [pid, "joints " + xs]
+            else:
+                assert list(sd.PlankLabels[i].Text) == [pid]
     # nothing stale anywhere: every TechDraw object of the document belongs to these drawings
     owned = {o.Name for o in sd.Proxy.owned(sd)}
     techdraw = {o.Name for o in doc.Objects if o.TypeId.startswith("TechDraw::")}

@@ -10,7 +10,7 @@ import numpy as np
 import Part
 import pytest
 
-from freecad.geodesic_patterns import api, fabrication
+from freecad.geodesic_patterns import api, export, fabrication
 
 
 def test_material_constants_of_the_thesis():
@@ -121,8 +121,6 @@ def _face(pts):
 
 
 def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
-    from freecad.geodesic_patterns import export
-
     pan, flat, nest = _nested_roof(doc)
     assert "Invalid" not in nest.State
     res = pan.Proxy.panels_result(pan)
@@ -160,8 +158,6 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
 
 
 def test_nesting_rejects_pieces_that_do_not_fit(doc):
-    from freecad.geodesic_patterns import export
-
     pan, flat, nest = _nested_roof(doc)
     pieces = export.plank_pieces(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, 6000.0)
     with pytest.raises(ValueError, match="does not fit"):
@@ -204,8 +200,6 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
         assert t.split(" pieces ")[1].split() == [p.label for p in b.pieces]
         assert "6000 x 2000 mm" in t and "yield" in t
     # the cut outlines keep the pieces' areas
-    from freecad.geodesic_patterns import export
-
     areas = sorted(export.polygon_area(np.array([(x, y) for x, y, *_ in e.get_points()])) for e in cut)
     pieces = sorted(p.area for b in nest.Proxy.nested_boards(nest) for p in b.pieces)
     assert areas == pytest.approx(pieces, rel=1e-9)
@@ -293,7 +287,7 @@ def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
 
 def _joint_points(flat, panel, joints):
     """3D points of a plank's joints on its centreline, with the plank's unit tangent there."""
-    lo = export_module().flat_outline(flat)[:, 0].min()
+    lo = export.flat_outline(flat)[:, 0].min()
     out = []
     for x in joints:
         X = lo + x
@@ -306,19 +300,13 @@ def _joint_points(flat, panel, joints):
     return out
 
 
-def export_module():
-    from freecad.geodesic_patterns import export
-
-    return export
-
-
 def _in_line(pan, nest):
     """For every joint of a plank and every joint of its neighbour, the offset along the plank
     between them (the joint's 3D point against the neighbour's, measured along the tangent):
     the smallest per neighbouring pair of planks, and how many joints there are."""
     res = pan.Proxy.panels_result(pan)
     pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
-    joints = dict(export_module().joints_of(pieces, res.ids))
+    joints = dict(export.joints_of(pieces, res.ids))
     pts = [_joint_points(f, p, joints[pid]) for f, p, pid in zip(res.flats, res.panels, res.ids)]
     offsets = []
     for i, j in res.pairs:
@@ -355,12 +343,10 @@ def test_joints_are_staggered_between_neighbouring_planks(doc):
     doc.recompute()
     assert "Invalid" in nest.State or "Error" in nest.State
     with pytest.raises(ValueError, match="joint stagger"):
-        export_module().staggered_joints([], [], [], 6000.0, 3500.0)
+        export.staggered_joints([], [], [], 6000.0, 3500.0)
 
 
 def _parallelogram(label, length=2000.0, slant=1000.0, width=1000.0):
-    from freecad.geodesic_patterns import export
-
     outline = np.array([(0.0, 0.0), (length - slant, 0.0), (length, width), (slant, width)])
     return export.Piece(label, outline, [], [], 0.0)
 
@@ -370,8 +356,6 @@ def test_nesting_on_outlines_slides_slanted_ends_past_each_other():
     on bounding boxes 2 fit; on their outlines each slides 1010 mm on from the last (its 1000 mm
     base and twice the 5 mm kerf: a kerf in x within a kerf of height keeps them 5 mm apart), so
     3 fit, and OpenCASCADE measures at least the kerf between them."""
-    from freecad.geodesic_patterns import export
-
     pieces = [_parallelogram("S%d" % i) for i in range(6)]
     boxed = export.nest(pieces, 5000.0, 1010.0, 5.0, slide=False)
     assert [len(b.pieces) for b in boxed] == [2, 2, 2]
@@ -386,8 +370,6 @@ def test_nesting_on_outlines_slides_slanted_ends_past_each_other():
 
 
 def test_the_board_catalogue_and_the_best_board(doc, tmp_path):
-    from freecad.geodesic_patterns import export
-
     catalogue = export.load_boards()
     assert "Large-format panel 6000 x 3100" in catalogue and len(catalogue) >= 8
     roof = api.make_example_roof(doc)
@@ -431,7 +413,6 @@ def test_nesting_turns_a_piece_end_for_end_to_pair_slanted_ends():
     """Two trapezoids with one 45-degree end on a 3100 mm board: as cut, the second stands
     behind the first's square end (4005 mm on); turned end for end its slant lies along the
     first's, 1010 mm on (3010 mm), so both fit on one board."""
-    from freecad.geodesic_patterns import export
 
     def trapezoid(label):
         outline = np.array([(0.0, 0.0), (2000.0, 0.0), (1000.0, 1000.0), (0.0, 1000.0)])

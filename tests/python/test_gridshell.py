@@ -44,9 +44,7 @@ def test_a_plane_curve_develops_into_itself():
     d1 = np.linalg.norm(dev[:, None] - dev[None], axis=2)
     assert np.abs(d1 - d0).max() < 1e-9
     assert gridshell.bow(dev) == pytest.approx(gridshell.bow(pts), rel=1e-12)
-    chord = np.linalg.norm(pts[-1] - pts[0])
     assert gridshell.bow(pts) == pytest.approx(600.0 * (1 - math.cos(math.pi / 4)), rel=2e-3)  # (a 40-gon)
-    assert chord > 0
 
 
 @pytest.mark.parametrize(

@@ -210,8 +210,9 @@ def make_nesting(
     """Creates a parametric Nesting object: the flat planks of a FlatPanels object cut into pieces
     no longer than ``stock_length`` (0: the board length less two kerfs), each joint at least
     ``joint_stagger`` along the plank from its neighbours' joints (0: joints where they fall, in
-    line; None: 1000 mm, or a quarter of a custom board's length when that is less), and placed onto boards (first-fit decreasing on shelves, each piece slid along its
-    outline and turned end for end where that saves length). The board: ``board_length`` x
+    line; None: 1000 mm, or a quarter of a custom board's length when that is less), and placed
+    onto boards (first-fit decreasing on shelves, each piece slid along its outline and turned
+    end for end where that saves length). The board: ``board_length`` x
     ``board_width`` (a custom board), or ``board``, a name of the catalogue
     (Resources/stock/boards.json and the user's own), or "auto" (the default: the catalogue's
     board with the best yield). Results: Boards, BoardUsed, Pieces, Yield, BoardsLowerBound,
@@ -250,7 +251,7 @@ def export_laths(laths, folder, overwrite=False):
     from .compute import gridshell
 
     shell = laths.Proxy.gridshell(laths)
-    dxf, csv_path = os.path.join(folder, "laths.dxf"), os.path.join(folder, "laths.csv")
+    dxf, csv_path = gridshell.lath_files(folder)
     export.refuse_overwrite([dxf, csv_path], overwrite)
     return gridshell.write_lath_dxf(dxf, shell, overwrite=True) + gridshell.write_lath_schedule(
         csv_path, shell, overwrite=True
@@ -270,8 +271,9 @@ def make_shop_drawings(
     """Creates a parametric ShopDrawings object: TechDraw sheets (``size`` "A3" or "A1", ISO 7200
     title blocks with ``project``, or the document's label) of the flat planks of a FlatPanels
     object, each dimensioned (overall length and width) with its ID, rulings and centreline, and a
-    schedule sheet; or of the laths of a GridshellLaths object, each with its nodes marked. ``nesting`` (a Nesting object of the same flat planks) adds each plank's pieces
-    and boards to the schedule; ``admissibility`` (an Admissibility object of the same panels) its
+    schedule sheet; or of the laths of a GridshellLaths object, each with its nodes marked.
+    ``nesting`` (a Nesting object of the same flat planks) adds each plank's pieces and boards to
+    the schedule; ``admissibility`` (an Admissibility object of the same panels) its
     material, thickness and utilisation (``material`` is the text used without it). On every
     recompute it follows the planks: views, dimensions and sheets are added and removed as planks
     appear and vanish, every dimension is measured again and checked against the model, and the

@@ -69,6 +69,25 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
     const V3 n = mesh.faceNormals().row(c.face).transpose();
     return (d - d.dot(n) * n).norm() <= tol + 1e-3 * d.norm();
   };
+  // the parameter of the last point over the surface on a ruling P -> Q (P over it): coarse steps (a
+  // ruling may leave the surface and come back), then bisection
+  auto lastOver = [&](const V3& P, const V3& Q) {
+    double lo = 0, hi = 1;
+    for (int k = 1; k <= 8; ++k) {
+      const double t = k / 8.0;
+      if (over(P + t * (Q - P)))
+        lo = t;
+      else {
+        hi = t;
+        break;
+      }
+    }
+    for (int it = 0; it < 30; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (over(P + mid * (Q - P)) ? lo : hi) = mid;
+    }
+    return lo;
+  };
   // Where the centreline leaves the surface between two stations, a station is put on the border
   // (bisection along the chord between them; its ruling interpolated between theirs, so it lies in
   // their planar quad and the development keeps it): the plank's end reaches the border instead
@@ -89,7 +108,7 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
     if (inside[i]) stations.push_back(at(i));
     if (i + 1 < n0 && inside[i] != inside[i + 1]) {
       const Station a = at(i), b = at(i + 1);
-      double lo = 0, hi = 1;  // lo: on a's side of the border
+      double lo = 0, hi = 1;  // lo: on a's side of the border (one crossing between two stations)
       for (int it = 0; it < 40; ++it) {
         const double mid = 0.5 * (lo + hi);
         (over(a.C + mid * (b.C - a.C)) == bool(inside[i]) ? lo : hi) = mid;
@@ -114,21 +133,7 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
         any = true;
         continue;
       }
-      // the last point over the surface between C and E: coarse steps, then bisection
-      double lo = 0, hi = 1;
-      for (int k = 1; k <= 8; ++k) {
-        const double t = k / 8.0;
-        if (over(C + t * (E - C)))
-          lo = t;
-        else {
-          hi = t;
-          break;
-        }
-      }
-      for (int it = 0; it < 30; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (over(C + mid * (E - C)) ? lo : hi) = mid;
-      }
+      const double lo = lastOver(C, E);
       E = C + lo * (E - C);
       any = any || lo > 0;
       ++cut;
@@ -140,7 +145,7 @@ int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
     out.right.push_back(ends[1]);
     out.fullLeft.push_back(st.L);
     out.fullRight.push_back(st.R);
-    out.rulingAngle.push_back(st.angle);
+    if (!p.rulingAngle.empty()) out.rulingAngle.push_back(st.angle);
   }
   fillTwist(out);
   if (cut == 0) out.fullLeft.clear(), out.fullRight.clear();

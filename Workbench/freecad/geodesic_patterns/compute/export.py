@@ -45,6 +45,16 @@ class Piece:
         self.turned = False  # placement: turned by 180 degrees about its bounding box's centre first
         self.start_cut = self.end_cut = None  # set-back of a plank end cut it carries (mm)
         self.middle = 0.5 * (lo + hi)
+        self.placed_outline, self.box_end = None, 0.0  # where nest() put it, and its right end there
+        self._oriented, self.probes, self.probes_placed = {}, {}, {}  # (caches of nest())
+
+    def oriented(self, turned):
+        """Its outline, ``turned`` end for end or not, moved so that its bounding box starts at
+        (0, 0) (kept: it never changes)."""
+        if turned not in self._oriented:
+            pts = 2.0 * self.middle - self.outline if turned else np.asarray(self.outline, dtype=float)
+            self._oriented[turned] = pts - pts.min(axis=0)
+        return self._oriented[turned]
 
     def placed(self, pts):
         pts = np.asarray(pts, dtype=float)
@@ -107,16 +117,21 @@ def _on_plank(flat, panel, x):
     return panel.centre[k] + t * (panel.centre[k + 1] - panel.centre[k])
 
 
-def _along_plank(flat, panel, p):
-    """The flat abscissa of the point of the centreline of ``panel`` nearest to the 3D point p."""
-    c = np.asarray(panel.centre)
+def nearest_along(points, values, p):
+    """(value, distance) of the point of the polyline ``points`` (N x 3) nearest to p: ``values``
+    (one per point: an arc length, an abscissa) interpolated there, and its distance from p."""
+    c = np.asarray(points, dtype=float)
     a, b = c[:-1], c[1:]
     ab = b - a
     t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
     d = np.linalg.norm(a + t[:, None] * ab - p, axis=1)
     k = int(np.argmin(d))
-    fx = flat.centre[:, 0]
-    return float(fx[k] + t[k] * (fx[k + 1] - fx[k]))
+    return float(values[k] + t[k] * (values[k + 1] - values[k])), float(d[k])
+
+
+def _along_plank(flat, panel, p):
+    """The flat abscissa of the point of the centreline of ``panel`` nearest to the 3D point p."""
+    return nearest_along(panel.centre, flat.centre[:, 0], p)[0]
 
 
 def staggered_joints(flats, panels, pairs, max_length, stagger, ids=None):
@@ -211,6 +226,11 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
     return pieces
 
 
+def joints_text(joints):
+    """A plank's joints as every output writes them: mm from its start, space-separated."""
+    return " ".join("%.0f" % x for x in joints)
+
+
 def joints_of(pieces, ids):
     """(ID, joints) of each plank: where along it (mm from its start, the outline's first point)
     its pieces meet, from the pieces plank_pieces cut."""
@@ -271,10 +291,7 @@ def _slide_left(piece, turned, shelf, kerf):
     the outlines stay at least ``kerf`` apart (Euclidean). The extents are piecewise linear: the
     horizontal lines through the vertices, and through the others' vertices shifted by
     +-``kerf``, are where the clearance needed can peak, so testing them is exact."""
-    piece.turned = turned
-    piece.offset = np.zeros(2)
-    mine = piece.placed(piece.outline)
-    mine = mine + [-mine[:, 0].min(), shelf.y - mine[:, 1].min()]
+    mine = piece.oriented(turned) + [0.0, shelf.y]
     x = kerf
     # the others from the rightmost: one whose bounding box ends before x - kerf cannot push further
     for other in sorted(shelf.pieces, key=lambda o: -o.box_end):
@@ -299,7 +316,7 @@ def _slide_left(piece, turned, shelf, kerf):
         need = need[np.isfinite(need)]
         if need.size:
             x = max(x, float(need.max()))
-    return mine, x
+    return x
 
 
 def nest(pieces, board_length=6000.0, board_width=2000.0, kerf=5.0, turn=True, slide=True):
@@ -353,16 +370,11 @@ def _cannot_fit(p, turned, shelf, b, kerf):
     h = PROBE_STEP * max(1, int(0.5 * min(p.width, other.width) // PROBE_STEP))
     if h >= min(p.width, other.width):
         return False
-    probes = p.__dict__.setdefault("probes", {})
-    if (turned, h) not in probes:
-        p.turned, p.offset = turned, np.zeros(2)
-        mine = p.placed(p.outline)
-        mine = mine - mine.min(axis=0)
-        probes[(turned, h)] = _row_extents(mine, [h])[0][0]
-    theirs = other.__dict__.setdefault("probes_placed", {})
-    if h not in theirs:
-        theirs[h] = _row_extents(other.placed_outline, [shelf.y + h])[1][0]
-    left, right = probes[(turned, h)], theirs[h]
+    if (turned, h) not in p.probes:
+        p.probes[(turned, h)] = _row_extents(p.oriented(turned), [h])[0][0]
+    if h not in other.probes_placed:
+        other.probes_placed[h] = _row_extents(other.placed_outline, [shelf.y + h])[1][0]
+    left, right = p.probes[(turned, h)], other.probes_placed[h]
     if not (np.isfinite(left) and np.isfinite(right)):
         return False
     return right + kerf - left + p.length > b.length - kerf + 1e-9
@@ -378,28 +390,23 @@ def _place_on(p, b, shelf, kerf, turn, slide=True):
         if slide and shelf.pieces and _cannot_fit(p, turned, shelf, b, kerf):
             continue
         if slide:
-            outline, x = _slide_left(p, turned, shelf, kerf)
+            x = _slide_left(p, turned, shelf, kerf)
         else:
-            p.turned, p.offset = False, np.zeros(2)
-            outline = p.outline - p.outline.min(axis=0)
             x = shelf.box_end + kerf if shelf.pieces else kerf
-        end = x + outline[:, 0].max()
+        end = x + p.length
         if end <= b.length - kerf + 1e-9 and (best is None or end < best[0] - 1e-9):
-            best = (end, turned, x, outline)
+            best = (end, turned, x)
     if best is None:
-        p.turned = False
         return False
-    _, turned, x, _ = best
+    _, turned, x = best
+    # turned or not, the placed outline's bounding box starts where the outline's does
     p.turned = turned
-    p.offset = np.zeros(2)
-    raw = p.placed(p.outline)
-    p.offset = np.array([x - raw[:, 0].min(), shelf.y - raw[:, 1].min()])
+    p.offset = np.array([x, shelf.y]) - p.outline.min(axis=0)
     p.board = b.index
     shelf.pieces.append(p)
     b.pieces.append(p)
     placed = p.placed(p.outline)
-    p.placed_outline, p.box_end = placed, float(placed[:, 0].max())
-    p.probes_placed = {}
+    p.placed_outline, p.box_end, p.probes_placed = placed, float(placed[:, 0].max()), {}
     shelf.box_end = max(shelf.box_end, p.box_end)
     if slide:
         _, right = _row_extents(placed, np.unique(placed[:, 1]))
@@ -504,9 +511,9 @@ def nest_planks(flats, ids, choices, kerf=5.0, stock_length=0.0, stagger=0.0, pa
     # the boards most likely to do best (by the shelves their pieces' lengths fill) are nested
     ranked.sort(key=lambda r: -r[0])
     best = None
+    alone = len(choices) == 1 and outlines  # one board: nested on outlines at once
     for _, board, pieces in ranked[:NESTED_CANDIDATES]:
         try:
-            alone = len(choices) == 1 and outlines
             boards = nest(pieces, board.length, board.width, kerf, turn=alone, slide=alone)
         except ValueError as e:
             if len(choices) == 1:
@@ -527,9 +534,7 @@ def nest_planks(flats, ids, choices, kerf=5.0, stock_length=0.0, stagger=0.0, pa
             % (widest, widest + 2 * kerf, len(choices), max((b.width for b in choices), default=0))
         )
     _, board, pieces, boards = best
-    if (
-        len(choices) > 1 and outlines
-    ):  # ranked on bounding boxes; the one kept is nested again on its outlines, if that is better
+    if outlines and not alone:  # ranked on bounding boxes: the one kept is nested again on its outlines
         slid = nest(pieces, board.length, board.width, kerf, turn=True, slide=True)
         boards = slid if len(slid) <= len(boards) else nest(pieces, board.length, board.width, kerf, slide=False)
     return NestingResult(board, tuple(pieces), tuple(boards), tuple(tried))
@@ -554,17 +559,13 @@ def joint_text(piece):
 def cut_across(outline, x):
     """(lowest, highest) y where the vertical line at ``x`` crosses the closed ``outline`` (N x 2),
     or None where it misses it: the ends of a joint's line across a flat plank."""
-    a, b = outline, np.roll(outline, -1, axis=0)
-    cross = (a[:, 0] - x) * (b[:, 0] - x) <= 0
-    ys = []
-    for p, q in zip(a[cross], b[cross]):
-        ys.append(p[1] if q[0] == p[0] else p[1] + (x - p[0]) / (q[0] - p[0]) * (q[1] - p[1]))
-    return (min(ys), max(ys)) if ys else None
+    lo, hi = _row_extents(np.asarray(outline, dtype=float)[:, ::-1], [x])
+    return None if np.isnan(lo[0]) else (float(lo[0]), float(hi[0]))
 
 
-def board_name(board):
-    """A board's name in every output: B01, B02, ..."""
-    return "B%02d" % (board.index + 1)
+def board_name(index):
+    """The name of the board of index ``index`` (0: the first) in every output: B01, B02, ..."""
+    return "B%02d" % (index + 1)
 
 
 def board_text(board, material=""):
@@ -572,7 +573,7 @@ def board_text(board, material=""):
     size = "%.0f x %.0f mm" % (board.length, board.width)
     used = "yield %.1f %%" % (100.0 * board.used_area / (board.length * board.width))
     pieces = "pieces " + " ".join(p.label for p in board.pieces)
-    return "  ".join(t for t in (board_name(board), material, size, used, pieces) if t)
+    return "  ".join(t for t in (board_name(board.index), material, size, used, pieces) if t)
 
 
 def dxf_paths(path, boards, per_board=False):
@@ -605,6 +606,17 @@ def refuse_overwrite(paths, overwrite):
         )
 
 
+def new_dxf():
+    """An empty DXF document in mm with the layers CUT, MARK and TEXT."""
+    import ezdxf
+
+    d = ezdxf.new("R2010", setup=True)
+    d.units = ezdxf.units.MM
+    for name, colour in LAYERS.items():
+        d.layers.add(name, color=colour)
+    return d
+
+
 def write_dxf(path, boards, per_board=False, text_height=None, material="", overwrite=False):
     """DXF for cutting: per piece its outline (closed LWPOLYLINE) on CUT, its centreline
     (LWPOLYLINE) and ruling marks (LINE) on MARK, its label (TEXT) on TEXT, and each board's
@@ -612,17 +624,8 @@ def write_dxf(path, boards, per_board=False, text_height=None, material="", over
     its pieces); boards side by side in Y. ``per_board``: one file per board, named path's
     stem + "_board<N>" + ".dxf". Existing files are refused unless ``overwrite``. Returns the
     paths written."""
-    import ezdxf
-
     paths = dxf_paths(path, boards, per_board)
     refuse_overwrite(paths, overwrite)
-
-    def new_doc():
-        d = ezdxf.new("R2010", setup=True)
-        d.units = ezdxf.units.MM
-        for name, colour in LAYERS.items():
-            d.layers.add(name, color=colour)
-        return d
 
     def draw(msp, b, dy):
         msp.add_lwpolyline(
@@ -656,11 +659,11 @@ def write_dxf(path, boards, per_board=False, text_height=None, material="", over
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     if per_board:
         for b, p in zip(boards, paths):
-            d = new_doc()
+            d = new_dxf()
             draw(d.modelspace(), b, 0.0)
             d.saveas(p)
     else:
-        d = new_doc()
+        d = new_dxf()
         dy = 0.0
         for b in boards:
             draw(d.modelspace(), b, dy)
@@ -734,8 +737,8 @@ def schedule_rows(ids, flats, pieces=None, material="", utilisation=None, thickn
                 "%.1f" % thickness if thickness else "",
                 "%.3f" % utilisation[i] if utilisation is not None else "",
                 str(len(mine)),
-                " ".join("B%02d" % (b + 1) for b in sorted({p.board for p in mine})),
-                " ".join("%.0f" % x for x in joints[pid]),
+                " ".join(board_name(b) for b in sorted({p.board for p in mine})),
+                joints_text(joints[pid]),
             ]
         )
     return rows

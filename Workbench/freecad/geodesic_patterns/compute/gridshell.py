@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .export import LAYERS, refuse_overwrite
+from .export import nearest_along, new_dxf, refuse_overwrite
 
 FAMILY_LETTERS = "ABC"
 
@@ -109,17 +109,6 @@ LATH_HEADER = ["Lath", "Family", "Length mm", "Bow mm", "Nodes", "Between nodes 
 NODE_HEADER = ["Node", "x mm", "y mm", "z mm", "Angle deg", "Laths"]
 
 
-def _along(points, s_points, p):
-    """Arc length (by ``s_points``, one per point) of the point of the polyline nearest to p,
-    and its distance from p."""
-    a, b = points[:-1], points[1:]
-    ab = b - a
-    t = np.clip(np.einsum("ij,ij->i", p - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300), 0.0, 1.0)
-    d = np.linalg.norm(a + t[:, None] * ab - p, axis=1)
-    k = int(np.argmin(d))
-    return float(s_points[k] + t[k] * (s_points[k + 1] - s_points[k])), float(d[k])
-
-
 def gridshell(web, lath_width):
     """The laths and nodes of a patterns.WebResult, each lath ``lath_width`` wide (mm)."""
     if not (isinstance(lath_width, (int, float)) and math.isfinite(lath_width) and lath_width > 0):
@@ -152,7 +141,7 @@ def gridshell(web, lath_width):
         for fam, k in ((node.family_a, node.level_a), (node.family_b, node.level_b)):
             best = None
             for idx in by_level.get((fam, k), ()):
-                s, d = _along(polylines[idx][0], polylines[idx][1], p)
+                s, d = nearest_along(polylines[idx][0], polylines[idx][1], p)
                 if best is None or d < best[2]:
                     best = (idx, s, d)
             if best is None:
@@ -258,17 +247,17 @@ def lath_outline(lath, width):
     return np.array([(0.0, -h), (lath.length, -h), (lath.length, h), (0.0, h)])
 
 
+def lath_files(folder):
+    """The files the laths' export writes into ``folder``: the DXF and the schedule."""
+    return [os.path.join(folder, "laths.dxf"), os.path.join(folder, "laths.csv")]
+
+
 def write_lath_dxf(path, shell, overwrite=False, text_height=None):
     """The flat laths as DXF, one above the other: each outline (a closed LWPOLYLINE, its length
     by the lath's width) on CUT, its centreline and a line across it at every node on MARK, its ID
     and every node's ID and crossing angle on TEXT. Returns [path]."""
-    import ezdxf
-
     refuse_overwrite([path], overwrite)
-    d = ezdxf.new("R2010", setup=True)
-    d.units = ezdxf.units.MM
-    for name, colour in LAYERS.items():
-        d.layers.add(name, color=colour)
+    d = new_dxf()
     msp = d.modelspace()
     h = text_height or 0.4 * shell.lath_width
     y = 0.0

@@ -21,11 +21,10 @@ import FreeCAD as App
 
 from ..compute import export, gridshell, panels, sheets
 from .base import Feature, add_enum, add_property
+from .gridshell import lath_shape
 
 TEMPLATE_DIR = os.path.join(App.getResourceDir(), "Mod", "TechDraw", "Templates")
 TEMPLATES = sheets.SHEETS  # the sheet sizes offered
-STANDARD_SCALES = sheets.STANDARD_SCALES
-choose_scale = sheets.choose_scale
 PX_PER_MM = 96 / 25.4  # spreadsheet cell sizes are in pixels at 96 dpi on a TechDraw page
 GROUP, RESULT, OWNED = "Drawings", "Result", "Owned"
 # a dimension may differ from the model by round-off of the projection only
@@ -122,18 +121,6 @@ class DrawnItems:
     count_noun: str
 
 
-def lath_shape(lath, width):
-    """A flat gridshell lath as it is drawn: its outline (a strip of its length by ``width``, from
-    the origin along +X) and a line across it at each node. Returns (shape, length, width)."""
-    import Part
-
-    V = App.Vector
-    pts = [V(0, 0, 0), V(lath.length, 0, 0), V(lath.length, width, 0), V(0, width, 0)]
-    edges = [Part.makePolygon(pts + [pts[0]])]
-    edges += [Part.LineSegment(V(nd.s, 0, 0), V(nd.s, width, 0)).toShape() for nd in lath.nodes]
-    return Part.Compound(edges), lath.length, width
-
-
 def drawn_items(obj):
     """The DrawnItems of a ShopDrawings object's Source: the flat planks of a FlatPanels object
     (with its Nesting's joints and boards, its Admissibility's material), or the laths of a
@@ -175,8 +162,7 @@ def drawn_items(obj):
         shapes=tuple(plank_shape(f, pid, joints[pid]) for f, pid in zip(res.flats, res.ids)),
         ends=tuple(plank_end_corners(f) for f in res.flats),
         labels=tuple(
-            (pid,) + (("joints " + " ".join("%.0f" % x for x in joints[pid]),) if joints[pid] else ())
-            for pid in res.ids
+            (pid,) + (("joints " + export.joints_text(joints[pid]),) if joints[pid] else ()) for pid in res.ids
         ),
         header=tuple(export.SCHEDULE_HEADER),
         rows=tuple(shop.schedule_rows(res.ids, res.flats)),
@@ -197,6 +183,25 @@ def _view_vertices(view):
         i += 1
 
 
+def _measure(d, view, kind, a, b, label, want, scale):
+    """Makes ``d`` the ``kind`` dimension between vertices a and b of ``view`` and returns what it
+    reads; ValueError when that differs from ``want`` (mm, the model's) by more than the
+    projection's round-off (DIMENSION_TOLERANCE of ``scale``, at least 1e-3 mm)."""
+    d.Type = kind
+    d.MeasureType = "Projected"
+    d.References2D = [(view, "Vertex%d" % a), (view, "Vertex%d" % b)]
+    d.FormatSpec = "%.0f"
+    d.Label = label
+    d.recompute()
+    got = d.getRawValue()
+    if not abs(got - want) <= max(DIMENSION_TOLERANCE * scale, 1e-3):
+        raise ValueError(
+            "ShopDrawings: the %s reads %.3f mm on the drawing but is %.3f mm in the model: the drawing is not "
+            "written" % (label.lower(), got, want)
+        )
+    return got
+
+
 def _nearest_vertex(pts, corner, length, width, pid):
     """The index of the view vertex at a corner of the drawn shape (shape coordinates; a view's
     vertices are about the centre of the shape's bounding box, in model mm)."""
@@ -207,11 +212,10 @@ def _nearest_vertex(pts, corner, length, width, pid):
     return k
 
 
-def _extreme_vertices(view):
-    """(left, right, bottom, top): indices of the view's vertices that the overall length (the
-    leftmost and rightmost) and width (the lowest, nearest below the highest, and the highest)
-    are measured between; None when the view has no geometry."""
-    pts = _view_vertices(view)
+def _extreme_vertices(pts):
+    """(left, right, bottom, top): indices of a view's vertices ``pts`` that the overall length
+    (the leftmost and rightmost) and width (the lowest, nearest below the highest, and the
+    highest) are measured between; None when the view has no geometry."""
     if len(pts) < 3:
         return None
     xs, ys = [q.x for q in pts], [q.y for q in pts]
@@ -219,10 +223,6 @@ def _extreme_vertices(view):
     top = ys.index(max(ys))
     bottom = min(range(len(pts)), key=lambda i: (round(ys[i] - min(ys), 6), abs(xs[i] - xs[top])))
     return a, b, bottom, top
-
-
-def _template_path(size):
-    return os.path.join(TEMPLATE_DIR, TEMPLATES[size][0])
 
 
 def _fill_template(tpl, texts):
@@ -430,50 +430,24 @@ class ShopDrawingsFeature(Feature):
             v.X, v.Y = place.x, place.y
             v.Label = "View %s" % pid
             v.recompute()
-        # the dimensions, between the extreme vertices of each view as it is now
+        # the dimensions, between vertices of each view as it is now
         read, read_cuts = [], []
         for i, ((_, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
-            ends = _extreme_vertices(views[i])
+            view = views[i]
+            pts = _view_vertices(view)
+            ends = _extreme_vertices(pts)
             if ends is None:
                 raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
             a, b, bottom, top = ends
-            for d, kind, (p, q), label, want in (
-                (lengths[i], "DistanceX", (a, b), "Length %s" % pid, length),
-                (widths[i], "DistanceY", (bottom, top), "Width %s" % pid, width),
-            ):
-                d.Type = kind
-                d.MeasureType = "Projected"
-                d.References2D = [(views[i], "Vertex%d" % p), (views[i], "Vertex%d" % q)]
-                d.FormatSpec = "%.0f"
-                d.Label = label
-                d.recompute()
-                got = d.getRawValue()
-                if not abs(got - want) <= max(DIMENSION_TOLERANCE * want, 1e-3):
-                    raise ValueError(
-                        "ShopDrawings: the %s of plank %s reads %.3f mm on the drawing but the plank's is %.3f mm: "
-                        "the drawing is not written" % (kind == "DistanceX" and "length" or "width", pid, got, want)
-                    )
-                read.append(got)
+            read.append(_measure(lengths[i], view, "DistanceX", a, b, "Length %s" % pid, length, length))
+            read.append(_measure(widths[i], view, "DistanceY", bottom, top, "Width %s" % pid, width, width))
             # the end cuts: how far each is set back across the plank, between its two corners
-            pts = _view_vertices(views[i])
             for d, (p, q), side, label in zip(
                 (starts[i], finishes[i]), what.ends[i], (-1.0, 1.0), ("Start cut %s" % pid, "End cut %s" % pid)
             ):
                 a, b = (_nearest_vertex(pts, c, length, width, pid) for c in (p, q))
-                d.Type = "DistanceX"
-                d.MeasureType = "Projected"
-                d.References2D = [(views[i], "Vertex%d" % a), (views[i], "Vertex%d" % b)]
-                d.FormatSpec = "%.0f"
-                d.Label = label
-                d.recompute()
-                got, want = d.getRawValue(), abs(p[0] - q[0])
-                if not abs(got - want) <= max(DIMENSION_TOLERANCE * length, 1e-3):
-                    raise ValueError(
-                        "ShopDrawings: the %s of %s reads %.3f mm on the drawing but is %.3f mm: the drawing is not "
-                        "written" % (label.lower(), pid, got, want)
-                    )
+                read_cuts.append(_measure(d, view, "DistanceX", a, b, label, abs(p[0] - q[0]), length))
                 d.X, d.Y = side * (0.5 * length / lay.scale - 12.0), 0.5 * width / lay.scale + 4.0
-                read_cuts.append(got)
             # the length's text below the plank, the width's beyond its right end (page mm, from the view's centre)
             lengths[i].X, lengths[i].Y = 0.0, -(0.5 * width / lay.scale + 5.0)
             widths[i].X, widths[i].Y = 0.5 * length / lay.scale + 8.0, 0.0

@@ -10,6 +10,18 @@ GROUP = "Laths"
 RESULT = "Result"
 
 
+def lath_shape(lath, width):
+    """A flat gridshell lath as it is drawn: its outline (a strip of its length by ``width``, from
+    the origin along +X) and a line across it at each node. Returns (shape, length, width)."""
+    import Part
+
+    V = App.Vector
+    pts = [V(0, 0, 0), V(lath.length, 0, 0), V(lath.length, width, 0), V(0, width, 0)]
+    edges = [Part.makePolygon(pts + [pts[0]])]
+    edges += [Part.LineSegment(V(nd.s, 0, 0), V(nd.s, width, 0)).toShape() for nd in lath.nodes]
+    return Part.Compound(edges), lath.length, width
+
+
 class GridshellLathsFeature(Feature):
     TYPE = "GeodesicPatterns::GridshellLaths"
     RESULTS_IN_MEMORY = "shell"
@@ -40,15 +52,11 @@ class GridshellLathsFeature(Feature):
             raise ValueError("GridshellLaths: link a GeodesicWeb object in the Source property")
         shell = gridshell.gridshell(web.Proxy.web_result(web), obj.LathWidth.Value)
         self.shell = shell
-        V = App.Vector
-        w = shell.lath_width
-        shapes, y = [], 0.0
-        for lath in shell.laths:  # one above the other, along +X from x = 0
-            pts = [V(float(a), float(b) + y + 0.5 * w, 0) for a, b in gridshell.lath_outline(lath, w)]
-            shapes.append(Part.makePolygon(pts + [pts[0]]))
-            for n in lath.nodes:
-                shapes.append(Part.LineSegment(V(n.s, y, 0), V(n.s, y + w, 0)).toShape())
-            y += 3.0 * w
+        shapes = []
+        for k, lath in enumerate(shell.laths):  # one above the other, along +X from x = 0
+            shape = lath_shape(lath, shell.lath_width)[0]
+            shape.translate(App.Vector(0, 3.0 * k * shell.lath_width, 0))
+            shapes.append(shape)
         obj.Shape = Part.Compound(shapes)
         obj.Laths = len(shell.laths)
         obj.LathIDs = [lath.id for lath in shell.laths]

@@ -13,7 +13,7 @@ RESULT = "Result"
 
 class NestingFeature(Feature):
     TYPE = "GeodesicPatterns::Nesting"
-    RESULTS_IN_MEMORY = "boards"
+    RESULTS_IN_MEMORY = "result"
 
     @staticmethod
     def setup(obj):
@@ -138,9 +138,8 @@ class NestingFeature(Feature):
             res.pairs,
             outlines=obj.NestOnOutlines,
         )
-        self.result = result
-        pieces, boards = list(result.pieces), list(result.boards)
-        self.boards = boards
+        self.result = result  # the export.NestingResult: the board, the pieces, the boards
+        pieces, boards = result.pieces, result.boards
         # boards side by side in Y, below the flat panels (negative Y)
         shapes = []
         for b in boards:
@@ -157,18 +156,16 @@ class NestingFeature(Feature):
         obj.Shape = Part.Compound(shapes)
         obj.Boards = len(boards)
         obj.Pieces = len(pieces)
-        obj.Yield = export.material_yield(boards)
+        obj.Yield = result.material_yield
         obj.BoardUsed = "%s (%.0f x %.0f mm)" % (result.board.name, result.board.length, result.board.width)
         obj.BoardsLowerBound = result.lower_bound
         obj.MaxYield = result.max_yield
         obj.PieceLabels = [p.label for b in boards for p in b.pieces]
-        obj.Joints = [
-            "%s: %s" % (pid, " ".join("%.0f" % x for x in xs)) for pid, xs in export.joints_of(pieces, res.ids)
-        ]
+        obj.Joints = ["%s: %s" % (pid, export.joints_text(xs)) for pid, xs in export.joints_of(pieces, res.ids)]
 
     def nested_boards(self, obj):
         """The boards of the last recompute."""
-        return self.in_memory(obj, "boards")
+        return list(self.in_memory(obj, "result").boards)
 
 
 def create_nesting(

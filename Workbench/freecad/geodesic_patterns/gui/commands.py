@@ -504,72 +504,63 @@ class ExportCommand:
 
     @staticmethod
     def export(nest, folder, ask=None):
-        """Exports into ``folder``; with ``ask`` (QMessageBox), asks before replacing files."""
+        """Exports a nesting's files into ``folder``; with ``ask`` (QMessageBox), asks before
+        replacing files."""
         from ..features.drawings import workshop_files
 
-        doc = nest.Document
-        Gui.doCommand("from freecad.geodesic_patterns import api")
-        Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)  # results are made on recompute, not saved
         sd = _shop_drawings_of(nest.Source)
         adm = sd.Admissibility if sd is not None else None
         if adm is None:
             adm = next((o for o in nest.Source.Source.InList if hasattr(o, "Admissible")), None)
-        there = [f for f in workshop_files(nest, folder, sd) if os.path.exists(f)]
-        if there and ask is not None:
-            answer = ask.question(
-                Gui.getMainWindow(),
-                "Export for the workshop",
-                "%d file(s) exist in %s already:\n%s\n\nReplace them?"
-                % (len(there), folder, "\n".join(os.path.relpath(f, folder) for f in there[:12])),
-                ask.Yes | ask.No,
-                ask.No,
-            )
-            if answer != ask.Yes:
-                App.Console.PrintMessage("Export for the workshop: nothing written (%d files exist)\n" % len(there))
-                return None
-
-        def ref(o):
-            return "App.getDocument(%r).getObject(%r)" % (doc.Name, o.Name) if o is not None else "None"
-
-        try:  # (without anyone to ask, existing files are refused)
-            Gui.doCommand(
-                "_files = api.export_workshop(%s, %r, drawings=%s, admissibility=%s, overwrite=%r)"
-                % (ref(nest), folder, ref(sd), ref(adm), bool(there) and ask is not None)
-            )
-        except Exception as e:
-            App.Console.PrintError("Export for the workshop: %s\n" % e)
-            return None
-        Gui.doCommand("print('\\n'.join(_files))")
-        return True
+        call = "api.export_workshop(%s, %r, drawings=%s, admissibility=%s, overwrite=%%r)" % (
+            _ref(nest),
+            folder,
+            _ref(sd),
+            _ref(adm),
+        )
+        return _write_files(nest.Document, workshop_files(nest, folder, sd), call, folder, ask)
 
     @staticmethod
     def export_laths(laths, folder, ask=None):
         """Writes laths.dxf and laths.csv into ``folder``; with ``ask`` (QMessageBox), asks before
         replacing them."""
-        doc = laths.Document
-        Gui.doCommand("from freecad.geodesic_patterns import api")
-        Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
-        there = [f for f in (os.path.join(folder, "laths.dxf"), os.path.join(folder, "laths.csv")) if os.path.exists(f)]
-        if there and ask is not None:
-            answer = ask.question(
-                Gui.getMainWindow(),
-                "Export for the workshop",
-                "%s exist in %s already. Replace them?" % (" and ".join(os.path.basename(f) for f in there), folder),
-                ask.Yes | ask.No,
-                ask.No,
-            )
-            if answer != ask.Yes:
-                return None
-        try:
-            Gui.doCommand(
-                "_files = api.export_laths(App.getDocument(%r).getObject(%r), %r, overwrite=%r)"
-                % (doc.Name, laths.Name, folder, bool(there) and ask is not None)
-            )
-        except Exception as e:
-            App.Console.PrintError("Export for the workshop: %s\n" % e)
+        from ..compute.gridshell import lath_files
+
+        call = "api.export_laths(%s, %r, overwrite=%%r)" % (_ref(laths), folder)
+        return _write_files(laths.Document, lath_files(folder), call, folder, ask)
+
+
+def _ref(o):
+    """An object as Python text for the console, or None."""
+    return "App.getDocument(%r).getObject(%r)" % (o.Document.Name, o.Name) if o is not None else "None"
+
+
+def _write_files(doc, files, call, folder, ask):
+    """Recomputes the document and runs ``call`` (the API call as Python text, its overwrite flag
+    left as %r) through doCommand, which writes ``files``; asks first (``ask``: QMessageBox) when
+    some exist, and without anyone to ask refuses to replace them. True when written."""
+    Gui.doCommand("from freecad.geodesic_patterns import api")
+    Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)  # results are made on recompute, not saved
+    there = [f for f in files if os.path.exists(f)]
+    if there and ask is not None:
+        answer = ask.question(
+            Gui.getMainWindow(),
+            "Export for the workshop",
+            "%d file(s) exist in %s already:\n%s\n\nReplace them?"
+            % (len(there), folder, "\n".join(os.path.relpath(f, folder) for f in there[:12])),
+            ask.Yes | ask.No,
+            ask.No,
+        )
+        if answer != ask.Yes:
+            App.Console.PrintMessage("Export for the workshop: nothing written (%d files exist)\n" % len(there))
             return None
-        Gui.doCommand("print('\\n'.join(_files))")
-        return True
+    try:
+        Gui.doCommand("_files = " + call % (bool(there) and ask is not None))
+    except Exception as e:
+        App.Console.PrintError("Export for the workshop: %s\n" % e)
+        return None
+    Gui.doCommand("print('\\n'.join(_files))")
+    return True
 
 
 COMMANDS = {
