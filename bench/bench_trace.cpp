@@ -1,6 +1,8 @@
 // Benchmark of the straightest-geodesic tracer in the core (no Python): face crossings per
 // second on tori of three sizes, one thread and all threads. Prints a table.
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cstdio>
 #include <random>
 #include <thread>
@@ -19,6 +21,65 @@
 #include <sstream>
 
 using namespace geopat;
+
+namespace {
+
+// Closest points through the mesh's box tree against a scan of every face (the baseline, on
+// fewer queries), on tori of three sizes up to about 1M triangles; both must find the same points.
+void benchClosestPoint() {
+  std::printf("%-10s %9s %9s %8s %12s %12s %9s %10s\n", "mesh", "faces", "build s", "queries", "us/query", "scan us/q",
+              "ratio", "agree");
+  for (int n : {180, 570, 1000}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SurfaceMesh m = makeTorus(3.0, 1.0, n, n / 2);
+    const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> U(-4.5, 4.5);
+    std::vector<Eigen::Vector3d> q(1000);
+    for (auto& x : q) x = Eigen::Vector3d(U(rng), U(rng), U(rng) / 3);
+    const auto t1 = std::chrono::steady_clock::now();
+    std::vector<SurfacePoint> found;
+    for (const auto& x : q) found.push_back(m.closestPoint(x));
+    const double tree = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    const int scanned = 20;
+    const auto& V = m.vertices();
+    const auto& F = m.faces();
+    const auto t2 = std::chrono::steady_clock::now();
+    double worst = 0;
+    for (int k = 0; k < scanned; ++k) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int f = 0; f < m.numFaces(); ++f) {
+        const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), cc = V.row(F(f, 2));
+        // distance to the triangle: the smallest over its plane's projection inside, or its edges
+        const Eigen::Vector3d nrm = (b - a).cross(cc - a).normalized();
+        const Eigen::Vector3d p = q[k] - (q[k] - a).dot(nrm) * nrm;
+        const double A = (b - a).cross(cc - a).dot(nrm), wa = (b - p).cross(cc - p).dot(nrm) / A,
+                     wb = (cc - p).cross(a - p).dot(nrm) / A;
+        double d;
+        if (wa >= 0 && wb >= 0 && wa + wb <= 1)
+          d = (q[k] - p).norm();
+        else {
+          d = std::numeric_limits<double>::infinity();
+          for (auto [u, v] : {std::pair{a, b}, std::pair{b, cc}, std::pair{cc, a}}) {
+            const double t = std::clamp((q[k] - u).dot(v - u) / (v - u).squaredNorm(), 0.0, 1.0);
+            d = std::min(d, (q[k] - (u + t * (v - u))).norm());
+          }
+        }
+        best = std::min(best, d);
+      }
+      worst = std::max(worst, std::abs((m.position(found[k]) - q[k]).norm() - best));
+    }
+    const double scan = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count() / scanned;
+    const double per = tree / q.size();
+    std::printf("torus-%-4d %9d %9.3f %8zu %12.2f %12.1f %9.0f %10.1e\n", n, m.numFaces(), build, q.size(), 1e6 * per,
+                1e6 * scan, scan / per, worst);
+  }
+  std::printf(
+      "ratio: a scan of every face over a query through the box tree, same queries, same run; build s: the\n"
+      "whole mesh construction (topology, geometry and the tree); agree: largest difference of the distances\n");
+}
+
+}  // namespace
 
 int main() {
   std::printf("%-10s %9s %5s %7s %11s %9s %14s %8s\n", "mesh", "faces", "path", "threads", "crossings", "seconds",
@@ -135,6 +196,7 @@ int main() {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row("piecewise evolution", int(p.rows.size()), p.pieces, p.spacing, p.coverage, secs);
   }
-  std::printf("(width %.0f mm; spacing measured along perpendicular geodesics, timings include it)\n", W);
+  std::printf("(width %.0f mm; spacing measured along perpendicular geodesics, timings include it)\n\n", W);
+  benchClosestPoint();
   return 0;
 }

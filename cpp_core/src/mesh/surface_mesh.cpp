@@ -62,7 +62,9 @@ SurfaceMesh::SurfaceMesh(const SurfaceMesh& o)
       angleSums_(o.angleSums_),
       cornerUV_(o.cornerUV_),
       charts_(o.charts_),
-      faceChart_(o.faceChart_) {}
+      faceChart_(o.faceChart_),
+      boxTree_(o.boxTree_),
+      boxFaces_(o.boxFaces_) {}
 SurfaceMesh& SurfaceMesh::operator=(const SurfaceMesh& o) {
   if (this != &o) *this = SurfaceMesh(o);
   return *this;
@@ -205,6 +207,50 @@ SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) :
   buildFans();
   buildTopology();
   buildGeometry();
+  buildBoxTree();
+}
+
+void SurfaceMesh::buildBoxTree() {
+  // Top-down: split the triangles at the median of their centroids along the longest side of
+  // the centroids' box, down to leaves of at most 8 (depth about log2(n / 8), nodes < 2 n / 4).
+  const int nf = numFaces();
+  boxFaces_.resize(nf);
+  std::vector<Eigen::Vector3d> centroid(nf);
+  for (int f = 0; f < nf; ++f) {
+    boxFaces_[f] = f;
+    centroid[f] = (V_.row(F_(f, 0)) + V_.row(F_(f, 1)) + V_.row(F_(f, 2))).transpose() / 3.0;
+  }
+  boxTree_.clear();
+  boxTree_.reserve(nf / 2 + 2);
+  struct Todo {
+    int node, begin, end;
+  };
+  std::vector<Todo> todo;
+  boxTree_.emplace_back();
+  todo.push_back({0, 0, nf});
+  while (!todo.empty()) {
+    const Todo t = todo.back();
+    todo.pop_back();
+    Eigen::AlignedBox3d box, cbox;
+    for (int k = t.begin; k < t.end; ++k) {
+      const int f = boxFaces_[k];
+      for (int c = 0; c < 3; ++c) box.extend(V_.row(F_(f, c)).transpose());
+      cbox.extend(centroid[f]);
+    }
+    boxTree_[t.node].box = box;
+    boxTree_[t.node].begin = t.begin, boxTree_[t.node].end = t.end;
+    if (t.end - t.begin <= 8) continue;
+    int axis = 0;
+    cbox.sizes().maxCoeff(&axis);
+    const int mid = t.begin + (t.end - t.begin) / 2;
+    std::nth_element(boxFaces_.begin() + t.begin, boxFaces_.begin() + mid, boxFaces_.begin() + t.end,
+                     [&](int a, int b) { return centroid[a][axis] < centroid[b][axis]; });
+    for (int side = 0; side < 2; ++side) {
+      boxTree_[t.node].child[side] = static_cast<int>(boxTree_.size());
+      boxTree_.emplace_back();
+      todo.push_back({boxTree_[t.node].child[side], side ? mid : t.begin, side ? t.end : mid});
+    }
+  }
 }
 
 void SurfaceMesh::linkNeighbours(const std::unordered_map<std::uint64_t, int>& directed) {
@@ -529,15 +575,31 @@ SurfacePoint SurfaceMesh::closestPoint(const Eigen::Vector3d& q) const {
   if (!q.allFinite()) throw InvalidInput("closestPoint: the query point has a non-finite coordinate");
   SurfacePoint best;
   double bestD = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < numFaces(); ++f) {
-    const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
-    const Eigen::Vector3d w = closestBary(q, a, b, c);
-    const double d = (w[0] * a + w[1] * b + w[2] * c - q).squaredNorm();
-    if (d < bestD) {
-      bestD = d;
-      best.face = f;
-      best.bary = w;
+  // Depth first through the box tree, the nearer child first; a box farther than the best so far
+  // is skipped (not one as far: on a tie the lowest face index wins, as a scan of every face gives).
+  int stack[128], top = 0;  // depth <= log2(n) + 1 < 64 for any mesh that fits in memory
+  if (!boxTree_.empty()) stack[top++] = 0;
+  while (top > 0) {
+    const BoxNode& node = boxTree_[stack[--top]];
+    if (node.box.squaredExteriorDistance(q) > bestD) continue;
+    if (node.child[0] < 0) {
+      for (int k = node.begin; k < node.end; ++k) {
+        const int f = boxFaces_[k];
+        const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
+        const Eigen::Vector3d w = closestBary(q, a, b, c);
+        const double d = (w[0] * a + w[1] * b + w[2] * c - q).squaredNorm();
+        if (d < bestD || (d == bestD && f < best.face)) {
+          bestD = d;
+          best.face = f;
+          best.bary = w;
+        }
+      }
+      continue;
     }
+    const int a = node.child[0], b = node.child[1];
+    const bool aFirst = boxTree_[a].box.squaredExteriorDistance(q) <= boxTree_[b].box.squaredExteriorDistance(q);
+    stack[top++] = aFirst ? b : a;  // the nearer one on top
+    stack[top++] = aFirst ? a : b;
   }
   if (best.face < 0) {  // every squared distance overflowed (past about 1e154): no point near the surface
     std::ostringstream s;

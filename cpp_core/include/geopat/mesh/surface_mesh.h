@@ -174,6 +174,16 @@ class SurfaceMesh {
   Eigen::MatrixXd cornerUV_;
   std::vector<std::shared_ptr<const ExactSurface>> charts_;
   Eigen::VectorXi faceChart_;  // per triangle; empty: every triangle in chart 0
+  /// Bounding-volume hierarchy over the triangles for closestPoint: nodes with their box, their
+  /// two children (-1 at a leaf) and, at a leaf, the range [begin, end) of boxFaces_.
+  struct BoxNode {
+    Eigen::AlignedBox3d box;
+    int child[2] = {-1, -1};
+    int begin = 0, end = 0;
+  };
+  std::vector<BoxNode> boxTree_;
+  std::vector<int> boxFaces_;
+  void buildBoxTree();
 };
 
 }  // namespace geopat
