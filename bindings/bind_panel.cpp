@@ -51,14 +51,23 @@ void bindPanelResults(py::module_& m) {
   field(flat, "centre", &FlatPanel::centre, "N x 2");
   field(flat, "left", &FlatPanel::left, "N x 2");
   field(flat, "right", &FlatPanel::right, "N x 2");
-  flat.def_readonly("length", &FlatPanel::length, "centreline length (equal to the 3D one)")
+  flat.def_readonly("length", &FlatPanel::length,
+                    "centreline length (equal to the 3D one; trimmed: its part on the plank)")
       .def_readonly("centreline_deviation", &FlatPanel::centrelineDeviation,
                     "largest distance of the centreline from its chord / its length")
       .def_readonly("length_error", &FlatPanel::lengthError, "largest relative change of a length")
       .def_readonly("min_width", &FlatPanel::minWidth)
       .def_readonly("max_width", &FlatPanel::maxWidth)
       .def_readonly("gaussian_curvature", &FlatPanel::gaussianCurvature,
-                    "angle defect of the 3D strip (0: developable)");
+                    "angle defect of the 3D strip (0: developable)")
+      .def_property_readonly(
+          "end_corners",
+          [](const FlatPanel& f) {
+            return py::make_tuple(py::make_tuple(f.endCorners[0], f.endCorners[1]),
+                                  py::make_tuple(f.endCorners[2], f.endCorners[3]));
+          },
+          "where the end cuts meet the long edges: ((start left, start right), (end left, end right)), indices\n"
+          "into left and right (a cut along an oblique border runs along the cut points between them)");
 
   py::class_<PanelGap>(m, "PanelGap", "Gap and overlap between the facing boundaries of two neighbouring panels.")
       .def_readonly("max_gap", &PanelGap::maxGap)

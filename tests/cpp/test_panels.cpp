@@ -202,12 +202,26 @@ TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
     area += 0.5 * (u.x() * v.y() - u.y() * v.x());
   }
   const double exact = d * 10 / std::cos(a);  // the strip between the square's sides x = 0 and x = 10
+  // the end cuts run along the sides (every cut point on one), at 60 degrees to the plank: set
+  // back by d tan(a) along it between their corners on the two edges
+  double offBorder = 0;
+  for (size_t i = 0; i < p.left.size(); ++i)
+    for (const auto& [end, full] : {std::pair{p.left[i], p.fullLeft[i]}, std::pair{p.right[i], p.fullRight[i]}})
+      if ((end - full).norm() > 1e-9)
+        offBorder = std::max(offBorder, std::min(std::abs(end.x()), std::abs(end.x() - 10)));
+  const auto& c = f.endCorners;
+  const double startSetBack = std::abs(f.left[c[0]].x() - f.right[c[1]].x());
+  const double endSetBack = std::abs(f.left[c[2]].x() - f.right[c[3]].x());
   std::printf(
-      "square: panel trimmed at the border, ends off the square by %.2e at most; flat area %.4f against %.4f "
-      "(the strip's part inside)\n",
-      outside, std::abs(area), exact);
+      "square: panel trimmed at the border, ends off the square by %.2e at most, cut points off its sides by %.2e; "
+      "flat area %.9f against %.9f (the strip's part inside); end cuts set back %.9f and %.9f against d tan 30 = "
+      "%.9f\n",
+      outside, offBorder, std::abs(area), exact, startSetBack, endSetBack, d * std::tan(a));
   EXPECT_LT(outside, 1e-6);
-  EXPECT_NEAR(std::abs(area), exact, 0.03 * exact);
+  EXPECT_LT(offBorder, 1e-6);
+  EXPECT_NEAR(std::abs(area), exact, 1e-6 * exact);
+  EXPECT_NEAR(startSetBack, d * std::tan(a), 1e-6);
+  EXPECT_NEAR(endSetBack, d * std::tan(a), 1e-6);
   EXPECT_LT(stripGaussianCurvature(p), 1e-9);
   EXPECT_LT(f.lengthError, 1e-9);
 }

@@ -12,6 +12,7 @@ import pytest
 
 import geopat
 from freecad.geodesic_patterns import api
+from freecad.geodesic_patterns.compute import export, panels
 
 
 def sample(edge, n=40):
@@ -501,9 +502,12 @@ def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
     full_faces = [f.Area for f in pan.Shape.Faces]
     pan.TrimToBoundary = True  # the default
     doc.recompute()
-    # smooth faces cut to the trimmed outlines: valid, smaller, through the trimmed ruling ends
+    # smooth faces cut to the trimmed outlines: valid, as large as their developments (which keep
+    # lengths, so areas), less than the planks that overhang
+    res = pan.Proxy.panels_result(pan)
     assert all(f.isValid() for f in pan.Shape.Faces)
-    assert all(a <= b + 1e-6 for a, b in zip([f.Area for f in pan.Shape.Faces], full_faces))
+    for f, fl in zip(pan.Shape.Faces, res.flats):
+        assert f.Area == pytest.approx(export.polygon_area(export.flat_outline(fl)), rel=1e-3)
     assert sum(f.Area for f in pan.Shape.Faces) < sum(full_faces)
     assert "Invalid" not in pan.State and "Invalid" not in flat.State
     assert flat.FlatArea.Value < overhanging_area and pan.MaxTwist < 1e-9 and flat.LengthError < 1e-9
@@ -515,16 +519,22 @@ def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
         for q in list(p.left) + list(p.right):
             u, v = face.Surface.parameter(App.Vector(*q))
             assert u0 - 1e-6 <= u <= u1 + 1e-6 and v0 - 1e-6 <= v <= v1 + 1e-6
-    # and the planks' ends reach the border: a station where the centreline crosses it (before,
-    # the plank stopped at the last station inside, up to a ruling spacing, 2.2 m, short of it)
-    border = face.OuterWire
-    ends = [
-        d
-        for p in res.panels
-        for c in (p.centre[0], p.centre[-1])
-        for d in [border.distToShape(Part.Vertex(App.Vector(*c)))[0]]
-    ]
-    assert max(ends) < 0.02 * 2000.0, max(ends)
+    # and the planks' end cuts lie on the border, the corners where they meet the long edges
+    # included (before, a plank stopped at the last ruling station inside, up to 2.2 m short, and
+    # then at the ruling where its centreline crossed the border, a triangle short on one side);
+    # measured in the surface against the exact face (the mesh's border is its chords), and no
+    # outline point hangs over the border by more than 1 mm
+    cut, rest = [], []
+    for p, fl in zip(res.panels, res.flats):
+        (sl, sr), (el, er) = fl.end_corners
+        cut += list(p.left[: sl + 1]) + list(p.right[: sr + 1]) + list(p.left[el:]) + list(p.right[er:])
+        rest += list(p.left[sl + 1 : el]) + list(p.right[sr + 1 : er])
+    on_cut, elsewhere = panels.border_offsets(face, cut), panels.border_offsets(face, rest)
+    print(
+        "end cuts: %d points, within %.1e mm of the roof's edge; overhang of all %d outline points at most %.1e mm"
+        % (len(cut), np.abs(on_cut).max(), len(cut) + len(rest), max(0.0, -min(on_cut.min(), elsewhere.min())))
+    )
+    assert np.abs(on_cut).max() < 1.0 and min(on_cut.min(), elsewhere.min()) > -1.0
 
 
 def test_tangent_developable_panels_report_their_gaps(doc):

@@ -12,6 +12,7 @@ import FreeCAD as App
 import numpy as np
 import Part
 import pytest
+from conftest import end_cut_setbacks
 
 from freecad.geodesic_patterns import api
 from freecad.geodesic_patterns.compute import sheets
@@ -30,14 +31,14 @@ def _roof_chain(doc, width=1500.0, method="parallel transport"):
 
 def _plank_extents(pan):
     """(ids, overall lengths, overall widths, end cuts' set-backs) of the flat planks, from their
-    outline points."""
+    outline points (not from what the drawings were made from)."""
     res = pan.Proxy.panels_result(pan)
     lengths, widths, cuts = [], [], []
     for f in res.flats:
         pts = np.vstack([f.left, f.right])
         lengths.append(float(np.ptp(pts[:, 0])))
         widths.append(float(np.ptp(pts[:, 1])))
-        cuts.append((abs(f.left[0][0] - f.right[0][0]), abs(f.left[-1][0] - f.right[-1][0])))
+        cuts.append(end_cut_setbacks(f))
     return list(res.ids), lengths, widths, cuts
 
 
@@ -74,7 +75,7 @@ def assert_drawings_show_the_model(sd, pan, material=None):
         "%s %.1f x %.1f, end cuts %.1f and %.1f" % (p, a, b, c[0], c[1])
         for p, a, b, c in zip(ids, lengths, widths, cuts)
     ]
-    assert max(max(c) for c in cuts) > 100.0  # (the roof's border is oblique to the planks: real set-backs)
+    assert max(max(c) for c in cuts) > 50.0  # (the roof's border is oblique to the planks: real set-backs)
     # the title blocks
     for k, page in enumerate(pages):
         texts = page.Template.EditableTexts

@@ -9,6 +9,7 @@ import FreeCAD as App
 import numpy as np
 import Part
 import pytest
+from conftest import end_cut_setbacks
 
 from freecad.geodesic_patterns import api, export, fabrication
 
@@ -182,11 +183,7 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
     cuts = [t for t in texts if t.startswith("end cut ")]
     assert len(cuts) == 2 * pan.Panels  # both end cuts of every plank, with their set-backs
     flats = pan.Proxy.panels_result(pan).flats
-    expected = sorted(
-        "end cut %.0f" % abs(a[0] - b[0])
-        for f in flats
-        for a, b in ((f.left[0], f.right[0]), (f.left[-1], f.right[-1]))
-    )
+    expected = sorted("end cut %.0f" % x for f in flats for x in end_cut_setbacks(f))
     assert sorted(cuts) == expected
     texts = [t for t in texts if t not in joints and t not in cuts]
     assert len(cut) == nest.Pieces and len(texts) == nest.Pieces + nest.Boards

@@ -56,7 +56,7 @@ double principalCurvature(const Handle(Geom_Surface) & S, double u, double v) {
 class OccSurface final : public ExactSurface {
  public:
   OccSurface(Handle(Geom_Surface) s, const TopoDS_Face& face, double u0, double u1, double v0, double v1)
-      : s_(std::move(s)), bounds_(u0, u1, v0, v1) {
+      : s_(std::move(s)), bounds_(u0, u1, v0, v1), classifier_(face, 1e-9) {
     s_->Bounds(su0_, su1_, sv0_, sv1_);
     for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
       double f, l;
@@ -136,6 +136,9 @@ class OccSurface final : public ExactSurface {
     return uv;
   }
   Eigen::Vector4d bounds() const override { return bounds_; }
+  bool contains(const Eigen::Vector2d& uv) const override {
+    return classifier_.Perform(gp_Pnt2d(uv[0], uv[1])) != TopAbs_OUT;
+  }
 
  private:
   Eigen::Vector2d clampUV(Eigen::Vector2d uv) const {
@@ -149,6 +152,7 @@ class OccSurface final : public ExactSurface {
   };
   Handle(Geom_Surface) s_;
   Eigen::Vector4d bounds_;
+  BRepTopAdaptor_FClass2d classifier_;  // the face's own in/out test in its parameter plane
   double su0_, su1_, sv0_, sv1_;
   std::vector<Trim> boundary_;
 };

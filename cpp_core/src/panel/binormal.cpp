@@ -56,8 +56,10 @@ std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curv
         p.right.push_back(c - half * R.r[k]);
       }
       fillTwist(p);
-      if (o.trimToBoundary) trimToBoundary(mesh, p);
-      if (p.centre.size() >= 2) out.push_back(std::move(p));
+      if (o.trimToBoundary)
+        for (Panel& q : trimToBoundary(mesh, p)) out.push_back(std::move(q));
+      else
+        out.push_back(std::move(p));
     } else if (splitAt) {
       for (size_t k = i; k < j; ++k) splitAt->push_back(all.C[k]);  // too short for a panel
     }

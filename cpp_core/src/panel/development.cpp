@@ -13,9 +13,11 @@ namespace geopat {
 
 using namespace strip;
 
-FlatPanel unroll(const Panel& p) {
+namespace {
+
+// The development of a whole strip (every ruling uncut).
+FlatPanel unrollStrip(const Panel& p) {
   const size_t n = p.centre.size();
-  if (n < 2 || p.left.size() != n || p.right.size() != n) throw InvalidInput("a panel needs at least two rulings");
   FlatPanel f;
   f.centre.resize(n), f.left.resize(n), f.right.resize(n);
   double worstEdge = 0;
@@ -58,9 +60,13 @@ FlatPanel unroll(const Panel& p) {
     }
   }
   // every edge of the triangulation, the closing ones included (flat strips keep them all)
+  // relative to the edge's length, or to a millionth of the strip's width for shorter ones (the
+  // slivers a border cut leaves at a plank's tip hold no length worth a relative error)
+  double scale = 0;
+  for (size_t i = 0; i < n; ++i) scale = std::max(scale, 1e-6 * d3(p.left[i], p.right[i]));
   auto edge = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3) {
     const double l3 = d3(a3, b3);
-    if (l3 > 0) worstEdge = std::max(worstEdge, std::abs((a2 - b2).norm() - l3) / l3);
+    if (l3 > 0) worstEdge = std::max(worstEdge, std::abs((a2 - b2).norm() - l3) / std::max(l3, scale));
   };
   for (size_t i = 0; i < n; ++i) {
     edge(f.left[i], f.centre[i], p.left[i], p.centre[i]);
@@ -87,10 +93,89 @@ FlatPanel unroll(const Panel& p) {
     f.minWidth = std::min(f.minWidth, w), f.maxWidth = std::max(f.maxWidth, w);
   }
   f.gaussianCurvature = stripGaussianCurvature(p);
+  f.endCorners = {0, 0, static_cast<int>(n) - 1, static_cast<int>(n) - 1};
   return f;
 }
 
-double stripGaussianCurvature(const Panel& p) {
+// t of the point x on the segment a -> b (x on its line)
+double along(const V3& a, const V3& b, const V3& x) {
+  const V3 d = b - a;
+  return d.squaredNorm() > 0 ? (x - a).dot(d) / d.squaredNorm() : 0.0;
+}
+
+}  // namespace
+
+FlatPanel unroll(const Panel& p) {
+  const size_t n = p.centre.size();
+  if (n < 2 || p.left.size() != n || p.right.size() != n) throw InvalidInput("a panel needs at least two rulings");
+  if (p.fullLeft.empty()) return unrollStrip(p);
+  if (p.fullLeft.size() != n || p.fullRight.size() != n)
+    throw InvalidInput("a trimmed panel needs one full_left and full_right per ruling");
+  // A trimmed panel: the whole strip unrolled, then each cut end put at its place on its ruling's
+  // flat image (a point of a ruling keeps its parameter along it: the quads are planar).
+  Panel full = p;
+  full.left = p.fullLeft, full.right = p.fullRight;
+  full.fullLeft.clear(), full.fullRight.clear();
+  FlatPanel f = unrollStrip(full);
+  const FlatPanel whole = f;
+  double worst = f.lengthError, onPlank = 0, scale = 0;
+  for (size_t i = 0; i < n; ++i) scale = std::max(scale, 1e-6 * (p.fullLeft[i] - p.fullRight[i]).norm());
+  auto check = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3) {  // as unrollStrip measures
+    const double l3 = (a3 - b3).norm();
+    if (l3 > 0) worst = std::max(worst, std::abs((a2 - b2).norm() - l3) / std::max(l3, scale));
+  };
+  std::vector<double> tc(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double tl = along(p.fullRight[i], p.fullLeft[i], p.left[i]);
+    const double tr = along(p.fullRight[i], p.fullLeft[i], p.right[i]);
+    tc[i] = along(p.fullRight[i], p.fullLeft[i], p.centre[i]);
+    f.left[i] = whole.right[i] + tl * (whole.left[i] - whole.right[i]);
+    f.right[i] = whole.right[i] + tr * (whole.left[i] - whole.right[i]);
+  }
+  for (size_t i = 0; i < n; ++i) {  // the outline's edges keep their lengths
+    check(f.left[i], f.right[i], p.left[i], p.right[i]);
+    if (i + 1 < n) {
+      check(f.left[i], f.left[i + 1], p.left[i], p.left[i + 1]);
+      check(f.right[i], f.right[i + 1], p.right[i], p.right[i + 1]);
+      // the centreline's length on the plank: its segments whose ends both lie on the cut rulings
+      const double a = along(p.fullRight[i], p.fullLeft[i], p.right[i]),
+                   b = along(p.fullRight[i], p.fullLeft[i], p.left[i]);
+      const double c = along(p.fullRight[i + 1], p.fullLeft[i + 1], p.right[i + 1]),
+                   d = along(p.fullRight[i + 1], p.fullLeft[i + 1], p.left[i + 1]);
+      const double eps = 1e-9;
+      if (tc[i] >= a - eps && tc[i] <= b + eps && tc[i + 1] >= c - eps && tc[i + 1] <= d + eps)
+        onPlank += (f.centre[i + 1] - f.centre[i]).norm();
+    }
+  }
+  f.lengthError = worst;
+  f.length = onPlank;
+  // the end cuts' corners: the first and last points of each edge that the border did not cut
+  auto uncut = [&](const std::vector<V3>& end, const std::vector<V3>& full, size_t i) {
+    return (end[i] - full[i]).norm() <= 1e-9 * (1 + full[i].norm());
+  };
+  for (int side = 0; side < 2; ++side) {
+    const auto& end = side ? p.right : p.left;
+    const auto& whole = side ? p.fullRight : p.fullLeft;
+    int first = -1, last = -1;
+    for (size_t i = 0; i < n; ++i)
+      if (uncut(end, whole, i)) {
+        if (first < 0) first = static_cast<int>(i);
+        last = static_cast<int>(i);
+      }
+    f.endCorners[side] = first < 0 ? 0 : first;
+    f.endCorners[2 + side] = last < 0 ? static_cast<int>(n) - 1 : last;
+  }
+  return f;
+}
+
+double stripGaussianCurvature(const Panel& trimmed) {
+  if (!trimmed.fullLeft.empty()) {  // the whole strip's
+    Panel full = trimmed;
+    full.left = trimmed.fullLeft, full.right = trimmed.fullRight;
+    full.fullLeft.clear(), full.fullRight.clear();
+    return stripGaussianCurvature(full);
+  }
+  const Panel& p = trimmed;
   double worst = 0;
   for (size_t i = 1; i + 1 < p.centre.size(); ++i) {
     const V3 &C = p.centre[i], &Cp = p.centre[i - 1], &Cn = p.centre[i + 1];

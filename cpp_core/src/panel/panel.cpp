@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -46,111 +47,230 @@ Panel makePanel(std::vector<Eigen::Vector3d> centre, std::vector<Eigen::Vector3d
   return p;
 }
 
-int trimToBoundary(const SurfaceMesh& mesh, Panel& p) {
+std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
   bool hasBoundary = false;
   for (int v = 0; v < mesh.numVertices() && !hasBoundary; ++v) hasBoundary = mesh.isBoundaryVertex(v);
-  if (!hasBoundary || p.centre.empty()) return 0;
+  if (!hasBoundary || p.centre.size() < 2) return {p};
   const double tol = 1e-9 * mesh.boundingBoxDiagonal() + 1e-6 * mesh.meanEdgeLength();
   // over the surface unless the closest surface point is on the border and q lies beside it (its
   // offset has a part in the face's plane); inside, the closest point may sit on an edge between
   // two faces and the offset lean between their normals, which says nothing
   const auto& F = mesh.faces();
-  auto over = [&](const V3& q) {
-    const SurfacePoint c = mesh.closestPoint(q);
-    bool onBorder = false;
+  auto onBorder = [&](const SurfacePoint& c) {
+    bool on = false;
     for (int k = 0; k < 3; ++k)
       if (c.bary[k] < 1e-9) {
         const int edge = (k + 1) % 3;  // the edge opposite corner k
-        onBorder = onBorder || mesh.neighbor(c.face, edge) < 0 || mesh.isBoundaryVertex(F(c.face, (k + 1) % 3)) ||
-                   mesh.isBoundaryVertex(F(c.face, (k + 2) % 3));
+        on = on || mesh.neighbor(c.face, edge) < 0 || mesh.isBoundaryVertex(F(c.face, (k + 1) % 3)) ||
+             mesh.isBoundaryVertex(F(c.face, (k + 2) % 3));
       }
-    if (!onBorder) return true;
-    const V3 d = q - mesh.position(c);
+    return on;
+  };
+  // beside the mesh's border: the offset from its closest point c has a part in the face's plane
+  // (more than the chord's sagitta there: the exact border lies that much further out)
+  auto besideMesh = [&](const V3& q, const SurfacePoint& c) {
+    const V3 at = mesh.position(c), d = q - at;
     const V3 n = mesh.faceNormals().row(c.face).transpose();
-    return (d - d.dot(n) * n).norm() <= tol + 1e-3 * d.norm();
-  };
-  // the parameter of the last point over the surface on a ruling P -> Q (P over it): coarse steps (a
-  // ruling may leave the surface and come back), then bisection
-  auto lastOver = [&](const V3& P, const V3& Q) {
-    double lo = 0, hi = 1;
-    for (int k = 1; k <= 8; ++k) {
-      const double t = k / 8.0;
-      if (over(P + t * (Q - P)))
-        lo = t;
-      else {
-        hi = t;
-        break;
-      }
+    const V3 beside = d - d.dot(n) * n;
+    double reach = 0;
+    if (mesh.hasExactSurface() && beside.norm() > 0) {
+      const V3 e = mesh.exactPosition(c) - at;
+      reach = std::max(0.0, (e - e.dot(n) * n).dot(beside.normalized()));
     }
-    for (int it = 0; it < 30; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (over(P + mid * (Q - P)) ? lo : hi) = mid;
-    }
-    return lo;
+    return beside.norm() > tol + 1e-3 * d.norm() + reach;
   };
-  // Where the centreline leaves the surface between two stations, a station is put on the border
-  // (bisection along the chord between them; its ruling interpolated between theirs, so it lies in
-  // their planar quad and the development keeps it): the plank's end reaches the border instead
-  // of stopping at the last station inside, up to a ruling spacing short of it.
-  const size_t n0 = p.centre.size();
-  std::vector<char> inside(n0);
-  for (size_t i = 0; i < n0; ++i) inside[i] = over(p.centre[i]);
+  // Over the surface unless the closest surface point is on the border and q lies beside it; on
+  // an exact surface, q's foot along the exact normal decides (a plank standing off a coarse mesh
+  // would otherwise be judged along the facets' normals, off the exact ones by degrees). Inside,
+  // the closest point may sit on an edge between two faces and the offset lean between their
+  // normals, which says nothing.
+  auto over = [&](const V3& q) {
+    const SurfacePoint c = mesh.closestPoint(q);
+    const ExactSurface* S = mesh.exactSurface(c.face);
+    if (!S) return !onBorder(c) || !besideMesh(q, c);
+    // on an exact surface, every point over a triangle at the border is looked at: the mesh's
+    // facets lean off the surface's normals there, and a point past the border by a millimetre
+    // may have its closest mesh point inside
+    bool near = onBorder(c);
+    for (int k = 0; k < 3 && !near; ++k) near = mesh.isBoundaryVertex(F(c.face, k));
+    if (!near) return true;
+    // the foot of q on the exact surface (Gauss-Newton from the mesh's closest point, not held to
+    // the face's parameter range: the surface is continued past it), then whether the face has it
+    Eigen::Vector2d uv = mesh.parameters(c);
+    V3 foot = S->point(uv[0], uv[1]);
+    for (int it = 0; it < 12; ++it) {
+      const Eigen::Matrix3d D = S->firstDerivatives(uv[0], uv[1]);
+      Eigen::Matrix<double, 3, 2> J;
+      J << D.col(1), D.col(2);
+      const Eigen::Vector2d step = (J.transpose() * J).ldlt().solve(J.transpose() * (q - D.col(0)));
+      if (!step.allFinite()) break;
+      uv += step;
+      foot = S->point(uv[0], uv[1]);
+      if (step.norm() <= 1e-12 * (1 + uv.norm())) break;
+    }
+    if (!foot.allFinite() || (q - foot).norm() > 10 * (q - mesh.position(c)).norm() + 0.1 * mesh.meanEdgeLength())
+      return !besideMesh(q, c);  // no foot found near the mesh's: the mesh decides
+    return S->contains(uv);      // the face's own classifier in its parameter plane
+  };
+
+  // The strip as stations: a ruling R -> L each (parameter t from 0 at R to 1 at L), its centre
+  // point and arc length; `from` is the index of the panel's ruling it is (-1: put in here).
   struct Station {
     double s;
     V3 C, L, R;
     double angle;
+    int from;
   };
-  std::vector<Station> stations;
-  auto at = [&](size_t i) {
-    return Station{p.s[i], p.centre[i], p.left[i], p.right[i], i < p.rulingAngle.size() ? p.rulingAngle[i] : 0.0};
+  const size_t n0 = p.centre.size();
+  auto lerp = [](const Station& a, const Station& b, double u) {
+    return Station{a.s + u * (b.s - a.s),
+                   a.C + u * (b.C - a.C),
+                   a.L + u * (b.L - a.L),
+                   a.R + u * (b.R - a.R),
+                   a.angle + u * (b.angle - a.angle),
+                   -1};
   };
+  auto X = [](const Station& a, double t) { return V3(a.R + t * (a.L - a.R)); };
+  constexpr int M = 8;  // lines along the strip at t = j / M on which the border's crossings are found
+  std::vector<Station> st;
+  double width = 0;
   for (size_t i = 0; i < n0; ++i) {
-    if (inside[i]) stations.push_back(at(i));
-    if (i + 1 < n0 && inside[i] != inside[i + 1]) {
-      const Station a = at(i), b = at(i + 1);
-      double lo = 0, hi = 1;  // lo: on a's side of the border (one crossing between two stations)
-      for (int it = 0; it < 40; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (over(a.C + mid * (b.C - a.C)) == bool(inside[i]) ? lo : hi) = mid;
-      }
-      const double t = inside[i] ? lo : hi;  // the point just inside
-      auto lerp = [t](const V3& x, const V3& y) { return V3(x + t * (y - x)); };
-      stations.push_back(Station{a.s + t * (b.s - a.s), lerp(a.C, b.C), lerp(a.L, b.L), lerp(a.R, b.R),
-                                 a.angle + t * (b.angle - a.angle)});
+    st.push_back({p.s[i], p.centre[i], p.left[i], p.right[i], i < p.rulingAngle.size() ? p.rulingAngle[i] : 0.0,
+                  static_cast<int>(i)});
+    width = std::max(width, (p.left[i] - p.right[i]).norm());
+  }
+  auto overAt = [&](const Station& a) {
+    std::array<char, M + 1> o{};
+    for (int j = 0; j <= M; ++j) o[j] = over(X(a, double(j) / M));
+    return o;
+  };
+  auto anyOf = [](const std::array<char, M + 1>& o) { return std::find(o.begin(), o.end(), 1) != o.end(); };
+  auto allOf = [](const std::array<char, M + 1>& o) { return std::find(o.begin(), o.end(), 0) == o.end(); };
+  // 1. Where the strip ends at the border (its end ruling crosses it, or the surface ends just
+  // beyond its centre), it goes on as the plane of its last quad, the end ruling moved along the
+  // centreline's last direction (developable, and straight on in the development), up to two
+  // widths: the corner an oblique border leaves beyond the end ruling is covered, then cut.
+  const double step = std::min(0.25 * width, (p.s.back() - p.s.front()) / double(n0 - 1));
+  std::vector<Station> head, tail;
+  for (const bool front : {true, false}) {
+    const Station& e = front ? st.front() : st.back();
+    const Station& q = front ? st[1] : st[n0 - 2];
+    V3 T = e.C - q.C;
+    if (!(T.norm() > 0) || !(step > 0)) continue;
+    T.normalize();
+    const auto o = overAt(e);
+    if (!anyOf(o) || (allOf(o) && over(e.C + 0.25 * step * T))) continue;  // off the surface, or ends inside it
+    std::vector<Station>& ext = front ? head : tail;
+    const int K = std::min(64, static_cast<int>(std::ceil(2.0 * width / step)));
+    for (int k = 1; k <= K; ++k) {
+      const V3 d = k * step * T;
+      ext.push_back({e.s + (front ? -1 : 1) * k * step, e.C + d, e.L + d, e.R + d, e.angle, -1});
+      if (!anyOf(overAt(ext.back()))) break;
     }
   }
-  int cut = static_cast<int>(std::count(inside.begin(), inside.end(), 0));
-  Panel out;
-  out.capped = p.capped;
-  out.centreOffset = p.centreOffset;
-  for (const Station& st : stations) {
-    const V3& C = st.C;
-    if (!over(C)) continue;  // (a border station a bisection left a hair outside)
-    V3 ends[2] = {st.L, st.R};
-    bool any = false;
-    for (V3& E : ends) {
-      if (over(E)) {
-        any = true;
+  std::vector<Station> all(head.rbegin(), head.rend());
+  all.insert(all.end(), st.begin(), st.end());
+  all.insert(all.end(), tail.begin(), tail.end());
+  // 2. Between two stations, a station wherever one of the lines crosses the border (bisection
+  // along the quad between them, which is planar: the development keeps it).
+  std::vector<std::array<char, M + 1>> o(all.size());
+  for (size_t i = 0; i < all.size(); ++i) o[i] = overAt(all[i]);
+  std::vector<Station> dense;
+  std::vector<std::array<char, M + 1>> denseOver;
+  for (size_t i = 0; i < all.size(); ++i) {
+    dense.push_back(all[i]), denseOver.push_back(o[i]);
+    if (i + 1 == all.size()) break;
+    std::vector<double> us;
+    for (int j = 0; j <= M; ++j) {
+      if (o[i][j] == o[i + 1][j]) continue;
+      const double t = double(j) / M;
+      double lo = 0, hi = 1;  // lo on station i's side
+      for (int it = 0; it < 44; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (over(X(lerp(all[i], all[i + 1], mid), t)) == bool(o[i][j]) ? lo : hi) = mid;
+      }
+      us.push_back(o[i][j] ? lo : hi);  // the point just over the surface
+    }
+    std::sort(us.begin(), us.end());
+    double last = -1;
+    for (double u : us) {
+      // a crossing within 1e-3 of the quad from a station or another crossing is left to that
+      // station's own cut (found on its ruling below): a sliver quad would unroll badly
+      if (u - last < 1e-3 || u < 1e-3 || u > 1 - 1e-3) continue;
+      last = u;
+      dense.push_back(lerp(all[i], all[i + 1], u)), denseOver.push_back(overAt(dense.back()));
+    }
+  }
+  // 3. On each ruling, the longest run of it over the surface, its ends found by bisection.
+  struct Cut {
+    double a = 1, b = 0;  // t from a to b is kept; empty when a > b
+  };
+  std::vector<Cut> cuts(dense.size());
+  bool trimmed = !head.empty() || !tail.empty() || dense.size() != all.size();
+  for (size_t i = 0; i < dense.size(); ++i) {
+    const auto& oi = denseOver[i];
+    int bestLo = -1, bestHi = -2;
+    for (int j = 0; j <= M;) {
+      if (!oi[j]) {
+        ++j;
         continue;
       }
-      const double lo = lastOver(C, E);
-      E = C + lo * (E - C);
-      any = any || lo > 0;
-      ++cut;
+      int k = j;
+      while (k + 1 <= M && oi[k + 1]) ++k;
+      if (k - j > bestHi - bestLo) bestLo = j, bestHi = k;
+      j = k + 1;
     }
-    if (!any && (ends[0] - C).norm() <= tol && (ends[1] - C).norm() <= tol) continue;  // nothing left
-    out.s.push_back(st.s);
-    out.centre.push_back(C);
-    out.left.push_back(ends[0]);
-    out.right.push_back(ends[1]);
-    out.fullLeft.push_back(st.L);
-    out.fullRight.push_back(st.R);
-    if (!p.rulingAngle.empty()) out.rulingAngle.push_back(st.angle);
+    if (bestLo < 0) {
+      trimmed = true;
+      continue;
+    }
+    auto edge = [&](int in, int out) {  // the border between sample `in` (over) and `out` (not)
+      double lo = double(in) / M, hi = double(out) / M;
+      for (int it = 0; it < 44; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (over(X(dense[i], mid)) ? lo : hi) = mid;
+      }
+      return lo;
+    };
+    cuts[i].a = bestLo > 0 ? edge(bestLo, bestLo - 1) : 0.0;
+    cuts[i].b = bestHi < M ? edge(bestHi, bestHi + 1) : 1.0;
+    trimmed = trimmed || bestLo > 0 || bestHi < M;
   }
-  fillTwist(out);
-  if (cut == 0) out.fullLeft.clear(), out.fullRight.clear();
-  p = std::move(out);
-  return cut;
+  if (!trimmed) return {p};
+  // 4. The pieces: runs of stations with something left on their ruling (a strip that crosses a
+  // hole in the surface is two pieces).
+  std::vector<int> where(n0, -1);  // each ruling of p: its index in the piece it went to
+  std::vector<Panel> out;
+  Panel cur;
+  auto flush = [&]() {
+    if (cur.centre.size() >= 2) {
+      for (int c : p.capped)
+        if (where[c] >= 0) cur.capped.push_back(where[c]);
+      cur.centreOffset = p.centreOffset;
+      cur.curve = p.curve;
+      fillTwist(cur);
+      out.push_back(std::move(cur));
+    }
+    cur = Panel();
+    std::fill(where.begin(), where.end(), -1);
+  };
+  for (size_t i = 0; i < dense.size(); ++i) {
+    if (cuts[i].a > cuts[i].b) {
+      flush();
+      continue;
+    }
+    const Station& a = dense[i];
+    if (a.from >= 0) where[a.from] = static_cast<int>(cur.centre.size());
+    cur.s.push_back(a.s);
+    cur.centre.push_back(a.C);
+    cur.left.push_back(X(a, cuts[i].b));
+    cur.right.push_back(X(a, cuts[i].a));
+    cur.fullLeft.push_back(a.L);
+    cur.fullRight.push_back(a.R);
+    cur.rulingAngle.push_back(a.angle);
+  }
+  flush();
+  return out;
 }
 
 }  // namespace geopat

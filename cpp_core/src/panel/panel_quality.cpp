@@ -72,9 +72,8 @@ SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& p) {
   SurfaceDeviation d;
   int n = 0;
   for (size_t i = 0; i < p.centre.size(); ++i)
-    for (double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
-      const V3 x =
-          t < 0 ? V3(p.centre[i] + (-t) * (p.right[i] - p.centre[i])) : V3(p.centre[i] + t * (p.left[i] - p.centre[i]));
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      const V3 x = p.right[i] + t * (p.left[i] - p.right[i]);  // on the panel (a trimmed centre may lie off it)
       // offset along the surface normal at the closest point: a panel reaching past the
       // surface's border overhangs it, it does not stand off it
       const SurfacePoint q = mesh.closestPoint(x);

@@ -121,7 +121,10 @@ void fillTwist(Panel& p) {
           p.regression.push_back(static_cast<int>(i));
       }
     }
-    const V3 a = p.left[i], b = p.right[i], c = p.right[i + 1], d = p.left[i + 1];
+    // the twist of the whole quads (a border cut may leave a ruling a point, spanning no plane)
+    const auto& L = p.fullLeft.empty() ? p.left : p.fullLeft;
+    const auto& R = p.fullRight.empty() ? p.right : p.fullRight;
+    const V3 a = L[i], b = R[i], c = R[i + 1], d = L[i + 1];
     const V3 nrm = (b - a).cross(c - a);
     if (!(nrm.norm() > 0)) continue;
     const double diag = std::max((c - a).norm(), (d - b).norm());

@@ -41,8 +41,10 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
     auto flush = [&]() {
       if (p.centre.size() >= 2) {
         fillTwist(p);
-        if (o.trimToBoundary) trimToBoundary(mesh, p);
-        if (p.centre.size() >= 2) out.push_back(std::move(p));
+        if (o.trimToBoundary)
+          for (Panel& q : trimToBoundary(mesh, p)) out.push_back(std::move(q));
+        else
+          out.push_back(std::move(p));
       }
       p = Panel();
     };

@@ -103,8 +103,42 @@ def _clip_segment(a, b, x0, x1):
 
 def flat_outline(flat):
     """The closed outline of a flat plank (a geopat.FlatPanel): its left edge, then its right edge
-    backwards (N x 2)."""
-    return np.vstack([flat.left, flat.right[::-1]])
+    backwards (N x 2), without repeated points (a plank cut to a point at an oblique border has
+    its left and right ends meet there)."""
+    ring = np.vstack([flat.left, flat.right[::-1]])
+    step = np.linalg.norm(np.diff(ring, axis=0, append=ring[:1]), axis=1)
+    return ring[step > 1e-9 * (1.0 + np.abs(ring).max())]
+
+
+def _inside(poly, pts):
+    """Even-odd test of the points (K x 2) against the closed polygon ``poly`` (N x 2)."""
+    a, b = poly, np.roll(poly, -1, axis=0)
+    x, y = pts[:, 0][:, None], pts[:, 1][:, None]
+    crosses = (a[:, 1] > y) != (b[:, 1] > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xs = a[:, 0] + (y - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+    return (crosses & (x < xs)).sum(axis=1) % 2 == 1
+
+
+def clip_to_outline(points, outline):
+    """The parts of the polyline ``points`` (N x 2) inside the closed ``outline``, as segments
+    ((a, b) pairs): a plank's centreline, where the border cut it off at an end, stops at the cut."""
+    pts, poly = np.asarray(points, dtype=float), np.asarray(outline, dtype=float)
+    e0, e1 = poly, np.roll(poly, -1, axis=0)
+    out = []
+    for a, b in zip(pts[:-1], pts[1:]):
+        d, f = b - a, e1 - e0
+        den = d[0] * f[:, 1] - d[1] * f[:, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = ((e0[:, 0] - a[0]) * f[:, 1] - (e0[:, 1] - a[1]) * f[:, 0]) / den
+            u = ((e0[:, 0] - a[0]) * d[1] - (e0[:, 1] - a[1]) * d[0]) / den
+        hit = np.isfinite(t) & (t > 0) & (t < 1) & (u >= 0) & (u <= 1)
+        ts = np.unique(np.concatenate([[0.0, 1.0], t[hit]]))
+        mids = a + 0.5 * (ts[:-1] + ts[1:])[:, None] * d
+        for (t0, t1), keep in zip(zip(ts[:-1], ts[1:]), _inside(poly, mids)):
+            if keep and t1 - t0 > 1e-12:
+                out.append((a + t0 * d, a + t1 * d))
+    return out
 
 
 def _on_plank(flat, panel, x):
@@ -204,7 +238,7 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
             poly = _clip(_clip(outline, x0, True), x1, False)
             if len(poly) < 3 or polygon_area(poly) < MIN_PIECE_AREA:
                 continue  # nothing there (a plank end trimmed to a point)
-            cl = [s for s in (_clip_segment(centre[i], centre[i + 1], x0, x1) for i in range(len(centre) - 1)) if s]
+            cl = clip_to_outline(centre, poly)
             marks = [
                 s for s in (_clip_segment(np.asarray(l), np.asarray(r), x0, x1) for l, r in zip(f.left, f.right)) if s
             ]
@@ -217,11 +251,12 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
                 x0,
             )
             pc.plank, pc.plank_start = pid, float(lo)
-            # a plank's end cuts, on its first and last piece: how far each is set back across it
+            # a plank's end cuts, on its first and last piece: how far each is set back along it
+            (sl, sr), (el, er) = f.end_corners
             if k == 0:
-                pc.start_cut = abs(float(f.left[0][0] - f.right[0][0]))
+                pc.start_cut = abs(float(f.left[sl][0] - f.right[sr][0]))
             if k == n - 1:
-                pc.end_cut = abs(float(f.left[-1][0] - f.right[-1][0]))
+                pc.end_cut = abs(float(f.left[el][0] - f.right[er][0]))
             pieces.append(pc)
     return pieces
 

@@ -86,7 +86,9 @@ def panel_geometry(panel, mesh):
     """Along a panel (a geopat.Panel, model units): |K| of the reference surface at its centre
     points, the curvature kappa of its centreline and its twist rate theta (the turning rate of
     the strip's normal about the centreline), as numpy arrays."""
-    C, L, R = panel.centre, panel.left, panel.right
+    C = panel.centre
+    # the whole rulings (a border cut may leave a ruling a point, which has no direction)
+    L, R = (panel.full_left, panel.full_right) if panel.trimmed else (panel.left, panel.right)
     faces, bary = [], []
     for q in C:
         f, b = mesh.closest_point(q)

@@ -12,8 +12,11 @@ Used by the parametric Panels and FlatPanels objects; callable headless:
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 import geopat
 
+from .export import clip_to_outline, flat_outline
 from .patterns import PatternSpec, pattern_on_face
 from .surfaces import as_surface
 
@@ -104,20 +107,39 @@ class PanelsResult:
 
 
 def ruled_face(panel, tolerance):
-    """A Part face for a panel: a B-spline surface of degree 1 across the strip (its rulings) and
-    fitted along it through the rulings' ends within ``tolerance``; for a panel trimmed at the
-    border, the surface is fitted to the whole strip and the face cut to the trimmed outline (its
-    (u, v) polygon on that surface), so that it stays smooth."""
+    """A Part face for a panel. Untrimmed: a B-spline surface of degree 1 across the strip (its
+    rulings) fitted along it through the rulings' ends within ``tolerance``. Trimmed at the border:
+    the whole strip exactly (degree 1 both ways through every ruling, its planar quads: a smooth fit
+    through the stations a border cut puts close together folds), cut to the trimmed outline (its
+    (u, v) polygon on that surface), so that its area is its development's."""
     import Part
     from FreeCAD import Base, Vector
 
-    trimmed = panel.trimmed
-    left, right = (panel.full_left, panel.full_right) if trimmed else (panel.left, panel.right)
-    rows = [[Vector(*l), Vector(*r)] for l, r in zip(left, right)]
-    surf = Part.BSplineSurface()
-    surf.approximate(Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance), ParamType="ChordLength")
-    if not trimmed:
+    if not panel.trimmed:
+        rows = [[Vector(*l), Vector(*r)] for l, r in zip(panel.left, panel.right)]
+        surf = Part.BSplineSurface()
+        surf.approximate(
+            Points=rows, DegMin=1, DegMax=3, Continuity=2, Tolerance=float(tolerance), ParamType="ChordLength"
+        )
         return surf.toShape()
+    L, R = np.asarray(panel.full_left, dtype=float), np.asarray(panel.full_right, dtype=float)
+    step = 0.5 * (np.linalg.norm(np.diff(L, axis=0), axis=1) + np.linalg.norm(np.diff(R, axis=0), axis=1))
+    keep = np.concatenate([[True], step > 1e-9 * (1.0 + np.abs(L).max())])
+    L, R, step = L[keep], R[keep], step[keep[1:]]
+    knots = np.concatenate([[0.0], np.cumsum(step)])
+    knots /= knots[-1]
+    surf = Part.BSplineSurface()
+    surf.buildFromPolesMultsKnots(
+        [[Vector(*l), Vector(*r)] for l, r in zip(L, R)],
+        [2] + [1] * (len(knots) - 2) + [2],
+        [2, 2],
+        [float(k) for k in knots],
+        [0.0, 1.0],
+        False,
+        False,
+        1,
+        1,
+    )
     ring = [surf.parameter(Vector(*x)) for x in list(panel.left) + list(panel.right)[::-1]]
     edges = []
     for a, b in zip(ring, ring[1:] + ring[:1]):
@@ -128,6 +150,33 @@ def ruled_face(panel, tolerance):
     if not face.isValid():
         raise ValueError("a trimmed panel's face is not valid: raise the fitting tolerance or turn trimming off")
     return face
+
+
+def border_offsets(face, points):
+    """For 3D points near a Part face (the corners of planks' outlines, mm): how far inside its
+    border each one's foot on the surface lies (OpenCASCADE's projection onto the face's surface,
+    then its distance to the face's wires), or, negative, how far it hangs over the border (the
+    foot outside the face, or the point beside the surface's edge: its offset within the tangent
+    plane there). A plank standing off the surface does not hang over it. A numpy array."""
+    import Part
+    from FreeCAD import Vector
+
+    wires = Part.Compound(face.Wires)
+    surf = face.Surface
+    out = []
+    for q in points:
+        q = Vector(*[float(x) for x in q])
+        u, v = surf.parameter(q)
+        foot = surf.value(u, v)
+        n = surf.normal(u, v)
+        d = q - foot
+        beside = (d - n * d.dot(n)).Length
+        edge = wires.distToShape(Part.Vertex(foot))[0]
+        if beside > 1e-3 * d.Length + 1e-6:
+            out.append(-beside)
+        else:
+            out.append(edge if face.isInside(foot, 1e-6, True) else -edge)
+    return np.array(out)
 
 
 def panels_on_face(
@@ -264,10 +313,17 @@ def flat_layout(flats, ids, spacing, texts=True):
         def v(p):
             return Vector(float(p[0]), float(p[1]) + dy, 0.0)
 
-        ring = [v(p) for p in left] + [v(p) for p in right[::-1]]
+        outline = flat_outline(f)
+        ring = [v(p) for p in outline]
         outlines.append(Part.makePolygon(ring + [ring[0]]))
-        centres.append(Part.makePolygon([v(p) for p in centre]))
-        rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(left, right)]
+        runs = []  # the centreline's parts on the plank, as polylines
+        for a, b in clip_to_outline(centre, outline):
+            if runs and np.linalg.norm(runs[-1][-1] - a) <= 1e-9 * (1.0 + np.abs(a).max()):
+                runs[-1].append(b)
+            else:
+                runs.append([a, b])
+        centres.append(Part.Compound([Part.makePolygon([v(p) for p in run]) for run in runs]))
+        rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(left, right) if np.linalg.norm(l - r) > 1e-9]
         mid = centre[len(centre) // 2]
         labels.append(v(mid))
         h = 0.4 * f.min_width

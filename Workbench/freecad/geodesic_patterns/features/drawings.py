@@ -66,17 +66,18 @@ def plank_shape(flat, pid, joints=()):
 
 
 def plank_end_corners(flat):
-    """The corners of a flat plank's two end cuts, in the coordinates of plank_shape:
-    ((left start, right start), (left end, right end)), (x, y) each. An end cut square to the
-    plank has its two corners at one x; one along an oblique border is set back by their
-    difference in x."""
+    """The corners of a flat plank's two end cuts (where each meets the long edges), in the
+    coordinates of plank_shape: ((left start, right start), (left end, right end)), (x, y) each.
+    An end cut square to the plank has its two corners at one x; one along an oblique border is
+    set back by their difference in x."""
     outline = export.flat_outline(flat)
     x0, y0 = float(outline[:, 0].min()), float(outline[:, 1].min())
 
     def at(p):
         return (float(p[0]) - x0, float(p[1]) - y0)
 
-    return (at(flat.left[0]), at(flat.right[0])), (at(flat.left[-1]), at(flat.right[-1]))
+    (sl, sr), (el, er) = flat.end_corners
+    return (at(flat.left[sl]), at(flat.right[sr])), (at(flat.left[el]), at(flat.right[er]))
 
 
 class FlatPanelPiece(Feature):

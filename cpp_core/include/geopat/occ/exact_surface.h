@@ -25,6 +25,12 @@ class ExactSurface {
   /// The point of the face's boundary (its trimming curves in the parameter plane) nearest to
   /// uv, in parameters; uv itself when the face has no boundary curves.
   virtual Eigen::Vector2d projectToBoundary(const Eigen::Vector2d& uv) const = 0;
+  /// Whether the face has the point of parameters uv (inside its boundary or on it); by default,
+  /// whether uv lies in the parameter rectangle.
+  virtual bool contains(const Eigen::Vector2d& uv) const {
+    const Eigen::Vector4d b = bounds();
+    return uv[0] >= b[0] && uv[0] <= b[1] && uv[1] >= b[2] && uv[1] <= b[3];
+  }
 };
 
 }  // namespace geopat

@@ -3,6 +3,7 @@
 // (gaps and overlaps between neighbours, distance to the reference surface).
 #pragma once
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "geopat/pattern/spacing.h"
@@ -33,7 +34,9 @@ struct Panel {
   /// straight when unrolled) and the pattern curve it was built on.
   double centreOffset = 0;
   /// After trimToBoundary: the rulings' ends before the cut (the smooth strip a face is fitted
-  /// to and then trimmed); empty when the panel was not trimmed.
+  /// to and then trimmed, and which is unrolled); empty when the panel was not trimmed. The
+  /// centre points of a trimmed panel are those of the whole rulings (beyond an end cut they lie
+  /// off the plank).
   std::vector<Eigen::Vector3d> fullLeft, fullRight;
   /// Quads i (between rulings i and i+1) whose rulings cross inside the panel: the developable's
   /// edge of regression runs through it there (a fold: narrow the panel or split the pattern).
@@ -51,11 +54,16 @@ Panel makePanel(std::vector<Eigen::Vector3d> centre, std::vector<Eigen::Vector3d
                 std::vector<Eigen::Vector3d> right, std::vector<double> s = {},
                 std::vector<Eigen::Vector3d> fullLeft = {}, std::vector<Eigen::Vector3d> fullRight = {});
 
-/// Cuts each ruling of a panel where it leaves the mesh over the boundary (a point is over the
-/// surface when its closest surface point lies below or above it, not beside it). Rulings whose
-/// centre is not over the surface, or left with no length, are dropped. Returns how many
-/// rulings were cut or dropped.
-int trimToBoundary(const SurfaceMesh& mesh, Panel& panel);
+/// A panel cut where it leaves the mesh over its boundary (a point is over the surface when its
+/// closest surface point lies below or above it, not beside it): on every ruling, the longest
+/// part over the surface is kept (left and right become its ends; centre, fullLeft and fullRight
+/// stay the whole ruling's). Where the strip ends at the border it first goes on in the plane of
+/// its last quad (up to two widths), so that an oblique border cuts it along the curve where the
+/// strip meets it: stations are put wherever one of 9 lines along the strip (t = 0, 1/8, ..., 1
+/// across it) crosses the border, so the cut follows the border to within the chord of W / 8.
+/// A strip that leaves the surface and comes back is returned as its pieces; an untouched panel
+/// is returned as it was (fullLeft empty).
+std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& panel);
 
 /// The binormal method: the rectifying developable of the curve (the tangent planes' envelope
 /// along it: rulings along the Darboux direction kappa_n u - tau_g T, i.e. tau T + kappa B for a
@@ -90,14 +98,20 @@ std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::
 /// A panel unrolled into the plane: the same rulings, centreline from the origin along +x.
 struct FlatPanel {
   std::vector<Eigen::Vector2d> centre, left, right;
-  double length = 0;                  ///< centreline length (equal to the 3D one)
+  double length = 0;                  ///< centreline length (equal to the 3D one; trimmed: its part on the plank)
   double centrelineDeviation = 0;     ///< largest distance of the centreline from its chord, / its length
   double lengthError = 0;             ///< largest relative change of a boundary or centreline length
-  double minWidth = 0, maxWidth = 0;  ///< width across the centreline, left to right
+  double minWidth = 0, maxWidth = 0;  ///< width across the centreline, left to right (trimmed: before the cut)
   double gaussianCurvature = 0;       ///< stripGaussianCurvature of the 3D strip it was unrolled from
+  /// Where each end cut meets the plank's long edges: the indices of left and right (start left,
+  /// start right, end left, end right). A ruling's cut has both at one index; a cut along an
+  /// oblique border runs from left[startLeft] back along the left points, across to the right and
+  /// on to right[startRight] (the first points of each edge not cut by the border).
+  std::array<int, 4> endCorners{0, 0, 0, 0};
 };
 
-/// The exact development of a panel (its triangulation L-C-R unfolded triangle by triangle).
+/// The exact development of a panel (its triangulation L-C-R unfolded triangle by triangle; a
+/// trimmed panel's whole strip, each cut end at its parameter along its ruling's image).
 FlatPanel unroll(const Panel& panel);
 
 /// Largest |2 pi - angle sum| over the centre vertices of the panel's triangulation (zero for a
