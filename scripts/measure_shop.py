@@ -1,5 +1,5 @@
 """Figures of the shop outputs on the bundled roof, printed as a table: how close the planks come
-to the roof's edge, how far apart neighbouring joints are with and without a stagger, how many
+to the roof's edge (and how exactly their end cuts follow it), how far apart neighbouring joints are with and without a stagger, how many
 shelves the pieces' lengths fill, and the laths of a geodesic web (their bow). The numbers the
 README and the issue notes quote.
 
@@ -13,6 +13,7 @@ import numpy as np
 import Part
 
 from freecad.geodesic_patterns import api, export
+from freecad.geodesic_patterns.compute import panels
 
 
 def border_distances(roof, pan, step=250.0):
@@ -22,6 +23,17 @@ def border_distances(roof, pan, step=250.0):
     for e in roof.Shape.Face1.OuterWire.Edges:
         pts += e.discretize(max(2, int(e.Length / step)))
     return np.array([planks.distToShape(Part.Vertex(p))[0] for p in pts])
+
+
+def cut_offsets(roof, pan):
+    """How far inside the roof's edge (mm; negative: hanging over it, in the tangent plane) the
+    planks' outline points lie: those where a border cut made them, and the others."""
+    cut, rest = [], []
+    for p in pan.Proxy.panels_result(pan).panels:
+        c, k = panels.cut_points(p)
+        cut, rest = cut + c, rest + k
+    face = roof.Shape.Face1
+    return panels.border_offsets(face, cut), panels.border_offsets(face, rest)
 
 
 def neighbour_joint_offsets(pan, nest):
@@ -61,6 +73,18 @@ def main():
             "  %-19s roof edge to the nearest plank: median %4.0f mm, 95th percentile %4.0f mm, max %4.0f mm "
             "(%d planks, coverage %.3f)"
             % (method, np.median(d), np.percentile(d, 95), d.max(), pan.Panels, pat.Coverage)
+        )
+        on_cut, other = cut_offsets(roof, pan)
+        print(
+            "  %-19s border cuts: %d outline points within %.1e mm of the roof's edge; of all %d outline points none "
+            "hangs over it by more than %.1e mm"
+            % (
+                "",
+                len(on_cut),
+                np.abs(on_cut).max(),
+                len(on_cut) + len(other),
+                max(0.0, -min(on_cut.min(), other.min())),
+            )
         )
         if method == "parallel transport":
             flat = api.make_flat_panels(pan)

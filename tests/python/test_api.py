@@ -519,19 +519,20 @@ def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
         for q in list(p.left) + list(p.right):
             u, v = face.Surface.parameter(App.Vector(*q))
             assert u0 - 1e-6 <= u <= u1 + 1e-6 and v0 - 1e-6 <= v <= v1 + 1e-6
-    # and the planks' end cuts lie on the border, the corners where they meet the long edges
-    # included (before, a plank stopped at the last ruling station inside, up to 2.2 m short, and
-    # then at the ruling where its centreline crossed the border, a triangle short on one side);
-    # measured in the surface against the exact face (the mesh's border is its chords), and no
-    # outline point hangs over the border by more than 1 mm
+    # and every point where a plank was cut lies on the border (before, a plank stopped at the last
+    # ruling station inside, up to 2.2 m short, and then at the ruling where its centreline crossed
+    # the border, a triangle short on one side); measured in the surface against the exact face
+    # (the mesh's border is its chords); no outline point hangs over the border by more than 1 mm,
+    # and the end cuts run from corner to corner along it
     cut, rest = [], []
     for p, fl in zip(res.panels, res.flats):
+        c, k = panels.cut_points(p)
+        cut, rest = cut + c, rest + k
         (sl, sr), (el, er) = fl.end_corners
-        cut += list(p.left[: sl + 1]) + list(p.right[: sr + 1]) + list(p.left[el:]) + list(p.right[er:])
-        rest += list(p.left[sl + 1 : el]) + list(p.right[sr + 1 : er])
+        assert sl + sr > 0 and el + er < 2 * (len(p) - 1), "an end cut along the border, not a ruling"
     on_cut, elsewhere = panels.border_offsets(face, cut), panels.border_offsets(face, rest)
     print(
-        "end cuts: %d points, within %.1e mm of the roof's edge; overhang of all %d outline points at most %.1e mm"
+        "border cuts: %d points, within %.1e mm of the roof's edge; overhang of all %d outline points at most %.1e mm"
         % (len(cut), np.abs(on_cut).max(), len(cut) + len(rest), max(0.0, -min(on_cut.min(), elsewhere.min())))
     )
     assert np.abs(on_cut).max() < 1.0 and min(on_cut.min(), elsewhere.min()) > -1.0

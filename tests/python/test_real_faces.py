@@ -264,3 +264,32 @@ def test_sizes_that_would_exhaust_memory_are_refused_at_once():
         proposed = float(str(e).split("use max_edge_length >= ")[1].split()[0])
     mesh = geopat.SurfaceMesh.from_brep(roof_hole, max_edge_length=proposed, max_vertices=20000)
     assert mesh.n_vertices <= 20000
+
+
+def test_planks_on_a_real_bspline_face_are_cut_at_its_border(doc):
+    # pro5557_bsurf: a B-spline face of a bug report, its border curved in the parameter plane;
+    # a parallel-transport pattern at an eighth of its size, binormal planks cut at the border:
+    # every point a cut made lies on the face's border (OpenCASCADE's projection onto the surface,
+    # then the distance to the face's wires), and no outline point hangs over the border
+    shape = Part.Shape()
+    shape.read(os.path.join(DATA, "faces", "pro5557_bsurf.brep"))
+    face = shape.Faces[0]
+    obj = doc.addObject("Part::Feature", "Face")
+    obj.Shape = face
+    size = face.BoundBox.DiagonalLength
+    pat = api.make_pattern(obj, "Face1", width=size / 8, method="parallel transport")
+    pan = api.make_panels(pat)
+    doc.recompute()
+    assert "Invalid" not in pan.State and pan.Panels >= 1
+    cut, kept = [], []
+    for p in pan.Proxy.panels_result(pan).panels:
+        c, k = panels.cut_points(p)
+        cut, kept = cut + c, kept + k
+    on_cut = panels.border_offsets(face, cut)
+    every = np.concatenate([on_cut, panels.border_offsets(face, kept)])
+    print(
+        "pro5557_bsurf: %d planks, %d of %d outline points cut, within %.1e of the border (size %.0f), overhang at "
+        "most %.1e" % (pan.Panels, len(cut), len(every), np.abs(on_cut).max(), size, max(0.0, -every.min()))
+    )
+    assert len(cut) > 20
+    assert np.abs(on_cut).max() < 1e-3 * size and every.min() > -1e-3 * size

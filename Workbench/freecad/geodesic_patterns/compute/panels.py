@@ -152,6 +152,18 @@ def ruled_face(panel, tolerance):
     return face
 
 
+def cut_points(panel):
+    """A panel's outline points split in two lists: those a border cut made (where a ruling was cut,
+    on the border by construction) and the others (ruling ends as the strip has them)."""
+    cut, kept = [], []
+    if not panel.trimmed:
+        return cut, list(panel.left) + list(panel.right)
+    for end, full in ((panel.left, panel.full_left), (panel.right, panel.full_right)):
+        for q, f in zip(end, full):
+            (cut if np.linalg.norm(np.asarray(q) - np.asarray(f)) > 1e-9 * (1.0 + np.abs(f).max()) else kept).append(q)
+    return cut, kept
+
+
 def border_offsets(face, points):
     """For 3D points near a Part face (the corners of planks' outlines, mm): how far inside its
     border each one's foot on the surface lies (OpenCASCADE's projection onto the face's surface,
