@@ -437,3 +437,17 @@ def test_the_admissibility_table_reads_small_values_in_their_units(doc):
     for row, r in zip(table[1:], adm.Proxy.result.rows):
         assert float(row[k]) == pytest.approx(r.K_max * 1e6, rel=1e-3) and float(row[k]) > 0
         assert float(row[e]) == pytest.approx(r.strain * 1e3, rel=1e-3) and float(row[e]) > 0
+
+
+def test_a_centreline_is_clipped_to_its_plank_outline():
+    # a trapezoid (an end cut at 45 degrees) and a line through it along x: the part inside runs
+    # from x = 0 to where the slanted end crosses y = 0.5, exactly; a zig-zag outline leaves two parts
+    trapezoid = np.array([[0.0, 0.0], [4.0, 0.0], [3.0, 1.0], [0.0, 1.0]])
+    line = np.array([[-1.0, 0.5], [1.0, 0.5], [5.0, 0.5]])
+    parts = export.clip_to_outline(line, trapezoid)
+    assert len(parts) == 2  # one per segment of the polyline inside
+    assert parts[0][0] == pytest.approx([0.0, 0.5]) and parts[-1][1] == pytest.approx([3.5, 0.5])
+    notch = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [2.5, 1.0], [2.0, 0.2], [1.5, 1.0], [0.0, 1.0]])
+    parts = export.clip_to_outline(np.array([[-1.0, 0.5], [5.0, 0.5]]), notch)
+    xs = sorted((round(float(a[0]), 9), round(float(b[0]), 9)) for a, b in parts)
+    assert xs == [(0.0, 1.8125), (2.1875, 4.0)]

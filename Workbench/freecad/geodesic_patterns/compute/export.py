@@ -104,10 +104,32 @@ def _clip_segment(a, b, x0, x1):
 def flat_outline(flat):
     """The closed outline of a flat plank (a geopat.FlatPanel): its left edge, then its right edge
     backwards (N x 2), without repeated points (a plank cut to a point at an oblique border has
-    its left and right ends meet there)."""
-    ring = np.vstack([flat.left, flat.right[::-1]])
-    step = np.linalg.norm(np.diff(ring, axis=0, append=ring[:1]), axis=1)
-    return ring[step > 1e-9 * (1.0 + np.abs(ring).max())]
+    its left and right ends meet there) and without the points that lie on the straight line
+    through their neighbours (within 1e-9 of its size: the stations a border cut puts along the
+    long edges); the end cuts' corners are always kept (the drawings dimension them)."""
+    left, right = np.asarray(flat.left), np.asarray(flat.right)
+    ring = np.vstack([left, right[::-1]])
+    (sl, sr), (el, er) = flat.end_corners
+    n = len(left)
+    corners = {sl, el, n + len(right) - 1 - sr, n + len(right) - 1 - er}
+    tol = 1e-9 * (1.0 + np.abs(ring).max())
+    keep = []
+    for i, p in enumerate(ring):
+        if keep and np.linalg.norm(p - ring[keep[-1]]) <= tol:
+            continue  # a repeated point
+        if i in corners or not keep or i + 1 == len(ring):
+            keep.append(i)
+            continue
+        a, b = ring[keep[-1]], ring[i + 1]
+        ab = b - a
+        off = abs(ab[0] * (p - a)[1] - ab[1] * (p - a)[0]) / max(np.linalg.norm(ab), 1e-300)
+        inside = 0.0 <= np.dot(p - a, ab) <= np.dot(ab, ab)
+        if off > tol or not inside:
+            keep.append(i)
+    out = ring[keep]
+    if len(out) > 1 and np.linalg.norm(out[-1] - out[0]) <= tol:
+        out = out[:-1]
+    return out
 
 
 def _inside(poly, pts):
@@ -124,21 +146,28 @@ def clip_to_outline(points, outline):
     """The parts of the polyline ``points`` (N x 2) inside the closed ``outline``, as segments
     ((a, b) pairs): a plank's centreline, where the border cut it off at an end, stops at the cut."""
     pts, poly = np.asarray(points, dtype=float), np.asarray(outline, dtype=float)
-    e0, e1 = poly, np.roll(poly, -1, axis=0)
-    out = []
-    for a, b in zip(pts[:-1], pts[1:]):
-        d, f = b - a, e1 - e0
-        den = d[0] * f[:, 1] - d[1] * f[:, 0]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = ((e0[:, 0] - a[0]) * f[:, 1] - (e0[:, 1] - a[1]) * f[:, 0]) / den
-            u = ((e0[:, 0] - a[0]) * d[1] - (e0[:, 1] - a[1]) * d[0]) / den
-        hit = np.isfinite(t) & (t > 0) & (t < 1) & (u >= 0) & (u <= 1)
-        ts = np.unique(np.concatenate([[0.0, 1.0], t[hit]]))
-        mids = a + 0.5 * (ts[:-1] + ts[1:])[:, None] * d
-        for (t0, t1), keep in zip(zip(ts[:-1], ts[1:]), _inside(poly, mids)):
-            if keep and t1 - t0 > 1e-12:
-                out.append((a + t0 * d, a + t1 * d))
-    return out
+    if len(pts) < 2 or len(poly) < 3:
+        return []
+    a, d = pts[:-1], np.diff(pts, axis=0)  # segments a + t d
+    e0 = poly
+    f = np.roll(poly, -1, axis=0) - poly  # edges e0 + u f
+    w = e0[None, :, :] - a[:, None, :]
+    den = d[:, None, 0] * f[None, :, 1] - d[:, None, 1] * f[None, :, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (w[..., 0] * f[None, :, 1] - w[..., 1] * f[None, :, 0]) / den
+        u = (w[..., 0] * d[:, None, 1] - w[..., 1] * d[:, None, 0]) / den
+    hit = np.isfinite(t) & (t > 0) & (t < 1) & (u >= 0) & (u <= 1)
+    pieces = []  # (segment, t0, t1)
+    for k in range(len(a)):
+        ts = np.unique(np.concatenate([[0.0, 1.0], t[k][hit[k]]]))
+        pieces += [(k, t0, t1) for t0, t1 in zip(ts[:-1], ts[1:]) if t1 - t0 > 1e-12]
+    if not pieces:
+        return []
+    idx = np.array([p[0] for p in pieces])
+    t0, t1 = np.array([p[1] for p in pieces]), np.array([p[2] for p in pieces])
+    mids = a[idx] + (0.5 * (t0 + t1))[:, None] * d[idx]
+    keep = _inside(poly, mids)
+    return [(a[k] + x * d[k], a[k] + y * d[k]) for k, x, y, ok in zip(idx, t0, t1, keep) if ok]
 
 
 def _on_plank(flat, panel, x):

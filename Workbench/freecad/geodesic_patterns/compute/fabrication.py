@@ -89,6 +89,19 @@ def panel_geometry(panel, mesh):
     C = panel.centre
     # the whole rulings (a border cut may leave a ruling a point, which has no direction)
     L, R = (panel.full_left, panel.full_right) if panel.trimmed else (panel.left, panel.right)
+    if panel.trimmed:
+        # the stations a border cut put in between two rulings lie in their planar quad: their
+        # differences over a sliver of a quad would be noise, not curvature or twist
+        s = np.asarray(panel.s)
+        gaps = np.diff(s)
+        least = 0.3 * float(np.median(gaps[gaps > 0])) if np.any(gaps > 0) else 0.0
+        keep = [0]
+        for i in range(1, len(s)):
+            if s[i] - s[keep[-1]] >= least or i == len(s) - 1:
+                keep.append(i)
+        if len(keep) > 2 and s[keep[-1]] - s[keep[-2]] < least:
+            del keep[-2]
+        C, L, R = np.asarray(C)[keep], np.asarray(L)[keep], np.asarray(R)[keep]
     faces, bary = [], []
     for q in C:
         f, b = mesh.closest_point(q)
