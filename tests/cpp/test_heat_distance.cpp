@@ -169,3 +169,49 @@ TEST(HeatDistance, ComponentsWithoutSourcesAreInfinitelyFar) {
   EXPECT_THROW(solver.fromVertices({}), InvalidInput);
   EXPECT_THROW(solver.fromVertices({17}), InvalidInput);
 }
+
+TEST(HeatDistance, NeedleTrianglesGiveTheRightDistances) {
+  // A plane grid whose odd columns are moved to within a thousandth of a cell of the next even
+  // one: half the triangles are needles 1000 times longer than wide (smallest angle about 0.06
+  // degrees), which the validator accepts (positive area). The distances must stay those of the
+  // plane with the default options.
+  const int n = 40;
+  const double h = 1.0 / n;
+  Eigen::MatrixX3d V((n + 1) * (n + 1), 3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << (i + (i % 2 ? 0.999 : 0.0)) * h, j * h, 0;
+  Eigen::MatrixX3i F(2 * n * n, 3);
+  int t = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      F.row(t++) << a, b, c;
+      F.row(t++) << a, c, d;
+    }
+  const SurfaceMesh m(V, F);
+  double smallest = M_PI;
+  for (int f = 0; f < m.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) smallest = std::min(smallest, m.cornerAngles()(f, k));
+  const int src = (n / 2) * (n + 1) + n / 2;
+  auto meanError = [&](const HeatDistanceOptions& o) {
+    const Eigen::VectorXd d = HeatDistanceSolver(m, o).fromVertices({src});
+    double sum = 0;
+    int cnt = 0;
+    for (int v = 0; v < m.numVertices(); ++v) {
+      const double exact = (V.row(v) - V.row(src)).norm();
+      if (exact < 0.2) continue;
+      sum += std::abs(d[v] - exact) / exact;
+      ++cnt;
+    }
+    return sum / cnt;
+  };
+  HeatDistanceOptions plain;
+  plain.intrinsicDelaunay = false;
+  const double def = meanError(HeatDistanceOptions{}), without = meanError(plain);
+  std::printf(
+      "needles (smallest angle %.3f deg): mean relative error %.4f with the defaults, %.4f on the mesh's own "
+      "triangles\n",
+      smallest * 180 / M_PI, def, without);
+  EXPECT_LT(smallest * 180 / M_PI, 0.1);
+  EXPECT_LT(def, 0.03);
+}
