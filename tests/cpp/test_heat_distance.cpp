@@ -104,12 +104,14 @@ TEST(HeatDistance, DistanceToACurveOnAPlane) {
   EXPECT_LT(sum / n, 0.01);
 }
 
-TEST(HeatDistance, IntrinsicDelaunayHelpsOnPoorTriangles) {
-  // A sheared grid: every triangle obtuse, with negative cotangent weights.
-  const int n = 40;
+namespace {
+
+// A plane grid of n x n squares, two triangles each, its vertex (i, j) at at(i, j).
+template <class At>
+SurfaceMesh planeGrid(int n, At at) {
   Eigen::MatrixX3d V((n + 1) * (n + 1), 3);
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << i * 0.1 + j * 0.09, j * 0.02, 0;
+    for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) = at(i, j).transpose();
   Eigen::MatrixX3i F(2 * n * n, 3);
   int t = 0;
   for (int j = 0; j < n; ++j)
@@ -118,25 +120,36 @@ TEST(HeatDistance, IntrinsicDelaunayHelpsOnPoorTriangles) {
       F.row(t++) << a, b, c;
       F.row(t++) << a, c, d;
     }
-  const SurfaceMesh m(V, F);
+  return SurfaceMesh(V, F);
+}
+
+// Mean relative error of heat distances from vertex src on a plane mesh, beyond `from` of it.
+double planeError(const SurfaceMesh& m, int src, const HeatDistanceOptions& o, double from = 0.2) {
+  const Eigen::VectorXd d = HeatDistanceSolver(m, o).fromVertices({src});
+  double sum = 0;
+  int cnt = 0;
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const double exact = (m.vertices().row(v) - m.vertices().row(src)).norm();
+    if (exact < from) continue;
+    sum += std::abs(d[v] - exact) / exact;
+    ++cnt;
+  }
+  return sum / cnt;
+}
+
+}  // namespace
+
+TEST(HeatDistance, IntrinsicDelaunayHelpsOnPoorTriangles) {
+  // A sheared grid: every triangle obtuse, with negative cotangent weights.
+  const int n = 40;
+  const SurfaceMesh m = planeGrid(n, [](int i, int j) { return Eigen::Vector3d(i * 0.1 + j * 0.09, j * 0.02, 0); });
   const IntrinsicTriangulation idt = intrinsicDelaunay(m);
   EXPECT_GT(idt.flips, 0);
   for (size_t k = 0; k < idt.T.size(); ++k) EXPECT_EQ(idt.l[k].size(), 3);
   auto meanError = [&](bool useIdt) {
     HeatDistanceOptions o;
     o.intrinsicDelaunay = useIdt;
-    const HeatDistanceSolver solver(m, o);
-    const int src = (n / 2) * (n + 1) + n / 2;
-    const Eigen::VectorXd d = solver.fromVertices({src});
-    double sum = 0;
-    int cnt = 0;
-    for (int v = 0; v < m.numVertices(); ++v) {
-      const double exact = (V.row(v) - V.row(src)).norm();
-      if (exact < 0.2) continue;
-      sum += std::abs(d[v] - exact) / exact;
-      ++cnt;
-    }
-    return sum / cnt;
+    return planeError(m, (n / 2) * (n + 1) + n / 2, o);
   };
   const double plain = meanError(false), delaunay = meanError(true);
   EXPECT_LT(delaunay, plain);
@@ -177,34 +190,13 @@ TEST(HeatDistance, NeedleTrianglesGiveTheRightDistances) {
   // plane with the default options.
   const int n = 40;
   const double h = 1.0 / n;
-  Eigen::MatrixX3d V((n + 1) * (n + 1), 3);
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << (i + (i % 2 ? 0.999 : 0.0)) * h, j * h, 0;
-  Eigen::MatrixX3i F(2 * n * n, 3);
-  int t = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
-      F.row(t++) << a, b, c;
-      F.row(t++) << a, c, d;
-    }
-  const SurfaceMesh m(V, F);
+  const SurfaceMesh m =
+      planeGrid(n, [h](int i, int j) { return Eigen::Vector3d((i + (i % 2 ? 0.999 : 0.0)) * h, j * h, 0); });
   double smallest = M_PI;
   for (int f = 0; f < m.numFaces(); ++f)
     for (int k = 0; k < 3; ++k) smallest = std::min(smallest, m.cornerAngles()(f, k));
   const int src = (n / 2) * (n + 1) + n / 2;
-  auto meanError = [&](const HeatDistanceOptions& o) {
-    const Eigen::VectorXd d = HeatDistanceSolver(m, o).fromVertices({src});
-    double sum = 0;
-    int cnt = 0;
-    for (int v = 0; v < m.numVertices(); ++v) {
-      const double exact = (V.row(v) - V.row(src)).norm();
-      if (exact < 0.2) continue;
-      sum += std::abs(d[v] - exact) / exact;
-      ++cnt;
-    }
-    return sum / cnt;
-  };
+  auto meanError = [&](const HeatDistanceOptions& o) { return planeError(m, src, o); };
   HeatDistanceOptions plain;
   plain.intrinsicDelaunay = false;
   const double def = meanError(HeatDistanceOptions{}), without = meanError(plain);
