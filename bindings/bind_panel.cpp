@@ -37,7 +37,9 @@ void bindPanelResults(py::module_& m) {
           "trimmed", [](const Panel& p) { return !p.fullLeft.empty(); }, "cut at the border")
       .def_readonly("max_twist", &Panel::maxTwist, "largest quad non-planarity / the quad's diagonal")
       .def_readonly("centre_offset", &Panel::centreOffset, "largest distance of the centreline from the curve")
-      .def_readonly("curve", &Panel::curve, "index of the pattern curve it follows")
+      .def_readwrite("curve", &Panel::curve,
+                     "index of the pattern curve it follows (border rows: before the first, -1, -2, ...; after the "
+                     "last, n, n + 1, ...)")
       .def("__len__", [](const Panel& p) { return p.centre.size(); })
       .def("__repr__", [](const Panel& p) {
         return "<geopat.Panel " + std::to_string(p.centre.size()) + " rulings, curve " + std::to_string(p.curve) + ">";
@@ -118,6 +120,16 @@ void bindPanel(py::module_& m) {
       "Thesis Algorithm 5 on curves traced at width / 2: panels along the even curves trimmed at the odd\n"
       "ones (strips split where near-tangent rulings are dropped). Returns a PanelSet.");
   m.def("unroll_panel", &unroll, py::arg("panel"), "The exact development of a Panel: a FlatPanel.");
+  m.def(
+      "trim_to_boundary",
+      [](const SurfaceMesh& mesh, const Panel& panel) {
+        py::gil_scoped_release nogil;
+        return trimToBoundary(mesh, panel);
+      },
+      py::arg("mesh"), py::arg("panel"),
+      "The panel cut where it leaves `mesh` over its border (as binormal_panels(trim=True) cuts): its\n"
+      "pieces on the surface (none when it lies beside it), a list of Panel. The panel may have been\n"
+      "made on another mesh (a mesh of the surface continued past the border).");
   m.def("panel_gap", &measureGap, py::arg("a"), py::arg("b"),
         "Gap and overlap between the facing boundaries of two neighbouring panels: a PanelGap.");
   m.def("panel_surface_distance", &distanceToSurface, py::arg("mesh"), py::arg("panel"),

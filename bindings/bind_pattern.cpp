@@ -171,6 +171,21 @@ void bindPattern(py::module_& m) {
   const WebOptions web0;
   const SegmentationOptions seg0;
   m.def(
+      "border_rows",
+      [](const SurfaceMesh& mesh, const py::list& curves, double width, int maxRows) {
+        const auto cs = curvesOf(mesh, curves);
+        py::gil_scoped_release nogil;
+        const BorderRows b = borderRows(mesh, cs, width, maxRows);
+        return std::make_pair(b.before, b.after);
+      },
+      py::arg("mesh"), py::arg("curves"), py::arg("width"), py::arg("max_rows") = 4,
+      "The curves of the rows beyond a family's outermost curves (curves ordered across the surface,\n"
+      "`width` apart), where the surface reaches further: (rows before the first curve, outermost first;\n"
+      "rows after the last, innermost first), MeshCurve each. A row is the geodesic through the end of\n"
+      "a perpendicular geodesic `width` long from an outermost curve, along its tangent carried there;\n"
+      "where the border is nearer than a width, no row's centre is on the mesh and none is made (give\n"
+      "a mesh of the surface continued past its border for those).");
+  m.def(
       "parallel_transport_pattern",
       [](const SurfaceMesh& mesh, const py::object& start, const Eigen::Vector3d& direction, double width, double angle,
          double maxLength) {

@@ -21,6 +21,7 @@
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/panel/panels.h"
+#include "geopat/pattern/border_rows.h"
 #include "geopat/pattern/evolution.h"
 #include "geopat/pattern/fit_geodesic.h"
 #include "geopat/pattern/geodesic_web.h"

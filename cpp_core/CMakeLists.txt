@@ -25,6 +25,7 @@ add_library(geopat_core STATIC
   src/pattern/spacing.cpp
   src/pattern/pattern.cpp
   src/pattern/parallel_transport.cpp
+  src/pattern/border_rows.cpp
   src/pattern/evolution_steps.cpp
   src/pattern/evolution.cpp
   src/pattern/piecewise_evolution.cpp

@@ -43,12 +43,14 @@ def pytest_report_header(config):
 def end_cut_setbacks(flat, tol=1e-3):
     """How far a binormal flat plank's start and end cuts are set back along it, found from its
     outline alone: between the first (last) point of each long edge that lies on the edge's full
-    line (y at its extreme: the rectangle's side), which a border cut does not reach."""
+    line (y = +-d/2 about the straight centreline along x: the rectangle's sides), which a border
+    cut does not reach; an edge the border cuts all along has its end points there instead."""
     import numpy as np
 
     left, right = np.asarray(flat.left), np.asarray(flat.right)
+    half = 0.5 * flat.max_width
     ends = []
-    for pts, y in ((left, left[:, 1].max()), (right, right[:, 1].min())):
+    for pts, y in ((left, half), (right, -half)):
         on = np.nonzero(np.abs(pts[:, 1] - y) < tol)[0]
         ends.append((pts[on[0], 0], pts[on[-1], 0]) if len(on) else (pts[0, 0], pts[-1, 0]))
     return abs(ends[0][0] - ends[1][0]), abs(ends[0][1] - ends[1][1])

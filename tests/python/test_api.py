@@ -637,3 +637,44 @@ def test_objects_recomputed_one_by_one_hand_on_their_results(doc):
     assert "Invalid" in pat.State or "Error" in pat.State
     with pytest.raises(ValueError, match="failed at its last recompute"):
         pat.Proxy.in_memory(pat, "result")
+
+
+def test_border_rows_reach_the_border_where_the_pattern_stops_short():
+    # a plane 10 x 7, planks 3 wide across a source along x through the middle: the pattern's
+    # curves lie at x = 2, 5 and 8, so its planks cover 0.5 <= x <= 9.5 (63 of the 70 m2); the
+    # border rows beyond them, at x = -1 and 11 on the plane continued past its border, cut at it,
+    # cover the rest: exactly 70, every cut point on the border
+    plane = Part.makePlane(10, 7).Faces[0]
+    kw = dict(trim=True, uv=(5.0, 3.5), source_angle=0.0)
+    without = panels.panels_on_face(plane, 3.0, **kw)
+    res = panels.panels_on_face(plane, 3.0, border_rows=True, **kw)
+    area = [sum(export.polygon_area(export.flat_outline(f)) for f in r.flats) for r in (without, res)]
+    print(
+        "plane: %d planks cover %.9f m2, with the border rows %d cover %.9f of %.1f"
+        % (len(without.panels), area[0], len(res.panels), area[1], plane.Area)
+    )
+    assert area[0] == pytest.approx(63.0, abs=1e-6) and area[1] == pytest.approx(70.0, abs=1e-6)
+    assert [p.curve for p in res.panels] == [-1, 0, 1, 2, 3]
+    assert res.border.added == 2 and res.border.left_out == 0
+    cut = [q for p in res.panels for q in panels.cut_points(p)[0]]
+    assert max(min(abs(q[0]), abs(q[0] - 10), abs(q[1]), abs(q[1] - 7)) for q in cut) < 1e-6
+    assert len(res.gaps) == 4 and max(g.max_gap for g in res.gaps) < 1e-6  # the new rows butt on the old
+
+
+def test_border_rows_on_the_roof_are_kept_only_where_they_fit_the_surface(doc):
+    # on the roof the surface continued past its left edge bends away: a row there would stand
+    # 261 mm off the roof, more than any plank inside (33 mm), and is left out; along the right
+    # edge two strips about 165 mm wide close the gap the outermost planks leave
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    doc.recompute()
+    res = pan.Proxy.panels_result(pan)
+    print("roof: %d planks, %s" % (pan.Panels, res.border))
+    assert pan.BorderRows and pan.BorderPlanks == res.border.added >= 1
+    assert pan.BorderPlanksLeftOut == res.border.left_out >= 1
+    inner = [geopat.panel_surface_distance(res.pattern.mesh, p).max for p in res.panels]
+    assert res.border.largest_offset_left_out > max(inner)
+    pan.BorderRows = False
+    doc.recompute()
+    assert pan.Panels == len(res.panels) - res.border.added and pan.BorderPlanks == 0

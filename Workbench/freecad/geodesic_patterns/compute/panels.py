@@ -24,6 +24,17 @@ PANEL_METHODS = ("binormal", "tangent developable")
 
 
 @dataclass(frozen=True)
+class BorderRows:
+    """What border_rows did: planks added beyond the pattern's outermost rows, and those left out
+    because they would stand off the surface more than the rows inside do (the surface continued
+    past its border bends away), with the largest such offset (model units)."""
+
+    added: int = 0
+    left_out: int = 0
+    largest_offset_left_out: float = 0.0
+
+
+@dataclass(frozen=True)
 class PanelsResult:
     """Panels on a base: the core's geopat.Panel of each, a B-spline ruled face per panel, the
     exact developments (geopat.FlatPanel), the gap between each pair of neighbours
@@ -38,6 +49,7 @@ class PanelsResult:
     deviation: tuple
     pattern: object  # the PatternResult the panels follow
     splits: tuple  # centre points of the rulings left out, (x, y, z) each
+    border: object = None  # BorderRows: the rows added beyond the outermost curves (None: not asked for)
 
     @property
     def ids(self):
@@ -205,6 +217,7 @@ def panels_on_face(
     trim=False,
     pattern=None,
     pattern_spec=None,
+    border_rows=False,
     **pattern_kwargs,
 ):
     """Panels along a geodesic pattern of spacing ``width`` on a face.
@@ -220,7 +233,11 @@ def panels_on_face(
     faces are cut to match). ``pattern``: a PatternResult at ``width`` on this base (its mesh) for
     the binormal panels to follow instead of computing one (the pattern keywords then unused).
     ``pattern_spec``: the PatternSpec of the pattern instead of the keywords (its width is
-    replaced by ``width``, or width / 2 for the tangent-developable method).
+    replaced by ``width``, or width / 2 for the tangent-developable method). ``border_rows``
+    (binormal method cut at the border, one curve per row, a single face): where the face reaches
+    further than half a width past the pattern's outermost curves, rows of planks beyond them,
+    along the geodesics a width out on the face's surface continued past its border
+    (geopat.border_rows), cut at the border like the others.
     """
     face = as_surface(face)
     if method not in PANEL_METHODS:
@@ -257,7 +274,13 @@ def panels_on_face(
         out = geopat.binormal_panels(
             mesh, list(pat.curves), float(panel_width or width), math.radians(min_ruling_angle), trim=bool(trim)
         )
-    found = tuple(p for p in out.panels if len(p) >= 2)
+    found = [p for p in out.panels if len(p) >= 2]
+    border = None
+    if border_rows and trim and not half and found:
+        fit = max(geopat.panel_surface_distance(mesh, p).max for p in found)
+        before, after, border = _border_row_panels(face, mesh, pat, float(panel_width or width), min_ruling_angle, fit)
+        found = before + found + after
+    found = tuple(found)
     if not found:
         raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
     faces = tuple(ruled_face(p, tolerance) for p in found)
@@ -282,7 +305,49 @@ def panels_on_face(
         deviation=deviation,
         pattern=pat,
         splits=tuple(tuple(float(x) for x in p) for p in out.splits),
+        border=border,
     )
+
+
+def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
+    """Planks beyond the pattern's outermost rows, cut at the border: (before the first, after the
+    last, BorderRows). Their curves are traced on the face's surface continued 1.5 widths past it,
+    their rulings built there, then each plank is cut against the face's own mesh and kept if it
+    stands off the surface no more than ``fit`` (the rows inside: their largest offset)."""
+    from .surfaces import FaceSurface
+
+    curves = list(pat.curves)
+    if not isinstance(face, FaceSurface) or len(curves) < 2 or any(len(row) != 1 for row in pat.rows):
+        return [], [], BorderRows()
+    wide = face.continued(1.5 * width)
+    wide_mesh = wide.tessellate(max_edge_length=1.5 * mesh.mean_edge_length())
+    V, F = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+
+    def moved(c):  # a curve of the face's mesh onto the wider one, point by point
+        pts = np.einsum("ij,ijk->ik", np.asarray(c.barycentric), V[F[np.asarray(c.faces)]])
+        hits = [wide_mesh.closest_point(p) for p in pts]
+        return (np.array([h[0] for h in hits], dtype=np.int32), np.array([h[1] for h in hits]))
+
+    ends = curves if len(curves) <= 4 else curves[:2] + curves[-2:]
+    before, after = geopat.border_rows(wide_mesh, [moved(c) for c in ends], width)
+    out, left_out, worst = [], 0, 0.0
+    tol = fit + 1e-9 * face.diagonal
+    for rows, first in ((list(before), -len(before)), (list(after), len(curves))):
+        planks = []
+        if rows:
+            made = geopat.binormal_panels(wide_mesh, rows, width, math.radians(min_ruling_angle), trim=False)
+            for p in made.panels:
+                for q in geopat.trim_to_boundary(mesh, p):
+                    if len(q) < 2:
+                        continue
+                    off = geopat.panel_surface_distance(mesh, q).max
+                    if off > tol:
+                        left_out, worst = left_out + 1, max(worst, off)
+                        continue
+                    q.curve = first + p.curve
+                    planks.append(q)
+        out.append(planks)
+    return out[0], out[1], BorderRows(len(out[0]) + len(out[1]), left_out, worst)
 
 
 LABEL_FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # Debian's fonts-dejavu-core

@@ -196,6 +196,42 @@ class FaceSurface(_OnAFace):
     def diagonal(self):
         return self.face.BoundBox.DiagonalLength
 
+    def continued(self, margin):
+        """The face's surface continued ``margin`` (model units, about) past the rectangle of the
+        face's parameters on every side that is not closed (a periodic direction stays as it is), as
+        an untrimmed FaceSurface: OpenCASCADE evaluates the surface beyond its bounds (a B-spline's
+        end polynomials go on). The base of rows of planks beyond the border, cut back at it."""
+        if not margin > 0 or not math.isfinite(margin):
+            raise ValueError("the margin to continue the surface by must be positive (got %r)" % (margin,))
+        surf = self.face.Surface
+        u0, u1, v0, v1 = self.face.ParameterRange
+        um, vm = 0.5 * (u0 + u1), 0.5 * (v0 + v1)
+
+        def step(u, v, along_u):
+            """The parameter step that moves about ``margin`` along u (or v) at (u, v)."""
+            h = 1e-6 * ((u1 - u0) if along_u else (v1 - v0))
+            a, b = surf.value(u, v), (surf.value(u + h, v) if along_u else surf.value(u, v + h))
+            speed = (b - a).Length / h
+            return margin / max(speed, 1e-300)
+
+        # a direction the face closes in stays as it is; an analytic surface stays within its own
+        # bounds (a sphere's poles); a B-spline's or Bezier's goes past its knots
+        free = surf.TypeId in ("Part::GeomBSplineSurface", "Part::GeomBezierSurface")
+        s0, s1, t0, t1 = surf.bounds()
+        uc = surf.isUPeriodic() and u1 - u0 >= surf.UPeriod() - 1e-9
+        vc = surf.isVPeriodic() and v1 - v0 >= surf.VPeriod() - 1e-9
+        a0 = u0 if uc else u0 - step(u0, vm, True)
+        a1 = u1 if uc else u1 + step(u1, vm, True)
+        b0 = v0 if vc else v0 - step(um, v0, False)
+        b1 = v1 if vc else v1 + step(um, v1, False)
+        if not free:
+            a0, a1, b0, b1 = max(a0, s0), min(a1, s1), max(b0, t0), min(b1, t1)
+        if surf.isUPeriodic() and not uc:
+            a0, a1 = max(a0, u1 - surf.UPeriod()), min(a1, u0 + surf.UPeriod())
+        if surf.isVPeriodic() and not vc:
+            b0, b1 = max(b0, v1 - surf.VPeriod()), min(b1, v0 + surf.VPeriod())
+        return FaceSurface(surf.toShape(a0, a1, b0, b1))
+
     def curve(self, mesh, faces, bary, max_samples=400):
         return edge_on_face(self.face, mesh.parameters(faces, bary), max_samples)
 

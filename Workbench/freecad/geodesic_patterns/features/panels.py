@@ -61,7 +61,28 @@ class PanelsFeature(MeshedFaceFeature):
             "Cut the planks where they leave the face over its border",
             True,
         )
+        add_property(
+            obj,
+            "App::PropertyBool",
+            "BorderRows",
+            GROUP,
+            "Binormal method, planks cut at the border: rows of planks beyond the pattern's outermost curves where "
+            "the face reaches further than half a width past them (kept where they fit the surface as well as the "
+            "rows inside)",
+            True,
+        )
         add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of panels", read_only=True)
+        add_property(
+            obj, "App::PropertyInteger", "BorderPlanks", RESULT, "Planks of the border rows among them", read_only=True
+        )
+        add_property(
+            obj,
+            "App::PropertyInteger",
+            "BorderPlanksLeftOut",
+            RESULT,
+            "Border-row planks left out: they would stand off the surface more than the rows inside",
+            read_only=True,
+        )
         add_property(obj, "App::PropertyStringList", "PanelIDs", RESULT, "Panel IDs, face by face", read_only=True)
         for name, doc in (
             ("MaxGap", "Largest gap between neighbouring panels"),
@@ -141,12 +162,15 @@ class PanelsFeature(MeshedFaceFeature):
             tolerance=obj.FitTolerance.Value,
             mesh=mesh,
             trim=obj.TrimToBoundary,
+            border_rows=obj.BorderRows,
             pattern=follow,
             pattern_spec=pattern_spec(pat),
         )
         self.result = res
         obj.Shape = Part.Compound(res.faces)
         obj.Panels = len(res.faces)
+        obj.BorderPlanks = res.border.added if res.border else 0
+        obj.BorderPlanksLeftOut = res.border.left_out if res.border else 0
         obj.PanelIDs = res.ids
         obj.MaxGap, obj.MaxOverlap = res.max_gap, res.max_overlap
         obj.MaxGapAt = App.Vector(*res.max_gap_where) if res.max_gap_where else App.Vector()
