@@ -181,6 +181,16 @@ void bindMesh(py::module_& m) {
       });
 
   m.def("brep_face_count", &countBrepFaces, py::arg("brep"), "Number of faces in a BREP string.");
+  m.def(
+      "continued_face_brep",
+      [](const std::string& brep, double margin, int continuity, int faceIndex) {
+        py::gil_scoped_release nogil;
+        return continuedFaceBrep(brep, margin, continuity, faceIndex);
+      },
+      py::arg("brep"), py::arg("margin"), py::arg("continuity") = 1, py::arg("face_index") = 0,
+      "Face `face_index` of a BREP string with its B-spline or Bezier surface continued `margin` past\n"
+      "its bounds where it does not close (OpenCASCADE's GeomLib::ExtendSurfByLength; continuity 1:\n"
+      "along the tangents), as an untrimmed face's BREP string; '' for an analytic surface.");
   m.def("make_grid", &makeGrid, py::arg("nx"), py::arg("ny"), py::arg("sx"), py::arg("sy"), "Planar grid mesh.");
   m.def("make_cylinder", &makeCylinder, py::arg("r"), py::arg("h"), py::arg("n"), py::arg("m"), "Open cylinder mesh.");
   m.def("make_cone", &makeCone, py::arg("r0"), py::arg("r1"), py::arg("h"), py::arg("n"), py::arg("m"),

@@ -40,17 +40,21 @@ def pytest_report_header(config):
     return "geopat from %s" % geopat.__file__
 
 
-def end_cut_setbacks(flat, tol=1e-3):
-    """How far a binormal flat plank's start and end cuts are set back along it, found from its
-    outline alone: between the first (last) point of each long edge that lies on the edge's full
-    line (y = +-d/2 about the straight centreline along x: the rectangle's sides), which a border
-    cut does not reach; an edge the border cuts all along has its end points there instead."""
+def end_cut_setbacks(flat, panel):
+    """How far a flat plank's start and end cuts are set back along it, found again from the 3D
+    panel: between the first (last) point of each long edge that the border did not cut (the
+    ruling's own end, full_left / full_right); an edge the border cuts all along has its end
+    points there instead."""
     import numpy as np
 
-    left, right = np.asarray(flat.left), np.asarray(flat.right)
-    half = 0.5 * flat.max_width
     ends = []
-    for pts, y in ((left, half), (right, -half)):
-        on = np.nonzero(np.abs(pts[:, 1] - y) < tol)[0]
-        ends.append((pts[on[0], 0], pts[on[-1], 0]) if len(on) else (pts[0, 0], pts[-1, 0]))
+    for flat_pts, pts, full in ((flat.left, panel.left, panel.full_left), (flat.right, panel.right, panel.full_right)):
+        flat_pts = np.asarray(flat_pts)
+        if panel.trimmed:
+            a, b = np.asarray(pts), np.asarray(full)
+            uncut = np.nonzero(np.linalg.norm(a - b, axis=1) <= 1e-9 * (1.0 + np.abs(b).max(axis=1)))[0]
+        else:
+            uncut = np.arange(len(flat_pts))
+        first, last = (uncut[0], uncut[-1]) if len(uncut) else (0, len(flat_pts) - 1)
+        ends.append((flat_pts[first, 0], flat_pts[last, 0]))
     return abs(ends[0][0] - ends[1][0]), abs(ends[0][1] - ends[1][1])

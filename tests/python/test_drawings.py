@@ -34,11 +34,11 @@ def _plank_extents(pan):
     outline points (not from what the drawings were made from)."""
     res = pan.Proxy.panels_result(pan)
     lengths, widths, cuts = [], [], []
-    for f in res.flats:
+    for f, panel in zip(res.flats, res.panels):
         pts = np.vstack([f.left, f.right])
         lengths.append(float(np.ptp(pts[:, 0])))
         widths.append(float(np.ptp(pts[:, 1])))
-        cuts.append(end_cut_setbacks(f))
+        cuts.append(end_cut_setbacks(f, panel))
     return list(res.ids), lengths, widths, cuts
 
 

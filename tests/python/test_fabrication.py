@@ -182,8 +182,8 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
     assert len(joints) == nest.Pieces - pan.Panels  # every piece but a plank's first starts at a joint
     cuts = [t for t in texts if t.startswith("end cut ")]
     assert len(cuts) == 2 * pan.Panels  # both end cuts of every plank, with their set-backs
-    flats = pan.Proxy.panels_result(pan).flats
-    expected = sorted("end cut %.0f" % x for f in flats for x in end_cut_setbacks(f))
+    res = pan.Proxy.panels_result(pan)
+    expected = sorted("end cut %.0f" % x for f, p in zip(res.flats, res.panels) for x in end_cut_setbacks(f, p))
     assert sorted(cuts) == expected
     texts = [t for t in texts if t not in joints and t not in cuts]
     assert len(cut) == nest.Pieces and len(texts) == nest.Pieces + nest.Boards

@@ -3,6 +3,13 @@
 #include "geopat/core/plane.h"
 
 #include <BRepBndLib.hxx>
+#include <Precision.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_BezierSurface.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <GeomConvert.hxx>
+#include <GeomLib.hxx>
 #include <BRepGProp.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepTools.hxx>
@@ -950,6 +957,37 @@ std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::
 
 FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationOptions& opt) {
   return std::move(tessellateBrepFaces(brep, {opt.faceIndex}, opt).front());
+}
+
+std::string continuedFaceBrep(const std::string& brep, double margin, int continuity, int faceIndex) {
+  if (!(margin > 0) || !std::isfinite(margin))
+    throw InvalidInput("the margin to continue a face by must be positive and finite");
+  if (continuity < 0 || continuity > 3) throw InvalidInput("the continuity of a face's continuation must be 0 to 3");
+  const TopoDS_Face face = pickFace(readBrep(brep), faceIndex);
+  try {
+    Handle(Geom_Surface) s = BRep_Tool::Surface(face);
+    while (auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(s)) s = t->BasisSurface();
+    Handle(Geom_BSplineSurface) b;
+    if (auto z = Handle(Geom_BezierSurface)::DownCast(s))
+      b = GeomConvert::SurfaceToBSplineSurface(z);
+    else if (auto y = Handle(Geom_BSplineSurface)::DownCast(s))
+      b = Handle(Geom_BSplineSurface)::DownCast(y->Copy());
+    if (b.IsNull()) return std::string();  // an analytic surface: its own parameters go on
+    Handle(Geom_BoundedSurface) e = b;
+    for (const bool inU : {true, false})
+      if (!(inU ? b->IsUPeriodic() : b->IsVPeriodic()))
+        for (const bool after : {true, false}) GeomLib::ExtendSurfByLength(e, margin, continuity, inU, after);
+    double u0, u1, v0, v1;
+    e->Bounds(u0, u1, v0, v1);
+    BRepBuilderAPI_MakeFace make(e, u0, u1, v0, v1, Precision::Confusion());
+    if (!make.IsDone()) throw InvalidInput("the face's surface could not be continued past its border");
+    std::ostringstream out;
+    BRepTools::Write(make.Face(), out);
+    return out.str();
+  } catch (const Standard_Failure& f) {
+    throw InvalidInput(std::string("the face's surface could not be continued past its border: ") +
+                       f.GetMessageString());
+  }
 }
 
 }  // namespace geopat

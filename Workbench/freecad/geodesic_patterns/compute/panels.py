@@ -25,9 +25,10 @@ PANEL_METHODS = ("binormal", "tangent developable")
 
 @dataclass(frozen=True)
 class BorderRows:
-    """What border_rows did: planks added beyond the pattern's outermost rows, and those left out
-    because they would stand off the surface more than the rows inside do (the surface continued
-    past its border bends away), with the largest such offset (model units)."""
+    """What border_rows did: planks added beyond the pattern's outermost rows, and how many were left
+    out in whole or in part because they would stand off the surface more than the rows inside do
+    there (the surface continued past its border bends away from the face), with the largest
+    offset of a ruling left out (model units)."""
 
     added: int = 0
     left_out: int = 0
@@ -309,10 +310,58 @@ def panels_on_face(
     )
 
 
+def _ruling_offsets(mesh, panel):
+    """Per ruling of a panel, the largest offset of five points on it from the surface (along the
+    normal at each one's closest point, as panel_surface_distance measures)."""
+    V, F, N = np.asarray(mesh.vertices), np.asarray(mesh.faces), np.asarray(mesh.face_normals())
+    L, R = np.asarray(panel.left), np.asarray(panel.right)
+    out = np.zeros(len(L))
+    for i in range(len(L)):
+        for t in (0.0, 0.25, 0.5, 0.75, 1.0):
+            x = R[i] + t * (L[i] - R[i])
+            f, b = mesh.closest_point(x)
+            at = np.asarray(b) @ V[F[f]]
+            out[i] = max(out[i], abs(float(np.dot(x - at, N[f]))))
+    return out
+
+
+def _fitting_pieces(mesh, panel, tol):
+    """The runs of a panel's rulings that stand off the surface by at most ``tol``, as panels of
+    their own (at least two rulings each; a whole panel that fits is returned as it is), and the
+    largest offset of the rulings left out (0 when none is)."""
+    off = _ruling_offsets(mesh, panel)
+    ok = off <= tol
+    if ok.all():
+        return [panel], 0.0
+    pieces, i, n = [], 0, len(ok)
+    full = panel.trimmed
+    while i < n:
+        if not ok[i]:
+            i += 1
+            continue
+        j = i
+        while j < n and ok[j]:
+            j += 1
+        if j - i >= 2:
+            k = slice(i, j)
+            pieces.append(
+                geopat.Panel(
+                    np.asarray(panel.centre)[k],
+                    np.asarray(panel.left)[k],
+                    np.asarray(panel.right)[k],
+                    np.asarray(panel.s)[k],
+                    np.asarray(panel.full_left)[k] if full else None,
+                    np.asarray(panel.full_right)[k] if full else None,
+                )
+            )
+        i = j
+    return pieces, float(off[~ok].max())
+
+
 def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
     """Planks beyond the pattern's outermost rows, cut at the border: (before the first, after the
     last, BorderRows). Their curves are traced on the face's surface continued 1.5 widths past it,
-    their rulings built there, then each plank is cut against the face's own mesh and kept if it
+    their rulings built there, then each plank is cut against the face's own mesh and kept where it
     stands off the surface no more than ``fit`` (the rows inside: their largest offset)."""
     from .surfaces import FaceSurface
 
@@ -340,12 +389,13 @@ def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
                 for q in geopat.trim_to_boundary(mesh, p):
                     if len(q) < 2:
                         continue
-                    off = geopat.panel_surface_distance(mesh, q).max
-                    if off > tol:
-                        left_out, worst = left_out + 1, max(worst, off)
-                        continue
-                    q.curve = first + p.curve
-                    planks.append(q)
+                    # the stretches of it that stand off the surface no more than the rows inside
+                    pieces, dropped = _fitting_pieces(mesh, q, tol)
+                    if dropped > 0:
+                        left_out, worst = left_out + 1, max(worst, dropped)
+                    for piece in pieces:
+                        piece.curve = first + p.curve
+                        planks.append(piece)
         out.append(planks)
     return out[0], out[1], BorderRows(len(out[0]) + len(out[1]), left_out, worst)
 
@@ -399,7 +449,13 @@ def flat_layout(flats, ids, spacing, texts=True):
                 runs[-1].append(b)
             else:
                 runs.append([a, b])
-        centres.append(Part.Compound([Part.makePolygon([v(p) for p in run]) for run in runs]))
+        tol = 1e-9 * (1.0 + float(np.abs(outline).max()))
+        wires = []
+        for run in runs:
+            pts = [run[0]] + [b for a, b in zip(run, run[1:]) if np.linalg.norm(b - a) > tol]
+            if len(pts) >= 2:
+                wires.append(Part.makePolygon([v(p) for p in pts]))
+        centres.append(Part.Compound(wires))
         rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(left, right) if np.linalg.norm(l - r) > 1e-9]
         mid = centre[len(centre) // 2]
         labels.append(v(mid))

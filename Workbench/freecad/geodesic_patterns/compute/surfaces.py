@@ -197,12 +197,22 @@ class FaceSurface(_OnAFace):
         return self.face.BoundBox.DiagonalLength
 
     def continued(self, margin):
-        """The face's surface continued ``margin`` (model units, about) past the rectangle of the
-        face's parameters on every side that is not closed (a periodic direction stays as it is), as
-        an untrimmed FaceSurface: OpenCASCADE evaluates the surface beyond its bounds (a B-spline's
-        end polynomials go on). The base of rows of planks beyond the border, cut back at it."""
+        """The face's surface continued ``margin`` (model units, about) past its border on every side
+        it does not close in, as an untrimmed FaceSurface: a B-spline or Bezier surface along its
+        tangents (geopat.continued_face_brep), an analytic one by its own parameters past the
+        rectangle of the face's (within the surface's bounds: a sphere's poles). The base of rows
+        of planks beyond the border, cut back at it."""
         if not margin > 0 or not math.isfinite(margin):
             raise ValueError("the margin to continue the surface by must be positive (got %r)" % (margin,))
+        # a B-spline or Bezier surface: OpenCASCADE continues it along its tangents (its own end
+        # polynomials, evaluated past the knots, may bend away fast)
+        brep = geopat.continued_face_brep(self.face.exportBrepToString(), float(margin), 1)
+        if brep:
+            import Part
+
+            shape = Part.Shape()
+            shape.importBrepFromString(brep)
+            return FaceSurface(shape.Faces[0])
         surf = self.face.Surface
         u0, u1, v0, v1 = self.face.ParameterRange
         um, vm = 0.5 * (u0 + u1), 0.5 * (v0 + v1)

@@ -71,4 +71,11 @@ std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::
 /// exception) when the face cannot be meshed or would need more than options.maxVertices.
 FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationOptions& options = {});
 
+/// Face `faceIndex` of a BREP shape with its surface continued `margin` (model units) past its
+/// bounds in every direction it does not close in (GeomLib::ExtendSurfByLength, of the given
+/// continuity: 1 goes on along the tangents, 2 keeps the curvature too), as an untrimmed face in
+/// a BREP string; empty for an analytic surface (plane, cylinder, cone, sphere, torus...), whose
+/// own parameters go on past the face. Throws InvalidInput when OpenCASCADE cannot extend it.
+std::string continuedFaceBrep(const std::string& brep, double margin, int continuity = 1, int faceIndex = 0);
+
 }  // namespace geopat
