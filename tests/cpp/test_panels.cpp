@@ -5,10 +5,12 @@
 
 #include <BRepPrimAPI_MakeCone.hxx>
 
+#include "geopat/core/error.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/panel/panels.h"
+#include "geopat/pattern/border_rows.h"
 #include "geopat/pattern/parallel_transport.h"
 #include "helpers_occ.h"
 
@@ -224,4 +226,34 @@ TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
   EXPECT_NEAR(endSetBack, d * std::tan(a), 1e-6);
   EXPECT_LT(stripGaussianCurvature(p), 1e-9);
   EXPECT_LT(f.lengthError, 1e-9);
+}
+
+TEST(BorderRows, OnAPlaneTheyLieAWidthApartUntilTheBorder) {
+  // a plane 16 x 7 and two curves along y at x = 5 and 8 (W = 3): the rows beyond are the lines
+  // x = 2 before the first, x = 11 and 14 after the last; x = -1 and 17 would have their centres
+  // off the plane, and are not made
+  const SurfaceMesh m = makeGrid(32, 14, 16.0, 7.0);
+  const double W = 3.0;
+  const std::vector<MeshCurve> curves = {geodesicThrough(m, {5.0, 3.5, 0}, {0, 1, 0}, 20.0),
+                                         geodesicThrough(m, {8.0, 3.5, 0}, {0, 1, 0}, 20.0)};
+  const BorderRows rows = borderRows(m, curves, W);
+  ASSERT_EQ(rows.before.size(), 1u);
+  ASSERT_EQ(rows.after.size(), 2u);
+  auto check = [&](const MeshCurve& c, double x) {
+    double off = 0, lo = 1e300, hi = -1e300;
+    for (const SurfacePoint& p : c.points) {
+      const Eigen::Vector3d q = m.position(p);
+      off = std::max(off, std::abs(q.x() - x));
+      lo = std::min(lo, q.y()), hi = std::max(hi, q.y());
+    }
+    std::printf("border row at x = %.1f: off the line by %.1e, y from %.3f to %.3f\n", x, off, lo, hi);
+    EXPECT_LT(off, 1e-9);
+    EXPECT_NEAR(lo, 0.0, 1e-9);
+    EXPECT_NEAR(hi, 7.0, 1e-9);
+  };
+  check(rows.before[0], 2.0);
+  check(rows.after[0], 11.0);
+  check(rows.after[1], 14.0);
+  EXPECT_THROW(borderRows(m, curves, -1.0), InvalidInput);
+  EXPECT_THROW(borderRows(m, curves, W, 65), InvalidInput);
 }
