@@ -74,6 +74,27 @@ def main():
             "(%d planks, coverage %.3f)"
             % (method, np.median(d), np.percentile(d, 95), d.max(), pan.Panels, pat.Coverage)
         )
+        res = pan.Proxy.panels_result(pan)
+        if res.border is not None:
+            sizes = [
+                "%.1f x %.2f m" % (np.ptp(o[:, 0]) / 1000, np.ptp(o[:, 1]) / 1000)
+                for p, f in zip(res.panels, res.flats)
+                if p.curve < 0 or p.curve >= len(res.pattern.curves)
+                for o in [export.flat_outline(f)]
+            ]
+            inside = max(d.max for d in res.deviation)
+            print(
+                "  %-19s border rows: %d planks (%s), %d left out in part (a ruling %.0f mm off the roof; the planks "
+                "%.0f mm at most)"
+                % (
+                    "",
+                    res.border.added,
+                    ", ".join(sizes) or "none",
+                    res.border.left_out,
+                    res.border.largest_offset_left_out,
+                    inside,
+                )
+            )
         on_cut, other = cut_offsets(roof, pan)
         print(
             "  %-19s border cuts: %d outline points within %.1e mm of the roof's edge; of all %d outline points none "
