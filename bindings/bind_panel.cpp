@@ -82,7 +82,8 @@ void bindPanelResults(py::module_& m) {
   py::class_<SurfaceDeviation>(m, "SurfaceDeviation", "Distance of a panel to the reference surface.")
       .def_readonly("max", &SurfaceDeviation::max)
       .def_readonly("mean", &SurfaceDeviation::mean)
-      .def_readonly("where", &SurfaceDeviation::where);
+      .def_readonly("where", &SurfaceDeviation::where)
+      .def_readonly("per_ruling", &SurfaceDeviation::perRuling, "the largest offset of each ruling's five points");
 }
 
 }  // namespace

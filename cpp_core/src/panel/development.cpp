@@ -15,6 +15,21 @@ using namespace strip;
 
 namespace {
 
+// The length below which an edge's change counts against that length instead of its own: a
+// millionth of the strip's width (the slivers a border cut leaves at a plank's tip hold no length
+// worth a relative error).
+double lengthScale(const Panel& p) {
+  double scale = 0;
+  for (size_t i = 0; i < p.left.size(); ++i) scale = std::max(scale, 1e-6 * (p.left[i] - p.right[i]).norm());
+  return scale;
+}
+
+// The relative change of an edge's length from 3D (a3 b3) to the plane (a2 b2).
+double lengthChange(const V2& a2, const V2& b2, const V3& a3, const V3& b3, double scale) {
+  const double l3 = (a3 - b3).norm();
+  return l3 > 0 ? std::abs((a2 - b2).norm() - l3) / std::max(l3, scale) : 0.0;
+}
+
 // The development of a whole strip (every ruling uncut).
 FlatPanel unrollStrip(const Panel& p) {
   const size_t n = p.centre.size();
@@ -60,13 +75,9 @@ FlatPanel unrollStrip(const Panel& p) {
     }
   }
   // every edge of the triangulation, the closing ones included (flat strips keep them all)
-  // relative to the edge's length, or to a millionth of the strip's width for shorter ones (the
-  // slivers a border cut leaves at a plank's tip hold no length worth a relative error)
-  double scale = 0;
-  for (size_t i = 0; i < n; ++i) scale = std::max(scale, 1e-6 * d3(p.left[i], p.right[i]));
+  const double scale = lengthScale(p);
   auto edge = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3) {
-    const double l3 = d3(a3, b3);
-    if (l3 > 0) worstEdge = std::max(worstEdge, std::abs((a2 - b2).norm() - l3) / std::max(l3, scale));
+    worstEdge = std::max(worstEdge, lengthChange(a2, b2, a3, b3, scale));
   };
   for (size_t i = 0; i < n; ++i) {
     edge(f.left[i], f.centre[i], p.left[i], p.centre[i]);
@@ -113,52 +124,41 @@ FlatPanel unroll(const Panel& p) {
     throw InvalidInput("a trimmed panel needs one full_left and full_right per ruling");
   // A trimmed panel: the whole strip unrolled, then each cut end put at its place on its ruling's
   // flat image (a point of a ruling keeps its parameter along it: the quads are planar).
-  Panel full = p;
-  full.left = p.fullLeft, full.right = p.fullRight;
-  full.fullLeft.clear(), full.fullRight.clear();
+  const Panel full = wholeStrip(p);
   FlatPanel f = unrollStrip(full);
   const FlatPanel whole = f;
-  double worst = f.lengthError, onPlank = 0, scale = 0;
-  for (size_t i = 0; i < n; ++i) scale = std::max(scale, 1e-6 * (p.fullLeft[i] - p.fullRight[i]).norm());
-  auto check = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3) {  // as unrollStrip measures
-    const double l3 = (a3 - b3).norm();
-    if (l3 > 0) worst = std::max(worst, std::abs((a2 - b2).norm() - l3) / std::max(l3, scale));
+  const double scale = lengthScale(full);
+  double worst = f.lengthError, onPlank = 0;
+  auto check = [&](const V2& a2, const V2& b2, const V3& a3, const V3& b3) {
+    worst = std::max(worst, lengthChange(a2, b2, a3, b3, scale));
   };
-  std::vector<double> tc(n);
+  std::vector<double> tl(n), tr(n), tc(n);  // parameters along each whole ruling, right (0) to left (1)
   for (size_t i = 0; i < n; ++i) {
-    const double tl = along(p.fullRight[i], p.fullLeft[i], p.left[i]);
-    const double tr = along(p.fullRight[i], p.fullLeft[i], p.right[i]);
+    tl[i] = along(p.fullRight[i], p.fullLeft[i], p.left[i]);
+    tr[i] = along(p.fullRight[i], p.fullLeft[i], p.right[i]);
     tc[i] = along(p.fullRight[i], p.fullLeft[i], p.centre[i]);
-    f.left[i] = whole.right[i] + tl * (whole.left[i] - whole.right[i]);
-    f.right[i] = whole.right[i] + tr * (whole.left[i] - whole.right[i]);
+    f.left[i] = whole.right[i] + tl[i] * (whole.left[i] - whole.right[i]);
+    f.right[i] = whole.right[i] + tr[i] * (whole.left[i] - whole.right[i]);
   }
+  // the centreline's length on the plank: its segments whose ends both lie on the cut rulings
+  auto onRuling = [&](size_t i) { return tc[i] >= tr[i] - 1e-9 && tc[i] <= tl[i] + 1e-9; };
   for (size_t i = 0; i < n; ++i) {  // the outline's edges keep their lengths
     check(f.left[i], f.right[i], p.left[i], p.right[i]);
     if (i + 1 < n) {
       check(f.left[i], f.left[i + 1], p.left[i], p.left[i + 1]);
       check(f.right[i], f.right[i + 1], p.right[i], p.right[i + 1]);
-      // the centreline's length on the plank: its segments whose ends both lie on the cut rulings
-      const double a = along(p.fullRight[i], p.fullLeft[i], p.right[i]),
-                   b = along(p.fullRight[i], p.fullLeft[i], p.left[i]);
-      const double c = along(p.fullRight[i + 1], p.fullLeft[i + 1], p.right[i + 1]),
-                   d = along(p.fullRight[i + 1], p.fullLeft[i + 1], p.left[i + 1]);
-      const double eps = 1e-9;
-      if (tc[i] >= a - eps && tc[i] <= b + eps && tc[i + 1] >= c - eps && tc[i + 1] <= d + eps)
-        onPlank += (f.centre[i + 1] - f.centre[i]).norm();
+      if (onRuling(i) && onRuling(i + 1)) onPlank += (f.centre[i + 1] - f.centre[i]).norm();
     }
   }
   f.lengthError = worst;
   f.length = onPlank;
   // the end cuts' corners: the first and last points of each edge that the border did not cut
-  auto uncut = [&](const std::vector<V3>& end, const std::vector<V3>& full, size_t i) {
-    return (end[i] - full[i]).norm() <= 1e-9 * (1 + full[i].norm());
-  };
   for (int side = 0; side < 2; ++side) {
     const auto& end = side ? p.right : p.left;
-    const auto& whole = side ? p.fullRight : p.fullLeft;
+    const auto& before = side ? p.fullRight : p.fullLeft;
     int first = -1, last = -1;
     for (size_t i = 0; i < n; ++i)
-      if (uncut(end, whole, i)) {
+      if ((end[i] - before[i]).norm() <= 1e-9 * (1 + before[i].norm())) {
         if (first < 0) first = static_cast<int>(i);
         last = static_cast<int>(i);
       }
@@ -169,12 +169,7 @@ FlatPanel unroll(const Panel& p) {
 }
 
 double stripGaussianCurvature(const Panel& trimmed) {
-  if (!trimmed.fullLeft.empty()) {  // the whole strip's
-    Panel full = trimmed;
-    full.left = trimmed.fullLeft, full.right = trimmed.fullRight;
-    full.fullLeft.clear(), full.fullRight.clear();
-    return stripGaussianCurvature(full);
-  }
+  if (!trimmed.fullLeft.empty()) return stripGaussianCurvature(wholeStrip(trimmed));  // the whole strip's
   const Panel& p = trimmed;
   double worst = 0;
   for (size_t i = 1; i + 1 < p.centre.size(); ++i) {

@@ -52,9 +52,6 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
   for (int v = 0; v < mesh.numVertices() && !hasBoundary; ++v) hasBoundary = mesh.isBoundaryVertex(v);
   if (!hasBoundary || p.centre.size() < 2) return {p};
   const double tol = 1e-9 * mesh.boundingBoxDiagonal() + 1e-6 * mesh.meanEdgeLength();
-  // over the surface unless the closest surface point is on the border and q lies beside it (its
-  // offset has a part in the face's plane); inside, the closest point may sit on an edge between
-  // two faces and the offset lean between their normals, which says nothing
   const auto& F = mesh.faces();
   auto onBorder = [&](const SurfacePoint& c) {
     bool on = false;
@@ -110,7 +107,11 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
     }
     if (!foot.allFinite() || (q - foot).norm() > 10 * (q - mesh.position(c)).norm() + 0.1 * mesh.meanEdgeLength())
       return !besideMesh(q, c);  // no foot found near the mesh's: the mesh decides
-    return S->contains(uv);      // the face's own classifier in its parameter plane
+    // the face's own classifier in its parameter plane; a foot on the border (to round-off: the
+    // classifier may say either there) is over it
+    if (S->contains(uv)) return true;
+    const Eigen::Vector2d b = S->projectToBoundary(uv);
+    return (S->point(b[0], b[1]) - foot).norm() <= 1e-9 * mesh.boundingBoxDiagonal();
   };
 
   // The strip as stations: a ruling R -> L each (parameter t from 0 at R to 1 at L), its centre
@@ -131,6 +132,16 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
                    -1};
   };
   auto X = [](const Station& a, double t) { return V3(a.R + t * (a.L - a.R)); };
+  // Where over(at(u)) changes between u = lo and u = hi (their states differ): the parameter
+  // next to it on the side over the surface, to 2^-44 of the interval.
+  auto crossing = [&](double lo, double hi, const auto& at) {
+    const bool atLo = over(at(lo));
+    for (int it = 0; it < 44; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (over(at(mid)) == atLo ? lo : hi) = mid;
+    }
+    return atLo ? lo : hi;
+  };
   constexpr int M = 8;  // lines along the strip at t = j / M on which the border's crossings are found
   std::vector<Station> st;
   double width = 0;
@@ -184,12 +195,7 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
     for (int j = 0; j <= M; ++j) {
       if (o[i][j] == o[i + 1][j]) continue;
       const double t = double(j) / M;
-      double lo = 0, hi = 1;  // lo on station i's side
-      for (int it = 0; it < 44; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (over(X(lerp(all[i], all[i + 1], mid), t)) == bool(o[i][j]) ? lo : hi) = mid;
-      }
-      us.push_back(o[i][j] ? lo : hi);  // the point just over the surface
+      us.push_back(crossing(0.0, 1.0, [&](double u) { return X(lerp(all[i], all[i + 1], u), t); }));
     }
     std::sort(us.begin(), us.end());
     double last = -1;
@@ -225,12 +231,7 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
       continue;
     }
     auto edge = [&](int in, int out) {  // the border between sample `in` (over) and `out` (not)
-      double lo = double(in) / M, hi = double(out) / M;
-      for (int it = 0; it < 44; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (over(X(dense[i], mid)) ? lo : hi) = mid;
-      }
-      return lo;
+      return crossing(double(in) / M, double(out) / M, [&](double t) { return X(dense[i], t); });
     };
     cuts[i].a = bestLo > 0 ? edge(bestLo, bestLo - 1) : 0.0;
     cuts[i].b = bestHi < M ? edge(bestHi, bestHi + 1) : 1.0;

@@ -70,6 +70,7 @@ PanelGap measureGap(const Panel& a, const Panel& b) {
 
 SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& p) {
   SurfaceDeviation d;
+  d.perRuling.assign(p.centre.size(), 0.0);
   int n = 0;
   for (size_t i = 0; i < p.centre.size(); ++i)
     for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
@@ -79,6 +80,7 @@ SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& p) {
       const SurfacePoint q = mesh.closestPoint(x);
       const double dist = std::abs((x - mesh.position(q)).dot(mesh.faceNormals().row(q.face).transpose()));
       d.mean += dist, ++n;
+      d.perRuling[i] = std::max(d.perRuling[i], dist);
       if (dist > d.max) d.max = dist, d.where = x;
     }
   if (n) d.mean /= n;

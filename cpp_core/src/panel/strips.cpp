@@ -104,6 +104,15 @@ void straighten(const Rulings& R, std::vector<double>& t, std::vector<double>& g
   }
 }
 
+Panel wholeStrip(const Panel& p) {
+  Panel full = p;
+  if (!p.fullLeft.empty()) {
+    full.left = p.fullLeft, full.right = p.fullRight;
+    full.fullLeft.clear(), full.fullRight.clear();
+  }
+  return full;
+}
+
 void fillTwist(Panel& p) {
   p.maxTwist = 0;
   p.regression.clear();

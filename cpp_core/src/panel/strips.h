@@ -29,6 +29,10 @@ void straighten(const Rulings& R, std::vector<double>& t, std::vector<double>& g
 /// Sets p.maxTwist from its quads.
 void fillTwist(Panel& p);
 
+/// A trimmed panel's whole strip: its rulings before the cut (fullLeft, fullRight) as its ends,
+/// itself untrimmed; the panel itself when it was not trimmed.
+Panel wholeStrip(const Panel& p);
+
 /// Closest parameter t on the line c + t r to a polyline, within [tMin, tMax]; its distance.
 std::pair<double, double> closestOnLine(const V3& c, const V3& r, const std::vector<V3>& poly, double tMin,
                                         double tMax);

@@ -276,10 +276,13 @@ def panels_on_face(
             mesh, list(pat.curves), float(panel_width or width), math.radians(min_ruling_angle), trim=bool(trim)
         )
     found = [p for p in out.panels if len(p) >= 2]
+    deviation = [geopat.panel_surface_distance(mesh, p) for p in found]
     border = None
     if border_rows and trim and not half and found:
-        fit = max(geopat.panel_surface_distance(mesh, p).max for p in found)
+        fit = max(d.max for d in deviation)
         before, after, border = _border_row_panels(face, mesh, pat, float(panel_width or width), min_ruling_angle, fit)
+        deviation = [geopat.panel_surface_distance(mesh, p) for p in before] + deviation
+        deviation += [geopat.panel_surface_distance(mesh, p) for p in after]
         found = before + found + after
     found = tuple(found)
     if not found:
@@ -296,40 +299,25 @@ def panels_on_face(
             if g.alongside > 0:
                 gaps.append(g)
                 pairs.append((k, k + 1))
-    deviation = tuple(geopat.panel_surface_distance(mesh, p) for p in found)
     return PanelsResult(
         panels=found,
         faces=faces,
         flats=flats,
         gaps=tuple(gaps),
         pairs=tuple(pairs),
-        deviation=deviation,
+        deviation=tuple(deviation),
         pattern=pat,
         splits=tuple(tuple(float(x) for x in p) for p in out.splits),
         border=border,
     )
 
 
-def _ruling_offsets(mesh, panel):
-    """Per ruling of a panel, the largest offset of five points on it from the surface (along the
-    normal at each one's closest point, as panel_surface_distance measures)."""
-    V, F, N = np.asarray(mesh.vertices), np.asarray(mesh.faces), np.asarray(mesh.face_normals())
-    L, R = np.asarray(panel.left), np.asarray(panel.right)
-    out = np.zeros(len(L))
-    for i in range(len(L)):
-        for t in (0.0, 0.25, 0.5, 0.75, 1.0):
-            x = R[i] + t * (L[i] - R[i])
-            f, b = mesh.closest_point(x)
-            at = np.asarray(b) @ V[F[f]]
-            out[i] = max(out[i], abs(float(np.dot(x - at, N[f]))))
-    return out
-
-
 def _fitting_pieces(mesh, panel, tol):
-    """The runs of a panel's rulings that stand off the surface by at most ``tol``, as panels of
-    their own (at least two rulings each; a whole panel that fits is returned as it is), and the
-    largest offset of the rulings left out (0 when none is)."""
-    off = _ruling_offsets(mesh, panel)
+    """The runs of a panel's rulings that stand off the surface by at most ``tol``
+    (panel_surface_distance, ruling by ruling), as panels of their own (at least two rulings each;
+    a whole panel that fits is returned as it is), and the largest offset of the rulings left out
+    (0 when none is)."""
+    off = np.asarray(geopat.panel_surface_distance(mesh, panel).per_ruling)
     ok = off <= tol
     if ok.all():
         return [panel], 0.0
@@ -370,11 +358,9 @@ def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
         return [], [], BorderRows()
     wide = face.continued(1.5 * width)
     wide_mesh = wide.tessellate(max_edge_length=1.5 * mesh.mean_edge_length())
-    V, F = np.asarray(mesh.vertices), np.asarray(mesh.faces)
 
     def moved(c):  # a curve of the face's mesh onto the wider one, point by point
-        pts = np.einsum("ij,ijk->ik", np.asarray(c.barycentric), V[F[np.asarray(c.faces)]])
-        hits = [wide_mesh.closest_point(p) for p in pts]
+        hits = [wide_mesh.closest_point(p) for p in mesh.exact_positions(c.faces, c.barycentric)]
         return (np.array([h[0] for h in hits], dtype=np.int32), np.array([h[1] for h in hits]))
 
     ends = curves if len(curves) <= 4 else curves[:2] + curves[-2:]
@@ -443,19 +429,16 @@ def flat_layout(flats, ids, spacing, texts=True):
         outline = flat_outline(f)
         ring = [v(p) for p in outline]
         outlines.append(Part.makePolygon(ring + [ring[0]]))
-        runs = []  # the centreline's parts on the plank, as polylines
+        tol = 1e-9 * (1.0 + float(np.abs(outline).max()))
+        runs = []  # the centreline's parts on the plank, as polylines (no sliver segments)
         for a, b in clip_to_outline(centre, outline):
-            if runs and np.linalg.norm(runs[-1][-1] - a) <= 1e-9 * (1.0 + np.abs(a).max()):
+            if np.linalg.norm(b - a) <= tol:
+                continue
+            if runs and np.linalg.norm(runs[-1][-1] - a) <= tol:
                 runs[-1].append(b)
             else:
                 runs.append([a, b])
-        tol = 1e-9 * (1.0 + float(np.abs(outline).max()))
-        wires = []
-        for run in runs:
-            pts = [run[0]] + [b for a, b in zip(run, run[1:]) if np.linalg.norm(b - a) > tol]
-            if len(pts) >= 2:
-                wires.append(Part.makePolygon([v(p) for p in pts]))
-        centres.append(Part.Compound(wires))
+        centres.append(Part.Compound([Part.makePolygon([v(p) for p in run]) for run in runs]))
         rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(left, right) if np.linalg.norm(l - r) > 1e-9]
         mid = centre[len(centre) // 2]
         labels.append(v(mid))

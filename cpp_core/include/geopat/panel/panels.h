@@ -136,6 +136,7 @@ PanelGap measureGap(const Panel& a, const Panel& b);
 struct SurfaceDeviation {
   double max = 0, mean = 0;
   Eigen::Vector3d where = Eigen::Vector3d::Zero();
+  std::vector<double> perRuling;  ///< the largest of the five, ruling by ruling
 };
 SurfaceDeviation distanceToSurface(const SurfaceMesh& mesh, const Panel& panel);
 

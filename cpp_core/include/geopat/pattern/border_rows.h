@@ -13,7 +13,7 @@ namespace geopat {
 /// curve, the geodesic perpendicular to it on its outer side (away from its neighbour) is traced
 /// for `width`; where it reaches that far without meeting the border, the row's centre lies on the
 /// surface, and a geodesic is traced through its end both ways, along the curve's tangent carried
-/// there by parallel transport (the perpendicular's own end direction turned a right angle). One
+/// there by parallel transport (the evolution methods' offset geodesic). One
 /// such curve per stretch of stations that reach, the stretches the new curve passes near
 /// (within width / 4) left out; repeated outwards from each new curve, at most maxRows times a
 /// side. Returns (rows before curves.front(), outermost first; rows after curves.back(),
