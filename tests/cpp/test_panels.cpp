@@ -178,16 +178,35 @@ TEST(TangentDevelopablePanels, GapsOnCuttyAgreeWithADirectMeasurement) {
   }
 }
 
-TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
-  const SurfaceMesh m = makeGrid(40, 40, 10.0, 10.0);
-  const double a = 30 * M_PI / 180, d = 1.0;
-  const MeshCurve g = geodesicThrough(m, Eigen::Vector3d(5, 5, 0), Eigen::Vector3d(std::cos(a), std::sin(a), 0), 20.0);
+// The one panel a geodesic through `at` along `dir` carries on m, d wide, cut at the border.
+Panel trimmedPanel(const SurfaceMesh& m, const Eigen::Vector3d& at, const Eigen::Vector3d& dir, double d,
+                   double length) {
   PanelOptions o;
   o.width = d;
   o.trimToBoundary = true;
-  const std::vector<Panel> pieces = binormalPanels(m, g, o);
-  ASSERT_EQ(pieces.size(), 1u);
-  const Panel& p = pieces[0];
+  const std::vector<Panel> pieces = binormalPanels(m, geodesicThrough(m, at, dir, length), o);
+  EXPECT_EQ(pieces.size(), 1u);
+  return pieces.empty() ? Panel() : pieces[0];
+}
+
+// The area of a flat panel's outline (left, then right reversed).
+double outlineArea(const FlatPanel& f) {
+  std::vector<Eigen::Vector2d> ring(f.left.begin(), f.left.end());
+  ring.insert(ring.end(), f.right.rbegin(), f.right.rend());
+  double area = 0;
+  for (size_t k = 0; k < ring.size(); ++k) {
+    const auto& u = ring[k];
+    const auto& v = ring[(k + 1) % ring.size()];
+    area += 0.5 * (u.x() * v.y() - u.y() * v.x());
+  }
+  return std::abs(area);
+}
+
+TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
+  const SurfaceMesh m = makeGrid(40, 40, 10.0, 10.0);
+  const double a = 30 * M_PI / 180, d = 1.0;
+  const Panel p = trimmedPanel(m, {5, 5, 0}, {std::cos(a), std::sin(a), 0}, d, 20.0);
+  ASSERT_FALSE(p.centre.empty());
   double outside = 0, onBorder = 0;
   for (const auto* side : {&p.left, &p.right})
     for (const Eigen::Vector3d& q : *side) {
@@ -195,14 +214,7 @@ TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
       onBorder = std::max(onBorder, -std::min(q.x(), 10 - q.x()));
     }
   const FlatPanel f = unroll(p);
-  double area = 0;  // of the flat outline (left, then right reversed)
-  std::vector<Eigen::Vector2d> ring(f.left.begin(), f.left.end());
-  ring.insert(ring.end(), f.right.rbegin(), f.right.rend());
-  for (size_t k = 0; k < ring.size(); ++k) {
-    const auto& u = ring[k];
-    const auto& v = ring[(k + 1) % ring.size()];
-    area += 0.5 * (u.x() * v.y() - u.y() * v.x());
-  }
+  const double area = outlineArea(f);
   const double exact = d * 10 / std::cos(a);  // the strip between the square's sides x = 0 and x = 10
   // the end cuts run along the sides (every cut point on one), at 60 degrees to the plank: set
   // back by d tan(a) along it between their corners on the two edges
@@ -218,14 +230,37 @@ TEST(BinormalPanel, TrimmedAtTheBorderOfASquare) {
       "square: panel trimmed at the border, ends off the square by %.2e at most, cut points off its sides by %.2e; "
       "flat area %.9f against %.9f (the strip's part inside); end cuts set back %.9f and %.9f against d tan 30 = "
       "%.9f\n",
-      outside, offBorder, std::abs(area), exact, startSetBack, endSetBack, d * std::tan(a));
+      outside, offBorder, area, exact, startSetBack, endSetBack, d * std::tan(a));
   EXPECT_LT(outside, 1e-6);
   EXPECT_LT(offBorder, 1e-6);
-  EXPECT_NEAR(std::abs(area), exact, 1e-6 * exact);
+  EXPECT_NEAR(area, exact, 1e-6 * exact);
   EXPECT_NEAR(startSetBack, d * std::tan(a), 1e-6);
   EXPECT_NEAR(endSetBack, d * std::tan(a), 1e-6);
   EXPECT_LT(stripGaussianCurvature(p), 1e-9);
   EXPECT_LT(f.lengthError, 1e-9);
+}
+
+TEST(BinormalPanel, TrimmedAtACornerKeepsTheCorner) {
+  // a strip d wide along the diagonal of a 10 x 10 square, 0.3 above it: both its ends cover a
+  // corner of the square, off its lines t = j / 8, which the cut must follow round (between the
+  // crossings of those lines a cut is a chord, which cut the corner off); its part inside is the
+  // square less two triangles, the band 0.3 - c <= y - x <= 0.3 + c
+  const SurfaceMesh m = makeGrid(40, 40, 10.0, 10.0);
+  const double d = 2.0, c = d / std::sqrt(2.0), h = 0.3;
+  const Panel p = trimmedPanel(m, {5, 5 + h, 0}, Eigen::Vector3d(1, 1, 0).normalized(), d, 30.0);
+  ASSERT_FALSE(p.centre.empty());
+  double toCorner[2] = {1e300, 1e300};
+  for (const auto* side : {&p.left, &p.right})
+    for (const Eigen::Vector3d& q : *side) {
+      toCorner[0] = std::min(toCorner[0], (q - Eigen::Vector3d(0, 0, 0)).norm());
+      toCorner[1] = std::min(toCorner[1], (q - Eigen::Vector3d(10, 10, 0)).norm());
+    }
+  const double area = outlineArea(unroll(p));
+  const double exact = 100 - 0.5 * (10 - h - c) * (10 - h - c) - 0.5 * (10 + h - c) * (10 + h - c);
+  std::printf("square's diagonal: outline points off the corners by %.2e and %.2e; flat area %.9f against %.9f\n",
+              toCorner[0], toCorner[1], area, exact);
+  EXPECT_LT(std::max(toCorner[0], toCorner[1]), 1e-6);
+  EXPECT_NEAR(area, exact, 1e-6 * exact);
 }
 
 TEST(BorderRows, OnAPlaneTheyLieAWidthApartUntilTheBorder) {

@@ -661,20 +661,37 @@ def test_border_rows_reach_the_border_where_the_pattern_stops_short():
     assert len(res.gaps) == 4 and max(g.max_gap for g in res.gaps) < 1e-6  # the new rows butt on the old
 
 
-def test_border_rows_on_the_roof_are_kept_only_where_they_fit_the_surface(doc):
-    # on the roof the surface continued past its left edge bends away: a row there would stand
-    # 261 mm off the roof, more than any plank inside (33 mm), and is left out; along the right
-    # edge two strips about 165 mm wide close the gap the outermost planks leave
+def test_border_rows_close_the_roof_to_its_edge_corners_included(doc):
+    # the outermost geodesics bow away from the roof's left edge, and its corners are saddles where
+    # a row along the edge runs near an asymptotic direction: split at the pattern's 20 degree
+    # ruling angle, its ends were left to the planar continuation (263 mm off the roof) and cut
+    # away, leaving the two left corners open over 2 m (1,172 mm at most). Border rows rule down to
+    # 10 degrees (kept by their measured standoff) and put a station through each corner of the
+    # border a plank's end covers.
     roof = api.make_example_roof(doc)
     pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
     pan = api.make_panels(pat)
     doc.recompute()
     res = pan.Proxy.panels_result(pan)
     print("roof: %d planks, %s" % (pan.Panels, res.border))
-    assert pan.BorderRows and pan.BorderPlanks == res.border.added >= 1
-    assert pan.BorderPlanksLeftOut == res.border.left_out >= 1
-    inner = [geopat.panel_surface_distance(res.pattern.mesh, p).max for p in res.panels]
-    assert res.border.largest_offset_left_out > max(inner)
+    assert pan.BorderRows and pan.BorderPlanks == res.border.added >= 3
+    assert pan.BorderPlanksLeftOut == res.border.left_out == 0
+    inner = [d.max for p, d in zip(res.panels, res.deviation) if 0 <= p.curve < len(res.pattern.curves)]
+    border = [d.max for p, d in zip(res.panels, res.deviation) if not 0 <= p.curve < len(res.pattern.curves)]
+    assert max(border) <= max(inner) + 1e-6
+    planks = Part.Compound(list(pan.Shape.Faces))
+    face = roof.Shape.Face1
+    edge = [p for e in face.OuterWire.Edges for p in e.discretize(max(2, int(e.Length / 500)))]
+    gap = [planks.distToShape(Part.Vertex(p))[0] for p in edge]
+    corners = [planks.distToShape(v)[0] for v in face.Vertexes]
+    print("roof edge to the nearest plank: max %.1f mm, at the corners %s mm" % (max(gap), np.round(corners, 1)))
+    # in 3D: the planks stand up to max(inner) = 33 mm off the roof
+    assert max(gap) < max(inner) + 5.0 and max(corners) < max(inner) + 5.0
+    # a border plank that stands off more than allowed is cut there (the stretches that fit stay)
+    q = next(p for p in res.panels if p.curve < 0)
+    off = np.asarray(geopat.panel_surface_distance(res.pattern.mesh, q).per_ruling)
+    pieces, dropped = panels._fitting_pieces(res.pattern.mesh, q, 0.5 * off.max())
+    assert dropped == pytest.approx(off.max()) and all(len(p) < len(q) for p in pieces)
     pan.BorderRows = False
     doc.recompute()
     assert pan.Panels == len(res.panels) - res.border.added and pan.BorderPlanks == 0

@@ -121,6 +121,7 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
     V3 C, L, R;
     double angle;
     int from;
+    double corner = std::numeric_limits<double>::quiet_NaN();  // t of a border corner on it
   };
   const size_t n0 = p.centre.size();
   auto lerp = [](const Station& a, const Station& b, double u) {
@@ -182,8 +183,40 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
   std::vector<Station> all(head.rbegin(), head.rend());
   all.insert(all.end(), st.begin(), st.end());
   all.insert(all.end(), tail.begin(), tail.end());
+  // The border's corners (boundary vertices where it turns by more than 30 degrees): a station is
+  // put through each one a quad covers, or the cut would run a chord past it (a face's corner
+  // under a plank's end was cut off by up to an eighth of the width).
+  std::vector<V3> corners;
+  const auto& Vx = mesh.vertices();
+  for (const auto& loop : mesh.boundaryLoops())
+    for (size_t k = 0; k < loop.size() && loop.size() >= 3; ++k) {
+      const V3 a = Vx.row(loop[(k + loop.size() - 1) % loop.size()]).transpose(), b = Vx.row(loop[k]).transpose(),
+               c = Vx.row(loop[(k + 1) % loop.size()]).transpose();
+      const V3 d1 = b - a, d2 = c - b;
+      if (d1.norm() > 0 && d2.norm() > 0 && d1.dot(d2) < std::cos(M_PI / 6) * d1.norm() * d2.norm())
+        corners.push_back(b);
+    }
+  // The (u, t) of the point of the quad between stations a and b nearest to x (Gauss-Newton on
+  // the bilinear patch), and that point's distance to x.
+  auto inQuad = [&](const Station& a, const Station& b, const V3& x) {
+    Eigen::Vector2d ut(0.5, 0.5);
+    for (int it = 0; it < 8; ++it) {
+      const double u = ut[0], t = ut[1];
+      const V3 R = a.R + u * (b.R - a.R), L = a.L + u * (b.L - a.L);
+      const V3 f = R + t * (L - R) - x;
+      Eigen::Matrix<double, 3, 2> J;
+      J.col(0) = (b.R - a.R) + t * ((b.L - a.L) - (b.R - a.R));
+      J.col(1) = L - R;
+      const Eigen::Vector2d step = (J.transpose() * J).ldlt().solve(-J.transpose() * f);
+      if (!step.allFinite()) break;
+      ut += step;
+    }
+    return std::make_pair(ut, (X(lerp(a, b, ut[0]), ut[1]) - x).norm());
+  };
   // 2. Between two stations, a station wherever one of the lines crosses the border (bisection
-  // along the quad between them, which is planar: the development keeps it).
+  // along the quad between them, which is planar: the development keeps it), and through each
+  // corner of the border the quad covers (within a quarter of the width of it: the plank stands
+  // off the surface).
   std::vector<std::array<char, M + 1>> o(all.size());
   for (size_t i = 0; i < all.size(); ++i) o[i] = overAt(all[i]);
   std::vector<Station> dense;
@@ -191,20 +224,33 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
   for (size_t i = 0; i < all.size(); ++i) {
     dense.push_back(all[i]), denseOver.push_back(o[i]);
     if (i + 1 == all.size()) break;
-    std::vector<double> us;
+    std::vector<std::pair<double, double>> us;  // where along the quad, and a corner's t there (or NaN)
+    constexpr double none = std::numeric_limits<double>::quiet_NaN();
     for (int j = 0; j <= M; ++j) {
       if (o[i][j] == o[i + 1][j]) continue;
       const double t = double(j) / M;
-      us.push_back(crossing(0.0, 1.0, [&](double u) { return X(lerp(all[i], all[i + 1], u), t); }));
+      us.emplace_back(crossing(0.0, 1.0, [&](double u) { return X(lerp(all[i], all[i + 1], u), t); }), none);
+    }
+    std::vector<std::pair<double, double>> at;  // the corners first: a crossing next to one is left to it
+    for (const V3& c : corners) {
+      const V3 mid = 0.25 * (all[i].L + all[i].R + all[i + 1].L + all[i + 1].R);
+      if ((c - mid).norm() > (all[i].C - all[i + 1].C).norm() + 2 * width) continue;
+      const auto [ut, dist] = inQuad(all[i], all[i + 1], c);
+      if (ut.allFinite() && ut[0] >= 1e-3 && ut[0] <= 1 - 1e-3 && ut[1] >= 0 && ut[1] <= 1 && dist <= 0.25 * width)
+        at.emplace_back(ut[0], ut[1]);
     }
     std::sort(us.begin(), us.end());
-    double last = -1;
-    for (double u : us) {
-      // a crossing within 1e-3 of the quad from a station or another crossing is left to that
-      // station's own cut (found on its ruling below): a sliver quad would unroll badly
-      if (u - last < 1e-3 || u < 1e-3 || u > 1 - 1e-3) continue;
-      last = u;
+    for (const auto& [u, t] : us) {
+      // a crossing within 1e-3 of the quad from a station, a corner or another crossing is left to
+      // that station's own cut (found on its ruling below): a sliver quad would unroll badly
+      bool near = u < 1e-3 || u > 1 - 1e-3;
+      for (const auto& a : at) near = near || std::abs(a.first - u) < 1e-3;
+      if (!near) at.emplace_back(u, t);
+    }
+    std::sort(at.begin(), at.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [u, t] : at) {
       dense.push_back(lerp(all[i], all[i + 1], u)), denseOver.push_back(overAt(dense.back()));
+      dense.back().corner = t;
     }
   }
   // 3. On each ruling, the longest run of it over the surface, its ends found by bisection.
@@ -228,6 +274,9 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
     }
     if (bestLo < 0) {
       trimmed = true;
+      // a ruling through a corner the strip covers may touch the face there only: a ruling of
+      // no length at the corner keeps the cut from running a chord past it
+      if (std::isfinite(dense[i].corner)) cuts[i].a = cuts[i].b = dense[i].corner;
       continue;
     }
     auto edge = [&](int in, int out) {  // the border between sample `in` (over) and `out` (not)

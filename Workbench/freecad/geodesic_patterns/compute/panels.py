@@ -28,11 +28,13 @@ class BorderRows:
     """What border_rows did: planks added beyond the pattern's outermost rows, and how many were left
     out in whole or in part because they would stand off the surface more than the rows inside do
     there (the surface continued past its border bends away from the face), with the largest
-    offset of a ruling left out (model units)."""
+    offset of a ruling left out (model units), and how many pieces were left out because they were
+    slivers (narrower everywhere than a tenth of the width)."""
 
     added: int = 0
     left_out: int = 0
     largest_offset_left_out: float = 0.0
+    slivers: int = 0
 
 
 @dataclass(frozen=True)
@@ -314,11 +316,13 @@ def panels_on_face(
 
 def _fitting_pieces(mesh, panel, tol):
     """The runs of a panel's rulings that stand off the surface by at most ``tol``
-    (panel_surface_distance, ruling by ruling), as panels of their own (at least two rulings each;
-    a whole panel that fits is returned as it is), and the largest offset of the rulings left out
-    (0 when none is)."""
+    (panel_surface_distance, ruling by ruling) and bound no quad its edge of regression runs
+    through (a fold), as panels of their own (at least two rulings each; a whole panel that fits is
+    returned as it is), and the largest offset of the rulings left out (0 when none is)."""
     off = np.asarray(geopat.panel_surface_distance(mesh, panel).per_ruling)
     ok = off <= tol
+    for q in panel.regression:
+        ok[q : q + 2] = False
     if ok.all():
         return [panel], 0.0
     pieces, i, n = [], 0, len(ok)
@@ -346,6 +350,18 @@ def _fitting_pieces(mesh, panel, tol):
     return pieces, float(off[~ok].max())
 
 
+def _widest(panel):
+    """A panel's largest width across its centreline (the kept rulings' part normal to it)."""
+    r = np.asarray(panel.left, dtype=float) - np.asarray(panel.right, dtype=float)
+    t = np.gradient(np.asarray(panel.centre, dtype=float), axis=0)
+    t /= np.maximum(np.linalg.norm(t, axis=1), 1e-300)[:, None]
+    return float(np.linalg.norm(r - np.einsum("ij,ij->i", r, t)[:, None] * t, axis=1).max())
+
+
+BORDER_MIN_RULING_ANGLE = 10.0  # degrees: the smallest ruling angle of border rows (at most the user's)
+BORDER_MIN_WIDTH = 0.1  # of the panel width: narrower border pieces are left out
+
+
 def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
     """Planks beyond the pattern's outermost rows, cut at the border: (before the first, after the
     last, BorderRows). Their curves are traced on the face's surface continued 1.5 widths past it,
@@ -365,12 +381,17 @@ def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
 
     ends = curves if len(curves) <= 4 else curves[:2] + curves[-2:]
     before, after = geopat.border_rows(wide_mesh, [moved(c) for c in ends], width)
-    out, left_out, worst = [], 0, 0.0
+    out, left_out, worst, slivers = [], 0, 0.0, 0
     tol = fit + 1e-9 * face.diagonal
+    # each border plank is kept by its measured standoff, so its rulings may come closer to the
+    # tangent than the pattern's: near a corner where the curve runs close to an asymptotic
+    # direction, a split at the user's angle left the plank's end to the planar continuation
+    # (263 mm off the example roof at 20 degrees, 32 mm at 10)
+    angle = min(min_ruling_angle, BORDER_MIN_RULING_ANGLE)
     for rows, first in ((list(before), -len(before)), (list(after), len(curves))):
         planks = []
         if rows:
-            made = geopat.binormal_panels(wide_mesh, rows, width, math.radians(min_ruling_angle), trim=False)
+            made = geopat.binormal_panels(wide_mesh, rows, width, math.radians(angle), trim=False)
             for p in made.panels:
                 for q in geopat.trim_to_boundary(mesh, p):
                     if len(q) < 2:
@@ -380,10 +401,15 @@ def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
                     if dropped > 0:
                         left_out, worst = left_out + 1, max(worst, dropped)
                     for piece in pieces:
+                        # a sliver along the border is no plank (its long rulings beyond the
+                        # cut made its face fold at W = 2 m on the roof, a strip 84 mm wide)
+                        if _widest(piece) < BORDER_MIN_WIDTH * width:
+                            slivers += 1
+                            continue
                         piece.curve = first + p.curve
                         planks.append(piece)
         out.append(planks)
-    return out[0], out[1], BorderRows(len(out[0]) + len(out[1]), left_out, worst)
+    return out[0], out[1], BorderRows(len(out[0]) + len(out[1]), left_out, worst, slivers)
 
 
 LABEL_FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"  # Debian's fonts-dejavu-core
