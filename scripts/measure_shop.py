@@ -71,8 +71,8 @@ def main():
         d = border_distances(roof, pan)
         print(
             "  %-19s roof edge to the nearest plank: median %4.0f mm, 95th percentile %4.0f mm, max %4.0f mm "
-            "(%d planks, coverage %.3f)"
-            % (method, np.median(d), np.percentile(d, 95), d.max(), pan.Panels, pat.Coverage)
+            "(%d planks covering %.3f of it; the pattern's curves %.3f)"
+            % (method, np.median(d), np.percentile(d, 95), d.max(), pan.Panels, pan.Coverage, pat.Coverage)
         )
         res = pan.Proxy.panels_result(pan)
         if res.border is not None:

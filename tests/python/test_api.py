@@ -654,6 +654,7 @@ def test_border_rows_reach_the_border_where_the_pattern_stops_short():
         % (len(without.panels), area[0], len(res.panels), area[1], plane.Area)
     )
     assert area[0] == pytest.approx(63.0, abs=1e-6) and area[1] == pytest.approx(70.0, abs=1e-6)
+    assert without.coverage == pytest.approx(0.9, abs=1e-6) and res.coverage == pytest.approx(1.0, abs=1e-6)
     assert [p.curve for p in res.panels] == [-1, 0, 1, 2, 3]
     assert res.border.added == 2 and res.border.left_out == 0
     cut = [q for p in res.panels for q in panels.cut_points(p)[0]]
@@ -676,6 +677,8 @@ def test_border_rows_close_the_roof_to_its_edge_corners_included(doc):
     print("roof: %d planks, %s" % (pan.Panels, res.border))
     assert pan.BorderRows and pan.BorderPlanks == res.border.added >= 3
     assert pan.BorderPlanksLeftOut == res.border.left_out == 0
+    # the planks' area less their overlaps: all but the gaps between neighbours (73 mm at most)
+    assert pan.Coverage == pytest.approx(res.coverage) and 0.99 < res.coverage < 1.0
     inner = [d.max for p, d in zip(res.panels, res.deviation) if 0 <= p.curve < len(res.pattern.curves)]
     border = [d.max for p, d in zip(res.panels, res.deviation) if not 0 <= p.curve < len(res.pattern.curves)]
     assert max(border) <= max(inner) + 1e-6

@@ -16,7 +16,7 @@ import numpy as np
 
 import geopat
 
-from .export import clip_to_outline, flat_outline
+from .export import clip_to_outline, flat_outline, polygon_area
 from .patterns import PatternSpec, pattern_on_face
 from .surfaces import as_surface
 
@@ -53,6 +53,16 @@ class PanelsResult:
     pattern: object  # the PatternResult the panels follow
     splits: tuple  # centre points of the rulings left out, (x, y, z) each
     border: object = None  # BorderRows: the rows added beyond the outermost curves (None: not asked for)
+    base_area: float = 0.0  # the surface's area (its mesh's)
+
+    @property
+    def coverage(self):
+        """The part of the surface the planks cover: their developments' area (which the planks
+        keep) less the overlaps between neighbours, over the surface's area (0 when unknown)."""
+        if not self.base_area > 0:
+            return 0.0
+        flat = sum(polygon_area(flat_outline(f)) for f in self.flats)
+        return (flat - self.overlap_area) / self.base_area
 
     @property
     def ids(self):
@@ -311,6 +321,7 @@ def panels_on_face(
         pattern=pat,
         splits=tuple(tuple(float(x) for x in p) for p in out.splits),
         border=border,
+        base_area=float(mesh.total_area()),
     )
 
 

@@ -16,6 +16,8 @@ from .base import (
 )
 from .pattern import pattern_spec
 
+COVERAGE_WARNING = 0.9  # planks covering less of the surface are reported on the console
+
 GROUP = "Panels"
 RESULT = "Result"
 
@@ -98,6 +100,14 @@ class PanelsFeature(MeshedFaceFeature):
             "PanelDeviation",
             RESULT,
             "Largest offset from the surface, panel by panel (mm)",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "Coverage",
+            RESULT,
+            "Part of the surface the planks cover (their developments' area less the overlaps, over the surface's)",
             read_only=True,
         )
         add_property(obj, "App::PropertyArea", "GapArea", RESULT, "Total area of the gaps", read_only=True)
@@ -185,6 +195,14 @@ class PanelsFeature(MeshedFaceFeature):
         obj.PairOverlapArea = [g.overlap_area for g in res.gaps]
         obj.MaxTwist = res.max_twist
         obj.LengthError = res.length_error
+        obj.Coverage = res.coverage
+        if res.coverage < COVERAGE_WARNING:
+            App.Console.PrintWarning(
+                "%s: the planks cover %.0f %% of the surface (the pattern's curves %.0f %%); %d rulings were left out "
+                "where they turned within %.0f deg of the curves (SplitPoints): lower MinRulingAngle, or choose "
+                "another pattern method or source\n"
+                % (obj.Label, 100 * res.coverage, 100 * pat.Coverage, len(res.splits), obj.MinRulingAngle.Value)
+            )
 
     def panels_mesh(self, obj):
         """The tessellation the panels were computed on (the pattern's face and mesh settings)."""
