@@ -51,7 +51,7 @@ def test_a_document_saved_by_version_0_1_0_opens_and_recomputes(saved):
         if isinstance(panels, int):
             # border rows (on in restored documents) add planks beyond the outermost curves; the
             # planks along the curves are those saved
-            assert o.Panels - getattr(o, "BorderPlanks", 0) == panels, (o.Name, o.Panels, o.BorderPlanks)
+            assert o.Panels - getattr(o, "BorderPlanks", 0) == panels, (o.Name, o.Panels)
         if boards is not None:
             # trimmed planks now reach the border at their ends (a station where the centreline
             # crosses it, 2026-12-17): never fewer boards than saved, a few more for the longer ends

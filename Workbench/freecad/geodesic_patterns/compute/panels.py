@@ -29,7 +29,7 @@ class BorderRows:
     out in whole or in part because they would stand off the surface more than the rows inside do
     there (the surface continued past its border bends away from the face), with the largest
     offset of a ruling left out (model units), and how many pieces were left out because they were
-    slivers (narrower everywhere than a tenth of the width)."""
+    slivers (smaller than a tenth of a square a width wide)."""
 
     added: int = 0
     left_out: int = 0
@@ -361,16 +361,16 @@ def _fitting_pieces(mesh, panel, tol):
     return pieces, float(off[~ok].max())
 
 
-def _widest(panel):
-    """A panel's largest width across its centreline (the kept rulings' part normal to it)."""
-    r = np.asarray(panel.left, dtype=float) - np.asarray(panel.right, dtype=float)
-    t = np.gradient(np.asarray(panel.centre, dtype=float), axis=0)
-    t /= np.maximum(np.linalg.norm(t, axis=1), 1e-300)[:, None]
-    return float(np.linalg.norm(r - np.einsum("ij,ij->i", r, t)[:, None] * t, axis=1).max())
+def _strip_area(panel):
+    """A panel's area: its quads between consecutive rulings, two triangles each."""
+    L, R = np.asarray(panel.left, dtype=float), np.asarray(panel.right, dtype=float)
+    a = np.cross(L[:-1] - R[:-1], L[1:] - R[:-1])
+    b = np.cross(L[1:] - R[:-1], R[1:] - R[:-1])
+    return 0.5 * float(np.linalg.norm(a, axis=1).sum() + np.linalg.norm(b, axis=1).sum())
 
 
 BORDER_MIN_RULING_ANGLE = 10.0  # degrees: the smallest ruling angle of border rows (at most the user's)
-BORDER_MIN_WIDTH = 0.1  # of the panel width: narrower border pieces are left out
+BORDER_MIN_AREA = 0.1  # of the panel width squared: smaller border pieces are left out
 
 
 def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
@@ -413,8 +413,8 @@ def _border_row_panels(face, mesh, pat, width, min_ruling_angle, fit):
                         left_out, worst = left_out + 1, max(worst, dropped)
                     for piece in pieces:
                         # a sliver along the border is no plank (its long rulings beyond the
-                        # cut made its face fold at W = 2 m on the roof, a strip 84 mm wide)
-                        if _widest(piece) < BORDER_MIN_WIDTH * width:
+                        # cut made its face fold at W = 2 m on the roof: 0.07 m2, 84 mm wide)
+                        if _strip_area(piece) < BORDER_MIN_AREA * width * width:
                             slivers += 1
                             continue
                         piece.curve = first + p.curve
