@@ -681,6 +681,7 @@ def test_border_rows_close_the_roof_to_its_edge_corners_included(doc):
     assert pan.Coverage == pytest.approx(res.coverage) and 0.99 < res.coverage < 1.0
     inner = [d.max for p, d in zip(res.panels, res.deviation) if 0 <= p.curve < len(res.pattern.curves)]
     border = [d.max for p, d in zip(res.panels, res.deviation) if not 0 <= p.curve < len(res.pattern.curves)]
+    print("border planks stand off the roof %.1f mm at most, the planks inside %.1f" % (max(border), max(inner)))
     assert max(border) <= max(inner) + 1e-6
     planks = Part.Compound(list(pan.Shape.Faces))
     face = roof.Shape.Face1

@@ -496,6 +496,20 @@ std::vector<std::vector<int>> SurfaceMesh::boundaryLoops() const {
   return loops;
 }
 
+std::vector<int> SurfaceMesh::boundaryCorners(double minTurn) const {
+  std::vector<int> out;
+  for (const auto& loop : boundaryLoops()) {
+    const size_t n = loop.size();
+    for (size_t k = 0; k < n && n >= 3; ++k) {
+      const Eigen::Vector3d d1 = V_.row(loop[k]) - V_.row(loop[(k + n - 1) % n]),
+                            d2 = V_.row(loop[(k + 1) % n]) - V_.row(loop[k]);
+      if (d1.norm() > 0 && d2.norm() > 0 && d1.dot(d2) < std::cos(minTurn) * d1.norm() * d2.norm())
+        out.push_back(loop[k]);
+    }
+  }
+  return out;
+}
+
 Eigen::Vector3d SurfaceMesh::position(const SurfacePoint& p) const {
   return p.bary[0] * V_.row(F_(p.face, 0)).transpose() + p.bary[1] * V_.row(F_(p.face, 1)).transpose() +
          p.bary[2] * V_.row(F_(p.face, 2)).transpose();

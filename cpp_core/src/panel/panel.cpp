@@ -187,15 +187,7 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
   // put through each one a quad covers, or the cut would run a chord past it (a face's corner
   // under a plank's end was cut off by up to an eighth of the width).
   std::vector<V3> corners;
-  const auto& Vx = mesh.vertices();
-  for (const auto& loop : mesh.boundaryLoops())
-    for (size_t k = 0; k < loop.size() && loop.size() >= 3; ++k) {
-      const V3 a = Vx.row(loop[(k + loop.size() - 1) % loop.size()]).transpose(), b = Vx.row(loop[k]).transpose(),
-               c = Vx.row(loop[(k + 1) % loop.size()]).transpose();
-      const V3 d1 = b - a, d2 = c - b;
-      if (d1.norm() > 0 && d2.norm() > 0 && d1.dot(d2) < std::cos(M_PI / 6) * d1.norm() * d2.norm())
-        corners.push_back(b);
-    }
+  for (int v : mesh.boundaryCorners(M_PI / 6)) corners.push_back(mesh.vertices().row(v).transpose());
   // The (u, t) of the point of the quad between stations a and b nearest to x (Gauss-Newton on
   // the bilinear patch), and that point's distance to x.
   auto inQuad = [&](const Station& a, const Station& b, const V3& x) {
@@ -224,14 +216,15 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
   for (size_t i = 0; i < all.size(); ++i) {
     dense.push_back(all[i]), denseOver.push_back(o[i]);
     if (i + 1 == all.size()) break;
-    std::vector<std::pair<double, double>> us;  // where along the quad, and a corner's t there (or NaN)
-    constexpr double none = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> us;  // where the lines cross the border along the quad
     for (int j = 0; j <= M; ++j) {
       if (o[i][j] == o[i + 1][j]) continue;
       const double t = double(j) / M;
-      us.emplace_back(crossing(0.0, 1.0, [&](double u) { return X(lerp(all[i], all[i + 1], u), t); }), none);
+      us.push_back(crossing(0.0, 1.0, [&](double u) { return X(lerp(all[i], all[i + 1], u), t); }));
     }
-    std::vector<std::pair<double, double>> at;  // the corners first: a crossing next to one is left to it
+    // the stations to put in: (u along the quad, the t of a corner on its ruling or NaN), the
+    // corners first, a crossing next to one left to it
+    std::vector<std::pair<double, double>> at;
     for (const V3& c : corners) {
       const V3 mid = 0.25 * (all[i].L + all[i].R + all[i + 1].L + all[i + 1].R);
       if ((c - mid).norm() > (all[i].C - all[i + 1].C).norm() + 2 * width) continue;
@@ -240,12 +233,12 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
         at.emplace_back(ut[0], ut[1]);
     }
     std::sort(us.begin(), us.end());
-    for (const auto& [u, t] : us) {
+    for (double u : us) {
       // a crossing within 1e-3 of the quad from a station, a corner or another crossing is left to
       // that station's own cut (found on its ruling below): a sliver quad would unroll badly
       bool near = u < 1e-3 || u > 1 - 1e-3;
       for (const auto& a : at) near = near || std::abs(a.first - u) < 1e-3;
-      if (!near) at.emplace_back(u, t);
+      if (!near) at.emplace_back(u, std::numeric_limits<double>::quiet_NaN());
     }
     std::sort(at.begin(), at.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [u, t] : at) {

@@ -195,13 +195,18 @@ class PanelsFeature(MeshedFaceFeature):
         obj.PairOverlapArea = [g.overlap_area for g in res.gaps]
         obj.MaxTwist = res.max_twist
         obj.LengthError = res.length_error
-        obj.Coverage = res.coverage
-        if res.coverage < COVERAGE_WARNING:
+        obj.Coverage = coverage = res.coverage
+        if coverage < COVERAGE_WARNING:
+            why = (
+                "; %d rulings were left out where they turned within %.0f deg of the curves (SplitPoints): lower "
+                "MinRulingAngle, or choose another pattern method or source"
+                % (len(res.splits), obj.MinRulingAngle.Value)
+                if res.splits
+                else ": widen the pattern's reach (its source, method or width)"
+            )
             App.Console.PrintWarning(
-                "%s: the planks cover %.0f %% of the surface (the pattern's curves %.0f %%); %d rulings were left out "
-                "where they turned within %.0f deg of the curves (SplitPoints): lower MinRulingAngle, or choose "
-                "another pattern method or source\n"
-                % (obj.Label, 100 * res.coverage, 100 * pat.Coverage, len(res.splits), obj.MinRulingAngle.Value)
+                "%s: the planks cover %.0f %% of the surface (the pattern's curves %.0f %%)%s\n"
+                % (obj.Label, 100 * coverage, 100 * pat.Coverage, why)
             )
 
     def panels_mesh(self, obj):

@@ -76,6 +76,8 @@ class SurfaceMesh {
   std::pair<int, int> vertexFace(int v) const { return {vertexFace_[2 * v], vertexFace_[2 * v + 1]}; }
   /// Boundary loops as vertex indices, each oriented with the surface on its left.
   std::vector<std::vector<int>> boundaryLoops() const;
+  /// Boundary vertices where the boundary turns by more than minTurn (radians): a face's corners.
+  std::vector<int> boundaryCorners(double minTurn) const;
 
   // --- geometry
   const FaceLayout& layout(int f) const { return layout_[slot_[f]]; }
