@@ -9,7 +9,7 @@ MODDIR := $(BUILD)/Mod/GeodesicPatterns
 OUT ?= out
 export GEOPAT_MOD := $(CURDIR)/$(MODDIR)
 
-.PHONY: all deps configure build install demo test test-cpp test-asan test-python test-gui bench clean
+.PHONY: all deps configure build install demo test test-cpp test-asan test-python test-gui bench clean ts
 
 all: build
 
@@ -41,6 +41,14 @@ demo: install
 	@cat $(OUT)/demo/gui_stage.log
 	@test -f $(OUT)/demo/report.html && test -f $(OUT)/demo/sheets.pdf
 	@echo "demo: $$(( $$(date +%s) - $$(cat $(OUT)/demo/.start) )) s in all; out/demo/report.html"
+
+# The translation template: every string the GUI shows, marked with translate() or
+# QT_TRANSLATE_NOOP (pylupdate5, from Debian's pyqt5-dev-tools). A test checks it is current.
+TS := Resources/translations/GeodesicPatterns.ts
+ts: deps
+	@mkdir -p $(dir $(TS))
+	@pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) -ts $(TS)
+	@echo "$(TS): $$(grep -c '<message>' $(TS)) strings"
 
 test-cpp: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -7,7 +7,7 @@ PKGS=(
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev libtbb-dev
   libgtest-dev python3-pytest python3-ezdxf
-  freecad fonts-dejavu-core poppler-utils xvfb xauth
+  freecad fonts-dejavu-core poppler-utils xvfb xauth pyqt5-dev-tools
 )
 missing=()
 for p in "${PKGS[@]}"; do

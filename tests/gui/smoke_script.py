@@ -23,6 +23,19 @@ def report_text():
     return ""
 
 
+def click_ok(mw):
+    """Clicks the open task panel's OK button; whether there was one."""
+    ok = [
+        b
+        for box in mw.findChildren(QtGui.QDialogButtonBox)
+        for b in box.buttons()
+        if box.buttonRole(b) == QtGui.QDialogButtonBox.AcceptRole
+    ]
+    if ok:
+        ok[0].click()
+    return bool(ok)
+
+
 def run():
     try:
         os.makedirs(OUT, exist_ok=True)
@@ -48,20 +61,13 @@ def run():
         result["geodesics"] = len(geos)
         geo = geos[0]
         # edit the angle in the task panel, as a user would, then press OK
-        spin = [w for w in mw.findChildren(QtGui.QDoubleSpinBox) if w.objectName() == "angle"]
+        spin = [w for w in mw.findChildren(QtGui.QAbstractSpinBox) if w.objectName() == "Angle"]
         result["angle_widget"] = bool(spin)
         result["angle_keyboard_tracking"] = spin[0].keyboardTracking() if spin else None
-        spin[0].setValue(15.0)
+        spin[0].setProperty("rawValue", 15.0)
         Gui.updateGui()
         result["angle_after_edit"] = geo.Angle.Value
-        ok = [
-            b
-            for box in mw.findChildren(QtGui.QDialogButtonBox)
-            for b in box.buttons()
-            if box.buttonRole(b) == QtGui.QDialogButtonBox.AcceptRole
-        ]
-        result["ok_button"] = bool(ok)
-        ok[0].click()
+        result["ok_button"] = click_ok(mw)
         Gui.updateGui()
         result["dialog_open_after_ok"] = bool(Gui.Control.activeDialog())
         result["state"] = list(geo.State)
@@ -89,13 +95,7 @@ def run():
         result["shortest_panel"] = bool(Gui.Control.activeDialog())
         Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", b.x, b.y, b.z)  # the pick
         Gui.updateGui()
-        ok = [
-            bt
-            for box in mw.findChildren(QtGui.QDialogButtonBox)
-            for bt in box.buttons()
-            if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole
-        ]
-        ok[0].click()
+        click_ok(mw)
         Gui.updateGui()
         sg = [o for o in doc.Objects if o.Name.startswith("ShortestGeodesic")]
         result["shortest_count"] = len(sg)
@@ -117,13 +117,7 @@ def run():
             Gui.runCommand(command)
             Gui.updateGui()
             opened = bool(Gui.Control.activeDialog())
-            ok = [
-                bt
-                for box in mw.findChildren(QtGui.QDialogButtonBox)
-                for bt in box.buttons()
-                if box.buttonRole(bt) == QtGui.QDialogButtonBox.AcceptRole
-            ]
-            ok[0].click()
+            click_ok(mw)
             Gui.updateGui()
             return opened
 
@@ -133,11 +127,15 @@ def run():
             )
 
         def run_command_on(obj, command, prefix):
-            """Selects obj, runs a command without a task panel; how many objects named prefix* exist then."""
+            """Selects obj, runs a command (OK on its task panel, if it opens one); how many objects named
+            prefix* exist then."""
             Gui.Selection.clearSelection()
             Gui.Selection.addSelection(obj)
             Gui.runCommand(command)
             Gui.updateGui()
+            if Gui.Control.activeDialog():
+                click_ok(mw)
+                Gui.updateGui()
             return len([o for o in doc.Objects if o.Name.startswith(prefix) and "Invalid" not in o.State])
 
         def run_on_object_and_accept(obj, command):

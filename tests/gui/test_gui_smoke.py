@@ -1,60 +1,24 @@
 """GUI smoke test: a real FreeCAD window under Xvfb loads the workbench from a user Mod
 folder, runs the Geodesic command on the example roof and saves a screenshot."""
 
-import json
 import os
-import shutil
 import subprocess
-import tempfile
 
 import pytest
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(HERE))
-MOD = os.environ.get("GEOPAT_MOD", os.path.join(ROOT, "build", "Mod", "GeodesicPatterns"))
-OUT = os.environ.get("GEOPAT_TEST_OUT", os.path.join(ROOT, "out", "test"))
+from gui_runner import HERE, OUT, gui_environment, run_in_freecad
 
 
 @pytest.fixture(scope="module")
 def gui_result():
-    if shutil.which("xvfb-run") is None or shutil.which("freecad") is None:
-        pytest.fail("xvfb-run and freecad are needed: run scripts/install-deps.sh")
-    home = tempfile.mkdtemp(prefix="geopat-gui-home-")
-    os.makedirs(os.path.join(home, "Mod"))
-    os.symlink(MOD, os.path.join(home, "Mod", "GeodesicPatterns"))
     out = os.path.join(OUT, "gui")
-    shutil.rmtree(out, ignore_errors=True)
-    env = dict(
-        os.environ,
-        FREECAD_USER_HOME=home,
-        GEOPAT_GUI_OUT=out,
-        GEOPAT_TEST_DATA=os.path.join(ROOT, "tests", "data"),
-        QTWEBENGINE_DISABLE_SANDBOX="1",
-        QTWEBENGINE_CHROMIUM_FLAGS="--no-sandbox",
-        QT_QPA_PLATFORM="xcb",
-    )
+    env = gui_environment(out)
     # a document made by a script without the GUI, for the GUI to open
     env["GEOPAT_HEADLESS_DOC"] = os.path.join(out, "headless.FCStd")
-    os.makedirs(out, exist_ok=True)
     made = subprocess.run(
         ["freecadcmd", os.path.join(HERE, "headless_document.py")], env=env, capture_output=True, text=True, timeout=300
     )
     assert os.path.exists(env["GEOPAT_HEADLESS_DOC"]), made.stdout + made.stderr
-    proc = subprocess.run(
-        ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", os.path.join(HERE, "smoke_script.py")],
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
-    path = os.path.join(out, "result.json")
-    assert os.path.exists(path), "FreeCAD wrote no result (exit %s):\n%s\n%s" % (
-        proc.returncode,
-        proc.stdout[-3000:],
-        proc.stderr[-3000:],
-    )
-    with open(path) as f:
-        return json.load(f)
+    return run_in_freecad(os.path.join(HERE, "smoke_script.py"), env, timeout=300)
 
 
 def test_workbench_loads(gui_result):

@@ -26,7 +26,6 @@ def _version():
 __version__ = _version()
 RESOURCES = os.path.join(PACKAGE_DIR, "Resources")
 ICONS = os.path.join(RESOURCES, "icons")
-UI = os.path.join(RESOURCES, "ui")
 
 
 # Set by the gui floor when FreeCAD's GUI starts (init_gui.py): given a restored document object

@@ -187,7 +187,7 @@ def make_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, n
     a material (Resources/materials/materials.json, a user file, or MaterialsFile): |K|max,
     rho_min, edge strain, d_max = 2 rho_min C, bending, shear, utilisation. The table (the
     thesis' Tab. 2 with the stresses) goes to a Spreadsheet object (its Table property)."""
-    return create_admissibility(panels_obj, material=material, thickness=thickness, doc=doc, name=name)
+    return _shown(create_admissibility(panels_obj, material=material, thickness=thickness, doc=doc, name=name))
 
 
 def make_admissible(admissibility_obj):

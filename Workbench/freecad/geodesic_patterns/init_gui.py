@@ -1,8 +1,15 @@
 """Registers the Geodesic Patterns workbench with FreeCAD's GUI."""
 
+import os
+
 import FreeCADGui as Gui
 
-from freecad.geodesic_patterns import icon, set_view_provider_restorer
+from freecad.geodesic_patterns import RESOURCES, icon, set_view_provider_restorer
+
+# the workbench's translations (Resources/translations/GeodesicPatterns_<language>.qm, made from
+# the template GeodesicPatterns.ts by `make ts` and lrelease)
+Gui.addLanguagePath(os.path.join(RESOURCES, "translations"))
+Gui.updateLocale()
 
 
 def _give_view_provider(obj):
@@ -24,6 +31,9 @@ class GeodesicPatternsWorkbench(Gui.Workbench):
         from freecad.geodesic_patterns.gui import commands
 
         commands.register()
+        from freecad.geodesic_patterns.gui import preferences
+
+        preferences.register()
         self.appendToolbar("Geodesic Patterns", commands.TOOLBAR)
         self.appendMenu("Geodesic Patterns", commands.MENU)
 

@@ -8,6 +8,13 @@ import FreeCADGui as Gui
 
 from .. import icon
 from ..features.base import linked_surface
+from . import QT_TRANSLATE_NOOP, translate
+from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel
+from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
+from .pattern_panel import PatternTaskPanel
+from .web_panel import WebTaskPanel
+
+CONTEXT = "GeodesicPatterns"
 
 SELECT_HINT = (
     "select a face of a Part or PartDesign object first (several faces of one object make a shell), or a Mesh object"
@@ -39,36 +46,51 @@ def _surface(obj, subs):
     return linked_surface((obj, subs))
 
 
+def idle():
+    """No task panel is open: the commands that make or edit objects wait until it is closed
+    (running one beside an open panel would leave an orphan and break the panel's Cancel)."""
+    return not Gui.Control.activeDialog()
+
+
 def _create_and_edit(doc, title, call, panel):
-    """Runs `call` (the API call, as Python text) through doCommand in a transaction, recomputes,
-    and opens `panel(new_object)`; on failure the transaction is aborted and the document kept."""
-    before = set(o.Name for o in doc.Objects)
+    """Runs `call` (the API call as Python text, ``name = api.make_...(...)``) through doCommand
+    in a transaction, recomputes, and opens `panel(new_object)` (OK commits, Cancel aborts); on
+    failure the transaction is aborted and the document kept."""
+    import __main__
+
+    if not idle():
+        App.Console.PrintError("%s: %s\n" % (title, translate("GeodesicPatterns", "close the open task panel first")))
+        return
     doc.openTransaction(title)
     try:
         Gui.doCommand("from freecad.geodesic_patterns import api")
         Gui.doCommand(call)
+        variable = call.split("=", 1)[0].strip()
+        new = getattr(__main__, variable)
+        from .preferences import defaults_for
+
+        for prop, literal in defaults_for(new):  # the user's preferences for new objects
+            Gui.doCommand("%s.%s = %s" % (variable, prop, literal))
         Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
     except Exception as e:  # keep the document intact: undo the half-made object
         doc.abortTransaction()
         App.Console.PrintError("%s: %s\n" % (title, e))
         return
-    new = [o for o in doc.Objects if o.Name not in before and o.TypeId == "Part::FeaturePython"]
-    if not new:
-        doc.abortTransaction()
-        return
-    Gui.Control.showDialog(panel(new[-1]))
+    Gui.Control.showDialog(panel(new))
 
 
 class ExampleRoofCommand:
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_ExampleRoof", "Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m")  # fmt: skip
+
     def GetResources(self):
         return {
             "Pixmap": icon("ExampleRoof"),
-            "MenuText": "Example roof",
-            "ToolTip": "Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m",
+            "MenuText": QT_TRANSLATE_NOOP("GeodesicPatterns_ExampleRoof", "Example roof"),
+            "ToolTip": self.TOOLTIP,
         }
 
     def IsActive(self):
-        return True
+        return idle()
 
     def Activated(self):
         if App.ActiveDocument is None:
@@ -83,16 +105,17 @@ class ExampleRoofCommand:
 
 
 class GeodesicCommand:
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Geodesic", "Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), then set the direction and length")  # fmt: skip
+
     def GetResources(self):
         return {
             "Pixmap": icon("Geodesic"),
-            "MenuText": "Geodesic",
-            "ToolTip": "Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), "
-            "then set the direction and length",
+            "MenuText": QT_TRANSLATE_NOOP("GeodesicPatterns_Geodesic", "Geodesic"),
+            "ToolTip": self.TOOLTIP,
         }
 
     def IsActive(self):
-        return App.ActiveDocument is not None and _selected_face() is not None
+        return idle() and App.ActiveDocument is not None and _selected_face() is not None
 
     def Activated(self):
         picked = _selected_face()
@@ -113,16 +136,17 @@ class GeodesicCommand:
 
 
 class ShortestGeodesicCommand:
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_ShortestGeodesic", "Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point is the start; a selected vertex, if any, is the end), then pick the end on the face")  # fmt: skip
+
     def GetResources(self):
         return {
             "Pixmap": icon("ShortestGeodesic"),
-            "MenuText": "Shortest geodesic",
-            "ToolTip": "Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point "
-            "is the start; a selected vertex, if any, is the end), then pick the end on the face",
+            "MenuText": QT_TRANSLATE_NOOP("GeodesicPatterns_ShortestGeodesic", "Shortest geodesic"),
+            "ToolTip": self.TOOLTIP,
         }
 
     def IsActive(self):
-        return App.ActiveDocument is not None and _selected_face() is not None
+        return idle() and App.ActiveDocument is not None and _selected_face() is not None
 
     def Activated(self):
         picked = _selected_face()
@@ -169,21 +193,28 @@ def _provisional_end(surface, start):
     return App.Vector(*surface.point_at(surface.default_uv()))
 
 
-class _FaceFeatureCommand:
-    """A command that makes a feature on the selected face (through the face's click point, at a
-    width of the face's diagonal / WIDTH_DIVISOR) and opens its task panel."""
+class _PanelCommand:
+    """A command that makes an object (api.MAKE) and opens its task panel (PANEL: "module.Class").
+    TITLE and TOOLTIP are marked for translation in the command's own context (its name), where
+    FreeCAD looks them up."""
 
-    TITLE = ICON = TOOLTIP = MAKE = None
-    WIDTH_DIVISOR = 30.0
+    TITLE = ICON = TOOLTIP = MAKE = PANEL = None  # PANEL: the task panel class
 
     def GetResources(self):
         return {"Pixmap": icon(self.ICON), "MenuText": self.TITLE, "ToolTip": self.TOOLTIP}
 
-    def IsActive(self):
-        return App.ActiveDocument is not None and _selected_face() is not None
-
     def panel(self, obj):
-        raise NotImplementedError
+        return self.PANEL(obj, created=True)
+
+
+class _FaceFeatureCommand(_PanelCommand):
+    """A command that makes a feature on the selected face (through the face's click point, at a
+    width of the face's diagonal / WIDTH_DIVISOR) and opens its task panel."""
+
+    WIDTH_DIVISOR = 30.0
+
+    def IsActive(self):
+        return idle() and App.ActiveDocument is not None and _selected_face() is not None
 
     def Activated(self):
         picked = _selected_face()
@@ -202,30 +233,20 @@ class _FaceFeatureCommand:
 
 
 class GeodesicPatternCommand(_FaceFeatureCommand):
-    TITLE, ICON, MAKE = "Geodesic pattern", "GeodesicPattern", "make_pattern"
-    TOOLTIP = (
-        "A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the "
-        "source geodesic), then choose the method and the width"
+    TITLE, ICON, MAKE = (
+        QT_TRANSLATE_NOOP("GeodesicPatterns_Pattern", "Geodesic pattern"),
+        "GeodesicPattern",
+        "make_pattern",
     )
-
-    def panel(self, obj):
-        from .pattern_panel import PatternTaskPanel
-
-        return PatternTaskPanel(obj, created=True)
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Pattern", "A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the source geodesic), then choose the method and the width")  # fmt: skip
+    PANEL = PatternTaskPanel
 
 
 class GeodesicWebCommand(_FaceFeatureCommand):
-    TITLE, ICON, MAKE = "Geodesic web", "GeodesicWeb", "make_web"
-    TOOLTIP = (
-        "Two or three families of geodesics crossing at a given angle (a gridshell's beams and joints): "
-        "select a face, several faces or a mesh (the click point is on the first source geodesic)"
-    )
+    TITLE, ICON, MAKE = QT_TRANSLATE_NOOP("GeodesicPatterns_Web", "Geodesic web"), "GeodesicWeb", "make_web"
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Web", "Two or three families of geodesics crossing at a given angle (a gridshell's beams and joints): select a face, several faces or a mesh (the click point is on the first source geodesic)")  # fmt: skip
     WIDTH_DIVISOR = 20.0
-
-    def panel(self, obj):
-        from .web_panel import WebTaskPanel
-
-        return WebTaskPanel(obj, created=True)
+    PANEL = WebTaskPanel
 
 
 def _selected_object(has):
@@ -236,20 +257,14 @@ def _selected_object(has):
     return None
 
 
-class _DerivedFeatureCommand:
-    """A command that makes a feature from a selected object (found by one of its properties)
-    and opens its task panel."""
+class _DerivedFeatureCommand(_PanelCommand):
+    """A command that makes a feature from a selected object (found by its property NEEDS) and
+    opens its task panel."""
 
-    TITLE = ICON = TOOLTIP = MAKE = NEEDS = None
-
-    def GetResources(self):
-        return {"Pixmap": icon(self.ICON), "MenuText": self.TITLE, "ToolTip": self.TOOLTIP}
+    NEEDS = SELECT = None
 
     def IsActive(self):
-        return App.ActiveDocument is not None and _selected_object(self.NEEDS) is not None
-
-    def panel(self, obj):
-        raise NotImplementedError
+        return idle() and App.ActiveDocument is not None and _selected_object(self.NEEDS) is not None
 
     def Activated(self):
         src = _selected_object(self.NEEDS)
@@ -266,30 +281,32 @@ class _DerivedFeatureCommand:
 
 
 class PanelsCommand(_DerivedFeatureCommand):
-    TITLE, ICON, MAKE, NEEDS, SELECT = "Panels", "Panels", "make_panels", "SpacingCV", "Geodesic pattern"
-    TOOLTIP = (
-        "Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset "
-        "from the surface: select a geodesic pattern"
+    TITLE, ICON, MAKE, NEEDS, SELECT = (
+        QT_TRANSLATE_NOOP("GeodesicPatterns_Panels", "Panels"),
+        "Panels",
+        "make_panels",
+        "SpacingCV",
+        "Geodesic pattern",
     )
-
-    def panel(self, obj):
-        from .panels_panel import PanelsTaskPanel
-
-        return PanelsTaskPanel(obj, created=True)
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Panels", "Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset from the surface: select a geodesic pattern")  # fmt: skip
+    PANEL = PanelsTaskPanel
 
 
 class UnrollCommand(_DerivedFeatureCommand):
-    TITLE, ICON, MAKE, NEEDS, SELECT = "Unroll", "FlatPanels", "make_flat_panels", "PanelIDs", "Panels"
-    TOOLTIP = "The exact developments of the panels, side by side in the XY plane: select a Panels object"
+    TITLE, ICON, MAKE, NEEDS, SELECT = (
+        QT_TRANSLATE_NOOP("GeodesicPatterns_Unroll", "Unroll"),
+        "FlatPanels",
+        "make_flat_panels",
+        "PanelIDs",
+        "Panels",
+    )
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Unroll", "The exact developments of the panels, side by side in the XY plane: select a Panels object")  # fmt: skip
 
     def IsActive(self):  # Panels objects, not their developments
         obj = _selected_object(self.NEEDS)
-        return App.ActiveDocument is not None and obj is not None and hasattr(obj, "FitTolerance")
+        return idle() and App.ActiveDocument is not None and obj is not None and hasattr(obj, "FitTolerance")
 
-    def panel(self, obj):
-        from .panels_panel import UnrollTaskPanel
-
-        return UnrollTaskPanel(obj, created=True)
+    PANEL = UnrollTaskPanel
 
 
 def _run_in_transaction(doc, title, lines):
@@ -309,47 +326,34 @@ def _run_in_transaction(doc, title, lines):
     return True
 
 
-class AdmissibilityCommand:
+class AdmissibilityCommand(_DerivedFeatureCommand):
     """Checks the selected Panels against a material; the table goes to a spreadsheet."""
 
-    def GetResources(self):
-        return {
-            "Pixmap": icon("Admissibility"),
-            "MenuText": "Admissibility",
-            "ToolTip": "Checks every panel against a material (strain, width limit, bending, shear): select a "
-            "Panels object; the thesis' Tab. 2 goes to a spreadsheet",
-        }
-
-    def IsActive(self):
-        obj = _selected_object("FitTolerance")
-        return App.ActiveDocument is not None and obj is not None
-
-    def Activated(self):
-        pan = _selected_object("FitTolerance")
-        doc = pan.Document
-        _run_in_transaction(
-            doc,
-            "Admissibility",
-            [
-                "_adm = api.make_admissibility(App.getDocument(%r).getObject(%r))" % (doc.Name, pan.Name),
-                "App.getDocument(%r).recompute()" % doc.Name,
-            ],
-        )
+    TITLE, ICON, MAKE, NEEDS, SELECT = (
+        QT_TRANSLATE_NOOP("GeodesicPatterns_Admissibility", "Admissibility"),
+        "Admissibility",
+        "make_admissibility",
+        "FitTolerance",
+        "Panels",
+    )
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Admissibility", "Checks every panel against a material (strain, width limit, bending, shear): select a Panels object, then choose the material and thickness; the thesis' Tab. 2 goes to a spreadsheet")  # fmt: skip
+    PANEL = AdmissibilityTaskPanel
 
 
 class MakeAdmissibleCommand:
     """Recomputes the pattern and panels of the selected Admissibility at the widest width that passes."""
 
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_MakeAdmissible", "Narrows the pattern and its panels to the widest width every panel passes: select an Admissibility object")  # fmt: skip
+
     def GetResources(self):
         return {
             "Pixmap": icon("MakeAdmissible"),
-            "MenuText": "Make admissible",
-            "ToolTip": "Narrows the pattern and its panels to the widest width every panel passes: select an "
-            "Admissibility object",
+            "MenuText": QT_TRANSLATE_NOOP("GeodesicPatterns_MakeAdmissible", "Make admissible"),
+            "ToolTip": self.TOOLTIP,
         }
 
     def IsActive(self):
-        return App.ActiveDocument is not None and _selected_object("MaxUtilisation") is not None
+        return idle() and App.ActiveDocument is not None and _selected_object("MaxUtilisation") is not None
 
     def Activated(self):
         adm = _selected_object("MaxUtilisation")
@@ -364,66 +368,51 @@ class MakeAdmissibleCommand:
         )
 
 
-class _OneCallCommand:
-    """A command on the selected object (the one with property NEEDS) that runs one API call
-    (CALL, of "doc_name, obj_name" as text) and recomputes, in one transaction."""
-
-    ICON = MENU = TOOLTIP = NEEDS = CALL = ""
-
-    def GetResources(self):
-        return {"Pixmap": icon(self.ICON), "MenuText": self.MENU, "ToolTip": self.TOOLTIP}
-
-    def IsActive(self):
-        return App.ActiveDocument is not None and _selected_object(self.NEEDS) is not None
-
-    def Activated(self):
-        obj = _selected_object(self.NEEDS)
-        doc = obj.Document
-        _run_in_transaction(
-            doc,
-            self.MENU,
-            [
-                self.CALL % ("App.getDocument(%r).getObject(%r)" % (doc.Name, obj.Name)),
-                "App.getDocument(%r).recompute()" % doc.Name,
-            ],
-        )
-
-
-class NestCommand(_OneCallCommand):
+class NestCommand(_DerivedFeatureCommand):
     """Cuts the selected flat planks to stock length and nests them onto boards."""
 
-    ICON, MENU, NEEDS, CALL = "Nesting", "Nest on boards", "LabelPositions", "_nest = api.make_nesting(%s)"
-    TOOLTIP = (
-        "Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto "
-        "boards or sheets of the stock catalogue (the one with the best yield unless you choose); board, kerf, stock "
-        "length and stagger in the properties: select a FlatPanels object"
+    TITLE, ICON, MAKE, NEEDS, SELECT = (
+        QT_TRANSLATE_NOOP("GeodesicPatterns_Nest", "Nest on boards"),
+        "Nesting",
+        "make_nesting",
+        "LabelPositions",
+        "FlatPanels",
     )
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Nest", "Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto boards or sheets of the stock catalogue (the one with the best yield unless you choose): select a FlatPanels object, then set the board, kerf, stock length and stagger")  # fmt: skip
+    PANEL = NestingTaskPanel
 
 
-class GridshellLathsCommand(_OneCallCommand):
+class GridshellLathsCommand(_DerivedFeatureCommand):
     """The laths of the selected geodesic web, flat, with their nodes: for a timber gridshell."""
 
-    ICON, MENU, NEEDS, CALL = "GeodesicWeb", "Gridshell laths", "Families", "_laths = api.make_gridshell_laths(%s)"
-    TOOLTIP = (
-        "The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and "
-        "crossing angles (export them with Export for the workshop): select a GeodesicWeb object"
+    TITLE, ICON, MAKE, NEEDS, SELECT = (
+        QT_TRANSLATE_NOOP("GeodesicPatterns_GridshellLaths", "Gridshell laths"),
+        "GeodesicWeb",
+        "make_gridshell_laths",
+        "Families",
+        "GeodesicWeb",
     )
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_GridshellLaths", "The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and crossing angles (export them with Export for the workshop): select a GeodesicWeb object")  # fmt: skip
+    PANEL = LathsTaskPanel
 
 
 class ShopDrawingsCommand:
     """The parametric shop drawings of the selected flat planks: TechDraw sheets and a schedule."""
 
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_ShopDrawings", "TechDraw sheets (A3) of the flat planks, each dimensioned with its ID and ruling marks, and a schedule sheet, kept up to date on every recompute: select a FlatPanels object")  # fmt: skip
+
     def GetResources(self):
         return {
             "Pixmap": icon("ShopDrawings"),
-            "MenuText": "Shop drawings",
-            "ToolTip": "TechDraw sheets (A3) of the flat planks, each dimensioned with its ID and ruling marks, "
-            "and a schedule sheet, kept up to date on every recompute: select a FlatPanels object",
+            "MenuText": QT_TRANSLATE_NOOP("GeodesicPatterns_ShopDrawings", "Shop drawings"),
+            "ToolTip": self.TOOLTIP,
         }
 
     def IsActive(self):
-        return App.ActiveDocument is not None and (
-            _selected_object("LabelPositions") is not None or _selected_object("LathWidth") is not None
+        return (
+            idle()
+            and App.ActiveDocument is not None
+            and (_selected_object("LabelPositions") is not None or _selected_object("LathWidth") is not None)
         )
 
     def Activated(self):
@@ -443,21 +432,20 @@ class ShopDrawingsCommand:
         adm = next((o for o in flat.Source.InList if hasattr(o, "Admissible") and o.Panels == flat.Source), None)
         if hasattr(flat, "LathWidth"):  # gridshell laths: neither nested nor checked
             nest = adm = None
-        _run_in_transaction(
+        from .fabrication_panels import ShopDrawingsTaskPanel
+
+        _create_and_edit(
             doc,
             "Shop drawings",
-            [
-                "_sd = api.make_shop_drawings(App.getDocument(%r).getObject(%r), project=%r, nesting=%s, "
-                "admissibility=%s)"
-                % (
-                    doc.Name,
-                    flat.Name,
-                    doc.Label,
-                    "App.getDocument(%r).getObject(%r)" % (doc.Name, nest.Name) if nest else None,
-                    "App.getDocument(%r).getObject(%r)" % (doc.Name, adm.Name) if adm else None,
-                ),
-                "App.getDocument(%r).recompute()" % doc.Name,
-            ],
+            "_new = api.make_shop_drawings(App.getDocument(%r).getObject(%r), project=%r, nesting=%s, admissibility=%s)"
+            % (
+                doc.Name,
+                flat.Name,
+                doc.Label,
+                "App.getDocument(%r).getObject(%r)" % (doc.Name, nest.Name) if nest else None,
+                "App.getDocument(%r).getObject(%r)" % (doc.Name, adm.Name) if adm else None,
+            ),
+            lambda o: ShopDrawingsTaskPanel(o, created=True),
         )
 
 
@@ -474,33 +462,42 @@ class ExportCommand:
     Writing files changes nothing in the document: it is no undo step. It asks before replacing
     files, and lists the files it wrote."""
 
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Export", "Writes panels.dxf (CUT, MARK, TEXT; every board and piece named), schedule.csv and the shop drawings as PDF and SVG into a folder: select a Nesting object")  # fmt: skip
+
     def GetResources(self):
         return {
             "Pixmap": icon("Export"),
-            "MenuText": "Export for the workshop",
-            "ToolTip": "Writes panels.dxf (CUT, MARK, TEXT; every board and piece named), schedule.csv and the shop "
-            "drawings as PDF and SVG into a folder: select a Nesting object",
+            "MenuText": QT_TRANSLATE_NOOP("GeodesicPatterns_Export", "Export for the workshop"),
+            "ToolTip": self.TOOLTIP,
         }
 
     def IsActive(self):
-        return App.ActiveDocument is not None and (
-            _selected_object("Yield") is not None or _selected_object("LathWidth") is not None
+        return (
+            idle()
+            and App.ActiveDocument is not None
+            and (_selected_object("Yield") is not None or _selected_object("LathWidth") is not None)
         )
 
     def Activated(self):
-        from PySide import QtGui
+        from .fabrication_panels import ExportTaskPanel
 
         laths = _selected_object("LathWidth")
         if laths is not None:
-            folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(), "Folder for the laths' files")
-            if folder:
-                self.export_laths(laths, folder, ask=QtGui.QMessageBox)
-            return
-        nest = _selected_object("Yield")
-        folder = QtGui.QFileDialog.getExistingDirectory(Gui.getMainWindow(), "Folder for the workshop's files")
-        if not folder:
-            return
-        self.export(nest, folder, ask=QtGui.QMessageBox)
+            from ..compute.gridshell import lath_files
+
+            panel = ExportTaskPanel(
+                laths, lambda folder, ask: self.export_laths(laths, folder, ask=ask), lambda folder: lath_files(folder)
+            )
+        else:
+            from ..features.drawings import workshop_files
+
+            nest = _selected_object("Yield")
+            panel = ExportTaskPanel(
+                nest,
+                lambda folder, ask: self.export(nest, folder, ask=ask),
+                lambda folder: workshop_files(nest, folder, _shop_drawings_of(nest.Source)),
+            )
+        Gui.Control.showDialog(panel)
 
     @staticmethod
     def export(nest, folder, ask=None):

@@ -1,32 +1,21 @@
 """Task panel of the Geodesic object: edits its parameters with a live preview."""
 
-from .panel_base import EditPanel
+from . import QT_TRANSLATE_NOOP
+from .panel_base import EditPanel, PointRow, Row
 
 
 class GeodesicTaskPanel(EditPanel):
     """Edits a Geodesic object. Every change recomputes it (the preview); OK keeps the
     changes as one undo step, Cancel restores the object as it was (or removes a new one)."""
 
-    UI_FILE = "geodesic.ui"
-
-    def __init__(self, obj, created):
-        super().__init__(obj, created)
-        f = self.form
-        f.angle.setValue(obj.Angle.Value)
-        f.length.setValue(obj.Length.Value)
-        f.startU.setValue(obj.StartU)
-        f.startV.setValue(obj.StartV)
-        f.maxEdgeLength.setValue(obj.MaxEdgeLength.Value)
-        self.connect((f.angle, f.length, f.startU, f.startV, f.maxEdgeLength))
-        self.show_result()
-
-    def write(self, obj):
-        f = self.form
-        obj.Angle = f.angle.value()
-        obj.Length = f.length.value()
-        obj.StartU = f.startU.value()
-        obj.StartV = f.startV.value()
-        obj.MaxEdgeLength = f.maxEdgeLength.value()
+    TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Geodesic")
+    ICON = "Geodesic"
+    ROWS = (
+        Row("Angle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Angle to u direction"), step=5.0),
+        Row("Length", QT_TRANSLATE_NOOP("GeodesicPatterns", "Length"), minimum=1e-3, step=100.0),
+        PointRow("Start", QT_TRANSLATE_NOOP("GeodesicPatterns", "Start point (u, v)")),
+        Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
+    )
 
     def result_text(self, o):
         return "Traced %.3f mm, %d crossings of %d triangles; stopped at the %s." % (

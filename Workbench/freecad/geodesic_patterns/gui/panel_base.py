@@ -1,44 +1,388 @@
-"""What the workbench's task panels share: a form from a .ui file, live recompute, and one
-transaction that OK commits and Cancel aborts."""
+"""What the workbench's task panels share.
 
-import os
+A panel is a list of rows, each bound to one property of the object it edits. The widget is
+chosen by the property's type: a unit-aware ``Gui::QuantitySpinBox`` for lengths and angles
+(any unit typed, shown in the user's unit schema, with FreeCAD's expression button), a spin box
+for numbers, a check box, a combo box for enumerations, a line edit for text. The tooltips are
+the properties' own documentation. Rows that belong to some methods only are shown for them.
 
+Every edit is applied through ``FreeCADGui.doCommand``: it is echoed to the Python console as
+the Python that does it (a recorded macro replays it) and the object recomputes as a preview.
+Everything happens inside one transaction: OK commits it (one undo step), Cancel aborts it and
+restores what was there (or removes the object a command has just made), echoing that too.
+"""
+
+import FreeCAD as App
 import FreeCADGui as Gui
+from PySide import QtGui
 
-from .. import UI
+from . import translate
+
+# quantity properties: the unit the panel echoes in (the property's internal unit)
+QUANTITY_UNITS = {
+    "App::PropertyLength": "mm",
+    "App::PropertyDistance": "mm",
+    "App::PropertyAngle": "deg",
+}
+CONTEXT = "GeodesicPatterns"
+
+
+class Row:
+    """A property edited in a panel: its label, for which values of the object's Method (None:
+    all), a display scale for plain numbers (100: a fraction shown in %), a suffix, and the
+    range, step and decimals of the spin box."""
+
+    def __init__(
+        self,
+        prop,
+        label,
+        methods=None,
+        scale=1.0,
+        suffix="",
+        minimum=None,
+        maximum=None,
+        step=None,
+        decimals=None,
+    ):
+        self.prop, self.label, self.methods = prop, label, methods
+        self.scale, self.suffix = scale, suffix
+        self.minimum, self.maximum, self.step, self.decimals = minimum, maximum, step, decimals
+
+
+class PointRow:
+    """A point of the base, as the parameters ``<prefix>U``, ``<prefix>V`` (and ``<prefix>Face``
+    on a shell), with a Pick button: the next click on the base places it."""
+
+    def __init__(self, prefix, label, methods=None):
+        self.prefix, self.label, self.methods = prefix, label, methods
+
+
+class Field:
+    """One widget bound to one property of an object."""
+
+    def __init__(self, obj, row, loader):
+        self.row, self.prop = row, row.prop
+        self.kind = obj.getTypeIdOfProperty(row.prop)
+        self.binding = None
+        if self.kind in QUANTITY_UNITS:
+            w = freecad_widget(loader, "Gui::QuantitySpinBox")
+            w.setProperty("unit", QUANTITY_UNITS[self.kind])
+            lo = row.minimum if row.minimum is not None else (0.0 if self.kind != "App::PropertyAngle" else -360.0)
+            hi = row.maximum if row.maximum is not None else (1e12 if self.kind != "App::PropertyAngle" else 360.0)
+            w.setProperty("minimum", float(lo))
+            w.setProperty("maximum", float(hi))
+            if row.step is not None:
+                w.setProperty("singleStep", float(row.step))
+            # FreeCAD's expression button (f(x)) and a read-only field while an expression drives it
+            self.binding = Gui.ExpressionBinding(w)
+            self.binding.bind(obj, row.prop)
+            w.setKeyboardTracking(False)  # "1200" takes effect on Enter, not at 1, 12 and 120 mm
+            self.signal = w.valueChanged
+        elif self.kind == "App::PropertyInteger":
+            w = QtGui.QSpinBox()
+            w.setRange(int(row.minimum if row.minimum is not None else 0), int(row.maximum or 1000000))
+            w.setKeyboardTracking(False)
+            self.signal = w.valueChanged
+        elif self.kind in ("App::PropertyFloat", "App::PropertyPercent"):
+            w = QtGui.QDoubleSpinBox()
+            w.setDecimals(row.decimals if row.decimals is not None else 4)
+            w.setRange(
+                row.minimum if row.minimum is not None else -1e12, row.maximum if row.maximum is not None else 1e12
+            )
+            w.setSingleStep(row.step if row.step is not None else 0.1)
+            w.setKeyboardTracking(False)
+            self.signal = w.valueChanged
+        elif self.kind == "App::PropertyBool":
+            w = QtGui.QCheckBox()
+            self.signal = w.toggled
+        elif self.kind == "App::PropertyEnumeration":
+            w = QtGui.QComboBox()
+            w.addItems(list(obj.getEnumerationsOfProperty(row.prop)))
+            self.signal = w.currentIndexChanged
+        elif self.kind == "App::PropertyString":
+            w = QtGui.QLineEdit()
+            self.signal = w.editingFinished
+        else:
+            raise TypeError("no panel widget for %s (%s)" % (row.prop, self.kind))
+        if row.suffix and hasattr(w, "setSuffix"):
+            w.setSuffix(row.suffix)
+        w.setObjectName(row.prop)
+        w.setToolTip(obj.getDocumentationOfProperty(row.prop))
+        w.setSizePolicy(QtGui.QSizePolicy.Expanding, QtGui.QSizePolicy.Fixed)
+        # wide enough for "1500.00 mm": a narrow combo view puts the label above instead
+        w.setMinimumWidth(0 if self.kind == "App::PropertyBool" else 120)
+        if self.kind == "App::PropertyBool":
+            w.setText(translate(CONTEXT, row.label))
+        self.widget = w
+
+    def load(self, obj):
+        """Shows the property's value (no signal)."""
+        w, v = self.widget, getattr(obj, self.prop)
+        w.blockSignals(True)
+        try:
+            if self.kind in QUANTITY_UNITS:
+                w.setProperty("rawValue", float(v.Value))
+            elif self.kind == "App::PropertyInteger":
+                w.setValue(int(v))
+            elif self.kind in ("App::PropertyFloat", "App::PropertyPercent"):
+                w.setValue(float(v) * self.row.scale)
+            elif self.kind == "App::PropertyBool":
+                w.setChecked(bool(v))
+            elif self.kind == "App::PropertyEnumeration":
+                items = list(obj.getEnumerationsOfProperty(self.prop))
+                if [w.itemText(i) for i in range(w.count())] != items:
+                    w.clear()
+                    w.addItems(items)
+                w.setCurrentIndex(items.index(v) if v in items else 0)
+            else:
+                w.setText(str(v))
+        finally:
+            w.blockSignals(False)
+
+    def value(self):
+        """The widget's value, in the property's internal units."""
+        w = self.widget
+        if self.kind in QUANTITY_UNITS:
+            return float(w.property("rawValue"))
+        if self.kind == "App::PropertyInteger":
+            return int(w.value())
+        if self.kind in ("App::PropertyFloat", "App::PropertyPercent"):
+            return float(w.value()) / self.row.scale
+        if self.kind == "App::PropertyBool":
+            return bool(w.isChecked())
+        if self.kind == "App::PropertyEnumeration":
+            return w.currentText()
+        return w.text()
+
+    def current(self, obj):
+        v = getattr(obj, self.prop)
+        return float(v.Value) if self.kind in QUANTITY_UNITS else v
+
+    def differs(self, obj):
+        a, b = self.value(), self.current(obj)
+        if isinstance(a, float) and isinstance(b, float):
+            return abs(a - b) > 1e-12 * max(1.0, abs(a), abs(b))
+        return a != b
+
+    def literal(self, value):
+        """The value as Python text, as FreeCAD's property editor echoes it ('1500.0 mm')."""
+        if self.kind in QUANTITY_UNITS:
+            return repr("%r %s" % (value, QUANTITY_UNITS[self.kind]))
+        return repr(value)
+
+
+class PointField:
+    """The u and v spin boxes of a point of the base, and its Pick button."""
+
+    def __init__(self, obj, row):
+        self.row, self.prefix = row, row.prefix
+        self.u, self.v = QtGui.QDoubleSpinBox(), QtGui.QDoubleSpinBox()
+        for w, axis in ((self.u, "U"), (self.v, "V")):
+            w.setDecimals(6)
+            w.setRange(-1e12, 1e12)
+            w.setSingleStep(0.01)
+            w.setKeyboardTracking(False)
+            w.setObjectName(row.prefix + axis)
+            w.setToolTip(obj.getDocumentationOfProperty(row.prefix + axis))
+            w.setSizePolicy(QtGui.QSizePolicy.Expanding, QtGui.QSizePolicy.Fixed)
+            w.setMinimumWidth(50)
+        self.pick = QtGui.QPushButton(translate("GeodesicPatterns", "Pick"))
+        self.pick.setCheckable(True)
+        self.pick.setObjectName("pick" + row.prefix)
+        self.pick.setToolTip(translate("GeodesicPatterns", "Click on the face in the 3D view to place this point"))
+        self.face = getattr(obj, row.prefix + "Face", None)
+        self.widget = QtGui.QWidget()
+        lay = QtGui.QGridLayout(self.widget)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.addWidget(self.u, 0, 0)
+        lay.addWidget(self.v, 0, 1)
+        lay.addWidget(self.pick, 1, 0, 1, 2)
+        self.signals = (self.u.valueChanged, self.v.valueChanged)
+
+    def props(self):
+        return [self.prefix + "U", self.prefix + "V"] + ([self.prefix + "Face"] if self.face is not None else [])
+
+    def load(self, obj):
+        for w, p in ((self.u, "U"), (self.v, "V")):
+            w.blockSignals(True)
+            w.setValue(getattr(obj, self.prefix + p))
+            w.blockSignals(False)
+        self.face = getattr(obj, self.prefix + "Face", None)
+
+    def values(self):
+        vals = [self.u.value(), self.v.value()]
+        return vals + ([int(self.face)] if self.face is not None else [])
+
+    def changes(self, obj):
+        return [
+            (p, v, repr(v))
+            for p, v in zip(self.props(), self.values())
+            if (abs(v - getattr(obj, p)) > 1e-12 * max(1.0, abs(v)) if isinstance(v, float) else v != getattr(obj, p))
+        ]
+
+    def place(self, uv):
+        """Puts the point at the base's parameters uv (u, v[, face])."""
+        for w, x in ((self.u, uv[0]), (self.v, uv[1])):
+            w.blockSignals(True)
+            w.setValue(float(x))
+            w.blockSignals(False)
+        if self.face is not None:
+            self.face = int(uv[2]) if len(uv) > 2 else 0
+
+
+# The task panel that is open, if one is (for scripts and the GUI tests): OPEN[-1].
+OPEN = []
+
+
+def freecad_widget(loader, class_name):
+    """A new widget of one of FreeCAD's classes (Gui::QuantitySpinBox), through its UiLoader.
+    FreeCAD wraps the widgets it makes without PySide learning when Qt deletes them; a wrapper of
+    a deleted widget that something still holds (a findChildren of the main window keeps them
+    all) is handed out again for a new widget Qt makes at the same address, dead ("Internal C++
+    object already deleted"). Such a widget is left to Qt, hidden and without a parent, and
+    another one made."""
+    import shiboken2
+
+    for _ in range(16):
+        w = loader.createWidget(class_name)
+        if shiboken2.isValid(w):
+            return w
+    raise RuntimeError("FreeCAD made no usable %s widget: reopen the panel" % class_name)
+
+
+def obj_ref(obj):
+    """An object as Python text for the console."""
+    return "App.getDocument(%r).getObject(%r)" % (obj.Document.Name, obj.Name)
 
 
 class EditPanel:
-    UI_FILE = None
+    """A task panel editing ``obj`` with the rows ROWS (Row, PointRow); ``created``: the object
+    was just made by a command (Cancel removes it; the command opened the transaction)."""
+
+    TITLE = ""
+    ICON = None
+    ROWS = ()
+    SWITCH = "Method"  # the property whose value says which rows (Row.methods) are shown
 
     def __init__(self, obj, created):
         self.obj = obj
         self.doc = obj.Document
         self.created = created
-        self.form = Gui.PySideUic.loadUi(os.path.join(UI, self.UI_FILE))
+        self.closed = False
         if not created:
             self.doc.openTransaction("Edit %s" % obj.Label)
-        if hasattr(obj, "Face"):
-            self.form.faceName.setText(base_label(obj.Face))
-        else:  # an object built on another one (a pattern's panels, panels' developments)
-            src = getattr(obj, "Pattern", None) or getattr(obj, "Source", None)
-            self.form.faceName.setText(src.Label if src is not None else "-")
+        self.form = self.build()
+        self.load()
+        self.original = self.values()
+        for f in self.fields:
+            f.signal.connect(self.update)
+        for p in self.points:
+            for s in p.signals:
+                s.connect(self.update)
+            p.pick.toggled.connect(lambda on, p=p: self.start_picking(p, on))
+        self.picking = None
+        if self.points:
+            Gui.Selection.addObserver(self)
+        self.show_rows()
+        self.show_result()
+        OPEN.append(self)
 
-    def connect(self, widgets):
-        for w in widgets:
-            # a typed number takes effect on Enter or when the field is left, not at every
-            # keystroke ("1200" would recompute at 1, 12 and 120 mm first); arrows still step live
-            if hasattr(w, "setKeyboardTracking"):
-                w.setKeyboardTracking(False)
-            w.valueChanged.connect(self.update)
+    # the form
+    def build(self):
+        form = QtGui.QWidget()
+        form.setObjectName(type(self).__name__)
+        form.setWindowTitle(translate(CONTEXT, self.TITLE))
+        if self.ICON:
+            from .. import icon
+
+            form.setWindowIcon(QtGui.QIcon(icon(self.ICON)))
+        lay = QtGui.QFormLayout(form)
+        # narrow combo views: a label above its field rather than fields pushed off the panel
+        lay.setRowWrapPolicy(QtGui.QFormLayout.WrapLongRows)
+        lay.setFieldGrowthPolicy(QtGui.QFormLayout.AllNonFixedFieldsGrow)
+        self.base = QtGui.QLabel(self.base_text())
+        self.base.setObjectName("faceName")
+        self.base.setWordWrap(True)
+        lay.addRow(translate(CONTEXT, self.BASE_LABEL), self.base)
+        loader = Gui.UiLoader()
+        self.fields, self.points, self.rows = [], [], []
+        for row in self.ROWS:
+            if isinstance(row, PointRow):
+                if row.prefix + "U" not in self.obj.PropertiesList:
+                    continue
+                field = PointField(self.obj, row)
+                self.points.append(field)
+            else:
+                if row.prop not in self.obj.PropertiesList:
+                    continue  # an object of an older version, before this property
+                field = Field(self.obj, row, loader)
+                self.fields.append(field)
+            if isinstance(field, Field) and field.kind == "App::PropertyBool":
+                label = QtGui.QLabel()  # the check box carries its label
+            else:
+                label = QtGui.QLabel(translate(CONTEXT, row.label))
+                label.setWordWrap(True)
+            lay.addRow(label, field.widget)
+            self.rows.append((row, label, field.widget))
+        self.extra_rows(lay)
+        self.result = QtGui.QLabel()
+        self.result.setObjectName("result")
+        self.result.setWordWrap(True)
+        lay.addRow(self.result)
+        return form
+
+    BASE_LABEL = "Face"
+
+    def base_text(self):
+        o = self.obj
+        if hasattr(o, "Face"):
+            return base_label(o.Face)
+        for name in ("Pattern", "Source", "Panels"):
+            src = getattr(o, name, None)
+            if src is not None and hasattr(src, "Label"):
+                return src.Label
+        return "-"
+
+    def extra_rows(self, layout):
+        """More rows of a panel (buttons, a folder), after the property rows."""
+
+    def load(self):
+        for f in self.fields + self.points:
+            f.load(self.obj)
+
+    def show_rows(self):
+        """Shows the rows of the object's current method (its SWITCH property) only."""
+        method = getattr(self.obj, self.SWITCH, None)
+        for row, label, widget in self.rows:
+            on = row.methods is None or method in row.methods
+            label.setVisible(on)
+            widget.setVisible(on)
+
+    # edits
+    def changes(self):
+        """[(property, value, Python literal)] the widgets differ in from the object."""
+        out = [(f.prop, f.value(), f.literal(f.value())) for f in self.fields if f.differs(self.obj)]
+        for p in self.points:
+            out += p.changes(self.obj)
+        return out
 
     def update(self, *_):
-        self.write(self.obj)
-        self.doc.recompute()
+        """Applies the edits through the console and recomputes (the preview)."""
+        if self.closed:
+            return
+        changes = self.changes()
+        if not changes:
+            return
+        ref = obj_ref(self.obj)
+        try:
+            for prop, _value, text in changes:
+                Gui.doCommand("%s.%s = %s" % (ref, prop, text))
+            Gui.doCommand("App.getDocument(%r).recompute()" % self.doc.Name)
+        except Exception as e:  # a value the property refuses: say so, keep the panel open
+            App.Console.PrintError("%s: %s\n" % (translate(CONTEXT, self.TITLE), e))
+        self.load()
+        self.show_rows()
         self.show_result()
-
-    def write(self, obj):
-        raise NotImplementedError
 
     def result_text(self, obj):
         raise NotImplementedError
@@ -46,33 +390,108 @@ class EditPanel:
     def show_result(self):
         o = self.obj
         if "Invalid" in o.State or "Error" in o.State:
-            self.form.result.setText("Not computed: see the report view for the reason.")
+            self.result.setText(translate("GeodesicPatterns", "Not computed: see the report view for the reason."))
         else:
-            self.form.result.setText(self.result_text(o))
+            try:
+                self.result.setText(self.result_text(o))
+            except Exception as e:  # a result property of an older document, missing
+                self.result.setText(str(e))
 
+    # picking a point on the base
+    def start_picking(self, point, on):
+        if on:
+            for p in self.points:
+                if p is not point and p.pick.isChecked():
+                    p.pick.setChecked(False)
+            self.picking = point
+            Gui.Selection.clearSelection()
+        elif self.picking is point:
+            self.picking = None
+
+    def addSelection(self, doc, obj_name, sub, pnt):
+        """Selection observer: a click on the base while a Pick button is down places its point."""
+        point = self.picking
+        if point is None:
+            return
+        base, subs = self.obj.Face
+        if obj_name != base.Name or (subs and sub not in subs):
+            App.Console.PrintWarning(
+                "%s: %s %s\n"
+                % (translate(CONTEXT, self.TITLE), translate("GeodesicPatterns", "click on"), base_label(self.obj.Face))
+            )
+            return
+        from ..features.base import linked_surface
+
+        point.place(linked_surface(self.obj.Face).uv_of_point(pnt))
+        point.pick.setChecked(False)
+        self.update()
+
+    # OK and Cancel
     def accept(self):
-        self.doc.recompute()
+        if self.closed:
+            return True
+        self.update()
+        if "Touched" in self.obj.State:
+            Gui.doCommand("App.getDocument(%r).recompute()" % self.doc.Name)
         self.doc.commitTransaction()
         return self._close()
 
     def reject(self):
-        self.doc.abortTransaction()
-        self.doc.recompute()
+        if self.closed:
+            return True
+        doc = self.doc
+        if self.created:
+            # the command's transaction made the object: removed in it, the transaction aborted
+            # (no undo step); the console shows the removal
+            Gui.doCommand("App.getDocument(%r).removeObject(%r)" % (doc.Name, self.obj.Name))
+            doc.abortTransaction()
+            doc.recompute()
+        else:
+            edited = [p for p, v in self.values().items() if v != self.original[p]]
+            doc.abortTransaction()
+            # the console shows what Cancel restored, as the Python that does it
+            ref = obj_ref(self.obj)
+            for prop in edited:
+                Gui.doCommand("%s.%s = %s" % (ref, prop, self.literal(prop)))
+            Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
         return self._close()
 
+    def values(self):
+        """{property: value} of the edited properties, as the object has them."""
+        out = {f.prop: f.current(self.obj) for f in self.fields}
+        for p in self.points:
+            out.update({name: getattr(self.obj, name) for name in p.props()})
+        return out
+
+    def literal(self, prop):
+        """The object's value of an edited property as Python text."""
+        field = next((f for f in self.fields if f.prop == prop), None)
+        value = getattr(self.obj, prop)
+        return field.literal(field.current(self.obj)) if field is not None else repr(value)
+
     def _close(self):
+        self.closed = True
+        if self.points:
+            Gui.Selection.removeObserver(self)
         self.cleanup()
+        self._release()
         Gui.Control.closeDialog()
-        if not self.created:
+        if not self.created and Gui.ActiveDocument is not None:
             Gui.ActiveDocument.resetEdit()
         return True
+
+    def _release(self):
+        """Drops the panel's references to its widgets, which Qt deletes with the form."""
+        for f in self.fields:
+            f.widget = f.signal = f.binding = None
+        self.fields, self.points, self.rows = [], [], []
+        if OPEN and OPEN[-1] is self:
+            OPEN.pop()
 
     def cleanup(self):
         pass
 
     def getStandardButtons(self):
-        from PySide import QtGui
-
         return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
 
 

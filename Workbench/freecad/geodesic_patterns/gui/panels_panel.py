@@ -1,54 +1,46 @@
-"""Task panels of the Panels object (method, width, ruling limit, fitting tolerance) and of the
-FlatPanels object (spacing), with a live preview."""
+"""Task panels of the Panels object (method, width, ruling limit, fitting tolerance, trimming) and
+of the FlatPanels object (spacing), with a live preview."""
 
-from ..compute import panels
-from .panel_base import EditPanel
+from . import QT_TRANSLATE_NOOP
+from .panel_base import EditPanel, Row
 
 
 class PanelsTaskPanel(EditPanel):
-    UI_FILE = "panels.ui"
-
-    def __init__(self, obj, created):
-        super().__init__(obj, created)
-        f = self.form
-        f.method.addItems(list(panels.PANEL_METHODS))
-        f.method.setCurrentIndex(list(panels.PANEL_METHODS).index(obj.Method))
-        for w, v in (
-            (f.panelWidth, obj.PanelWidth.Value),
-            (f.minRulingAngle, obj.MinRulingAngle.Value),
-            (f.fitTolerance, obj.FitTolerance.Value),
-        ):
-            w.setValue(v)
-        self.connect((f.panelWidth, f.minRulingAngle, f.fitTolerance))
-        f.method.currentIndexChanged.connect(self.update)
-        self.show_result()
-
-    def write(self, obj):
-        f = self.form
-        obj.Method = f.method.currentText()
-        obj.PanelWidth = f.panelWidth.value()
-        obj.MinRulingAngle = f.minRulingAngle.value()
-        obj.FitTolerance = f.fitTolerance.value()
+    TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Panels")
+    ICON = "Panels"
+    BASE_LABEL = QT_TRANSLATE_NOOP("GeodesicPatterns", "Pattern")
+    ROWS = (
+        Row("Method", QT_TRANSLATE_NOOP("GeodesicPatterns", "Method")),
+        Row(
+            "PanelWidth",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Panel width (0: the pattern's)"),
+            methods=("binormal",),
+            step=100.0,
+        ),
+        Row(
+            "MinRulingAngle",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Smallest ruling angle"),
+            minimum=0.0,
+            maximum=89.0,
+        ),
+        Row("FitTolerance", QT_TRANSLATE_NOOP("GeodesicPatterns", "Fitting tolerance"), minimum=1e-4, step=0.1),
+        Row("TrimToBoundary", QT_TRANSLATE_NOOP("GeodesicPatterns", "Cut at the border")),
+        Row("BorderRows", QT_TRANSLATE_NOOP("GeodesicPatterns", "Border rows"), methods=("binormal",)),
+    )
 
     def result_text(self, o):
         return (
             "%d panels; largest gap %.1f mm, largest overlap %.1f mm; off the surface %.1f mm at most "
             "(mean %.1f); %d rulings left out where panels split."
             % (o.Panels, o.MaxGap.Value, o.MaxOverlap.Value, o.MaxDeviation.Value, o.MeanDeviation.Value, o.Splits)
-        )
+        ) + (" Coverage %.1f %%." % (100 * o.Coverage) if hasattr(o, "Coverage") else "")
 
 
 class UnrollTaskPanel(EditPanel):
-    UI_FILE = "unroll.ui"
-
-    def __init__(self, obj, created):
-        super().__init__(obj, created)
-        self.form.spacing.setValue(obj.Spacing.Value)
-        self.connect((self.form.spacing,))
-        self.show_result()
-
-    def write(self, obj):
-        obj.Spacing = self.form.spacing.value()
+    TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Unroll")
+    ICON = "FlatPanels"
+    BASE_LABEL = QT_TRANSLATE_NOOP("GeodesicPatterns", "Panels")
+    ROWS = (Row("Spacing", QT_TRANSLATE_NOOP("GeodesicPatterns", "Spacing (0: a quarter of the widest)"), step=50.0),)
 
     def result_text(self, o):
         return (

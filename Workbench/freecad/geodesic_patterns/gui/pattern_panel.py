@@ -1,68 +1,74 @@
-"""Task panel of the GeodesicPattern object: method, width, source, with a live preview."""
+"""Task panel of the GeodesicPattern object: method, width, source, with a live preview; only the
+rows of the chosen method are shown."""
 
-from ..compute.patterns import LEVEL_SET_STARTS, PATTERN_METHODS
-from .panel_base import EditPanel
+from . import QT_TRANSLATE_NOOP
+from .panel_base import EditPanel, PointRow, Row
+
+C = "GeodesicPatterns"
+LEVEL_SETS = ("level set", "segmented level set")
 
 
 class PatternTaskPanel(EditPanel):
-    UI_FILE = "pattern.ui"
-
-    def __init__(self, obj, created):
-        super().__init__(obj, created)
-        f = self.form
-        f.method.addItems(list(PATTERN_METHODS))
-        f.method.setCurrentIndex(list(PATTERN_METHODS).index(obj.Method))
-        f.levelSetStart.addItems(list(LEVEL_SET_STARTS))
-        f.levelSetStart.setCurrentIndex(list(LEVEL_SET_STARTS).index(obj.LevelSetStart))
-        for w, v in (
-            (f.patternWidth, obj.Width.Value),
-            (f.angle, obj.Angle.Value),
-            (f.sourceU, obj.SourceU),
-            (f.sourceV, obj.SourceV),
-            (f.sourceAngle, obj.SourceAngle.Value),
-            (f.maxEdgeLength, obj.MaxEdgeLength.Value),
-            (f.tolerance, 100 * obj.Tolerance),
-            (f.alignment, obj.Alignment),
-            (f.lambdaWeight, obj.Lambda),
-            (f.nuWeight, obj.Nu),
-            (f.maxIterations, obj.MaxIterations),
-        ):
-            w.setValue(v)
-        f.autoSource.setChecked(obj.AutoSource)
-        self.connect(
-            (
-                f.patternWidth,
-                f.angle,
-                f.sourceU,
-                f.sourceV,
-                f.sourceAngle,
-                f.maxEdgeLength,
-                f.tolerance,
-                f.alignment,
-                f.lambdaWeight,
-                f.nuWeight,
-                f.maxIterations,
-            )
-        )
-        f.levelSetStart.currentIndexChanged.connect(self.update)
-        f.method.currentIndexChanged.connect(self.update)
-        f.autoSource.toggled.connect(self.update)
-        self.show_result()
-
-    def write(self, obj):
-        f = self.form
-        obj.Method = f.method.currentText()
-        obj.Width = f.patternWidth.value()
-        obj.Angle = f.angle.value()
-        obj.SourceU, obj.SourceV = f.sourceU.value(), f.sourceV.value()
-        obj.SourceAngle = f.sourceAngle.value()
-        obj.MaxEdgeLength = f.maxEdgeLength.value()
-        obj.AutoSource = f.autoSource.isChecked()
-        obj.Tolerance = f.tolerance.value() / 100.0
-        obj.Alignment = f.alignment.value()
-        obj.LevelSetStart = f.levelSetStart.currentText()
-        obj.Lambda, obj.Nu = f.lambdaWeight.value(), f.nuWeight.value()
-        obj.MaxIterations = f.maxIterations.value()
+    TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Geodesic pattern")
+    ICON = "GeodesicPattern"
+    ROWS = (
+        Row("Method", QT_TRANSLATE_NOOP("GeodesicPatterns", "Method")),
+        Row("Width", QT_TRANSLATE_NOOP("GeodesicPatterns", "Width"), minimum=1e-3, step=100.0),
+        Row(
+            "Angle",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Angle to the source"),
+            methods=("parallel transport",),
+            minimum=1.0,
+            maximum=179.0,
+        ),
+        PointRow("Source", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source point (u, v)")),
+        Row("SourceAngle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source direction"), step=5.0),
+        Row("AutoSource", QT_TRANSLATE_NOOP("GeodesicPatterns", "Along the longest extent")),
+        Row(
+            "Tolerance",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Tolerance"),
+            methods=("piecewise evolution", "segmented level set"),
+            scale=100.0,
+            suffix=" %",
+            minimum=0.1,
+            maximum=50.0,
+            decimals=1,
+        ),
+        Row(
+            "Alignment",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Breakpoint alignment"),
+            methods=("piecewise evolution",),
+            suffix=" W",
+            minimum=0.0,
+            maximum=20.0,
+            decimals=2,
+        ),
+        Row("LevelSetStart", QT_TRANSLATE_NOOP("GeodesicPatterns", "Level-set start"), methods=("level set",)),
+        Row(
+            "Lambda",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Regularity weight"),
+            methods=LEVEL_SETS,
+            minimum=0.0,
+            maximum=100.0,
+            step=0.01,
+        ),
+        Row(
+            "Nu",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Width weight"),
+            methods=LEVEL_SETS,
+            minimum=0.0,
+            maximum=1000.0,
+            decimals=3,
+        ),
+        Row(
+            "MaxIterations",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Iterations"),
+            methods=LEVEL_SETS,
+            minimum=1,
+            maximum=100000,
+        ),
+        Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
+    )
 
     def result_text(self, o):
         text = "%d rows of %d pieces, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%." % (

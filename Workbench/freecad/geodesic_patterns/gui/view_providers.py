@@ -8,6 +8,7 @@ import FreeCADGui as Gui
 
 from .. import icon
 from ..features.base import PersistentProxy
+from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel, ShopDrawingsTaskPanel
 from .geodesic_panel import GeodesicTaskPanel
 from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
 from .pattern_panel import PatternTaskPanel
@@ -34,7 +35,32 @@ def per_edge(obj, prop, name):
     return None
 
 
-class ViewProviderEdgeFeature(PersistentProxy):
+class _PanelOnEdit:
+    """Double-click (or Edit) opens the object's task panel, PANEL, unless another one is open."""
+
+    PANEL = None
+
+    def task_panel(self, obj):
+        return self.PANEL(obj, created=False)
+
+    def setEdit(self, vobj, mode=0):
+        if mode != 0 or self.PANEL is None:
+            return None
+        if Gui.Control.activeDialog():  # another panel is open: it is closed first
+            return False
+        Gui.Control.showDialog(self.task_panel(vobj.Object))
+        return True
+
+    def unsetEdit(self, vobj, mode=0):
+        Gui.Control.closeDialog()
+        return True
+
+    def doubleClicked(self, vobj):
+        Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
+        return True
+
+
+class ViewProviderEdgeFeature(_PanelOnEdit, PersistentProxy):
     """View provider of the workbench's edge features: colour, icon, and its task panel on edit."""
 
     TYPE = "GeodesicPatterns::ViewProviderEdgeFeature"
@@ -68,23 +94,6 @@ class ViewProviderEdgeFeature(PersistentProxy):
 
     def edge_colour(self, value):
         raise NotImplementedError
-
-    def task_panel(self, obj):
-        return self.PANEL(obj, created=False)
-
-    def setEdit(self, vobj, mode=0):
-        if mode != 0 or self.PANEL is None:
-            return None
-        Gui.Control.showDialog(self.task_panel(vobj.Object))
-        return True
-
-    def unsetEdit(self, vobj, mode=0):
-        Gui.Control.closeDialog()
-        return True
-
-    def doubleClicked(self, vobj):
-        Gui.ActiveDocument.setEdit(vobj.Object.Name, 0)
-        return True
 
 
 class ViewProviderGeodesic(ViewProviderEdgeFeature):
@@ -157,27 +166,21 @@ class ViewProviderNesting(ViewProviderEdgeFeature):
     TYPE = "GeodesicPatterns::ViewProviderNesting"
     ICON = "Nesting"
     LINE_COLOR, LINE_WIDTH = (0.1, 0.1, 0.1), 1.0
-    PANEL = None  # no task panel yet: double-click does nothing rather than FreeCAD's transform tool
-
-    def doubleClicked(self, vobj):
-        return True
+    PANEL = NestingTaskPanel
 
 
 class ViewProviderGridshellLaths(ViewProviderEdgeFeature):
     TYPE = "GeodesicPatterns::ViewProviderGridshellLaths"
     ICON = "GeodesicWeb"
     LINE_COLOR, LINE_WIDTH = (0.45, 0.25, 0.05), 1.0
-    PANEL = None  # no task panel: double-click does nothing rather than FreeCAD's transform tool
-
-    def doubleClicked(self, vobj):
-        return True
+    PANEL = LathsTaskPanel
 
 
-class ViewProviderShopDrawings(PersistentProxy):
-    """The shop drawings in the tree: its sheets, the schedule's spreadsheet and the planks' shapes
-    under it; deleting it deletes what it made; double-click opens its first sheet."""
+class _EditableProxy(_PanelOnEdit, PersistentProxy):
+    """A view provider of an object without a shape of its own: its icon, and its task panel on
+    double-click (PANEL)."""
 
-    TYPE = "GeodesicPatterns::ViewProviderShopDrawings"
+    ICON = PANEL = None
 
     def __init__(self, vobj):
         vobj.Proxy = self
@@ -186,10 +189,30 @@ class ViewProviderShopDrawings(PersistentProxy):
         self.Object = vobj.Object
 
     def getIcon(self):
-        return icon("ShopDrawings")
+        return icon(self.ICON)
 
     def updateData(self, obj, prop):
         return None
+
+
+class ViewProviderAdmissibility(_EditableProxy):
+    """The Admissibility object: its icon, its table's spreadsheet under it, its panel on edit."""
+
+    TYPE = "GeodesicPatterns::ViewProviderAdmissibility"
+    ICON, PANEL = "Admissibility", AdmissibilityTaskPanel
+
+    def claimChildren(self):
+        table = getattr(self.Object, "Table", None)
+        return [table] if table is not None else []
+
+
+class ViewProviderShopDrawings(_EditableProxy):
+    """The shop drawings in the tree: its sheets, the schedule's spreadsheet and the planks' shapes
+    under it; deleting it deletes what it made; double-click opens its panel (project, material,
+    sheet size); a sheet opens from the tree."""
+
+    TYPE = "GeodesicPatterns::ViewProviderShopDrawings"
+    ICON, PANEL = "ShopDrawings", ShopDrawingsTaskPanel
 
     def claimChildren(self):
         obj = self.Object
@@ -204,12 +227,6 @@ class ViewProviderShopDrawings(PersistentProxy):
                 doc.removeObject(o.Name)
         return True
 
-    def doubleClicked(self, vobj):
-        pages = [p for p in vobj.Object.Pages if p is not None]
-        if pages and getattr(pages[0], "ViewObject", None) is not None:
-            pages[0].ViewObject.doubleClicked()
-        return True
-
 
 # The view provider of each kind of document object (by its proxy's class), for the objects that
 # come without one: made by api.make_* under the GUI, or restored from a document made without it.
@@ -222,6 +239,7 @@ BY_FEATURE = {
     "FlatPanelsFeature": ViewProviderFlatPanels,
     "NestingFeature": ViewProviderNesting,
     "ShopDrawingsFeature": ViewProviderShopDrawings,
+    "AdmissibilityFeature": ViewProviderAdmissibility,
     "GridshellLathsFeature": ViewProviderGridshellLaths,
 }
 

@@ -1,51 +1,27 @@
 """Task panel of the GeodesicWeb object: families, crossing angle, width, source, with a live preview."""
 
-from .panel_base import EditPanel
+from . import QT_TRANSLATE_NOOP
+from .panel_base import EditPanel, PointRow, Row
 
 
 class WebTaskPanel(EditPanel):
-    UI_FILE = "web.ui"
-
-    def __init__(self, obj, created):
-        super().__init__(obj, created)
-        f = self.form
-        f.families.setValue(obj.Families)
-        for w, v in (
-            (f.crossingAngle, obj.CrossingAngle.Value),
-            (f.webWidth, obj.Width.Value),
-            (f.sourceU, obj.SourceU),
-            (f.sourceV, obj.SourceV),
-            (f.sourceAngle, obj.SourceAngle.Value),
-            (f.angleWeight, obj.AngleWeight),
-            (f.maxIterations, obj.MaxIterations),
-            (f.maxEdgeLength, obj.MaxEdgeLength.Value),
-        ):
-            w.setValue(v)
-        self.connect(
-            (
-                f.families,
-                f.crossingAngle,
-                f.webWidth,
-                f.sourceU,
-                f.sourceV,
-                f.sourceAngle,
-                f.angleWeight,
-                f.maxIterations,
-                f.maxEdgeLength,
-            )
-        )
-        self.show_result()
-
-    def write(self, obj):
-        f = self.form
-        obj.Families = f.families.value()
-        obj.CrossingAngle = f.crossingAngle.value()
-        obj.Width = f.webWidth.value()
-        obj.SourceU, obj.SourceV = f.sourceU.value(), f.sourceV.value()
-        obj.SourceAngle = f.sourceAngle.value()
-        obj.AngleWeight = f.angleWeight.value()
-        obj.MaxIterations = f.maxIterations.value()
-        obj.MaxEdgeLength = f.maxEdgeLength.value()
+    TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Geodesic web")
+    ICON = "GeodesicWeb"
+    ROWS = (
+        Row("Families", QT_TRANSLATE_NOOP("GeodesicPatterns", "Families"), minimum=2, maximum=3),
+        Row(
+            "CrossingAngle",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Crossing angle (0: automatic)"),
+            minimum=0.0,
+            maximum=179.0,
+        ),
+        Row("Width", QT_TRANSLATE_NOOP("GeodesicPatterns", "Width"), minimum=1e-3, step=100.0),
+        PointRow("Source", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source point (u, v)")),
+        Row("SourceAngle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source direction"), step=5.0),
+        Row("AngleWeight", QT_TRANSLATE_NOOP("GeodesicPatterns", "Angle weight"), minimum=0.0, maximum=1e6),
+        Row("MaxIterations", QT_TRANSLATE_NOOP("GeodesicPatterns", "Iterations"), minimum=1, maximum=100000),
+        Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
+    )
 
     def result_text(self, o):
         return "%s curves, %d nodes, crossing angle %.1f° (%.1f° to %.1f°), energy %.3g." % (

@@ -1,0 +1,551 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1">
+<context>
+    <name>GeodesicPatterns</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="62"/>
+        <source>close the open task panel first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="16"/>
+        <source>Admissibility</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="42"/>
+        <source>Panels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="19"/>
+        <source>Material</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="19"/>
+        <source>Thickness (0: the material&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="25"/>
+        <source>every panel passes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="25"/>
+        <source>panels fail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="37"/>
+        <source>Failing:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="42"/>
+        <source>Nest on boards</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="70"/>
+        <source>Flat planks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <source>Board</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <source>Board length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <source>Board width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <source>Kerf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <source>Stock length (0: the board&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <source>Joint stagger</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <source>Nest on outlines</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="68"/>
+        <source>Shop drawings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="71"/>
+        <source>Project</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="71"/>
+        <source>Material (without an Admissibility)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="71"/>
+        <source>Sheet size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="87"/>
+        <source>Gridshell laths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="89"/>
+        <source>Web</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="90"/>
+        <source>Lath width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="112"/>
+        <source>Export for the workshop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="118"/>
+        <source>Object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="121"/>
+        <source>Browse...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="129"/>
+        <source>Folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="140"/>
+        <source>Folder for the workshop&apos;s files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="150"/>
+        <source>Writes:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="152"/>
+        <source>%d exist already: you will be asked before they are replaced</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="163"/>
+        <source>Export for the workshop: choose a folder first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="11"/>
+        <source>Geodesic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="13"/>
+        <source>Angle to u direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="13"/>
+        <source>Length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="13"/>
+        <source>Start point (u, v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Mesh edge length (0: automatic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="189"/>
+        <source>Pick</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="192"/>
+        <source>Click on the face in the 3D view to place this point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="393"/>
+        <source>Not computed: see the report view for the reason.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="418"/>
+        <source>click on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="11"/>
+        <source>Pattern</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <source>Panel width (0: the pattern&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <source>Smallest ruling angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <source>Fitting tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <source>Cut at the border</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <source>Border rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="40"/>
+        <source>Unroll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="43"/>
+        <source>Spacing (0: a quarter of the widest)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="12"/>
+        <source>Geodesic pattern</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Angle to the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Source point (u, v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Source direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Along the longest extent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Breakpoint alignment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Level-set start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Regularity weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <source>Width weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Iterations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <source>Mesh deflection (0: no limit)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <source>Plank material</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <source>Plank thickness (0: the material&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <source>Board catalogue (JSON; empty: the bundled)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <source>Stock board</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <source>Drawing sheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="11"/>
+        <source>Shortest geodesic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="13"/>
+        <source>Start (u, v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="13"/>
+        <source>End (u, v)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="8"/>
+        <source>Geodesic web</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Families</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Crossing angle (0: automatic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <source>Angle weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Admissibility</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="332"/>
+        <source>Admissibility</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="339"/>
+        <source>Checks every panel against a material (strain, width limit, bending, shear): select a Panels object, then choose the material and thickness; the thesis&apos; Tab. 2 goes to a spreadsheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_ExampleRoof</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="88"/>
+        <source>Example roof</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="83"/>
+        <source>Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Export</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="470"/>
+        <source>Export for the workshop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="465"/>
+        <source>Writes panels.dxf (CUT, MARK, TEXT; every board and piece named), schedule.csv and the shop drawings as PDF and SVG into a folder: select a Nesting object</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Geodesic</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="113"/>
+        <source>Geodesic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="108"/>
+        <source>Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), then set the direction and length</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_GridshellLaths</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="388"/>
+        <source>Gridshell laths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="395"/>
+        <source>The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and crossing angles (export them with Export for the workshop): select a GeodesicWeb object</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_MakeAdmissible</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="351"/>
+        <source>Make admissible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="346"/>
+        <source>Narrows the pattern and its panels to the widest width every panel passes: select an Admissibility object</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Nest</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="374"/>
+        <source>Nest on boards</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="381"/>
+        <source>Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto boards or sheets of the stock catalogue (the one with the best yield unless you choose): select a FlatPanels object, then set the board, kerf, stock length and stagger</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Panels</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="284"/>
+        <source>Panels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="291"/>
+        <source>Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset from the surface: select a geodesic pattern</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Pattern</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="236"/>
+        <source>Geodesic pattern</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="241"/>
+        <source>A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the source geodesic), then choose the method and the width</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_ShopDrawings</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="407"/>
+        <source>Shop drawings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="402"/>
+        <source>TechDraw sheets (A3) of the flat planks, each dimensioned with its ID and ruling marks, and a schedule sheet, kept up to date on every recompute: select a FlatPanels object</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_ShortestGeodesic</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="144"/>
+        <source>Shortest geodesic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="139"/>
+        <source>Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point is the start; a selected vertex, if any, is the end), then pick the end on the face</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Unroll</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="296"/>
+        <source>Unroll</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="303"/>
+        <source>The exact developments of the panels, side by side in the XY plane: select a Panels object</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Web</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="246"/>
+        <source>Geodesic web</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="247"/>
+        <source>Two or three families of geodesics crossing at a given angle (a gridshell&apos;s beams and joints): select a face, several faces or a mesh (the click point is on the first source geodesic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,149 @@
+"""The task panels driven as a user would, in a real FreeCAD window under Xvfb (panels_script.py):
+one test per step, named as the step, so a failure says which."""
+
+import os
+
+import pytest
+from gui_runner import HERE, OUT, gui_environment, run_in_freecad
+
+
+@pytest.fixture(scope="module")
+def steps():
+    out = os.path.join(OUT, "gui_panels")
+    return run_in_freecad(os.path.join(HERE, "panels_script.py"), gui_environment(out), timeout=600)
+
+
+def step(steps, name):
+    got = steps.get(name)
+    assert got is not None, "the step %r did not run" % name
+    assert "error" not in got, "%s:\n%s" % (name, got["error"])
+    return got
+
+
+def test_the_pattern_panel_has_unit_fields(steps):
+    got = step(steps, "open the pattern panel")
+    assert got["form"] == "PatternTaskPanel"
+    assert got["width_widget"] == got["angle_widget"] == got["source_angle_widget"] == "Gui::QuantitySpinBox"
+
+
+def test_a_length_typed_in_metres(steps):
+    got = step(steps, "type 1.5 m into the width")
+    assert got["width"] == 1500.0  # not 1.5 mm
+    assert "GeodesicPattern').Width = '1500.0 mm'" in got["echo"]  # the console shows the Python
+    assert "recompute()" in got["echo"] and got["state"] == ["Up-to-date"] and got["curves"] > 10
+    assert os.path.getsize(got["screenshot"]) > 10000
+
+
+def test_only_the_chosen_methods_rows_show(steps):
+    got = step(steps, "show the rows of the chosen method")
+    assert got["visible"]["parallel transport"] == {"Angle": True, "Tolerance": False, "Lambda": False}
+    assert got["visible"]["piecewise evolution"] == {"Angle": False, "Tolerance": True, "Lambda": False}
+    assert ".Method = 'piecewise evolution'" in got["echo"]
+
+
+def test_commands_are_greyed_while_a_panel_is_open(steps):
+    got = step(steps, "commands greyed while the panel is open")
+    assert not any(got["active"].values()), got["active"]
+    assert got["toolbar_enabled"] == {"Geodesic pattern": False}
+    assert got["objects_added"] == 0  # no orphan
+
+
+def test_the_source_is_picked_on_the_face(steps):
+    got = step(steps, "pick the source point on the face")
+    assert got["picked"] == pytest.approx(got["expected"], abs=1e-7)
+    assert got["button_up"] and got["state"] == ["Up-to-date"]
+
+
+def test_ok_is_one_undo_step(steps):
+    got = step(steps, "OK is one undo step; undo and redo")
+    assert not got["dialog_after_ok"] and got["undo_steps"] == 1
+    assert not got["after_undo"] and got["after_redo"] and got["redo_width"] == 1500.0
+
+
+def test_cancel_removes_the_new_object(steps):
+    got = step(steps, "Cancel removes a new object")
+    assert got["left"] == [] and got["undo_steps"] == 0 and not got["dialog"]
+    assert "removeObject('GeodesicPattern001')" in got["echo"]
+
+
+def test_cancel_restores_an_edited_object(steps):
+    got = step(steps, "double-click edits; Cancel restores")
+    assert got["opened"] == "PatternTaskPanel"
+    assert got["edited"] == 2000.0 and got["restored"] == 1500.0
+    assert ".Width = '1500.0 mm'" in got["echo"] and got["undo_steps"] == 0
+
+
+def test_the_user_unit_schema_is_shown(steps):
+    got = step(steps, "the MKS unit schema")
+    assert got["shown"].endswith(" m") and not got["shown"].endswith("mm"), got["shown"]
+    assert got["typed"] == 1800.0 and got["restored"] == 1500.0
+
+
+def test_panels_and_unroll_panels(steps):
+    got = step(steps, "panels and unroll panels")
+    assert got["panel"] == "PanelsTaskPanel" and got["unroll_panel"] == "UnrollTaskPanel"
+    assert got["ruling_angle"] == 15.0 and got["ruling_widget"] == "Gui::QuantitySpinBox"
+    assert got["spacing"] == 500.0 and got["panels"] > 10
+    assert got["panels_state"] == got["flat_state"] == ["Up-to-date"]
+
+
+def test_the_preferences_page_stores_its_settings(steps):
+    got = step(steps, "the preferences page")
+    assert got["loaded"]["Material"] == "Timber" and got["loaded"]["Board"] == "auto"  # the defaults
+    assert got["saved"] == ["Structural steel", 3.0]
+
+
+def test_admissibility_panel(steps):
+    got = step(steps, "admissibility panel")
+    assert got["panel"] == "AdmissibilityTaskPanel"
+    assert got["widgets"]["Material"] == "QComboBox" and got["widgets"]["Thickness"] == "Gui::QuantitySpinBox"
+    assert got["from_preferences"] == ["Structural steel", 3.0]  # the command took the preferences
+    assert got["material"] == "Timber" and got["thickness"] == got["used"] == 18.0  # then typed as 1.8 cm
+    assert got["icon"] == "Admissibility.svg" and got["state"] == ["Up-to-date"]
+
+
+def test_nesting_panel(steps):
+    got = step(steps, "nesting panel")
+    assert got["panel"] == "NestingTaskPanel"
+    assert not got["custom_rows_before"] and got["custom_rows"]  # a custom board's size only for Board = custom
+    assert got["board"] == [12000.0, 2500.0, 4.0] and got["yield_"] > 0 and got["state"] == ["Up-to-date"]
+
+
+def test_shop_drawings_panel(steps):
+    got = step(steps, "shop drawings panel")
+    assert got["panel"] == "ShopDrawingsTaskPanel" and got["project"] == "Roof A" and got["pages"] >= 2
+
+
+def test_export_panel_lists_and_writes_the_files(steps):
+    got = step(steps, "export panel")
+    assert got["panel"] == "ExportTaskPanel" and "panels.dxf" in got["listing"] and "schedule.csv" in got["listing"]
+    assert {"panels.dxf", "schedule.csv", "sheets"} <= set(got["written"])
+    assert got["undo_steps"] == 0 and not got["dialog"]
+
+
+def test_double_click_opens_each_objects_panel(steps):
+    got = step(steps, "double-click opens every object's own panel")
+    assert got["opened"] == {
+        "pattern": "PatternTaskPanel",
+        "panels": "PanelsTaskPanel",
+        "flat": "UnrollTaskPanel",
+        "admissibility": "AdmissibilityTaskPanel",
+        "nesting": "NestingTaskPanel",
+        "drawings": "ShopDrawingsTaskPanel",
+    }
+
+
+def test_a_saved_document_reopens_in_its_panel(steps):
+    got = step(steps, "save and reopen")
+    assert got["panel"] == "PatternTaskPanel" and got["width"] == 1500.0 and got["width_after"] == 1500.0
+
+
+def test_the_panel_fits_the_default_combo_view(steps):
+    got = step(steps, "the panel and its buttons fit the combo view")
+    assert got["form_min_width"] <= got["combo_view_width"]
+    assert got["buttons"] == ["OK", "Cancel"] and got["buttons_inside"]
+
+
+def test_no_error_in_the_report_view(steps):
+    for bad in ("Traceback", "Error", "Exception"):
+        assert bad not in steps["report"], steps["report"]
