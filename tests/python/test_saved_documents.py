@@ -68,3 +68,49 @@ def test_a_recompute_after_opening_makes_the_results_kept_in_memory(saved):
     assert list(pan.Proxy.panels_result(pan).ids) == list(pan.PanelIDs)
     nest = next(o for o in saved.Objects if hasattr(o, "Yield"))
     assert len(nest.Proxy.nested_boards(nest)) == nest.Boards
+
+
+def test_the_saved_scoped_face_links_become_global_and_keep_their_base(saved):
+    """0.1.0 saved Face as a scoped App::PropertyLinkSub (a face inside a PartDesign Body then
+    warned 'out of the allowed scope' at every recompute); restored, it is an
+    App::PropertyLinkSubGlobal linking the same base and faces."""
+    linked = [o for o in saved.Objects if hasattr(o, "Proxy") and "Face" in o.PropertiesList]
+    assert len(linked) >= 4
+    for o in linked:
+        assert o.getTypeIdOfProperty("Face") == "App::PropertyLinkSubGlobal", o.Name
+        assert o.Face[0] is not None and o.Face[0].Name == "Roof", (o.Name, o.Face)
+
+
+def test_a_face_inside_a_partdesign_body_links_without_scope_warnings(tmp_path):
+    """A pattern on a face of a PartDesign Body (the pattern outside the Body) recomputes without
+    FreeCAD's 'go out of the allowed scope' warning, run as a user's script in freecadcmd."""
+    import subprocess
+
+    script = tmp_path / "body.py"
+    script.write_text(
+        "import FreeCAD as App\n"
+        "from freecad.geodesic_patterns import api\n"
+        "doc = App.newDocument('B')\n"
+        "body = doc.addObject('PartDesign::Body', 'Body')\n"
+        "box = doc.addObject('PartDesign::AdditiveBox', 'Box')\n"
+        "body.addObject(box)\n"
+        "box.Length = box.Width = box.Height = 1000\n"
+        "doc.recompute()\n"
+        "pat = api.make_pattern(box, 'Face6', width=200.0)\n"
+        "doc.recompute()\n"
+        "pat.Width = 250.0\n"
+        "doc.recompute()\n"
+        "print('CURVES', pat.Curves, list(pat.State))\n"
+    )
+    from conftest import MOD
+
+    # the build's workbench, in a user folder of its own (not an installed copy)
+    home = tmp_path / "home"
+    (home / "Mod").mkdir(parents=True)
+    (home / "Mod" / "GeodesicPatterns").symlink_to(MOD)
+    env = dict(os.environ, HOME=str(home), FREECAD_USER_HOME=str(home))
+    run = subprocess.run(["freecadcmd", str(script)], capture_output=True, text=True, timeout=300, env=env)
+    out = run.stdout + run.stderr
+    assert "CURVES" in out, out[-2000:]
+    assert "allowed scope" not in out, out[-2000:]
+    assert "Invalid" not in out.split("CURVES")[1]

@@ -259,3 +259,31 @@ def test_every_command_object_works_on_a_mesh_object_and_a_shell_and_reopens(doc
         assert abs(again.getObject(geo_name).TracedLength.Value - traced) < 1e-9
     finally:
         App.closeDocument(again.Name)
+
+
+def test_a_point_off_the_new_base_moves_to_its_middle_when_the_face_is_relinked():
+    """Relinking a pattern from a 1000 mm box face (u, v in [0, 1000]) to the roof (u, v in
+    [0, 1]) would leave its source at (500, 250), off the roof: it moves to the roof's middle, the
+    report says so, and the pattern recomputes there. A point that is on the new base stays."""
+    doc = App.newDocument("Relink")
+    try:
+        box = doc.addObject("Part::Box", "Box")
+        box.Length = box.Width = box.Height = 1000.0
+        roof = api.make_example_roof(doc)
+        doc.recompute()
+        pat = api.make_pattern(box, "Face6", width=200.0, uv=(500.0, 250.0))
+        doc.recompute()
+        assert (pat.SourceU, pat.SourceV) == (500.0, 250.0) and pat.Curves > 2
+        pat.Face = (roof, ["Face1"])
+        u0, u1, v0, v1 = roof.Shape.Face1.ParameterRange
+        assert u0 <= pat.SourceU <= u1 and v0 <= pat.SourceV <= v1
+        assert (pat.SourceU, pat.SourceV) == pytest.approx(((u0 + u1) / 2, (v0 + v1) / 2), abs=0.05)
+        pat.Width = 3000.0
+        doc.recompute()
+        assert "Invalid" not in pat.State and pat.Curves > 2
+        # back onto the box: the roof's middle (about 0.5, 0.5) is on the box face too, so it stays
+        kept = (pat.SourceU, pat.SourceV)
+        pat.Face = (box, ["Face6"])
+        assert (pat.SourceU, pat.SourceV) == kept
+    finally:
+        App.closeDocument(doc.Name)

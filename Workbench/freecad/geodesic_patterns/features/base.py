@@ -31,7 +31,15 @@ class PersistentProxy:
 
 
 def add_property(obj, kind, name, group, doc, default=None, read_only=False):
-    """Adds a property if the object lacks it (so old documents gain new properties)."""
+    """Adds a property if the object lacks it (so old documents gain new properties). A link
+    to a base (App::PropertyLinkSubGlobal: a face may lie inside a PartDesign Body, the feature
+    outside it) saved by an earlier version as a scoped App::PropertyLinkSub is made global,
+    keeping what it links."""
+    if name in obj.PropertiesList and kind == "App::PropertyLinkSubGlobal" and obj.getTypeIdOfProperty(name) != kind:
+        value = getattr(obj, name)
+        obj.removeProperty(name)
+        obj.addProperty(kind, name, group, doc)
+        setattr(obj, name, value)
     if name not in obj.PropertiesList:
         obj.addProperty(kind, name, group, doc)
         if default is not None:
@@ -191,7 +199,46 @@ TESSELLATIONS = TessellationCache()
 
 class MeshedFaceFeature(Feature):
     """A feature computed on the tessellation of a linked base, shared through TESSELLATIONS
-    with every other object on it and rebuilt when the base or the mesh settings change."""
+    with every other object on it and rebuilt when the base or the mesh settings change.
+
+    Its points on the base (the ``<prefix>U``, ``<prefix>V``, ``<prefix>Face`` parameters of
+    UV_PREFIXES) follow a relink: when Face is linked to another base and a point is not on it,
+    the point moves to the new base's middle and the report view says so."""
+
+    UV_PREFIXES = ("Start", "Source", "End")
+
+    def onDocumentRestored(self, obj):
+        super().onDocumentRestored(obj)
+        self._linked = base_key(obj.Face)
+
+    def onChanged(self, obj, prop):
+        if prop != "Face" or "Restore" in obj.State:
+            return
+        key, before = base_key(obj.Face), getattr(self, "_linked", None)
+        self._linked = key
+        if before is None or key is None or key == before:
+            return  # the first link (a new object), or no base
+        try:
+            surface = linked_surface(obj.Face)
+        except Exception:
+            return  # a base that is no surface: the recompute says what is wrong with it
+        for prefix in self.UV_PREFIXES:
+            if prefix + "U" not in obj.PropertiesList:
+                continue
+            uv = uv_property(obj, prefix)
+            try:
+                shell = len(getattr(surface, "faces", ())) > 1
+                surface.check_uv(uv if shell else uv[:2], prefix.lower() + " point")
+                continue
+            except (ValueError, IndexError):
+                pass
+            new = surface.default_uv()
+            set_uv_property(obj, prefix, new)
+            App.Console.PrintWarning(
+                "%s: the %s point (u, v) = (%.6g, %.6g) is not on the new base %s; it moves to its middle "
+                "(%.6g, %.6g): set %sU and %sV, or Pick it in the task panel\n"
+                % (obj.Label, prefix.lower(), uv[0], uv[1], base_label(obj.Face), new[0], new[1], prefix, prefix)
+            )
 
     def face_mesh(self, surface, obj):
         """The tessellation of a base (a compute.surfaces object or a Part face) at obj's settings."""
@@ -245,6 +292,21 @@ def add_uv_properties(obj, prefix, group, what):
         "Shells of several faces: the face of the selection (0: the first) the %s lies on" % what,
         0,
     )
+
+
+def base_key(link):
+    """The base of a Face link as text ("Roof:Face1+Face2"), or None without one."""
+    if not link or link[0] is None:
+        return None
+    return "%s:%s" % (link[0].Name, "+".join(link[1] or []))
+
+
+def base_label(link):
+    """The base of a Face link as the user reads it: Roof.Face1, Roof.Face1+Face2, Scan (a mesh)."""
+    base, subs = link
+    if base is None:
+        return "-"
+    return "%s.%s" % (base.Label, "+".join(subs)) if subs else base.Label
 
 
 def uv_property(obj, prefix):

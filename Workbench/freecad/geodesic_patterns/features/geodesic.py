@@ -28,7 +28,7 @@ class GeodesicFeature(MeshedFaceFeature):
     def setup(obj):
         add_property(
             obj,
-            "App::PropertyLinkSub",
+            "App::PropertyLinkSubGlobal",
             "Face",
             GROUP,
             "The face to trace on (several faces of one shape: a shell; or a mesh)",

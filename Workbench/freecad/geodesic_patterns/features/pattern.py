@@ -29,7 +29,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
 
     @staticmethod
     def setup(obj):
-        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
+        add_property(obj, "App::PropertyLinkSubGlobal", "Face", GROUP, "The face to cover")
         add_enum(obj, "Method", GROUP, "How the curves are found", patterns.PATTERN_METHODS)
         add_property(
             obj, "App::PropertyLength", "Width", GROUP, "Spacing of the curves (the plank width)", DEFAULTS.width
@@ -53,7 +53,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         )
         add_property(
             obj,
-            "App::PropertyLinkSub",
+            "App::PropertyLinkSubGlobal",
             "SourceEdge",
             GROUP,
             "Optional: an edge drawn on the face; the source is the geodesic nearest to it",

@@ -23,7 +23,7 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
 
     @staticmethod
     def setup(obj):
-        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to run on")
+        add_property(obj, "App::PropertyLinkSubGlobal", "Face", GROUP, "The face to run on")
         add_uv_properties(obj, "Start", GROUP, "start point")
         add_uv_properties(obj, "End", GROUP, "end point")
         add_property(

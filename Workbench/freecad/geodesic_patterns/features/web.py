@@ -30,7 +30,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
 
     @staticmethod
     def setup(obj):
-        add_property(obj, "App::PropertyLinkSub", "Face", GROUP, "The face to cover")
+        add_property(obj, "App::PropertyLinkSubGlobal", "Face", GROUP, "The face to cover")
         add_property(obj, "App::PropertyInteger", "Families", GROUP, "Number of families (2 or 3)", 2)
         add_property(
             obj,

@@ -16,6 +16,7 @@ import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtGui
 
+from ..features.base import base_label
 from . import translate
 
 # quantity properties: the unit the panel echoes in (the property's internal unit)
@@ -493,11 +494,3 @@ class EditPanel:
 
     def getStandardButtons(self):
         return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
-
-
-def base_label(link):
-    """The base of a Face link as the user reads it: Roof.Face1, Roof.Face1+Face2, Scan (a mesh)."""
-    base, subs = link
-    if base is None:
-        return "-"
-    return "%s.%s" % (base.Label, "+".join(subs)) if subs else base.Label
