@@ -47,7 +47,7 @@ demo: install
 TS := Resources/translations/GeodesicPatterns.ts
 ts: deps
 	@mkdir -p $(dir $(TS))
-	@pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) -ts $(TS)
+	@LC_ALL=C.UTF-8 pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) -ts $(TS)
 	@echo "$(TS): $$(grep -c '<message>' $(TS)) strings"
 
 test-cpp: build

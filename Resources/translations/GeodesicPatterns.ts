@@ -189,22 +189,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="189"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="190"/>
         <source>Pick</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="192"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="193"/>
         <source>Click on the face in the 3D view to place this point</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="393"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="394"/>
         <source>Not computed: see the report view for the reason.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="418"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="419"/>
         <source>click on</source>
         <translation type="unfinished"></translation>
     </message>
@@ -376,6 +376,16 @@
     <message>
         <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
         <source>Angle weight</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="139"/>
+        <source>Pattern: spacing off the width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="180"/>
+        <source>Planks: offset from the surface</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -376,6 +376,35 @@ def _():
     }
 
 
+@step("legends of the false colours")
+def _():
+    from freecad.geodesic_patterns.gui import legend
+
+    doc, pat, pan = state["doc"], state["pattern"], state["panels"]
+    state["flat"].ViewObject.Visibility = False
+    pat.ViewObject.Visibility = pan.ViewObject.Visibility = True
+    settle(0.2)
+
+    def shown():
+        bars = legend.refresh(doc)
+        return {kind: bar.texts() + [bar.isVisible()] for kind, bar in bars.items()}
+
+    both = shown()
+    os.makedirs(SHOTS, exist_ok=True)
+    for kind, bar in legend.refresh(doc).items():
+        bar.grab().save(os.path.join(SHOTS, "legend_%s.png" % kind))
+    pat.ViewObject.Visibility = False
+    settle(0.2)  # (the view provider schedules the refresh itself)
+    after_hiding = {
+        kind: bar.texts() for kind, bar in legend.LEGENDS.get(legend.view_key(legend.view_widget(doc)), {}).items()
+    }
+    pat.ViewObject.Visibility = True
+    settle(0.2)
+    mdi = mw().findChild(QtGui.QMdiArea)
+    titles = [w.windowTitle() for w in mdi.subWindowList()] if mdi else None
+    return {"both": both, "after_hiding": after_hiding, "max_offset": max(pan.PanelDeviation), "views": titles}
+
+
 @step("the preferences page")
 def _():
     from freecad.geodesic_patterns.gui import preferences

@@ -87,6 +87,16 @@ def test_panels_and_unroll_panels(steps):
     assert got["panels_state"] == got["flat_state"] == ["Up-to-date"]
 
 
+def test_every_false_colour_view_has_a_legend_with_values_and_units(steps):
+    got = step(steps, "legends of the false colours")
+    pattern, planks = got["both"]["ViewProviderGeodesicPattern"], got["both"]["ViewProviderPanels"]
+    assert pattern == ["Pattern: spacing off the width", "≥ 10 %", "5 %", "0 %", True]
+    assert planks[0] == "Planks: offset from the surface" and planks[-1] is True
+    assert planks[1] == "%.3g mm" % got["max_offset"] and planks[3] == "0 mm"
+    # hidden, the pattern's legend goes; the planks' stays
+    assert list(got["after_hiding"]) == ["ViewProviderPanels"]
+
+
 def test_the_preferences_page_stores_its_settings(steps):
     got = step(steps, "the preferences page")
     assert got["loaded"]["Material"] == "Timber" and got["loaded"]["Board"] == "auto"  # the defaults

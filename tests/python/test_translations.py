@@ -25,7 +25,10 @@ def test_the_template_is_current(tmp_path):
         pytest.fail("pylupdate5 is needed: run scripts/install-deps.sh")
     sources = sorted(glob.glob(os.path.join(GUI, "gui", "*.py"))) + [os.path.join(GUI, "init_gui.py")]
     fresh = tmp_path / "fresh.ts"
-    run = subprocess.run(["pylupdate5", "-noobsolete"] + sources + ["-ts", str(fresh)], capture_output=True, text=True)
+    env = dict(os.environ, LC_ALL="C.UTF-8", LANG="C.UTF-8")  # (it fails on the encoding of the C locale)
+    run = subprocess.run(
+        ["pylupdate5", "-noobsolete"] + sources + ["-ts", str(fresh)], capture_output=True, text=True, env=env
+    )
     assert run.returncode == 0, run.stdout + run.stderr
     have, want = messages(TS), messages(fresh)
     assert want - have == set(), "run make ts: new strings %s" % sorted(want - have)[:10]

@@ -209,7 +209,7 @@ class MeshedFaceFeature(Feature):
 
     def onDocumentRestored(self, obj):
         super().onDocumentRestored(obj)
-        self._linked = base_key(obj.Face)
+        self._linked = base_key(getattr(obj, "Face", None))
 
     def onChanged(self, obj, prop):
         if prop != "Face" or "Restore" in obj.State:

@@ -8,6 +8,7 @@ import FreeCADGui as Gui
 
 from .. import icon
 from ..features.base import PersistentProxy
+from . import legend, translate
 from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel, ShopDrawingsTaskPanel
 from .geodesic_panel import GeodesicTaskPanel
 from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
@@ -80,10 +81,21 @@ class ViewProviderEdgeFeature(_PanelOnEdit, PersistentProxy):
         return icon(self.ICON)
 
     def updateData(self, obj, prop):
-        """Colours from result properties, when the object has recomputed them."""
+        """Colours from result properties, when the object has recomputed them; its legend."""
         vobj = getattr(obj, "ViewObject", None)
         if vobj is not None:
             self.colour(obj, vobj, prop)
+            if hasattr(self, "legend") and prop in ("Shape", self.EDGE_PROPERTY, "PanelDeviation"):
+                legend.schedule(obj.Document)
+
+    def onChanged(self, vobj, prop):
+        if prop == "Visibility" and hasattr(self, "legend"):
+            legend.schedule(vobj.Object.Document)
+
+    @staticmethod
+    def edge_colour_of(t):
+        """The colour of a legend's fraction t (0: low, 1: high)."""
+        return deviation_colour(t)
 
     EDGE_PROPERTY = None  # a result property with one value per edge, coloured by edge_colour
 
@@ -116,9 +128,16 @@ class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
     PANEL = PatternTaskPanel
 
     EDGE_PROPERTY = "EdgeDeviation"
+    FULL_RED = 0.1  # the deviation shown in full red
 
     def edge_colour(self, deviation):
-        return deviation_colour(deviation / 0.1)
+        return deviation_colour(deviation / self.FULL_RED)
+
+    def legend(self, obj):
+        if not list(getattr(obj, "EdgeDeviation", [])):
+            return None
+        title = translate("GeodesicPatterns", "Pattern: spacing off the width")
+        return legend.Scale(title, 0.0, 100.0 * self.FULL_RED, "%", open_high=True)
 
 
 class ViewProviderGeodesicWeb(ViewProviderEdgeFeature):
@@ -153,6 +172,13 @@ class ViewProviderPanels(ViewProviderEdgeFeature):
         if prop in ("PanelDeviation", "Shape") and len(distances) == len(obj.Shape.Faces):
             top = max(distances, default=0.0) or 1.0
             vobj.DiffuseColor = [deviation_colour(d / top) + (0.0,) for d in distances]
+
+    def legend(self, obj):
+        distances = list(getattr(obj, "PanelDeviation", []))
+        if not distances:
+            return None
+        title = translate("GeodesicPatterns", "Planks: offset from the surface")
+        return legend.Scale(title, 0.0, max(distances), "mm")
 
 
 class ViewProviderFlatPanels(ViewProviderEdgeFeature):
