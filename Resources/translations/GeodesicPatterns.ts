@@ -4,7 +4,7 @@
 <context>
     <name>GeodesicPatterns</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="62"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="63"/>
         <source>close the open task panel first</source>
         <translation type="unfinished"></translation>
     </message>
@@ -379,38 +379,61 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="139"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="140"/>
         <source>Pattern: spacing off the width</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="180"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="181"/>
         <source>Planks: offset from the surface</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="32"/>
+        <source>Curvature analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="295"/>
+        <source>Gaussian curvature</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>GeodesicPatterns_Admissibility</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="332"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="356"/>
         <source>Admissibility</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="339"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="363"/>
         <source>Checks every panel against a material (strain, width limit, bending, shear): select a Panels object, then choose the material and thickness; the thesis&apos; Tab. 2 goes to a spreadsheet</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>GeodesicPatterns_Curvature</name>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="247"/>
+        <source>Curvature analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="248"/>
+        <source>The Gaussian curvature of a face, shown on its tessellation from blue (saddles, K &lt; 0) through white to red (domes), with a colour bar in 1/m2: select a face, several faces or a mesh</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>GeodesicPatterns_ExampleRoof</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="88"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="89"/>
         <source>Example roof</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="83"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="84"/>
         <source>Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m</source>
         <translation type="unfinished"></translation>
     </message>
@@ -418,12 +441,12 @@
 <context>
     <name>GeodesicPatterns_Export</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="470"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="494"/>
         <source>Export for the workshop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="465"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="489"/>
         <source>Writes panels.dxf (CUT, MARK, TEXT; every board and piece named), schedule.csv and the shop drawings as PDF and SVG into a folder: select a Nesting object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -431,12 +454,12 @@
 <context>
     <name>GeodesicPatterns_Geodesic</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="113"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="114"/>
         <source>Geodesic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="108"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="109"/>
         <source>Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), then set the direction and length</source>
         <translation type="unfinished"></translation>
     </message>
@@ -444,12 +467,12 @@
 <context>
     <name>GeodesicPatterns_GridshellLaths</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="388"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="412"/>
         <source>Gridshell laths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="395"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="419"/>
         <source>The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and crossing angles (export them with Export for the workshop): select a GeodesicWeb object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -457,12 +480,12 @@
 <context>
     <name>GeodesicPatterns_MakeAdmissible</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="351"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="375"/>
         <source>Make admissible</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="346"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="370"/>
         <source>Narrows the pattern and its panels to the widest width every panel passes: select an Admissibility object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -470,12 +493,12 @@
 <context>
     <name>GeodesicPatterns_Nest</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="374"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="398"/>
         <source>Nest on boards</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="381"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="405"/>
         <source>Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto boards or sheets of the stock catalogue (the one with the best yield unless you choose): select a FlatPanels object, then set the board, kerf, stock length and stagger</source>
         <translation type="unfinished"></translation>
     </message>
@@ -483,12 +506,12 @@
 <context>
     <name>GeodesicPatterns_Panels</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="284"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="308"/>
         <source>Panels</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="291"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="315"/>
         <source>Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset from the surface: select a geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
@@ -496,12 +519,12 @@
 <context>
     <name>GeodesicPatterns_Pattern</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="236"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="237"/>
         <source>Geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="241"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="242"/>
         <source>A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the source geodesic), then choose the method and the width</source>
         <translation type="unfinished"></translation>
     </message>
@@ -509,12 +532,12 @@
 <context>
     <name>GeodesicPatterns_ShopDrawings</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="407"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="431"/>
         <source>Shop drawings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="402"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="426"/>
         <source>TechDraw sheets (A3) of the flat planks, each dimensioned with its ID and ruling marks, and a schedule sheet, kept up to date on every recompute: select a FlatPanels object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -522,12 +545,12 @@
 <context>
     <name>GeodesicPatterns_ShortestGeodesic</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="144"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="145"/>
         <source>Shortest geodesic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="139"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="140"/>
         <source>Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point is the start; a selected vertex, if any, is the end), then pick the end on the face</source>
         <translation type="unfinished"></translation>
     </message>
@@ -535,12 +558,12 @@
 <context>
     <name>GeodesicPatterns_Unroll</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="296"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="320"/>
         <source>Unroll</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="303"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="327"/>
         <source>The exact developments of the panels, side by side in the XY plane: select a Panels object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -548,12 +571,12 @@
 <context>
     <name>GeodesicPatterns_Web</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="246"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="270"/>
         <source>Geodesic web</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="247"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="271"/>
         <source>Two or three families of geodesics crossing at a given angle (a gridshell&apos;s beams and joints): select a face, several faces or a mesh (the click point is on the first source geodesic)</source>
         <translation type="unfinished"></translation>
     </message>

@@ -405,6 +405,45 @@ def _():
     return {"both": both, "after_hiding": after_hiding, "max_offset": max(pan.PanelDeviation), "views": titles}
 
 
+@step("curvature analysis")
+def _():
+    from freecad.geodesic_patterns.gui import legend
+
+    doc, roof = state["doc"], state["roof"]
+    p = state["face"].valueAt(0.5, 0.5)
+    select((doc.Name, roof.Name, "Face1", p.x, p.y, p.z))
+    before = [o.Name for o in doc.Objects]
+    Gui.runCommand("GeodesicPatterns_Curvature")
+    settle()
+    name = panel_form().objectName()
+    ok()
+    obj = [o for o in new_objects(doc, before) if hasattr(o, "FaceCurvature")][0]
+    for o in doc.Objects:
+        if o.ViewObject is not None:
+            o.ViewObject.Visibility = o is obj
+    settle(0.2)
+    bars = legend.refresh(doc)
+    out = {
+        "panel": name,
+        "triangles": obj.MeshTriangles,
+        "coloured": len(obj.FaceColors) if obj.ViewObject.Coloring else 0,
+        "range": [obj.MinCurvature, obj.MaxCurvature],
+        "legend": bars["ViewProviderCurvatureAnalysis"].texts() if "ViewProviderCurvatureAnalysis" in bars else None,
+        "icon": os.path.basename(obj.ViewObject.Proxy.getIcon()),
+    }
+    if "ViewProviderCurvatureAnalysis" in bars:
+        bars["ViewProviderCurvatureAnalysis"].grab().save(os.path.join(SHOTS, "legend_curvature.png"))
+    Gui.SendMsgToActiveView("ViewFit")
+    Gui.ActiveDocument.ActiveView.viewIsometric()
+    Gui.SendMsgToActiveView("ViewFit")
+    settle()
+    Gui.ActiveDocument.ActiveView.saveImage(os.path.join(SHOTS, "curvature_view.png"), 1000, 700, "White")
+    obj.ViewObject.Visibility = False
+    for o in (roof, state["pattern"], state["panels"]):
+        o.ViewObject.Visibility = True
+    return out
+
+
 @step("the preferences page")
 def _():
     from freecad.geodesic_patterns.gui import preferences

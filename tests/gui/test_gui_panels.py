@@ -97,6 +97,15 @@ def test_every_false_colour_view_has_a_legend_with_values_and_units(steps):
     assert list(got["after_hiding"]) == ["ViewProviderPanels"]
 
 
+def test_the_curvature_analysis_colours_every_triangle_with_a_legend(steps):
+    got = step(steps, "curvature analysis")
+    assert got["panel"] == "CurvatureTaskPanel" and got["icon"] == "CurvatureAnalysis.svg"
+    assert got["coloured"] == got["triangles"] > 100
+    lo, hi = got["range"]
+    top = max(-lo, hi)
+    assert got["legend"] == ["Gaussian curvature", "%.3g 1/m²" % top, "0 1/m²", "%.3g 1/m²" % -top]
+
+
 def test_the_preferences_page_stores_its_settings(steps):
     got = step(steps, "the preferences page")
     assert got["loaded"]["Material"] == "Timber" and got["loaded"]["Board"] == "auto"  # the defaults

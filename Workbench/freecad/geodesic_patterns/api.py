@@ -45,6 +45,7 @@ from .compute.patterns import (
 from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
 from .features.admissibility import create_admissibility
 from .features.admissibility import make_admissible as run_make_admissible
+from .features.curvature import create_curvature_analysis
 from .features.drawings import create_shop_drawings, workshop_data, workshop_files
 from .features.geodesic import create_geodesic
 from .features.gridshell import create_gridshell_laths
@@ -417,6 +418,16 @@ def make_geodesic(
             base, sub_name, uv=uv, angle=angle, length=length, point=point, both_ways=both_ways, doc=doc, name=name
         )
     )
+
+
+def make_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):
+    """Creates a parametric CurvatureAnalysis object (a Mesh feature): the base's tessellation
+    (``max_edge_length`` mm, 0: automatic) with the Gaussian curvature K of the exact surface at
+    the centre of each triangle, in 1/m2 (FaceCurvature; MinCurvature, MaxCurvature,
+    MeanAbsCurvature, SaddleFraction: the part of the area where K < 0). The GUI colours it from
+    blue (the most negative K, a saddle) through white (0) to red (the most positive), with a
+    colour bar. Returns the object; call doc.recompute()."""
+    return _shown(create_curvature_analysis(base, sub_name, max_edge_length=max_edge_length, doc=doc, name=name))
 
 
 def make_example_roof(doc, name="Roof"):

@@ -10,6 +10,7 @@ from .. import icon
 from ..features.base import linked_surface
 from . import QT_TRANSLATE_NOOP, translate
 from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel
+from .geodesic_panel import CurvatureTaskPanel
 from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
 from .pattern_panel import PatternTaskPanel
 from .web_panel import WebTaskPanel
@@ -216,18 +217,22 @@ class _FaceFeatureCommand(_PanelCommand):
     def IsActive(self):
         return idle() and App.ActiveDocument is not None and _selected_face() is not None
 
+    def arguments(self, obj, subs, point):
+        """The make_* call's arguments after the base, as Python text: the width and the click point."""
+        width = round(_surface(obj, subs).diagonal / self.WIDTH_DIVISOR, 0) or 1.0
+        start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
+        return ", width=%r%s" % (width, start)
+
     def Activated(self):
         picked = _selected_face()
         if picked is None:
             App.Console.PrintError("%s: %s\n" % (self.TITLE, SELECT_HINT))
             return
         obj, subs, point = picked
-        width = round(_surface(obj, subs).diagonal / self.WIDTH_DIVISOR, 0) or 1.0
-        start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
         _create_and_edit(
             obj.Document,
             self.TITLE,
-            "_new = api.%s(%s, width=%r%s)" % (self.MAKE, _base_arguments(obj, subs), width, start),
+            "_new = api.%s(%s%s)" % (self.MAKE, _base_arguments(obj, subs), self.arguments(obj, subs, point)),
             self.panel,
         )
 
@@ -240,6 +245,16 @@ class GeodesicPatternCommand(_FaceFeatureCommand):
     )
     TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Pattern", "A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the source geodesic), then choose the method and the width")  # fmt: skip
     PANEL = PatternTaskPanel
+
+
+class CurvatureAnalysisCommand(_FaceFeatureCommand):
+    TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns_Curvature", "Curvature analysis")
+    TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Curvature", "The Gaussian curvature of a face, shown on its tessellation from blue (saddles, K < 0) through white to red (domes), with a colour bar in 1/m2: select a face, several faces or a mesh")  # fmt: skip
+    ICON, MAKE = "CurvatureAnalysis", "make_curvature_analysis"
+    PANEL = CurvatureTaskPanel
+
+    def arguments(self, obj, subs, point):
+        return ""  # the whole face: no width, no point
 
 
 class GeodesicWebCommand(_FaceFeatureCommand):
@@ -566,6 +581,7 @@ COMMANDS = {
     "GeodesicPatterns_ShortestGeodesic": ShortestGeodesicCommand(),
     "GeodesicPatterns_Pattern": GeodesicPatternCommand(),
     "GeodesicPatterns_Web": GeodesicWebCommand(),
+    "GeodesicPatterns_Curvature": CurvatureAnalysisCommand(),
     "GeodesicPatterns_Panels": PanelsCommand(),
     "GeodesicPatterns_Unroll": UnrollCommand(),
     "GeodesicPatterns_Admissibility": AdmissibilityCommand(),
@@ -581,6 +597,7 @@ TOOLBAR = [
     "GeodesicPatterns_ShortestGeodesic",
     "GeodesicPatterns_Pattern",
     "GeodesicPatterns_Web",
+    "GeodesicPatterns_Curvature",
     "GeodesicPatterns_Panels",
     "GeodesicPatterns_Unroll",
     "GeodesicPatterns_Admissibility",

@@ -24,3 +24,19 @@ class GeodesicTaskPanel(EditPanel):
             o.MeshTriangles,
             o.StopReason.replace("_", " "),
         )
+
+
+class CurvatureTaskPanel(EditPanel):
+    """The Gaussian-curvature analysis of a base: the tessellation it is measured on."""
+
+    TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Curvature analysis")
+    ICON = "CurvatureAnalysis"
+    ROWS = (Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),)
+
+    def result_text(self, o):
+        return "Gaussian curvature %.3g to %.3g 1/m² on %d triangles; saddles (K < 0) over %.0f %% of the area." % (
+            o.MinCurvature,
+            o.MaxCurvature,
+            o.MeshTriangles,
+            100 * o.SaddleFraction,
+        )

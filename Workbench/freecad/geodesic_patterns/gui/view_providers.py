@@ -8,9 +8,10 @@ import FreeCADGui as Gui
 
 from .. import icon
 from ..features.base import PersistentProxy
+from ..features.curvature import diverging_colour
 from . import legend, translate
 from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel, ShopDrawingsTaskPanel
-from .geodesic_panel import GeodesicTaskPanel
+from .geodesic_panel import CurvatureTaskPanel, GeodesicTaskPanel
 from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
 from .pattern_panel import PatternTaskPanel
 from .shortest_panel import ShortestTaskPanel
@@ -254,6 +255,46 @@ class ViewProviderShopDrawings(_EditableProxy):
         return True
 
 
+class ViewProviderCurvatureAnalysis(_PanelOnEdit, PersistentProxy):
+    """The triangles coloured by the Gaussian curvature K, from blue (-max |K|) through white (0)
+    to red (+max |K|), with a colour bar in 1/m2."""
+
+    TYPE = "GeodesicPatterns::ViewProviderCurvatureAnalysis"
+    PANEL = CurvatureTaskPanel
+
+    def __init__(self, vobj):
+        vobj.Proxy = self
+
+    def attach(self, vobj):
+        self.Object = vobj.Object
+
+    def getIcon(self):
+        return icon("CurvatureAnalysis")
+
+    @staticmethod
+    def edge_colour_of(t):
+        return diverging_colour(t)
+
+    def updateData(self, obj, prop):
+        vobj = getattr(obj, "ViewObject", None)
+        if vobj is None or prop not in ("Mesh", "FaceCurvature", "FaceColors"):
+            return
+        if len(getattr(obj, "FaceColors", [])) == obj.Mesh.CountFacets > 0:
+            vobj.Coloring = True  # FreeCAD's mesh view takes the colour list of one per facet
+        legend.schedule(obj.Document)
+
+    def onChanged(self, vobj, prop):
+        if prop == "Visibility":
+            legend.schedule(vobj.Object.Document)
+
+    def legend(self, obj):
+        K = list(getattr(obj, "FaceCurvature", []))
+        if not K:
+            return None
+        top = max(abs(min(K)), abs(max(K)))
+        return legend.Scale(translate("GeodesicPatterns", "Gaussian curvature"), -top, top, "1/m²")
+
+
 # The view provider of each kind of document object (by its proxy's class), for the objects that
 # come without one: made by api.make_* under the GUI, or restored from a document made without it.
 BY_FEATURE = {
@@ -266,6 +307,7 @@ BY_FEATURE = {
     "NestingFeature": ViewProviderNesting,
     "ShopDrawingsFeature": ViewProviderShopDrawings,
     "AdmissibilityFeature": ViewProviderAdmissibility,
+    "CurvatureAnalysisFeature": ViewProviderCurvatureAnalysis,
     "GridshellLathsFeature": ViewProviderGridshellLaths,
 }
 

@@ -1,0 +1,103 @@
+"""The parametric CurvatureAnalysis object: the base's tessellation as a mesh, with the Gaussian
+curvature of the exact surface at the centre of every triangle (the view colours it: saddles
+blue, domes red). Where K < 0 the surface has asymptotic directions, near which planks' rulings
+turn to the tangent; where |K| is large a plank of a given width bends most."""
+
+import numpy
+
+from .base import MeshedFaceFeature, add_mesh_properties, add_property, base_surface, linked_surface
+
+GROUP = "Curvature"
+RESULT = "Result"
+PER_M2 = 1e6  # 1/mm^2 to 1/m^2
+
+
+def diverging_colour(t):
+    """Blue (0) through white (1/2) to red (1), as (r, g, b): t is clipped to [0, 1]."""
+    t = min(max(float(t), 0.0), 1.0)
+    if t < 0.5:
+        a = t / 0.5
+        return (0.15 + 0.85 * a, 0.25 + 0.75 * a, 0.85 + 0.15 * a)
+    a = (t - 0.5) / 0.5
+    return (1.0 - 0.15 * a, 1.0 - 0.8 * a, 1.0 - 0.8 * a)
+
+
+class CurvatureAnalysisFeature(MeshedFaceFeature):
+    TYPE = "GeodesicPatterns::CurvatureAnalysis"
+    UV_PREFIXES = ()
+
+    @staticmethod
+    def setup(obj):
+        add_property(
+            obj,
+            "App::PropertyLinkSubGlobal",
+            "Face",
+            GROUP,
+            "The face to analyse (several faces of one shape: a shell; or a mesh)",
+        )
+        add_property(
+            obj,
+            "App::PropertyFloatList",
+            "FaceCurvature",
+            RESULT,
+            "Per triangle: the Gaussian curvature K of the surface at its centre, in 1/m2 (the colours)",
+            read_only=True,
+        )
+        for name, doc in (
+            ("MinCurvature", "Smallest Gaussian curvature, 1/m2 (negative: a saddle)"),
+            ("MaxCurvature", "Largest Gaussian curvature, 1/m2"),
+            ("MeanAbsCurvature", "Mean of |K| over the triangles, weighted by their area, 1/m2"),
+        ):
+            add_property(obj, "App::PropertyFloat", name, RESULT, doc, read_only=True)
+        add_property(
+            obj,
+            "App::PropertyFloat",
+            "SaddleFraction",
+            RESULT,
+            "Part of the area where K < 0 (asymptotic directions exist there)",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyColorList",
+            "FaceColors",
+            RESULT,
+            "Per triangle: the colour of its curvature (blue -max |K|, white 0, red +max |K|), shown with Coloring",
+        )
+        obj.setEditorMode("FaceColors", 2)
+        add_mesh_properties(obj)
+
+    def execute(self, obj):
+        import Mesh
+
+        import geopat
+
+        mesh = self.face_mesh(linked_surface(obj.Face), obj)
+        V, F = numpy.asarray(mesh.vertices), numpy.asarray(mesh.faces)
+        if len(F) == 0:
+            raise ValueError("the tessellation of %s has no triangles" % obj.Face[0].Label)
+        K = PER_M2 * numpy.asarray(
+            geopat.gaussian_curvature_at(mesh, numpy.arange(len(F)), numpy.full((len(F), 3), 1.0 / 3.0))
+        )
+        if not numpy.all(numpy.isfinite(K)):
+            raise ValueError("the Gaussian curvature of %s is not finite at some triangles" % obj.Face[0].Label)
+        tri = V[F]
+        area = 0.5 * numpy.linalg.norm(numpy.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+        obj.Mesh = Mesh.Mesh(tri.reshape(-1, 3).tolist())
+        obj.FaceCurvature = K.tolist()
+        top = float(numpy.max(numpy.abs(K))) or 1.0
+        obj.FaceColors = [diverging_colour(0.5 + 0.5 * k / top) for k in K]
+        obj.MinCurvature, obj.MaxCurvature = float(K.min()), float(K.max())
+        obj.MeanAbsCurvature = float(numpy.sum(numpy.abs(K) * area) / numpy.sum(area))
+        obj.SaddleFraction = float(numpy.sum(area[K < 0]) / numpy.sum(area))
+        obj.MeshTriangles = len(F)
+
+
+def create_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):
+    """See api.make_curvature_analysis."""
+    _surface, link = base_surface(base, sub_name)
+    obj = (doc or base.Document).addObject("Mesh::FeaturePython", name)
+    CurvatureAnalysisFeature(obj)
+    obj.Face = link
+    obj.MaxEdgeLength = float(max_edge_length)
+    return obj
