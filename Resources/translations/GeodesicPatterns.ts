@@ -189,22 +189,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="190"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="219"/>
         <source>Pick</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="193"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="222"/>
         <source>Click on the face in the 3D view to place this point</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="394"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="459"/>
         <source>Not computed: see the report view for the reason.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="419"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="485"/>
         <source>click on</source>
         <translation type="unfinished"></translation>
     </message>
@@ -398,16 +398,26 @@
         <source>Gaussian curvature</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="293"/>
+        <source>Aim</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="296"/>
+        <source>Click on the face in the 3D view: the direction points there</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>GeodesicPatterns_Admissibility</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="356"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="347"/>
         <source>Admissibility</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="363"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="354"/>
         <source>Checks every panel against a material (strain, width limit, bending, shear): select a Panels object, then choose the material and thickness; the thesis&apos; Tab. 2 goes to a spreadsheet</source>
         <translation type="unfinished"></translation>
     </message>
@@ -415,12 +425,12 @@
 <context>
     <name>GeodesicPatterns_Curvature</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="247"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="251"/>
         <source>Curvature analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="248"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="252"/>
         <source>The Gaussian curvature of a face, shown on its tessellation from blue (saddles, K &lt; 0) through white to red (domes), with a colour bar in 1/m2: select a face, several faces or a mesh</source>
         <translation type="unfinished"></translation>
     </message>
@@ -441,12 +451,12 @@
 <context>
     <name>GeodesicPatterns_Export</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="494"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="485"/>
         <source>Export for the workshop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="489"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="480"/>
         <source>Writes panels.dxf (CUT, MARK, TEXT; every board and piece named), schedule.csv and the shop drawings as PDF and SVG into a folder: select a Nesting object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -467,12 +477,12 @@
 <context>
     <name>GeodesicPatterns_GridshellLaths</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="412"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="403"/>
         <source>Gridshell laths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="419"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="410"/>
         <source>The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and crossing angles (export them with Export for the workshop): select a GeodesicWeb object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -480,12 +490,12 @@
 <context>
     <name>GeodesicPatterns_MakeAdmissible</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="375"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="366"/>
         <source>Make admissible</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="370"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="361"/>
         <source>Narrows the pattern and its panels to the widest width every panel passes: select an Admissibility object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -493,12 +503,12 @@
 <context>
     <name>GeodesicPatterns_Nest</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="398"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="389"/>
         <source>Nest on boards</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="405"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="396"/>
         <source>Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto boards or sheets of the stock catalogue (the one with the best yield unless you choose): select a FlatPanels object, then set the board, kerf, stock length and stagger</source>
         <translation type="unfinished"></translation>
     </message>
@@ -506,12 +516,12 @@
 <context>
     <name>GeodesicPatterns_Panels</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="308"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="299"/>
         <source>Panels</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="315"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="306"/>
         <source>Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset from the surface: select a geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
@@ -519,12 +529,12 @@
 <context>
     <name>GeodesicPatterns_Pattern</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="237"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="241"/>
         <source>Geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="242"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="246"/>
         <source>A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the source geodesic), then choose the method and the width</source>
         <translation type="unfinished"></translation>
     </message>
@@ -532,12 +542,12 @@
 <context>
     <name>GeodesicPatterns_ShopDrawings</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="431"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="422"/>
         <source>Shop drawings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="426"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="417"/>
         <source>TechDraw sheets (A3) of the flat planks, each dimensioned with its ID and ruling marks, and a schedule sheet, kept up to date on every recompute: select a FlatPanels object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -558,12 +568,12 @@
 <context>
     <name>GeodesicPatterns_Unroll</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="320"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="311"/>
         <source>Unroll</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="327"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="318"/>
         <source>The exact developments of the panels, side by side in the XY plane: select a Panels object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -571,12 +581,12 @@
 <context>
     <name>GeodesicPatterns_Web</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="270"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="261"/>
         <source>Geodesic web</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="271"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="262"/>
         <source>Two or three families of geodesics crossing at a given angle (a gridshell&apos;s beams and joints): select a face, several faces or a mesh (the click point is on the first source geodesic)</source>
         <translation type="unfinished"></translation>
     </message>

@@ -259,6 +259,31 @@ def _():
     }
 
 
+@step("aim the source direction at a click")
+def _():
+    obj, doc, roof, face = state["pattern"], state["doc"], state["roof"], state["face"]
+    field("aimSourceAngle").click()
+    settle()
+    su, sv = obj.SourceU, obj.SourceV
+    s, p = face.valueAt(su, sv), face.valueAt(su + 0.15, sv + 0.1)
+    Gui.Selection.addSelection(doc.Name, roof.Name, "Face1", p.x, p.y, p.z)
+    settle()
+    # the angle from the face's u direction about its normal, by OpenCASCADE's own frame
+    tu = face.tangentAt(su, sv)[0].normalize()
+    n = face.normalAt(su, sv)
+    e90 = n.cross(tu)
+    d = p - s
+    import math
+
+    expected = math.degrees(math.atan2(d.dot(e90), d.dot(tu)))
+    return {
+        "angle": obj.SourceAngle.Value,
+        "expected": expected,
+        "button_up": not field("aimSourceAngle").isChecked(),
+        "state": list(obj.State),
+    }
+
+
 @step("OK is one undo step; undo and redo")
 def _():
     obj, doc = state["pattern"], state["doc"]
@@ -330,9 +355,26 @@ def _():
         type_into(field("Width"), "1800 mm")
         typed = obj.Width.Value
         cancel()
+        # a width finer than the field shows (1234.5 mm as "1.23 m") is kept when another field changes
+        obj.Width = 1234.5
+        state["doc"].recompute()
+        Gui.ActiveDocument.setEdit(obj.Name, 0)
+        settle()
+        fine_shown = field("Width").text()
+        type_into(field("SourceAngle"), "5 °")
+        fine_kept = obj.Width.Value
+        cancel()
     finally:
         App.Units.setSchema(0)
-    return {"shown": shown, "typed": typed, "restored": obj.Width.Value}
+    obj.Width = 1500.0
+    state["doc"].recompute()
+    return {
+        "shown": shown,
+        "typed": typed,
+        "restored": obj.Width.Value,
+        "fine_shown": fine_shown,
+        "fine_kept": fine_kept,
+    }
 
 
 def run_and_accept(obj, command, fields=()):

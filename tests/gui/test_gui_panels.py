@@ -54,6 +54,12 @@ def test_the_source_is_picked_on_the_face(steps):
     assert got["button_up"] and got["state"] == ["Up-to-date"]
 
 
+def test_the_source_direction_is_aimed_at_a_click(steps):
+    got = step(steps, "aim the source direction at a click")
+    assert abs(got["angle"] - got["expected"]) < 1e-6 and got["button_up"]
+    assert got["state"] == ["Up-to-date"]
+
+
 def test_ok_is_one_undo_step(steps):
     got = step(steps, "OK is one undo step; undo and redo")
     assert not got["dialog_after_ok"] and got["undo_steps"] == 1
@@ -77,6 +83,8 @@ def test_the_user_unit_schema_is_shown(steps):
     got = step(steps, "the MKS unit schema")
     assert got["shown"].endswith(" m") and not got["shown"].endswith("mm"), got["shown"]
     assert got["typed"] == 1800.0 and got["restored"] == 1500.0
+    # shown rounded ("1.23 m"), kept exact when another field is edited (it was written back as 1230)
+    assert got["fine_shown"] == "1.23 m" and got["fine_kept"] == 1234.5
 
 
 def test_panels_and_unroll_panels(steps):

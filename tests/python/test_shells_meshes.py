@@ -287,3 +287,19 @@ def test_a_point_off_the_new_base_moves_to_its_middle_when_the_face_is_relinked(
         assert (pat.SourceU, pat.SourceV) == kept
     finally:
         App.closeDocument(doc.Name)
+
+
+@pytest.mark.parametrize("angle", [0.0, 30.0, 135.0, -60.0])
+def test_the_direction_towards_a_clicked_point_is_the_angle_a_geodesic_starts_at(angle):
+    """angle_towards inverts direction_at: a point a little along direction_at(uv, angle) gives
+    back that angle, on the roof's exact face and on a mesh (the sphere of radius 10)."""
+    from freecad.geodesic_patterns.compute.surfaces import as_surface
+
+    for base in (examples.roof_face(), Mesh.Mesh(os.path.join(DATA, "sphere_r10.off"))):
+        surface = as_surface(base)
+        uv = surface.default_uv()
+        p = np.asarray(surface.point_at(uv)) + 0.01 * surface.diagonal * np.asarray(surface.direction_at(uv, angle))
+        got = surface.angle_towards(uv, p)
+        assert math.isclose(math.remainder(got - angle, 360.0), 0.0, abs_tol=1e-6), (base, got, angle)
+        with pytest.raises(ValueError, match="click further away"):
+            surface.angle_towards(uv, surface.point_at(uv))

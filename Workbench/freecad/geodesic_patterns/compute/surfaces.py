@@ -86,6 +86,18 @@ class Surface:
     def default_uv(self):
         raise NotImplementedError
 
+    def angle_towards(self, uv, point):
+        """The direction at ``uv`` towards ``point`` (a 3D point, such as a click on the base), as
+        the angle direction_at takes: degrees from the reference direction about the normal, of
+        the point's offset projected onto the tangent plane there."""
+        d = numpy.asarray(point, dtype=float) - numpy.asarray(self.point_at(uv), dtype=float)
+        e0 = numpy.asarray(self.direction_at(uv, 0.0), dtype=float)
+        e90 = numpy.asarray(self.direction_at(uv, 90.0), dtype=float)
+        x, y = float(d @ e0), float(d @ e90)
+        if not math.hypot(x, y) > 1e-9 * max(1.0, self.diagonal):
+            raise ValueError("the point to aim at is the start point itself: click further away from it")
+        return math.degrees(math.atan2(y, x))
+
     def uv_of_point(self, point):
         raise NotImplementedError
 

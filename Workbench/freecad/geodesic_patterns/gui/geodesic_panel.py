@@ -11,7 +11,7 @@ class GeodesicTaskPanel(EditPanel):
     TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Geodesic")
     ICON = "Geodesic"
     ROWS = (
-        Row("Angle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Angle to u direction"), step=5.0),
+        Row("Angle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Angle to u direction"), step=5.0, aim="Start"),
         Row("Length", QT_TRANSLATE_NOOP("GeodesicPatterns", "Length"), minimum=1e-3, step=100.0),
         PointRow("Start", QT_TRANSLATE_NOOP("GeodesicPatterns", "Start point (u, v)")),
         Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),

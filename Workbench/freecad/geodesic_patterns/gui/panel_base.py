@@ -44,8 +44,10 @@ class Row:
         maximum=None,
         step=None,
         decimals=None,
+        aim=None,
     ):
         self.prop, self.label, self.methods = prop, label, methods
+        self.aim = aim  # an angle aimed by a click: from the point of this prefix ("Source")
         self.scale, self.suffix = scale, suffix
         self.minimum, self.maximum, self.step, self.decimals = minimum, maximum, step, decimals
 
@@ -139,16 +141,43 @@ class Field:
                 w.setText(str(v))
         finally:
             w.blockSignals(False)
+        self.keep(self.current(obj))
 
-    def value(self):
-        """The widget's value, in the property's internal units."""
+    def keep(self, exact):
+        """Remembers the exact value behind what the field now shows: a field shows fewer digits
+        than a value may have (1234.5 mm as "1.23 m" under MKS, 0.0512 as "5.1 %"), and an edit of
+        another field must not write the rounded one back."""
+        self.shown, self.exact = self._raw(), exact
+
+    def set_exact(self, value):
+        """Shows ``value`` (internal units) and keeps it exact (an aimed angle)."""
+        if self.kind in QUANTITY_UNITS:
+            self.widget.setProperty("rawValue", float(value))
+        else:
+            self.widget.setValue(float(value) * self.row.scale)
+        self.keep(float(value))
+
+    def _raw(self):
         w = self.widget
         if self.kind in QUANTITY_UNITS:
             return float(w.property("rawValue"))
+        if self.kind in ("App::PropertyFloat", "App::PropertyPercent"):
+            return float(w.value())
+        return None
+
+    def value(self):
+        """The widget's value, in the property's internal units (the exact value behind it while
+        the field shows what it was given)."""
+        w = self.widget
+        raw = self._raw()
+        if raw is not None and getattr(self, "shown", None) == raw:
+            return self.exact
+        if self.kind in QUANTITY_UNITS:
+            return raw
         if self.kind == "App::PropertyInteger":
             return int(w.value())
         if self.kind in ("App::PropertyFloat", "App::PropertyPercent"):
-            return float(w.value()) / self.row.scale
+            return raw / self.row.scale
         if self.kind == "App::PropertyBool":
             return bool(w.isChecked())
         if self.kind == "App::PropertyEnumeration":
@@ -204,14 +233,12 @@ class PointField:
         return [self.prefix + "U", self.prefix + "V"] + ([self.prefix + "Face"] if self.face is not None else [])
 
     def load(self, obj):
-        for w, p in ((self.u, "U"), (self.v, "V")):
-            w.blockSignals(True)
-            w.setValue(getattr(obj, self.prefix + p))
-            w.blockSignals(False)
+        self.place((getattr(obj, self.prefix + "U"), getattr(obj, self.prefix + "V")))
         self.face = getattr(obj, self.prefix + "Face", None)
 
     def values(self):
-        vals = [self.u.value(), self.v.value()]
+        """u, v (the exact values behind the six decimals shown, while untouched) and the face."""
+        vals = [x if w.value() == shown else w.value() for w, (shown, x) in zip((self.u, self.v), self.exact)]
         return vals + ([int(self.face)] if self.face is not None else [])
 
     def changes(self, obj):
@@ -221,12 +248,18 @@ class PointField:
             if (abs(v - getattr(obj, p)) > 1e-12 * max(1.0, abs(v)) if isinstance(v, float) else v != getattr(obj, p))
         ]
 
+    def take(self, surface, pnt, panel):
+        """A click on the base at ``pnt`` while Pick is down: the point goes there."""
+        self.place(surface.uv_of_point(pnt))
+
     def place(self, uv):
         """Puts the point at the base's parameters uv (u, v[, face])."""
+        self.exact = []
         for w, x in ((self.u, uv[0]), (self.v, uv[1])):
             w.blockSignals(True)
             w.setValue(float(x))
             w.blockSignals(False)
+            self.exact.append((w.value(), float(x)))
         if self.face is not None:
             self.face = int(uv[2]) if len(uv) > 2 else 0
 
@@ -249,6 +282,32 @@ def freecad_widget(loader, class_name):
         if shiboken2.isValid(w):
             return w
     raise RuntimeError("FreeCAD made no usable %s widget: reopen the panel" % class_name)
+
+
+class Aim:
+    """The Aim button of an angle field: the next click on the base sets the angle to the
+    direction from the point ``prefix`` (as the panel has it) towards the click."""
+
+    def __init__(self, field, prefix):
+        self.field, self.prefix = field, prefix
+        self.pick = QtGui.QPushButton(translate("GeodesicPatterns", "Aim"))
+        self.pick.setCheckable(True)
+        self.pick.setObjectName("aim" + field.prop)
+        self.pick.setToolTip(
+            translate("GeodesicPatterns", "Click on the face in the 3D view: the direction points there")
+        )
+        self.widget = QtGui.QWidget()
+        lay = QtGui.QHBoxLayout(self.widget)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.addWidget(field.widget, 1)
+        lay.addWidget(self.pick)
+
+    def take(self, surface, pnt, panel):
+        point = next((p for p in panel.points if p.prefix == self.prefix), None)
+        uv = point.values() if point is not None else surface.default_uv()
+        if len(getattr(surface, "faces", ())) <= 1:
+            uv = uv[:2]
+        self.field.set_exact(surface.angle_towards(uv, pnt))
 
 
 def obj_ref(obj):
@@ -280,9 +339,11 @@ class EditPanel:
         for p in self.points:
             for s in p.signals:
                 s.connect(self.update)
+        self.pickers = self.points + self.aims  # the Pick and Aim buttons: a click on the base
+        for p in self.pickers:
             p.pick.toggled.connect(lambda on, p=p: self.start_picking(p, on))
         self.picking = None
-        if self.points:
+        if self.pickers:
             Gui.Selection.addObserver(self)
         self.show_rows()
         self.show_result()
@@ -306,7 +367,7 @@ class EditPanel:
         self.base.setWordWrap(True)
         lay.addRow(translate(CONTEXT, self.BASE_LABEL), self.base)
         loader = Gui.UiLoader()
-        self.fields, self.points, self.rows = [], [], []
+        self.fields, self.points, self.rows, self.aims = [], [], [], []
         for row in self.ROWS:
             if isinstance(row, PointRow):
                 if row.prefix + "U" not in self.obj.PropertiesList:
@@ -318,13 +379,17 @@ class EditPanel:
                     continue  # an object of an older version, before this property
                 field = Field(self.obj, row, loader)
                 self.fields.append(field)
+                if row.aim:
+                    aim = Aim(field, row.aim)
+                    self.aims.append(aim)
             if isinstance(field, Field) and field.kind == "App::PropertyBool":
                 label = QtGui.QLabel()  # the check box carries its label
             else:
                 label = QtGui.QLabel(translate(CONTEXT, row.label))
                 label.setWordWrap(True)
-            lay.addRow(label, field.widget)
-            self.rows.append((row, label, field.widget))
+            shown = self.aims[-1].widget if self.aims and self.aims[-1].field is field else field.widget
+            lay.addRow(label, shown)
+            self.rows.append((row, label, shown))
         self.extra_rows(lay)
         self.result = QtGui.QLabel()
         self.result.setObjectName("result")
@@ -401,7 +466,7 @@ class EditPanel:
     # picking a point on the base
     def start_picking(self, point, on):
         if on:
-            for p in self.points:
+            for p in self.pickers:
                 if p is not point and p.pick.isChecked():
                     p.pick.setChecked(False)
             self.picking = point
@@ -410,7 +475,8 @@ class EditPanel:
             self.picking = None
 
     def addSelection(self, doc, obj_name, sub, pnt):
-        """Selection observer: a click on the base while a Pick button is down places its point."""
+        """Selection observer: a click on the base while a Pick (Aim) button is down places its
+        point (aims its angle)."""
         point = self.picking
         if point is None:
             return
@@ -423,7 +489,11 @@ class EditPanel:
             return
         from ..features.base import linked_surface
 
-        point.place(linked_surface(self.obj.Face).uv_of_point(pnt))
+        try:
+            point.take(linked_surface(self.obj.Face), pnt, self)
+        except ValueError as e:  # (aiming at the point itself)
+            App.Console.PrintWarning("%s: %s\n" % (translate(CONTEXT, self.TITLE), e))
+            return
         point.pick.setChecked(False)
         self.update()
 
@@ -472,7 +542,7 @@ class EditPanel:
 
     def _close(self):
         self.closed = True
-        if self.points:
+        if self.pickers:
             Gui.Selection.removeObserver(self)
         self.cleanup()
         self._release()
@@ -485,7 +555,7 @@ class EditPanel:
         """Drops the panel's references to its widgets, which Qt deletes with the form."""
         for f in self.fields:
             f.widget = f.signal = f.binding = None
-        self.fields, self.points, self.rows = [], [], []
+        self.fields, self.points, self.rows, self.aims, self.pickers = [], [], [], [], []
         if OPEN and OPEN[-1] is self:
             OPEN.pop()
 

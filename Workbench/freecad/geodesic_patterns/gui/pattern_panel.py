@@ -22,7 +22,7 @@ class PatternTaskPanel(EditPanel):
             maximum=179.0,
         ),
         PointRow("Source", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source point (u, v)")),
-        Row("SourceAngle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source direction"), step=5.0),
+        Row("SourceAngle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source direction"), step=5.0, aim="Source"),
         Row("AutoSource", QT_TRANSLATE_NOOP("GeodesicPatterns", "Along the longest extent")),
         Row(
             "Tolerance",

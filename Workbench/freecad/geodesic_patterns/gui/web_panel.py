@@ -17,7 +17,7 @@ class WebTaskPanel(EditPanel):
         ),
         Row("Width", QT_TRANSLATE_NOOP("GeodesicPatterns", "Width"), minimum=1e-3, step=100.0),
         PointRow("Source", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source point (u, v)")),
-        Row("SourceAngle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source direction"), step=5.0),
+        Row("SourceAngle", QT_TRANSLATE_NOOP("GeodesicPatterns", "Source direction"), step=5.0, aim="Source"),
         Row("AngleWeight", QT_TRANSLATE_NOOP("GeodesicPatterns", "Angle weight"), minimum=0.0, maximum=1e6),
         Row("MaxIterations", QT_TRANSLATE_NOOP("GeodesicPatterns", "Iterations"), minimum=1, maximum=100000),
         Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
