@@ -9,177 +9,177 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="16"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="17"/>
         <source>Admissibility</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="42"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="50"/>
         <source>Panels</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="19"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="20"/>
         <source>Material</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="19"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="20"/>
         <source>Thickness (0: the material&apos;s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="25"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="26"/>
         <source>every panel passes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="25"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="26"/>
         <source>panels fail</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="37"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="38"/>
         <source>Failing:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="42"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="43"/>
         <source>Nest on boards</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="70"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="71"/>
         <source>Flat planks</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="47"/>
         <source>Board</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="47"/>
         <source>Board length</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="47"/>
         <source>Board width</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="47"/>
         <source>Kerf</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="47"/>
         <source>Stock length (0: the board&apos;s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="47"/>
         <source>Joint stagger</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="46"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="47"/>
         <source>Nest on outlines</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="68"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="69"/>
         <source>Shop drawings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="71"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="72"/>
         <source>Project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="71"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="72"/>
         <source>Material (without an Admissibility)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="71"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="72"/>
         <source>Sheet size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="87"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="88"/>
         <source>Gridshell laths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="89"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="90"/>
         <source>Web</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="90"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="91"/>
         <source>Lath width</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="112"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="113"/>
         <source>Export for the workshop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="118"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="119"/>
         <source>Object</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="121"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="122"/>
         <source>Browse...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="129"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="130"/>
         <source>Folder</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="140"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="141"/>
         <source>Folder for the workshop&apos;s files</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="150"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="151"/>
         <source>Writes:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="152"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="153"/>
         <source>%d exist already: you will be asked before they are replaced</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="163"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="164"/>
         <source>Export for the workshop: choose a folder first</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="11"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="12"/>
         <source>Geodesic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="13"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="14"/>
         <source>Angle to u direction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="13"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="14"/>
         <source>Length</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="13"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="14"/>
         <source>Start point (u, v)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -209,52 +209,52 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="11"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
         <source>Pattern</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Method</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="13"/>
         <source>Panel width (0: the pattern&apos;s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="13"/>
         <source>Smallest ruling angle</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="13"/>
         <source>Fitting tolerance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="13"/>
         <source>Cut at the border</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="12"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="13"/>
         <source>Border rows</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="40"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="48"/>
         <source>Unroll</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="43"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="51"/>
         <source>Spacing (0: a quarter of the widest)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="12"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="13"/>
         <source>Geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
@@ -264,7 +264,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Angle to the source</source>
         <translation type="unfinished"></translation>
     </message>
@@ -279,32 +279,32 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Along the longest extent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Tolerance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Breakpoint alignment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Level-set start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Regularity weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
         <source>Width weight</source>
         <translation type="unfinished"></translation>
     </message>
@@ -314,47 +314,47 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Mesh deflection (0: no limit)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Plank material</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Plank thickness (0: the material&apos;s)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Board catalogue (JSON; empty: the bundled)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Stock board</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="23"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Drawing sheet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="11"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="12"/>
         <source>Shortest geodesic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="13"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="14"/>
         <source>Start (u, v)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="13"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/shortest_panel.py" line="14"/>
         <source>End (u, v)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -389,7 +389,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="32"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/geodesic_panel.py" line="33"/>
         <source>Curvature analysis</source>
         <translation type="unfinished"></translation>
     </message>
@@ -406,6 +406,11 @@
     <message>
         <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="296"/>
         <source>Click on the face in the 3D view: the direction points there</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
+        <source>Lengths in the panels&apos; results</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

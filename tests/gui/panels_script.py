@@ -497,11 +497,13 @@ def _():
     material.setCurrentIndex(material.findText("Structural steel"))
     kind, thickness = page.widgets["Thickness"]
     thickness.setProperty("rawValue", 3.0)
+    kind, unit = page.widgets["ReportUnit"]
+    unit.setCurrentIndex(unit.findText("m"))
     page.saveSettings()
     p = App.ParamGet(preferences.PARAMS)
     return {
         "loaded": loaded,
-        "saved": [p.GetString("Material"), p.GetFloat("Thickness")],
+        "saved": [p.GetString("Material"), p.GetFloat("Thickness"), p.GetString("ReportUnit")],
     }
 
 
@@ -517,8 +519,13 @@ def _():
     combo.setCurrentIndex(combo.findText("Timber"))
     settle()
     type_into(field("Thickness"), "1.8 cm")
+    result_line = field("result").text()
     ok()
+    from freecad.geodesic_patterns.gui import preferences
+
+    App.ParamGet(preferences.PARAMS).SetString("ReportUnit", "mm")
     return {
+        "result_line": result_line,
         "panel": name,
         "widgets": widgets,
         "from_preferences": from_preferences,

@@ -117,7 +117,7 @@ def test_the_curvature_analysis_colours_every_triangle_with_a_legend(steps):
 def test_the_preferences_page_stores_its_settings(steps):
     got = step(steps, "the preferences page")
     assert got["loaded"]["Material"] == "Timber" and got["loaded"]["Board"] == "auto"  # the defaults
-    assert got["saved"] == ["Structural steel", 3.0]
+    assert got["saved"] == ["Structural steel", 3.0, "m"]
 
 
 def test_admissibility_panel(steps):
@@ -126,6 +126,7 @@ def test_admissibility_panel(steps):
     assert got["widgets"]["Material"] == "QComboBox" and got["widgets"]["Thickness"] == "Gui::QuantitySpinBox"
     assert got["from_preferences"] == ["Structural steel", 3.0]  # the command took the preferences
     assert got["material"] == "Timber" and got["thickness"] == got["used"] == 18.0  # then typed as 1.8 cm
+    assert " at 0.0180 m: " in got["result_line"], got["result_line"]  # the report unit preferred, m
     assert got["icon"] == "Admissibility.svg" and got["state"] == ["Up-to-date"]
 
 

@@ -10,6 +10,7 @@ from PySide import QtGui
 
 from . import QT_TRANSLATE_NOOP, translate
 from .panel_base import OPEN, EditPanel, Row
+from .preferences import length
 
 
 class AdmissibilityTaskPanel(EditPanel):
@@ -27,11 +28,11 @@ class AdmissibilityTaskPanel(EditPanel):
             if o.Admissible
             else translate("GeodesicPatterns", "panels fail")
         )
-        text = "%s at %.1f mm: largest utilisation %.3f; widest width that passes %.0f mm." % (
+        text = "%s at %s: largest utilisation %.3f; widest width that passes %s." % (
             verdict,
-            o.UsedThickness.Value,
+            length(o.UsedThickness.Value),
             o.MaxUtilisation,
-            o.AdmissibleWidth.Value,
+            length(o.AdmissibleWidth.Value, 0),
         )
         if o.Failing:
             text += " " + translate("GeodesicPatterns", "Failing:") + " " + ", ".join(list(o.Failing)[:8])
@@ -90,12 +91,12 @@ class LathsTaskPanel(EditPanel):
     ROWS = (Row("LathWidth", QT_TRANSLATE_NOOP("GeodesicPatterns", "Lath width"), minimum=1e-3, step=10.0),)
 
     def result_text(self, o):
-        return "%d laths, %d nodes, %.1f m in all, the longest %.1f m; largest bow %.2f mm." % (
+        return "%d laths, %d nodes, %s in all, the longest %s; largest bow %s." % (
             o.Laths,
             o.Nodes,
-            o.TotalLength.Value / 1000.0,
-            o.LongestLath.Value / 1000.0,
-            o.MaxBow.Value,
+            length(o.TotalLength.Value, 0),
+            length(o.LongestLath.Value, 0),
+            length(o.MaxBow.Value, 2),
         )
 
 

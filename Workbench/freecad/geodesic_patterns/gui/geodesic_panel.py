@@ -2,6 +2,7 @@
 
 from . import QT_TRANSLATE_NOOP
 from .panel_base import EditPanel, PointRow, Row
+from .preferences import length
 
 
 class GeodesicTaskPanel(EditPanel):
@@ -18,8 +19,8 @@ class GeodesicTaskPanel(EditPanel):
     )
 
     def result_text(self, o):
-        return "Traced %.3f mm, %d crossings of %d triangles; stopped at the %s." % (
-            o.TracedLength.Value,
+        return "Traced %s, %d crossings of %d triangles; stopped at the %s." % (
+            length(o.TracedLength.Value, 3),
             o.Crossings,
             o.MeshTriangles,
             o.StopReason.replace("_", " "),

@@ -3,6 +3,7 @@ of the FlatPanels object (spacing), with a live preview."""
 
 from . import QT_TRANSLATE_NOOP
 from .panel_base import EditPanel, Row
+from .preferences import length
 
 
 class PanelsTaskPanel(EditPanel):
@@ -30,9 +31,16 @@ class PanelsTaskPanel(EditPanel):
 
     def result_text(self, o):
         return (
-            "%d panels; largest gap %.1f mm, largest overlap %.1f mm; off the surface %.1f mm at most "
-            "(mean %.1f); %d rulings left out where panels split."
-            % (o.Panels, o.MaxGap.Value, o.MaxOverlap.Value, o.MaxDeviation.Value, o.MeanDeviation.Value, o.Splits)
+            "%d panels; largest gap %s, largest overlap %s; off the surface %s at most "
+            "(mean %s); %d rulings left out where panels split."
+            % (
+                o.Panels,
+                length(o.MaxGap.Value),
+                length(o.MaxOverlap.Value),
+                length(o.MaxDeviation.Value),
+                length(o.MeanDeviation.Value),
+                o.Splits,
+            )
         ) + (" Coverage %.1f %%." % (100 * o.Coverage) if hasattr(o, "Coverage") else "")
 
 
@@ -44,7 +52,7 @@ class UnrollTaskPanel(EditPanel):
 
     def result_text(self, o):
         return (
-            "%d flat panels, total length %.0f mm, area %.2f m²; lengths kept to %.1e, centrelines straight "
+            "%d flat panels, total length %s, area %.2f m²; lengths kept to %.1e, centrelines straight "
             "to %.1e of their length."
-            % (o.Panels, o.TotalLength.Value, o.FlatArea.Value / 1e6, o.LengthError, o.Straightness)
+            % (o.Panels, length(o.TotalLength.Value, 0), o.FlatArea.Value / 1e6, o.LengthError, o.Straightness)
         )

@@ -3,6 +3,7 @@ rows of the chosen method are shown."""
 
 from . import QT_TRANSLATE_NOOP
 from .panel_base import EditPanel, PointRow, Row
+from .preferences import length
 
 C = "GeodesicPatterns"
 LEVEL_SETS = ("level set", "segmented level set")
@@ -71,12 +72,12 @@ class PatternTaskPanel(EditPanel):
     )
 
     def result_text(self, o):
-        text = "%d rows of %d pieces, spacing %.1f to %.1f mm (mean %.1f, variation %.1f %%), coverage %.0f %%." % (
+        text = "%d rows of %d pieces, spacing %s to %s (mean %s, variation %.1f %%), coverage %.0f %%." % (
             o.Curves,
             o.Pieces,
-            o.MinSpacing.Value,
-            o.MaxSpacing.Value,
-            o.MeanSpacing.Value,
+            length(o.MinSpacing.Value),
+            length(o.MaxSpacing.Value),
+            length(o.MeanSpacing.Value),
             100 * o.SpacingCV,
             100 * o.Coverage,
         )

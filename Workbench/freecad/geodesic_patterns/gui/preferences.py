@@ -6,7 +6,9 @@ Stored under User parameter:BaseApp/Preferences/Mod/GeodesicPatterns:
 - MaxEdgeLength, Deflection (mm, 0: automatic / no limit): the tessellation of new objects;
 - Material, Thickness (mm, 0: the material's): a new Admissibility's;
 - BoardsFile, Board: a new Nesting's stock catalogue and board (auto: the best yield);
-- SheetSize: new shop drawings' sheet.
+- SheetSize: new shop drawings' sheet;
+- ReportUnit: the unit of the lengths in the task panels' result lines (mm, m, or the user's
+  unit schema).
 """
 
 import FreeCAD as App
@@ -28,7 +30,9 @@ SETTINGS = (
     ("BoardsFile", "file", QT_TRANSLATE_NOOP("GeodesicPatterns", "Board catalogue (JSON; empty: the bundled)"), ""),
     ("Board", "board", QT_TRANSLATE_NOOP("GeodesicPatterns", "Stock board"), "auto"),
     ("SheetSize", "sheet", QT_TRANSLATE_NOOP("GeodesicPatterns", "Drawing sheet"), "A3"),
+    ("ReportUnit", "unit", QT_TRANSLATE_NOOP("GeodesicPatterns", "Lengths in the panels' results"), "mm"),
 )
+REPORT_UNITS = ("mm", "m", "unit schema")
 
 
 def params():
@@ -60,7 +64,20 @@ def choices(kind):
         from ..compute import sheets
 
         return list(sheets.SHEETS)
+    if kind == "unit":
+        return list(REPORT_UNITS)
     return []
+
+
+def length(mm, digits=1):
+    """A length for a result line, in the ReportUnit preference's unit (``digits`` decimals in mm,
+    three more in m)."""
+    unit = value("ReportUnit")
+    if unit == "m":
+        return "%.*f m" % (digits + 3, mm / 1000.0)
+    if unit == "unit schema":
+        return App.Units.Quantity(float(mm), App.Units.Length).UserString
+    return "%.*f mm" % (digits, mm)
 
 
 def defaults_for(obj):

@@ -2,6 +2,7 @@
 
 from . import QT_TRANSLATE_NOOP
 from .panel_base import EditPanel, PointRow, Row
+from .preferences import length
 
 
 class ShortestTaskPanel(EditPanel):
@@ -22,8 +23,8 @@ class ShortestTaskPanel(EditPanel):
             self.points[1].pick.setChecked(True)
 
     def result_text(self, o):
-        return "Shortest geodesic %.3f mm on %d triangles (%d rerouting rounds)." % (
-            o.GeodesicLength.Value,
+        return "Shortest geodesic %s on %d triangles (%d rerouting rounds)." % (
+            length(o.GeodesicLength.Value, 3),
             o.MeshTriangles,
             o.Iterations,
         )
