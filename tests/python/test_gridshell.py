@@ -156,3 +156,28 @@ def test_shop_drawings_of_the_laths(roof_laths):
     doc.recompute()
     assert "Invalid" not in sd.State and sd.Planks == laths.Laths
     assert [sheet.get("A%d" % (i + 2)) for i in range(laths.Laths)] == list(laths.LathIDs)
+
+
+def test_nodes_on_slivers_at_the_border_are_left_out_not_the_laths():
+    """At the default mesh the roof's web (W = 2500 mm) has curves that are slivers at the border
+    (under three points: no lath). The nodes on them were "on no lath" and the GridshellLaths
+    failed as a whole (the README's example did); they are left out and counted, and every node
+    kept lies on one lath of each family."""
+    doc = App.newDocument("Slivers")
+    try:
+        roof = api.make_example_roof(doc)
+        web = api.make_web(roof, "Face1", width=2500.0, families=2)
+        laths = api.make_gridshell_laths(web, lath_width=60.0)
+        doc.recompute()
+        assert "Invalid" not in laths.State, laths.State
+        shell = laths.Proxy.gridshell(laths)
+        assert laths.BorderNodes == shell.border_nodes > 0
+        assert laths.Nodes + laths.BorderNodes == web.Nodes
+        on = {}
+        for lath in shell.laths:
+            for n in lath.nodes:
+                on.setdefault(n.node, []).append(lath.family)
+        assert len(on) == laths.Nodes and all(sorted(v) == [0, 1] for v in on.values())
+        print("roof web W=2500: %d nodes, %d on slivers at the border left out" % (laths.Nodes, laths.BorderNodes))
+    finally:
+        App.closeDocument(doc.Name)

@@ -64,12 +64,15 @@ class WebNode:
 @dataclass(frozen=True)
 class Gridshell:
     """The laths and nodes of a geodesic web; ``node_gap``: the largest distance of a node from
-    the laths it is put on (mm; both lie on the same mesh, so round-off)."""
+    the laths it is put on (mm; both lie on the same mesh, so round-off); ``border_nodes``: the
+    web's nodes left out because a curve through them is a sliver at the border (under three
+    points: no lath)."""
 
     laths: tuple
     nodes: tuple
     lath_width: float
     node_gap: float = 0.0
+    border_nodes: int = 0
 
     @property
     def total_length(self):
@@ -135,8 +138,8 @@ def gridshell(web, lath_width):
     by_level = {}
     for idx, (_, fam, k, _) in enumerate(raw):
         by_level.setdefault((fam, k), []).append(idx)
-    found_on, far = [], 0.0  # per node: ((lath index, s), (lath index, s)); the farthest from its lath
-    for node, p in zip(core.nodes, points):
+    found_on, far = {}, 0.0  # per node: ((lath index, s), (lath index, s)); the farthest from its lath
+    for n, (node, p) in enumerate(zip(core.nodes, points)):
         ends = []
         for fam, k in ((node.family_a, node.level_a), (node.family_b, node.level_b)):
             best = None
@@ -145,12 +148,16 @@ def gridshell(web, lath_width):
                 if best is None or d < best[2]:
                     best = (idx, s, d)
             if best is None:
-                raise ValueError("a node of the web lies on no lath of its levels: recompute the web")
-            far = max(far, best[2])
-            ends.append(best[:2])
-        found_on.append(tuple(ends))
+                break  # its level there is a sliver at the border: no lath, no node
+            ends.append(best)
+        if len(ends) < 2:
+            continue
+        far = max(far, ends[0][2], ends[1][2])
+        found_on[n] = (ends[0][:2], ends[1][:2])
+    if not found_on and len(points):
+        raise ValueError("no node of the web lies on two laths: check the web's width")
     # node IDs in order of the first family's laths, then along them
-    order = sorted(range(len(points)), key=lambda n: (found_on[n][0][0], found_on[n][0][1]))
+    order = sorted(found_on, key=lambda n: (found_on[n][0][0], found_on[n][0][1]))
     node_id = {n: "N%03d" % (r + 1) for r, n in enumerate(order)}
     on_lath = [[] for _ in raw]
     nodes = []
@@ -172,7 +179,7 @@ def gridshell(web, lath_width):
         )
         for i, (lid, fam, k, _) in enumerate(raw)
     )
-    return Gridshell(laths, tuple(nodes), float(lath_width), far)
+    return Gridshell(laths, tuple(nodes), float(lath_width), far, len(points) - len(found_on))
 
 
 def _signed_angle(n, a, b):

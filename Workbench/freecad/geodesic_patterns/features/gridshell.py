@@ -43,6 +43,14 @@ class GridshellLathsFeature(Feature):
             "Largest bow of a lath's development: the lateral bending it needs (0 along a geodesic)",
             read_only=True,
         )
+        add_property(
+            obj,
+            "App::PropertyInteger",
+            "BorderNodes",
+            RESULT,
+            "Nodes of the web left out: a curve through them is a sliver at the border, too short for a lath",
+            read_only=True,
+        )
 
     def execute(self, obj):
         import Part
@@ -64,6 +72,12 @@ class GridshellLathsFeature(Feature):
         obj.TotalLength = shell.total_length
         obj.LongestLath = max(lath.length for lath in shell.laths)
         obj.MaxBow = shell.max_bow
+        obj.BorderNodes = shell.border_nodes
+        if shell.border_nodes:
+            App.Console.PrintMessage(
+                "%s: %d of the web's %d nodes lie on slivers of curves at the border (no lath there) and are "
+                "left out\n" % (obj.Label, shell.border_nodes, shell.border_nodes + len(shell.nodes))
+            )
 
     def gridshell(self, obj):
         """The compute.gridshell.Gridshell of the last recompute."""
