@@ -109,57 +109,57 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="88"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="93"/>
         <source>Gridshell laths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="90"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="95"/>
         <source>Web</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="91"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="96"/>
         <source>Lath width</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="113"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="118"/>
         <source>Export for the workshop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="119"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="124"/>
         <source>Object</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="122"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="127"/>
         <source>Browse...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="130"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="135"/>
         <source>Folder</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="141"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="146"/>
         <source>Folder for the workshop&apos;s files</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="151"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="156"/>
         <source>Writes:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="153"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="158"/>
         <source>%d exist already: you will be asked before they are replaced</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="164"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="169"/>
         <source>Export for the workshop: choose a folder first</source>
         <translation type="unfinished"></translation>
     </message>
@@ -411,6 +411,16 @@
     <message>
         <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Lengths in the panels&apos; results</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/fabrication_panels.py" line="72"/>
+        <source>Scale 1: (0: the smallest that fits)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
+        <source>Drawing scale 1: (0: the smallest that fits)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -51,7 +51,9 @@ def assert_drawings_show_the_model(sd, pan, material=None):
     assert sd.Planks == n == len(sd.PlankViews) == len(sd.LengthDimensions) == len(sd.WidthDimensions)
     assert len(sd.PlankLabels) == len(sd.PlankShapes) == n
     # the sheets: as many as the layout's arithmetic asks for, plus the schedule's
-    scale = sheets.choose_scale(max(lengths), 420.0 - 2 * 20.0 - 15.0, max(widths), 297.0 - 82.0)
+    scale = getattr(sd, "DrawingScale", 0) or sheets.choose_scale(
+        max(lengths), 420.0 - 2 * 20.0 - 15.0, max(widths), 297.0 - 82.0
+    )
     rows = int((297.0 - 82.0) // (max(widths) / scale + 16.0))
     assert sd.Scale == scale
     pages = list(sd.Pages)
@@ -247,3 +249,25 @@ def test_sheet_layout_arithmetic():
         sheets.layout([float("nan")], [10.0], "A3")
     with pytest.raises(ValueError, match="sheet size"):
         sheets.layout([10.0], [10.0], "B5")
+    # a scale of the user's: kept when the planks fit, refused with the one that fits when not
+    lay = sheets.layout([30000.0, 20000.0, 10000.0], [1500.0, 1500.0, 800.0], "A3", scale=200)
+    assert lay.scale == 200 and lay.places[0].x == pytest.approx(20.0 + 5.0 + 75.0)
+    with pytest.raises(ValueError, match="at 1:50 the longest plank .* use 1:100 or more"):
+        sheets.layout([30000.0], [1500.0], "A3", scale=50)
+
+
+def test_shop_drawings_at_a_scale_of_the_users(doc):
+    """DrawingScale 200 (the automatic one is 1:100 on the roof): every view at 1:200, every
+    dimension still the plank's; 1:50 is refused with the scale that fits, the drawings kept."""
+    roof, pat, pan, flat, nest, adm = _roof_chain(doc)
+    sd = api.make_shop_drawings(flat, project="Roof", nesting=nest, admissibility=adm)
+    doc.recompute()
+    auto = sd.Scale
+    sd.DrawingScale = 2 * auto
+    doc.recompute()
+    assert sd.Scale == 2 * auto
+    assert_drawings_show_the_model(sd, pan, material="Timber 24 mm")
+    pages = len(sd.Pages)
+    sd.DrawingScale = max(1, auto // 2)
+    doc.recompute()
+    assert "Invalid" in sd.State and sd.Scale == 2 * auto and len(sd.Pages) == pages

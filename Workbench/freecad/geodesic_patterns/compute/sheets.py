@@ -56,10 +56,10 @@ class SheetLayout:
         return SHEETS[self.size][0]
 
 
-def layout(lengths, widths, size="A3"):
+def layout(lengths, widths, size="A3", scale=0):
     """The sheets for planks of overall ``lengths`` and ``widths`` (mm, in order): one scale for
-    all, the longest plank filling the sheet's width, as many rows a sheet as fit above the title
-    block."""
+    all (``scale``, the denominator, or 0: the smallest standard one at which the longest plank
+    fits the sheet's width), as many rows a sheet as fit above the title block."""
     if size not in SHEETS:
         raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(SHEETS)))
     lengths, widths = [float(v) for v in lengths], [float(v) for v in widths]
@@ -71,7 +71,16 @@ def layout(lengths, widths, size="A3"):
         raise ValueError("plank sizes must be positive and finite (a plank has no length or width)")
     _, w, h = SHEETS[size]
     room = h - MARGIN - TITLE_BLOCK_HEIGHT
-    scale = choose_scale(max(lengths), w - 2 * MARGIN - LEFT_ROOM - RIGHT_ROOM, max(widths), room)
+    usable = w - 2 * MARGIN - LEFT_ROOM - RIGHT_ROOM
+    fits = choose_scale(max(lengths), usable, max(widths), room)
+    if not (isinstance(scale, int) and scale >= 0):
+        raise ValueError("the drawing scale must be a whole denominator >= 0 (0: automatic; got %r)" % (scale,))
+    if scale and scale < fits:
+        raise ValueError(
+            "at 1:%d the longest plank (%.0f mm) does not fit on the %s sheet (%.0f mm of room): use 1:%d or more, "
+            "0 (automatic) or a larger sheet size" % (scale, max(lengths), size, usable, fits)
+        )
+    scale = scale or fits
     row = max(widths) / scale + ROW_EXTRA
     rows = int(room // row)
     places = tuple(

@@ -345,6 +345,14 @@ class ShopDrawingsFeature(Feature):
             "Material in the title blocks when no Admissibility is linked",
         )
         add_enum(obj, "SheetSize", GROUP, "ISO 7200 landscape sheet", list(TEMPLATES))
+        add_property(
+            obj,
+            "App::PropertyInteger",
+            "DrawingScale",
+            GROUP,
+            "Scale denominator of the planks (0: the smallest standard scale at which the longest fits)",
+            0,
+        )
         add_property(obj, "App::PropertyInteger", "Scale", RESULT, "Scale denominator of the planks", read_only=True)
         add_property(obj, "App::PropertyInteger", "Planks", RESULT, "Planks drawn", read_only=True)
         add_property(
@@ -402,7 +410,7 @@ class ShopDrawingsFeature(Feature):
 
         what = drawn_items(obj)
         ids, drawn, n = what.ids, what.shapes, len(what.ids)
-        lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize)
+        lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize, obj.DrawingScale)
         doc = obj.Document
         pages = self._pages(obj, doc, lay.sheets + 1, lay.template)
         shapes = self._slots(obj, doc, "PlankShapes", n, "Part::Feature", "PlankShape")

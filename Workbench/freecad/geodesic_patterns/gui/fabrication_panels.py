@@ -73,6 +73,11 @@ class ShopDrawingsTaskPanel(EditPanel):
         Row("Project", QT_TRANSLATE_NOOP("GeodesicPatterns", "Project")),
         Row("Material", QT_TRANSLATE_NOOP("GeodesicPatterns", "Material (without an Admissibility)")),
         Row("SheetSize", QT_TRANSLATE_NOOP("GeodesicPatterns", "Sheet size")),
+        Row(
+            "DrawingScale",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Scale 1: (0: the smallest that fits)"),
+            maximum=100000,
+        ),
     )
 
     def result_text(self, o):

@@ -6,7 +6,7 @@ Stored under User parameter:BaseApp/Preferences/Mod/GeodesicPatterns:
 - MaxEdgeLength, Deflection (mm, 0: automatic / no limit): the tessellation of new objects;
 - Material, Thickness (mm, 0: the material's): a new Admissibility's;
 - BoardsFile, Board: a new Nesting's stock catalogue and board (auto: the best yield);
-- SheetSize: new shop drawings' sheet;
+- SheetSize, DrawingScale (0: automatic): new shop drawings' sheet and scale;
 - ReportUnit: the unit of the lengths in the task panels' result lines (mm, m, or the user's
   unit schema).
 """
@@ -30,6 +30,7 @@ SETTINGS = (
     ("BoardsFile", "file", QT_TRANSLATE_NOOP("GeodesicPatterns", "Board catalogue (JSON; empty: the bundled)"), ""),
     ("Board", "board", QT_TRANSLATE_NOOP("GeodesicPatterns", "Stock board"), "auto"),
     ("SheetSize", "sheet", QT_TRANSLATE_NOOP("GeodesicPatterns", "Drawing sheet"), "A3"),
+    ("DrawingScale", "int", QT_TRANSLATE_NOOP("GeodesicPatterns", "Drawing scale 1: (0: the smallest that fits)"), 0),
     ("ReportUnit", "unit", QT_TRANSLATE_NOOP("GeodesicPatterns", "Lengths in the panels' results"), "mm"),
 )
 REPORT_UNITS = ("mm", "m", "unit schema")
@@ -43,7 +44,11 @@ def value(name):
     """A preference's value (its default when the user set none)."""
     kind, default = next((k, d) for n, k, _l, d in SETTINGS if n == name)
     p = params()
-    return p.GetFloat(name, default) if kind == "length" else p.GetString(name, default)
+    if kind == "length":
+        return p.GetFloat(name, default)
+    if kind == "int":
+        return p.GetInt(name, default)
+    return p.GetString(name, default)
 
 
 def choices(kind):
@@ -91,6 +96,9 @@ def defaults_for(obj):
         if kind == "length":
             if abs(getattr(obj, name).Value - v) > 1e-12:
                 out.append((name, repr("%r mm" % v)))
+        elif kind == "int":
+            if getattr(obj, name) != v:
+                out.append((name, repr(int(v))))
         elif kind in ("material", "board", "sheet"):
             if obj.getTypeIdOfProperty(name) != "App::PropertyEnumeration":
                 continue  # (the drawings' Material is the title block's text)
@@ -121,6 +129,9 @@ class PreferencesPage:
                 w.setProperty("maximum", 1e9)
             elif kind == "file":
                 w = QtGui.QLineEdit()
+            elif kind == "int":
+                w = QtGui.QSpinBox()
+                w.setRange(0, 100000)
             else:
                 w = QtGui.QComboBox()
                 w.addItems(choices(kind))
@@ -135,6 +146,8 @@ class PreferencesPage:
                 w.setProperty("rawValue", float(v))
             elif kind == "file":
                 w.setText(v)
+            elif kind == "int":
+                w.setValue(int(v))
             else:
                 i = w.findText(v)
                 w.setCurrentIndex(max(i, 0))
@@ -146,6 +159,8 @@ class PreferencesPage:
                 p.SetFloat(name, float(w.property("rawValue")))
             elif kind == "file":
                 p.SetString(name, w.text())
+            elif kind == "int":
+                p.SetInt(name, int(w.value()))
             else:
                 p.SetString(name, w.currentText())
 
