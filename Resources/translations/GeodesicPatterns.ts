@@ -184,7 +184,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Mesh edge length (0: automatic)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -199,12 +199,12 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="459"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="462"/>
         <source>Not computed: see the report view for the reason.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="485"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="488"/>
         <source>click on</source>
         <translation type="unfinished"></translation>
     </message>
@@ -214,7 +214,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Method</source>
         <translation type="unfinished"></translation>
     </message>
@@ -254,62 +254,62 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="13"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="14"/>
         <source>Geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Width</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Angle to the source</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Source point (u, v)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Source direction</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Along the longest extent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Tolerance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Breakpoint alignment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Level-set start</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Regularity weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="15"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/pattern_panel.py" line="16"/>
         <source>Width weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Iterations</source>
         <translation type="unfinished"></translation>
     </message>
@@ -359,22 +359,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="8"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="9"/>
         <source>Geodesic web</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Families</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Crossing angle (0: automatic)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="10"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/web_panel.py" line="11"/>
         <source>Angle weight</source>
         <translation type="unfinished"></translation>
     </message>

@@ -276,7 +276,21 @@ def _():
     import math
 
     expected = math.degrees(math.atan2(d.dot(e90), d.dot(tu)))
+    # the preview of the source geodesic: through the source, along the aimed direction
+    import numpy as np
+
+    preview = panel().preview
+    state["preview"] = preview
+    pts = preview.points
+    k = int(np.argmin(np.linalg.norm(pts - np.array([s.x, s.y, s.z]), axis=1)))
+    step = pts[min(k + 1, len(pts) - 1)] - pts[k]
+    a = math.radians(obj.SourceAngle.Value)
+    want = tu * math.cos(a) + e90 * math.sin(a)
     return {
+        "preview_shown": preview.shown(),
+        "preview_points": len(pts),
+        "preview_through_source": float(np.linalg.norm(pts[k] - np.array([s.x, s.y, s.z]))),
+        "preview_direction_cos": float(np.dot(step, [want.x, want.y, want.z]) / np.linalg.norm(step)),
         "angle": obj.SourceAngle.Value,
         "expected": expected,
         "button_up": not field("aimSourceAngle").isChecked(),
@@ -292,6 +306,7 @@ def _():
     out = {
         "dialog_after_ok": bool(Gui.Control.activeDialog()),
         "undo_steps": doc.UndoCount - state["undo_before_pattern"],
+        "preview_after_ok": state["preview"].shown(),
     }
     doc.undo()
     out["after_undo"] = doc.getObject(name) is not None

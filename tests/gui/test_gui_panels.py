@@ -58,11 +58,14 @@ def test_the_source_direction_is_aimed_at_a_click(steps):
     got = step(steps, "aim the source direction at a click")
     assert abs(got["angle"] - got["expected"]) < 1e-6 and got["button_up"]
     assert got["state"] == ["Up-to-date"]
+    # the source geodesic is previewed through the source, along the aimed direction
+    assert got["preview_shown"] and got["preview_points"] > 10
+    assert got["preview_through_source"] < 1.0 and got["preview_direction_cos"] > 0.999
 
 
 def test_ok_is_one_undo_step(steps):
     got = step(steps, "OK is one undo step; undo and redo")
-    assert not got["dialog_after_ok"] and got["undo_steps"] == 1
+    assert not got["dialog_after_ok"] and got["undo_steps"] == 1 and not got["preview_after_ok"]
     assert not got["after_undo"] and got["after_redo"] and got["redo_width"] == 1500.0
 
 

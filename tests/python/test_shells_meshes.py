@@ -303,3 +303,21 @@ def test_the_direction_towards_a_clicked_point_is_the_angle_a_geodesic_starts_at
         assert math.isclose(math.remainder(got - angle, 360.0), 0.0, abs_tol=1e-6), (base, got, angle)
         with pytest.raises(ValueError, match="click further away"):
             surface.angle_towards(uv, surface.point_at(uv))
+
+
+def test_the_source_geodesic_a_panel_previews_crosses_a_plane_face_straight_border_to_border():
+    """On a 1000 x 600 plane face the source geodesic through (300, 200) at 30 degrees is the
+    straight segment through it, from one side of the rectangle to another."""
+    from freecad.geodesic_patterns.compute import patterns
+    from freecad.geodesic_patterns.compute.surfaces import as_surface
+
+    face = Part.makePlane(1000.0, 600.0)
+    surface = as_surface(face)
+    mesh = surface.tessellate(50.0)
+    spec = patterns.PatternSpec(width=100.0, uv=(300.0, 200.0), source_angle=30.0)
+    P = patterns.source_geodesic(surface, mesh, spec)
+    d = np.array([math.cos(math.radians(30.0)), math.sin(math.radians(30.0)), 0.0])
+    off_line = np.linalg.norm(np.cross(P - [300.0, 200.0, 0.0], d), axis=1)
+    assert len(P) > 10 and off_line.max() < 1e-6
+    for end in (P[0], P[-1]):  # on the border
+        assert min(end[0], 1000.0 - end[0], end[1], 600.0 - end[1]) < 1e-6

@@ -4,6 +4,8 @@ their curves as shapes on the base. Headless: Part, Mesh and geopat only."""
 import math
 from dataclasses import dataclass, replace
 
+import numpy
+
 import geopat
 
 from .geodesics import longest_direction, snap_to_geodesic, source_curve
@@ -274,6 +276,14 @@ def _source(surface, mesh, uv, source_angle, source_edge=None, turn=0.0):
     if source_angle is None:
         source_angle = longest_direction(surface, uv, mesh)
     return start, surface.direction_at(uv, source_angle + turn), source_angle
+
+
+def source_geodesic(surface, mesh, spec):
+    """The points (N x 3, on the exact surface) of the source geodesic a PatternSpec starts from,
+    traced both ways to the border: what a task panel previews while the source is placed."""
+    start, direction, _angle = _source(surface, mesh, spec.uv, spec.source_angle, spec.source_edge)
+    faces, bary = source_curve(mesh, start, direction)
+    return numpy.asarray(mesh.exact_positions(faces, bary))
 
 
 def _edges_on_face(surface, mesh, rows):

@@ -345,6 +345,7 @@ class EditPanel:
         self.picking = None
         if self.pickers:
             Gui.Selection.addObserver(self)
+        self.preview = None
         self.show_rows()
         self.show_result()
         OPEN.append(self)
@@ -454,6 +455,8 @@ class EditPanel:
         raise NotImplementedError
 
     def show_result(self):
+        if getattr(self, "preview", None) is not None:
+            self.preview.update()
         o = self.obj
         if "Invalid" in o.State or "Error" in o.State:
             self.result.setText(translate("GeodesicPatterns", "Not computed: see the report view for the reason."))
@@ -544,6 +547,8 @@ class EditPanel:
         self.closed = True
         if self.pickers:
             Gui.Selection.removeObserver(self)
+        if self.preview is not None:
+            self.preview.remove()
         self.cleanup()
         self._release()
         Gui.Control.closeDialog()

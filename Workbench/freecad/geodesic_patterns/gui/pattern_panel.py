@@ -4,6 +4,7 @@ rows of the chosen method are shown."""
 from . import QT_TRANSLATE_NOOP
 from .panel_base import EditPanel, PointRow, Row
 from .preferences import length
+from .source_preview import SourcePreview
 
 C = "GeodesicPatterns"
 LEVEL_SETS = ("level set", "segmented level set")
@@ -70,6 +71,11 @@ class PatternTaskPanel(EditPanel):
         ),
         Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
     )
+
+    def __init__(self, obj, created):
+        super().__init__(obj, created)
+        self.preview = SourcePreview(obj)  # the source geodesic, drawn while the panel is open
+        self.preview.update()
 
     def result_text(self, o):
         text = "%d rows of %d pieces, spacing %s to %s (mean %s, variation %.1f %%), coverage %.0f %%." % (

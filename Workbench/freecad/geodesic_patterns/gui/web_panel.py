@@ -2,6 +2,7 @@
 
 from . import QT_TRANSLATE_NOOP
 from .panel_base import EditPanel, PointRow, Row
+from .source_preview import SourcePreview
 
 
 class WebTaskPanel(EditPanel):
@@ -22,6 +23,11 @@ class WebTaskPanel(EditPanel):
         Row("MaxIterations", QT_TRANSLATE_NOOP("GeodesicPatterns", "Iterations"), minimum=1, maximum=100000),
         Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
     )
+
+    def __init__(self, obj, created):
+        super().__init__(obj, created)
+        self.preview = SourcePreview(obj)  # the source geodesic, drawn while the panel is open
+        self.preview.update()
 
     def result_text(self, o):
         return "%s curves, %d nodes, crossing angle %.1f° (%.1f° to %.1f°), energy %.3g." % (

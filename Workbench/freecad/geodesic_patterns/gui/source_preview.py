@@ -1,0 +1,68 @@
+"""A preview of a pattern's or web's source geodesic in the 3D view while its task panel is open:
+a thick yellow line along the geodesic through the source point in the source direction, traced
+both ways to the border, moved at every edit (Pick, Aim, a typed value). It is a node of the
+view's scene graph only: never a document object, gone when the panel closes."""
+
+import FreeCADGui as Gui
+
+from ..compute import patterns
+from ..features.base import TESSELLATIONS, linked_surface, uv_property
+
+COLOUR, WIDTH = (1.0, 0.85, 0.0), 5.0
+
+
+class SourcePreview:
+    def __init__(self, obj):
+        self.obj, self.node, self.points = obj, None, None
+
+    def update(self):
+        """Traces the source geodesic the object's properties say and shows it (nothing when the
+        source is off the base: the panel's result line says why)."""
+        o = self.obj
+        try:
+            surface = linked_surface(o.Face)
+            mesh = TESSELLATIONS.mesh(surface, o.MaxEdgeLength.Value, o.Deflection.Value)
+            spec = patterns.PatternSpec(
+                width=o.Width.Value,
+                uv=uv_property(o, "Source"),
+                source_angle=None if getattr(o, "AutoSource", False) else o.SourceAngle.Value,
+            )
+            self.points = patterns.source_geodesic(surface, mesh, spec)
+        except (ValueError, RuntimeError):
+            self.points = None
+        self.draw()
+
+    def draw(self):
+        from pivy import coin
+
+        self.remove()
+        if self.points is None or len(self.points) < 2:
+            return
+        view = Gui.getDocument(self.obj.Document.Name).ActiveView
+        sep = coin.SoSeparator()
+        style = coin.SoDrawStyle()
+        style.lineWidth = WIDTH
+        colour = coin.SoBaseColor()
+        colour.rgb = COLOUR
+        coords = coin.SoCoordinate3()
+        coords.point.setValues(0, len(self.points), [tuple(map(float, p)) for p in self.points])
+        line = coin.SoLineSet()
+        line.numVertices.setValue(len(self.points))
+        for n in (style, colour, coords, line):
+            sep.addChild(n)
+        view.getSceneGraph().addChild(sep)
+        self.node, self.view = sep, view
+
+    def remove(self):
+        if self.node is not None:
+            try:
+                self.view.getSceneGraph().removeChild(self.node)
+            except Exception:  # the view was closed with its document
+                pass
+            self.node = None
+
+    def shown(self):
+        """Whether the preview is in the view's scene graph now."""
+        if self.node is None:
+            return False
+        return self.view.getSceneGraph().findChild(self.node) >= 0
