@@ -43,11 +43,13 @@ demo: install
 	@echo "demo: $$(( $$(date +%s) - $$(cat $(OUT)/demo/.start) )) s in all; out/demo/report.html"
 
 # The translation template: every string the GUI shows, marked with translate() or
-# QT_TRANSLATE_NOOP (pylupdate5, from Debian's pyqt5-dev-tools). A test checks it is current.
+# QT_TRANSLATE_NOOP, and every property's documentation (context App::Property, gathered by
+# scripts/property_docs.py); pylupdate5, from Debian's pyqt5-dev-tools. A test checks it is current.
 TS := Resources/translations/GeodesicPatterns.ts
 ts: deps
-	@mkdir -p $(dir $(TS))
-	@LC_ALL=C.UTF-8 pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) -ts $(TS)
+	@mkdir -p $(dir $(TS)) $(BUILD)/ts
+	@$(PYTHON) scripts/property_docs.py $(BUILD)/ts/property_docs.py
+	@LC_ALL=C.UTF-8 pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) $(BUILD)/ts/property_docs.py -ts $(TS)
 	@echo "$(TS): $$(grep -c '<message>' $(TS)) strings"
 
 test-cpp: build

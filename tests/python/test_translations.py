@@ -6,6 +6,7 @@ import glob
 import os
 import shutil
 import subprocess
+import sys
 import xml.etree.ElementTree as ET
 
 import pytest
@@ -23,7 +24,9 @@ def messages(path):
 def test_the_template_is_current(tmp_path):
     if shutil.which("pylupdate5") is None:
         pytest.fail("pylupdate5 is needed: run scripts/install-deps.sh")
-    sources = sorted(glob.glob(os.path.join(GUI, "gui", "*.py"))) + [os.path.join(GUI, "init_gui.py")]
+    docs = tmp_path / "property_docs.py"
+    subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "property_docs.py"), str(docs)], check=True)
+    sources = sorted(glob.glob(os.path.join(GUI, "gui", "*.py"))) + [os.path.join(GUI, "init_gui.py"), str(docs)]
     fresh = tmp_path / "fresh.ts"
     env = dict(os.environ, LC_ALL="C.UTF-8", LANG="C.UTF-8")  # (it fails on the encoding of the C locale)
     run = subprocess.run(
@@ -63,3 +66,13 @@ def test_every_commands_menu_text_and_tooltip_are_marked():
     have = messages(TS)
     counts = {n: sum(1 for c, _s in have if c == n) for n in names}
     assert len(names) >= 13 and all(v == 2 for v in counts.values()), counts
+
+
+def test_every_property_doc_is_in_the_template_under_app_property():
+    """FreeCAD translates property docs in the App::Property context: each one the features add."""
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    import property_docs
+
+    docs = property_docs.property_docs()
+    have = {s for c, s in messages(TS) if c == "App::Property"}
+    assert len(docs) > 100 and set(docs) <= have, sorted(set(docs) - have)[:5]

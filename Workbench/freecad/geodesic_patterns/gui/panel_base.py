@@ -110,7 +110,7 @@ class Field:
         if row.suffix and hasattr(w, "setSuffix"):
             w.setSuffix(row.suffix)
         w.setObjectName(row.prop)
-        w.setToolTip(obj.getDocumentationOfProperty(row.prop))
+        w.setToolTip(translate("App::Property", obj.getDocumentationOfProperty(row.prop)))
         w.setSizePolicy(QtGui.QSizePolicy.Expanding, QtGui.QSizePolicy.Fixed)
         # wide enough for "1500.00 mm": a narrow combo view puts the label above instead
         w.setMinimumWidth(0 if self.kind == "App::PropertyBool" else 120)
@@ -213,7 +213,7 @@ class PointField:
             w.setSingleStep(0.01)
             w.setKeyboardTracking(False)
             w.setObjectName(row.prefix + axis)
-            w.setToolTip(obj.getDocumentationOfProperty(row.prefix + axis))
+            w.setToolTip(translate("App::Property", obj.getDocumentationOfProperty(row.prefix + axis)))
             w.setSizePolicy(QtGui.QSizePolicy.Expanding, QtGui.QSizePolicy.Fixed)
             w.setMinimumWidth(50)
         self.pick = QtGui.QPushButton(translate("GeodesicPatterns", "Pick"))
