@@ -475,6 +475,7 @@ def _():
     name = panel_form().objectName()
     ok()
     obj = [o for o in new_objects(doc, before) if hasattr(o, "FaceCurvature")][0]
+    state["curvature"] = obj
     for o in doc.Objects:
         if o.ViewObject is not None:
             o.ViewObject.Visibility = o is obj
@@ -611,7 +612,7 @@ def _():
 @step("double-click opens every object's own panel")
 def _():
     opened = {}
-    for key in ("pattern", "panels", "flat", "admissibility", "nesting", "drawings"):
+    for key in ("pattern", "panels", "flat", "admissibility", "nesting", "drawings", "curvature"):
         obj = state[key]
         obj.ViewObject.Proxy.doubleClicked(obj.ViewObject)
         settle()

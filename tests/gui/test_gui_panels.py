@@ -161,6 +161,7 @@ def test_double_click_opens_each_objects_panel(steps):
         "admissibility": "AdmissibilityTaskPanel",
         "nesting": "NestingTaskPanel",
         "drawings": "ShopDrawingsTaskPanel",
+        "curvature": "CurvatureTaskPanel",
     }
 
 

@@ -310,6 +310,18 @@ class Aim:
         self.field.set_exact(surface.angle_towards(uv, pnt))
 
 
+ROW_GAP = 3  # px above and below each row's label and field
+
+
+def padded(widget):
+    """The widget in a box with ROW_GAP above and below it."""
+    box = QtGui.QWidget()
+    lay = QtGui.QVBoxLayout(box)
+    lay.setContentsMargins(0, ROW_GAP, 0, ROW_GAP)
+    lay.addWidget(widget)
+    return box
+
+
 def obj_ref(obj):
     """An object as Python text for the console."""
     return "App.getDocument(%r).getObject(%r)" % (obj.Document.Name, obj.Name)
@@ -363,6 +375,8 @@ class EditPanel:
         # narrow combo views: a label above its field rather than fields pushed off the panel
         lay.setRowWrapPolicy(QtGui.QFormLayout.WrapLongRows)
         lay.setFieldGrowthPolicy(QtGui.QFormLayout.AllNonFixedFieldsGrow)
+        # the rows' gaps are their own margins: a hidden row (another method's) leaves none
+        lay.setVerticalSpacing(0)
         self.base = QtGui.QLabel(self.base_text())
         self.base.setObjectName("faceName")
         self.base.setWordWrap(True)
@@ -388,7 +402,8 @@ class EditPanel:
             else:
                 label = QtGui.QLabel(translate(CONTEXT, row.label))
                 label.setWordWrap(True)
-            shown = self.aims[-1].widget if self.aims and self.aims[-1].field is field else field.widget
+            shown = padded(self.aims[-1].widget if self.aims and self.aims[-1].field is field else field.widget)
+            label.setContentsMargins(0, ROW_GAP, 0, ROW_GAP)
             lay.addRow(label, shown)
             self.rows.append((row, label, shown))
         self.extra_rows(lay)
