@@ -997,12 +997,12 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="462"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="477"/>
         <source>Not computed: see the report view for the reason.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="488"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="503"/>
         <source>click on</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1219,6 +1219,16 @@
     <message>
         <location filename="../../Workbench/freecad/geodesic_patterns/gui/preferences.py" line="25"/>
         <source>Drawing scale 1: (0: the smallest that fits)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/progress.py" line="23"/>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/progress.py" line="27"/>
+        <source>Geodesic Patterns</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -34,6 +34,22 @@ ICONS = os.path.join(RESOURCES, "icons")
 _view_provider_restorer = None
 
 
+# Set by the gui floor when FreeCAD's GUI starts: given a title, a progress object for a long
+# computation of the core, step(fraction) -> bool (False: cancel) and close(); a dialog that keeps
+# the window alive. None without the GUI (features/base.py's CoreProgress then uses FreeCAD's
+# sequencer, which reports nothing inside a recompute).
+_progress_factory = None
+
+
+def set_progress_factory(fn):
+    global _progress_factory
+    _progress_factory = fn
+
+
+def progress_factory():
+    return _progress_factory
+
+
 def set_view_provider_restorer(fn):
     global _view_provider_restorer
     _view_provider_restorer = fn

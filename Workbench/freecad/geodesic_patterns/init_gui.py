@@ -4,7 +4,7 @@ import os
 
 import FreeCADGui as Gui
 
-from freecad.geodesic_patterns import RESOURCES, icon, set_view_provider_restorer
+from freecad.geodesic_patterns import RESOURCES, icon, set_progress_factory, set_view_provider_restorer
 
 # the workbench's translations (Resources/translations/GeodesicPatterns_<language>.qm, made from
 # the template GeodesicPatterns.ts by `make ts` and lrelease)
@@ -20,6 +20,16 @@ def _give_view_provider(obj):
 
 
 set_view_provider_restorer(_give_view_provider)
+
+
+def _progress_dialog(title):
+    """The core's long computations show a progress dialog that keeps the window alive."""
+    from freecad.geodesic_patterns.gui import progress
+
+    return progress.ProgressDialog(title)
+
+
+set_progress_factory(_progress_dialog)
 
 
 class GeodesicPatternsWorkbench(Gui.Workbench):

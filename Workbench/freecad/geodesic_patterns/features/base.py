@@ -333,25 +333,35 @@ def new_face_feature(feature_class, base, sub_name, uv, doc, name, point=None):
 
 
 class CoreProgress:
-    """FreeCAD's progress bar for a long computation of the core, as its progress callback
-    (fraction -> bool). Esc in the GUI makes it return False: the core stops with
-    geopat.Cancelled, the recompute fails and the document keeps its previous shapes. Without
-    the GUI it reports nothing and never cancels."""
+    """The progress callback (fraction -> bool) of a long computation of the core. Under the GUI,
+    the gui floor's progress dialog (set_progress_factory): it shows after 0.3 s, keeps the window
+    painted at every call of the core, and its Cancel (or Esc) makes the callback return False:
+    the core stops with geopat.Cancelled, the recompute fails and the document keeps its
+    previous shapes. Without one, FreeCAD's sequencer (Esc cancels where it is processed).
+    Without the GUI it reports nothing and never cancels."""
 
     STEPS = 100
 
     def __init__(self, title):
         self.title = title
-        self.bar = None
+        self.bar = self.dialog = None
         self.done = 0
 
     def __enter__(self):
+        from .. import progress_factory
+
         if App.GuiUp:
-            self.bar = App.Base.ProgressIndicator()
-            self.bar.start(self.title, self.STEPS)
+            factory = progress_factory()
+            if factory is not None:
+                self.dialog = factory(self.title)
+            else:
+                self.bar = App.Base.ProgressIndicator()
+                self.bar.start(self.title, self.STEPS)
         return self
 
     def __call__(self, fraction):
+        if self.dialog is not None:
+            return bool(self.dialog.step(fraction))
         if self.bar is None:
             return True
         try:
@@ -363,6 +373,8 @@ class CoreProgress:
         return True
 
     def __exit__(self, *exc):
+        if self.dialog is not None:
+            self.dialog.close()
         if self.bar is not None:
             self.bar.stop()
         return False

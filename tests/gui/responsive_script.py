@@ -1,0 +1,92 @@
+"""Runs inside a real FreeCAD window (under Xvfb): recomputes a level-set pattern on the roof
+(MaxEdgeLength 250 mm, 60 iterations: issue 13's case) while a 20 ms timer beats, first with
+FreeCAD's own progress indicator (as before), then with the workbench's progress dialog, and
+records the longest time the window went without processing events; then presses the dialog's
+Cancel one second into a recompute. Writes $GEOPAT_GUI_OUT/result.json. Launched by
+test_gui_responsive.py."""
+
+import json
+import os
+import time
+import traceback
+
+import FreeCAD as App
+import FreeCADGui as Gui
+from PySide import QtCore
+
+OUT = os.environ["GEOPAT_GUI_OUT"]
+result = {}
+beats = []
+
+
+def beat():
+    beats.append(time.monotonic())
+
+
+def timed_recompute(doc, obj):
+    """Recomputes obj; (seconds, the longest gap between two beats in it)."""
+    obj.touch()
+    beats.clear()
+    t0 = time.monotonic()
+    doc.recompute()
+    t1 = time.monotonic()
+    marks = [t0] + [b for b in beats if t0 <= b <= t1] + [t1]
+    return t1 - t0, max(b - a for a, b in zip(marks, marks[1:]))
+
+
+def run():
+    try:
+        import freecad.geodesic_patterns as gp
+        from freecad.geodesic_patterns import api
+        from freecad.geodesic_patterns.gui import progress
+
+        Gui.activateWorkbench("GeodesicPatternsWorkbench")
+        timer = QtCore.QTimer()
+        timer.timeout.connect(beat)
+        timer.start(20)
+        doc = App.newDocument("Responsive")
+        roof = api.make_example_roof(doc)
+        pat = api.make_pattern(roof, "Face1", width=1500.0, method="level set")
+        pat.MaxEdgeLength = 250.0
+        pat.MaxIterations = 60
+        doc.recompute()  # the tessellation and the heat solver, cached for the runs below
+        factory = gp.progress_factory()
+        gp.set_progress_factory(None)  # FreeCAD's sequencer, as before
+        result["before"] = timed_recompute(doc, pat)
+        gp.set_progress_factory(factory)
+        result["after"] = timed_recompute(doc, pat)
+        result["calls"] = progress.LAST.calls if progress.LAST else 0
+        result["curves"] = pat.Curves
+        edges = len(pat.Shape.Edges)
+        # Cancel one second into a recompute
+        pressed = {}
+
+        def press_cancel():
+            d = progress.CURRENT
+            pressed["visible"] = bool(d and d.dialog.isVisible())
+            pressed["at"] = time.monotonic()
+            if d is not None:
+                d.dialog.cancel()
+
+        pat.Nu = 1.01  # a change, so that it computes again
+        pat.touch()
+        QtCore.QTimer.singleShot(1000, press_cancel)
+        t0 = time.monotonic()
+        doc.recompute()
+        t1 = time.monotonic()
+        result["cancel"] = {
+            "dialog_visible": pressed.get("visible"),
+            "stopped_after": t1 - pressed["at"] if "at" in pressed else None,
+            "ran": t1 - t0,
+            "state": list(pat.State),
+            "edges_kept": len(pat.Shape.Edges) == edges,
+        }
+        result["ok"] = True
+    except Exception:
+        result["error"] = traceback.format_exc()
+    with open(os.path.join(OUT, "result.json"), "w") as f:
+        json.dump(result, f, indent=1)
+    os._exit(0)
+
+
+QtCore.QTimer.singleShot(500, run)

@@ -1,0 +1,37 @@
+"""The window stays alive through a long recompute (issue 13), in a real FreeCAD window under
+Xvfb (responsive_script.py): a level-set pattern on the roof recomputed with FreeCAD's own
+progress indicator, then with the workbench's progress dialog, a 20 ms timer beating; and the
+dialog's Cancel. The figures are printed (pytest -s); the assertions are on behaviour (events are
+processed during the computation, Cancel stops it and keeps the shapes), not on speed."""
+
+import os
+
+import pytest
+from gui_runner import HERE, OUT, gui_environment, run_in_freecad
+
+
+@pytest.fixture(scope="module")
+def measured():
+    got = run_in_freecad(os.path.join(HERE, "responsive_script.py"), gui_environment(os.path.join(OUT, "responsive")))
+    assert got.get("ok"), got.get("error")
+    (t0, gap0), (t1, gap1) = got["before"], got["after"]
+    print(
+        "\nlevel set on the roof, 250 mm mesh: recompute %.2f s with FreeCAD's indicator (window stalled %.2f s), "
+        "%.2f s with the dialog (stalled %.2f s at most; %d progress calls); Cancel stopped it %.3f s after the press"
+        % (t0, gap0, t1, gap1, got["calls"], got["cancel"]["stopped_after"])
+    )
+    return got
+
+
+def test_the_window_processes_events_during_a_long_recompute(measured):
+    (t0, gap0), (_t1, gap1) = measured["before"], measured["after"]
+    assert gap0 > 0.8 * t0  # before: frozen for (nearly) the whole recompute
+    assert gap1 < 0.5 * gap0 and measured["calls"] > 1
+    assert measured["curves"] > 5
+
+
+def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured):
+    c = measured["cancel"]
+    assert c["dialog_visible"]  # shown after 0.3 s
+    assert c["stopped_after"] is not None and c["stopped_after"] < measured["before"][0]
+    assert "Invalid" in c["state"] and c["edges_kept"]
