@@ -609,10 +609,60 @@ def _():
     }
 
 
+@step("web and gridshell laths panels")
+def _():
+    doc, roof = state["doc"], state["roof"]
+    p = state["face"].valueAt(0.5, 0.5)
+    select((doc.Name, roof.Name, "Face1", p.x, p.y, p.z))
+    before = [o.Name for o in doc.Objects]
+    Gui.runCommand("GeodesicPatterns_Web")
+    settle()
+    web_panel = panel_form().objectName()
+    type_into(field("Width"), "3 m")
+    ok()
+    web = [o for o in new_objects(doc, before) if hasattr(o, "Families")][0]
+    state["web"] = web
+    laths, name, widgets = run_and_accept(web, "GeodesicPatterns_GridshellLaths", [("LathWidth", "8 cm")])
+    state["laths"] = laths
+    return {
+        "web_panel": web_panel,
+        "web_width": web.Width.Value,
+        "web_state": list(web.State),
+        "laths_panel": name,
+        "lath_width": laths.LathWidth.Value,
+        "laths": laths.Laths,
+        "laths_state": list(laths.State),
+    }
+
+
+@step("make admissible is one undo step")
+def _():
+    doc, adm, pat, nest = state["doc"], state["admissibility"], state["pattern"], state["nesting"]
+    nest.BoardWidth = 7000.0  # (room for the wider planks, for the nesting downstream)
+    pat.Width = 1.3 * adm.AdmissibleWidth.Value  # wider than passes: make admissible narrows it
+    doc.recompute()
+    too_wide = [pat.Width.Value, adm.Admissible]
+    select(adm)
+    undo, mark = doc.UndoCount, len(console_text())
+    Gui.runCommand("GeodesicPatterns_MakeAdmissible")
+    settle()
+    out = {
+        "undo_steps": doc.UndoCount - undo,
+        "echo": console_since(mark),
+        "too_wide": too_wide,
+        "admissible": adm.Admissible,
+        "width": pat.Width.Value,
+        "admissible_width": adm.AdmissibleWidth.Value,
+    }
+    pat.Width, nest.BoardWidth = 1500.0, 2500.0  # the design the later steps expect
+    doc.recompute()
+    return out
+
+
 @step("double-click opens every object's own panel")
 def _():
     opened = {}
-    for key in ("pattern", "panels", "flat", "admissibility", "nesting", "drawings", "curvature"):
+    for key in ("pattern", "panels", "flat", "admissibility", "nesting", "drawings", "curvature", "web", "laths"):
         obj = state[key]
         obj.ViewObject.Proxy.doubleClicked(obj.ViewObject)
         settle()

@@ -152,6 +152,20 @@ def test_export_panel_lists_and_writes_the_files(steps):
     assert got["undo_steps"] == 0 and not got["dialog"]
 
 
+def test_web_and_gridshell_laths_panels(steps):
+    got = step(steps, "web and gridshell laths panels")
+    assert got["web_panel"] == "WebTaskPanel" and got["web_width"] == 3000.0 and got["web_state"] == ["Up-to-date"]
+    assert got["laths_panel"] == "LathsTaskPanel" and got["lath_width"] == 80.0  # typed as 8 cm
+    assert got["laths"] > 5 and got["laths_state"] == ["Up-to-date"]
+
+
+def test_make_admissible_is_one_undo_step_echoed(steps):
+    got = step(steps, "make admissible is one undo step")
+    assert got["too_wide"][1] is False  # 1.3 times the admissible width fails
+    assert got["undo_steps"] == 1 and "api.make_admissible(" in got["echo"]
+    assert got["admissible"] and got["width"] < got["too_wide"][0]
+
+
 def test_double_click_opens_each_objects_panel(steps):
     got = step(steps, "double-click opens every object's own panel")
     assert got["opened"] == {
@@ -162,6 +176,8 @@ def test_double_click_opens_each_objects_panel(steps):
         "nesting": "NestingTaskPanel",
         "drawings": "ShopDrawingsTaskPanel",
         "curvature": "CurvatureTaskPanel",
+        "web": "WebTaskPanel",
+        "laths": "LathsTaskPanel",
     }
 
 

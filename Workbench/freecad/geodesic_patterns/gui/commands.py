@@ -77,7 +77,13 @@ def _create_and_edit(doc, title, call, panel):
         doc.abortTransaction()
         App.Console.PrintError("%s: %s\n" % (title, e))
         return
-    Gui.Control.showDialog(panel(new))
+    try:
+        dialog = panel(new)
+    except Exception as e:  # a panel that cannot open must not leave a transaction open
+        doc.abortTransaction()
+        App.Console.PrintError("%s: %s\n" % (title, e))
+        return
+    Gui.Control.showDialog(dialog)
 
 
 class ExampleRoofCommand:

@@ -52,10 +52,14 @@ class ProgressDialog:
     def close(self):
         global LAST, CURRENT
         LAST, CURRENT = self, None
+        shown = self.dialog.isVisible()
+        parent = self.dialog.parentWidget()
         self.dialog.reset()
         self.dialog.hide()
         self.dialog.deleteLater()
         self.dialog = None
+        if shown and parent is not None:
+            parent.activateWindow()  # the keyboard back to the window (the panel being typed in)
 
 
 # the dialog showing now, and the last one closed with what it measured (for the GUI tests)

@@ -11,6 +11,18 @@ from ..features.base import TESSELLATIONS, linked_surface, uv_property
 COLOUR, WIDTH = (1.0, 0.85, 0.0), 5.0
 
 
+def view_3d(doc):
+    """The document's 3D view (its active view may be a drawing page), or None."""
+    gdoc = Gui.getDocument(doc.Name)
+    if gdoc is None:
+        return None
+    views = gdoc.mdiViewsOfType("Gui::View3DInventor") if hasattr(gdoc, "mdiViewsOfType") else []
+    if views:
+        return views[0]
+    view = gdoc.ActiveView
+    return view if hasattr(view, "getSceneGraph") else None
+
+
 class SourcePreview:
     def __init__(self, obj):
         self.obj, self.node, self.points = obj, None, None
@@ -36,9 +48,9 @@ class SourcePreview:
         from pivy import coin
 
         self.remove()
-        if self.points is None or len(self.points) < 2:
+        view = view_3d(self.obj.Document)
+        if self.points is None or len(self.points) < 2 or view is None:
             return
-        view = Gui.getDocument(self.obj.Document.Name).ActiveView
         sep = coin.SoSeparator()
         style = coin.SoDrawStyle()
         style.lineWidth = WIDTH
