@@ -659,6 +659,28 @@ def _():
     return out
 
 
+@step("a point on a mesh is in mm")
+def _():
+    import Mesh
+
+    doc = state["doc"]
+    scan = doc.addObject("Mesh::Feature", "Scan")
+    scan.Mesh = Mesh.Mesh(os.path.join(os.environ["GEOPAT_TEST_DATA"], "cutty.off"))
+    doc.recompute()
+    select(scan)
+    before = [o.Name for o in doc.Objects]
+    Gui.runCommand("GeodesicPatterns_Geodesic")
+    settle()
+    geo = [o for o in new_objects(doc, before) if hasattr(o, "StartU")][0]
+    u, name = geo.StartU, geo.Name
+    widget = field("StartU").metaObject().className()
+    type_into(field("StartU"), "%r cm" % (u / 10.0 + 0.2))  # 2 mm further along, typed in cm
+    typed, geo_state = geo.StartU, list(geo.State)
+    cancel()
+    scan.ViewObject.Visibility = False
+    return {"widget": widget, "u": u, "typed": typed, "state": geo_state, "left": doc.getObject(name) is not None}
+
+
 @step("double-click opens every object's own panel")
 def _():
     opened = {}

@@ -166,6 +166,14 @@ def test_make_admissible_is_one_undo_step_echoed(steps):
     assert got["admissible"] and got["width"] < got["too_wide"][0]
 
 
+def test_a_point_on_a_mesh_is_a_length(steps):
+    got = step(steps, "a point on a mesh is in mm")
+    assert got["widget"] == "Gui::QuantitySpinBox"
+    assert got["typed"] == pytest.approx(got["u"] + 2.0, abs=1e-9)  # typed in cm, stored in mm
+    assert got["state"] == ["Up-to-date"]
+    assert got["left"] is False  # Cancel removed the new geodesic
+
+
 def test_double_click_opens_each_objects_panel(steps):
     got = step(steps, "double-click opens every object's own panel")
     assert got["opened"] == {

@@ -202,15 +202,25 @@ class Field:
 
 
 class PointField:
-    """The u and v spin boxes of a point of the base, and its Pick button."""
+    """The u and v fields of a point of the base, and its Pick button. On a mesh u and v are mm
+    (along and across its longest extent from its centre): unit-aware fields; on a face they are
+    its surface parameters: plain numbers."""
 
-    def __init__(self, obj, row):
-        self.row, self.prefix = row, row.prefix
-        self.u, self.v = QtGui.QDoubleSpinBox(), QtGui.QDoubleSpinBox()
+    def __init__(self, obj, row, loader=None, lengths=False):
+        self.row, self.prefix, self.lengths = row, row.prefix, lengths
+        if lengths:
+            self.u, self.v = (freecad_widget(loader, "Gui::QuantitySpinBox") for _ in range(2))
+        else:
+            self.u, self.v = QtGui.QDoubleSpinBox(), QtGui.QDoubleSpinBox()
         for w, axis in ((self.u, "U"), (self.v, "V")):
-            w.setDecimals(6)
-            w.setRange(-1e12, 1e12)
-            w.setSingleStep(0.01)
+            if lengths:
+                w.setProperty("unit", "mm")
+                w.setProperty("minimum", -1e12)
+                w.setProperty("maximum", 1e12)
+            else:
+                w.setDecimals(6)
+                w.setRange(-1e12, 1e12)
+                w.setSingleStep(0.01)
             w.setKeyboardTracking(False)
             w.setObjectName(row.prefix + axis)
             w.setToolTip(translate("App::Property", obj.getDocumentationOfProperty(row.prefix + axis)))
@@ -229,6 +239,17 @@ class PointField:
         lay.addWidget(self.pick, 1, 0, 1, 2)
         self.signals = (self.u.valueChanged, self.v.valueChanged)
 
+    def _get(self, w):
+        return float(w.property("rawValue")) if self.lengths else float(w.value())
+
+    def _set(self, w, x):
+        w.blockSignals(True)
+        if self.lengths:
+            w.setProperty("rawValue", float(x))
+        else:
+            w.setValue(float(x))
+        w.blockSignals(False)
+
     def props(self):
         return [self.prefix + "U", self.prefix + "V"] + ([self.prefix + "Face"] if self.face is not None else [])
 
@@ -238,7 +259,7 @@ class PointField:
 
     def values(self):
         """u, v (the exact values behind the six decimals shown, while untouched) and the face."""
-        vals = [x if w.value() == shown else w.value() for w, (shown, x) in zip((self.u, self.v), self.exact)]
+        vals = [x if self._get(w) == shown else self._get(w) for w, (shown, x) in zip((self.u, self.v), self.exact)]
         return vals + ([int(self.face)] if self.face is not None else [])
 
     def changes(self, obj):
@@ -256,10 +277,8 @@ class PointField:
         """Puts the point at the base's parameters uv (u, v[, face])."""
         self.exact = []
         for w, x in ((self.u, uv[0]), (self.v, uv[1])):
-            w.blockSignals(True)
-            w.setValue(float(x))
-            w.blockSignals(False)
-            self.exact.append((w.value(), float(x)))
+            self._set(w, x)
+            self.exact.append((self._get(w), float(x)))
         if self.face is not None:
             self.face = int(uv[2]) if len(uv) > 2 else 0
 
@@ -387,7 +406,9 @@ class EditPanel:
             if isinstance(row, PointRow):
                 if row.prefix + "U" not in self.obj.PropertiesList:
                     continue
-                field = PointField(self.obj, row)
+                base = (getattr(self.obj, "Face", None) or (None,))[0]
+                on_mesh = base is not None and base.isDerivedFrom("Mesh::Feature")
+                field = PointField(self.obj, row, loader, lengths=on_mesh)
                 self.points.append(field)
             else:
                 if row.prop not in self.obj.PropertiesList:
