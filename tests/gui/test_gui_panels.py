@@ -196,6 +196,10 @@ def test_a_saved_document_reopens_in_its_panel(steps):
 
 def test_the_panel_fits_the_default_combo_view(steps):
     got = step(steps, "the panel and its buttons fit the combo view")
+    print(
+        "\npattern panel: %d px wide at least, in a combo view of %d px"
+        % (got["form_min_width"], got["combo_view_width"])
+    )
     assert got["form_min_width"] <= got["combo_view_width"]
     assert got["buttons"] == ["OK", "Cancel"] and got["buttons_inside"]
 

@@ -509,6 +509,19 @@ def load_boards(path=None):
     return table
 
 
+BOARD_CHOICES = ("auto", "custom")  # before the catalogue's boards: the best of it, or a size given
+
+
+def board_choices(path=None):
+    """What a Board choice offers: auto, custom and the catalogue's boards (with ``path``'s; the
+    bundled catalogue alone when that file is unreadable, the recompute then saying why)."""
+    try:
+        names = sorted(load_boards(path))
+    except ValueError:
+        names = sorted(load_boards())
+    return list(BOARD_CHOICES) + names
+
+
 @dataclass(frozen=True)
 class NestingResult:
     """The planks cut and nested onto one kind of board: the board, the pieces, the boards used

@@ -26,17 +26,13 @@ class NestingFeature(Feature):
             GROUP,
             "Optional: a board catalogue of your own (JSON, the format of Resources/stock/boards.json)",
         )
-        try:
-            names = sorted(export.load_boards(obj.BoardsFile or None))
-        except ValueError:
-            names = sorted(export.load_boards())
         add_enum(
             obj,
             "Board",
             GROUP,
             "The stock board: auto (the catalogue's board with the best yield), custom (BoardLength x BoardWidth), "
             "or one of the catalogue",
-            ["auto", "custom"] + names,
+            export.board_choices(obj.BoardsFile or None),
         )
         add_property(
             obj,
@@ -189,7 +185,7 @@ def create_nesting(
         board = "custom" if custom else "auto"
     elif custom and board != "custom":
         raise ValueError("board=%r and a board size exclude each other: give one of them" % (board,))
-    offered = ["auto", "custom"] + sorted(export.load_boards())
+    offered = export.board_choices()
     if board not in offered:
         raise ValueError("unknown board %r: use one of %s" % (board, ", ".join(offered)))
     checked_kerf = length_argument(kerf, "kerf", "no kerf")

@@ -73,13 +73,8 @@ def _create_and_edit(doc, title, call, panel):
         for prop, literal in defaults_for(new):  # the user's preferences for new objects
             Gui.doCommand("%s.%s = %s" % (variable, prop, literal))
         Gui.doCommand("App.getDocument(%r).recompute()" % doc.Name)
-    except Exception as e:  # keep the document intact: undo the half-made object
-        doc.abortTransaction()
-        App.Console.PrintError("%s: %s\n" % (title, e))
-        return
-    try:
         dialog = panel(new)
-    except Exception as e:  # a panel that cannot open must not leave a transaction open
+    except Exception as e:  # keep the document intact: undo the half-made object, close the transaction
         doc.abortTransaction()
         App.Console.PrintError("%s: %s\n" % (title, e))
         return

@@ -3,9 +3,10 @@
 offset from the surface), kept up to date as they recompute, show and hide.
 
 A view provider that colours by a value offers ``legend(obj)``: None, or a Scale (title, low
-and high values, unit) that its colours map from blue (low) to red (high)."""
+and high values, unit, and the colour map its colours come from: fraction 0..1 -> (r, g, b))."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from typing import Callable
 
 import FreeCADGui as Gui
 from PySide import QtCore, QtGui
@@ -17,6 +18,7 @@ class Scale:
     low: float
     high: float
     unit: str
+    colour: Callable  # fraction 0 (low) .. 1 (high) -> (r, g, b), the view provider's own map
     open_high: bool = False  # the top colour stands for the high value and above
 
     def label(self, t):
@@ -28,9 +30,9 @@ class Scale:
 class ColourBar(QtGui.QWidget):
     """A vertical bar from blue (bottom, the low value) to red (top), labelled at 0, 1/2 and 1."""
 
-    def __init__(self, scale, colour, parent=None):
+    def __init__(self, scale, parent=None):
         super().__init__(parent)
-        self.scale, self.colour = scale, colour
+        self.scale = scale
         self.setObjectName("GeodesicPatternsLegend")
         self.setAttribute(QtCore.Qt.WA_TransparentForMouseEvents)
         self.setFixedSize(190, 150)
@@ -51,7 +53,7 @@ class ColourBar(QtGui.QWidget):
         top, bottom, x = 40, self.height() - 10, 10
         grad = QtGui.QLinearGradient(0, bottom, 0, top)
         for k in range(11):
-            r, g, b = self.colour(k / 10.0)
+            r, g, b = self.scale.colour(k / 10.0)
             grad.setColorAt(k / 10.0, QtGui.QColor.fromRgbF(r, g, b))
         p.fillRect(QtCore.QRect(x, top, 18, bottom - top), grad)
         for t, text in ((1.0, hi), (0.5, mid), (0.0, lo)):
@@ -108,29 +110,24 @@ def refresh(doc):
             # several objects of a kind share one bar: it spans all of them
             old = scales.get(kind)
             if old is not None:
-                scale = Scale(scale.title, min(old[0].low, scale.low), max(old[0].high, scale.high), scale.unit)
-            scales[kind] = (scale, vp.edge_colour_of)
+                scale = replace(scale, low=min(old.low, scale.low), high=max(old.high, scale.high))
+            scales[kind] = scale
     key = view_key(view)
     if key not in LEGENDS:
-        view.installEventFilter(_Follow(doc.Name, view))
+        view.installEventFilter(_Follow(view))
     shown = LEGENDS.setdefault(key, {})
     for kind in list(shown):
-        if kind not in scales or shown[kind].scale != scales[kind][0]:
+        if kind not in scales or shown[kind].scale != scales[kind]:
             shown.pop(kind).deleteLater()
-    for kind, (scale, colour) in scales.items():
+    for kind, scale in scales.items():
         if kind not in shown:
-            bar = ColourBar(scale, colour, view)
-            shown[kind] = bar
+            shown[kind] = ColourBar(scale, view)
     place(shown, view)
     return shown
 
 
 class _Follow(QtCore.QObject):
     """Keeps a view's legends in its top right corner when the view is resized."""
-
-    def __init__(self, doc_name, parent):
-        super().__init__(parent)
-        self.doc_name = doc_name
 
     def eventFilter(self, watched, event):
         if event.type() == QtCore.QEvent.Resize:

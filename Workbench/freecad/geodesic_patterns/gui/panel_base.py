@@ -60,6 +60,21 @@ class PointRow:
         self.prefix, self.label, self.methods = prefix, label, methods
 
 
+def python_literal(kind, value):
+    """A value of a property of type ``kind`` as Python text, as FreeCAD's property editor echoes
+    it: a quantity with its internal unit ('1500.0 mm'), else its repr."""
+    if kind in QUANTITY_UNITS:
+        return repr("%r %s" % (value, QUANTITY_UNITS[kind]))
+    return repr(value)
+
+
+def differ(a, b):
+    """Whether a widget's value and a property's differ (floats: beyond round-off)."""
+    if isinstance(a, float) and isinstance(b, float):
+        return abs(a - b) > 1e-12 * max(1.0, abs(a), abs(b))
+    return a != b
+
+
 class Field:
     """One widget bound to one property of an object."""
 
@@ -67,6 +82,7 @@ class Field:
         self.row, self.prop = row, row.prop
         self.kind = obj.getTypeIdOfProperty(row.prop)
         self.binding = None
+        self.shown = self.exact = None  # what load() showed and the exact value behind it
         if self.kind in QUANTITY_UNITS:
             w = freecad_widget(loader, "Gui::QuantitySpinBox")
             w.setProperty("unit", QUANTITY_UNITS[self.kind])
@@ -170,7 +186,7 @@ class Field:
         the field shows what it was given)."""
         w = self.widget
         raw = self._raw()
-        if raw is not None and getattr(self, "shown", None) == raw:
+        if raw is not None and self.shown == raw:
             return self.exact
         if self.kind in QUANTITY_UNITS:
             return raw
@@ -189,16 +205,10 @@ class Field:
         return float(v.Value) if self.kind in QUANTITY_UNITS else v
 
     def differs(self, obj):
-        a, b = self.value(), self.current(obj)
-        if isinstance(a, float) and isinstance(b, float):
-            return abs(a - b) > 1e-12 * max(1.0, abs(a), abs(b))
-        return a != b
+        return differ(self.value(), self.current(obj))
 
     def literal(self, value):
-        """The value as Python text, as FreeCAD's property editor echoes it ('1500.0 mm')."""
-        if self.kind in QUANTITY_UNITS:
-            return repr("%r %s" % (value, QUANTITY_UNITS[self.kind]))
-        return repr(value)
+        return python_literal(self.kind, value)
 
 
 class PointField:
@@ -263,11 +273,7 @@ class PointField:
         return vals + ([int(self.face)] if self.face is not None else [])
 
     def changes(self, obj):
-        return [
-            (p, v, repr(v))
-            for p, v in zip(self.props(), self.values())
-            if (abs(v - getattr(obj, p)) > 1e-12 * max(1.0, abs(v)) if isinstance(v, float) else v != getattr(obj, p))
-        ]
+        return [(p, v, repr(v)) for p, v in zip(self.props(), self.values()) if differ(v, getattr(obj, p))]
 
     def take(self, surface, pnt, panel):
         """A click on the base at ``pnt`` while Pick is down: the point goes there."""

@@ -60,11 +60,7 @@ def choices(kind):
     if kind == "board":
         from ..compute import export
 
-        try:
-            names = sorted(export.load_boards(value("BoardsFile") or None))
-        except ValueError:
-            names = sorted(export.load_boards())
-        return ["auto", "custom"] + names
+        return export.board_choices(value("BoardsFile") or None)
     if kind == "sheet":
         from ..compute import sheets
 
@@ -88,6 +84,8 @@ def length(mm, digits=1):
 def defaults_for(obj):
     """[(property, Python literal)] a command gives the new object ``obj``: the preferences that
     differ from what it has (its own defaults are the API's)."""
+    from .panel_base import python_literal
+
     out = []
     for name, kind, _label, _default in SETTINGS:
         if name not in obj.PropertiesList:
@@ -95,7 +93,7 @@ def defaults_for(obj):
         v = value(name)
         if kind == "length":
             if abs(getattr(obj, name).Value - v) > 1e-12:
-                out.append((name, repr("%r mm" % v)))
+                out.append((name, python_literal(obj.getTypeIdOfProperty(name), v)))
         elif kind == "int":
             if getattr(obj, name) != v:
                 out.append((name, repr(int(v))))

@@ -30,8 +30,7 @@ class ProgressDialog:
         self.dialog.setAutoClose(False)
         self.dialog.setAutoReset(False)
         self.dialog.setValue(0)
-        self.calls = 0
-        self.longest_gap = 0.0  # the longest time between two event passes (s), for the benchmarks
+        self.calls = 0  # the core's progress calls (for the GUI tests)
         global CURRENT
         CURRENT = self
 
@@ -40,8 +39,6 @@ class ProgressDialog:
         self.calls += 1
         now = time.monotonic()
         if now - self.last >= PAINT_EVERY:
-            if self.last:
-                self.longest_gap = max(self.longest_gap, now - self.last)
             self.last = now
             self.dialog.setValue(int(1000 * min(max(float(fraction), 0.0), 1.0)))
             QtGui.QApplication.processEvents()

@@ -6,7 +6,7 @@ view's scene graph only: never a document object, gone when the panel closes."""
 import FreeCADGui as Gui
 
 from ..compute import patterns
-from ..features.base import TESSELLATIONS, linked_surface, uv_property
+from ..features.base import TESSELLATIONS, base_key, linked_surface, uv_property
 
 COLOUR, WIDTH = (1.0, 0.85, 0.0), 5.0
 
@@ -26,19 +26,34 @@ def view_3d(doc):
 class SourcePreview:
     def __init__(self, obj):
         self.obj, self.node, self.points = obj, None, None
+        self.traced = None  # what the points were traced for: an edit of the width keeps them
+
+    def source(self):
+        """What the source geodesic depends on: the base, the mesh settings, the point, the direction."""
+        o = self.obj
+        auto = getattr(o, "AutoSource", False)
+        return (
+            base_key(o.Face),
+            o.MaxEdgeLength.Value,
+            o.Deflection.Value,
+            tuple(uv_property(o, "Source")),
+            None if auto else o.SourceAngle.Value,
+        )
 
     def update(self):
         """Traces the source geodesic the object's properties say and shows it (nothing when the
-        source is off the base: the panel's result line says why)."""
+        source is off the base: the panel's result line says why); again only when the source
+        changed."""
+        key = self.source()
+        if key == self.traced and self.node is not None:
+            return
+        self.traced = key
         o = self.obj
+        _base, edge_length, deflection, uv, angle = key
         try:
             surface = linked_surface(o.Face)
-            mesh = TESSELLATIONS.mesh(surface, o.MaxEdgeLength.Value, o.Deflection.Value)
-            spec = patterns.PatternSpec(
-                width=o.Width.Value,
-                uv=uv_property(o, "Source"),
-                source_angle=None if getattr(o, "AutoSource", False) else o.SourceAngle.Value,
-            )
+            mesh = TESSELLATIONS.mesh(surface, edge_length, deflection)
+            spec = patterns.PatternSpec(width=o.Width.Value, uv=uv, source_angle=angle)
             self.points = patterns.source_geodesic(surface, mesh, spec)
         except (ValueError, RuntimeError):
             self.points = None

@@ -62,7 +62,15 @@ class _PanelOnEdit:
         return True
 
 
-class ViewProviderEdgeFeature(_PanelOnEdit, PersistentProxy):
+class _LegendOnShow:
+    """A view provider with a colour bar (``legend``): shown and hidden with its object."""
+
+    def onChanged(self, vobj, prop):
+        if prop == "Visibility" and hasattr(self, "legend"):
+            legend.schedule(vobj.Object.Document)
+
+
+class ViewProviderEdgeFeature(_LegendOnShow, _PanelOnEdit, PersistentProxy):
     """View provider of the workbench's edge features: colour, icon, and its task panel on edit."""
 
     TYPE = "GeodesicPatterns::ViewProviderEdgeFeature"
@@ -88,15 +96,6 @@ class ViewProviderEdgeFeature(_PanelOnEdit, PersistentProxy):
             self.colour(obj, vobj, prop)
             if hasattr(self, "legend") and prop in ("Shape", self.EDGE_PROPERTY, "PanelDeviation"):
                 legend.schedule(obj.Document)
-
-    def onChanged(self, vobj, prop):
-        if prop == "Visibility" and hasattr(self, "legend"):
-            legend.schedule(vobj.Object.Document)
-
-    @staticmethod
-    def edge_colour_of(t):
-        """The colour of a legend's fraction t (0: low, 1: high)."""
-        return deviation_colour(t)
 
     EDGE_PROPERTY = None  # a result property with one value per edge, coloured by edge_colour
 
@@ -138,7 +137,7 @@ class ViewProviderGeodesicPattern(ViewProviderEdgeFeature):
         if not list(getattr(obj, "EdgeDeviation", [])):
             return None
         title = translate("GeodesicPatterns", "Pattern: spacing off the width")
-        return legend.Scale(title, 0.0, 100.0 * self.FULL_RED, "%", open_high=True)
+        return legend.Scale(title, 0.0, 100.0 * self.FULL_RED, "%", deviation_colour, open_high=True)
 
 
 class ViewProviderGeodesicWeb(ViewProviderEdgeFeature):
@@ -179,7 +178,7 @@ class ViewProviderPanels(ViewProviderEdgeFeature):
         if not distances:
             return None
         title = translate("GeodesicPatterns", "Planks: offset from the surface")
-        return legend.Scale(title, 0.0, max(distances), "mm")
+        return legend.Scale(title, 0.0, max(distances), "mm", deviation_colour)
 
 
 class ViewProviderFlatPanels(ViewProviderEdgeFeature):
@@ -255,25 +254,12 @@ class ViewProviderShopDrawings(_EditableProxy):
         return True
 
 
-class ViewProviderCurvatureAnalysis(_PanelOnEdit, PersistentProxy):
+class ViewProviderCurvatureAnalysis(_LegendOnShow, _EditableProxy):
     """The triangles coloured by the Gaussian curvature K, from blue (-max |K|) through white (0)
     to red (+max |K|), with a colour bar in 1/m2."""
 
     TYPE = "GeodesicPatterns::ViewProviderCurvatureAnalysis"
-    PANEL = CurvatureTaskPanel
-
-    def __init__(self, vobj):
-        vobj.Proxy = self
-
-    def attach(self, vobj):
-        self.Object = vobj.Object
-
-    def getIcon(self):
-        return icon("CurvatureAnalysis")
-
-    @staticmethod
-    def edge_colour_of(t):
-        return diverging_colour(t)
+    ICON, PANEL = "CurvatureAnalysis", CurvatureTaskPanel
 
     def updateData(self, obj, prop):
         vobj = getattr(obj, "ViewObject", None)
@@ -283,16 +269,12 @@ class ViewProviderCurvatureAnalysis(_PanelOnEdit, PersistentProxy):
             vobj.Coloring = True  # FreeCAD's mesh view takes the colour list of one per facet
         legend.schedule(obj.Document)
 
-    def onChanged(self, vobj, prop):
-        if prop == "Visibility":
-            legend.schedule(vobj.Object.Document)
-
     def legend(self, obj):
         K = list(getattr(obj, "FaceCurvature", []))
         if not K:
             return None
         top = max(abs(min(K)), abs(max(K)))
-        return legend.Scale(translate("GeodesicPatterns", "Gaussian curvature"), -top, top, "1/m²")
+        return legend.Scale(translate("GeodesicPatterns", "Gaussian curvature"), -top, top, "1/m²", diverging_colour)
 
 
 # The view provider of each kind of document object (by its proxy's class), for the objects that
