@@ -2,6 +2,9 @@
 SHELL := /bin/bash
 BUILD ?= build
 BUILD_ASAN ?= build-asan
+BUILD_FUZZ ?= build-fuzz
+# seconds each libFuzzer harness runs in `make test` (after its seed corpus and regressions)
+FUZZ_SECONDS ?= 15
 JOBS ?= $(shell nproc)
 PYTHON := /usr/bin/python3
 FREECAD_MOD ?= $(HOME)/.local/share/FreeCAD/Mod
@@ -9,7 +12,7 @@ MODDIR := $(BUILD)/Mod/GeodesicPatterns
 OUT ?= out
 export GEOPAT_MOD := $(CURDIR)/$(MODDIR)
 
-.PHONY: all deps configure build install demo test test-cpp test-asan test-python test-gui bench clean ts
+.PHONY: all deps configure build install demo test test-cpp test-asan test-fuzz test-python test-gui bench clean ts
 
 all: build
 
@@ -60,13 +63,39 @@ test-cpp: build
 # a sphere holonomy loop, a two-family web: 17-26 s apiece there, their code paths run by smaller
 # tests) are left out there; the plain run keeps them.
 ASAN_SKIP := Darboux.LatitudeCircleOnTheExactSphere|LevelSet.GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls|Jacobi.PredictsNeighbouringGeodesicsOnASaddleToFirstOrder|HeatDistance.RefinementReducesTheError|HeatDistance.SphereMeanErrorBelowOnePercent|Jacobi.SphereIsCosineAndSine|Tessellation.TrimmedFacesAreRemeshedIsotropically|Tessellation.SphereFaceWeldsSeamAndPoles|Transport.SphereLoopRotatesByEnclosedAreaOverRSquared|GeodesicWeb.TwoFamiliesCrossAtRightAnglesOnACylinder
+# The Python module is built there too, and the bad-input corpus and the core's Python tests run
+# through it in the system interpreter with the sanitizer runtimes preloaded: any report fails.
+SAN_PRELOAD = $(shell gcc -print-file-name=libasan.so) $(shell gcc -print-file-name=libubsan.so)
 test-asan: deps
-	@cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGEOPAT_SANITIZE=ON -DGEOPAT_PYTHON=OFF \
+	@cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGEOPAT_SANITIZE=ON -DGEOPAT_PYTHON=ON \
 	  > $(BUILD_ASAN).configure.log 2>&1 || (cat $(BUILD_ASAN).configure.log; exit 1)
-	@cmake --build $(BUILD_ASAN) -j $(JOBS) --target geopat_tests
+	@cmake --build $(BUILD_ASAN) -j $(JOBS) --target geopat_tests geopat
 	@cd $(BUILD_ASAN) && ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
 	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -E '$(ASAN_SKIP)'
+	@echo "== the Python module under AddressSanitizer and UndefinedBehaviorSanitizer =="
+	@LD_PRELOAD="$(SAN_PRELOAD)" ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:abort_on_error=0 \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 GEOPAT_MOD=$(CURDIR)/$(BUILD_ASAN)/Mod/GeodesicPatterns \
+	  $(PYTHON) -m pytest -q -p no:cacheprovider tests/python/test_bad_inputs.py tests/python/test_core.py
+
+# libFuzzer harnesses (tests/fuzz): the core built by clang with ASan, UBSan and coverage; each
+# harness runs its committed seed corpus and regressions, then fuzzes for FUZZ_SECONDS. New inputs
+# go to a scratch corpus; a finding is saved as $(BUILD_FUZZ)/finding-<harness>-* and fails the run
+# (copy it into tests/fuzz/regressions/<harness>/ once fixed).
+FUZZERS := mesh_files mesh_arrays brep trace patterns panels
+test-fuzz: deps
+	@CXX=clang++ cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DGEOPAT_FUZZ=ON -DGEOPAT_PYTHON=OFF \
+	  -DGEOPAT_TESTS=OFF > $(BUILD_FUZZ).configure.log 2>&1 || (cat $(BUILD_FUZZ).configure.log; exit 1)
+	@cmake --build $(BUILD_FUZZ) -j $(JOBS) --target fuzzers
+	@for f in $(FUZZERS); do \
+	  rm -rf $(BUILD_FUZZ)/scratch-$$f && mkdir -p $(BUILD_FUZZ)/scratch-$$f tests/fuzz/regressions/$$f; \
+	  ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  $(BUILD_FUZZ)/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=3072 \
+	    -max_len=65536 -print_final_stats=1 -artifact_prefix=$(BUILD_FUZZ)/finding-$$f- \
+	    $(BUILD_FUZZ)/scratch-$$f tests/fuzz/corpus/$$f tests/fuzz/regressions/$$f > $(BUILD_FUZZ)/fuzz-$$f.log 2>&1 \
+	    || { tail -60 $(BUILD_FUZZ)/fuzz-$$f.log; echo "fuzz_$$f: a finding, saved as $(BUILD_FUZZ)/finding-$$f-*"; exit 1; }; \
+	  echo "fuzz_$$f: $$(grep -o 'stat::number_of_executed_units: [0-9]*' $(BUILD_FUZZ)/fuzz-$$f.log | grep -o '[0-9]*$$') inputs in $(FUZZ_SECONDS) s, no finding"; \
+	done
 
 test-python: install
 	@mkdir -p $(OUT)/test
@@ -77,7 +106,7 @@ test-gui: install
 	@$(PYTHON) -m pytest -q tests/gui
 
 test: install
-	@$(MAKE) --no-print-directory test-cpp test-asan
+	@$(MAKE) --no-print-directory test-cpp test-asan test-fuzz
 	@mkdir -p $(OUT)/test
 	@$(PYTHON) -m pytest -q tests/python tests/gui
 
@@ -93,4 +122,4 @@ bench: build
 	@$(BUILD)/bench/geopat_bench_level_set
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD).configure.log $(BUILD_ASAN).configure.log $(OUT)
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ) $(BUILD).configure.log $(BUILD_ASAN).configure.log $(BUILD_FUZZ).configure.log $(OUT)

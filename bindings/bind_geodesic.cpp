@@ -120,8 +120,9 @@ void bindGeodesic(py::module_& m) {
       "Traces a straightest geodesic (Polthier and Schmies 1998).\n\n"
       "start: a 3D point (snapped to the closest surface point) or (face, barycentric).\n"
       "direction: a 3D tangent vector (projected onto the surface). The trace stops at the\n"
-      "boundary, at `length`, after `max_steps` face crossings (0: 10 million, or 20 per face when\n"
-      "the length is infinite) or, with stop_when_closed, where it passes its start again heading\n"
+      "boundary, at `length`, after `max_steps` face crossings (0: 20 per face, or 8 per mean edge\n"
+      "length of `length`, from 100,000 to 2 million) or, with stop_when_closed, where it passes\n"
+      "its start again heading\n"
       "the same way (\"closed\"), and says which in `stop`.");
 
   m.def(
@@ -163,7 +164,7 @@ void bindGeodesic(py::module_& m) {
       .def(
           "solve",
           [](const PyShortestPaths& s, const py::object& a, const py::object& b) {
-            const SurfacePoint pa = toSurfacePoint(*s.mesh, a), pb = toSurfacePoint(*s.mesh, b);
+            const SurfacePoint pa = toSurfacePoint(*s.mesh, a, "a"), pb = toSurfacePoint(*s.mesh, b, "b");
             ShortestPathResult r;
             {
               py::gil_scoped_release nogil;

@@ -19,9 +19,20 @@ void bindPatternResults(py::module_& m) {
   curve
       .def(py::init([](const Indices& faces, const RowMatX3d& bary) {
              if (faces.size() != bary.rows())
-               throw InvalidInput("a MeshCurve's faces and barycentric coordinates need the same length");
+               throw InvalidInput("a MeshCurve's faces and barycentric coordinates need the same length (got " +
+                                  std::to_string(faces.size()) + " faces, " + std::to_string(bary.rows()) +
+                                  " barycentric rows)");
              MeshCurve c;
-             for (Eigen::Index i = 0; i < faces.size(); ++i) c.points.push_back({faces[i], bary.row(i).transpose()});
+             for (Eigen::Index i = 0; i < faces.size(); ++i) {
+               const Eigen::Vector3d b = bary.row(i).transpose();
+               if (faces[i] < 0 || !b.allFinite() || b.minCoeff() < -1e-9 || std::abs(b.sum() - 1.0) > 1e-9) {
+                 std::ostringstream s;
+                 s << "MeshCurve point " << i << ": face " << faces[i] << " and barycentric (" << b.transpose()
+                   << ") must be a face index >= 0 and finite, non-negative barycentric coordinates that sum to 1";
+                 throw InvalidInput(s.str());
+               }
+               c.points.push_back({faces[i], b});
+             }
              return c;
            }),
            py::arg("faces"), py::arg("barycentric"),

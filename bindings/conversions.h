@@ -5,6 +5,7 @@
 #include <pybind11/eval.h>
 #include <pybind11/functional.h>
 #include <limits>
+#include <sstream>
 #include <optional>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -119,19 +120,37 @@ py::array view(const py::object& owner, const T* data, std::vector<py::ssize_t> 
 
 inline PyTrace& traceOf(const py::object& o) { return o.cast<PyTrace&>(); }
 
-// A start given as (face, barycentric) or as a 3D point (snapped to the closest surface point).
-inline SurfacePoint toSurfacePoint(const SurfaceMesh& m, const py::object& start) {
-  if (py::isinstance<py::tuple>(start) && py::len(start) == 2) {
-    auto t = start.cast<py::tuple>();
-    SurfacePoint p{t[0].cast<int>(), t[1].cast<Eigen::Vector3d>()};
-    m.checkSurfacePoint(p, "start");
+// A surface point given as (face, barycentric) or as a 3D point (snapped to the closest surface
+// point); `name` is the parameter's, for the message.
+inline SurfacePoint toSurfacePoint(const SurfaceMesh& m, const py::object& start, const char* name = "start") {
+  const auto refuse = [&] {
+    throw InvalidInput(std::string(name) + " must be a 3D point (x, y, z) or a (face, (w0, w1, w2)) tuple (got " +
+                       py::repr(start).cast<std::string>().substr(0, 80) + ")");
+  };
+  const bool pair = (py::isinstance<py::tuple>(start) || py::isinstance<py::list>(start)) && py::len(start) == 2;
+  if (pair) {
+    auto t = py::reinterpret_borrow<py::sequence>(start);
+    if (!py::isinstance<py::int_>(t[0]) && !py::isinstance(t[0], py::module_::import("numpy").attr("integer")))
+      refuse();
+    SurfacePoint p;
+    try {
+      p = SurfacePoint{t[0].cast<int>(), t[1].cast<Eigen::Vector3d>()};
+    } catch (const py::cast_error&) {
+      refuse();
+    }
+    m.checkSurfacePoint(p, name);
     return p;
   }
   Eigen::Vector3d x;
   try {
     x = start.cast<Eigen::Vector3d>();
   } catch (const py::cast_error&) {
-    throw InvalidInput("start must be a 3D point or a (face, (w0, w1, w2)) tuple");
+    refuse();
+  }
+  if (!x.allFinite()) {
+    std::ostringstream s;
+    s << name << " must be a finite 3D point (got " << x.transpose() << ")";
+    throw InvalidInput(s.str());
   }
   return m.closestPoint(x);
 }
@@ -208,6 +227,9 @@ inline TraceOptions traceOptions(double length, long maxSteps, double vertexTole
 // neither cancels nor is taken for a yes.
 inline ProgressCallback progressOf(const py::object& fn) {
   if (fn.is_none()) return {};
+  if (!PyCallable_Check(fn.ptr()))
+    throw InvalidInput("progress must be a callable taking the fraction done and returning True (go on) or False "
+                       "(cancel), or None; got " + py::repr(fn).cast<std::string>().substr(0, 80));
   return [fn](double x) {
     py::gil_scoped_acquire gil;
     const py::object r = fn(x);

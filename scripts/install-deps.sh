@@ -6,7 +6,7 @@ PKGS=(
   libeigen3-dev libopenmesh-dev libnlopt-cxx-dev libsuitesparse-dev pybind11-dev python3-dev python3-numpy
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev libtbb-dev
-  libgtest-dev python3-pytest python3-ezdxf
+  libgtest-dev python3-pytest python3-ezdxf clang libclang-rt-14-dev
   freecad fonts-dejavu-core poppler-utils xvfb xauth pyqt5-dev-tools
 )
 missing=()

@@ -293,7 +293,7 @@ TEST(Shell, FacesThatShareNoEdgeOrRepeatAreRefused) {
     meshFromBrepFaces(box, {2, 2});
     FAIL();
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("Face3 is selected twice"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lists face 2 (Face3) twice"), std::string::npos) << e.what();
   }
   EXPECT_THROW(meshFromBrepFaces(box, {0, 9}), InvalidInput);
 }

@@ -194,10 +194,10 @@ def test_nan_and_negative_weights_are_refused_naming_the_parameter():
     m = geopat.make_grid(8, 8, 1.0, 1.0)
     phi = geopat.random_field(m, 0.25)
     for kw, name in (({"lambda_": float("nan")}, "lambda_"), ({"nu": -1.0}, "nu")):
-        with pytest.raises(ValueError, match=name + r" must be >= 0 \(got"):
+        with pytest.raises(ValueError, match=name + r" must lie in \[0, inf\) \(got"):
             geopat.level_set_pattern(m, phi, 0.25, max_iterations=2, **kw)
     start = (0, (1 / 3, 1 / 3, 1 / 3))
-    with pytest.raises(ValueError, match=r"alignment must be >= 0 \(got nan"):
+    with pytest.raises(ValueError, match=r"alignment must lie in \[0, inf\) \(got nan"):
         geopat.piecewise_evolution_pattern(m, start, (1.0, 0.0, 0.0), 0.25, alignment=float("nan"))
 
 

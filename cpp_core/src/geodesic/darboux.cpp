@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "geopat/core/error.h"
 
@@ -36,7 +37,8 @@ std::vector<Eigen::Vector3d> derivative(const std::vector<double>& s, const std:
 DarbouxFrame darbouxFrame(const SurfaceMesh& mesh, const std::vector<SurfacePoint>& curve,
                           const DarbouxOptions& options) {
   if (curve.size() < 3) throw InvalidInput("a Darboux frame needs a curve of at least three points");
-  requireNonNegative(options.spacing, "the resampling spacing", " (0: no resampling)");
+  requireRange(options.spacing, 0.0, std::numeric_limits<double>::infinity(), "spacing",
+               ": the resampling spacing (0: no resampling)");
   for (const auto& p : curve) mesh.checkSurfacePoint(p, "Darboux frame curve");
   const bool exact = options.exact && mesh.hasExactSurface();
   const Eigen::MatrixX3d VN = exact ? Eigen::MatrixX3d() : mesh.vertexNormals();

@@ -24,12 +24,13 @@ struct HeatDistanceSolver::Impl {
   int nv = 0;                  // vertices of the (refined) triangulation
   int levels = 0;              // midpoint subdivisions (0 with the intrinsic Delaunay option)
   std::vector<char> boundary;  // per vertex of the triangulation
+  double unit = 1;             // the mean edge length: lengths are computed in this unit (any mesh scale)
   Impl(const SurfaceMesh& m) : mesh(m) {}
 };
 
 HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistanceOptions& options)
     : impl_(std::make_unique<Impl>(mesh)) {
-  if (!(options.timeFactor > 0)) throw InvalidInput("the heat method's time factor must be positive");
+  requirePositive(options.timeFactor, "time_factor", ": the heat method's time step is time_factor h^2; 1 is the default");
   if (options.refinements < 0 || options.refinements > 4)
     throw InvalidInput("the heat method's refinements must lie in [0, 4] (got " + std::to_string(options.refinements) +
                        ")");
@@ -49,6 +50,11 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   I.nv = mesh.numVertices();
   for (int r = 0; r < options.refinements; ++r) I.tr = subdivide(I.tr, I.nv);
   I.levels = options.intrinsicDelaunay ? 0 : options.refinements;
+  // In units of the mean edge length of the mesh as given (whatever the refinement): the areas,
+  // cotangents and heat time are then of order 1 at any scale of the mesh (no under- or overflow
+  // in Heron's formula or the operators at 1e+-60), and the distances are scaled back.
+  I.unit = mesh.meanEdgeLength();
+  for (Eigen::Vector3d& l : I.tr.l) l /= I.unit;
   const int nv = I.nv;
   const size_t nt = I.tr.T.size();
   I.cot.resize(nt);
@@ -93,8 +99,7 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   L.setFromTriplets(Lt.begin(), Lt.end());
   for (int v = 0; v < nv; ++v) Mt.emplace_back(v, v, mass[v]);
   M.setFromTriplets(Mt.begin(), Mt.end());
-  const double h = mesh.meanEdgeLength();  // of the mesh as given, whatever the refinement
-  const double t = options.timeFactor * h * h;
+  const double t = options.timeFactor;  // times h^2, h = 1 in these units
   const Eigen::SparseMatrix<double> H = M + t * L;
   I.heatN.compute(H);
   if (I.heatN.info() != Eigen::Success) throw Error("the heat method could not factor its heat operator");
@@ -211,7 +216,8 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
     const int c = vertexComponent[v];
     // (near the sources the shifted values can dip a little below zero: clamp)
     out[v] =
-        (c >= 0 && sourceComponent[c]) ? std::max(phi[v] - shift[c], 0.0) : std::numeric_limits<double>::infinity();
+        (c >= 0 && sourceComponent[c]) ? std::max(phi[v] - shift[c], 0.0) * I.unit
+                                       : std::numeric_limits<double>::infinity();
   }
   return out;
 }

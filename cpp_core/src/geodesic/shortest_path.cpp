@@ -255,7 +255,7 @@ std::vector<Corner> funnel(const std::vector<Portal>& P) {
   for (size_t i = 1; i < P.size(); ++i) {
     const Eigen::Vector2d& l = P[i].left;
     const Eigen::Vector2d& r = P[i].right;
-    const double scale = 1.0 + (r - apex).squaredNorm() + (l - apex).squaredNorm();
+    const double scale = (r - apex).squaredNorm() + (l - apex).squaredNorm();  // relative: any mesh scale
     // right side: tighten if r is left of (or on) the ray apex -> right
     if (cross2(right - apex, r - apex) >= -eps * scale) {
       if ((apex - right).squaredNorm() == 0 || cross2(left - apex, r - apex) < -eps * scale) {

@@ -30,10 +30,14 @@ namespace {
 
 // TraceOptions::maxSteps, 0 resolved (see trace.h).
 long stepBudget(const SurfaceMesh& m, const TraceOptions& o) {
-  constexpr long most = 10'000'000;
   if (o.maxSteps > 0) return o.maxSteps;
-  if (std::isfinite(o.length) || !o.recordPath) return most;
-  return std::clamp<long>(20L * m.numFaces(), 100'000, most);
+  if (!o.recordPath) return 10'000'000;
+  // A recorded trace keeps every crossing: 20 per face, or 8 per mean edge length of a finite
+  // length, between 100,000 and 2 million crossings (about 120 MB), so that a huge length on a
+  // closed surface records a bounded polyline too (found by fuzz_trace: length 5e303).
+  double want = 20.0 * m.numFaces();
+  if (std::isfinite(o.length)) want = std::max(want, 8.0 * o.length / m.meanEdgeLength());
+  return static_cast<long>(std::clamp(want, 1e5, 2e6));
 }
 
 inline Eigen::Vector2d rotate(const Eigen::Vector2d& d, const Eigen::Vector2d& cs) {
@@ -226,13 +230,14 @@ class Tracer {
 };
 
 void checkOptions(const TraceOptions& o) {
-  if (!(o.length > 0)) throw InvalidInput("trace length must be positive (got " + std::to_string(o.length) + ")");
+  requirePositive(o.length, "length", " (inf: until the trace stops by itself)", true);
   if (o.maxSteps < 0)
     throw InvalidInput("max_steps must be positive, or 0 for the automatic budget (got " + std::to_string(o.maxSteps) +
                        ")");
   if (!(o.closeRadius >= 0) || !std::isfinite(o.closeRadius))
     throw InvalidInput("closeRadius must be >= 0 (0: the mean edge length)");
-  if (!(o.vertexTolerance >= 0 && o.vertexTolerance < 0.5)) throw InvalidInput("vertexTolerance must lie in [0, 0.5)");
+  requireRange(o.vertexTolerance, 0.0, 0.5, "vertex_tolerance",
+               ": the barycentric distance below which a trace snaps to a vertex; 1e-9 is the default");
 }
 
 }  // namespace
@@ -348,15 +353,16 @@ std::vector<TraceResult> traceGeodesics(const SurfaceMesh& mesh, const std::vect
                                         int threads, const ProgressCallback& progress) {
   if (starts.size() != directions.size()) {
     std::ostringstream s;
-    s << "traceGeodesics: " << starts.size() << " start points but " << directions.size()
-      << " directions; give one direction per start point";
+    s << "directions has " << directions.size() << " rows for " << starts.size()
+      << " start points: give one direction per start point";
     throw InvalidInput(s.str());
   }
   checkOptions(options);
+  requireCount(threads, 0, 256, "threads", " (0: one thread per core)");
   for (size_t i = 0; i < starts.size(); ++i) mesh.checkSurfacePoint(starts[i], "trace start");
   const size_t n = starts.size();
   std::vector<TraceResult> out(n);
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<size_t>(threads, std::max<size_t>(n, 1)));
   std::atomic<size_t> next{0}, done{0};
   std::atomic<bool> cancelled{false};

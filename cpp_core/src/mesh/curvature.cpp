@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "geopat/core/error.h"
 #include "openmesh_types.h"
 
 namespace geopat {
@@ -28,6 +29,7 @@ void fillBoundary(const SurfaceMesh& sm, const Mesh& m, Eigen::VectorXd& x) {
 }  // namespace
 
 CurvatureResult computeCurvature(const SurfaceMesh& mesh, const CurvatureOptions& options) {
+  requireCount(options.smoothingPasses, 0, 1000, "smoothing_passes", ": each pass averages over one ring of neighbours");
   const int nv = mesh.numVertices(), nf = mesh.numFaces();
   const auto& V = mesh.vertices();
   const auto& F = mesh.faces();

@@ -181,8 +181,9 @@ FaceTessellation remeshed(const FaceTessellation& raw) {
   return t;
 }
 
-Meshed meshOnce(const std::string& brep, const std::vector<int>& faces, const TessellationOptions& options) {
-  const std::vector<FaceTessellation> raw = tessellateBrepFaces(brep, faces, options);
+Meshed meshOnce(const std::string& brep, const std::vector<int>& faces, const TessellationOptions& options,
+                const char* name) {
+  const std::vector<FaceTessellation> raw = tessellateBrepFaces(brep, faces, options, name);
   std::vector<FaceTessellation> ts;
   bool any = false;
   for (const auto& t : raw) {
@@ -203,17 +204,17 @@ Meshed meshOnce(const std::string& brep, const std::vector<int>& faces, const Te
 }  // namespace
 
 SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& options) {
-  return meshFromBrepFaces(brep, {options.faceIndex}, options);
+  return meshFromBrepFaces(brep, {options.faceIndex}, options, "face_index");
 }
 
 SurfaceMesh meshFromBrepFaces(const std::string& brep, const std::vector<int>& faces,
-                              const TessellationOptions& options) {
+                              const TessellationOptions& options, const char* name) {
   // A mesh that folds over is refined (half the edge length) before it is given up on; a
   // defective face (a wire with a gap) may keep a few folded slivers, never 0.5 % of its area.
   TessellationOptions o = options;
   double folded = 0;
   for (int attempt = 0; attempt < 3; ++attempt) {
-    Meshed m = meshOnce(brep, faces, o);
+    Meshed m = meshOnce(brep, faces, o, name);
     if (m.folded <= 5e-3) return std::move(m.mesh);
     folded = m.folded;
     o.maxEdgeLength = 0.5 * (o.maxEdgeLength > 0 ? o.maxEdgeLength : m.mesh.meanEdgeLength());

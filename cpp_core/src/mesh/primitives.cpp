@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <vector>
 
 #include "geopat/core/error.h"
@@ -10,12 +11,8 @@
 namespace geopat {
 namespace {
 
-void requirePositive(double x, const char* name) {
-  if (!(x > 0)) throw InvalidInput(std::string(name) + " must be positive");
-}
-void requireCount(int n, int least, const char* name) {
-  if (n < least) throw InvalidInput(std::string(name) + " must be at least " + std::to_string(least));
-}
+// Divisions: from `least` up to what requireCells then bounds.
+void requireDivisions(int n, int least, const char* name) { requireCount(n, least, 1'000'000'000, name); }
 // n x m cells make 2 n m triangles: refused before anything is allocated past 20 million (and
 // before n m overflows an int).
 void requireCells(int n, int m) {
@@ -53,18 +50,18 @@ SurfaceMesh gridSurface(int n, int m, bool wrapU, bool alternate,
 }  // namespace
 
 SurfaceMesh makeGrid(int nx, int ny, double sx, double sy) {
-  requireCount(nx, 1, "nx");
-  requireCount(ny, 1, "ny");
+  requireDivisions(nx, 1, "nx");
+  requireDivisions(ny, 1, "ny");
   requirePositive(sx, "sx");
   requirePositive(sy, "sy");
   return gridSurface(nx, ny, false, false, [&](double u, double v) { return Eigen::Vector3d(u * sx, v * sy, 0); });
 }
 
 SurfaceMesh makeCylinder(double r, double h, int n, int m) {
-  requirePositive(r, "radius");
-  requirePositive(h, "height");
-  requireCount(n, 3, "n");
-  requireCount(m, 1, "m");
+  requirePositive(r, "r");
+  requirePositive(h, "h");
+  requireDivisions(n, 3, "n");
+  requireDivisions(m, 1, "m");
   return gridSurface(n, m, true, false, [&](double u, double v) {
     return Eigen::Vector3d(r * std::cos(2 * M_PI * u), r * std::sin(2 * M_PI * u), v * h);
   });
@@ -73,9 +70,9 @@ SurfaceMesh makeCylinder(double r, double h, int n, int m) {
 SurfaceMesh makeCone(double r0, double r1, double h, int n, int m) {
   requirePositive(r0, "r0");
   requirePositive(r1, "r1");
-  requirePositive(h, "height");
-  requireCount(n, 3, "n");
-  requireCount(m, 1, "m");
+  requirePositive(h, "h");
+  requireDivisions(n, 3, "n");
+  requireDivisions(m, 1, "m");
   return gridSurface(n, m, true, false, [&](double u, double v) {
     const double r = r0 + (r1 - r0) * v;
     return Eigen::Vector3d(r * std::cos(2 * M_PI * u), r * std::sin(2 * M_PI * u), v * h);
@@ -85,9 +82,14 @@ SurfaceMesh makeCone(double r0, double r1, double h, int n, int m) {
 SurfaceMesh makeTorus(double R, double r, int n, int m) {
   requirePositive(R, "R");
   requirePositive(r, "r");
-  if (!(r < R)) throw InvalidInput("the minor radius must be smaller than the major radius");
-  requireCount(n, 3, "n");
-  requireCount(m, 3, "m");
+  if (!(r < R)) {
+    std::ostringstream msg;
+    msg << "the minor radius r must be smaller than the major radius R (got r = " << r << ", R = " << R
+        << "): swap them or make r smaller";
+    throw InvalidInput(msg.str());
+  }
+  requireDivisions(n, 3, "n");
+  requireDivisions(m, 3, "m");
   requireCells(n, m);
   // Wrap both directions: build on an (n x m) periodic grid.
   Eigen::MatrixX3d V(n * m, 3);
@@ -110,7 +112,7 @@ SurfaceMesh makeTorus(double R, double r, int n, int m) {
 SurfaceMesh makeSaddle(double a, double c, int n) {
   requirePositive(a, "a");
   requirePositive(c, "c");
-  requireCount(n, 1, "n");
+  requireDivisions(n, 1, "n");
   return gridSurface(n, n, false, true, [&](double u, double v) {
     const double x = -a + 2 * a * u, y = -a + 2 * a * v;
     return Eigen::Vector3d(x, y, (x * x - y * y) / (2 * c));
@@ -118,8 +120,8 @@ SurfaceMesh makeSaddle(double a, double c, int n) {
 }
 
 SurfaceMesh makeIcosphere(double r, int level) {
-  requirePositive(r, "radius");
-  if (level < 0 || level > 8) throw InvalidInput("icosphere level must lie in [0, 8]");
+  requirePositive(r, "r");
+  requireCount(level, 0, 8, "level", ": level 8 has 1,310,720 triangles");
   const double p = (1 + std::sqrt(5.0)) / 2;
   std::vector<Eigen::Vector3d> V = {{-1, p, 0},  {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
                                     {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};

@@ -85,13 +85,16 @@ void checkVerticesAndTriangles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i
           << "): fix or remove it";
         throw InvalidInput(s.str());
       }
-  // The geometry is computed from squared lengths and cross products: beyond about 1e150 they
-  // overflow and below 1e-150 they underflow, so a mesh far outside that range is refused with its
-  // scale instead of being called degenerate.
+  // The geometry is computed from lengths, their squares and products of those (areas, cotangents,
+  // Gram determinants: up to the sixth power of a length), which stay within the range of doubles
+  // for sizes from 1e-50 to 1e50; the tests check that results scale with the mesh at both ends. A
+  // mesh outside is refused with its scale instead of being called degenerate or answered wrongly.
   const double extent = V.cwiseAbs().maxCoeff();
-  if (extent > 1e100 || (extent > 0 && extent < 1e-100)) {
+  const double size = (V.colwise().maxCoeff() - V.colwise().minCoeff()).maxCoeff();
+  if (extent > 1e50 || size < 1e-50) {
     std::ostringstream s;
-    s << "the mesh's coordinates reach " << extent << ": the core works between 1e-100 and 1e100; "
+    s << "the mesh's coordinates reach " << extent << " and its size is " << size
+      << ": the core works with sizes and coordinates between 1e-50 and 1e50; "
       << "rescale the mesh (to millimetres or metres) before using it";
     throw InvalidInput(s.str());
   }
@@ -108,8 +111,17 @@ void checkVerticesAndTriangles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i
       throw InvalidInput(faceStr(F, f) + " repeats a vertex: a triangle needs three distinct vertices; remove it");
   for (int f = 0; f < nf; ++f) {
     const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
-    const double twiceArea = (b - a).cross(c - a).norm();
-    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    // scale-free: the edges in units of their largest coordinate difference
+    const double unit = std::max((b - a).cwiseAbs().maxCoeff(), (c - a).cwiseAbs().maxCoeff());
+    if (unit > 0 && unit < 1e-50) {
+      std::ostringstream s;
+      s << faceStr(F, f) << " is " << unit
+        << " across, below the core's smallest size (1e-50): remove it or merge its vertices";
+      throw InvalidInput(s.str());
+    }
+    const Eigen::Vector3d ab = (b - a) / std::max(unit, 1e-300), ac = (c - a) / std::max(unit, 1e-300);
+    const double twiceArea = ab.cross(ac).norm();
+    const double longest = std::max({ab.squaredNorm(), (ac - ab).squaredNorm(), ac.squaredNorm()});
     if (!(twiceArea > 1e-12 * longest))
       throw InvalidInput(faceStr(F, f) +
                          " has zero area (its vertices are collinear or coincide): remove it or merge its vertices");

@@ -167,10 +167,26 @@ TopoDS_Shape readBrep(const std::string& brep) {
   TopoDS_Shape shape;
   BRep_Builder builder;
   std::istringstream in(brep);
+  // OpenCASCADE's reader loops on "read a number until 0" without looking at the stream: on a
+  // malformed string (a token that is no number) the failed stream leaves the number as it was and
+  // the loop never ends (found by fuzz_brep). With exceptions on, the first failed read ends it.
+  in.exceptions(std::ios::failbit | std::ios::badbit);
   try {
     BRepTools::Read(shape, in, builder);
   } catch (const Standard_Failure& e) {
     throw InvalidInput(std::string("cannot read the BREP string: ") + e.GetMessageString());
+  } catch (const std::ios_base::failure&) {
+    in.exceptions(std::ios::goodbit);
+    in.clear();
+    const std::streamoff at = in.tellg();
+    std::ostringstream s;
+    s << "cannot read the BREP string: it is malformed";
+    if (at >= 0) {
+      const size_t line = 1 + std::count(brep.begin(), brep.begin() + std::min<size_t>(at, brep.size()), '\n');
+      s << " (near line " << line << ")";
+    }
+    s << "; pass the text of shape.exportBrepToString()";
+    throw InvalidInput(s.str());
   }
   if (shape.IsNull()) throw InvalidInput("cannot read the BREP string: pass the text of shape.exportBrepToString()");
   return shape;
@@ -180,12 +196,14 @@ int countFaces(const TopoDS_Shape& shape) {
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) ++n;
   return n;
 }
-TopoDS_Face pickFace(const TopoDS_Shape& shape, int index) {
+// `name`: the parameter that gave the index ("face_index", or "faces" for an entry of that list).
+TopoDS_Face pickFace(const TopoDS_Shape& shape, int index, const char* name) {
   int i = 0;
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next(), ++i)
     if (i == index) return TopoDS::Face(ex.Current());
   std::ostringstream s;
-  s << "face index " << index << " is out of range: the shape has " << i << " face(s)";
+  s << name << " " << (std::string(name) == "faces" ? "lists face " : "") << index
+    << ", which is out of range: the shape has " << i << " face(s), numbered from 0";
   throw InvalidInput(s.str());
 }
 // Inverts a monotone piecewise-linear map x -> c(x) (c given at xs) at n+1 uniform fractions.
@@ -888,7 +906,7 @@ std::string faceName(const std::vector<int>& indices, size_t k) {
 }  // namespace
 
 std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::vector<int> indices,
-                                                  const TessellationOptions& opt) {
+                                                  const TessellationOptions& opt, const char* name) {
   checkOptions(opt);
   const TopoDS_Shape shape = readBrep(brep);
   const int count = countFaces(shape);
@@ -896,10 +914,11 @@ std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::
     for (int i = 0; i < count; ++i) indices.push_back(i);
   std::vector<TopoDS_Face> faces;
   for (int i : indices) {
-    faces.push_back(pickFace(shape, i));
+    faces.push_back(pickFace(shape, i, name));
     for (size_t k = 0; k + 1 < faces.size(); ++k)
       if (faces[k].IsSame(faces.back()))
-        throw InvalidInput("Face" + std::to_string(i + 1) + " is selected twice: select each face once");
+        throw InvalidInput(std::string(name) + " lists face " + std::to_string(i) + " (Face" + std::to_string(i + 1) +
+                           ") twice: list each face once");
   }
   try {
     TessellationOptions o = opt;
@@ -956,14 +975,14 @@ std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::
 }
 
 FaceTessellation tessellateBrepFace(const std::string& brep, const TessellationOptions& opt) {
-  return std::move(tessellateBrepFaces(brep, {opt.faceIndex}, opt).front());
+  return std::move(tessellateBrepFaces(brep, {opt.faceIndex}, opt, "face_index").front());
 }
 
 std::string continuedFaceBrep(const std::string& brep, double margin, int continuity, int faceIndex) {
   if (!(margin > 0) || !std::isfinite(margin))
-    throw InvalidInput("the margin to continue a face by must be positive and finite");
-  if (continuity < 0 || continuity > 3) throw InvalidInput("the continuity of a face's continuation must be 0 to 3");
-  const TopoDS_Face face = pickFace(readBrep(brep), faceIndex);
+    throw InvalidInput("margin, how far to continue the face, must be positive and finite (got " + fmt(margin) + ")");
+  requireCount(continuity, 0, 3, "continuity", " (0: C0, 1: along the tangents, 2: C2, 3: C3)");
+  const TopoDS_Face face = pickFace(readBrep(brep), faceIndex, "face_index");
   try {
     Handle(Geom_Surface) s = BRep_Tool::Surface(face);
     while (auto t = Handle(Geom_RectangularTrimmedSurface)::DownCast(s)) s = t->BasisSurface();

@@ -15,8 +15,7 @@ using namespace strip;
 
 std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& o,
                                   std::vector<Eigen::Vector3d>* splitAt) {
-  if (!(o.width > 0)) throw InvalidInput("the panel width must be positive");
-  requireAngle(o.minRulingAngle, 0, M_PI / 2, false, "the smallest ruling angle min_ruling_angle");
+  checkOptions(o);
   const Rulings all = rulingsAlong(mesh, curve, o);
   const size_t n = all.C.size();
   const double sinMin = std::sin(o.minRulingAngle);
@@ -69,8 +68,7 @@ std::vector<Panel> binormalPanels(const SurfaceMesh& mesh, const MeshCurve& curv
 }
 
 PanelSet binormalPanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves, const PanelOptions& options) {
-  if (!(options.width > 0)) throw InvalidInput("the panel width must be positive");
-  requireAngle(options.minRulingAngle, 0, M_PI / 2, false, "the smallest ruling angle min_ruling_angle");
+  checkOptions(options);
   PanelSet set;
   for (size_t k = 0; k < curves.size(); ++k)
     for (Panel& p : binormalPanels(mesh, curves[k], options, &set.splits)) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <limits>
 
 #include "geopat/core/error.h"
@@ -28,8 +29,18 @@ Panel makePanel(std::vector<Eigen::Vector3d> centre, std::vector<Eigen::Vector3d
   for (const auto* v : {&centre, &left, &right, &fullLeft, &fullRight})
     for (const Eigen::Vector3d& x : *v)
       if (!x.allFinite()) throw InvalidInput("a panel's points must be finite");
-  for (double x : s)
-    if (!std::isfinite(x)) throw InvalidInput("a panel's arc lengths s must be finite");
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (!std::isfinite(s[i])) throw InvalidInput("a panel's arc lengths s must be finite");
+    if (i > 0 && !(s[i] >= s[i - 1])) {
+      std::ostringstream msg;
+      msg << "a panel's arc lengths s must not decrease (s[" << i - 1 << "] = " << s[i - 1] << ", s[" << i
+          << "] = " << s[i] << "): give them in the order of the centre points";
+      throw InvalidInput(msg.str());
+    }
+  }
+  bool wide = false;
+  for (size_t i = 0; i < n && !wide; ++i) wide = (left[i] - right[i]).norm() > 0;
+  if (!wide) throw InvalidInput("a panel's left and right coincide at every ruling: a panel needs a width");
   Panel p;
   if (s.empty()) {
     s.assign(n, 0.0);
@@ -173,7 +184,7 @@ std::vector<Panel> trimToBoundary(const SurfaceMesh& mesh, const Panel& p) {
     const auto o = overAt(e);
     if (!anyOf(o) || (allOf(o) && over(e.C + 0.25 * step * T))) continue;  // off the surface, or ends inside it
     std::vector<Station>& ext = front ? head : tail;
-    const int K = std::min(64, static_cast<int>(std::ceil(2.0 * width / step)));
+    const int K = static_cast<int>(std::min(64.0, std::ceil(2.0 * width / step)));  // in double: no int overflow
     for (int k = 1; k <= K; ++k) {
       const V3 d = k * step * T;
       ext.push_back({e.s + (front ? -1 : 1) * k * step, e.C + d, e.L + d, e.R + d, e.angle, -1});

@@ -15,6 +15,13 @@ V3 projectOnto(const V3& v, const V3& normal) { return v - v.dot(normal) * norma
 
 }  // namespace
 
+void checkOptions(const PanelOptions& o) {
+  requirePositive(o.width, "width", ": the panel width, in the mesh's units");
+  requireAngle(o.minRulingAngle, 0, M_PI / 2, false, "the smallest ruling angle min_ruling_angle");
+  requireRange(o.spacing, 0.0, std::numeric_limits<double>::infinity(), "spacing",
+               ": the rulings' arc-length spacing (0: twice the mean edge length)");
+}
+
 // The tangent-plane envelope along the curve's polyline, as a strip of planar quads: the quad of
 // segment i lies in the plane through it whose normal is the surface normal at its middle (made
 // perpendicular to it), and ruling i is where the planes of segments i-1 and i meet (the discrete

@@ -22,6 +22,9 @@ struct Rulings {
 /// The tangent-plane envelope along the curve's polyline, as a strip of planar quads (see strips.cpp).
 Rulings rulingsAlong(const SurfaceMesh& mesh, const MeshCurve& curve, const PanelOptions& o);
 
+/// Checks the options both panel methods take (width, min_ruling_angle, spacing).
+void checkOptions(const PanelOptions& o);
+
 /// Where each ruling meets the strip's geodesic nearest to the curve: the offset t along r and
 /// the angle gamma between the ruling and that line.
 void straighten(const Rulings& R, std::vector<double>& t, std::vector<double>& gamma);

@@ -15,7 +15,7 @@ using namespace strip;
 
 std::vector<Panel> tangentDevelopablePanels(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves,
                                             const PanelOptions& o) {
-  requireAngle(o.minRulingAngle, 0, M_PI / 2, false, "the smallest ruling angle min_ruling_angle");
+  checkOptions(o);
   if (curves.size() < 2)
     throw InvalidInput("the tangent-developable method needs a pattern of at least two curves (traced at W/2)");
   std::vector<std::vector<V3>> pts(curves.size());

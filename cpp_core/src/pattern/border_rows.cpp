@@ -54,8 +54,8 @@ std::vector<MeshCurve> rowsBeyond(const SurfaceMesh& mesh, const MeshCurve& oute
 }  // namespace
 
 BorderRows borderRows(const SurfaceMesh& mesh, const std::vector<MeshCurve>& curves, double width, int maxRows) {
-  if (!(width > 0) || !std::isfinite(width)) throw InvalidInput("border rows: the width must be positive and finite");
-  if (maxRows < 0 || maxRows > 64) throw InvalidInput("border rows: max_rows must be between 0 and 64");
+  requirePositive(width, "width", ": the spacing W of the rows, in the mesh's units");
+  requireCount(maxRows, 0, 64, "max_rows", " to each side");
   BorderRows b;
   if (curves.size() < 2) return b;
   for (int side = 0; side < 2; ++side) {

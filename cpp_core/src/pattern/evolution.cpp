@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "evolution_steps.h"
 #include "geopat/core/error.h"
@@ -28,7 +29,7 @@ MeshCurve nextGeodesic(const SurfaceMesh& mesh, const MeshCurve& g, const std::v
   const JacobiField J = jacobiField(mesh, g.points, target);
   size_t im = std::upper_bound(J.s.begin(), J.s.end(), mid.s) - J.s.begin();
   im = std::clamp<size_t>(im, 1, J.s.size() - 1);
-  const double ds = std::max(J.s[im] - J.s[im - 1], 1e-12);
+  const double ds = std::max(J.s[im] - J.s[im - 1], 1e-12 * J.s.back() + std::numeric_limits<double>::min());
   const double w0 = std::clamp(J.fit[im - 1], 0.5 * W, 1.5 * W);
   const double dw = (J.fit[im] - J.fit[im - 1]) / ds;
   return fitOffsetGeodesic(mesh, mid, side, tp, W, w0, std::atan(dw), std::min(o.maxLength, longestCurve(mesh, W)),
@@ -66,7 +67,7 @@ PatternStop evolveSide(const SurfaceMesh& mesh, const MeshCurve& source, int sid
 EvolutionPattern evolutionPattern(const SurfaceMesh& mesh, const SurfacePoint& start, const Eigen::Vector3d& direction,
                                   const EvolutionOptions& o) {
   requirePatternWidth(mesh, o.width);
-  if (o.side < -1 || o.side > 1) throw InvalidInput("side must be -1, 0 or +1");
+  evolution::checkOptions(o, "max_curves");
   mesh.checkSurfacePoint(start, "pattern start");
   const double W = o.width;
   const double step = o.step > 0 ? o.step : 2 * mesh.meanEdgeLength();

@@ -5,11 +5,22 @@
 #include <limits>
 #include <nlopt.hpp>
 
+#include "geopat/core/error.h"
 #include "geopat/geodesic/trace.h"
+#include "geopat/pattern/evolution.h"
 #include "geopat/geodesic/transport.h"
 #include "geopat/pattern/parallel_transport.h"
 
 namespace geopat::evolution {
+
+void checkOptions(const EvolutionOptions& o, const char* curvesName) {
+  if (o.side < -1 || o.side > 1)
+    throw InvalidInput("side must be -1 (right only), 0 (both sides) or +1 (left only); got " + std::to_string(o.side));
+  requirePositive(o.maxLength, "max_length", " (inf: as long as the surface allows)", true);
+  requireCount(o.maxCurves, 1, 100000, curvesName, " to each side of the source");
+  requirePositive(o.maxResidual, "max_residual", ": the largest RMS deviation from the width, as a fraction of it");
+}
+
 
 double pointToPolyline(const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& P) {
   double best = std::numeric_limits<double>::infinity();
@@ -67,7 +78,7 @@ MeshCurve offsetGeodesic(const SurfaceMesh& m, const SurfacePoint& p, const Eige
                          const Eigen::Vector3d& perp, double d, double theta, double turn, double maxLength,
                          SurfacePoint* start, Eigen::Vector3d* direction) {
   TraceOptions to;
-  to.length = std::abs(d) + 1e-12;
+  to.length = std::max(std::abs(d) * (1 + 1e-12), std::numeric_limits<double>::min());  // any mesh scale
   const TraceResult t = traceGeodesic(m, p, d >= 0 ? perp : Eigen::Vector3d(-perp), to);
   const Eigen::Vector3d Tt = transportAlong(m, t.surfacePoints, T).vectors.back().normalized();
   const Eigen::Vector3d n = m.faceNormals().row(t.finalPoint.face);

@@ -8,7 +8,15 @@
 
 #include "geopat/pattern/mesh_curve.h"
 
+namespace geopat {
+struct EvolutionOptions;
+}
+
 namespace geopat::evolution {
+
+/// Checks the options both evolution methods share; `curvesName` is the Python name of the curve
+/// limit (max_curves, or max_rows for the piecewise method).
+void checkOptions(const EvolutionOptions& o, const char* curvesName);
 
 /// The polyline of a curve in space.
 std::vector<Eigen::Vector3d> positions(const SurfaceMesh& m, const MeshCurve& c);

@@ -12,9 +12,12 @@ using namespace evolution;
 
 GeodesicFit fitGeodesic(const SurfaceMesh& mesh, const std::vector<Eigen::Vector3d>& points, double maxLength,
                         int maxEvaluations) {
-  if (points.size() < 2) throw InvalidInput("a geodesic fit needs at least two points");
+  if (points.size() < 2)
+    throw InvalidInput("points must hold at least two points to fit a geodesic to (got " +
+                       std::to_string(points.size()) + ")");
+  requirePositive(maxLength, "max_length", " (inf: as long as the surface allows)", true);
   for (const auto& p : points)
-    if (!p.allFinite()) throw InvalidInput("a geodesic fit needs finite points");
+    if (!p.allFinite()) throw InvalidInput("points must be finite: a geodesic fit needs finite points");
   double extent = 0;
   for (size_t i = 1; i < points.size(); ++i) extent += (points[i] - points[i - 1]).norm();
   if (!(extent > 0)) throw InvalidInput("the points to fit a geodesic to coincide: give a curve");

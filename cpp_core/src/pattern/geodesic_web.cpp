@@ -57,12 +57,16 @@ std::vector<WebNode> webNodes(const SurfaceMesh& mesh, const Eigen::VectorXd& ph
 
 WebResult webPattern(const SurfaceMesh& mesh, const std::vector<Eigen::VectorXd>& phi0, const WebOptions& options) {
   const int m = static_cast<int>(phi0.size());
-  if (m != options.families) throw InvalidInput("give one initial field per web family");
-  if (m < 2) throw InvalidInput("a geodesic web has 2 or 3 families");
+  if (m < 2 || m > 3)
+    throw InvalidInput("phi0 holds " + std::to_string(m) +
+                       " field(s): a geodesic web needs 2 or 3, one initial field per family");
+  if (m != options.families) throw InvalidInput("phi0: give one initial field per web family");
   const int nv = mesh.numVertices();
   Eigen::VectorXd x0(m * nv);
   for (int i = 0; i < m; ++i) {
-    if (phi0[i].size() != nv) throw InvalidInput("each web field needs one value per vertex");
+    if (phi0[i].size() != nv)
+      throw InvalidInput("phi0[" + std::to_string(i) + "] has " + std::to_string(phi0[i].size()) + " values for " +
+                         std::to_string(nv) + " vertices: give one value per vertex");
     x0.segment(i * nv, nv) = phi0[i];
   }
   const LevelSetEnergy E(mesh, options.levelSet, m, options.angle, options.angleWeight);

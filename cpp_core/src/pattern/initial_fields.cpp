@@ -12,7 +12,7 @@ namespace geopat {
 
 Eigen::VectorXd distanceField(const SurfaceMesh& mesh, const HeatDistanceSolver& heat, const MeshCurve& source,
                               double width) {
-  if (!(width > 0)) throw InvalidInput("the level-set width W must be positive");
+  requirePositive(width, "width", ": the spacing W of the level curves, in the mesh's units");
   if (source.points.size() < 2) throw InvalidInput("the source curve needs at least two points");
   const int nv = mesh.numVertices();
   const auto& F = mesh.faces();
@@ -87,7 +87,7 @@ Eigen::VectorXd distanceField(const SurfaceMesh& mesh, const HeatDistanceSolver&
 }
 
 Eigen::VectorXd directionField(const SurfaceMesh& mesh, const SurfacePoint& p, const Eigen::Vector3d& d, double width) {
-  if (!(width > 0)) throw InvalidInput("the level-set width W must be positive");
+  requirePositive(width, "width", ": the spacing W of the level curves, in the mesh's units");
   if (p.face < 0 || p.face >= mesh.numFaces()) throw InvalidInput("the start point is not on the mesh");
   const Eigen::Vector3d n = mesh.faceNormals().row(p.face);
   Eigen::Vector3d across = n.cross(d);
@@ -101,7 +101,7 @@ Eigen::VectorXd directionField(const SurfaceMesh& mesh, const SurfacePoint& p, c
 }
 
 Eigen::VectorXd randomField(const SurfaceMesh& mesh, double width, unsigned seed) {
-  if (!(width > 0)) throw InvalidInput("the level-set width W must be positive");
+  requirePositive(width, "width", ": the spacing W of the level curves, in the mesh's units");
   const auto& V = mesh.vertices();
   const double extent = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
   std::mt19937 rng(seed);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <exception>
 #include <nlopt.hpp>
 
@@ -116,10 +117,16 @@ void nloptMinimise(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOp
 }  // namespace
 
 LevelSetResult minimiseLevelSetEnergy(const LevelSetEnergy& E, const Eigen::VectorXd& x0, const LevelSetOptions& o) {
-  if (x0.size() != E.variables()) throw InvalidInput("the initial field needs one value per vertex and family");
+  if (x0.size() != E.variables())
+    throw InvalidInput("phi0 has " + std::to_string(x0.size()) + " values for " + std::to_string(E.variables()) +
+                       " unknowns: give one value per vertex (and family)");
   if (!x0.allFinite())
-    throw InvalidInput("the initial field has non-finite values: give a source that reaches every part of the surface");
-  if (o.maxIterations < 1) throw InvalidInput("the level-set iteration limit must be at least 1");
+    throw InvalidInput("phi0 has non-finite values: give a source that reaches every part of the surface");
+  if (!(x0.maxCoeff() - x0.minCoeff() > 1e-12 * (1.0 + x0.cwiseAbs().maxCoeff())))
+    throw InvalidInput("phi0 is constant: it has no level curves; start from a field that varies across the surface "
+                       "(random_field, direction_field or distance_field)");
+  requireCount(o.maxIterations, 1, 1'000'000, "max_iterations");
+  requireRange(o.timeLimit, 0.0, std::numeric_limits<double>::infinity(), "time_limit", " (seconds; 0: none)");
   const auto t0 = Clock::now();
   LevelSetResult res;
   res.initial = E.evaluate(x0);

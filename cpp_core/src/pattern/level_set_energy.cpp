@@ -2,6 +2,7 @@
 
 #include <Eigen/Sparse>
 #include <cmath>
+#include <limits>
 
 #include "geopat/core/error.h"
 #include "geopat/pattern/pattern.h"
@@ -31,9 +32,10 @@ LevelSetEnergy::LevelSetEnergy(const SurfaceMesh& mesh, const LevelSetOptions& o
                                double angleWeight)
     : impl_(std::make_unique<Impl>(mesh, options)) {
   requirePatternWidth(mesh, options.width);
-  requireNonNegative(options.lambda, "the regularity weight lambda_");
-  requireNonNegative(options.nu, "the width weight nu");
-  requireNonNegative(angleWeight, "the angle weight angle_weight");
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  requireRange(options.lambda, 0.0, inf, "lambda_", ": the regularity weight");
+  requireRange(options.nu, 0.0, inf, "nu", ": the width weight");
+  requireRange(angleWeight, 0.0, inf, "angle_weight", ": the weight of the crossing-angle term");
   if (families < 1 || families > 3) throw InvalidInput("a geodesic web has 2 or 3 families (a pattern 1)");
   if (families > 1) requireAngle(angle, 0, M_PI / 2 + 1e-12, true, "the web's crossing angle");
   Impl& I = *impl_;

@@ -101,7 +101,7 @@ Pattern parallelTransportPattern(const SurfaceMesh& mesh, const SurfacePoint& st
                                  const ParallelTransportOptions& options) {
   requirePatternWidth(mesh, options.width);
   requireAngle(options.angle, 0, M_PI, false, "the angle of the curves to the source, angle");
-  if (!(options.maxLength > 0)) throw InvalidInput("the longest geodesic must be positive");
+  requirePositive(options.maxLength, "max_length", " (inf: as long as the surface allows)", true);
   mesh.checkSurfacePoint(start, "pattern start");
   Pattern pat;
   double s0 = 0;

@@ -233,9 +233,11 @@ PiecewisePattern piecewiseEvolutionPattern(const SurfaceMesh& mesh, const Surfac
                                            const Eigen::Vector3d& direction, const PiecewiseEvolutionOptions& po) {
   const EvolutionOptions& o = po.evolution;
   requirePatternWidth(mesh, o.width);
-  if (!(po.tolerance > 0)) throw InvalidInput("the piecewise tolerance must be positive");
-  requireNonNegative(po.minPieceLength, "min_piece_length", " (0: three widths)");
-  requireNonNegative(po.alignment, "alignment", " (in widths)");
+  evolution::checkOptions(o, "max_rows");
+  requirePositive(po.tolerance, "tolerance", ": the largest deviation from the width, as a fraction of it");
+  requireRange(po.minPieceLength, 0.0, std::numeric_limits<double>::infinity(), "min_piece_length",
+               " (0: three widths)");
+  requireRange(po.alignment, 0.0, std::numeric_limits<double>::infinity(), "alignment", " (in widths)");
   mesh.checkSurfacePoint(start, "pattern start");
   const double step = o.step > 0 ? o.step : 2 * mesh.meanEdgeLength();
   const MeshCurve source = traceBothWays(mesh, start, direction, std::min(o.maxLength, longestCurve(mesh, o.width)));

@@ -2,15 +2,24 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <sstream>
 
 #include "geopat/core/error.h"
 #include "geopat/pattern/vector_field.h"
 
 namespace geopat {
+namespace {
+
+void checkOptions(const SegmentationOptions& o) {
+  requirePositive(o.width, "width", ": the spacing W of the curves, in the mesh's units");
+  requirePositive(o.tolerance, "tolerance", ": the spacing's allowed deviation, as a fraction of the width");
+  requirePositive(o.residualTolerance, "residual_tolerance", ", as a fraction of the width");
+}
+
+}  // namespace
 
 Segmentation segmentSurface(const SurfaceMesh& mesh, const GeodesicVectorField& field, const SegmentationOptions& o) {
-  if (!(o.width > 0) || !(o.tolerance > 0) || !(o.residualTolerance > 0))
-    throw InvalidInput("the segmentation's width and tolerances must be positive");
+  checkOptions(o);
   const int nf = mesh.numFaces();
   const auto& F = mesh.faces();
   Segmentation seg;
@@ -121,6 +130,14 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
 SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector3d& direction,
                                     const VectorFieldOptions& fieldOptions, const SegmentationOptions& segmentOptions,
                                     const LevelSetOptions& levelSetOptions) {
+  checkOptions(segmentOptions);
+  if (!direction.allFinite() || !(direction.norm() > 0)) {
+    std::ostringstream s;
+    s << "direction must be a finite, non-zero 3D vector (got " << direction.transpose()
+      << "): the curves' mean direction across the surface";
+    throw InvalidInput(s.str());
+  }
+  requireCount(levelSetOptions.maxIterations, 1, 1'000'000, "max_iterations");
   SegmentedLevelSet out;
   out.field = geodesicVectorField(mesh, projectedDirections(mesh, direction), fieldOptions);
   out.segmentation = segmentSurface(mesh, out.field, segmentOptions);

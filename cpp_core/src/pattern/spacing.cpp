@@ -73,7 +73,7 @@ SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCur
       const double len = (p1 - p0).norm();
       if (len <= 0) continue;
       const Eigen::Vector2d T = (p1 - p0) / len;
-      while (sNext <= sAcc + len + 1e-12) {
+      while (sNext <= sAcc + len + 1e-12 * step) {  // tolerances relative to the step: any mesh scale
         const Eigen::Vector2d x = p0 + (sNext - sAcc) * T;
         const SurfacePoint station = mesh.pointInFace(f, L.toWorld(x));
         double best = std::numeric_limits<double>::quiet_NaN();
@@ -97,7 +97,7 @@ SpacingProfile measureSpacing(const SurfaceMesh& mesh, const std::vector<MeshCur
               }
               if (tmin <= 1) {
                 const double dist = arc + tmin * segLen;
-                if (dist > 1e-12 && (std::isnan(best) || dist < best)) best = dist;
+                if (dist > 1e-12 * step && (std::isnan(best) || dist < best)) best = dist;
                 break;
               }
             }

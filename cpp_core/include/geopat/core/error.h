@@ -1,5 +1,6 @@
 // Error types of the Geodesic Patterns core. Every message tells the user what to change.
 #pragma once
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,33 @@ class InvalidInput : public Error {
  public:
   explicit InvalidInput(const std::string& what) : Error(what) {}
 };
+
+/// Throws InvalidInput unless 0 < x < inf (x = inf too with allowInfinite; NaN always fails):
+/// "<name> must be positive and finite (got -1.5)<hint>". `name` is the parameter's name in the
+/// Python API (the bindings keep the core's names), so the message names what the user typed.
+inline void requirePositive(double x, const char* name, const char* hint = "", bool allowInfinite = false) {
+  if (x > 0 && (allowInfinite || x < std::numeric_limits<double>::infinity())) return;
+  std::ostringstream s;
+  s << name << " must be positive" << (allowInfinite ? "" : " and finite") << " (got " << x << ")" << hint;
+  throw InvalidInput(s.str());
+}
+
+/// Throws InvalidInput unless lo <= x < hi (NaN fails): "<name> must lie in [lo, hi) (got x)<hint>".
+inline void requireRange(double x, double lo, double hi, const char* name, const char* hint = "") {
+  if (x >= lo && x < hi) return;
+  std::ostringstream s;
+  s << name << " must lie in [" << lo << ", " << hi << ") (got " << x << ")" << hint;
+  throw InvalidInput(s.str());
+}
+
+/// Throws InvalidInput unless lo <= n <= hi: "<name> must be an integer from lo to hi (got n)<hint>";
+/// counts that size loops and allocations are bounded through it before the work starts.
+inline void requireCount(long long n, long long lo, long long hi, const char* name, const char* hint = "") {
+  if (n >= lo && n <= hi) return;
+  std::ostringstream s;
+  s << name << " must be an integer from " << lo << " to " << hi << " (got " << n << ")" << hint;
+  throw InvalidInput(s.str());
+}
 
 /// Throws InvalidInput unless x >= 0 (NaN fails too): "<name> must be >= 0 (got x)<hint>".
 inline void requireNonNegative(double x, const char* name, const char* hint = "") {

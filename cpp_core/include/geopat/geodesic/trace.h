@@ -22,9 +22,9 @@ struct TraceOptions {
   /// Arc length to trace; infinity traces until the boundary or the step limit.
   double length = std::numeric_limits<double>::infinity();
   /// Largest number of face crossings (edge or vertex passages); guarantees termination. 0:
-  /// automatic, 10 million for a finite length (or without recording), else 20 per face of the
-  /// mesh (between 100,000 and 10 million), so that an unbounded trace round a closed surface
-  /// records a bounded polyline (StepLimit tells that it stopped there).
+  /// automatic: 10 million without recording; recorded, 20 per face of the mesh or 8 per mean
+  /// edge length of a finite length, between 100,000 and 2 million, so that a trace round a
+  /// closed surface records a bounded polyline (StepLimit tells that it stopped there).
   long maxSteps = 0;
   /// A crossing within this fraction of the edge's length from a vertex passes through it.
   double vertexTolerance = 1e-9;

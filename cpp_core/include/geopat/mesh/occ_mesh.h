@@ -17,6 +17,6 @@ SurfaceMesh meshFromBrep(const std::string& brep, const TessellationOptions& opt
 /// chart k is faces[k]). Throws InvalidInput when they do not make one connected, consistently
 /// oriented surface.
 SurfaceMesh meshFromBrepFaces(const std::string& brep, const std::vector<int>& faces,
-                              const TessellationOptions& options = {});
+                              const TessellationOptions& options = {}, const char* name = "faces");
 
 }  // namespace geopat

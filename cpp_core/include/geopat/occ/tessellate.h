@@ -64,7 +64,8 @@ int countBrepFaces(const std::string& brep);
 /// With max_edge_length 0 the edge length comes from the whole selection's size. The budget
 /// (maxVertices) is for all of them together; a message about one face names it (Face3: ...).
 std::vector<FaceTessellation> tessellateBrepFaces(const std::string& brep, std::vector<int> faces,
-                                                  const TessellationOptions& options = {});
+                                                  const TessellationOptions& options = {},
+                                                  const char* name = "faces");
 
 /// Meshes one face of a BREP shape in its parameter domain, every boundary vertex on a trimming
 /// curve and no boundary edge longer than the target. Throws InvalidInput (never an OCC
