@@ -167,6 +167,9 @@ numbers("brep-edge", "g.SurfaceMesh.from_brep(BREP, max_edge_length={v})", "max_
 numbers("brep-deflection", "g.SurfaceMesh.from_brep(BREP, deflection={v})", "deflection", ["nan", "neg", "inf"])
 case("brep-edge-tiny", "g.SurfaceMesh.from_brep(BREP, max_edge_length=1e-6)", r"max_edge_length|max_vertices")
 case("brep-max-vertices", "g.SurfaceMesh.from_brep(BREP, max_vertices=0)", r"max_vertices")
+case(
+    "brep-token-not-a-number", "g.SurfaceMesh.from_brep(FUZZ_BREP)", r"BREP string: it is malformed \(near line 37\)"
+)  # looped for ever
 case("brep-count-garbage", "g.brep_face_count('nothing')", r"BREP")
 case("continued-garbage", "g.continued_face_brep('nothing', 1.0)", r"BREP")
 numbers("continued-margin", "g.continued_face_brep(BREP, {v})", "margin", ["nan", "neg", "inf"])
@@ -462,6 +465,8 @@ def context(tmp=None):
                         np.vstack([grid.faces, grid.faces + grid.n_vertices]))  # fmt: skip
     with open(os.path.join(DATA, "faces", "OCC22968-cylface.brep")) as f:
         brep = f.read()
+    with open(os.path.join(HERE, "..", "fuzz", "regressions", "brep", "edge_curve_token_not_a_number"), "rb") as f:
+        fuzz_brep = f.read()[1:].decode()  # the harness's first byte picks the face
     c3 = np.array([[0.0, 0, 0], [1, 0, 0], [2, 0, 0]])
     panel = g.Panel(c3, c3 + [0, 1, 0], c3 - [0, 1, 0])
 
@@ -472,7 +477,7 @@ def context(tmp=None):
         "g": g, "geopat": g, "np": np, "tmp": tmp, "write": write, "DATA": DATA,
         "V3": np.eye(3), "F3": np.array([[0, 1, 2]]), "V4": np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.0]]),
         "TRI": "0 0 0\n1 0 0\n0 1 0\n", "grid": grid, "sphere": sphere, "two": two,
-        "big": g.make_icosphere(1.0, 6), "faced": g.SurfaceMesh.from_brep(brep), "BREP": brep,
+        "big": g.make_icosphere(1.0, 6), "faced": g.SurfaceMesh.from_brep(brep), "BREP": brep, "FUZZ_BREP": fuzz_brep,
         "P": (0.5, 0.5, 0.0), "D": (1.0, 0.2, 0.0), "CF": trace.faces, "CB": trace.barycentric,
         "SF": strace.faces[:50], "SB": strace.barycentric[:50],
         "PTS": np.array([[0.1, 0.1, 0.0], [0.5, 0.45, 0.0], [0.9, 0.9, 0.0]]),

@@ -267,6 +267,9 @@ def test_work_is_bounded_before_it_starts():
     assert t.stop == "step_limit" and len(t.points) <= max(100000, 20 * sphere.n_faces) + 2
     with pytest.raises(ValueError, match="max_steps must be positive"):
         geopat.trace_geodesic(sphere, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), max_steps=-1)
+    # a huge finite length round a closed surface (found by fuzz_trace: 10 million crossings recorded)
+    t2 = geopat.trace_geodesic(sphere, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0), length=5e303)
+    assert t2.stop == "step_limit" and len(t2.points) <= 2_000_000 + 2
     faces, bary = t.faces[:50], t.barycentric[:50]
     with pytest.raises(ValueError, match="choose a spacing of at least"):
         geopat.darboux_frame(sphere, faces, bary, spacing=1e-9)
@@ -326,11 +329,55 @@ def test_objects_made_by_new_without_their_constructor_are_refused_not_crashed()
     assert isinstance(geopat.HeatDistanceSolver(m), geopat.HeatDistanceSolver)
 
 
-@pytest.mark.parametrize("scale", [1e150, 1e-150])
+@pytest.mark.parametrize("scale", [1e150, 1e-150, 2e50, 1e-51])
 def test_a_mesh_beyond_the_range_of_the_arithmetic_is_refused_with_its_scale(scale):
     m = geopat.make_grid(3, 3, 1.0, 1.0)
     with pytest.raises(ValueError, match="rescale the mesh"):
         geopat.SurfaceMesh(m.vertices * scale, m.faces)
-    # within the range the same mesh is accepted, its area scaled exactly
-    big = geopat.SurfaceMesh(m.vertices * 1e50, m.faces)
-    assert big.face_areas().sum() == pytest.approx(m.face_areas().sum() * 1e100, rel=1e-12)
+    # a tiny face beside a far vertex (found by fuzz_mesh_arrays: accepted with zero area)
+    V = np.vstack([np.eye(3) * 1e-300, [[1.0, 1.0, 1.0]]])
+    with pytest.raises(ValueError, match="below the core's smallest face"):
+        geopat.SurfaceMesh(V, [[0, 1, 2]])
+
+
+def _measures(s):
+    """Results of the main computations on a sphere and a plane scaled by s, in units of s."""
+    sphere = geopat.make_icosphere(1.0, 3)
+    sphere = geopat.SurfaceMesh(sphere.vertices * s, sphere.faces)
+    grid = geopat.make_grid(8, 8, 1.0, 1.0)
+    grid = geopat.SurfaceMesh(grid.vertices * s, grid.faces)
+    start, direction = np.array([0.5, 0.5, 0.0]) * s, (1.0, 0.2, 0.0)
+    trace = geopat.trace_geodesic(grid, np.array([0.1, 0.1, 0.0]) * s, (1.0, 0.3, 0.0))
+    panels = geopat.binormal_panels(grid, [geopat.MeshCurve(trace.faces, trace.barycentric)], 0.2 * s)
+    pt = geopat.parallel_transport_pattern(grid, start, direction, 0.2 * s)
+    ev = geopat.evolution_pattern(grid, start, direction, 0.2 * s)
+    phi = geopat.random_field(grid, 0.25 * s)
+    a, b = np.array([1.0, 0.0, 0.0]) * s, np.array([0.0, 0.6, 0.8]) * s
+    return {
+        "area": sphere.total_area() / s**2,
+        "gaussian curvature": float(np.median(sphere.curvature().gaussian)) * s**2,
+        "heat distance": float(geopat.HeatDistanceSolver(sphere).from_vertices([0]).max()) / s,
+        "shortest path": geopat.ShortestPathSolver(sphere).solve(a, b).length / s,
+        "trace": geopat.trace_geodesic(sphere, a, (0.0, 1.0, 0.0), length=np.pi * s).length / s,
+        "closest point": float(sphere.position(*sphere.closest_point(a * 2)) @ a) / s**2,
+        "transport curves": len(pt.curves),
+        "transport spacing": float(np.mean(pt.spacing[0].width)) / s,
+        "evolution curves": len(ev.pattern.curves),
+        "level-set energy": geopat.level_set_pattern(grid, phi, 0.25 * s, max_iterations=5).final.total,
+        "plank length": sum(geopat.unroll_panel(p).length for p in panels.panels) / s,
+    }
+
+
+def test_results_scale_with_the_mesh_across_the_range_the_core_accepts():
+    """From 1e-50 to 1e50 every result is the unit mesh's, scaled: no absolute tolerance, no
+    overflow or underflow (before: a pattern at 1e-18 hung, the heat method gave 0 at 1e+-60)."""
+    unit = _measures(1.0)
+    for s in (1e-50, 1e-20, 1e-3, 1e3, 1e20, 1e50):
+        got = _measures(s)
+        for name, value in unit.items():
+            assert got[name] == pytest.approx(value, rel=1e-6), "%s at scale %g: %r against %r" % (
+                name,
+                s,
+                got[name],
+                value,
+            )

@@ -113,10 +113,10 @@ void checkVerticesAndTriangles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i
     const Eigen::Vector3d a = V.row(F(f, 0)), b = V.row(F(f, 1)), c = V.row(F(f, 2));
     // scale-free: the edges in units of their largest coordinate difference
     const double unit = std::max((b - a).cwiseAbs().maxCoeff(), (c - a).cwiseAbs().maxCoeff());
-    if (unit > 0 && unit < 1e-50) {
+    if (unit > 0 && unit < 1e-70) {  // its squared area stays above 1e-280
       std::ostringstream s;
       s << faceStr(F, f) << " is " << unit
-        << " across, below the core's smallest size (1e-50): remove it or merge its vertices";
+        << " across, below the core's smallest face (1e-70): remove it or merge its vertices";
       throw InvalidInput(s.str());
     }
     const Eigen::Vector3d ab = (b - a) / std::max(unit, 1e-300), ac = (c - a) / std::max(unit, 1e-300);
