@@ -358,7 +358,11 @@ def _guard(cls):
 
     def __new__(c, *args, **kwargs):
         obj = make(c)
-        construct(obj, *args, **kwargs)  # TypeError when nothing constructs it
+        try:
+            construct(obj, *args, **kwargs)  # TypeError when nothing constructs it
+        except BaseException:
+            del obj  # raw storage: no traceback, debugger or test report may reach it
+            raise
         return obj
 
     def __init__(self, *args, **kwargs):

@@ -329,6 +329,17 @@ def test_objects_made_by_new_without_their_constructor_are_refused_not_crashed()
     assert isinstance(geopat.HeatDistanceSolver(m), geopat.HeatDistanceSolver)
 
 
+def test_a_failed_construction_leaves_no_half_made_object_in_its_traceback():
+    """The raw storage of an object whose constructor raised was a local of the traceback's frames
+    (pytest printed its repr from uninitialised memory, seen under ASan): it is dropped."""
+    with pytest.raises(ValueError) as info:
+        geopat.SurfaceMesh(np.zeros((0, 3)), [[0, 1, 2]])
+    tb = info.value.__traceback__
+    while tb is not None:
+        assert not any(isinstance(v, geopat.SurfaceMesh) for v in tb.tb_frame.f_locals.values())
+        tb = tb.tb_next
+
+
 @pytest.mark.parametrize("scale", [1e150, 1e-150, 2e50, 1e-51])
 def test_a_mesh_beyond_the_range_of_the_arithmetic_is_refused_with_its_scale(scale):
     m = geopat.make_grid(3, 3, 1.0, 1.0)
