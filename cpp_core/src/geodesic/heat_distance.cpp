@@ -1,10 +1,11 @@
 #include "geopat/geodesic/heat_distance.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <unordered_map>
 
 #include "geopat/core/error.h"
@@ -17,7 +18,10 @@ struct HeatDistanceSolver::Impl {
   IntrinsicTriangulation tr;
   std::vector<Eigen::Vector3d> cot;  // cotangent of the angle at each corner
   std::vector<double> area;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heatN, heatD, poisson;
+  // CHOLMOD's supernodal Cholesky (SuiteSparse): its solves share a workspace, so one at a time
+  using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>;
+  Cholesky heatN, heatD, poisson;
+  mutable std::mutex solving;
   std::vector<int> interiorIndex;  // vertex -> row of the Dirichlet system, -1 on the boundary
   bool dirichlet = false;
   std::vector<char> used;
@@ -122,8 +126,10 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
       }
     Eigen::SparseMatrix<double> HD(n, n);
     HD.setFromTriplets(Ht.begin(), Ht.end());
-    I.heatD.compute(HD);
-    I.dirichlet = I.heatD.info() == Eigen::Success && n > 0;
+    if (n > 0) {  // CHOLMOD refuses an empty matrix
+      I.heatD.compute(HD);
+      I.dirichlet = I.heatD.info() == Eigen::Success;
+    }
   }
 }
 
@@ -167,6 +173,7 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
     }
     for (int k = 0; k < 3; ++k) u0[I.tr.T[f][k]] += w[k];
   }
+  std::unique_lock<std::mutex> lock(I.solving);
   Eigen::VectorXd u = I.heatN.solve(u0);
   if (I.dirichlet) {
     Eigen::VectorXd b(I.heatD.rows());
@@ -175,6 +182,7 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
     const Eigen::VectorXd uD = I.heatD.solve(b);
     for (int v = 0; v < nv; ++v) u[v] = 0.5 * (u[v] + (I.interiorIndex[v] >= 0 ? uD[I.interiorIndex[v]] : 0.0));
   }
+  lock.unlock();
   // normalised negative gradient per triangle, and its integrated divergence per vertex
   Eigen::VectorXd div = Eigen::VectorXd::Zero(nv);
   for (size_t t = 0; t < I.tr.T.size(); ++t) {
@@ -199,7 +207,9 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
     }
   }
   // L φ = -div (L positive semi-definite)
+  lock.lock();
   Eigen::VectorXd phi = I.poisson.solve(-div);
+  lock.unlock();
   // shift each component so that its sources sit at distance 0
   std::vector<double> shift(m.numComponents(), std::numeric_limits<double>::infinity());
   for (const auto& p : sources) {
