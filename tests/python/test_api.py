@@ -699,3 +699,27 @@ def test_border_rows_close_the_roof_to_its_edge_corners_included(doc):
     pan.BorderRows = False
     doc.recompute()
     assert pan.Panels == len(res.panels) - res.border.added and pan.BorderPlanks == 0
+
+
+_PLANE = Part.makePlane(1000, 1000).Faces[0]
+_NAN = float("nan")
+
+
+@pytest.mark.parametrize(
+    "call, match",
+    [
+        (lambda m: api.trace_on_face(_PLANE, (0.5, 0.5), _NAN, 500, mesh=m), r"angle .*degrees \(got nan\)"),
+        (lambda m: api.trace_on_face(_PLANE, (0.5, 0.5), 30, _NAN, mesh=m), r"length must be positive \(got nan\)"),
+        (lambda m: api.trace_on_face(_PLANE, (_NAN, 0.5), 30, 500, mesh=m), r"start parameters \(nan, 0.5\)"),
+        (lambda m: api.pattern_on_face(_PLANE, _NAN, mesh=m), r"width must be positive, in mm \(got nan\)"),
+        (lambda m: api.pattern_on_face(_PLANE, 100, method="magic", mesh=m), r"unknown pattern method 'magic'"),
+        (lambda m: api.shortest_on_face(_PLANE, (0.1, 0.2), (_NAN, 0.7), mesh=m), r"parameters \(nan, 0.7\)"),
+        (lambda m: api.mesh_from_face(_PLANE, max_edge_length=_NAN), r"max_edge_length .*got nan"),
+        (lambda m: api.web_on_face(_PLANE, _NAN, mesh=m), r"width must be positive \(got nan\)"),
+        (lambda m: api.web_on_face(_PLANE, 200, families=5, mesh=m), r"2 or 3 families \(got 5\)"),
+    ],
+)
+def test_the_headless_api_refuses_bad_values_naming_them(call, match):
+    mesh = api.mesh_from_face(_PLANE, max_edge_length=100)
+    with pytest.raises(ValueError, match=match):
+        call(mesh)

@@ -70,11 +70,15 @@ def trace_on_face(face, uv, angle, length, mesh=None, max_edge_length=0.0, defle
     one edge per face on a shell, a polyline on a mesh. Pass ``mesh`` (from mesh_from_face) to
     reuse a tessellation across calls.
     """
+    import math
+
     import numpy as np
 
     surface = as_surface(face)
     if not length > 0:
         raise ValueError("length must be positive (got %r)" % (length,))
+    if not math.isfinite(angle):
+        raise ValueError("angle must be a finite number of degrees (got %r)" % (angle,))
     if mesh is None:
         mesh = surface.tessellate(max_edge_length, deflection)
     uv = surface.check_uv(uv, "start")
