@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the comparisons against other libraries in a throwaway virtual environment:
-# potpourri3d (geometry-central's tracer) for speed, pygeodesic (exact MMP geodesic distance)
+# potpourri3d (geometry-central's tracer and heat method) for speed, pygeodesic (exact MMP geodesic distance)
 # for accuracy. Neither is a dependency of the project; without PyPI they are skipped.
 set -u
 VENV=${GEOPAT_BENCH_VENV:-/tmp/geopat-bench-venv}
@@ -16,5 +16,7 @@ fi
 RUN=/usr/bin/python3
 [ -x "$VENV/bin/python" ] && RUN="$VENV/bin/python"
 "$RUN" bench/compare_potpourri3d.py
+echo
+"$RUN" bench/compare_heat.py
 echo
 "$RUN" bench/compare_exact_geodesic.py
