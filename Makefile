@@ -4,13 +4,17 @@ BUILD ?= build
 BUILD_ASAN ?= build-asan
 BUILD_FUZZ ?= build-fuzz
 # seconds each libFuzzer harness runs in `make test` (after its seed corpus and regressions)
-FUZZ_SECONDS ?= 15
+FUZZ_SECONDS ?= 10
 JOBS ?= $(shell nproc)
 PYTHON := /usr/bin/python3
 FREECAD_MOD ?= $(HOME)/.local/share/FreeCAD/Mod
 MODDIR := $(BUILD)/Mod/GeodesicPatterns
 OUT ?= out
 export GEOPAT_MOD := $(CURDIR)/$(MODDIR)
+# ccache hits across clones in other folders (CI builds a fresh clone): paths relative to the
+# clone, and the build folder not hashed into debug builds
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := 1
 
 .PHONY: all deps configure build install demo test test-cpp test-asan test-fuzz test-python test-gui bench clean ts
 

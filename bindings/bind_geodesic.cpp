@@ -198,7 +198,8 @@ void bindGeodesic(py::module_& m) {
            "time_factor: t = time_factor * h^2 (h the mean edge length); intrinsic_delaunay: build the\n"
            "operators on the intrinsic Delaunay triangulation; average_boundary_conditions: average the\n"
            "Neumann and Dirichlet heat flows on meshes with boundary; refinements: intrinsic midpoint\n"
-           "subdivisions before solving (x4 triangles each, same surface).")
+           "subdivisions before solving (x4 triangles each, same surface; -1: one below 50,000 triangles,\n"
+           "none above).")
       .def(
           "from_vertices",
           [](const PyHeat& s, const std::vector<int>& v) {

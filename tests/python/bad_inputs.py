@@ -231,7 +231,7 @@ case("traces-direction-zero", "g.trace_geodesics(grid, [0], [[1/3, 1/3, 1/3]], [
 # --- heat method, shortest paths, transport, frames ------------------------------------------------------------
 case("heat-none", "g.HeatDistanceSolver(None)", r"got None")
 numbers("heat-time-factor", "g.HeatDistanceSolver(grid, time_factor={v})", "time_factor", ["nan", "neg", "zero", "inf"])
-case("heat-refinements-negative", "g.HeatDistanceSolver(grid, refinements=-1)", r"refinements")
+case("heat-refinements-negative", "g.HeatDistanceSolver(grid, refinements=-2)", r"refinements .*got -2")
 case("heat-refinements-huge", "g.HeatDistanceSolver(big, refinements=4)", r"refinements = 2")
 case("heat-vertices-empty", "heat.from_vertices([])", r"vertices|source")
 case("heat-vertices-range", "heat.from_vertices([0, 10**6])", r"out of range|1000000")

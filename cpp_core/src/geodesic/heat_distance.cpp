@@ -35,25 +35,25 @@ struct HeatDistanceSolver::Impl {
 HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistanceOptions& options)
     : impl_(std::make_unique<Impl>(mesh)) {
   requirePositive(options.timeFactor, "time_factor", ": the heat method's time step is time_factor h^2; 1 is the default");
-  if (options.refinements < 0 || options.refinements > 4)
-    throw InvalidInput("the heat method's refinements must lie in [0, 4] (got " + std::to_string(options.refinements) +
-                       ")");
+  requireCount(options.refinements, -1, 4, "refinements", " (-1: one below 50,000 triangles, none above)");
+  const int refinements =
+      options.refinements >= 0 ? options.refinements : (mesh.numFaces() < HeatDistanceOptions::autoRefineBelow ? 1 : 0);
   // each refinement multiplies the triangles by 4: the factorisation is bounded before it starts
-  // (one refinement, the default, always; more up to 4 million triangles)
+  // (one refinement always; more up to 4 million triangles)
   const double mostTriangles = std::max(4e6, 4.0 * mesh.numFaces());
-  if (static_cast<double>(mesh.numFaces()) * std::pow(4.0, options.refinements) > mostTriangles) {
-    int fits = options.refinements;
+  if (static_cast<double>(mesh.numFaces()) * std::pow(4.0, refinements) > mostTriangles) {
+    int fits = refinements;
     while (fits > 0 && static_cast<double>(mesh.numFaces()) * std::pow(4.0, fits) > mostTriangles) --fits;
     throw InvalidInput(
-        "the heat method's refinements = " + std::to_string(options.refinements) + " would solve on " +
-        std::to_string(static_cast<long long>(mesh.numFaces() * std::pow(4.0, options.refinements))) +
+        "the heat method's refinements = " + std::to_string(refinements) + " would solve on " +
+        std::to_string(static_cast<long long>(mesh.numFaces() * std::pow(4.0, refinements))) +
         " triangles (at most 4 million, or 4 times the mesh's): use refinements = " + std::to_string(fits));
   }
   Impl& I = *impl_;
   I.tr = options.intrinsicDelaunay ? intrinsicDelaunay(mesh) : intrinsicTriangulation(mesh);
   I.nv = mesh.numVertices();
-  for (int r = 0; r < options.refinements; ++r) I.tr = subdivide(I.tr, I.nv);
-  I.levels = options.intrinsicDelaunay ? 0 : options.refinements;
+  for (int r = 0; r < refinements; ++r) I.tr = subdivide(I.tr, I.nv);
+  I.levels = options.intrinsicDelaunay ? 0 : refinements;
   // In units of the mean edge length of the mesh as given (whatever the refinement): the areas,
   // cotangents and heat time are then of order 1 at any scale of the mesh (no under- or overflow
   // in Heron's formula or the operators at 1e+-60), and the distances are scaled back.

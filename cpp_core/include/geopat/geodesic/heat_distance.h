@@ -10,6 +10,8 @@
 namespace geopat {
 
 struct HeatDistanceOptions {
+  /// The triangle count below which refinements = -1 refines once.
+  static constexpr int autoRefineBelow = 50'000;
   /// Diffusion time t = timeFactor · h², h the mean edge length of the mesh as given (the
   /// paper's choice, 1), whatever the refinement below.
   double timeFactor = 1.0;
@@ -21,9 +23,11 @@ struct HeatDistanceOptions {
   bool averageBoundaryConditions = true;
   /// Intrinsic midpoint subdivisions before solving (each multiplies the triangles by 4; the
   /// surface is unchanged); distances are returned at the mesh's own vertices. Solving at half
-  /// the edge length for the same t cuts the error (HeatDistance.RefinementReducesTheError);
-  /// `make bench` prints the error against exact distances with the default.
-  int refinements = 1;
+  /// the edge length for the same t cuts the error (HeatDistance.RefinementReducesTheError).
+  /// -1, the default: one below 50,000 triangles, where the mesh's own error is largest and a
+  /// refinement costs under a second, none above (there the mesh alone is already as accurate as
+  /// geometry-central's heat method, and faster: `make bench`, "heat method" table).
+  int refinements = -1;
 };
 
 /// Prefactored heat-method solver for one mesh.
