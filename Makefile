@@ -95,7 +95,7 @@ test-fuzz: deps
 	  rm -rf $(BUILD_FUZZ)/scratch-$$f && mkdir -p $(BUILD_FUZZ)/scratch-$$f tests/fuzz/regressions/$$f; \
 	  ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  $(BUILD_FUZZ)/tests/fuzz/fuzz_$$f -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=3072 \
-	    -max_len=65536 -print_final_stats=1 -artifact_prefix=$(BUILD_FUZZ)/finding-$$f- \
+	    -max_len=65536 -seed=1 -print_final_stats=1 -artifact_prefix=$(BUILD_FUZZ)/finding-$$f- \
 	    $(BUILD_FUZZ)/scratch-$$f tests/fuzz/corpus/$$f tests/fuzz/regressions/$$f > $(BUILD_FUZZ)/fuzz-$$f.log 2>&1 \
 	    || { tail -60 $(BUILD_FUZZ)/fuzz-$$f.log; echo "fuzz_$$f: a finding, saved as $(BUILD_FUZZ)/finding-$$f-*"; exit 1; }; \
 	  echo "fuzz_$$f: $$(grep -o 'stat::number_of_executed_units: [0-9]*' $(BUILD_FUZZ)/fuzz-$$f.log | grep -o '[0-9]*$$') inputs in $(FUZZ_SECONDS) s, no finding"; \

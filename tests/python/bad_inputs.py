@@ -403,6 +403,7 @@ case("border-rows-max-rows-huge", "g.border_rows(grid, CURVES, 0.2, max_rows=10*
 case("panel-rows", "g.Panel(C3, C3[:2], C3)", r"same number of rows")
 case("panel-nan", "g.Panel(C3, C3 + [0, np.nan, 0], C3)", r"finite")
 case("panel-inf", "g.Panel(C3, C3, C3 + [np.inf, 0, 0])", r"finite")
+case("panel-huge", "g.Panel(C3, C3 + [0, 1, 0], C3 + [1e308, 0, 0])", r"within 1e50 of the origin")  # fuzz_panels
 case(
     "panel-s-length",
     "g.Panel(C3, C3 + [0, 1, 0], C3 - [0, 1, 0], s=np.array([0.0, 1.0]))",
@@ -428,10 +429,10 @@ case("panel-shape", "g.Panel(np.zeros((3, 2)), C3, C3)", r"centre", TypeError)
 case("panel-gap-none", "g.panel_gap(PANEL, None)", r"\bb\b", TypeError)
 case("panel-gap-dict", "g.panel_gap({'centre': C3}, PANEL)", r"\ba\b", TypeError)
 case("surface-distance-none", "g.panel_surface_distance(grid, None)", r"panel", TypeError)
-case("surface-distance-far", "g.panel_surface_distance(grid, FAR_PANEL)", r"too far")
+case("surface-distance-far", "g.panel_surface_distance(grid, far_panel())", r"within 1e50 of the origin")
 case("unroll-none", "g.unroll_panel(None)", r"panel", TypeError)
 case("unroll-degenerate", "g.unroll_panel(g.Panel(C3, C3, C3))", r"width|degenerate|zero")
-case("trim-far", "g.trim_to_boundary(grid, FAR_PANEL)", r"too far")
+case("trim-far", "g.trim_to_boundary(grid, far_panel())", r"within 1e50 of the origin")
 
 # --- calls without an object or with the wrong one ---------------------------------------------------------
 case("new-mesh", "g.SurfaceMesh.__new__(g.SurfaceMesh)", r"", TypeError)
@@ -484,7 +485,8 @@ def context(tmp=None):
         "PHI": g.random_field(grid, 0.25, seed=1), "PHI2": g.random_field(grid, 0.25, seed=2),
         "CURVES": [curve, g.MeshCurve(other.faces, other.barycentric)],
         "SPHERE_CURVES": [g.MeshCurve(strace.faces, strace.barycentric)],
-        "C3": c3, "PANEL": panel, "FAR_PANEL": g.Panel(c3 + [1e160, 0, 0], c3 + [1e160, 1, 0], c3 + [1e160, -1, 0]),
+        "C3": c3, "PANEL": panel,
+        "far_panel": lambda: g.Panel(c3 + [1e160, 0, 0], c3 + [1e160, 1, 0], c3 + [1e160, -1, 0]),
         "heat": g.HeatDistanceSolver(grid), "sp": g.ShortestPathSolver(grid), "interrupt": interrupt,
     }  # fmt: skip
 

@@ -29,6 +29,16 @@ Panel makePanel(std::vector<Eigen::Vector3d> centre, std::vector<Eigen::Vector3d
   for (const auto* v : {&centre, &left, &right, &fullLeft, &fullRight})
     for (const Eigen::Vector3d& x : *v)
       if (!x.allFinite()) throw InvalidInput("a panel's points must be finite");
+  // the core's range (as a mesh's): lengths and their squares stay finite (found by fuzz_panels:
+  // points near 1e308, a development of infinite length)
+  for (const auto* v : {&centre, &left, &right, &fullLeft, &fullRight})
+    for (const Eigen::Vector3d& x : *v)
+      if (x.cwiseAbs().maxCoeff() > 1e50) {
+        std::ostringstream msg;
+        msg << "a panel's points must lie within 1e50 of the origin (got " << x.transpose()
+            << "): rescale them (to millimetres or metres)";
+        throw InvalidInput(msg.str());
+      }
   for (size_t i = 0; i < s.size(); ++i) {
     if (!std::isfinite(s[i])) throw InvalidInput("a panel's arc lengths s must be finite");
     if (i > 0 && !(s[i] >= s[i - 1])) {
