@@ -25,12 +25,9 @@ void bindPatternResults(py::module_& m) {
              MeshCurve c;
              for (Eigen::Index i = 0; i < faces.size(); ++i) {
                const Eigen::Vector3d b = bary.row(i).transpose();
-               if (faces[i] < 0 || !b.allFinite() || b.minCoeff() < -1e-9 || std::abs(b.sum() - 1.0) > 1e-9) {
-                 std::ostringstream s;
-                 s << "MeshCurve point " << i << ": face " << faces[i] << " and barycentric (" << b.transpose()
-                   << ") must be a face index >= 0 and finite, non-negative barycentric coordinates that sum to 1";
-                 throw InvalidInput(s.str());
-               }
+               const std::string what = "MeshCurve point " + std::to_string(i);
+               if (faces[i] < 0) throw InvalidInput(what + ": face " + std::to_string(faces[i]) + " must be >= 0");
+               checkBarycentric(b, what);
                c.points.push_back({faces[i], b});
              }
              return c;

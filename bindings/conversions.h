@@ -130,8 +130,7 @@ inline SurfacePoint toSurfacePoint(const SurfaceMesh& m, const py::object& start
   const bool pair = (py::isinstance<py::tuple>(start) || py::isinstance<py::list>(start)) && py::len(start) == 2;
   if (pair) {
     auto t = py::reinterpret_borrow<py::sequence>(start);
-    if (!py::isinstance<py::int_>(t[0]) && !py::isinstance(t[0], py::module_::import("numpy").attr("integer")))
-      refuse();
+    if (!PyIndex_Check(t[0].ptr())) refuse();  // a Python or numpy integer, not a float
     SurfacePoint p;
     try {
       p = SurfacePoint{t[0].cast<int>(), t[1].cast<Eigen::Vector3d>()};

@@ -555,12 +555,15 @@ void SurfaceMesh::checkSurfacePoint(const SurfacePoint& p, const char* what) con
     s << what << ": face index " << p.face << " is out of range [0, " << numFaces() - 1 << "]";
     throw InvalidInput(s.str());
   }
-  const double sum = p.bary.sum();
-  if (!p.bary.allFinite() || p.bary.minCoeff() < -1e-9 || std::abs(sum - 1.0) > 1e-9) {
-    s << what << ": barycentric coordinates (" << p.bary[0] << ", " << p.bary[1] << ", " << p.bary[2]
-      << ") must be non-negative and sum to 1";
-    throw InvalidInput(s.str());
-  }
+  checkBarycentric(p.bary, what);
+}
+
+void checkBarycentric(const Eigen::Vector3d& w, const std::string& what) {
+  if (w.allFinite() && w.minCoeff() >= -1e-9 && std::abs(w.sum() - 1.0) <= 1e-9) return;
+  std::ostringstream s;
+  s << what << ": barycentric coordinates (" << w[0] << ", " << w[1] << ", " << w[2]
+    << ") must be finite, non-negative and sum to 1";
+  throw InvalidInput(s.str());
 }
 
 namespace {

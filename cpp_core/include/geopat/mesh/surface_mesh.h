@@ -38,6 +38,10 @@ struct alignas(64) FaceLayout {
   Eigen::Vector3d toWorld(const Eigen::Vector2d& q) const { return origin + q.x() * ex + q.y() * ey; }
 };
 
+/// Throws InvalidInput unless w is finite, non-negative and sums to 1 (to 1e-9): the barycentric
+/// coordinates of a surface point, checked without a mesh; `what` names the point.
+void checkBarycentric(const Eigen::Vector3d& w, const std::string& what);
+
 class SurfaceMesh {
  public:
   /// Builds and validates a mesh. Throws InvalidInput naming the first offending element:
