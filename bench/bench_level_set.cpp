@@ -1,10 +1,18 @@
-// Benchmark of the level-set method: Gauss-Newton (ours) against the thesis' derivative-free
-// BOBYQA and against L-BFGS, on cutty.off and parabolic_cyclide.off from the same start.
-// Prints the time to reach F within 1 % of the converged value and what the others reach in
-// the time they are given. Ratios are against Gauss-Newton measured in the same run.
+// Benchmark of the level-set method.
+// 1. Gauss-Newton (ours) against the thesis' derivative-free BOBYQA and against L-BFGS, on
+//    cutty.off and parabolic_cyclide.off from the same start: the time to reach F within 1 % of
+//    the converged value and what the others reach in the time they are given. Ratios are against
+//    Gauss-Newton measured in the same run.
+// 2. The default stop against the converged result (relative tolerance 1e-9, 100 iterations: the
+//    defaults before the stop rule changed) on surfaces not in the tests, at sizes up to 100k
+//    vertices: time, iterations, factorisations, F over the converged F, and how the time grows.
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/pattern/geodesic_web.h"
@@ -21,6 +29,81 @@ double timeTo(const LevelSetResult& r, double F) {
   for (size_t i = 0; i < r.energy.size(); ++i)
     if (r.energy[i] <= F) return r.seconds[i];
   return INFINITY;
+}
+
+// The monkey saddle z = x^3 - 3 x y^2 over [-1, 1]^2 on an n x n grid (2 (n-1)^2 triangles).
+SurfaceMesh monkeySaddle(int n) {
+  Eigen::MatrixX3d V(n * n, 3);
+  Eigen::MatrixX3i F(2 * (n - 1) * (n - 1), 3);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double x = -1 + 2.0 * j / (n - 1), y = -1 + 2.0 * i / (n - 1);
+      V.row(i * n + j) << x, y, x * x * x - 3 * x * y * y;
+    }
+  int f = 0;
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      const int a = i * n + j, b = a + 1, c = a + n + 1, d = a + n;
+      F.row(f++) << a, b, c;
+      F.row(f++) << a, c, d;
+    }
+  return SurfaceMesh(V, F);
+}
+
+// The BLAS this process loaded (CHOLMOD's dense kernels): the reference BLAS is several times slower.
+std::string blasInUse() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line, found = "unknown";
+  while (std::getline(maps, line)) {
+    if (line.find("openblas") != std::string::npos) return "OpenBLAS";
+    if (line.find("libblas.so") != std::string::npos) found = line.substr(line.find('/'));
+  }
+  return found;
+}
+
+void defaultStopTable() {
+  std::printf("\n%-26s %7s %9s %12s %8s %5s %12s %8s %5s %5s %8s\n", "surface (W)", "verts", "F0", "F_converged",
+              "s", "its", "F_default", "s", "its", "fact", "F/F_conv");
+  struct Case {
+    std::string name;
+    SurfaceMesh mesh;
+    double width;
+  };
+  std::vector<Case> cases;
+  const std::string data = GEOPAT_TEST_DATA;
+  cases.push_back({"parabolic_cyclide (1.5)", readMesh(data + "/parabolic_cyclide.off"), 1.5});
+  cases.push_back({"parabolic_cyclide (4)", readMesh(data + "/parabolic_cyclide.off"), 4.0});
+  std::vector<double> saddleN, saddleS;
+  for (int n : {100, 177, 317}) cases.push_back({"monkey saddle (2/15)", monkeySaddle(n), 2.0 / 15});
+  for (const Case& c : cases) {
+    const SurfaceMesh& m = c.mesh;
+    const Eigen::Vector3d mid = m.vertices().colwise().mean();
+    const Eigen::VectorXd phi0 = directionField(m, m.closestPoint(mid), Eigen::Vector3d(1, 0.3, 0), c.width);
+    LevelSetOptions ref;
+    ref.width = c.width;
+    ref.relativeTolerance = 1e-9;
+    ref.maxIterations = 100;
+    const LevelSetResult conv = levelSetPattern(m, phi0, ref);
+    LevelSetOptions o;
+    o.width = c.width;
+    const auto t0 = std::chrono::steady_clock::now();
+    const LevelSetResult def = levelSetPattern(m, phi0, o);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%-26s %7d %9.3f %12.4f %8.2f %5d %12.4f %8.2f %5d %5d %8.4f\n", c.name.c_str(), m.numVertices(),
+                conv.initial.total, conv.final.total, conv.seconds.back(), conv.iterations, def.final.total, s,
+                def.iterations, def.factorizations, def.final.total / conv.final.total);
+    if (c.name.rfind("monkey", 0) == 0) {
+      saddleN.push_back(m.numVertices());
+      saddleS.push_back(s);
+    }
+  }
+  const size_t k = saddleN.size() - 1;
+  std::printf(
+      "converged: relative tolerance 1e-9, at most 100 iterations (the defaults until 2026-12-18); default: 1e-4.\n"
+      "fact: Cholesky factorisations (the rest of the damped solves reuse one by conjugate gradients).\n"
+      "monkey saddle: time grows as n^%.2f from %d to %d vertices. BLAS: %s\n",
+      std::log(saddleS[k] / saddleS[0]) / std::log(saddleN[k] / saddleN[0]), int(saddleN[0]), int(saddleN[k]),
+      blasInUse().c_str());
 }
 
 }  // namespace
@@ -51,7 +134,7 @@ int main() {
       LevelSetOptions q = o;
       q.solver = s;
       q.timeLimit = bobyqa ? std::min(c.bobyqaCap, 100 * t1) : t1;
-      q.maxIterations = 100000000;
+      q.maxIterations = 1000000;
       q.relativeTolerance = 0;
       const LevelSetResult r = levelSetPattern(m, phi0, q);
       const double Fr = r.final.total, tg = timeTo(gn, Fr);
@@ -69,5 +152,6 @@ int main() {
       "budget: L-BFGS gets Gauss-Newton's time to 1 %% of its converged F, BOBYQA 100 times that (at most 30 / 60 s).\n"
       "ratio: that budget over Gauss-Newton's time to the energy the other reached (GN_s_to_it); '>': the other\n"
       "never got below the start (BOBYQA spends its first 2n+1 evaluations building its model).\n");
+  defaultStopTable();
   return 0;
 }

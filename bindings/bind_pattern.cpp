@@ -112,6 +112,8 @@ void bindPatternResults(py::module_& m) {
   ls.def_readonly("initial", &LevelSetResult::initial, "EnergyTerms at the start")
       .def_readonly("final", &LevelSetResult::final, "EnergyTerms at the end")
       .def_readonly("iterations", &LevelSetResult::iterations)
+      .def_readonly("factorizations", &LevelSetResult::factorizations,
+                    "Gauss-Newton: Cholesky factorisations (the other damped solves reuse one by conjugate gradients)")
       .def_readonly("stop", &LevelSetResult::stop, "PatternStop: converged, iteration_limit or time_limit")
       .def_readonly("levels", &LevelSetResult::levels, "per family, per level: its polylines (MeshCurve each)")
       .def_readonly("level_values", &LevelSetResult::levelValues, "per family: the value k of each level")

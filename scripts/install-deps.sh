@@ -3,7 +3,7 @@
 set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build ccache pkg-config
-  libeigen3-dev libopenmesh-dev libnlopt-cxx-dev libsuitesparse-dev pybind11-dev python3-dev python3-numpy
+  libeigen3-dev libopenmesh-dev libnlopt-cxx-dev libsuitesparse-dev libopenblas0-pthread pybind11-dev python3-dev python3-numpy
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev libtbb-dev
   libgtest-dev python3-pytest python3-ezdxf clang libclang-rt-14-dev

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "geopat/core/error.h"
+#include "geopat/core/least_squares.h"
 #include "geopat/geodesic/darboux.h"
 #include "geopat/geodesic/heat_distance.h"
 #include "geopat/mesh/mesh_io.h"
@@ -169,6 +170,65 @@ TEST(LevelSet, CuttyEnergyFallsMonotonicallyAndTheCurvatureTermCollapses) {
   EXPECT_LT(res.final.total, 0.2 * res.initial.total);
   EXPECT_LT(res.final.curvature, 0.05 * res.initial.curvature);
   EXPECT_GE(res.levels[0].size(), 20u);
+}
+
+// The default stop (relative tolerance 1e-4) against the former one (1e-9): the same minimum to
+// well within 1 % of F, in fewer iterations. Both on cutty.off, from planes across it.
+TEST(LevelSet, DefaultStopLiesWithinAPercentOfTheConvergedEnergy) {
+  const SurfaceMesh m = cutty();
+  const double W = 1.0;
+  const Eigen::VectorXd phi0 =
+      directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()), Eigen::Vector3d(1, 0.3, 0), W);
+  LevelSetOptions o;
+  o.width = W;
+  LevelSetOptions tight = o;
+  tight.relativeTolerance = 1e-9;
+  tight.maxIterations = 300;
+  const LevelSetResult def = levelSetPattern(m, phi0, o), conv = levelSetPattern(m, phi0, tight);
+  std::printf("cutty.off: default stop F %.6e after %d iterations (%d factorisations), tolerance 1e-9: F %.6e after %d\n",
+              def.final.total, def.iterations, def.factorizations, conv.final.total, conv.iterations);
+  EXPECT_EQ(def.stop, PatternStop::Converged);
+  EXPECT_LT(def.final.total, 1.01 * conv.final.total);
+  EXPECT_GE(def.final.total, conv.final.total);
+  EXPECT_LT(def.iterations, conv.iterations);
+}
+
+// Levenberg-Marquardt on 200 copies of Rosenbrock's function (r = 10 (y - x^2), 1 - x) from its
+// classic start (-1.2, 1), a zero-residual problem whose minimum is (1, 1). From there the
+// Gauss-Newton step and its halvings all raise F, so that mu is raised: those damped systems are
+// solved by conjugate gradients preconditioned with the iteration's factor.
+TEST(LeastSquares, RosenbrockReachesItsMinimumReusingTheFactor) {
+  const int blocks = 200, n = 2 * blocks;
+  const ResidualFunction rosenbrock = [blocks, n](const Eigen::VectorXd& x, Eigen::VectorXd& r,
+                                                  Eigen::SparseMatrix<double>* J) {
+    r.resize(n);
+    std::vector<Eigen::Triplet<double>> T;
+    for (int b = 0; b < blocks; ++b) {
+      const int i = 2 * b;
+      r[i] = 10 * (x[i + 1] - x[i] * x[i]);
+      r[i + 1] = 1 - x[i];
+      T.emplace_back(i, i + 1, 10.0);
+      T.emplace_back(i, i, -20 * x[i]);
+      T.emplace_back(i + 1, i, -1.0);
+    }
+    if (J) {
+      J->resize(n, n);
+      J->setFromTriplets(T.begin(), T.end());
+    }
+  };
+  Eigen::VectorXd x(n);
+  for (int b = 0; b < blocks; ++b) x.segment<2>(2 * b) << -1.2, 1.0;
+  LeastSquaresOptions o;
+  o.maxIterations = 200;
+  o.relativeTolerance = 1e-14;
+  o.absoluteTolerance = 1e-24;
+  const LeastSquaresReport rep = levenbergMarquardt(rosenbrock, x, o);
+  std::printf("Rosenbrock x %d: F %.3e -> %.3e in %d iterations, %d factorisations, %d CG iterations\n", blocks,
+              rep.initial, rep.final, rep.iterations, rep.factorizations, rep.cgIterations);
+  EXPECT_EQ(rep.stop, LeastSquaresStop::Converged);
+  EXPECT_LT((x - Eigen::VectorXd::Ones(n)).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_GT(rep.cgIterations, 0);               // some damped systems were solved on a factor...
+  EXPECT_LT(rep.factorizations, rep.iterations + 4);  // ...not refactorised
 }
 
 TEST(LevelSet, DistanceFieldIsTheSignedDistanceToTheSource) {

@@ -2,9 +2,32 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
+#include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 
 namespace geopat {
+
+namespace {
+
+using Factor = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>;
+
+// A Cholesky factor of a nearby matrix as the preconditioner of Eigen's conjugate gradients.
+struct FactorPreconditioner {
+  const Factor* factor = nullptr;
+  FactorPreconditioner() = default;
+  template <typename M>
+  explicit FactorPreconditioner(const M&) {}
+  template <typename M>
+  FactorPreconditioner& analyzePattern(const M&) { return *this; }
+  template <typename M>
+  FactorPreconditioner& factorize(const M&) { return *this; }
+  template <typename M>
+  FactorPreconditioner& compute(const M&) { return *this; }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return factor->solve(b); }
+  Eigen::ComputationInfo info() const { return Eigen::Success; }
+};
+
+}  // namespace
 
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
                                       const LeastSquaresOptions& o) {
@@ -14,8 +37,12 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   double F = r.squaredNorm(), mu = 1e-6;
   LeastSquaresReport rep;
   rep.initial = F;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
+  rep.evaluations = 1;
+  Factor llt;
   Eigen::Index analysed = -1;
+  double factoredMu = 0;  // the damping of the matrix llt holds a factor of...
+  int factoredIt = -1;    // ...and the iteration whose J^T J it was
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
   for (int it = 0; it < o.maxIterations; ++it) {
     const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
@@ -25,18 +52,41 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
     for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
       Eigen::SparseMatrix<double> A = JtJ;
       for (int k = 0; k < A.rows(); ++k) A.coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
-      if (A.nonZeros() != analysed) {
-        llt.analyzePattern(A);
-        analysed = A.nonZeros();
+      Eigen::VectorXd d;
+      bool solved = false;
+      // an inexact solve by conjugate gradients, preconditioned with the factor of this iteration's
+      // matrix at a smaller damping (its condition number is then at most mu / factoredMu)
+      if (factoredIt == it && mu <= 16 * factoredMu) {
+        cg.setMaxIterations(30);
+        cg.setTolerance(1e-6);
+        cg.compute(A);
+        cg.preconditioner().factor = &llt;
+        d = cg.solve(-g);
+        solved = cg.info() == Eigen::Success;
+        rep.cgIterations += static_cast<int>(cg.iterations());
       }
-      llt.factorize(A);
-      if (llt.info() != Eigen::Success) {
-        mu *= 10;
-        continue;
+      if (!solved) {
+        if (A.nonZeros() != analysed) {
+          llt.analyzePattern(A);
+          analysed = A.nonZeros();
+        }
+        llt.factorize(A);
+        ++rep.factorizations;
+        if (llt.info() != Eigen::Success) {
+          factoredIt = -1;
+          mu *= 10;
+          continue;
+        }
+        factoredIt = it;
+        factoredMu = mu;
+        d = llt.solve(-g);
       }
-      const Eigen::VectorXd d = llt.solve(-g);
+      // the linear model's decrease of F along d: -(2 g.d + |J d|^2); a larger mu predicts less still
+      const double predicted = -(2 * g.dot(d) + (J * d).squaredNorm());
+      if (!(predicted > o.relativeTolerance * F)) break;
       for (double step = 1; step > 0.1 && !accepted; step *= 0.5) {
         residuals(x + step * d, rNew, nullptr);
+        ++rep.evaluations;
         const double FNew = rNew.squaredNorm();
         if (!(FNew < F)) continue;
         accepted = true;
@@ -58,6 +108,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       break;
     }
     residuals(x, r, &J);
+    ++rep.evaluations;
   }
   rep.final = F;
   return rep;

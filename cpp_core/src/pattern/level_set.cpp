@@ -41,6 +41,7 @@ void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOpti
       [&E](const Eigen::VectorXd& phi, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J) { E.residuals(phi, r, J); },
       x, lo);
   res.iterations = rep.iterations;
+  res.factorizations = rep.factorizations;
   res.stop = rep.stop == LeastSquaresStop::Stopped     ? PatternStop::TimeLimit
              : rep.stop == LeastSquaresStop::Converged ? PatternStop::Converged
                                                        : PatternStop::IterationLimit;
@@ -104,6 +105,11 @@ void nloptMinimise(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOp
     rc = nlopt::ROUNDOFF_LIMITED;  // as far as round-off lets it go: keep the best point
   } catch (const nlopt::forced_stop&) {
     rc = nlopt::FORCED_STOP;  // the callback cancelled or threw: see below
+  } catch (const std::runtime_error&) {
+    // nlopt's generic failure: L-BFGS's line search finds no lower point (seen with ftol_rel = 0 near the
+    // minimum). The best point seen is kept, as at the round-off limit; anything else is rethrown.
+    if (ctx.error || ctx.cancelled || ctx.evals == 0) throw;
+    rc = nlopt::ROUNDOFF_LIMITED;
   }
   if (ctx.error) std::rethrow_exception(ctx.error);
   if (ctx.cancelled) throw Cancelled("level-set optimisation cancelled");

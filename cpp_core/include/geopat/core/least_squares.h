@@ -13,7 +13,8 @@ using ResidualFunction =
 
 struct LeastSquaresOptions {
   int maxIterations = 100;
-  /// Converged when an iteration lowers F by less than this fraction of F...
+  /// Converged when an iteration lowers F (or the linear model predicts it would) by less than
+  /// this fraction of F...
   double relativeTolerance = 1e-9;
   /// ...or F falls to this value (a zero-residual problem at round-off).
   double absoluteTolerance = 0;
@@ -30,13 +31,18 @@ enum class LeastSquaresStop {
 
 struct LeastSquaresReport {
   int iterations = 0;
+  int factorizations = 0;  ///< Cholesky factorisations of J^T J + damping (one or more per iteration)
+  int evaluations = 0;     ///< evaluations of r (with or without J)
+  int cgIterations = 0;    ///< conjugate-gradient iterations of inexact solves
   double initial = 0, final = 0;  ///< F at the start and at the end
   LeastSquaresStop stop = LeastSquaresStop::IterationLimit;
 };
 
 /// Levenberg-Marquardt: (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal Cholesky
-/// factorisation (CHOLMOD), a backtracking line search along d before mu is raised, mu / 3
-/// after each accepted step. x is updated in place; F never rises.
+/// factorisation (CHOLMOD; the ordering is computed once), up to three shortened steps along d
+/// (parabolic interpolation) before mu is raised, mu adapted to the gain ratio (Nielsen).
+/// Converged when an accepted step lowers F by less than relativeTolerance F, or when even the
+/// linear model predicts less than that. x is updated in place; F never rises.
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
                                       const LeastSquaresOptions& options = {});
 

@@ -17,6 +17,7 @@ struct LevelSetResult {
   std::vector<double> seconds;  ///< when each entry of `energy` was reached, from the start
   LevelSetEnergy::Terms initial, final;
   int iterations = 0;                              ///< iterations (GN) or evaluations (nlopt)
+  int factorizations = 0;  ///< Gauss-Newton: Cholesky factorisations (other damped solves reuse one)
   PatternStop stop = PatternStop::IterationLimit;  ///< Converged, IterationLimit or TimeLimit
   // Per family (a single pattern has one): the levels phi_i = k, ascending, as joined polylines.
   std::vector<std::vector<std::vector<MeshCurve>>> levels;

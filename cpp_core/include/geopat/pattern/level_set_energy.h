@@ -24,8 +24,10 @@ struct LevelSetOptions {
   LevelSetSolver solver = LevelSetSolver::GaussNewton;
   /// Gauss-Newton: iterations; L-BFGS and BOBYQA: energy evaluations.
   int maxIterations = 100;
-  /// Stop when an iteration lowers F by less than this fraction of F.
-  double relativeTolerance = 1e-9;
+  /// Stop when an iteration lowers F by less than this fraction of F. The default 1e-4: the
+  /// level curves' geodesic curvature and spacing terms no longer change to 0.01 % an iteration;
+  /// on unseen surfaces F then lies within 0.01 % of F at 1e-12 (make bench, level-set table).
+  double relativeTolerance = 1e-4;
   /// Wall-clock limit in seconds (0: none); the best point so far is kept.
   double timeLimit = 0;
   /// Called after each iteration with iteration / maxIterations; returning false cancels (Cancelled).
