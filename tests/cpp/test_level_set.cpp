@@ -21,6 +21,12 @@ namespace {
 
 SurfaceMesh cutty() { return readMesh(std::string(GEOPAT_TEST_DATA) + "/cutty.off"); }
 
+// A start of planes across the mesh, whose sections are not geodesics: levels at spacing W across
+// the direction (1, 0.3, 0) through the vertex centroid.
+Eigen::VectorXd planesAcross(const SurfaceMesh& m, double W) {
+  return directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()), Eigen::Vector3d(1, 0.3, 0), W);
+}
+
 // Worst relative error of the analytic gradient against central differences at a few vertices.
 double worstGradientError(const LevelSetEnergy& E, const Eigen::VectorXd& phi, const std::vector<int>& at) {
   Eigen::VectorXd g;
@@ -155,9 +161,7 @@ TEST(LevelSet, GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls) {
 TEST(LevelSet, CuttyEnergyFallsMonotonicallyAndTheCurvatureTermCollapses) {
   const SurfaceMesh m = cutty();
   const double W = 1.0;
-  // start: planes across the roof, whose sections are not geodesics
-  const Eigen::VectorXd phi0 =
-      directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()), Eigen::Vector3d(1, 0.3, 0), W);
+  const Eigen::VectorXd phi0 = planesAcross(m, W);
   LevelSetOptions o;
   o.width = W;
   const LevelSetResult res = levelSetPattern(m, phi0, o);
@@ -177,8 +181,7 @@ TEST(LevelSet, CuttyEnergyFallsMonotonicallyAndTheCurvatureTermCollapses) {
 TEST(LevelSet, DefaultStopLiesWithinAPercentOfTheConvergedEnergy) {
   const SurfaceMesh m = cutty();
   const double W = 1.0;
-  const Eigen::VectorXd phi0 =
-      directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()), Eigen::Vector3d(1, 0.3, 0), W);
+  const Eigen::VectorXd phi0 = planesAcross(m, W);
   LevelSetOptions o;
   o.width = W;
   LevelSetOptions tight = o;
