@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the comparisons against other libraries in a throwaway virtual environment:
-# potpourri3d (geometry-central's tracer and heat method) for speed, pygeodesic (exact MMP geodesic distance)
+# potpourri3d (geometry-central's tracer, heat method and FlipOut shortest paths) for speed, pygeodesic (exact MMP geodesic distance)
 # for accuracy. Neither is a dependency of the project; without PyPI they are skipped.
 set -u
 VENV=${GEOPAT_BENCH_VENV:-/tmp/geopat-bench-venv}
@@ -18,5 +18,7 @@ RUN=/usr/bin/python3
 "$RUN" bench/compare_potpourri3d.py
 echo
 "$RUN" bench/compare_heat.py
+echo
+"$RUN" bench/compare_shortest.py
 echo
 "$RUN" bench/compare_exact_geodesic.py

@@ -128,7 +128,7 @@ void checkVerticesAndTriangles(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i
   }
 }
 
-// More than two faces on an undirected edge is non-manifold.
+// More than two faces on an undirected edge is non-manifold (named here, found by linkNeighbours).
 void checkManifoldEdges(const Eigen::MatrixX3i& F) {
   const int nf = static_cast<int>(F.rows());
   std::unordered_map<std::uint64_t, int> uses;
@@ -186,7 +186,8 @@ bool orientable(const Eigen::MatrixX3i& F) {
   return true;
 }
 
-// The directed edges (a, b) -> face; two faces running along an edge the same way is refused.
+// Two faces running along an edge the same way is refused, with the reason (linkNeighbours finds
+// that there is such an edge, this names it).
 std::unordered_map<std::uint64_t, int> directedEdges(const Eigen::MatrixX3i& F) {
   const int nf = static_cast<int>(F.rows());
   std::unordered_map<std::uint64_t, int> directed;
@@ -214,8 +215,7 @@ std::unordered_map<std::uint64_t, int> directedEdges(const Eigen::MatrixX3i& F) 
 
 SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) : V_(V), F_(F) {
   checkVerticesAndTriangles(V, F);
-  checkManifoldEdges(F);
-  linkNeighbours(directedEdges(F));
+  linkNeighbours();
   buildFans();
   buildTopology();
   buildGeometry();
@@ -265,27 +265,49 @@ void SurfaceMesh::buildBoxTree() {
   }
 }
 
-void SurfaceMesh::linkNeighbours(const std::unordered_map<std::uint64_t, int>& directed) {
-  const int nf = numFaces();
+void SurfaceMesh::linkNeighbours() {
+  // The twin of half-edge (f, k), a -> b, is the half-edge b -> a: looked up in the list of b's
+  // outgoing half-edges (counting sort by origin: linear time, a vertex's few entries together).
+  const int nf = numFaces(), nv = numVertices();
   const auto& F = F_;
+  std::vector<int> start(nv + 1, 0), out(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) ++start[F(f, k) + 1];
+  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) out[fill[F(f, k)]++] = 3 * f + k;
+  }
+  const auto target = [&F](int h) { return F(h / 3, (h % 3 + 1) % 3); };
   adj_.assign(3 * nf, -1);
   adjEdge_.assign(3 * nf, -1);
   numEdges_ = 0;
-  for (int f = 0; f < nf; ++f)
+  bool consistent = true;  // no edge of more than two faces, no two faces along an edge the same way
+  for (int f = 0; f < nf && consistent; ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
-      auto it = directed.find(edgeKey(b, a));
-      if (it != directed.end()) {
-        const int g = it->second;
-        int kk = 0;
-        while (!(F(g, kk) == b && F(g, (kk + 1) % 3) == a)) ++kk;
-        adj_[3 * f + k] = g;
-        adjEdge_[3 * f + k] = kk;
+      int same = 0, twins = 0, twin = -1;
+      for (int i = start[a]; i < start[a + 1]; ++i) same += target(out[i]) == b;
+      for (int i = start[b]; i < start[b + 1]; ++i)
+        if (target(out[i]) == a) ++twins, twin = out[i];
+      if (same > 1 || twins > 1) {
+        consistent = false;
+        break;
+      }
+      if (twin >= 0) {
+        adj_[3 * f + k] = twin / 3;
+        adjEdge_[3 * f + k] = twin % 3;
         if (a < b) ++numEdges_;
       } else {
         ++numEdges_;
       }
     }
+  if (consistent) return;
+  // name the first offending edge and face as the scans in face order do
+  checkManifoldEdges(F);
+  directedEdges(F);
+  throw Error("internal: an edge of more than two faces or of one direction twice was not named");
 }
 
 void SurfaceMesh::buildFans() {
@@ -346,12 +368,13 @@ void SurfaceMesh::buildTopology() {
     for (int k = 0; k < 3; ++k)
       if (adj_[3 * f + k] >= 0) uf.unite(f, adj_[3 * f + k]);
   faceComponent_.assign(nf, -1);
-  std::unordered_map<int, int> ids;
+  std::vector<int> id(nf, -1);  // per root face: its component's number, in order of first face
+  numComponents_ = 0;
   for (int f = 0; f < nf; ++f) {
-    auto [it, fresh] = ids.emplace(uf.find(f), static_cast<int>(ids.size()));
-    faceComponent_[f] = it->second;
+    int& c = id[uf.find(f)];
+    if (c < 0) c = numComponents_++;
+    faceComponent_[f] = c;
   }
-  numComponents_ = static_cast<int>(ids.size());
   om_ = std::make_unique<OM>();
   auto& m = om_->mesh;
   m.reserve(nv, numEdges_, nf);

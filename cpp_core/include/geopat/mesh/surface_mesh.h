@@ -159,7 +159,7 @@ class SurfaceMesh {
  private:
   friend struct SurfaceMeshAccess;
   struct OM;  // OpenMesh half-edge structure, hidden
-  void linkNeighbours(const std::unordered_map<std::uint64_t, int>& directedEdges);  ///< adj_, adjEdge_, numEdges_
+  void linkNeighbours();  ///< adj_, adjEdge_, numEdges_; refuses non-manifold and inconsistently oriented edges
   void buildFans();  ///< vertexFace_, boundaryVertex_; refuses non-manifold vertices
   void buildTopology();
   void buildGeometry();
