@@ -7,28 +7,8 @@ potpourri3d is not a dependency of the project. Both get the same mesh and the s
 each time is its factorisation plus one distance solve, the best of two runs.
 """
 
-import os
-import sys
-import time
-
 import numpy as np
-
-sys.path.insert(0, os.environ.get("GEOPAT_MOD", "build/Mod/GeodesicPatterns"))
-import geopat  # noqa: E402
-
-try:
-    import potpourri3d as pp3d
-except ImportError:  # pragma: no cover - depends on the benchmark environment
-    pp3d = None
-
-
-def best_of(n, f):
-    best, out = float("inf"), None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
+from baseline import best_of, geopat, pp3d
 
 
 def main():

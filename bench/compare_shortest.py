@@ -8,28 +8,10 @@ about 2 radians apart (not antipodal: there every great circle is shortest). Eac
 building (the mesh from the arrays and the solver) and one path, each timed, the best of two runs.
 """
 
-import os
-import sys
 import time
 
 import numpy as np
-
-sys.path.insert(0, os.environ.get("GEOPAT_MOD", "build/Mod/GeodesicPatterns"))
-import geopat  # noqa: E402
-
-try:
-    import potpourri3d as pp3d
-except ImportError:  # pragma: no cover - depends on the benchmark environment
-    pp3d = None
-
-
-def best_of(n, f):
-    best, out = float("inf"), None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        out = f()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
+from baseline import best_of, geopat, pp3d
 
 
 def polyline_length(P):
