@@ -987,22 +987,22 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="219"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="247"/>
         <source>Pick</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="222"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="250"/>
         <source>Click on the face in the 3D view to place this point</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="477"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="573"/>
         <source>Not computed: see the report view for the reason.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="503"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="608"/>
         <source>click on</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1177,12 +1177,12 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="140"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="139"/>
         <source>Pattern: spacing off the width</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="181"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="180"/>
         <source>Planks: offset from the surface</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1192,17 +1192,17 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="295"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/view_providers.py" line="277"/>
         <source>Gaussian curvature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="293"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="326"/>
         <source>Aim</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="296"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="329"/>
         <source>Click on the face in the 3D view: the direction points there</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1222,25 +1222,40 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/progress.py" line="23"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/progress.py" line="29"/>
         <source>Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/progress.py" line="27"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/progress.py" line="33"/>
         <source>Geodesic Patterns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="580"/>
+        <source>Preview on a mesh %gx coarser; the full mesh follows when you pause.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="451"/>
+        <source>Update dependent objects</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="453"/>
+        <source>Recompute the objects that depend on this one at every edit too (otherwise at OK)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>GeodesicPatterns_Admissibility</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="347"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="348"/>
         <source>Admissibility</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="354"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="355"/>
         <source>Checks every panel against a material (strain, width limit, bending, shear): select a Panels object, then choose the material and thickness; the thesis&apos; Tab. 2 goes to a spreadsheet</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1248,12 +1263,12 @@
 <context>
     <name>GeodesicPatterns_Curvature</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="251"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="252"/>
         <source>Curvature analysis</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="252"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="253"/>
         <source>The Gaussian curvature of a face, shown on its tessellation from blue (saddles, K &lt; 0) through white to red (domes), with a colour bar in 1/m2: select a face, several faces or a mesh</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1261,12 +1276,12 @@
 <context>
     <name>GeodesicPatterns_ExampleRoof</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="89"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="90"/>
         <source>Example roof</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="84"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="85"/>
         <source>Adds the bundled example: a doubly curved B-spline roof, 40 m x 30 m</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1274,12 +1289,12 @@
 <context>
     <name>GeodesicPatterns_Export</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="485"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="486"/>
         <source>Export for the workshop</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="480"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="481"/>
         <source>Writes panels.dxf (CUT, MARK, TEXT; every board and piece named), schedule.csv and the shop drawings as PDF and SVG into a folder: select a Nesting object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1287,12 +1302,12 @@
 <context>
     <name>GeodesicPatterns_Geodesic</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="114"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="115"/>
         <source>Geodesic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="109"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="110"/>
         <source>Straightest geodesic on a face: select a face, several faces or a mesh (the click point is the start), then set the direction and length</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1300,12 +1315,12 @@
 <context>
     <name>GeodesicPatterns_GridshellLaths</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="403"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="404"/>
         <source>Gridshell laths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="410"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="411"/>
         <source>The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and crossing angles (export them with Export for the workshop): select a GeodesicWeb object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1313,12 +1328,12 @@
 <context>
     <name>GeodesicPatterns_MakeAdmissible</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="366"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="367"/>
         <source>Make admissible</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="361"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="362"/>
         <source>Narrows the pattern and its panels to the widest width every panel passes: select an Admissibility object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1326,12 +1341,12 @@
 <context>
     <name>GeodesicPatterns_Nest</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="389"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="390"/>
         <source>Nest on boards</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="396"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="397"/>
         <source>Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto boards or sheets of the stock catalogue (the one with the best yield unless you choose): select a FlatPanels object, then set the board, kerf, stock length and stagger</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1339,12 +1354,12 @@
 <context>
     <name>GeodesicPatterns_Panels</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="299"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="300"/>
         <source>Panels</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="306"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="307"/>
         <source>Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset from the surface: select a geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1352,12 +1367,12 @@
 <context>
     <name>GeodesicPatterns_Pattern</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="241"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="242"/>
         <source>Geodesic pattern</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="246"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="247"/>
         <source>A family of geodesics at the plank width on a face: select a face, several faces or a mesh (the click point is on the source geodesic), then choose the method and the width</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1365,12 +1380,12 @@
 <context>
     <name>GeodesicPatterns_ShopDrawings</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="422"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="423"/>
         <source>Shop drawings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="417"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="418"/>
         <source>TechDraw sheets (A3) of the flat planks, each dimensioned with its ID and ruling marks, and a schedule sheet, kept up to date on every recompute: select a FlatPanels object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1378,12 +1393,12 @@
 <context>
     <name>GeodesicPatterns_ShortestGeodesic</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="145"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="146"/>
         <source>Shortest geodesic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="140"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="141"/>
         <source>Shortest geodesic between two points of a face: select a face, several faces or a mesh (the click point is the start; a selected vertex, if any, is the end), then pick the end on the face</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1391,12 +1406,12 @@
 <context>
     <name>GeodesicPatterns_Unroll</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="311"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="312"/>
         <source>Unroll</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="318"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="319"/>
         <source>The exact developments of the panels, side by side in the XY plane: select a Panels object</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1404,12 +1419,12 @@
 <context>
     <name>GeodesicPatterns_Web</name>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="261"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="262"/>
         <source>Geodesic web</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="262"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/commands.py" line="263"/>
         <source>Two or three families of geodesics crossing at a given angle (a gridshell&apos;s beams and joints): select a face, several faces or a mesh (the click point is on the first source geodesic)</source>
         <translation type="unfinished"></translation>
     </message>

@@ -433,6 +433,46 @@ def _():
     }
 
 
+@step("the preview: the edited object only, a coarse mesh first")
+def _():
+    from freecad.geodesic_patterns.gui import panel_base
+
+    doc, pat, pan = state["doc"], state["pattern"], state["panels"]
+    width = pat.Width.Value
+    saved = panel_base.COARSE_AFTER
+    panel_base.COARSE_AFTER = 0.0  # every preview counts as slow: the second edit goes coarse first
+    out = {}
+    try:
+        Gui.ActiveDocument.setEdit(pat.Name, 0)
+        settle()
+        out["full_triangles"] = pat.MeshTriangles
+        out["dependents_box"] = bool(panel_form().findChildren(QtGui.QCheckBox, "updateDependents"))
+        mark = len(console_text())
+        type_into(field("Width"), "1600 mm")  # the first edit: on the full mesh (its time is not known yet)
+        out["first"] = {"triangles": pat.MeshTriangles, "panels_state": list(pan.State), "echo": console_since(mark)}
+        type_into(field("Width"), "1700 mm")  # previewed on the coarse mesh, then refined after a pause
+        out["coarse"] = {"triangles": pat.MeshTriangles, "text": field("result").text(), "width": pat.Width.Value}
+        settle(panel_base.REFINE_AFTER + 0.7)
+        out["refined"] = {"triangles": pat.MeshTriangles, "text": field("result").text()}
+        type_into(field("Width"), "1800 mm")  # coarse again, and OK before the pause
+        out["coarse_again"] = pat.MeshTriangles
+        ok()
+        out["after_ok"] = {
+            "triangles": pat.MeshTriangles,
+            "width": pat.Width.Value,
+            "pattern_state": list(pat.State),
+            "panels_state": list(pan.State),
+            "coarsening": getattr(pat.Proxy, "preview_coarsening", 1.0),
+        }
+    finally:
+        panel_base.COARSE_AFTER = saved
+        if Gui.Control.activeDialog():
+            Gui.Control.closeDialog()
+        pat.Width = width
+        doc.recompute()
+    return out
+
+
 @step("legends of the false colours")
 def _():
     from freecad.geodesic_patterns.gui import legend

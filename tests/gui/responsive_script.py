@@ -1,7 +1,8 @@
 """Runs inside a real FreeCAD window (under Xvfb): recomputes a level-set pattern on the roof
 (MaxEdgeLength 250 mm, 60 iterations: issue 13's case) while a 20 ms timer beats, first with
-FreeCAD's own progress indicator (as before), then with the workbench's progress dialog, and
-records the longest time the window went without processing events; then presses the dialog's
+FreeCAD's own progress indicator (as before), then with the workbench's progress dialog (the
+computation in a worker thread), then with a new tessellation, then panels along it, and records
+the longest time the window went without processing events in each; then presses the dialog's
 Cancel one second into a recompute. Writes $GEOPAT_GUI_OUT/result.json. Launched by
 test_gui_responsive.py."""
 
@@ -57,6 +58,18 @@ def run():
         result["after"] = timed_recompute(doc, pat)
         result["calls"] = progress.LAST.calls if progress.LAST else 0
         result["curves"] = pat.Curves
+        # a new tessellation and heat factorisation inside the recompute, which report no progress:
+        # they run in the worker thread too
+        pat.MaxEdgeLength = 240.0
+        result["fresh"] = timed_recompute(doc, pat)
+        # panels along the pattern: a computation of the core without progress calls
+        pat.MaxEdgeLength = 250.0
+        doc.recompute()
+        panels = api.make_panels(pat)
+        result["panels"] = timed_recompute(doc, panels)
+        result["panels_count"] = panels.Panels
+        pat.touch()
+        doc.recompute()
         edges = len(pat.Shape.Edges)
         # Cancel one second into a recompute
         pressed = {}

@@ -30,7 +30,7 @@ def test_a_length_typed_in_metres(steps):
     got = step(steps, "type 1.5 m into the width")
     assert got["width"] == 1500.0  # not 1.5 mm
     assert "GeodesicPattern').Width = '1500.0 mm'" in got["echo"]  # the console shows the Python
-    assert "recompute()" in got["echo"] and got["state"] == ["Up-to-date"] and got["curves"] > 10
+    assert ".recompute([" in got["echo"] and got["state"] == ["Up-to-date"] and got["curves"] > 10
     assert os.path.getsize(got["screenshot"]) > 10000
 
 
@@ -96,6 +96,25 @@ def test_panels_and_unroll_panels(steps):
     assert got["ruling_angle"] == 15.0 and got["ruling_widget"] == "Gui::QuantitySpinBox"
     assert got["spacing"] == 500.0 and got["panels"] > 10
     assert got["panels_state"] == got["flat_state"] == ["Up-to-date"]
+
+
+def test_the_preview_recomputes_the_edited_object_on_a_coarse_mesh_first(steps):
+    got = step(steps, "the preview: the edited object only, a coarse mesh first")
+    full = got["full_triangles"]
+    assert got["dependents_box"]  # the pattern has panels depending on it
+    # an edit recomputes the pattern only: its panels wait (touched) for OK
+    assert got["first"]["triangles"] == full and "Touched" in got["first"]["panels_state"]
+    assert ".recompute([App.getDocument(" in got["first"]["echo"]
+    # a slow preview: the next edit on a mesh 2x coarser (about a quarter of the triangles), said so
+    assert got["coarse"]["triangles"] < 0.5 * full and got["coarse"]["width"] == 1700.0
+    assert "coarser" in got["coarse"]["text"]
+    # refined on the full mesh after a pause
+    assert got["refined"]["triangles"] == full and "coarser" not in got["refined"]["text"]
+    # OK right after a coarse preview: what is kept is full, the dependents recomputed
+    assert got["coarse_again"] < 0.5 * full
+    after = got["after_ok"]
+    assert after["triangles"] == full and after["width"] == 1800.0 and after["coarsening"] == 1.0
+    assert after["pattern_state"] == ["Up-to-date"] and after["panels_state"] == ["Up-to-date"]
 
 
 def test_every_false_colour_view_has_a_legend_with_values_and_units(steps):

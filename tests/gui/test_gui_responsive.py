@@ -20,14 +20,25 @@ def measured():
         "%.2f s with the dialog (stalled %.2f s at most; %d progress calls); Cancel stopped it %.3f s after the press"
         % (t0, gap0, t1, gap1, got["calls"], got["cancel"]["stopped_after"])
     )
+    print(
+        "with a new 240 mm tessellation and heat factorisation: %.2f s, stalled %.2f s at most; "
+        "%d panels: %.2f s, stalled %.2f s at most" % (*got["fresh"], got["panels_count"], *got["panels"])
+    )
     return got
 
 
 def test_the_window_processes_events_during_a_long_recompute(measured):
     (t0, gap0), (_t1, gap1) = measured["before"], measured["after"]
     assert gap0 > 0.8 * t0  # before: frozen for (nearly) the whole recompute
-    assert gap1 < 0.5 * gap0 and measured["calls"] > 1
+    assert gap1 < 0.5 and gap1 < 0.5 * gap0 and measured["calls"] > 1
     assert measured["curves"] > 5
+
+
+def test_tessellation_heat_and_panels_do_not_freeze_the_window_either(measured):
+    # (none of them reports progress: only the worker thread keeps the window alive)
+    (t, gap), (_tp, gap_panels) = measured["fresh"], measured["panels"]
+    assert t > 1.0 and gap < 0.5
+    assert measured["panels_count"] > 5 and gap_panels < 0.5
 
 
 def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured):

@@ -242,7 +242,20 @@ class MeshedFaceFeature(Feature):
 
     def face_mesh(self, surface, obj):
         """The tessellation of a base (a compute.surfaces object or a Part face) at obj's settings."""
-        return TESSELLATIONS.mesh(as_surface(surface), obj.MaxEdgeLength.Value, obj.Deflection.Value)
+        return self.mesh_at(surface, mesh_settings(obj))
+
+    def mesh_at(self, surface, settings):
+        """The tessellation of a base at settings (mesh_settings of an object: no object needed, so
+        that it can be called off the main thread)."""
+        surface = as_surface(surface)
+        max_edge, deflection, coarsening = settings
+        if coarsening > 1:  # a task panel's quick preview: coarser by that factor
+            if not max_edge:  # the core's own choice (min(diagonal / 50, sqrt(area / 200))), made explicit
+                area = TESSELLATIONS.mesh(surface, 0.0, deflection).total_area()
+                max_edge = min(surface.diagonal / 50, (area / 200) ** 0.5)
+            max_edge *= coarsening
+            deflection *= coarsening**2
+        return TESSELLATIONS.mesh(surface, max_edge, deflection)
 
     def solver(self, kind, mesh):
         return TESSELLATIONS.solver(kind, mesh)
@@ -333,12 +346,14 @@ def new_face_feature(feature_class, base, sub_name, uv, doc, name, point=None):
 
 
 class CoreProgress:
-    """The progress callback (fraction -> bool) of a long computation of the core. Under the GUI,
-    the gui floor's progress dialog (set_progress_factory): it shows after 0.3 s, keeps the window
-    painted at every call of the core, and its Cancel (or Esc) makes the callback return False:
-    the core stops with geopat.Cancelled, the recompute fails and the document keeps its
-    previous shapes. Without one, FreeCAD's sequencer (Esc cancels where it is processed).
-    Without the GUI it reports nothing and never cancels."""
+    """The progress callback (fraction -> bool) of a long computation of the core, and ``run``,
+    which runs the computation. Under the GUI, the gui floor's progress dialog
+    (set_progress_factory): ``run`` computes in a worker thread while the window stays painted;
+    the dialog shows after 0.3 s and its Cancel (or Esc) makes the callback return False: the core
+    stops with geopat.Cancelled, the recompute fails and the document keeps its previous shapes.
+    Without one, FreeCAD's sequencer (Esc cancels where it is processed). Without the GUI it
+    reports nothing and never cancels. What ``run`` computes must not touch document objects:
+    read their properties before, write the results after."""
 
     STEPS = 100
 
@@ -372,12 +387,26 @@ class CoreProgress:
             return False
         return True
 
+    def run(self, fn):
+        """fn(): off the main thread under the GUI's dialog, here otherwise."""
+        if self.dialog is not None and hasattr(self.dialog, "run"):
+            return self.dialog.run(fn)
+        return fn()
+
     def __exit__(self, *exc):
         if self.dialog is not None:
             self.dialog.close()
         if self.bar is not None:
             self.bar.stop()
         return False
+
+
+def mesh_settings(obj):
+    """(MaxEdgeLength, Deflection in mm, coarsening) of an object: what its tessellation is made at.
+    The coarsening is 1 but while a task panel previews an edit on a coarser mesh first (the
+    proxy's transient ``preview_coarsening``, never saved): edges that many times longer."""
+    proxy = getattr(obj, "Proxy", None)
+    return obj.MaxEdgeLength.Value, obj.Deflection.Value, float(getattr(proxy, "preview_coarsening", 1.0))
 
 
 def add_mesh_properties(obj):

@@ -6,12 +6,14 @@ import FreeCAD as App
 
 from ..compute import panels
 from .base import (
+    CoreProgress,
     Feature,
     MeshedFaceFeature,
     add_enum,
     add_property,
     length_argument,
     linked_surface,
+    mesh_settings,
     saved_view_providers,
 )
 from .pattern import pattern_spec
@@ -162,20 +164,24 @@ class PanelsFeature(MeshedFaceFeature):
         # the binormal method follows the pattern's own curves; the tangent-developable method
         # needs the pattern at half its width, made here from the pattern's specification
         follow = pat.Proxy.in_memory(pat, "result") if obj.Method == "binormal" else None
-        mesh = follow.mesh if follow is not None else self.face_mesh(face, pat)
-        res = panels.panels_on_face(
-            face,
-            pat.Width.Value,
+        meshing, width = mesh_settings(pat), pat.Width.Value
+        settings = dict(
             method=obj.Method,
             panel_width=obj.PanelWidth.Value or None,
             min_ruling_angle=obj.MinRulingAngle.Value,
             tolerance=obj.FitTolerance.Value,
-            mesh=mesh,
             trim=obj.TrimToBoundary,
             border_rows=obj.BorderRows,
             pattern=follow,
             pattern_spec=pattern_spec(pat),
         )
+
+        def compute():  # off the main thread under the GUI: no document objects in here
+            mesh = follow.mesh if follow is not None else self.mesh_at(face, meshing)
+            return panels.panels_on_face(face, width, mesh=mesh, **settings)
+
+        with CoreProgress("Panels (%s)" % obj.Method) as progress:
+            res = progress.run(compute)
         self.result = res
         obj.Shape = Part.Compound(res.faces)
         obj.Panels = len(res.faces)

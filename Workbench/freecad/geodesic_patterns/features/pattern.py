@@ -11,6 +11,7 @@ from .base import (
     add_uv_properties,
     length_argument,
     linked_surface,
+    mesh_settings,
     new_face_feature,
     saved_view_providers,
     set_uv_property,
@@ -172,15 +173,16 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         import geopat
 
         face = linked_surface(obj.Face)
-        mesh = self.face_mesh(face, obj)
+        spec, level_set = pattern_spec(obj), obj.Method == "level set"
+        meshing = mesh_settings(obj)
+
+        def compute():  # off the main thread under the GUI: no document objects in here
+            mesh = self.mesh_at(face, meshing)
+            heat = self.solver(geopat.HeatDistanceSolver, mesh) if level_set else None
+            return mesh, patterns.pattern_on_face(face, spec=spec, mesh=mesh, progress=progress, heat=heat)
+
         with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
-            res = patterns.pattern_on_face(
-                face,
-                spec=pattern_spec(obj),
-                mesh=mesh,
-                progress=progress,
-                heat=self.solver(geopat.HeatDistanceSolver, mesh) if obj.Method == "level set" else None,
-            )
+            mesh, res = progress.run(compute)
         if not res.edges:
             raise ValueError("the pattern has no curves: check the source point and the width")
         obj.Shape = Part.Compound(res.edges)

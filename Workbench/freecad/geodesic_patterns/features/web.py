@@ -10,6 +10,7 @@ from .base import (
     add_uv_properties,
     length_argument,
     linked_surface,
+    mesh_settings,
     new_face_feature,
     saved_view_providers,
     set_uv_property,
@@ -83,23 +84,26 @@ class GeodesicWebFeature(MeshedFaceFeature):
         import geopat
 
         face = linked_surface(obj.Face)
-        mesh = self.face_mesh(face, obj)
+        meshing = mesh_settings(obj)
+        settings = dict(
+            families=obj.Families,
+            angle=obj.CrossingAngle.Value or None,
+            uv=uv_property(obj, "Source"),
+            source_angle=obj.SourceAngle.Value,
+            angle_weight=obj.AngleWeight,
+            lambda_=obj.Lambda,
+            nu=obj.Nu,
+            max_iterations=obj.MaxIterations,
+        )
+        width = obj.Width.Value
+
+        def compute():  # off the main thread under the GUI: no document objects in here
+            mesh = self.mesh_at(face, meshing)
+            heat = self.solver(geopat.HeatDistanceSolver, mesh)
+            return mesh, patterns.web_on_face(face, width, mesh=mesh, progress=progress, heat=heat, **settings)
+
         with CoreProgress("Geodesic web") as progress:
-            res = patterns.web_on_face(
-                face,
-                obj.Width.Value,
-                families=obj.Families,
-                angle=obj.CrossingAngle.Value or None,
-                uv=uv_property(obj, "Source"),
-                source_angle=obj.SourceAngle.Value,
-                mesh=mesh,
-                angle_weight=obj.AngleWeight,
-                lambda_=obj.Lambda,
-                nu=obj.Nu,
-                max_iterations=obj.MaxIterations,
-                progress=progress,
-                heat=self.solver(geopat.HeatDistanceSolver, mesh),
-            )
+            mesh, res = progress.run(compute)
         self.result = res  # the patterns.WebResult (levels, nodes), for the gridshell's laths
         edges = [e for fam in res.family_edges for e in fam]
         if not edges:

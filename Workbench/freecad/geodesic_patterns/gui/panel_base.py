@@ -7,14 +7,21 @@ for numbers, a check box, a combo box for enumerations, a line edit for text. Th
 the properties' own documentation. Rows that belong to some methods only are shown for them.
 
 Every edit is applied through ``FreeCADGui.doCommand``: it is echoed to the Python console as
-the Python that does it (a recorded macro replays it) and the object recomputes as a preview.
+the Python that does it (a recorded macro replays it) and the object recomputes as a preview,
+once the field is left (not at every keystroke). The preview recomputes the edited object only
+(and what it depends on); the objects that depend on it follow at OK, or at every edit when the
+panel's "Update dependent objects" box is ticked. Where the object's last full preview took
+longer than COARSE_AFTER seconds, an edit is previewed on a mesh COARSENING times coarser first,
+then on the full mesh once no edit has come for REFINE_AFTER seconds (and always before OK).
 Everything happens inside one transaction: OK commits it (one undo step), Cancel aborts it and
 restores what was there (or removes the object a command has just made), echoing that too.
 """
 
+import time
+
 import FreeCAD as App
 import FreeCADGui as Gui
-from PySide import QtGui
+from PySide import QtCore, QtGui
 
 from ..features.base import base_label
 from . import translate
@@ -26,6 +33,7 @@ QUANTITY_UNITS = {
     "App::PropertyAngle": "deg",
 }
 CONTEXT = "GeodesicPatterns"
+COARSE_AFTER, COARSENING, REFINE_AFTER = 1.0, 2.0, 0.8  # s, edge length factor, s
 
 
 class Row:
@@ -383,6 +391,10 @@ class EditPanel:
         if self.pickers:
             Gui.Selection.addObserver(self)
         self.preview = None
+        self.full_seconds = 0.0  # how long the last preview on the full mesh took
+        self.refine_timer = QtCore.QTimer()
+        self.refine_timer.setSingleShot(True)
+        self.refine_timer.timeout.connect(self.refine)
         self.show_rows()
         self.show_result()
         OPEN.append(self)
@@ -434,6 +446,12 @@ class EditPanel:
             lay.addRow(label, shown)
             self.rows.append((row, label, shown))
         self.extra_rows(lay)
+        self.dependents = None
+        if self.obj.InList:  # objects that depend on this one: previewed with it only when asked
+            self.dependents = QtGui.QCheckBox(translate("GeodesicPatterns", "Update dependent objects"))
+            self.dependents.setObjectName("updateDependents")
+            self.dependents.setToolTip(translate("GeodesicPatterns", "Recompute the objects that depend on this one at every edit too (otherwise at OK)"))  # fmt: skip
+            lay.addRow(self.dependents)
         self.result = QtGui.QLabel()
         self.result.setObjectName("result")
         self.result.setWordWrap(True)
@@ -486,11 +504,62 @@ class EditPanel:
         try:
             for prop, _value, text in changes:
                 Gui.doCommand("%s.%s = %s" % (ref, prop, text))
-            Gui.doCommand("App.getDocument(%r).recompute()" % self.doc.Name)
+            coarse = self.can_coarsen() and self.full_seconds > COARSE_AFTER
+            self.set_coarsening(COARSENING if coarse else 1.0)
+            seconds = self.recompute_preview()
+            if coarse:
+                self.refine_timer.start(int(1000 * REFINE_AFTER))  # restarted by every edit
+            else:
+                self.full_seconds = seconds
         except Exception as e:  # a value the property refuses: say so, keep the panel open
             App.Console.PrintError("%s: %s\n" % (translate(CONTEXT, self.TITLE), e))
         self.load()
         self.show_rows()
+        self.show_result()
+
+    def recompute_preview(self):
+        """Recomputes the edited object (and its dependents when the box is ticked); seconds."""
+        t0 = time.monotonic()
+        if self.dependents is not None and self.dependents.isChecked():
+            Gui.doCommand("App.getDocument(%r).recompute()" % self.doc.Name)
+        else:
+            Gui.doCommand("App.getDocument(%r).recompute([%s])" % (self.doc.Name, obj_ref(self.obj)))
+        return time.monotonic() - t0
+
+    def can_coarsen(self):
+        """Whether an edit may be previewed on a coarser mesh first: an object on a tessellated
+        face (not a mesh base, whose triangles are its own), dependents not previewed with it."""
+        base = (getattr(self.obj, "Face", None) or (None,))[0]
+        return (
+            "MaxEdgeLength" in self.obj.PropertiesList
+            and base is not None
+            and not base.isDerivedFrom("Mesh::Feature")
+            and not (self.dependents is not None and self.dependents.isChecked())
+        )
+
+    def coarsening(self):
+        return float(getattr(getattr(self.obj, "Proxy", None), "preview_coarsening", 1.0))
+
+    def set_coarsening(self, factor):
+        proxy = getattr(self.obj, "Proxy", None)
+        if proxy is None or factor == self.coarsening():
+            return
+        if factor == 1.0:
+            del proxy.preview_coarsening
+        else:
+            proxy.preview_coarsening = factor
+        self.obj.touch()
+
+    def refine(self):
+        """The full mesh, once the user has paused (or before OK): the coarse preview replaced."""
+        self.refine_timer.stop()
+        if self.closed or self.coarsening() == 1.0:
+            return
+        self.set_coarsening(1.0)
+        try:
+            self.full_seconds = self.recompute_preview()
+        except Exception as e:
+            App.Console.PrintError("%s: %s\n" % (translate(CONTEXT, self.TITLE), e))
         self.show_result()
 
     def result_text(self, obj):
@@ -504,9 +573,18 @@ class EditPanel:
             self.result.setText(translate("GeodesicPatterns", "Not computed: see the report view for the reason."))
         else:
             try:
-                self.result.setText(self.result_text(o))
+                text = self.result_text(o)
             except Exception as e:  # a result property of an older document, missing
-                self.result.setText(str(e))
+                text = str(e)
+            if self.coarsening() > 1:
+                text += (
+                    "\n"
+                    + translate(
+                        "GeodesicPatterns", "Preview on a mesh %gx coarser; the full mesh follows when you pause."
+                    )
+                    % self.coarsening()
+                )
+            self.result.setText(text)
 
     # picking a point on the base
     def start_picking(self, point, on):
@@ -546,8 +624,10 @@ class EditPanel:
     def accept(self):
         if self.closed:
             return True
+        self.full_seconds = 0.0  # what OK keeps is computed on the full mesh
         self.update()
-        if "Touched" in self.obj.State:
+        self.refine()
+        if any("Touched" in o.State for o in self.doc.Objects):  # the dependents, at the latest now
             Gui.doCommand("App.getDocument(%r).recompute()" % self.doc.Name)
         self.doc.commitTransaction()
         return self._close()
@@ -555,6 +635,8 @@ class EditPanel:
     def reject(self):
         if self.closed:
             return True
+        self.refine_timer.stop()
+        self.set_coarsening(1.0)
         doc = self.doc
         if self.created:
             # the command's transaction made the object: removed in it, the transaction aborted
@@ -587,6 +669,7 @@ class EditPanel:
 
     def _close(self):
         self.closed = True
+        self.refine_timer.stop()
         if self.pickers:
             Gui.Selection.removeObserver(self)
         if self.preview is not None:

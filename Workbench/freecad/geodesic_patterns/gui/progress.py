@@ -1,9 +1,15 @@
-"""The progress dialog of the core's long computations under the GUI (a level-set pattern, a web,
-a segmentation): application-modal, so that nothing else is edited while the recompute runs,
-shown once a computation has taken SHOW_AFTER seconds, with Cancel (and Esc). At every call of the
-core's progress callback it processes the window's events, at most every PAINT_EVERY seconds:
-the window repaints and the Cancel button answers between the core's iterations."""
+"""The progress dialog of the core's long computations under the GUI (a pattern, a web, panels):
+application-modal, so that nothing else is edited while the recompute runs, shown once a
+computation has taken SHOW_AFTER seconds, with Cancel (and Esc).
 
+The computation itself runs in a worker thread (``run``; the core releases the GIL), while the
+main thread processes the window's events every PAINT_EVERY seconds: the window repaints, the bar
+moves and Cancel answers whatever the core is doing (a tessellation, a factorisation, one long
+iteration). The core's progress callback (``step``) only records the fraction and returns False
+once Cancel was pressed; the core stops at its next call. Called on the main thread (a
+computation not given to ``run``), ``step`` processes the events itself, as before."""
+
+import threading
 import time
 
 from PySide import QtCore, QtGui
@@ -31,20 +37,63 @@ class ProgressDialog:
         self.dialog.setAutoReset(False)
         self.dialog.setValue(0)
         self.calls = 0  # the core's progress calls (for the GUI tests)
+        self.fraction = 0.0
+        self.worker = None
+        self.longest_wait = 0.0  # the longest the main thread went without processing events in run
         global CURRENT
         CURRENT = self
 
     def step(self, fraction):
         """The core's progress callback: False once Cancel was pressed."""
         self.calls += 1
-        now = time.monotonic()
-        if now - self.last >= PAINT_EVERY:
-            self.last = now
-            self.dialog.setValue(int(1000 * min(max(float(fraction), 0.0), 1.0)))
-            QtGui.QApplication.processEvents()
+        self.fraction = min(max(float(fraction), 0.0), 1.0)
+        if threading.current_thread() is threading.main_thread():
+            now = time.monotonic()
+            if now - self.last >= PAINT_EVERY:
+                self.last = now
+                self._paint()
+        return not self.cancelled
+
+    def _paint(self):
+        if self.calls == 0 and self.worker is not None:
+            self.dialog.setMaximum(0)  # no fraction reported (yet): a busy bar
+        elif self.dialog.maximum() != 1000:
+            self.dialog.setMaximum(1000)
+        self.dialog.setValue(int(1000 * self.fraction))
+        QtGui.QApplication.processEvents()
         if self.dialog.wasCanceled():
             self.cancelled = True
-        return not self.cancelled
+
+    def run(self, fn):
+        """fn() in a worker thread while this thread keeps the window alive; its result, or its
+        exception raised here."""
+        box = {}
+
+        def work():
+            try:
+                box["value"] = fn()
+            except BaseException as e:  # noqa: BLE001 - handed to the main thread as it is
+                box["error"] = e
+
+        self.worker = threading.Thread(target=work, name="GeodesicPatterns computation", daemon=True)
+        self.worker.start()
+        try:
+            last = time.monotonic()
+            while self.worker.is_alive():
+                self.worker.join(PAINT_EVERY)
+                now = time.monotonic()
+                self.longest_wait = max(self.longest_wait, now - last)
+                self._paint()
+                last = time.monotonic()
+        finally:
+            self.worker = None
+        if "error" in box:
+            raise box["error"]
+        if self.cancelled:  # pressed while a computation without progress calls ran: drop its result
+            import geopat
+
+            raise geopat.Cancelled("cancelled")
+        return box["value"]
 
     def close(self):
         global LAST, CURRENT
