@@ -122,8 +122,10 @@ bench: build
 	@$(BUILD)/bench/geopat_bench_tessellate
 	@echo "== against geometry-central (potpourri3d) and exact distances (pygeodesic), same run =="
 	@bash bench/compare.sh
-	@echo "== level-set method: Gauss-Newton against L-BFGS and BOBYQA (C++) =="
+	@echo "== level-set method: Gauss-Newton against L-BFGS and BOBYQA, and to convergence at 10k-100k vertices (C++) =="
 	@$(BUILD)/bench/geopat_bench_level_set
+	@echo "== scaling: every stage on the example roof at three sizes to about a million triangles =="
+	@GEOPAT_MOD=$(abspath $(BUILD))/Mod/GeodesicPatterns $(PYTHON) bench/scaling.py
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ) $(BUILD).configure.log $(BUILD_ASAN).configure.log $(BUILD_FUZZ).configure.log $(OUT)
