@@ -159,10 +159,13 @@ def test_shop_drawings_of_the_laths(roof_laths):
 
 
 def test_nodes_on_slivers_at_the_border_are_left_out_not_the_laths():
-    """At the default mesh the roof's web (W = 2500 mm) has curves that are slivers at the border
-    (under three points: no lath). The nodes on them were "on no lath" and the GridshellLaths
-    failed as a whole (the README's example did); they are left out and counted, and every node
-    kept lies on one lath of each family."""
+    """A level that is only a sliver at the border (under three points) makes no lath. The nodes on
+    it were "on no lath" and the GridshellLaths failed as a whole (the README's example did, at
+    W = 2500 mm on the default mesh, before the level-set stop changed on 2026-12-18 and the sliver
+    went): they are left out and counted, and every node kept lies on one lath of each family. The
+    web's level of family A carrying the most nodes is cut down to a sliver here."""
+    from types import SimpleNamespace
+
     doc = App.newDocument("Slivers")
     try:
         roof = api.make_example_roof(doc)
@@ -170,14 +173,35 @@ def test_nodes_on_slivers_at_the_border_are_left_out_not_the_laths():
         laths = api.make_gridshell_laths(web, lath_width=60.0)
         doc.recompute()
         assert "Invalid" not in laths.State, laths.State
-        shell = laths.Proxy.gridshell(laths)
-        assert laths.BorderNodes == shell.border_nodes > 0
         assert laths.Nodes + laths.BorderNodes == web.Nodes
+        res = web.Proxy.in_memory(web, "result")
+        core = res.core
+        fields = core.fields
+        on_level = {}
+        for node in core.nodes:
+            for fam, k in ((node.family_a, node.level_a), (node.family_b, node.level_b)):
+                if fam == 0:
+                    on_level[k] = on_level.get(k, 0) + 1
+        cut, count = max(on_level.items(), key=lambda kv: kv[1])
+        levels = [list(fam) for fam in fields.levels]
+        values = [list(v) for v in fields.level_values]
+        levels[0][values[0].index(cut)] = [[None, None]]  # a sliver: two points
+        sliver_web = SimpleNamespace(
+            mesh=res.mesh,
+            core=SimpleNamespace(
+                fields=SimpleNamespace(levels=levels, level_values=values),
+                node_points=core.node_points,
+                nodes=core.nodes,
+            ),
+        )
+        shell = gridshell.gridshell(sliver_web, 60.0)
+        assert shell.border_nodes == count > 0
+        assert len(shell.nodes) == web.Nodes - count
         on = {}
         for lath in shell.laths:
             for n in lath.nodes:
                 on.setdefault(n.node, []).append(lath.family)
-        assert len(on) == laths.Nodes and all(sorted(v) == [0, 1] for v in on.values())
-        print("roof web W=2500: %d nodes, %d on slivers at the border left out" % (laths.Nodes, laths.BorderNodes))
+        assert len(on) == len(shell.nodes) and all(sorted(v) == [0, 1] for v in on.values())
+        print("roof web W=2500: %d nodes, %d on a level cut to a sliver left out" % (len(shell.nodes), count))
     finally:
         App.closeDocument(doc.Name)
