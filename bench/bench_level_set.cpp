@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "geopat/mesh/mesh_io.h"
+#include "geopat/mesh/primitives.h"
 #include "geopat/pattern/geodesic_web.h"
 #include "geopat/pattern/initial_fields.h"
 #include "geopat/pattern/level_set.h"
@@ -30,25 +31,6 @@ double timeTo(const LevelSetResult& r, double F) {
   for (size_t i = 0; i < r.energy.size(); ++i)
     if (r.energy[i] <= F) return r.seconds[i];
   return INFINITY;
-}
-
-// The monkey saddle z = x^3 - 3 x y^2 over [-1, 1]^2 on an n x n grid (2 (n-1)^2 triangles).
-SurfaceMesh monkeySaddle(int n) {
-  Eigen::MatrixX3d V(n * n, 3);
-  Eigen::MatrixX3i F(2 * (n - 1) * (n - 1), 3);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double x = -1 + 2.0 * j / (n - 1), y = -1 + 2.0 * i / (n - 1);
-      V.row(i * n + j) << x, y, x * x * x - 3 * x * y * y;
-    }
-  int f = 0;
-  for (int i = 0; i + 1 < n; ++i)
-    for (int j = 0; j + 1 < n; ++j) {
-      const int a = i * n + j, b = a + 1, c = a + n + 1, d = a + n;
-      F.row(f++) << a, b, c;
-      F.row(f++) << a, c, d;
-    }
-  return SurfaceMesh(V, F);
 }
 
 // The BLAS this process loaded (CHOLMOD's dense kernels): the reference BLAS is several times slower.
@@ -75,7 +57,7 @@ void defaultStopTable() {
   cases.push_back({"parabolic_cyclide (1.5)", readMesh(data + "/parabolic_cyclide.off"), 1.5});
   cases.push_back({"parabolic_cyclide (4)", readMesh(data + "/parabolic_cyclide.off"), 4.0});
   std::vector<double> saddleN, saddleS;
-  for (int n : {100, 177, 317}) cases.push_back({"monkey saddle (2/15)", monkeySaddle(n), 2.0 / 15});
+  for (int n : {100, 177, 317}) cases.push_back({"monkey saddle (2/15)", makeMonkeySaddle(1.0, n - 1), 2.0 / 15});
   for (const Case& c : cases) {
     const SurfaceMesh& m = c.mesh;
     const Eigen::Vector3d mid = m.vertices().colwise().mean();
@@ -114,7 +96,7 @@ void vectorFieldTable() {
               "segmented_s", "patches", "F_total");
   std::vector<double> n, tf, ts;
   for (int k : {100, 177, 317}) {
-    const SurfaceMesh m = monkeySaddle(k);
+    const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
     const Eigen::Vector3d d(1, 0.3, 0);
     VectorFieldOptions fo;
     auto t0 = std::chrono::steady_clock::now();

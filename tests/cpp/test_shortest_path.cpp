@@ -190,3 +190,19 @@ TEST(ShortestPath, BadInput) {
     EXPECT_NE(std::string(e.what()).find("different connected components"), std::string::npos);
   }
 }
+
+// On a saddle the path from the Dijkstra strip corner to corner bends at many vertices that the
+// shortest path goes round the other way. Those are rerouted in rounds, every corner at once whose
+// faces do not overlap: 34 rounds here, where one corner a round took 228 (each straightening the
+// whole strip again: on the roof the cost grew as n^1.4 to 1M triangles). Same length to 1e-9.
+TEST(ShortestPath, ReroutesManyCornersARound) {
+  const SurfaceMesh m = makeMonkeySaddle(1.0, 149);
+  const SurfacePoint a{0, Eigen::Vector3d(1, 0, 0)}, b{m.numFaces() - 1, Eigen::Vector3d(0, 1, 0)};
+  const ShortestPathResult r = shortestPath(m, a, b);
+  int corners = 0;
+  for (size_t i = 1; i + 1 < r.vertices.size(); ++i) corners += r.vertices[i] >= 0;
+  std::printf("monkey saddle %d faces, corner to corner: length %.9f, %d rerouting rounds, %d corners\n",
+              m.numFaces(), r.length, r.iterations, corners);
+  expectConsistent(m, r);
+  EXPECT_LT(r.iterations, 100);
+}

@@ -431,6 +431,33 @@ bool rerouted(const SurfaceMesh& mesh, const StripPath& p, const Reroute& r, Str
   return true;
 }
 
+// The path through the strip that goes round every vertex of `rs` the other way whose faces do not
+// overlap those of one before it (in strip order); false when fewer than two could be taken. One
+// round then does the work of many (each single reroute straightens the whole strip again: on a
+// long path across a fine mesh that made the cost grow as n^1.5).
+bool reroutedAll(const SurfaceMesh& mesh, const StripPath& p, std::vector<Reroute> rs, StripPath* out) {
+  std::sort(rs.begin(), rs.end(), [](const Reroute& x, const Reroute& y) { return x.r0 < y.r0; });
+  std::vector<int> next;
+  int copied = 0, taken = 0;  // strip[0, copied) is in next
+  for (const Reroute& r : rs) {
+    if (r.r0 - 1 < copied) continue;  // overlaps the one taken before
+    const int fin = p.strip[r.r0 - 1], fout = p.strip[r.r1];
+    const int c = cornerOf(mesh, fin, r.v);
+    const int sense = mesh.neighbor(fin, (c + 2) % 3) == p.strip[r.r0] ? -1 : +1;
+    const std::vector<int> around = walkAround(mesh, r.v, fin, fout, sense);
+    if (around.empty()) continue;
+    next.insert(next.end(), p.strip.begin() + copied, p.strip.begin() + r.r0 - 1);
+    next.insert(next.end(), around.begin(), around.end());
+    copied = r.r1 + 1;
+    ++taken;
+  }
+  if (taken < 2) return false;
+  next.insert(next.end(), p.strip.begin() + copied, p.strip.end());
+  removeLoops(next);
+  *out = straighten(mesh, std::move(next), p.a, p.b);
+  return true;
+}
+
 int vertexAt(const SurfaceMesh& mesh, const SurfacePoint& p) {
   for (int c = 0; c < 3; ++c)
     if (p.bary[c] >= 1.0 - 1e-12) return mesh.faces()(p.face, c);
@@ -552,19 +579,23 @@ ShortestPathResult ShortestPathSolver::solve(const SurfacePoint& a0, const Surfa
   if (mesh.componentOfFace(a.face) != mesh.componentOfFace(b.face))
     throw InvalidInput("the two points lie on different connected components of the mesh: no path joins them");
   StripPath path = straighten(mesh, initialStrip(mesh, graph_->adj, a, b), a, b);
-  // reroute around the first corner that shortens the path (each accepted round strictly
-  // shortens it, so the loop ends), until none does
+  // reroute around every corner that may shorten the path at once, or else around the first one
+  // that does (each accepted round strictly shortens the path, so the loop ends), until none does
   int iterations = 0;
   for (; iterations < options.maxIterations; ++iterations) {
+    const std::vector<Reroute> candidates = reroutes(mesh, path, options.angleTolerance);
     bool improved = false;
-    for (const Reroute& r : reroutes(mesh, path, options.angleTolerance)) {
-      StripPath next;
-      if (rerouted(mesh, path, r, &next) && next.length < path.length * (1 - 1e-13)) {
+    StripPath next;
+    if (candidates.size() > 1 && reroutedAll(mesh, path, candidates, &next) &&
+        next.length < path.length * (1 - 1e-13)) {
+      path = std::move(next);
+      improved = true;
+    }
+    for (size_t i = 0; i < candidates.size() && !improved; ++i)
+      if (rerouted(mesh, path, candidates[i], &next) && next.length < path.length * (1 - 1e-13)) {
         path = std::move(next);
         improved = true;
-        break;
       }
-    }
     if (!improved) break;
   }
   ShortestPathResult res = polylineOf(mesh, path);

@@ -119,6 +119,15 @@ SurfaceMesh makeSaddle(double a, double c, int n) {
   });
 }
 
+SurfaceMesh makeMonkeySaddle(double a, int n) {
+  requirePositive(a, "a");
+  requireDivisions(n, 1, "n");
+  return gridSurface(n, n, false, false, [&](double u, double v) {
+    const double x = -a + 2 * a * u, y = -a + 2 * a * v;
+    return Eigen::Vector3d(x, y, (x * x * x - 3 * x * y * y) / (a * a));
+  });
+}
+
 SurfaceMesh makeIcosphere(double r, int level) {
   requirePositive(r, "r");
   requireCount(level, 0, 8, "level", ": level 8 has 1,310,720 triangles");

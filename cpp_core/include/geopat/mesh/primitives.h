@@ -25,4 +25,8 @@ SurfaceMesh makeTorus(double R, double r, int n, int m);
 /// with alternating diagonals.
 SurfaceMesh makeSaddle(double a, double c, int n);
 
+/// Monkey saddle z = (x³ - 3 x y²) / a² over [-a, a]², n x n quads split in two the same way
+/// ((n + 1)² vertices; K < 0 but at the flat point at the middle).
+SurfaceMesh makeMonkeySaddle(double a, int n);
+
 }  // namespace geopat
