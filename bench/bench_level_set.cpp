@@ -89,37 +89,24 @@ void defaultStopTable() {
       blasInUse().c_str());
 }
 
-// The geodesic vector field (from the direction (1, 0.3, 0) projected) and the segmented level set
-// built on it (field, segmentation, a level set per patch) on the monkey saddles: time and growth.
+// The geodesic vector field (from the direction (1, 0.3, 0) projected onto each face) on the
+// monkey saddles: time, iterations, residual and growth.
 void vectorFieldTable() {
-  std::printf("\n%-26s %7s %10s %6s %12s %10s %8s %8s\n", "surface (W)", "verts", "field_s", "its", "residual",
-              "segmented_s", "patches", "F_total");
-  std::vector<double> n, tf, ts;
+  std::printf("\n%-26s %7s %10s %6s %12s %12s\n", "vector field", "verts", "seconds", "its", "residual_0",
+              "residual");
+  std::vector<double> n, t;
   for (int k : {100, 177, 317}) {
     const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
-    const Eigen::Vector3d d(1, 0.3, 0);
-    VectorFieldOptions fo;
-    auto t0 = std::chrono::steady_clock::now();
-    const GeodesicVectorField f = geodesicVectorField(m, projectedDirections(m, d), fo);
-    const double sf = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    SegmentationOptions so;
-    so.width = 2.0 / 15;
-    LevelSetOptions lo;
-    lo.width = so.width;
-    t0 = std::chrono::steady_clock::now();
-    const SegmentedLevelSet sl = segmentedLevelSet(m, d, fo, so, lo);
-    const double ss = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    double F = 0;
-    for (const PatchPattern& p : sl.patches) F += p.pattern.final.total;
-    std::printf("%-26s %7d %10.2f %6d %12.3e %10.2f %8zu %8.3f\n", "monkey saddle (2/15)", m.numVertices(), sf,
-                f.iterations, f.finalResidual, ss, sl.patches.size(), F);
+    const auto t0 = std::chrono::steady_clock::now();
+    const GeodesicVectorField f = geodesicVectorField(m, projectedDirections(m, Eigen::Vector3d(1, 0.3, 0)));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%-26s %7d %10.2f %6d %12.3e %12.3e\n", "monkey saddle", m.numVertices(), s, f.iterations,
+                f.initialResidual, f.finalResidual);
     n.push_back(m.numVertices());
-    tf.push_back(sf);
-    ts.push_back(ss);
+    t.push_back(s);
   }
   const size_t k = n.size() - 1;
-  std::printf("field: time grows as n^%.2f, segmented level set as n^%.2f (from %d to %d vertices)\n",
-              std::log(tf[k] / tf[0]) / std::log(n[k] / n[0]), std::log(ts[k] / ts[0]) / std::log(n[k] / n[0]),
+  std::printf("vector field: time grows as n^%.2f from %d to %d vertices\n", std::log(t[k] / t[0]) / std::log(n[k] / n[0]),
               int(n[0]), int(n[k]));
 }
 

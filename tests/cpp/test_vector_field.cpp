@@ -120,3 +120,32 @@ TEST(Segmentation, SeparatesACylinderFromTheConeAtTheirCrease) {
     EXPECT_GE(p.pattern.levels[0].size(), 5u);
   }
 }
+
+// The monkey saddle cut by its field: a patch narrower than W gets no pattern (stop NotRun, no
+// levels) instead of the whole segmented level set being refused ("no two curves fit"), which is
+// what a bench ran into on the 10k-vertex saddle at W = 2/15 (here 3,600 vertices: 68 patches, 60 of them narrower than W).
+TEST(Segmentation, APatchNarrowerThanTheWidthGetsNoPattern) {
+  const SurfaceMesh m = makeMonkeySaddle(1.0, 59);
+  VectorFieldOptions fo;
+  SegmentationOptions so;
+  so.width = 2.0 / 15;
+  LevelSetOptions lo;
+  lo.width = so.width;
+  SegmentedLevelSet s;
+  ASSERT_NO_THROW(s = segmentedLevelSet(m, Eigen::Vector3d(1, 0.3, 0), fo, so, lo));
+  int narrow = 0, patterned = 0;
+  for (const PatchPattern& p : s.patches) {
+    if (p.mesh.boundingBoxDiagonal() < lo.width) {
+      ++narrow;
+      EXPECT_EQ(p.pattern.stop, PatternStop::NotRun);
+      EXPECT_TRUE(p.pattern.levels.empty() && levelsInWholeMesh(p).empty());
+    } else {
+      ++patterned;
+      EXPECT_FALSE(p.pattern.levels.empty());
+    }
+  }
+  std::printf("monkey saddle, %d vertices, W = 2/15: %zu patches, %d narrower than W\n", m.numVertices(),
+              s.patches.size(), narrow);
+  EXPECT_GT(narrow, 0);
+  EXPECT_GT(patterned, 0);
+}

@@ -118,6 +118,13 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
     std::vector<int> vertexMap;
     SurfaceMesh sub = mesh.submesh(faces[p], &vertexMap);
     PatchPattern pp{faces[p], std::move(sub), std::move(vertexMap), {}};
+    if (!(options.width <= pp.mesh.boundingBoxDiagonal())) {
+      // a patch smaller than W holds no two curves: it gets no pattern (stop NotRun, no levels)
+      // instead of the whole segmentation being refused
+      pp.pattern.stop = PatternStop::NotRun;
+      out.push_back(std::move(pp));
+      continue;
+    }
     Eigen::MatrixX3d vec(faces[p].size(), 3);
     for (size_t i = 0; i < faces[p].size(); ++i) vec.row(i) = field.vectors.row(faces[p][i]);
     const Eigen::VectorXd phi0 = integrateField(pp.mesh, vec, options.width);

@@ -223,10 +223,13 @@ def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
         )
         patches = core.patches
         areas = mesh.face_areas()
-        rows = [row for patch in patches for row in patch.levels]
-        spacing = [sp for patch in patches for sp in patch.pattern.spacing[0]]
-        coverage = sum(patch.pattern.coverage[0] * areas[patch.faces].sum() for patch in patches) / areas.sum()
+        patterned = [patch for patch in patches if patch.pattern.coverage]  # (a patch narrower than W has none)
+        rows = [row for patch in patterned for row in patch.levels]
+        spacing = [sp for patch in patterned for sp in patch.pattern.spacing[0]]
+        coverage = sum(patch.pattern.coverage[0] * areas[patch.faces].sum() for patch in patterned) / areas.sum()
         stop = "%d patch%s" % (len(patches), "" if len(patches) == 1 else "es")
+        if len(patterned) < len(patches):
+            stop += " (%d narrower than the width: no curves)" % (len(patches) - len(patterned))
     if not mesh.boundary_loops():
         # Every method assumes a family of disjoint geodesics, which a closed surface does not
         # have: say so where the user reads the pattern's outcome.
