@@ -405,8 +405,12 @@ def mesh_settings(obj):
     """(MaxEdgeLength, Deflection in mm, coarsening) of an object: what its tessellation is made at.
     The coarsening is 1 but while a task panel previews an edit on a coarser mesh first (the
     proxy's transient ``preview_coarsening``, never saved): edges that many times longer."""
-    proxy = getattr(obj, "Proxy", None)
-    return obj.MaxEdgeLength.Value, obj.Deflection.Value, float(getattr(proxy, "preview_coarsening", 1.0))
+    return obj.MaxEdgeLength.Value, obj.Deflection.Value, preview_coarsening(obj)
+
+
+def preview_coarsening(obj):
+    """The coarsening a task panel's preview has set on obj's proxy (1: none)."""
+    return float(getattr(getattr(obj, "Proxy", None), "preview_coarsening", 1.0))
 
 
 def add_mesh_properties(obj):

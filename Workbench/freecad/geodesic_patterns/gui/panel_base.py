@@ -23,7 +23,7 @@ import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
-from ..features.base import base_label
+from ..features.base import base_label, preview_coarsening
 from . import translate
 
 # quantity properties: the unit the panel echoes in (the property's internal unit)
@@ -538,7 +538,7 @@ class EditPanel:
         )
 
     def coarsening(self):
-        return float(getattr(getattr(self.obj, "Proxy", None), "preview_coarsening", 1.0))
+        return preview_coarsening(self.obj)
 
     def set_coarsening(self, factor):
         proxy = getattr(self.obj, "Proxy", None)

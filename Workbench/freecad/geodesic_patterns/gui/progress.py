@@ -39,7 +39,6 @@ class ProgressDialog:
         self.calls = 0  # the core's progress calls (for the GUI tests)
         self.fraction = 0.0
         self.worker = None
-        self.longest_wait = 0.0  # the longest the main thread went without processing events in run
         global CURRENT
         CURRENT = self
 
@@ -78,13 +77,9 @@ class ProgressDialog:
         self.worker = threading.Thread(target=work, name="GeodesicPatterns computation", daemon=True)
         self.worker.start()
         try:
-            last = time.monotonic()
             while self.worker.is_alive():
                 self.worker.join(PAINT_EVERY)
-                now = time.monotonic()
-                self.longest_wait = max(self.longest_wait, now - last)
                 self._paint()
-                last = time.monotonic()
         finally:
             self.worker = None
         if "error" in box:
