@@ -44,6 +44,13 @@ def one_size(edge):
 
     rows = []
 
+    def recomputed(obj):  # obj alone (a document recompute would take every object still touched)
+        def run():
+            obj.recompute()
+            obj.purgeTouched()
+
+        return run
+
     def stage(name, fn):
         before = peak_mb()
         t0 = time.perf_counter()
@@ -76,17 +83,17 @@ def one_size(edge):
         if method == "level set":
             p.MaxIterations = 10
         label = "pattern: " + method + (" (10 iterations)" if method == "level set" else "")
-        stage(label, p.recompute)
+        stage(label, recomputed(p))
         if "Invalid" in p.State or "Error" in p.State:
             raise RuntimeError("%s failed at %g mm" % (label, edge))
         pats[method] = p
     pan = api.make_panels(pats["parallel transport"])
     pan.TrimToBoundary = True
-    stage("binormal panels, trimmed", pan.recompute)
+    stage("binormal panels, trimmed", recomputed(pan))
     flat = api.make_flat_panels(pan)
-    stage("developments (unrolling)", flat.recompute)
+    stage("developments (unrolling)", recomputed(flat))
     nest = api.make_nesting(flat)
-    stage("nesting", nest.recompute)
+    stage("nesting", recomputed(nest))
 
     def drawings():
         api.make_shop_drawings(flat, project="Scaling", nesting=nest)

@@ -128,9 +128,14 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
     boards = nest.Proxy.nested_boards(nest)
     pieces = [p for b in boards for p in b.pieces]
     assert nest.Pieces == len(pieces) > pan.Panels  # the 30 m planks need several 6 m pieces
-    # the pieces make up the planks: areas add up, none longer than the stock
-    flat_area = sum(export.polygon_area(export.flat_outline(f)) for f in res.flats)
-    assert sum(p.area for p in pieces) == pytest.approx(flat_area, rel=1e-9)
+    # the pieces make up the planks (their outlines simplified to the workshop's tolerance): areas
+    # add up, and differ from the exact outlines' by at most that tolerance times their perimeters
+    shop = [export.flat_outline(f, export.OUTLINE_TOLERANCE) for f in res.flats]
+    assert sum(p.area for p in pieces) == pytest.approx(sum(map(export.polygon_area, shop)), rel=1e-9)
+    exact = [export.flat_outline(f) for f in res.flats]
+    perimeter = sum(np.linalg.norm(np.diff(np.vstack([o, o[:1]]), axis=0), axis=1).sum() for o in exact)
+    difference = abs(sum(map(export.polygon_area, shop)) - sum(map(export.polygon_area, exact)))
+    assert 0 < difference <= export.OUTLINE_TOLERANCE * perimeter
     assert max(p.length for p in pieces) <= 6000.0 - 10.0 + 1e-6
     # inside their boards, kerf apart, never overlapping: measured by OpenCASCADE on the outlines
     # wherever two bounding boxes come within a kerf (pieces slide past each other's slanted ends)
@@ -154,7 +159,7 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
                 assert _face(q).distToShape(_face(other))[0] >= 5.0 - 1e-6, p.label
             placed.append((q, (lo, hi)))
     assert close > 0  # (some pieces do slide into each other's bounding boxes)
-    assert nest.Boards >= math.ceil(flat_area / (6000.0 * 2000.0))
+    assert nest.Boards >= math.ceil(sum(map(export.polygon_area, exact)) / (6000.0 * 2000.0))
     assert 0 < nest.Yield <= 1 and nest.Yield == pytest.approx(export.material_yield(boards))
 
 
@@ -451,3 +456,58 @@ def test_a_centreline_is_clipped_to_its_plank_outline():
     parts = export.clip_to_outline(np.array([[-1.0, 0.5], [5.0, 0.5]]), notch)
     xs = sorted((round(float(a[0]), 9), round(float(b[0]), 9)) for a, b in parts)
     assert xs == [(0.0, 1.8125), (2.1875, 4.0)]
+
+
+def _distance_to_ring(points, ring):
+    """Each point's distance (N) from the closed polyline ``ring`` (M x 2)."""
+    a, b = ring, np.roll(ring, -1, axis=0)
+    ab = b - a
+    p = np.asarray(points)[:, None, :]
+    t = np.clip(np.einsum("nmi,mi->nm", p - a, ab) / np.maximum(np.einsum("mi,mi->m", ab, ab), 1e-300), 0.0, 1.0)
+    return np.linalg.norm(a + t[..., None] * ab - p, axis=2).min(axis=1)
+
+
+def test_simplified_keeps_every_point_within_the_tolerance_and_no_more_than_the_arc_needs():
+    # an arc of radius R sampled every 1 mm: a chord of length c strays c^2 / (8 R) from it, so
+    # within a tolerance t the arc needs about its length / sqrt(8 R t) chords
+    R, t = 1.0e6, 0.01
+    s = np.arange(0.0, 30000.0, 1.0)
+    arc = np.column_stack([R * np.sin(s / R), R * (1 - np.cos(s / R))])
+    kept = export.simplified(arc, t, keep=[12345])
+    assert kept[0] == 0 and kept[-1] == len(arc) - 1 and 12345 in kept
+    assert _distance_to_ring(arc, np.vstack([arc[kept], arc[kept][::-1]])).max() <= t
+    needed = s[-1] / math.sqrt(8 * R * t)
+    assert needed <= len(kept) - 1 <= 2 * needed + 2
+    # a line that turns back on itself keeps its turning point
+    line = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [1.5, 0.0]])
+    assert list(export.simplified(line, 1e-3)) == [0, 2, 3]
+
+
+def test_shop_outlines_do_not_grow_with_the_mesh_and_keep_the_planks_measures(doc):
+    # the roof's planks at two tessellations: their exact outlines carry a point per ruling, the
+    # workshop's (drawings, nesting, DXF) as many as the tolerance needs, within it of every exact
+    # point, with the same overall extents and end cut corners
+    roof = api.make_example_roof(doc)
+    counts = {}
+    for edge in (400.0, 200.0):
+        pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
+        pat.MaxEdgeLength = edge
+        pan = api.make_panels(pat)
+        doc.recompute()
+        flats = pan.Proxy.panels_result(pan).flats
+        exact = [export.flat_outline(f) for f in flats]
+        shop = [export.flat_outline(f, export.OUTLINE_TOLERANCE) for f in flats]
+        for f, e, o in zip(flats, exact, shop):
+            assert _distance_to_ring(e, o).max() <= export.OUTLINE_TOLERANCE
+            np.testing.assert_array_equal(o.min(axis=0), e.min(axis=0))
+            np.testing.assert_array_equal(o.max(axis=0), e.max(axis=0))
+            (sl, sr), (el, er) = f.end_corners
+            for corner in (f.left[sl], f.right[sr], f.left[el], f.right[er]):
+                assert np.min(np.linalg.norm(o - corner, axis=1)) <= 1e-9 * np.abs(e).max()
+        rulings = sum(len(export.drawn_rulings(f)) for f in flats)
+        counts[edge] = (sum(map(len, exact)), sum(map(len, shop)), rulings, sum(len(f.left) for f in flats))
+        print("MaxEdgeLength %g mm: outline points %d exact, %d at %g mm; rulings drawn %d of %d"
+              % ((edge,) + counts[edge][:2] + (export.OUTLINE_TOLERANCE,) + counts[edge][2:]))  # fmt: skip
+    (e1, s1, r1, n1), (e2, s2, r2, n2) = counts[400.0], counts[200.0]
+    assert n2 > 1.6 * n1 and e2 > 1.2 * e1  # the planks' stations and exact outlines grow with the mesh
+    assert s2 / s1 - 1 < 0.3 * (n2 / n1 - 1) and r2 / r1 - 1 < 0.3 * (n2 / n1 - 1)  # what is drawn hardly does

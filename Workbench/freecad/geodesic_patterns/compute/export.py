@@ -24,6 +24,11 @@ BOARDS_FILE = os.path.join(RESOURCES, "stock", "boards.json")
 
 LAYERS = {"CUT": 1, "MARK": 5, "TEXT": 3}  # AutoCAD colour indices: red, blue, green
 MIN_PIECE_AREA = 1.0  # mm^2: smaller pieces are not cut
+# mm: the workshop outputs (drawings, nesting, DXF, schedule, the flat layout) draw a plank's
+# outline and centreline simplified to this: every point left out lies within it of what is drawn
+# (half the 0.1 mm the drawings and the schedule print; a plank's overall length and width and its
+# end cuts' corners are kept exactly), so that what is drawn no longer grows with the mesh
+OUTLINE_TOLERANCE = 0.05
 
 
 class Piece:
@@ -101,35 +106,90 @@ def _clip_segment(a, b, x0, x1):
     return (inside[0], inside[-1]) if len(inside) >= 2 else None
 
 
-def flat_outline(flat):
+def simplified(points, tolerance, keep=()):
+    """Indices of the points of the open polyline ``points`` (N x d) that Douglas-Peucker keeps at
+    ``tolerance``: its ends, the indices in ``keep`` and enough others that every point left out
+    lies within ``tolerance`` of the polyline through those kept (measured to its segments, so a
+    point where the line turns back is kept). Ascending."""
+    pts = np.asarray(points, dtype=float)
+    n = len(pts)
+    if n <= 2:
+        return np.arange(n)
+    kept = np.zeros(n, dtype=bool)
+    kept[[0, n - 1]] = True
+    kept[[k for k in keep if 0 <= k < n]] = True
+    fixed = np.flatnonzero(kept)
+    stack = list(zip(fixed[:-1], fixed[1:]))
+    while stack:  # each split keeps one more point: at most n rounds
+        i, j = stack.pop()
+        if j - i < 2:
+            continue
+        a, ab, p = pts[i], pts[j] - pts[i], pts[i + 1 : j]
+        t = np.clip((p - a) @ ab / max(float(ab @ ab), 1e-300), 0.0, 1.0)
+        d = np.linalg.norm(a + t[:, None] * ab - p, axis=1)
+        k = int(np.argmax(d))
+        if d[k] > tolerance:
+            m = i + 1 + k
+            kept[m] = True
+            stack += [(i, m), (m, j)]
+    return np.flatnonzero(kept)
+
+
+def flat_outline(flat, tolerance=None):
     """The closed outline of a flat plank (a geopat.FlatPanel): its left edge, then its right edge
     backwards (N x 2), without repeated points (a plank cut to a point at an oblique border has
-    its left and right ends meet there) and without the points that lie on the straight line
-    through their neighbours (within 1e-9 of its size: the stations a border cut puts along the
-    long edges); the end cuts' corners are always kept (the drawings dimension them)."""
+    its left and right ends meet there), simplified to ``tolerance`` (mm; None: 1e-9 of its size,
+    which leaves out only the points on the straight line through their neighbours, such as the
+    stations a border cut puts along the long edges). The end cuts' corners and the points where
+    the outline reaches its extremes in X and Y are always kept: the drawings dimension them, and
+    a plank's overall length and width are the same at every tolerance. Every point left out lies
+    within the tolerance of the outline. Kept for the last planks asked (a plank never changes)."""
+    key = (id(flat), tolerance)
+    if key in _OUTLINES and _OUTLINES[key][0] is flat:
+        return _OUTLINES[key][1]
+    out = _flat_outline(flat, tolerance)
+    out.flags.writeable = False  # shared by every caller
+    _OUTLINES[key] = (flat, out)  # the plank held, so that its id names no other
+    while len(_OUTLINES) > _OUTLINES_KEPT:
+        _OUTLINES.pop(next(iter(_OUTLINES)))
+    return out
+
+
+_OUTLINES, _OUTLINES_KEPT = {}, 2048
+
+
+def _flat_outline(flat, tolerance):
     left, right = np.asarray(flat.left), np.asarray(flat.right)
     ring = np.vstack([left, right[::-1]])
     (sl, sr), (el, er) = flat.end_corners
     n = len(left)
-    corners = {sl, el, n + len(right) - 1 - sr, n + len(right) - 1 - er}
-    tol = 1e-9 * (1.0 + np.abs(ring).max())
-    keep = []
-    for i, p in enumerate(ring):
-        if keep and np.linalg.norm(p - ring[keep[-1]]) <= tol:
-            continue  # a repeated point
-        if i in corners or not keep or i + 1 == len(ring):
-            keep.append(i)
-            continue
-        a, b = ring[keep[-1]], ring[i + 1]
-        ab = b - a
-        off = abs(ab[0] * (p - a)[1] - ab[1] * (p - a)[0]) / max(np.linalg.norm(ab), 1e-300)
-        inside = 0.0 <= np.dot(p - a, ab) <= np.dot(ab, ab)
-        if off > tol or not inside:
-            keep.append(i)
-    out = ring[keep]
-    if len(out) > 1 and np.linalg.norm(out[-1] - out[0]) <= tol:
-        out = out[:-1]
-    return out
+    exact = 1e-9 * (1.0 + np.abs(ring).max())
+    tol = exact if tolerance is None else max(float(tolerance), exact)
+    # repeated points go (each stands for the run it starts; the closing point is the first)
+    new = np.concatenate([[True], np.linalg.norm(np.diff(ring, axis=0), axis=1) > exact])
+    index = np.cumsum(new) - 1
+    ring = ring[new]
+    if len(ring) > 1 and np.linalg.norm(ring[-1] - ring[0]) <= exact:
+        index[index == len(ring) - 1] = 0
+        ring = ring[:-1]
+    corners = {int(index[i]) for i in (sl, el, n + len(right) - 1 - sr, n + len(right) - 1 - er)}
+    corners |= {int(f(ring[:, c])) for f in (np.argmin, np.argmax) for c in (0, 1)}
+    loop = np.vstack([ring, ring[:1]])  # closed, simplified between the corners
+    return ring[simplified(loop, tol, sorted(corners))[:-1]]
+
+
+def drawn_rulings(flat):
+    """Indices of the rulings of a flat plank that the workshop outputs draw: the first and the last,
+    and in between one each half of its smallest width along it (rulings of no length left out), so
+    that a drawing carries the same marks whatever the mesh the plank was made on."""
+    left, right = np.asarray(flat.left), np.asarray(flat.right)
+    ok = np.flatnonzero(np.linalg.norm(left - right, axis=1) > 1e-9)
+    if len(ok) <= 2:
+        return ok
+    x = 0.5 * (left[ok, 0] + right[ok, 0])
+    step = max(0.5 * float(flat.min_width), 1e-9 * (1.0 + float(np.ptp(x))))
+    _, first = np.unique(np.floor((x - x[0]) / step), return_index=True)
+    return np.unique(np.concatenate([ok[first], ok[[0, -1]]]))
 
 
 def _inside(poly, pts):
@@ -216,7 +276,7 @@ def staggered_joints(flats, panels, pairs, max_length, stagger, ids=None):
         before.setdefault(max(i, j), []).append(min(i, j))
     joints = []
     for j, f in enumerate(flats):
-        outline = flat_outline(f)
+        outline = flat_outline(f, OUTLINE_TOLERANCE)
         lo, hi = float(outline[:, 0].min()), float(outline[:, 0].max())
         forbidden = sorted(
             _along_plank(f, panels[j], _on_plank(flats[i], panels[i], x)) for i in before.get(j, ()) for x in joints[i]
@@ -251,8 +311,9 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
         raise ValueError("the stock length must be positive (got %r)" % (max_length,))
     pieces = []
     for i, (f, pid) in enumerate(zip(flats, ids)):
-        outline = flat_outline(f)
-        centre = f.centre
+        outline = flat_outline(f, OUTLINE_TOLERANCE)
+        centre = f.centre[simplified(f.centre, OUTLINE_TOLERANCE)]
+        rulings = [(np.asarray(f.left[r]), np.asarray(f.right[r])) for r in drawn_rulings(f)]
         lo, hi = outline[:, 0].min(), outline[:, 0].max()
         n = max(1, int(math.ceil((hi - lo) / max_length - 1e-9)))
         if joints is not None:
@@ -268,9 +329,7 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
             if len(poly) < 3 or polygon_area(poly) < MIN_PIECE_AREA:
                 continue  # nothing there (a plank end trimmed to a point)
             cl = clip_to_outline(centre, poly)
-            marks = [
-                s for s in (_clip_segment(np.asarray(l), np.asarray(r), x0, x1) for l, r in zip(f.left, f.right)) if s
-            ]
+            marks = [s for s in (_clip_segment(a, b, x0, x1) for a, b in rulings) if s]
             label = pid if n == 1 else "%s-%d" % (pid, k + 1)
             pc = Piece(
                 label,
@@ -563,13 +622,25 @@ def _estimated_yield(pieces, board, kerf):
     return sum(p.area for p in pieces) / (n * board.length * board.width)
 
 
-def nest_planks(flats, ids, choices, kerf=5.0, stock_length=0.0, stagger=0.0, panels=None, pairs=(), outlines=True):
+def nest_planks(
+    flats, ids, choices, kerf=5.0, stock_length=0.0, stagger=0.0, panels=None, pairs=(), outlines=True, progress=None
+):
     """The planks cut into stock lengths (``stock_length``, 0: each board's length less two kerfs;
     joints staggered by ``stagger`` between the neighbours ``pairs`` of ``panels``) and nested on
     the board of ``choices`` (StockBoard each) that gives the best yield (the fewest boards on a
     tie), on the pieces' ``outlines`` (else on their bounding boxes). Boards the widest plank does
-    not fit on are left out; ValueError when none is left."""
-    widest = max((float(np.ptp(flat_outline(f)[:, 1])) for f in flats), default=0.0)
+    not fit on are left out; ValueError when none is left. ``progress`` (fraction -> bool, or None)
+    is told after each board tried and each nesting; geopat.Cancelled when it returns False."""
+    steps = [0, len(choices) + min(NESTED_CANDIDATES, len(choices)) + 1]
+
+    def step():
+        steps[0] += 1
+        if progress is not None and not progress(min(1.0, steps[0] / steps[1])):
+            import geopat
+
+            raise geopat.Cancelled("nesting cancelled")
+
+    widest = max((float(np.ptp(flat_outline(f, OUTLINE_TOLERANCE)[:, 1])) for f in flats), default=0.0)
     tried, ranked = [], []
     for board in choices:
         if widest + 2 * kerf > board.width + 1e-9:
@@ -584,6 +655,8 @@ def nest_planks(flats, ids, choices, kerf=5.0, stock_length=0.0, stagger=0.0, pa
                 raise
             tried.append((board.name, str(e)))
             continue
+        finally:
+            step()
         ranked.append((_estimated_yield(pieces, board, kerf), board, pieces))
     # the boards most likely to do best (by the shelves their pieces' lengths fill) are nested
     ranked.sort(key=lambda r: -r[0])
@@ -597,6 +670,8 @@ def nest_planks(flats, ids, choices, kerf=5.0, stock_length=0.0, stagger=0.0, pa
                 raise
             tried.append((board.name, str(e)))
             continue
+        finally:
+            step()
         y = material_yield(boards)
         tried.append((board.name, y))
         if best is None or (y, -len(boards)) > (best[0], -len(best[3])):
@@ -801,7 +876,7 @@ def schedule_rows(ids, flats, pieces=None, material="", utilisation=None, thickn
     rows = []
     joints = dict(joints_of(pieces or [], ids))
     for i, (pid, f) in enumerate(zip(ids, flats)):
-        outline = flat_outline(f)
+        outline = flat_outline(f, OUTLINE_TOLERANCE)
         mine = [p for p in (pieces or []) if p.plank == pid]
         rows.append(
             [

@@ -16,7 +16,7 @@ import numpy as np
 
 import geopat
 
-from .export import clip_to_outline, flat_outline, polygon_area
+from .export import OUTLINE_TOLERANCE, clip_to_outline, drawn_rulings, flat_outline, polygon_area, simplified
 from .patterns import PatternSpec, pattern_on_face
 from .surfaces import as_surface
 
@@ -463,12 +463,12 @@ def flat_layout(flats, ids, spacing, texts=True):
         def v(p):
             return Vector(float(p[0]), float(p[1]) + dy, 0.0)
 
-        outline = flat_outline(f)
+        outline = flat_outline(f, OUTLINE_TOLERANCE)
         ring = [v(p) for p in outline]
         outlines.append(Part.makePolygon(ring + [ring[0]]))
         tol = 1e-9 * (1.0 + float(np.abs(outline).max()))
         runs = []  # the centreline's parts on the plank, as polylines (no sliver segments)
-        for a, b in clip_to_outline(centre, outline):
+        for a, b in clip_to_outline(centre[simplified(centre, OUTLINE_TOLERANCE)], outline):
             if np.linalg.norm(b - a) <= tol:
                 continue
             if runs and np.linalg.norm(runs[-1][-1] - a) <= tol:
@@ -476,7 +476,7 @@ def flat_layout(flats, ids, spacing, texts=True):
             else:
                 runs.append([a, b])
         centres.append(Part.Compound([Part.makePolygon([v(p) for p in run]) for run in runs]))
-        rulings += [Part.LineSegment(v(l), v(r)).toShape() for l, r in zip(left, right) if np.linalg.norm(l - r) > 1e-9]
+        rulings += [Part.LineSegment(v(left[k]), v(right[k])).toShape() for k in drawn_rulings(f)]
         mid = centre[len(centre) // 2]
         labels.append(v(mid))
         h = 0.4 * f.min_width

@@ -48,7 +48,7 @@ def plank_shape(flat, pid, joints=()):
 
     outlines, centres, rulings, _, _ = panels.flat_layout([flat], [pid], 0.0, texts=False)
     bb = outlines[0].BoundBox
-    outline = export.flat_outline(flat)
+    outline = export.flat_outline(flat, export.OUTLINE_TOLERANCE)
     cuts = []
     for x in joints:
         ends = export.cut_across(outline, outline[:, 0].min() + x)
@@ -70,7 +70,7 @@ def plank_end_corners(flat):
     coordinates of plank_shape: ((left start, right start), (left end, right end)), (x, y) each.
     An end cut square to the plank has its two corners at one x; one along an oblique border is
     set back by their difference in x."""
-    outline = export.flat_outline(flat)
+    outline = export.flat_outline(flat, export.OUTLINE_TOLERANCE)
     x0, y0 = float(outline[:, 0].min()), float(outline[:, 1].min())
 
     def at(p):
