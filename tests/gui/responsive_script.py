@@ -1,7 +1,8 @@
 """Runs inside a real FreeCAD window (under Xvfb): recomputes a level-set pattern on the roof
 (MaxEdgeLength 250 mm, 60 iterations: issue 13's case) while a 20 ms timer beats, first with
 FreeCAD's own progress indicator (as before), then with the workbench's progress dialog (the
-computation in a worker thread), then with a new tessellation, then panels along it, and records
+computation in a worker thread), then with a new tessellation, then panels along it, their
+nesting, a curvature analysis and a shortest geodesic on fine new tessellations, and records
 the longest time the window went without processing events in each; then presses the dialog's
 Cancel one second into a recompute. Writes $GEOPAT_GUI_OUT/result.json. Launched by
 test_gui_responsive.py."""
@@ -68,6 +69,18 @@ def run():
         panels = api.make_panels(pat)
         result["panels"] = timed_recompute(doc, panels)
         result["panels_count"] = panels.Panels
+        # the other commands that compute: their unrolling and nesting, a curvature analysis and a
+        # shortest geodesic on fresh fine tessellations
+        flat = api.make_flat_panels(panels)
+        nesting = api.make_nesting(flat)
+        doc.recompute([flat])
+        result["nesting"] = timed_recompute(doc, nesting)
+        curvature = api.make_curvature_analysis(roof, "Face1", max_edge_length=80.0)
+        result["curvature"] = timed_recompute(doc, curvature)
+        shortest = api.make_shortest_geodesic(roof, "Face1", uv_a=(0.05, 0.05), uv_b=(0.95, 0.9))
+        shortest.MaxEdgeLength = 75.0
+        result["shortest"] = timed_recompute(doc, shortest)
+        result["others_valid"] = [o.Label for o in (flat, nesting, curvature, shortest) if "Invalid" in o.State]
         pat.touch()
         doc.recompute()
         edges = len(pat.Shape.Edges)

@@ -24,6 +24,10 @@ def measured():
         "with a new 240 mm tessellation and heat factorisation: %.2f s, stalled %.2f s at most; "
         "%d panels: %.2f s, stalled %.2f s at most" % (*got["fresh"], got["panels_count"], *got["panels"])
     )
+    print(
+        "nesting %.2f s (stalled %.2f s), curvature analysis at 80 mm %.2f s (stalled %.2f s), shortest geodesic at "
+        "75 mm %.2f s (stalled %.2f s)" % (*got["nesting"], *got["curvature"], *got["shortest"])
+    )
     return got
 
 
@@ -46,3 +50,16 @@ def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured)
     assert c["dialog_visible"]  # shown after 0.3 s
     assert c["stopped_after"] is not None and c["stopped_after"] < measured["before"][0]
     assert "Invalid" in c["state"] and c["edges_kept"]
+
+
+def test_nesting_curvature_and_shortest_geodesics_do_not_freeze_the_window(measured):
+    assert measured["others_valid"] == []
+    for what in ("nesting", "shortest"):
+        t, gap = measured[what]
+        assert gap < 0.5, (what, t, gap)
+    # the curvature analysis tessellates and evaluates off the main thread, but FreeCAD's Mesh is
+    # built from a Python list while holding the GIL (about 1.6 s at 250k triangles), and its
+    # colours are set on the main thread: the window stalls for part of the recompute only
+    t, gap = measured["curvature"]
+    assert gap < 0.5 * t, (t, gap)
+    assert measured["curvature"][0] > 0.5 and measured["shortest"][0] > 0.5  # (long enough to tell)

@@ -401,6 +401,13 @@ class CoreProgress:
         return False
 
 
+def computed(title, fn):
+    """fn(progress) under a CoreProgress titled ``title``: off the main thread under the GUI (the
+    window stays painted, Cancel stops it), here otherwise. fn must not touch document objects."""
+    with CoreProgress(title) as progress:
+        return progress.run(lambda: fn(progress))
+
+
 def mesh_settings(obj):
     """(MaxEdgeLength, Deflection in mm, coarsening) of an object: what its tessellation is made at.
     The coarsening is 1 but while a task panel previews an edit on a coarser mesh first (the

@@ -5,7 +5,15 @@ turn to the tangent; where |K| is large a plank of a given width bends most."""
 
 import numpy
 
-from .base import MeshedFaceFeature, add_mesh_properties, add_property, base_surface, linked_surface
+from .base import (
+    MeshedFaceFeature,
+    add_mesh_properties,
+    add_property,
+    base_surface,
+    computed,
+    linked_surface,
+    mesh_settings,
+)
 
 GROUP = "Curvature"
 RESULT = "Result"
@@ -72,25 +80,31 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
 
         import geopat
 
-        mesh = self.face_mesh(linked_surface(obj.Face), obj)
-        V, F = numpy.asarray(mesh.vertices), numpy.asarray(mesh.faces)
-        if len(F) == 0:
-            raise ValueError("the tessellation of %s has no triangles" % obj.Face[0].Label)
-        K = PER_M2 * numpy.asarray(
-            geopat.gaussian_curvature_at(mesh, numpy.arange(len(F)), numpy.full((len(F), 3), 1.0 / 3.0))
-        )
-        if not numpy.all(numpy.isfinite(K)):
-            raise ValueError("the Gaussian curvature of %s is not finite at some triangles" % obj.Face[0].Label)
-        tri = V[F]
+        face, meshing, label = linked_surface(obj.Face), mesh_settings(obj), obj.Face[0].Label
+
+        def compute(progress):  # off the main thread under the GUI: no document objects in here
+            mesh = self.mesh_at(face, meshing)
+            V, F = numpy.asarray(mesh.vertices), numpy.asarray(mesh.faces)
+            if len(F) == 0:
+                raise ValueError("the tessellation of %s has no triangles" % label)
+            centres = numpy.full((len(F), 3), 1.0 / 3.0)
+            K = PER_M2 * numpy.asarray(geopat.gaussian_curvature_at(mesh, numpy.arange(len(F)), centres))
+            if not numpy.all(numpy.isfinite(K)):
+                raise ValueError("the Gaussian curvature of %s is not finite at some triangles" % label)
+            tri = V[F]
+            top = float(numpy.max(numpy.abs(K))) or 1.0
+            colours = [diverging_colour(0.5 + 0.5 * k / top) for k in K]
+            return Mesh.Mesh(tri.reshape(-1, 3).tolist()), tri, K, colours
+
+        shown, tri, K, colours = computed("Curvature analysis", compute)
         area = 0.5 * numpy.linalg.norm(numpy.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
-        obj.Mesh = Mesh.Mesh(tri.reshape(-1, 3).tolist())
+        obj.Mesh = shown
         obj.FaceCurvature = K.tolist()
-        top = float(numpy.max(numpy.abs(K))) or 1.0
-        obj.FaceColors = [diverging_colour(0.5 + 0.5 * k / top) for k in K]
+        obj.FaceColors = colours
         obj.MinCurvature, obj.MaxCurvature = float(K.min()), float(K.max())
         obj.MeanAbsCurvature = float(numpy.sum(numpy.abs(K) * area) / numpy.sum(area))
         obj.SaddleFraction = float(numpy.sum(area[K < 0]) / numpy.sum(area))
-        obj.MeshTriangles = len(F)
+        obj.MeshTriangles = len(K)
 
 
 def create_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):

@@ -7,8 +7,10 @@ from .base import (
     add_property,
     add_uv_properties,
     base_surface,
+    computed,
     length_argument,
     linked_surface,
+    mesh_settings,
     saved_view_providers,
     set_uv_property,
     start_uv,
@@ -73,11 +75,14 @@ class GeodesicFeature(MeshedFaceFeature):
         add_mesh_properties(obj)
 
     def execute(self, obj):
-        face = linked_surface(obj.Face)
-        mesh = self.face_mesh(face, obj)
-        result = geodesics.trace_on_face(
-            face, uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, mesh=mesh, both_ways=obj.BothWays
-        )
+        face, meshing = linked_surface(obj.Face), mesh_settings(obj)
+        start, angle, length, both = uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, obj.BothWays
+
+        def compute(progress):  # off the main thread under the GUI: no document objects in here
+            mesh = self.mesh_at(face, meshing)
+            return mesh, geodesics.trace_on_face(face, start, angle, length, mesh=mesh, both_ways=both)
+
+        mesh, result = computed("Geodesic", compute)
         obj.Shape = result.edge
         obj.TracedLength = result.length
         obj.StopReason = result.stop

@@ -4,7 +4,7 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 import FreeCAD as App
 
 from ..compute import export
-from .base import Feature, add_enum, add_property, length_argument, saved_view_providers
+from .base import Feature, add_enum, add_property, computed, length_argument, saved_view_providers
 
 GROUP = "Nesting"
 JOINT_STAGGER = 1000.0  # mm: a new Nesting's least offset between neighbouring joints
@@ -123,17 +123,19 @@ class NestingFeature(Feature):
             if obj.Board != "auto" and obj.Board not in catalogue:
                 raise ValueError("Nesting: board %r is not in the catalogue any more: choose another Board" % obj.Board)
             choices = list(catalogue.values()) if obj.Board == "auto" else [catalogue[obj.Board]]
-        result = export.nest_planks(
-            res.flats,
-            res.ids,
-            choices,
+        kerf, stock, stagger, outlines = (
             obj.Kerf.Value,
             obj.StockLength.Value,
             obj.JointStagger.Value,
-            res.panels,
-            res.pairs,
-            outlines=obj.NestOnOutlines,
+            obj.NestOnOutlines,
         )
+
+        def compute(progress):  # off the main thread under the GUI: no document objects in here
+            return export.nest_planks(
+                res.flats, res.ids, choices, kerf, stock, stagger, res.panels, res.pairs, outlines, progress
+            )
+
+        result = computed("Nesting", compute)
         self.result = result  # the export.NestingResult: the board, the pieces, the boards
         pieces, boards = result.pieces, result.boards
         # boards side by side in Y, below the flat panels (negative Y)

@@ -6,11 +6,11 @@ import FreeCAD as App
 
 from ..compute import panels
 from .base import (
-    CoreProgress,
     Feature,
     MeshedFaceFeature,
     add_enum,
     add_property,
+    computed,
     length_argument,
     linked_surface,
     mesh_settings,
@@ -176,12 +176,11 @@ class PanelsFeature(MeshedFaceFeature):
             pattern_spec=pattern_spec(pat),
         )
 
-        def compute():  # off the main thread under the GUI: no document objects in here
+        def compute(progress):  # off the main thread under the GUI: no document objects in here
             mesh = follow.mesh if follow is not None else self.mesh_at(face, meshing)
             return panels.panels_on_face(face, width, mesh=mesh, **settings)
 
-        with CoreProgress("Panels (%s)" % obj.Method) as progress:
-            res = progress.run(compute)
+        res = computed("Panels (%s)" % obj.Method, compute)
         self.result = res
         obj.Shape = Part.Compound(res.faces)
         obj.Panels = len(res.faces)

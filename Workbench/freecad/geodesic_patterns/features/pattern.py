@@ -3,12 +3,12 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 from ..compute import patterns
 from .base import (
-    CoreProgress,
     MeshedFaceFeature,
     add_enum,
     add_mesh_properties,
     add_property,
     add_uv_properties,
+    computed,
     length_argument,
     linked_surface,
     mesh_settings,
@@ -176,13 +176,12 @@ class GeodesicPatternFeature(MeshedFaceFeature):
         spec, level_set = pattern_spec(obj), obj.Method == "level set"
         meshing = mesh_settings(obj)
 
-        def compute():  # off the main thread under the GUI: no document objects in here
+        def compute(progress):  # off the main thread under the GUI: no document objects in here
             mesh = self.mesh_at(face, meshing)
             heat = self.solver(geopat.HeatDistanceSolver, mesh) if level_set else None
             return mesh, patterns.pattern_on_face(face, spec=spec, mesh=mesh, progress=progress, heat=heat)
 
-        with CoreProgress("Geodesic pattern (%s)" % obj.Method) as progress:
-            mesh, res = progress.run(compute)
+        mesh, res = computed("Geodesic pattern (%s)" % obj.Method, compute)
         if not res.edges:
             raise ValueError("the pattern has no curves: check the source point and the width")
         obj.Shape = Part.Compound(res.edges)

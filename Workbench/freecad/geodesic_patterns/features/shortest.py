@@ -8,7 +8,9 @@ from .base import (
     add_property,
     add_uv_properties,
     base_surface,
+    computed,
     linked_surface,
+    mesh_settings,
     saved_view_providers,
     set_uv_property,
     uv_property,
@@ -37,15 +39,15 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
     def execute(self, obj):
         import geopat
 
-        face = linked_surface(obj.Face)
-        mesh = self.face_mesh(face, obj)
-        res = geodesics.shortest_on_face(
-            face,
-            uv_property(obj, "Start"),
-            uv_property(obj, "End"),
-            mesh=mesh,
-            solver=self.solver(geopat.ShortestPathSolver, mesh),
-        )
+        face, meshing = linked_surface(obj.Face), mesh_settings(obj)
+        start, end = uv_property(obj, "Start"), uv_property(obj, "End")
+
+        def compute(progress):  # off the main thread under the GUI: no document objects in here
+            mesh = self.mesh_at(face, meshing)
+            solver = self.solver(geopat.ShortestPathSolver, mesh)
+            return mesh, geodesics.shortest_on_face(face, start, end, mesh=mesh, solver=solver)
+
+        mesh, res = computed("Shortest geodesic", compute)
         obj.Shape = res.edge
         obj.GeodesicLength = res.length
         obj.Iterations = int(res.iterations)

@@ -3,11 +3,11 @@ angle (a gridshell's beams), each family in its own colour, and the nodes where 
 
 from ..compute import patterns
 from .base import (
-    CoreProgress,
     MeshedFaceFeature,
     add_mesh_properties,
     add_property,
     add_uv_properties,
+    computed,
     length_argument,
     linked_surface,
     mesh_settings,
@@ -97,13 +97,12 @@ class GeodesicWebFeature(MeshedFaceFeature):
         )
         width = obj.Width.Value
 
-        def compute():  # off the main thread under the GUI: no document objects in here
+        def compute(progress):  # off the main thread under the GUI: no document objects in here
             mesh = self.mesh_at(face, meshing)
             heat = self.solver(geopat.HeatDistanceSolver, mesh)
             return mesh, patterns.web_on_face(face, width, mesh=mesh, progress=progress, heat=heat, **settings)
 
-        with CoreProgress("Geodesic web") as progress:
-            mesh, res = progress.run(compute)
+        mesh, res = computed("Geodesic web", compute)
         self.result = res  # the patterns.WebResult (levels, nodes), for the gridshell's laths
         edges = [e for fam in res.family_edges for e in fam]
         if not edges:
