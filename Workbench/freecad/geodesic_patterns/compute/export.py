@@ -178,6 +178,13 @@ def _flat_outline(flat, tolerance):
     return ring[simplified(loop, tol, sorted(corners))[:-1]]
 
 
+def shop_centreline(flat):
+    """A flat plank's centreline (N x 2) as the workshop outputs draw it: simplified to
+    OUTLINE_TOLERANCE."""
+    centre = np.asarray(flat.centre)
+    return centre[simplified(centre, OUTLINE_TOLERANCE)]
+
+
 def drawn_rulings(flat):
     """Indices of the rulings of a flat plank that the workshop outputs draw: the first and the last,
     and in between one each half of its smallest width along it (rulings of no length left out), so
@@ -311,9 +318,9 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
         raise ValueError("the stock length must be positive (got %r)" % (max_length,))
     pieces = []
     for i, (f, pid) in enumerate(zip(flats, ids)):
-        outline = flat_outline(f, OUTLINE_TOLERANCE)
-        centre = f.centre[simplified(f.centre, OUTLINE_TOLERANCE)]
-        rulings = [(np.asarray(f.left[r]), np.asarray(f.right[r])) for r in drawn_rulings(f)]
+        outline, centre = flat_outline(f, OUTLINE_TOLERANCE), shop_centreline(f)
+        left, right = np.asarray(f.left), np.asarray(f.right)  # (each read converts the whole array)
+        rulings = [(left[r], right[r]) for r in drawn_rulings(f)]
         lo, hi = outline[:, 0].min(), outline[:, 0].max()
         n = max(1, int(math.ceil((hi - lo) / max_length - 1e-9)))
         if joints is not None:

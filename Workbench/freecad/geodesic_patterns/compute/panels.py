@@ -16,7 +16,7 @@ import numpy as np
 
 import geopat
 
-from .export import OUTLINE_TOLERANCE, clip_to_outline, drawn_rulings, flat_outline, polygon_area, simplified
+from .export import OUTLINE_TOLERANCE, clip_to_outline, drawn_rulings, flat_outline, polygon_area, shop_centreline
 from .patterns import PatternSpec, pattern_on_face
 from .surfaces import as_surface
 
@@ -468,7 +468,7 @@ def flat_layout(flats, ids, spacing, texts=True):
         outlines.append(Part.makePolygon(ring + [ring[0]]))
         tol = 1e-9 * (1.0 + float(np.abs(outline).max()))
         runs = []  # the centreline's parts on the plank, as polylines (no sliver segments)
-        for a, b in clip_to_outline(centre[simplified(centre, OUTLINE_TOLERANCE)], outline):
+        for a, b in clip_to_outline(shop_centreline(f), outline):
             if np.linalg.norm(b - a) <= tol:
                 continue
             if runs and np.linalg.norm(runs[-1][-1] - a) <= tol:
