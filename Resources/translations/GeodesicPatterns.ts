@@ -439,232 +439,232 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="105"/>
+        <location filename="../../build/ts/property_docs.py" line="106"/>
         <source>Rulings left out where a panel was split (near-tangent rulings)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="106"/>
+        <location filename="../../build/ts/property_docs.py" line="107"/>
         <source>Scale denominator of the planks</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="107"/>
+        <location filename="../../build/ts/property_docs.py" line="108"/>
         <source>Scale denominator of the planks (0: the smallest standard scale at which the longest fits)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="111"/>
+        <location filename="../../build/ts/property_docs.py" line="112"/>
         <source>Space between pieces and from the edges</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="112"/>
+        <location filename="../../build/ts/property_docs.py" line="113"/>
         <source>Space between the flat panels (0: a quarter of the widest)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="113"/>
+        <location filename="../../build/ts/property_docs.py" line="114"/>
         <source>Spacing of the curves (the plank width)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="114"/>
+        <location filename="../../build/ts/property_docs.py" line="115"/>
         <source>Spacing of the curves of each family</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="115"/>
+        <location filename="../../build/ts/property_docs.py" line="116"/>
         <source>Start direction, from the face&apos;s u direction about its normal</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="116"/>
+        <location filename="../../build/ts/property_docs.py" line="117"/>
         <source>Sum of the laths&apos; lengths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="117"/>
+        <location filename="../../build/ts/property_docs.py" line="118"/>
         <source>Sum of the panels&apos; lengths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="118"/>
+        <location filename="../../build/ts/property_docs.py" line="119"/>
         <source>The FlatPanels (or GridshellLaths) object drawn</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="119"/>
+        <location filename="../../build/ts/property_docs.py" line="120"/>
         <source>The FlatPanels object</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="120"/>
+        <location filename="../../build/ts/property_docs.py" line="121"/>
         <source>The FlatPanels object to nest</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="121"/>
+        <location filename="../../build/ts/property_docs.py" line="122"/>
         <source>The GeodesicWeb object whose curves the laths follow</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="122"/>
+        <location filename="../../build/ts/property_docs.py" line="123"/>
         <source>The Panels object to check</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="123"/>
+        <location filename="../../build/ts/property_docs.py" line="124"/>
         <source>The Panels object to unroll</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="124"/>
+        <location filename="../../build/ts/property_docs.py" line="125"/>
         <source>The board the planks are cut from</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="125"/>
+        <location filename="../../build/ts/property_docs.py" line="126"/>
         <source>The energy after the optimisation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="126"/>
+        <location filename="../../build/ts/property_docs.py" line="127"/>
         <source>The face to analyse (several faces of one shape: a shell; or a mesh)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="127"/>
+        <location filename="../../build/ts/property_docs.py" line="128"/>
         <source>The face to cover</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="128"/>
+        <location filename="../../build/ts/property_docs.py" line="129"/>
         <source>The face to run on</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="129"/>
+        <location filename="../../build/ts/property_docs.py" line="130"/>
         <source>The face to trace on (several faces of one shape: a shell; or a mesh)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="130"/>
+        <location filename="../../build/ts/property_docs.py" line="131"/>
         <source>The fewest boards the pieces&apos; area allows</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="131"/>
+        <location filename="../../build/ts/property_docs.py" line="132"/>
         <source>The geodesic pattern the panels follow</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="132"/>
+        <location filename="../../build/ts/property_docs.py" line="133"/>
         <source>The plank material</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="140"/>
+        <location filename="../../build/ts/property_docs.py" line="141"/>
         <source>The spreadsheet the table is written to</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="141"/>
+        <location filename="../../build/ts/property_docs.py" line="143"/>
         <source>The stock board: auto (the catalogue&apos;s board with the best yield), custom (BoardLength x BoardWidth), or one of the catalogue</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="142"/>
+        <location filename="../../build/ts/property_docs.py" line="144"/>
         <source>The thickness checked</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="143"/>
+        <location filename="../../build/ts/property_docs.py" line="145"/>
         <source>The widest plank every panel allows (tensile limit d_max and the combined check)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="144"/>
+        <location filename="../../build/ts/property_docs.py" line="146"/>
         <source>The yield on BoardsLowerBound boards: no nesting can do better</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="145"/>
+        <location filename="../../build/ts/property_docs.py" line="147"/>
         <source>Tolerance of the B-spline faces fitted through the rulings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="146"/>
+        <location filename="../../build/ts/property_docs.py" line="148"/>
         <source>Total area of the gaps</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="147"/>
+        <location filename="../../build/ts/property_docs.py" line="149"/>
         <source>Total area of the overlaps</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="148"/>
+        <location filename="../../build/ts/property_docs.py" line="150"/>
         <source>Trace backwards from the start too, and join the halves</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="149"/>
+        <location filename="../../build/ts/property_docs.py" line="151"/>
         <source>Triangles of the tessellation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="150"/>
+        <location filename="../../build/ts/property_docs.py" line="152"/>
         <source>Weight of the constant-width term F_w</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="151"/>
+        <location filename="../../build/ts/property_docs.py" line="153"/>
         <source>Weight of the crossing-angle term</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="152"/>
+        <location filename="../../build/ts/property_docs.py" line="154"/>
         <source>Weight of the regularity term F_Delta</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="153"/>
+        <location filename="../../build/ts/property_docs.py" line="155"/>
         <source>Where each panel&apos;s ID goes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="154"/>
+        <location filename="../../build/ts/property_docs.py" line="156"/>
         <source>Where the largest gap is</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="155"/>
+        <location filename="../../build/ts/property_docs.py" line="157"/>
         <source>Where the rulings left out are (on the pattern curves)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="156"/>
+        <location filename="../../build/ts/property_docs.py" line="158"/>
         <source>Which plank (0: the first)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="157"/>
+        <location filename="../../build/ts/property_docs.py" line="159"/>
         <source>Why the evolution stopped</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="158"/>
+        <location filename="../../build/ts/property_docs.py" line="160"/>
         <source>Why the trace stopped: length, boundary or step_limit (backward/forward when both ways differ)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="159"/>
+        <location filename="../../build/ts/property_docs.py" line="161"/>
         <source>Width of a lath</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="160"/>
+        <location filename="../../build/ts/property_docs.py" line="162"/>
         <source>Width of a stock board or sheet (Board = custom)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -749,53 +749,63 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="108"/>
+        <location filename="../../build/ts/property_docs.py" line="109"/>
         <source>Smallest Gaussian curvature, 1/m2 (negative: a saddle)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="109"/>
+        <location filename="../../build/ts/property_docs.py" line="110"/>
         <source>Smallest crossing angle at a node</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="110"/>
+        <location filename="../../build/ts/property_docs.py" line="111"/>
         <source>Smallest spacing between neighbours</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="133"/>
+        <location filename="../../build/ts/property_docs.py" line="134"/>
         <source>The planks&apos; IDs</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="134"/>
+        <location filename="../../build/ts/property_docs.py" line="135"/>
         <source>The planks&apos; overall lengths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="135"/>
+        <location filename="../../build/ts/property_docs.py" line="136"/>
         <source>The planks&apos; overall widths</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="136"/>
+        <location filename="../../build/ts/property_docs.py" line="137"/>
         <source>The planks&apos; shapes its views project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="137"/>
+        <location filename="../../build/ts/property_docs.py" line="138"/>
         <source>The planks&apos; views</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="138"/>
+        <location filename="../../build/ts/property_docs.py" line="139"/>
         <source>The schedule&apos;s spreadsheet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../build/ts/property_docs.py" line="139"/>
+        <location filename="../../build/ts/property_docs.py" line="140"/>
         <source>The schedule&apos;s view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../build/ts/property_docs.py" line="105"/>
+        <source>Rulings cut away because they stood off the surface more than the standoff bound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../build/ts/property_docs.py" line="142"/>
+        <source>The standoff bound applied (MaxStandoff, or the automatic one)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -812,7 +822,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="50"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="64"/>
         <source>Panels</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1042,12 +1052,12 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="48"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="62"/>
         <source>Unroll</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="51"/>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="65"/>
         <source>Spacing (0: a quarter of the widest)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1244,6 +1254,11 @@
     <message>
         <location filename="../../Workbench/freecad/geodesic_patterns/gui/panel_base.py" line="453"/>
         <source>Recompute the objects that depend on this one at every edit too (otherwise at OK)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../../Workbench/freecad/geodesic_patterns/gui/panels_panel.py" line="13"/>
+        <source>Largest standoff (0: automatic)</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

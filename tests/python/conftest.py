@@ -34,6 +34,25 @@ def doc():
         App.closeDocument(name)
 
 
+@pytest.fixture
+def console_warnings(capfd):
+    """A function returning what FreeCAD's console has warned of since the test began (the console
+    prints no warnings without the GUI unless told to)."""
+    import FreeCAD as App
+
+    was = App.Console.GetStatus("Console", "Wrn")
+    App.Console.SetStatus("Console", "Wrn", True)
+    seen = []
+
+    def read():
+        out = capfd.readouterr()
+        seen.append(out.out + out.err)
+        return "".join(seen)
+
+    yield read
+    App.Console.SetStatus("Console", "Wrn", bool(was))
+
+
 def pytest_report_header(config):
     import geopat
 

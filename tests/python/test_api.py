@@ -701,6 +701,82 @@ def test_border_rows_close_the_roof_to_its_edge_corners_included(doc):
     assert pan.Panels == len(res.panels) - res.border.added and pan.BorderPlanks == 0
 
 
+def _ruling_ends_off_the_face(face, panel):
+    """How far each ruling's two ends lie from the face (OpenCASCADE's distance, mm)."""
+    shape = Part.Compound([face])
+    ends = list(panel.left) + list(panel.right)
+    return np.array([shape.distToShape(Part.Vertex(*map(float, q)))[0] for q in ends])
+
+
+def test_planks_are_cut_where_they_stand_off_the_roof_more_than_the_bound(doc, console_warnings):
+    # an explicit bound of 15 mm on the roof's planks (they stand off up to 33 mm): every ruling
+    # that stands off more is cut away, every run of two or more that does not is kept, and the
+    # ends of the rulings kept lie within the bound of the roof's own face (OpenCASCADE's distance)
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
+    pan = api.make_panels(pat)
+    pan.BorderRows = False
+    doc.recompute()
+    whole = pan.Proxy.panels_result(pan)
+    mesh = whole.pattern.mesh
+    auto = panels.STANDOFF_FACTOR * np.median([d.max for d in whole.deviation])
+    assert pan.StandoffBound.Value == pytest.approx(auto) and pan.RulingsOffSurface == 0
+    assert whole.standoff.rulings == 0 and max(d.max for d in whole.deviation) < auto
+    pan.MaxStandoff = 15.0
+    doc.recompute()
+    res = pan.Proxy.panels_result(pan)
+    warned = console_warnings()
+    expected = 0
+    for p in whole.panels:
+        ok = np.asarray(geopat.panel_surface_distance(mesh, p).per_ruling) <= 15.0
+        runs = np.diff(np.flatnonzero(np.diff(np.r_[0, ok.astype(int), 0])))[::2]
+        expected += int(runs[runs >= 2].sum())
+    kept = sum(len(p) for p in res.panels)
+    print(
+        "roof: bound 15 mm cut %d of %d rulings on %d planks (up to %.1f mm off); %d planks now, coverage %.3f -> %.3f"
+        % (
+            res.standoff.rulings,
+            sum(map(len, whole.panels)),
+            res.standoff.planks,
+            res.standoff.largest,
+            len(res.panels),
+            whole.coverage,
+            res.coverage,
+        )
+    )
+    assert kept == expected == sum(map(len, whole.panels)) - pan.RulingsOffSurface
+    assert pan.RulingsOffSurface == res.standoff.rulings > 0 and pan.StandoffBound.Value == 15.0
+    assert 15.0 < res.standoff.largest <= max(d.max for d in whole.deviation) + 1e-9
+    assert max(d.max for d in res.deviation) <= 15.0 and res.coverage < whole.coverage
+    assert "stood off the surface by more than 15 mm" in warned
+    # the mesh lies within its deflection of the face, so its distances and OpenCASCADE's agree to that
+    face = roof.Shape.Face1
+    off = max(_ruling_ends_off_the_face(face, p).max() for p in res.panels)
+    assert off <= 15.0 + 2.0, off
+
+
+def test_level_set_plank_ends_near_an_asymptotic_direction_are_cut_with_a_warning(doc, console_warnings):
+    # the roof's level-set pattern has curves whose ends run near an asymptotic direction, where a
+    # plank W wide stands off about W^2/8 |K|/|kn|: five planks stood off 152-470 mm at their first
+    # or last rulings, silently, while the others stand off 10-28 mm. The automatic bound (five
+    # times the median) cuts those ends and says so
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=1500.0, method="level set", source_angle=0.0)
+    pan = api.make_panels(pat)
+    doc.recompute()
+    res = pan.Proxy.panels_result(pan)
+    warned = console_warnings()
+    inner = [d.max for p, d in zip(res.panels, res.deviation) if 0 <= p.curve < len(res.pattern.curves)]
+    print("level set on the roof: %s; the planks stand off %.0f mm at most" % (res.standoff, max(inner)))
+    assert res.standoff.planks >= 3 and res.standoff.largest > 3 * res.standoff.bound
+    assert res.standoff.bound == pytest.approx(pan.StandoffBound.Value) and res.standoff.bound < 150.0
+    assert max(inner) <= res.standoff.bound and pan.MaxDeviation.Value <= res.standoff.bound + 1e-6
+    assert "were cut away (the bound is 5 times the planks' median)" in warned
+    face = roof.Shape.Face1
+    off = max(_ruling_ends_off_the_face(face, p).max() for p in res.panels)
+    assert off <= res.standoff.bound + 2.0, off
+
+
 _PLANE = Part.makePlane(1000, 1000).Faces[0]
 _NAN = float("nan")
 
@@ -717,6 +793,8 @@ _NAN = float("nan")
         (lambda m: api.mesh_from_face(_PLANE, max_edge_length=_NAN), r"max_edge_length .*got nan"),
         (lambda m: api.web_on_face(_PLANE, _NAN, mesh=m), r"width must be positive \(got nan\)"),
         (lambda m: api.web_on_face(_PLANE, 200, families=5, mesh=m), r"2 or 3 families \(got 5\)"),
+        (lambda m: panels.panels_on_face(_PLANE, 200, max_standoff=-5, mesh=m), r"largest standoff .*\(got -5\)"),
+        (lambda m: panels.panels_on_face(_PLANE, 200, max_standoff=_NAN, mesh=m), r"largest standoff .*\(got nan\)"),
     ],
 )
 def test_the_headless_api_refuses_bad_values_naming_them(call, match):

@@ -38,6 +38,19 @@ class BorderRows:
 
 
 @dataclass(frozen=True)
+class StandoffCuts:
+    """What the standoff bound did: the bound applied (model units; the user's, or
+    STANDOFF_FACTOR times the median of the planks' largest standoffs), the rulings cut away
+    because they stood off the surface more than it, the planks they belonged to, and the
+    largest standoff of a ruling cut away."""
+
+    bound: float = 0.0
+    rulings: int = 0
+    planks: int = 0
+    largest: float = 0.0
+
+
+@dataclass(frozen=True)
 class PanelsResult:
     """Panels on a base: the core's geopat.Panel of each, a B-spline ruled face per panel, the
     exact developments (geopat.FlatPanel), the gap between each pair of neighbours
@@ -54,6 +67,7 @@ class PanelsResult:
     splits: tuple  # centre points of the rulings left out, (x, y, z) each
     border: object = None  # BorderRows: the rows added beyond the outermost curves (None: not asked for)
     base_area: float = 0.0  # the surface's area (its mesh's)
+    standoff: StandoffCuts = StandoffCuts()  # the rulings cut away for standing off the surface
 
     @property
     def coverage(self):
@@ -231,6 +245,7 @@ def panels_on_face(
     pattern=None,
     pattern_spec=None,
     border_rows=False,
+    max_standoff=0.0,
     **pattern_kwargs,
 ):
     """Panels along a geodesic pattern of spacing ``width`` on a face.
@@ -250,7 +265,11 @@ def panels_on_face(
     (binormal method cut at the border, one curve per row, a single face): where the face reaches
     further than half a width past the pattern's outermost curves, rows of planks beyond them,
     along the geodesics a width out on the face's surface continued past its border
-    (geopat.border_rows), cut at the border like the others.
+    (geopat.border_rows), cut at the border like the others. ``max_standoff`` (model units): the
+    rulings standing off the surface by more are cut away, splitting the plank there (0: the
+    bound is STANDOFF_FACTOR times the median of the planks' largest standoffs, at least the fitting
+    tolerance: it cuts the ends that run near an asymptotic direction, where a strip of width W
+    stands off about W^2/8 |K|/|kn|, unbounded as kn -> 0); ``result.standoff`` says what it cut.
     """
     face = as_surface(face)
     if method not in PANEL_METHODS:
@@ -261,6 +280,11 @@ def panels_on_face(
         raise ValueError("the smallest ruling angle must be between 0 and 90 degrees (got %r)" % (min_ruling_angle,))
     if not tolerance > 0:
         raise ValueError("the fitting tolerance must be positive (got %r)" % (tolerance,))
+    if not max_standoff >= 0:
+        raise ValueError(
+            "the largest standoff must be a length >= 0 (got %r): 0 bounds it by %g times the planks' median"
+            % (max_standoff, STANDOFF_FACTOR)
+        )
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection)
     if "piece_tolerance" in pattern_kwargs:
@@ -289,6 +313,7 @@ def panels_on_face(
         )
     found = [p for p in out.panels if len(p) >= 2]
     deviation = [geopat.panel_surface_distance(mesh, p) for p in found]
+    found, deviation, standoff = _within_standoff(mesh, found, deviation, max_standoff, tolerance)
     border = None
     if border_rows and trim and not half and found:
         fit = max(d.max for d in deviation)
@@ -322,18 +347,52 @@ def panels_on_face(
         splits=tuple(tuple(float(x) for x in p) for p in out.splits),
         border=border,
         base_area=float(mesh.total_area()),
+        standoff=standoff,
     )
 
 
-def _fitting_pieces(mesh, panel, tol):
+# the automatic standoff bound: this many times the planks' median largest standoff. On the example
+# roof the planks' largest standoffs reach 1.3x (level set) to 3.1x (parallel transport, demo mesh)
+# their median; the ends running near an asymptotic direction reach 7-22x (level set, 152-470 mm)
+STANDOFF_FACTOR = 5.0
+
+
+def _within_standoff(mesh, found, deviation, max_standoff, tolerance):
+    """The planks cut to the runs of rulings standing off the surface by at most the bound (see
+    panels_on_face's ``max_standoff``), their deviations, and StandoffCuts."""
+    if not found:
+        return found, deviation, StandoffCuts()
+    bound = float(max_standoff) or max(STANDOFF_FACTOR * float(np.median([d.max for d in deviation])), tolerance)
+    kept, kept_dev, rulings, planks, largest = [], [], 0, 0, 0.0
+    for p, d in zip(found, deviation):
+        if d.max <= bound:
+            kept.append(p)
+            kept_dev.append(d)
+            continue
+        off = np.asarray(d.per_ruling)
+        pieces, dropped = _fitting_pieces(mesh, p, bound, off=off, folds=False)
+        rulings += len(p) - sum(len(q) for q in pieces)
+        planks += 1
+        largest = max(largest, dropped)
+        for q in pieces:
+            q.curve = p.curve
+            kept.append(q)
+            kept_dev.append(geopat.panel_surface_distance(mesh, q))
+    return kept, kept_dev, StandoffCuts(bound, rulings, planks, largest)
+
+
+def _fitting_pieces(mesh, panel, tol, off=None, folds=True):
     """The runs of a panel's rulings that stand off the surface by at most ``tol``
-    (panel_surface_distance, ruling by ruling) and bound no quad its edge of regression runs
-    through (a fold), as panels of their own (at least two rulings each; a whole panel that fits is
-    returned as it is), and the largest offset of the rulings left out (0 when none is)."""
-    off = np.asarray(geopat.panel_surface_distance(mesh, panel).per_ruling)
+    (panel_surface_distance, ruling by ruling, unless given as ``off``) and, with ``folds``, bound
+    no quad its edge of regression runs through (a fold), as panels of their own (at least two
+    rulings each; a whole panel that fits is returned as it is), and the largest offset of the
+    rulings left out (0 when none is)."""
+    if off is None:
+        off = np.asarray(geopat.panel_surface_distance(mesh, panel).per_ruling)
     ok = off <= tol
-    for q in panel.regression:
-        ok[q : q + 2] = False
+    if folds:
+        for q in panel.regression:
+            ok[q : q + 2] = False
     if ok.all():
         return [panel], 0.0
     pieces, i, n = [], 0, len(ok)

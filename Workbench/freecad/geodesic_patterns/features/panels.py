@@ -75,7 +75,33 @@ class PanelsFeature(MeshedFaceFeature):
             "rows inside)",
             True,
         )
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "MaxStandoff",
+            GROUP,
+            "Planks are cut where a ruling stands off the surface more than this (0: %g times the median of the "
+            "planks' largest standoffs, which cuts the ends running near an asymptotic direction)"
+            % panels.STANDOFF_FACTOR,
+            0.0,
+        )
         add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of panels", read_only=True)
+        add_property(
+            obj,
+            "App::PropertyLength",
+            "StandoffBound",
+            RESULT,
+            "The standoff bound applied (MaxStandoff, or the automatic one)",
+            read_only=True,
+        )
+        add_property(
+            obj,
+            "App::PropertyInteger",
+            "RulingsOffSurface",
+            RESULT,
+            "Rulings cut away because they stood off the surface more than the standoff bound",
+            read_only=True,
+        )
         add_property(
             obj, "App::PropertyInteger", "BorderPlanks", RESULT, "Planks of the border rows among them", read_only=True
         )
@@ -172,6 +198,7 @@ class PanelsFeature(MeshedFaceFeature):
             tolerance=obj.FitTolerance.Value,
             trim=obj.TrimToBoundary,
             border_rows=obj.BorderRows,
+            max_standoff=obj.MaxStandoff.Value,
             pattern=follow,
             pattern_spec=pattern_spec(pat),
         )
@@ -187,6 +214,24 @@ class PanelsFeature(MeshedFaceFeature):
         obj.BorderPlanks = res.border.added if res.border else 0
         obj.BorderPlanksLeftOut = res.border.left_out if res.border else 0
         obj.PanelIDs = res.ids
+        cut = res.standoff
+        obj.StandoffBound, obj.RulingsOffSurface = cut.bound, cut.rulings
+        if cut.rulings:
+            App.Console.PrintWarning(
+                "%s: %d rulings of %d plank%s stood off the surface by more than %.0f mm (up to %.0f mm) and were cut "
+                "away%s: raise MaxStandoff to keep them, or choose another pattern method or source\n"
+                % (
+                    obj.Label,
+                    cut.rulings,
+                    cut.planks,
+                    "" if cut.planks == 1 else "s",
+                    cut.bound,
+                    cut.largest,
+                    ""
+                    if obj.MaxStandoff.Value
+                    else " (the bound is %g times the planks' median)" % panels.STANDOFF_FACTOR,
+                )
+            )
         obj.MaxGap, obj.MaxOverlap = res.max_gap, res.max_overlap
         obj.MaxGapAt = App.Vector(*res.max_gap_where) if res.max_gap_where else App.Vector()
         obj.GapArea, obj.OverlapArea = res.gap_area, res.overlap_area

@@ -24,6 +24,11 @@ class PanelsTaskPanel(EditPanel):
             minimum=0.0,
             maximum=89.0,
         ),
+        Row(
+            "MaxStandoff",
+            QT_TRANSLATE_NOOP("GeodesicPatterns", "Largest standoff (0: automatic)"),
+            step=10.0,
+        ),
         Row("FitTolerance", QT_TRANSLATE_NOOP("GeodesicPatterns", "Fitting tolerance"), minimum=1e-4, step=0.1),
         Row("TrimToBoundary", QT_TRANSLATE_NOOP("GeodesicPatterns", "Cut at the border")),
         Row("BorderRows", QT_TRANSLATE_NOOP("GeodesicPatterns", "Border rows"), methods=("binormal",)),
@@ -31,17 +36,26 @@ class PanelsTaskPanel(EditPanel):
 
     def result_text(self, o):
         return (
-            "%d panels; largest gap %s, largest overlap %s; off the surface %s at most "
-            "(mean %s); %d rulings left out where panels split."
-            % (
-                o.Panels,
-                length(o.MaxGap.Value),
-                length(o.MaxOverlap.Value),
-                length(o.MaxDeviation.Value),
-                length(o.MeanDeviation.Value),
-                o.Splits,
+            (
+                "%d panels; largest gap %s, largest overlap %s; off the surface %s at most "
+                "(mean %s); %d rulings left out where panels split."
+                % (
+                    o.Panels,
+                    length(o.MaxGap.Value),
+                    length(o.MaxOverlap.Value),
+                    length(o.MaxDeviation.Value),
+                    length(o.MeanDeviation.Value),
+                    o.Splits,
+                )
             )
-        ) + (" Coverage %.1f %%." % (100 * o.Coverage) if hasattr(o, "Coverage") else "")
+            + (" Coverage %.1f %%." % (100 * o.Coverage) if hasattr(o, "Coverage") else "")
+            + (
+                " %d rulings cut away, standing off more than %s."
+                % (o.RulingsOffSurface, length(o.StandoffBound.Value))
+                if getattr(o, "RulingsOffSurface", 0)
+                else ""
+            )
+        )
 
 
 class UnrollTaskPanel(EditPanel):
