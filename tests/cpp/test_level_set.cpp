@@ -234,6 +234,47 @@ TEST(LeastSquares, RosenbrockReachesItsMinimumReusingTheFactor) {
   EXPECT_LT(rep.factorizations, rep.iterations + 4);  // ...not refactorised
 }
 
+// An earlier iteration's factor as the preconditioner of conjugate gradients (reuseFactor) on
+// the level-set energy of a 10k-vertex monkey saddle at W = 2/15, from planes across a direction:
+// the same minimum to 1e-4 of F as with a factorisation every iteration, F never rising, and most
+// iterations without a factorisation (28 iterations on 10 factors, measured).
+TEST(LeastSquares, ReusingAnEarlierFactorReachesTheSameMinimumWithFewerFactorisations) {
+  const SurfaceMesh m = makeMonkeySaddle(1.0, 99);
+  const double W = 2.0 / 15;
+  const Eigen::VectorXd phi0 =
+      directionField(m, m.closestPoint(m.vertices().colwise().mean()), Eigen::Vector3d(1, 0.3, 0), W);
+  LevelSetOptions lo;
+  lo.width = W;
+  const LevelSetEnergy E(m, lo);
+  const ResidualFunction residuals = [&E](const Eigen::VectorXd& x, Eigen::VectorXd& r,
+                                          Eigen::SparseMatrix<double>* J) { E.residuals(x, r, J); };
+  LeastSquaresReport rep[2];
+  Eigen::VectorXd x[2] = {phi0, phi0};
+  std::vector<double> F[2];
+  for (int k = 0; k < 2; ++k) {
+    LeastSquaresOptions o;
+    o.relativeTolerance = lo.relativeTolerance;
+    o.maxIterations = lo.maxIterations;
+    o.reuseFactor = k == 0 ? 0 : 3;
+    o.iterationDone = [&F, k](int, double f) {
+      F[k].push_back(f);
+      return true;
+    };
+    rep[k] = levenbergMarquardt(residuals, x[k], o);
+  }
+  std::printf(
+      "monkey saddle, %d vertices: a factor every iteration F %.6f, %d iterations, %d factorisations; reusing "
+      "earlier factors F %.6f, %d iterations, %d factorisations, %d solves on an earlier factor, %d CG iterations\n",
+      m.numVertices(), rep[0].final, rep[0].iterations, rep[0].factorizations, rep[1].final, rep[1].iterations,
+      rep[1].factorizations, rep[1].reusedFactors, rep[1].cgIterations);
+  EXPECT_EQ(rep[0].reusedFactors, 0);
+  EXPECT_GE(rep[0].factorizations, rep[0].iterations);
+  EXPECT_NEAR(rep[1].final, rep[0].final, 1e-4 * rep[0].final);
+  EXPECT_GT(rep[1].reusedFactors, rep[1].iterations / 2);
+  EXPECT_LT(rep[1].factorizations, rep[1].iterations / 2);
+  for (size_t i = 1; i < F[1].size(); ++i) EXPECT_LE(F[1][i], F[1][i - 1]);
+}
+
 TEST(LevelSet, DistanceFieldIsTheSignedDistanceToTheSource) {
   const SurfaceMesh m = makeGrid(80, 60, 8.0, 6.0);
   const HeatDistanceSolver heat(m);

@@ -4,6 +4,8 @@
 #include <Eigen/Sparse>
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace geopat {
 
@@ -27,6 +29,21 @@ struct FactorPreconditioner {
   Eigen::ComputationInfo info() const { return Eigen::Success; }
 };
 
+// The symbolic analysis: METIS's nested dissection, which on surface meshes leaves less fill than
+// CHOLMOD's default choice (AMD): at 100k vertices of the level-set energy 13.1M entries in L and
+// 4.6 GFlop a factorisation, against 15.5M and 6.6; CHOLMOD's default where METIS is not built in.
+void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
+  cholmod_common& c = llt.cholmod();
+  c.nmethods = 1;
+  c.method[0].ordering = CHOLMOD_METIS;
+  c.postorder = 1;
+  llt.analyzePattern(A);
+  if (c.status >= CHOLMOD_OK) return;
+  c.nmethods = 0;  // (METIS missing: CHOLMOD_NOT_INSTALLED)
+  llt.analyzePattern(A);
+  if (c.status < CHOLMOD_OK) throw std::runtime_error("CHOLMOD could not analyse the system (status " + std::to_string(c.status) + ")");
+}
+
 }  // namespace
 
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
@@ -42,6 +59,10 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   Eigen::Index analysed = -1;
   double factoredMu = 0;  // the damping of the matrix llt holds a factor of...
   int factoredIt = -1;    // ...and the iteration whose J^T J it was
+  // an earlier iteration's factor as preconditioner: after it fails, not tried again for 1, 2, 4...
+  // iterations (on the cyclide it seldom works, on the saddles it saves two factorisations in three)
+  int nextStale = 0, backoff = 1;
+  bool factorFailed = false;  // the factor held failed to precondition a later iteration's solve
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
   for (int it = 0; it < o.maxIterations; ++it) {
     const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
@@ -55,19 +76,35 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       Eigen::VectorXd d;
       bool solved = false;
       // an inexact solve by conjugate gradients, preconditioned with the factor of this iteration's
-      // matrix at a smaller damping (its condition number is then at most mu / factoredMu)
-      if (factoredIt == it && mu <= 16 * factoredMu) {
-        cg.setMaxIterations(30);
-        cg.setTolerance(1e-6);
+      // matrix at a smaller damping (its condition number is then at most mu / factoredMu), or of
+      // one of the last reuseFactor iterations' (J changes little from one step to the next): a
+      // looser solve, a few iterations only (one costs about a fifteenth of a factorisation at
+      // 100k unknowns); when it does not converge, the matrix is factorised
+      const bool fresh = factoredIt == it && mu <= 16 * factoredMu;
+      const bool stale =
+          !fresh && factoredIt >= 0 && it - factoredIt <= o.reuseFactor && !factorFailed && it >= nextStale;
+      if (fresh || stale) {
+        cg.setMaxIterations(fresh ? 30 : o.reuseIterations);
+        cg.setTolerance(fresh ? 1e-6 : o.reuseTolerance);
         cg.compute(A);
         cg.preconditioner().factor = &llt;
         d = cg.solve(-g);
         solved = cg.info() == Eigen::Success;
         rep.cgIterations += static_cast<int>(cg.iterations());
+        if (stale) {
+          factorFailed = !solved;
+          rep.reusedFactors += solved;
+          if (solved) {
+            backoff = 1;
+          } else {
+            nextStale = it + 1 + backoff;
+            backoff = std::min(2 * backoff, 1 << 20);
+          }
+        }
       }
       if (!solved) {
         if (A.nonZeros() != analysed) {
-          llt.analyzePattern(A);
+          analyse(llt, A);
           analysed = A.nonZeros();
         }
         llt.factorize(A);
@@ -79,6 +116,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         }
         factoredIt = it;
         factoredMu = mu;
+        factorFailed = false;
         d = llt.solve(-g);
       }
       // the linear model's decrease of F along d: -(2 g.d + |J d|^2); a larger mu predicts less still

@@ -18,6 +18,13 @@ struct LeastSquaresOptions {
   double relativeTolerance = 1e-9;
   /// ...or F falls to this value (a zero-residual problem at round-off).
   double absoluteTolerance = 0;
+  /// Up to this many iterations after a factorisation, the damped system is first solved by
+  /// conjugate gradients preconditioned with that factor, to reuseTolerance in at most
+  /// reuseIterations (0: a factorisation every iteration). Tried while it works at least as often
+  /// as it fails.
+  int reuseFactor = 3;
+  int reuseIterations = 10;
+  double reuseTolerance = 1e-2;
   /// Called after each iteration with its number (from 1) and F; returning false stops the
   /// minimisation (LeastSquaresStop::Stopped); it may throw (Cancelled) to abandon it.
   std::function<bool(int iteration, double F)> iterationDone;
@@ -34,13 +41,14 @@ struct LeastSquaresReport {
   int factorizations = 0;  ///< Cholesky factorisations of J^T J + damping (one or more per iteration)
   int evaluations = 0;     ///< evaluations of r (with or without J)
   int cgIterations = 0;    ///< conjugate-gradient iterations of inexact solves
+  int reusedFactors = 0;   ///< iterations solved on an earlier iteration's factor
   double initial = 0, final = 0;  ///< F at the start and at the end
   LeastSquaresStop stop = LeastSquaresStop::IterationLimit;
 };
 
 /// Levenberg-Marquardt: (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal Cholesky
-/// factorisation (CHOLMOD; the ordering is computed once), up to three shortened steps along d
-/// (parabolic interpolation) before mu is raised, mu adapted to the gain ratio (Nielsen).
+/// factorisation (CHOLMOD; the ordering, METIS's, is computed once; see reuseFactor), up to three
+/// shortened steps along d (parabolic interpolation) before mu is raised, mu adapted to the gain ratio (Nielsen).
 /// Converged when an accepted step lowers F by less than relativeTolerance F, or when even the
 /// linear model predicts less than that. x is updated in place; F never rises.
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
