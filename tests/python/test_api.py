@@ -777,6 +777,28 @@ def test_level_set_plank_ends_near_an_asymptotic_direction_are_cut_with_a_warnin
     assert off <= res.standoff.bound + 2.0, off
 
 
+def test_panels_report_progress_plank_by_plank_and_cancel_within_the_step(doc):
+    # told after the pattern and after each plank's distance, face and development: fractions
+    # rising from above 0 to 1; returning False after a few planks' faces stops the computation
+    roof = api.make_example_roof(doc)
+    face = roof.Shape.Face1
+    mesh = api.mesh_from_face(face, max_edge_length=1000.0)
+    told = []
+    res = panels.panels_on_face(face, 1500.0, mesh=mesh, progress=lambda f: told.append(f) or True)
+    n = len(res.panels)
+    print("%d planks: %d progress calls" % (n, len(told)))
+    assert len(told) >= 3 * n and told == sorted(told) and 0 < told[0] and told[-1] == 1.0
+    calls = []
+
+    def cancel(f):
+        calls.append(f)
+        return f < 0.6
+
+    with pytest.raises(geopat.Cancelled):
+        panels.panels_on_face(face, 1500.0, mesh=mesh, progress=cancel)
+    assert max(calls) < 0.7 and len(calls) < len(told)
+
+
 _PLANE = Part.makePlane(1000, 1000).Faces[0]
 _NAN = float("nan")
 

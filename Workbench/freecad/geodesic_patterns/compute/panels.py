@@ -246,6 +246,7 @@ def panels_on_face(
     pattern_spec=None,
     border_rows=False,
     max_standoff=0.0,
+    progress=None,
     **pattern_kwargs,
 ):
     """Panels along a geodesic pattern of spacing ``width`` on a face.
@@ -270,6 +271,8 @@ def panels_on_face(
     bound is STANDOFF_FACTOR times the median of the planks' largest standoffs, at least the fitting
     tolerance: it cuts the ends that run near an asymptotic direction, where a strip of width W
     stands off about W^2/8 |K|/|kn|, unbounded as kn -> 0); ``result.standoff`` says what it cut.
+    ``progress(fraction)`` (or None) is told after the pattern and after each plank's distance,
+    face and development; returning False cancels (geopat.Cancelled).
     """
     face = as_surface(face)
     if method not in PANEL_METHODS:
@@ -285,6 +288,7 @@ def panels_on_face(
             "the largest standoff must be a length >= 0 (got %r): 0 bounds it by %g times the planks' median"
             % (max_standoff, STANDOFF_FACTOR)
         )
+    told = _Told(progress)
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection)
     if "piece_tolerance" in pattern_kwargs:
@@ -297,7 +301,9 @@ def panels_on_face(
             pattern_spec = PatternSpec(width=width, method=pattern_method, **pattern_kwargs)
         elif pattern_kwargs:
             raise ValueError("give the pattern as pattern_spec or as keywords, not both")
-        pat = pattern_on_face(face, spec=pattern_spec.at_width(width / 2.0 if half else width), mesh=mesh)
+        pat = pattern_on_face(
+            face, spec=pattern_spec.at_width(width / 2.0 if half else width), mesh=mesh, progress=told.within(0.0, 0.3)
+        )
     if half:
         if any(len(row) != 1 for row in pat.rows):
             raise ValueError(
@@ -312,7 +318,10 @@ def panels_on_face(
             mesh, list(pat.curves), float(panel_width or width), math.radians(min_ruling_angle), trim=bool(trim)
         )
     found = [p for p in out.panels if len(p) >= 2]
-    deviation = [geopat.panel_surface_distance(mesh, p) for p in found]
+    told(0.35)
+    deviation = [
+        told.each(geopat.panel_surface_distance(mesh, p), k, len(found), 0.35, 0.5) for k, p in enumerate(found)
+    ]
     found, deviation, standoff = _within_standoff(mesh, found, deviation, max_standoff, tolerance)
     border = None
     if border_rows and trim and not half and found:
@@ -324,8 +333,9 @@ def panels_on_face(
     found = tuple(found)
     if not found:
         raise ValueError("no panels: the pattern has no curves long enough; check the width and the source")
-    faces = tuple(ruled_face(p, tolerance) for p in found)
-    flats = tuple(geopat.unroll_panel(p) for p in found)
+    told(0.55)
+    faces = tuple(told.each(ruled_face(p, tolerance), k, len(found), 0.55, 0.9) for k, p in enumerate(found))
+    flats = tuple(told.each(geopat.unroll_panel(p), k, len(found), 0.9, 1.0) for k, p in enumerate(found))
     gaps, pairs = [], []
     # neighbours: consecutive panels on different curves that face each other, whatever their gap
     # or overlap (a filter on its size hid the overlaps of panels wider than three pattern widths,
@@ -355,6 +365,29 @@ def panels_on_face(
 # roof the planks' largest standoffs reach 1.3x (level set) to 3.1x (parallel transport, demo mesh)
 # their median; the ends running near an asymptotic direction reach 7-22x (level set, 152-470 mm)
 STANDOFF_FACTOR = 5.0
+
+
+class _Told:
+    """A progress callback (fraction -> bool, or None) that raises geopat.Cancelled when it returns
+    False."""
+
+    def __init__(self, progress):
+        self.progress = progress
+
+    def __call__(self, fraction):
+        if self.progress is not None and not self.progress(min(1.0, max(0.0, fraction))):
+            raise geopat.Cancelled("panels cancelled")
+
+    def each(self, value, k, n, lo, hi):
+        """``value``, after telling the fraction of item k of n between lo and hi."""
+        self(lo + (hi - lo) * (k + 1) / max(1, n))
+        return value
+
+    def within(self, lo, hi):
+        """A callback for a step that reports 0..1, mapped to lo..hi (None without a callback)."""
+        if self.progress is None:
+            return None
+        return lambda f: self.progress(lo + (hi - lo) * min(1.0, max(0.0, f)))
 
 
 def _within_standoff(mesh, found, deviation, max_standoff, tolerance):
