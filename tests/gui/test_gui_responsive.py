@@ -57,9 +57,10 @@ def test_nesting_curvature_and_shortest_geodesics_do_not_freeze_the_window(measu
     for what in ("nesting", "shortest"):
         t, gap = measured[what]
         assert gap < 0.5, (what, t, gap)
-    # the curvature analysis tessellates and evaluates off the main thread, but FreeCAD's Mesh is
-    # built from a Python list while holding the GIL (about 1.6 s at 250k triangles), and its
-    # colours are set on the main thread: the window stalls for part of the recompute only
+    # the curvature analysis tessellates, evaluates and builds FreeCAD's Mesh off the main thread
+    # (from a binary STL: 0.24 s of the GIL at 400k triangles, 1 s from a Python list), but the
+    # view provider builds its scene from the Mesh and the colours on the main thread (the
+    # properties' setting takes 0.15 s of it headless): the window stalls for part of it only
     t, gap = measured["curvature"]
     assert gap < 0.5 * t, (t, gap)
     assert measured["curvature"][0] > 0.5 and measured["shortest"][0] > 0.5  # (long enough to tell)

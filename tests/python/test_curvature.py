@@ -54,3 +54,30 @@ def test_the_roof_matches_opencascades_curvatures_triangle_by_triangle(doc):
     # the roof's saddles (its left corners) and its domed middle
     assert obj.MinCurvature < 0 < obj.MaxCurvature and 0 < obj.SaddleFraction < 1
     assert math.isfinite(obj.MeanAbsCurvature) and obj.MeanAbsCurvature > 0
+
+
+def test_the_shown_mesh_read_from_a_binary_stl_is_the_triangle_list_mesh(doc):
+    # the analysis's Mesh is read from a binary STL (the list constructor holds the GIL 7x as
+    # long): the same facets, the same merged points, the same corners to single precision
+    import Mesh
+
+    from freecad.geodesic_patterns.features.curvature import mesh_of_triangles
+
+    roof = api.make_example_roof(doc)
+    mesh = api.mesh_from_face(roof.Shape.Face1, max_edge_length=500.0)
+    V, F = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    tri = V[F]
+    got, want = mesh_of_triangles(tri), Mesh.Mesh(tri.reshape(-1, 3).tolist())
+    assert got.CountFacets == want.CountFacets == len(F) and got.CountPoints == want.CountPoints == len(V)
+    a, b = (_rotated_to_lowest([[tuple(p) for p in f.Points] for f in m.Facets]) for m in (got, want))
+    single = _rotated_to_lowest(tri.astype(np.float32))  # (the kernel keeps single precision)
+    assert np.abs(a - b).max() == 0.0 and np.abs(a - single).max() < 1e-6 * np.abs(tri).max()
+    assert got.Area == pytest.approx(want.Area, rel=1e-12)
+
+
+def _rotated_to_lowest(triangles):
+    """Each triangle's corners from its lowest one (x, then y, then z) on, in their order (which
+    keeps its orientation): the mesh kernel may start a facet at another corner."""
+    c = np.asarray(triangles, dtype=float)
+    order = np.lexsort((c[:, :, 2], c[:, :, 1], c[:, :, 0]), axis=-1)
+    return np.array([np.roll(t, -k[0], axis=0) for t, k in zip(c, order)])

@@ -76,8 +76,6 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
         add_mesh_properties(obj)
 
     def execute(self, obj):
-        import Mesh
-
         import geopat
 
         face, meshing, label = linked_surface(obj.Face), mesh_settings(obj), obj.Face[0].Label
@@ -94,7 +92,7 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
             tri = V[F]
             top = float(numpy.max(numpy.abs(K))) or 1.0
             colours = [diverging_colour(0.5 + 0.5 * k / top) for k in K]
-            return Mesh.Mesh(tri.reshape(-1, 3).tolist()), tri, K, colours
+            return mesh_of_triangles(tri), tri, K, colours
 
         shown, tri, K, colours = computed("Curvature analysis", compute)
         area = 0.5 * numpy.linalg.norm(numpy.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
@@ -105,6 +103,30 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
         obj.MeanAbsCurvature = float(numpy.sum(numpy.abs(K) * area) / numpy.sum(area))
         obj.SaddleFraction = float(numpy.sum(area[K < 0]) / numpy.sum(area))
         obj.MeshTriangles = len(K)
+
+
+def mesh_of_triangles(tri):
+    """A FreeCAD Mesh of triangles (n x 3 x 3, mm), its shared points merged. Read from a binary
+    STL written here: Mesh.Mesh(list) holds the GIL while it parses the list (1.0 s for 250k
+    triangles, the window frozen meanwhile), the STL reader for 0.14 s. The mesh kernel keeps
+    single precision, as the STL does."""
+    import os
+    import tempfile
+
+    import Mesh
+
+    tri = numpy.asarray(tri, dtype=float).reshape(-1, 3, 3)
+    record = numpy.zeros(len(tri), dtype=[("normal", "<f4", 3), ("corners", "<f4", (3, 3)), ("attribute", "<u2")])
+    record["corners"] = tri
+    fd, path = tempfile.mkstemp(suffix=".stl", prefix="geopat-")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(b"Geodesic Patterns".ljust(80, b" "))
+            f.write(numpy.uint32(len(tri)).tobytes())
+            f.write(record.tobytes())
+        return Mesh.Mesh(path)
+    finally:
+        os.remove(path)
 
 
 def create_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):
