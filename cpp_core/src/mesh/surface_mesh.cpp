@@ -50,6 +50,7 @@ SurfaceMesh::SurfaceMesh(const SurfaceMesh& o)
       numEdges_(o.numEdges_),
       numComponents_(o.numComponents_),
       meanEdgeLength_(o.meanEdgeLength_),
+      boundingBoxDiagonal_(o.boundingBoxDiagonal_),
       adj_(o.adj_),
       adjEdge_(o.adjEdge_),
       faceComponent_(o.faceComponent_),
@@ -450,6 +451,8 @@ void SurfaceMesh::buildGeometry() {
       }
     }
   meanEdgeLength_ = count ? sum / count : 0.0;
+  // (asked for in inner loops: the trimming asked for it per point, half of its time at 131k triangles)
+  boundingBoxDiagonal_ = nv ? (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm() : 0.0;
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
       FaceLayout& L = layout_[slot_[f]];
@@ -508,7 +511,7 @@ Eigen::VectorXd SurfaceMesh::vertexAreas() const {
   return A;
 }
 
-double SurfaceMesh::boundingBoxDiagonal() const { return (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm(); }
+double SurfaceMesh::boundingBoxDiagonal() const { return boundingBoxDiagonal_; }
 
 std::vector<std::vector<int>> SurfaceMesh::boundaryLoops() const {
   const auto& m = om_->mesh;

@@ -170,6 +170,7 @@ class SurfaceMesh {
   int numEdges_ = 0;
   int numComponents_ = 0;
   double meanEdgeLength_ = 0;
+  double boundingBoxDiagonal_ = 0;
   std::vector<int> adj_, adjEdge_, faceComponent_, vertexFace_;
   std::vector<char> boundaryVertex_;
   std::vector<FaceLayout, HugePageAllocator<FaceLayout>> layout_;
