@@ -823,3 +823,12 @@ def test_the_headless_api_refuses_bad_values_naming_them(call, match):
     mesh = api.mesh_from_face(_PLANE, max_edge_length=100)
     with pytest.raises(ValueError, match=match):
         call(mesh)
+
+
+def test_a_standoff_bound_no_plank_meets_is_refused_naming_it():
+    sphere = Part.makeSphere(1000.0).Faces[0]
+    mesh = api.mesh_from_face(sphere, max_edge_length=100.0)
+    with pytest.raises(
+        ValueError, match=r"every plank stands off the surface more than the largest standoff of 0.01 mm"
+    ):
+        panels.panels_on_face(sphere, 400.0, mesh=mesh, max_standoff=0.01)

@@ -341,6 +341,11 @@ def panels_on_face(
         told.each(geopat.panel_surface_distance(mesh, p), k, len(found), 0.35, 0.5) for k, p in enumerate(found)
     ]
     found, deviation, standoff = _within_standoff(mesh, found, deviation, max_standoff, tolerance)
+    if not found and standoff.rulings:
+        raise ValueError(
+            "no panels: every plank stands off the surface more than the largest standoff of %.6g mm (up to %.6g "
+            "mm): raise MaxStandoff (max_standoff), or narrow the planks" % (standoff.bound, standoff.largest)
+        )
     border = None
     if border_rows and trim and not half and found:
         fit = max(d.max for d in deviation)
