@@ -253,7 +253,12 @@ void bindGeodesic(py::module_& m) {
       "gaussian_curvature_at",
       [](const SurfaceMesh& mesh, const Indices& faces, const RowMatX3d& bary) {
         const auto pts = toSurfacePoints(mesh, faces, bary);
-        return vec(gaussianCurvatureAt(mesh, pts));
+        std::vector<double> K;
+        {
+          py::gil_scoped_release nogil;  // (3 s at 400k triangles of the roof: the window must not stall)
+          K = gaussianCurvatureAt(mesh, pts);
+        }
+        return vec(K);
       },
       py::arg("mesh"), py::arg("faces"), py::arg("barycentric"),
       "Gaussian curvature at surface points: the exact surface's when there is one, else the vertex\n"

@@ -54,13 +54,12 @@ def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured)
 
 def test_nesting_curvature_and_shortest_geodesics_do_not_freeze_the_window(measured):
     assert measured["others_valid"] == []
-    for what in ("nesting", "shortest"):
+    # the curvature analysis tessellates, evaluates its curvatures (the core releases the GIL: it
+    # held it for 1.5-3 s at 400k triangles, the window frozen 2.2 s) and builds FreeCAD's Mesh
+    # (from a binary STL: 0.24 s of the GIL, 1 s from a Python list) off the main thread; what
+    # stalls now is the main thread's part, the properties and the view's scene (0.39 s at most,
+    # measured beside a CI build)
+    for what in ("nesting", "shortest", "curvature"):
         t, gap = measured[what]
         assert gap < 0.5, (what, t, gap)
-    # the curvature analysis tessellates, evaluates and builds FreeCAD's Mesh off the main thread
-    # (from a binary STL: 0.24 s of the GIL at 400k triangles, 1 s from a Python list), but the
-    # view provider builds its scene from the Mesh and the colours on the main thread (the
-    # properties' setting takes 0.15 s of it headless): the window stalls for part of it only
-    t, gap = measured["curvature"]
-    assert gap < 0.5 * t, (t, gap)
     assert measured["curvature"][0] > 0.5 and measured["shortest"][0] > 0.5  # (long enough to tell)
