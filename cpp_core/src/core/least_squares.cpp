@@ -4,8 +4,9 @@
 #include <Eigen/Sparse>
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
-#include <stdexcept>
 #include <string>
+
+#include "geopat/core/error.h"
 
 namespace geopat {
 
@@ -41,7 +42,8 @@ void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
   if (c.status >= CHOLMOD_OK) return;
   c.nmethods = 0;  // (METIS missing: CHOLMOD_NOT_INSTALLED)
   llt.analyzePattern(A);
-  if (c.status < CHOLMOD_OK) throw std::runtime_error("CHOLMOD could not analyse the system (status " + std::to_string(c.status) + ")");
+  if (c.status < CHOLMOD_OK)
+    throw Error("CHOLMOD could not analyse the least-squares system (status " + std::to_string(c.status) + ")");
 }
 
 }  // namespace
@@ -62,7 +64,6 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   // an earlier iteration's factor as preconditioner: after it fails, not tried again for 1, 2, 4...
   // iterations (on the cyclide it seldom works, on the saddles it saves two factorisations in three)
   int nextStale = 0, backoff = 1;
-  bool factorFailed = false;  // the factor held failed to precondition a later iteration's solve
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
   for (int it = 0; it < o.maxIterations; ++it) {
     const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
@@ -81,8 +82,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       // looser solve, a few iterations only (one costs about a fifteenth of a factorisation at
       // 100k unknowns); when it does not converge, the matrix is factorised
       const bool fresh = factoredIt == it && mu <= 16 * factoredMu;
-      const bool stale =
-          !fresh && factoredIt >= 0 && it - factoredIt <= o.reuseFactor && !factorFailed && it >= nextStale;
+      const bool stale = !fresh && factoredIt >= 0 && it - factoredIt <= o.reuseFactor && it >= nextStale;
       if (fresh || stale) {
         cg.setMaxIterations(fresh ? 30 : o.reuseIterations);
         cg.setTolerance(fresh ? 1e-6 : o.reuseTolerance);
@@ -91,8 +91,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         d = cg.solve(-g);
         solved = cg.info() == Eigen::Success;
         rep.cgIterations += static_cast<int>(cg.iterations());
-        if (stale) {
-          factorFailed = !solved;
+        if (stale) {  // (a failure is followed by a factorisation right below)
           rep.reusedFactors += solved;
           if (solved) {
             backoff = 1;
@@ -116,7 +115,6 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         }
         factoredIt = it;
         factoredMu = mu;
-        factorFailed = false;
         d = llt.solve(-g);
       }
       // the linear model's decrease of F along d: -(2 g.d + |J d|^2); a larger mu predicts less still

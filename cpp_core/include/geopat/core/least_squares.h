@@ -20,8 +20,8 @@ struct LeastSquaresOptions {
   double absoluteTolerance = 0;
   /// Up to this many iterations after a factorisation, the damped system is first solved by
   /// conjugate gradients preconditioned with that factor, to reuseTolerance in at most
-  /// reuseIterations (0: a factorisation every iteration). Tried while it works at least as often
-  /// as it fails.
+  /// reuseIterations (0: a factorisation every iteration). After it fails to converge, not tried
+  /// again for 1, 2, 4... iterations.
   int reuseFactor = 3;
   int reuseIterations = 10;
   double reuseTolerance = 1e-2;
@@ -48,7 +48,8 @@ struct LeastSquaresReport {
 
 /// Levenberg-Marquardt: (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal Cholesky
 /// factorisation (CHOLMOD; the ordering, METIS's, is computed once; see reuseFactor), up to three
-/// shortened steps along d (parabolic interpolation) before mu is raised, mu adapted to the gain ratio (Nielsen).
+/// shortened steps along d (parabolic interpolation) before mu is raised, mu adapted to the gain
+/// ratio (Nielsen).
 /// Converged when an accepted step lowers F by less than relativeTolerance F, or when even the
 /// linear model predicts less than that. x is updated in place; F never rises.
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
