@@ -11,6 +11,7 @@ import Part
 import pytest
 from conftest import end_cut_setbacks
 
+import geopat
 from freecad.geodesic_patterns import api, export, fabrication
 
 
@@ -511,3 +512,20 @@ def test_shop_outlines_do_not_grow_with_the_mesh_and_keep_the_planks_measures(do
     (e1, s1, r1, n1), (e2, s2, r2, n2) = counts[400.0], counts[200.0]
     assert n2 > 1.6 * n1 and e2 > 1.2 * e1  # the planks' stations and exact outlines grow with the mesh
     assert s2 / s1 - 1 < 0.3 * (n2 / n1 - 1) and r2 / r1 - 1 < 0.3 * (n2 / n1 - 1)  # what is drawn hardly does
+
+
+def test_nesting_reports_progress_and_cancels_between_boards(doc):
+    # told after each board tried and each nesting, rising to 1; returning False stops it there
+    from freecad.geodesic_patterns.compute import panels
+
+    roof = api.make_example_roof(doc)
+    face = roof.Shape.Face1
+    res = panels.panels_on_face(face, 1500.0, mesh=api.mesh_from_face(face, max_edge_length=1000.0))
+    choices = list(export.load_boards().values())
+    told = []
+    export.nest_planks(res.flats, res.ids, choices, progress=lambda f: told.append(f) or True)
+    assert len(told) > len(choices) and told == sorted(told) and told[-1] <= 1.0
+    calls = []
+    with pytest.raises(geopat.Cancelled, match="nesting cancelled"):
+        export.nest_planks(res.flats, res.ids, choices, progress=lambda f: calls.append(f) or len(calls) < 2)
+    assert len(calls) == 2

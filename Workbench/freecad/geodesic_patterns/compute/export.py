@@ -638,14 +638,13 @@ def nest_planks(
     tie), on the pieces' ``outlines`` (else on their bounding boxes). Boards the widest plank does
     not fit on are left out; ValueError when none is left. ``progress`` (fraction -> bool, or None)
     is told after each board tried and each nesting; geopat.Cancelled when it returns False."""
-    steps = [0, len(choices) + min(NESTED_CANDIDATES, len(choices)) + 1]
+    from .progress import Told
+
+    told, steps = Told(progress, "nesting"), [0, len(choices) + min(NESTED_CANDIDATES, len(choices)) + 1]
 
     def step():
         steps[0] += 1
-        if progress is not None and not progress(min(1.0, steps[0] / steps[1])):
-            import geopat
-
-            raise geopat.Cancelled("nesting cancelled")
+        told(steps[0] / steps[1])
 
     widest = max((float(np.ptp(flat_outline(f, OUTLINE_TOLERANCE)[:, 1])) for f in flats), default=0.0)
     tried, ranked = [], []

@@ -18,6 +18,7 @@ import geopat
 
 from .export import OUTLINE_TOLERANCE, clip_to_outline, drawn_rulings, flat_outline, polygon_area, shop_centreline
 from .patterns import PatternSpec, pattern_on_face
+from .progress import Told
 from .surfaces import as_surface
 
 PANEL_METHODS = ("binormal", "tangent developable")
@@ -306,7 +307,7 @@ def panels_on_face(
             "the largest standoff must be a length >= 0 (got %r): 0 bounds it by %g times the planks' median"
             % (max_standoff, STANDOFF_FACTOR)
         )
-    told = _Told(progress)
+    told = Told(progress, "panels")
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection)
     if "piece_tolerance" in pattern_kwargs:
@@ -388,29 +389,6 @@ def panels_on_face(
 # roof the planks' largest standoffs reach 1.3x (level set) to 3.1x (parallel transport, demo mesh)
 # their median; the ends running near an asymptotic direction reach 7-22x (level set, 152-470 mm)
 STANDOFF_FACTOR = 5.0
-
-
-class _Told:
-    """A progress callback (fraction -> bool, or None) that raises geopat.Cancelled when it returns
-    False."""
-
-    def __init__(self, progress):
-        self.progress = progress
-
-    def __call__(self, fraction):
-        if self.progress is not None and not self.progress(min(1.0, max(0.0, fraction))):
-            raise geopat.Cancelled("panels cancelled")
-
-    def each(self, value, k, n, lo, hi):
-        """``value``, after telling the fraction of item k of n between lo and hi."""
-        self(lo + (hi - lo) * (k + 1) / max(1, n))
-        return value
-
-    def within(self, lo, hi):
-        """A callback for a step that reports 0..1, mapped to lo..hi (None without a callback)."""
-        if self.progress is None:
-            return None
-        return lambda f: self.progress(lo + (hi - lo) * min(1.0, max(0.0, f)))
 
 
 def _within_standoff(mesh, found, deviation, max_standoff, tolerance):
