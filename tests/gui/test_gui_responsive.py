@@ -55,8 +55,9 @@ def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured)
 def test_nesting_curvature_and_shortest_geodesics_do_not_freeze_the_window(measured):
     assert measured["others_valid"] == []
     # the curvature analysis tessellates, evaluates its curvatures (the core releases the GIL: it
-    # held it for 1.5-3 s at 400k triangles, the window frozen 2.2 s) and builds FreeCAD's Mesh
-    # (from a binary STL: 0.24 s of the GIL, 1 s from a Python list) off the main thread; what
+    # held it 3 s at 400k triangles beside a CI build, the window frozen 2.2 s) and builds FreeCAD's
+    # Mesh (from a binary STL: 0.24 s of the GIL at 400k; at 250k 0.14 s, from a Python list 0.96 s)
+    # off the main thread; what
     # stalls now is the main thread's part, the properties and the view's scene (0.39 s at most,
     # measured beside a CI build)
     for what in ("nesting", "shortest", "curvature"):
