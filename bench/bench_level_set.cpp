@@ -90,29 +90,54 @@ void defaultStopTable() {
 }
 
 // The geodesic vector field (from the direction (1, 0.3, 0) projected onto each face) on the
-// monkey saddles: time, iterations, residual and growth.
+// monkey saddles: time to the default stop, iterations, geodesic residual Q, the objective over
+// the converged one's (relative tolerance 1e-9), the patches its segmentation cuts at W = 2/15,
+// and growth. The field's deviation from the start is mesh-independent: equal at every size.
 void vectorFieldTable() {
-  std::printf("\n%-26s %7s %10s %6s %12s %12s\n", "vector field", "verts", "seconds", "its", "residual_0",
-              "residual");
+  std::printf("\n%-16s %7s %8s %5s %11s %11s %9s %10s %8s %7s\n", "vector field", "verts", "seconds", "its",
+              "Q_0", "Q", "F/F_conv", "conv_s", "dev_deg", "patches");
   std::vector<double> n, t;
-  for (int k : {100, 177, 317}) {
+  for (int k : {60, 100, 177, 317}) {
     const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
+    const Eigen::MatrixX3d start = projectedDirections(m, Eigen::Vector3d(1, 0.3, 0));
     const auto t0 = std::chrono::steady_clock::now();
-    const GeodesicVectorField f = geodesicVectorField(m, projectedDirections(m, Eigen::Vector3d(1, 0.3, 0)));
+    const GeodesicVectorField f = geodesicVectorField(m, start);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%-26s %7d %10.2f %6d %12.3e %12.3e\n", "monkey saddle", m.numVertices(), s, f.iterations,
-                f.initialResidual, f.finalResidual);
+    VectorFieldOptions tight;
+    tight.relativeTolerance = 1e-9;
+    tight.maxIterations = 400;
+    const auto t1 = std::chrono::steady_clock::now();
+    const GeodesicVectorField c = geodesicVectorField(m, start, tight);
+    const double sc = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    double dev = 0;  // RMS angle between the field and its start, degrees
+    for (int i = 0; i < m.numFaces(); ++i) {
+      const double a = std::acos(std::min(1.0, std::abs(start.row(i).dot(f.vectors.row(i)))));
+      dev += a * a;
+    }
+    SegmentationOptions so;
+    so.width = 2.0 / 15;
+    const Segmentation seg = segmentSurface(m, f, so);
+    std::printf("%-16s %7d %8.2f %5d %11.3e %11.3e %9.5f %10.2f %8.2f %7d\n", "monkey saddle", m.numVertices(), s,
+                f.iterations, f.initialResidual, f.finalResidual, f.objective / c.objective, sc,
+                std::sqrt(dev / m.numFaces()) * 180 / M_PI, seg.count);
     n.push_back(m.numVertices());
     t.push_back(s);
   }
   const size_t k = n.size() - 1;
-  std::printf("vector field: time grows as n^%.2f from %d to %d vertices\n", std::log(t[k] / t[0]) / std::log(n[k] / n[0]),
-              int(n[0]), int(n[k]));
+  std::printf(
+      "vector field: time grows as n^%.2f from %d to %d vertices (was 12.6 / 43.5 / 171 s at 10k / 31k / 100k\n"
+      "before 2026-12-18, the anchor then growing with the resolution). conv_s: the converged reference's time;\n"
+      "dev_deg: RMS angle to the start; patches: segmentSurface at W = 2/15.\n",
+      std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
 }
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "vector-field") {  // that table alone
+    vectorFieldTable();
+    return 0;
+  }
   std::printf("%-22s %7s %-12s %9s %12s %12s %10s %s\n", "mesh", "verts", "solver", "budget_s", "F_reached",
               "GN_s_to_it", "ratio", "note");
   struct Case {

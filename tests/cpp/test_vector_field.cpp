@@ -84,7 +84,7 @@ TEST(GeodesicVectorField, SphereFieldFromOneDirectionHasItsTwoPoles) {
 TEST(Segmentation, SeparatesACylinderFromTheConeAtTheirCrease) {
   const SurfaceMesh m = cylinderMeetingCone(30, 20);
   VectorFieldOptions vo;
-  vo.smoothness = 0.3;
+  vo.smoothness = 5e-4;
   const GeodesicVectorField v = geodesicVectorField(m, projectedDirections(m, Eigen::Vector3d::UnitZ()), vo);
   SegmentationOptions o;
   o.width = 1.0;
@@ -108,6 +108,26 @@ TEST(Segmentation, SeparatesACylinderFromTheConeAtTheirCrease) {
   }
   std::printf("faces on the wrong side of the crease: %d of %d\n", wrong, m.numFaces());
   EXPECT_LE(wrong, 2);
+  // the exact field: the cylinder's generators (spread 0) and the cone's, which spread as
+  // 1 / rho, rho the distance to the apex (z = 12) along the cone
+  double worstCone = 0, worstCylinder = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double z = faceZ(m, f);
+    // (the spread is least determined within a few faces of the straight boundaries: up to 10 %
+    // off on the cone, with or without the smoothness and damping terms)
+    const auto& F = m.faces();
+    const Eigen::Vector3d c = (m.vertices().row(F(f, 0)) + m.vertices().row(F(f, 1)) + m.vertices().row(F(f, 2))) / 3;
+    const double around = std::atan2(c.y(), c.x()) * 180 / M_PI;
+    if (around < 20 || around > 130) continue;
+    if (z > 0.5 && z < 3.5) worstCylinder = std::max(worstCylinder, std::abs(v.spread[f]));
+    if (z < 4.5 || z > 7.5) continue;
+    const double rho = std::hypot(12 - z, 3.0 - 1.5 * (z - 4) / 4);
+    worstCone = std::max(worstCone, std::abs(std::abs(v.spread[f]) * rho - 1));
+  }
+  std::printf("spread: largest |s| on the cylinder %.2e, largest relative error on the cone %.4f\n", worstCylinder,
+              worstCone);
+  EXPECT_LT(worstCylinder, 0.01);
+  EXPECT_LT(worstCone, 0.03);
   // each patch gets its own level-set pattern; on each developable part it is exact
   LevelSetOptions lo;
   lo.width = 0.5;
@@ -121,31 +141,85 @@ TEST(Segmentation, SeparatesACylinderFromTheConeAtTheirCrease) {
   }
 }
 
-// The monkey saddle cut by its field: a patch narrower than W gets no pattern (stop NotRun, no
-// levels) instead of the whole segmented level set being refused ("no two curves fit"), which is
-// what a bench ran into on the 10k-vertex saddle at W = 2/15 (here 3,600 vertices: 68 patches, 60 of them narrower than W).
+// The monkey saddle (K < 0 but at its centre): one family of geodesics covers it, so its field is
+// one patch. Before the field's weights were made independent of the resolution (2026-12-18) its
+// anchor bent the field towards the start, with spreads of up to 174 at single faces, and the
+// segmentation cut 3,600 vertices into 68 patches.
+TEST(Segmentation, OneFamilyCoversTheMonkeySaddle) {
+  for (int k : {40, 60}) {
+    const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
+    const GeodesicVectorField v = geodesicVectorField(m, projectedDirections(m, Eigen::Vector3d(1, 0.3, 0)));
+    SegmentationOptions so;
+    so.width = 2.0 / 15;
+    const Segmentation seg = segmentSurface(m, v, so);
+    std::printf("monkey saddle, %d vertices: Q %.3e -> %.3e in %d iterations, spread in [%.3f, %.3f], %d patches\n",
+                m.numVertices(), v.initialResidual, v.finalResidual, v.iterations, v.spread.minCoeff(),
+                v.spread.maxCoeff(), seg.count);
+    EXPECT_LT(v.finalResidual, 1e-6 * v.initialResidual);
+    EXPECT_LT(v.spread.cwiseAbs().maxCoeff(), 3.0);
+    EXPECT_EQ(seg.count, 1);
+    EXPECT_LE(v.iterations, 40);
+  }
+}
+
+// The field does not depend on the mesh's resolution: on the saddle, the coarse field's direction
+// at each face centroid and the fine one's there agree, and agree better at a finer pair. Measured:
+// 1.68 deg on average (1,600 against 6,400 vertices), 1.42 (3,600 against 14,400), 0.86 (6,400
+// against 25,600). With the weights before 2026-12-18: 2.86 and 9.23 deg, the largest 69.5 deg.
+double meanAngleBetweenResolutions(int coarseN, int fineN, double* largest) {
+  const SurfaceMesh coarse = makeMonkeySaddle(1.0, coarseN - 1), fine = makeMonkeySaddle(1.0, fineN - 1);
+  const Eigen::Vector3d dir(1, 0.3, 0);
+  const GeodesicVectorField a = geodesicVectorField(coarse, projectedDirections(coarse, dir));
+  const GeodesicVectorField b = geodesicVectorField(fine, projectedDirections(fine, dir));
+  double sum = 0;
+  *largest = 0;
+  const auto& F = coarse.faces();
+  for (int f = 0; f < coarse.numFaces(); ++f) {
+    const Eigen::Vector3d c =
+        (coarse.vertices().row(F(f, 0)) + coarse.vertices().row(F(f, 1)) + coarse.vertices().row(F(f, 2))) / 3;
+    const SurfacePoint p = fine.closestPoint(c);
+    const double angle =
+        std::acos(std::min(1.0, std::abs(Eigen::Vector3d(a.vectors.row(f)).dot(b.vectors.row(p.face)))));
+    *largest = std::max(*largest, angle);
+    sum += angle;
+  }
+  return sum / coarse.numFaces() * 180 / M_PI;
+}
+
+TEST(GeodesicVectorField, IsTheSameFieldAtEveryResolution) {
+  double worst1 = 0, worst2 = 0;
+  const double m1 = meanAngleBetweenResolutions(40, 80, &worst1), m2 = meanAngleBetweenResolutions(60, 120, &worst2);
+  std::printf("the field at 1,600 / 6,400 vertices: mean angle %.3f deg (largest %.2f); at 3,600 / 14,400: %.3f (%.2f)\n",
+              m1, worst1 * 180 / M_PI, m2, worst2 * 180 / M_PI);
+  EXPECT_LT(m1, 2.0);
+  EXPECT_LT(m2, m1);
+  EXPECT_LT(worst2 * 180 / M_PI, 8.0);
+}
+
+// A patch narrower than W gets no pattern (stop NotRun, no levels) instead of the whole segmented
+// level set being refused ("no two curves fit"), which is what a bench ran into on the 10k-vertex
+// saddle at W = 2/15 when its field cut it into 68 patches, 60 of them narrower than W. Here the
+// segmentation is made by hand: the faces within 0.03 of the centre are a patch of their own.
 TEST(Segmentation, APatchNarrowerThanTheWidthGetsNoPattern) {
   const SurfaceMesh m = makeMonkeySaddle(1.0, 59);
-  VectorFieldOptions fo;
-  SegmentationOptions so;
-  so.width = 2.0 / 15;
-  LevelSetOptions lo;
-  lo.width = so.width;
-  SegmentedLevelSet s;
-  ASSERT_NO_THROW(s = segmentedLevelSet(m, Eigen::Vector3d(1, 0.3, 0), fo, so, lo));
-  int narrow = 0, patterned = 0;
-  for (const PatchPattern& p : s.patches) {
-    if (p.mesh.boundingBoxDiagonal() < lo.width) {
-      ++narrow;
-      EXPECT_EQ(p.pattern.stop, PatternStop::NotRun);
-      EXPECT_TRUE(p.pattern.levels.empty() && levelsInWholeMesh(p).empty());
-    } else {
-      ++patterned;
-      EXPECT_FALSE(p.pattern.levels.empty());
-    }
+  const GeodesicVectorField v = geodesicVectorField(m, projectedDirections(m, Eigen::Vector3d(1, 0.3, 0)));
+  Segmentation seg;
+  seg.count = 2;
+  seg.patch.assign(m.numFaces(), 0);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const auto& F = m.faces();
+    const Eigen::Vector3d c = (m.vertices().row(F(f, 0)) + m.vertices().row(F(f, 1)) + m.vertices().row(F(f, 2))) / 3;
+    if (c.head<2>().norm() < 0.03) seg.patch[f] = 1;
   }
-  std::printf("monkey saddle, %d vertices, W = 2/15: %zu patches, %d narrower than W\n", m.numVertices(),
-              s.patches.size(), narrow);
-  EXPECT_GT(narrow, 0);
-  EXPECT_GT(patterned, 0);
+  LevelSetOptions lo;
+  lo.width = 0.3;
+  std::vector<PatchPattern> pats;
+  ASSERT_NO_THROW(pats = patchPatterns(m, v, seg, lo));
+  ASSERT_EQ(pats.size(), 2u);
+  EXPECT_LT(pats[1].mesh.boundingBoxDiagonal(), lo.width);
+  EXPECT_EQ(pats[1].pattern.stop, PatternStop::NotRun);
+  EXPECT_TRUE(pats[1].pattern.levels.empty() && levelsInWholeMesh(pats[1]).empty());
+  EXPECT_FALSE(pats[0].pattern.levels.empty());
+  std::printf("monkey saddle with a hand-cut patch of %zu faces: the rest has %zu levels\n", pats[1].faces.size(),
+              pats[0].pattern.levels[0].size());
 }

@@ -43,26 +43,55 @@ std::vector<EdgeGeometry> interiorEdges(const SurfaceMesh& mesh) {
   return E;
 }
 
-// Residuals of the field model: per interior edge sqrt(l) (Delta - (s_f + s_g)/2 <d, u>) and
-// smoothness * sqrt(l) |d| (s_f - s_g); per face anchor * sqrt(h) (theta - theta0).
+// Residuals of the field model, per interior edge e (length l, centroid offset d) and face f:
+//   geodesic    sqrt(l) (Delta_e - (s_f + s_g)/2 <d, u>)
+//   smoothness  smoothness (D / h) sqrt(l) |d| psi(s_f - s_g)
+//   anchor      anchor sqrt(area_f h) / D wrap(theta_f - theta0_f)
+//   spread      spreadDamping sqrt(area_f h) s_f
+// (h the mean edge length, D the bounding box diagonal). psi is the square root of Huber's
+// function (psi(j) = j up to the jump scale c, then sqrt(2 c |j| - c^2)): the Huber minimum
+// itself, so that the spread can jump where the family changes, as at a crease.
+//
+// Every term is weighted so that the minimiser does not depend on the mesh's resolution. An
+// edge's r_e is an angle, about the geodesic-curvature error times |d| ~ h, so sum_e l r_e^2 is
+// about h times the integral of that error squared; the anchor's and the spread's sums are h
+// times the integrals of (anchor (theta - theta0) / D)^2 and (spreadDamping s)^2; differences of
+// the spread between neighbours are about |d| times its gradient, hence D / h. (Before
+// 2026-12-18 the anchor weighed sqrt(h) per face and the smoothness had no D / h: refining the
+// mesh made the anchor relatively stronger as 1/h^2. On a 100k-vertex monkey saddle the field
+// then bent to follow the start with spreads up to 174 at single faces, and took 200 iterations.)
+// The spread's damping holds faces whose spread the geodesic terms barely see (on the boundary,
+// where the field runs along the edges to the neighbours) that otherwise drift by tens per step.
 struct FieldSystem {
   const SurfaceMesh& mesh;
   const VectorFieldOptions& opt;
   std::vector<EdgeGeometry> edges;
   Eigen::VectorXd theta0;
-  Eigen::VectorXd robust;  // per edge: weight of the spread's smoothness (reweighted, Huber)
-  double sqrtH;
+  Eigen::VectorXd anchorWeight;  // per face: anchor sqrt(area h) / D
+  double smoothWeight;           // smoothness D / h
+  Eigen::VectorXd spreadWeight;  // per face: eps sqrt(area h)
+  double jumpScale;
   int nf;
-  FieldSystem(const SurfaceMesh& m, const VectorFieldOptions& o, const Eigen::VectorXd& t0)
-      : mesh(m), opt(o), edges(interiorEdges(m)), theta0(t0), sqrtH(std::sqrt(m.meanEdgeLength())), nf(m.numFaces()) {
-    robust = Eigen::VectorXd::Ones(edges.size());
+  FieldSystem(const SurfaceMesh& m, const VectorFieldOptions& o, const Eigen::VectorXd& t0, double scale)
+      : mesh(m), opt(o), edges(interiorEdges(m)), theta0(t0), jumpScale(scale), nf(m.numFaces()) {
+    anchorWeight = (m.faceAreas() * m.meanEdgeLength()).cwiseSqrt() * (o.anchor / m.boundingBoxDiagonal());
+    smoothWeight = o.smoothness * m.boundingBoxDiagonal() / m.meanEdgeLength();
+    spreadWeight = (m.faceAreas() * m.meanEdgeLength()).cwiseSqrt() * o.spreadDamping;
+  }
+
+  // sqrt of Huber's function at the jump j, and its derivative
+  std::pair<double, double> huber(double j) const {
+    const double c = jumpScale, a = std::abs(j);
+    if (a <= c) return {j, 1.0};
+    const double p = std::sqrt(2 * c * a - c * c);
+    return {std::copysign(p, j), c / p};
   }
 
   void residuals(const Eigen::VectorXd& z, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J) const {
     const int ne = static_cast<int>(edges.size());
-    r.resize(2 * ne + nf);
+    r.resize(2 * ne + 2 * nf);
     std::vector<Eigen::Triplet<double>> T;
-    if (J) T.reserve(6 * ne + nf);
+    if (J) T.reserve(6 * ne + 2 * nf);
     for (int e = 0; e < ne; ++e) {
       const EdgeGeometry& E = edges[e];
       const double tf = z[E.f], tg = z[E.g], sf = z[nf + E.f], sg = z[nf + E.g];
@@ -73,19 +102,22 @@ struct FieldSystem {
       const double dq = -E.d.x() * std::sin(alpha) + E.d.y() * std::cos(alpha);
       const double sm = 0.5 * (sf + sg);
       r[e] = w * (delta - sm * q);
-      const double ws = opt.smoothness * w * E.d.norm() * robust[e];
-      r[ne + e] = ws * (sf - sg);
+      const double ws = smoothWeight * w * E.d.norm();
+      const auto [psi, dpsi] = huber(sf - sg);
+      r[ne + e] = ws * psi;
       if (!J) continue;
       T.emplace_back(e, E.f, w * (-1 - sm * 0.5 * dq));
       T.emplace_back(e, E.g, w * (1 - sm * 0.5 * dq));
       T.emplace_back(e, nf + E.f, -w * 0.5 * q);
       T.emplace_back(e, nf + E.g, -w * 0.5 * q);
-      T.emplace_back(ne + e, nf + E.f, ws);
-      T.emplace_back(ne + e, nf + E.g, -ws);
+      T.emplace_back(ne + e, nf + E.f, ws * dpsi);
+      T.emplace_back(ne + e, nf + E.g, -ws * dpsi);
     }
     for (int f = 0; f < nf; ++f) {
-      r[2 * ne + f] = opt.anchor * sqrtH * wrap(z[f] - theta0[f]);
-      if (J) T.emplace_back(2 * ne + f, f, opt.anchor * sqrtH);
+      r[2 * ne + f] = anchorWeight[f] * wrap(z[f] - theta0[f]);
+      if (J) T.emplace_back(2 * ne + f, f, anchorWeight[f]);
+      r[2 * ne + nf + f] = spreadWeight[f] * z[nf + f];
+      if (J) T.emplace_back(2 * ne + nf + f, nf + f, spreadWeight[f]);
     }
     if (J) {
       J->resize(r.size(), 2 * nf);
@@ -114,6 +146,9 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
   if (initial.rows() != nf) throw InvalidInput("the initial field needs one direction per face");
   requireNonNegative(options.smoothness, "the vector field's smoothness weight");
   requireNonNegative(options.anchor, "the vector field's anchor weight");
+  requireNonNegative(options.spreadDamping, "the vector field's spread damping");
+  requireNonNegative(options.relativeTolerance, "the vector field's relative tolerance");
+  requireCount(options.maxIterations, 1, 1'000'000, "the vector field's max_iterations");
   Eigen::VectorXd theta0(nf);
   for (int f = 0; f < nf; ++f) {
     const FaceLayout& L = mesh.layout(f);
@@ -123,39 +158,28 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
       throw InvalidInput("an initial direction is normal to its face or zero: give tangent directions");
     theta0[f] = std::atan2(y, x);
   }
-  FieldSystem S(mesh, options, theta0);
+  const double scale = options.spreadJumpScale > 0 ? options.spreadJumpScale : 0.5 / mesh.boundingBoxDiagonal();
+  FieldSystem S(mesh, options, theta0, scale);
   Eigen::VectorXd z(2 * nf);
   z << theta0, Eigen::VectorXd::Zero(nf);
   Eigen::VectorXd r;
   S.residuals(z, r, nullptr);
   GeodesicVectorField out;
   out.initialResidual = S.geodesicResidual(r);
-  // Levenberg-Marquardt (geopat/core/least_squares.h) in rounds that reweight the spread's
-  // smoothness (Huber: jumps above the scale are smoothed as |jump|, not jump^2), so that the
-  // spread can jump where the family changes, as at a crease.
-  const double scale = options.spreadJumpScale > 0 ? options.spreadJumpScale : 0.5 / mesh.boundingBoxDiagonal();
-  const int rounds = 4;
-  for (int round = 0; round < rounds; ++round) {
-    if (round > 0)
-      for (size_t e = 0; e < S.edges.size(); ++e) {
-        const double jump = std::abs(z[nf + S.edges[e].f] - z[nf + S.edges[e].g]);
-        S.robust[e] = std::sqrt(std::min(1.0, scale / std::max(jump, 1e-300)));
-      }
-    LeastSquaresOptions lo;
-    lo.maxIterations = options.maxIterations;
-    lo.relativeTolerance = 1e-10;
-    lo.absoluteTolerance = 1e-24;
-    lo.iterationDone = [&](int it, double) {
-      if (options.progress &&
-          !options.progress((round * options.maxIterations + it) / (double(rounds) * options.maxIterations)))
-        throw Cancelled("vector-field optimisation cancelled");
-      return true;
-    };
-    out.iterations += levenbergMarquardt([&S](const Eigen::VectorXd& x, Eigen::VectorXd& res,
-                                              Eigen::SparseMatrix<double>* J) { S.residuals(x, res, J); },
-                                         z, lo)
-                          .iterations;
-  }
+  LeastSquaresOptions lo;
+  lo.maxIterations = options.maxIterations;
+  lo.relativeTolerance = options.relativeTolerance;
+  lo.absoluteTolerance = 1e-24;
+  lo.iterationDone = [&](int it, double) {
+    if (options.progress && !options.progress(it / double(options.maxIterations)))
+      throw Cancelled("vector-field optimisation cancelled");
+    return true;
+  };
+  const LeastSquaresReport rep = levenbergMarquardt(
+      [&S](const Eigen::VectorXd& x, Eigen::VectorXd& res, Eigen::SparseMatrix<double>* J) { S.residuals(x, res, J); },
+      z, lo);
+  out.iterations = rep.iterations;
+  out.objective = rep.final;
   S.residuals(z, r, nullptr);
   out.finalResidual = S.geodesicResidual(r);
   out.angle = z.head(nf);

@@ -13,15 +13,28 @@ namespace geopat {
 
 struct VectorFieldOptions {
   /// Weight of the smoothness of the spread (how fast the family's spacing changes) between
-  /// adjacent faces.
-  double smoothness = 0.1;
+  /// adjacent faces: a spread difference Delta s between neighbours a distance |d| apart weighs like
+  /// a geodesic error of smoothness D Delta s (D the bounding box diagonal), whatever the mesh's
+  /// resolution.
+  double smoothness = 5e-4;
   /// Weight that keeps each vector near its initial direction (picks the family nearest to the
-  /// user's choice; a parallel family is otherwise free to turn as a whole).
-  double anchor = 0.01;
+  /// user's choice; a parallel family is otherwise free to turn as a whole): a deviation of a
+  /// radians weighs like a geodesic-curvature error of anchor a / D. Larger values bend the field
+  /// off the geodesics towards the start (at 1, spreads of over 100 at single faces on a monkey
+  /// saddle); smaller ones leave the family's choice weakly determined (slower convergence).
+  double anchor = 0.1;
+  /// Weight that holds the spread near 0 where the geodesic terms barely determine it (a spread
+  /// s weighs like a geodesic-curvature error of spreadDamping s). It also favours families that
+  /// spread less: at 0.01 the spread on a cone was 5 % short of 1 / (distance to the apex), at
+  /// 0.001 it is within 0.4 %.
+  double spreadDamping = 1e-3;
   /// Jumps of the spread (1/length) above this are smoothed robustly (0: half the inverse of the
   /// bounding box diagonal), so that the spread can jump at a crease.
   double spreadJumpScale = 0;
-  int maxIterations = 50;  ///< per reweighting round (4 rounds)
+  int maxIterations = 200;
+  /// Converged when an iteration lowers the objective by less than this fraction of it (within
+  /// 3e-4 of its minimum on the monkey saddles of the bench, from 3,600 to 100,000 vertices).
+  double relativeTolerance = 1e-4;
   ProgressCallback progress;
 };
 
@@ -38,6 +51,7 @@ struct GeodesicVectorField {
   Eigen::VectorXd edgeResidual;
   double initialResidual = 0, finalResidual = 0;  ///< Q = sum_e length_e r_e^2
   int iterations = 0;
+  double objective = 0;  ///< the minimised sum of all the residuals' squares, at the end
 };
 
 /// Optimises a geodesic vector field from initial per-face directions (3D, projected onto each face).
