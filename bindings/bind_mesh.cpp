@@ -17,10 +17,18 @@ void bindMesh(py::module_& m) {
       "Build it from arrays with SurfaceMesh(V, F), from a file with SurfaceMesh.from_file(path), or\n"
       "from an OpenCASCADE face with SurfaceMesh.from_brep(brep_string, ...). Invalid input raises\n"
       "ValueError naming the first offending element.")
-      .def(py::init([](const RowMatX3d& V, const IndexRows& F) {
-             return std::make_shared<SurfaceMesh>(Eigen::MatrixX3d(V), Eigen::MatrixX3i(F));
+      .def(py::init([](const RowMatX3d& V, const IndexRows& F, const py::object& progress) {
+             const ProgressCallback cb = progressOf(progress);
+             Eigen::MatrixX3d V3(V);
+             Eigen::MatrixX3i F3(F);
+             py::gil_scoped_release nogil;
+             CancelScope scope(cb, "building the mesh");
+             return std::make_shared<SurfaceMesh>(V3, F3);
            }),
-           py::arg("V"), py::arg("F"), "Mesh from an N x 3 float array of points and an M x 3 int array of triangles.")
+           py::arg("V"), py::arg("F"), py::arg("progress") = py::none(),
+           "Mesh from an N x 3 float array of points and an M x 3 int array of triangles. progress:\n"
+           "None or a callable asked with -1 (no fraction) about every 50 ms whether to go on; returning\n"
+           "False raises geopat.Cancelled.")
       .def_static(
           "from_file",
           [](const std::string& path) {
@@ -31,18 +39,21 @@ void bindMesh(py::module_& m) {
       .def_static(
           "from_brep",
           [](const std::string& brep, double maxEdgeLength, double deflection, int faceIndex, int maxVertices,
-             const std::optional<std::vector<int>>& faces) {
+             const std::optional<std::vector<int>>& faces, const py::object& progress) {
             TessellationOptions o;
             o.maxEdgeLength = maxEdgeLength;
             o.deflection = deflection;
             o.faceIndex = faceIndex;
             o.maxVertices = maxVertices;
+            const ProgressCallback cb = progressOf(progress);
             py::gil_scoped_release nogil;
+            CancelScope scope(cb, "the tessellation");
             if (faces) return std::make_shared<SurfaceMesh>(meshFromBrepFaces(brep, *faces, o));
             return std::make_shared<SurfaceMesh>(meshFromBrep(brep, o));
           },
           py::arg("brep"), py::arg("max_edge_length") = 0.0, py::arg("deflection") = 0.0, py::arg("face_index") = 0,
           py::arg("max_vertices") = TessellationOptions{}.maxVertices, py::arg("faces") = py::none(),
+          py::arg("progress") = py::none(),
           "Tessellates face `face_index` of a BREP string (shape.exportBrepToString()), or the faces\n"
           "listed in `faces` (0-based; [] for all) joined along the edges they share into one mesh\n"
           "with a chart per face (chart_of).\n\n"
@@ -50,7 +61,8 @@ void bindMesh(py::module_& m) {
           "chord error (0: no limit). Untrimmed faces get an arc-length adapted parameter grid of\n"
           "well-shaped triangles; trimmed faces are meshed by OpenCASCADE's BRepMesh, their boundary\n"
           "refined on the trimming curves, and remeshed. The mesh keeps (u, v) per triangle corner\n"
-          "and the exact surface.")
+          "and the exact surface. progress: None or a callable asked with -1 (no fraction) about every\n"
+          "50 ms whether to go on; returning False raises geopat.Cancelled.")
       .def("write", &writeMesh, py::arg("path"), "Writes the mesh as .off, .obj or .stl.")
       .def_property_readonly("n_vertices", &SurfaceMesh::numVertices, "Number of vertices.")
       .def_property_readonly("n_faces", &SurfaceMesh::numFaces, "Number of triangles.")

@@ -9,6 +9,7 @@ target_link_libraries(geopat_occ PUBLIC Eigen3::Eigen
 
 add_library(geopat_core STATIC
   src/core/least_squares.cpp
+  src/core/progress.cpp
   src/mesh/surface_mesh.cpp
   src/mesh/curvature.cpp
   src/mesh/mesh_io.cpp

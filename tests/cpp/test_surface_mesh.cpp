@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <thread>
 
 #include "geopat/core/error.h"
+#include "geopat/core/progress.h"
 #include "geopat/mesh/curvature.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/primitives.h"
@@ -195,4 +197,49 @@ TEST(MeshIO, RoundTripAndErrors) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("bad.off"), std::string::npos);
   }
+}
+
+// Work that reports no fraction (a mesh's construction, a tessellation) asks the thread's
+// CancelScope whether to go on, and stops with Cancelled when it says no.
+TEST(CancelScope, StopsAMeshsConstructionAndNestsAndIsQuietWithoutAScope) {
+  const SurfaceMesh grid = makeGrid(300, 300, 1.0, 1.0);  // 180,000 triangles
+  const Eigen::MatrixX3d V = grid.vertices();
+  const Eigen::MatrixX3i F = grid.faces();
+  int asked = 0;
+  double told = 0;
+  {
+    CancelScope goOn([&](double f) { return ++asked, told = f, true; }, "building", std::chrono::milliseconds(0));
+    EXPECT_EQ(SurfaceMesh(V, F).numFaces(), F.rows());
+  }
+  std::printf("building a mesh of %d triangles asked %d times\n", static_cast<int>(F.rows()), asked);
+  EXPECT_GE(asked, 5);  // between its steps at least
+  EXPECT_EQ(told, -1.0);
+  int stopAsked = 0;
+  CancelScope stop([&](double) { return ++stopAsked, false; }, "building the mesh", std::chrono::milliseconds(0));
+  try {
+    SurfaceMesh m(V, F);
+    FAIL() << "not cancelled";
+  } catch (const Cancelled& c) {
+    EXPECT_NE(std::string(c.what()).find("building the mesh cancelled"), std::string::npos) << c.what();
+  }
+  EXPECT_EQ(stopAsked, 1);
+  {  // an inner scope that never cancels hides the outer one while it lives
+    CancelScope quiet({}, "inner");
+    EXPECT_NO_THROW(SurfaceMesh(V, F));
+  }
+  EXPECT_THROW(checkCancelled(), Cancelled);  // the outer scope again
+}
+
+TEST(CancelScope, AThreadWithoutAScopeIsNeverAsked) {
+  CancelScope stop([](double) { return false; }, "here", std::chrono::milliseconds(0));
+  bool threw = true;
+  std::thread other([&] {
+    try {
+      checkCancelled();
+      threw = false;
+    } catch (const Cancelled&) {
+    }
+  });
+  other.join();
+  EXPECT_FALSE(threw);
 }

@@ -84,29 +84,38 @@ def run():
         pat.touch()
         doc.recompute()
         edges = len(pat.Shape.Edges)
+
+        def cancelled_recompute(after_ms):
+            """The pattern recomputed with the dialog's Cancel pressed after_ms into it."""
+            pressed = {}
+
+            def press_cancel():
+                d = progress.CURRENT
+                pressed["visible"] = bool(d and d.dialog.isVisible())
+                pressed["at"] = time.monotonic()
+                if d is not None:
+                    d.dialog.cancel()
+
+            QtCore.QTimer.singleShot(after_ms, press_cancel)
+            t0 = time.monotonic()
+            doc.recompute()
+            t1 = time.monotonic()
+            return {
+                "dialog_visible": pressed.get("visible"),
+                "stopped_after": t1 - pressed["at"] if "at" in pressed else None,
+                "ran": t1 - t0,
+                "state": list(pat.State),
+                "edges_kept": len(pat.Shape.Edges) == edges,
+            }
+
         # Cancel one second into a recompute
-        pressed = {}
-
-        def press_cancel():
-            d = progress.CURRENT
-            pressed["visible"] = bool(d and d.dialog.isVisible())
-            pressed["at"] = time.monotonic()
-            if d is not None:
-                d.dialog.cancel()
-
         pat.Nu = 1.01  # a change, so that it computes again
         pat.touch()
-        QtCore.QTimer.singleShot(1000, press_cancel)
-        t0 = time.monotonic()
-        doc.recompute()
-        t1 = time.monotonic()
-        result["cancel"] = {
-            "dialog_visible": pressed.get("visible"),
-            "stopped_after": t1 - pressed["at"] if "at" in pressed else None,
-            "ran": t1 - t0,
-            "state": list(pat.State),
-            "edges_kept": len(pat.Shape.Edges) == edges,
-        }
+        result["cancel"] = cancelled_recompute(1000)
+        # Cancel inside a new fine tessellation (about 700k triangles, 1.8 s), which reports no
+        # fraction: the core asks the dialog about every 50 ms whether to go on
+        pat.MaxEdgeLength = 60.0
+        result["cancel_tessellation"] = cancelled_recompute(600)
         result["ok"] = True
     except Exception:
         result["error"] = traceback.format_exc()

@@ -392,3 +392,44 @@ def test_results_scale_with_the_mesh_across_the_range_the_core_accepts():
                 got[name],
                 value,
             )
+
+
+def test_a_tessellation_and_a_mesh_s_construction_cancel_within_50_ms_of_being_told():
+    """They report no fraction: the core asks progress(-1) about every 50 ms (issue 13: Cancel
+    within 0.5 s). The roof at 100 mm (about 260k triangles) takes about 0.6 s."""
+    import time
+
+    brep = open(os.path.join(RESOURCES, "examples", "roof.brep")).read()
+    asked = []
+
+    def go_on(f):
+        asked.append(f)
+        return True
+
+    t0 = time.perf_counter()
+    m = geopat.SurfaceMesh.from_brep(brep, max_edge_length=100.0, progress=go_on)
+    full = time.perf_counter() - t0
+    assert m.n_faces > 200_000 and asked and set(asked) == {-1.0}
+    assert len(asked) >= full / 0.05 / 3  # about every 50 ms
+    stop_at = {}
+
+    def stop_after_a_third(f):
+        now = time.perf_counter()
+        if now - t0 < full / 3:
+            return True
+        stop_at.setdefault("t", now)
+        return False
+
+    t0 = time.perf_counter()
+    with pytest.raises(geopat.Cancelled, match="tessellation cancelled"):
+        geopat.SurfaceMesh.from_brep(brep, max_edge_length=100.0, progress=stop_after_a_third)
+    late = time.perf_counter() - stop_at["t"]
+    print(
+        "tessellation of %d triangles %.2f s, asked %d times; cancelled %.3f s after the answer"
+        % (m.n_faces, full, len(asked), late)
+    )
+    assert late < 0.05
+    with pytest.raises(geopat.Cancelled, match="building the mesh cancelled"):
+        geopat.SurfaceMesh(m.vertices, m.faces, progress=lambda f: False)
+    with pytest.raises(ValueError, match="progress must be a callable"):
+        geopat.SurfaceMesh.from_brep(brep, max_edge_length=800.0, progress=3)

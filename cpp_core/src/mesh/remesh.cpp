@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "geopat/core/error.h"
+#include "geopat/core/progress.h"
 #include "openmesh_types.h"
 
 namespace geopat {
@@ -40,6 +41,7 @@ class Remesher {
   void run(int iterations) {
     removeDegenerate();
     for (int it = 0; it < iterations; ++it) {
+      checkCancelled();
       splitLong();
       collapseShort();
       flipDelaunay();

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "geopat/core/error.h"
+#include "geopat/core/progress.h"
 #include "openmesh_types.h"
 
 namespace geopat {
@@ -215,11 +216,18 @@ std::unordered_map<std::uint64_t, int> directedEdges(const Eigen::MatrixX3i& F) 
 }  // namespace
 
 SurfaceMesh::SurfaceMesh(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F) : V_(V), F_(F) {
+  // (checkCancelled between the steps: each takes up to about 0.3 s at a million triangles; the
+  // box tree checks as it goes)
   checkVerticesAndTriangles(V, F);
+  checkCancelled();
   linkNeighbours();
+  checkCancelled();
   buildFans();
+  checkCancelled();
   buildTopology();
+  checkCancelled();
   buildGeometry();
+  checkCancelled();
   buildBoxTree();
 }
 
@@ -242,6 +250,7 @@ void SurfaceMesh::buildBoxTree() {
   boxTree_.emplace_back();
   todo.push_back({0, 0, nf});
   while (!todo.empty()) {
+    checkCancelled();
     const Todo t = todo.back();
     todo.pop_back();
     Eigen::AlignedBox3d box, cbox;
@@ -320,7 +329,8 @@ void SurfaceMesh::buildFans() {
   boundaryVertex_.assign(nv, 0);
   // Walk each fan clockwise to its start (boundary) or around (closed).
   std::vector<char> seenCorner(3 * nf, 0);
-  for (int f0 = 0; f0 < nf; ++f0)
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if ((f0 & 0xffff) == 0) checkCancelled();
     for (int c0 = 0; c0 < 3; ++c0) {
       if (seenCorner[3 * f0 + c0]) continue;
       const int v = F(f0, c0);
@@ -360,6 +370,7 @@ void SurfaceMesh::buildFans() {
       vertexFace_[2 * v + 1] = startC;
       if (!closed) boundaryVertex_[v] = 1;
     }
+  }
 }
 
 void SurfaceMesh::buildTopology() {
@@ -381,7 +392,9 @@ void SurfaceMesh::buildTopology() {
   m.reserve(nv, numEdges_, nf);
   std::vector<OMMesh::VertexHandle> vh(nv);
   for (int v = 0; v < nv; ++v) vh[v] = m.add_vertex(OMMesh::Point(V_(v, 0), V_(v, 1), V_(v, 2)));
+  checkCancelled();
   for (int f = 0; f < nf; ++f) {
+    if ((f & 0xffff) == 0) checkCancelled();
     auto fh = m.add_face(vh[F_(f, 0)], vh[F_(f, 1)], vh[F_(f, 2)]);
     if (!fh.is_valid()) throw Error("internal: OpenMesh rejected a validated face " + faceStr(F_, f));
   }
@@ -414,7 +427,9 @@ void SurfaceMesh::buildGeometry() {
       keys[f] = {spread3(std::uint64_t(q[0])) | spread3(std::uint64_t(q[1])) << 1 | spread3(std::uint64_t(q[2])) << 2,
                  f};
     }
+    checkCancelled();
     std::sort(keys.begin(), keys.end());
+    checkCancelled();
     slot_.resize(nf);
     for (int i = 0; i < nf; ++i) slot_[keys[i].second] = i;
   }
@@ -423,6 +438,7 @@ void SurfaceMesh::buildGeometry() {
   cornerAngles_.resize(nf, 3);
   angleSums_ = Eigen::VectorXd::Zero(nv);
   for (int f = 0; f < nf; ++f) {
+    if ((f & 0xffff) == 0) checkCancelled();
     const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
     const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
     faceNormals_.row(f) = n;
@@ -453,7 +469,9 @@ void SurfaceMesh::buildGeometry() {
   meanEdgeLength_ = count ? sum / count : 0.0;
   // (asked for in inner loops: the trimming asked for it per point, half of its time at 131k triangles)
   boundingBoxDiagonal_ = nv ? (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm() : 0.0;
-  for (int f = 0; f < nf; ++f)
+  checkCancelled();
+  for (int f = 0; f < nf; ++f) {
+    if ((f & 0xffff) == 0) checkCancelled();
     for (int k = 0; k < 3; ++k) {
       FaceLayout& L = layout_[slot_[f]];
       const int g = adj_[3 * f + k];
@@ -468,6 +486,7 @@ void SurfaceMesh::buildGeometry() {
       const Eigen::Vector2d eg = (Lg[kk] - Lg[(kk + 1) % 3]).normalized();  // same edge, same sense
       L.transport[k] = Eigen::Vector2d(ef.dot(eg), ef.x() * eg.y() - ef.y() * eg.x());
     }
+  }
 }
 
 Eigen::VectorXd SurfaceMesh::faceAreas() const {

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "geopat/core/error.h"
+#include "geopat/core/progress.h"
 #include "geopat/mesh/edge_sizing.h"
 
 namespace geopat {
@@ -484,7 +485,8 @@ RawMesh gridMesh(const Handle(Geom_Surface) & S, double u0, double u1, double v0
     }
   auto id = [&](int i, int j) { return j * (nu + 1) + i; };
   auto P = [&](int k) { return surfacePoint(S, m.UV[k]); };
-  for (int j = 0; j < nvv; ++j)
+  for (int j = 0; j < nvv; ++j) {
+    checkCancelled();
     for (int i = 0; i < nu; ++i) {
       const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
       if ((P(a) - P(c)).squaredNorm() <= (P(b) - P(d)).squaredNorm()) {
@@ -495,6 +497,7 @@ RawMesh gridMesh(const Handle(Geom_Surface) & S, double u0, double u1, double v0
         m.T.emplace_back(b, c, d);
       }
     }
+  }
   return m;
 }
 
@@ -871,6 +874,7 @@ FaceTessellation finishFace(const FaceWork& w) {
   out.vertexUV.resize(nv, 2);
   out.weldable.resize(nv);
   for (int i = 0; i < nv; ++i) {
+    if ((i & 0xfff) == 0) checkCancelled();
     out.V.row(i) = surfacePoint(w.S, m.UV[i]).transpose();  // on the surface, whatever the edge tolerance
     out.vertexUV.row(i) = m.UV[i].transpose();
     out.weldable[i] = m.weldable[i];

@@ -309,7 +309,7 @@ def panels_on_face(
         )
     told = Told(progress, "panels")
     if mesh is None:
-        mesh = face.tessellate(max_edge_length, deflection)
+        mesh = face.tessellate(max_edge_length, deflection, progress=progress)
     if "piece_tolerance" in pattern_kwargs:
         pattern_kwargs["tolerance"] = pattern_kwargs.pop("piece_tolerance")
     half = method == "tangent developable"

@@ -176,7 +176,7 @@ def pattern_on_face(
 def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
     method, width = spec.method, float(spec.width)
     if mesh is None:
-        mesh = face.tessellate(max_edge_length, deflection)
+        mesh = face.tessellate(max_edge_length, deflection, progress=progress)
     start, direction, source_angle = _source(face, mesh, spec.uv, spec.source_angle, spec.source_edge)
     if method == "parallel transport":
         core = geopat.parallel_transport_pattern(mesh, start, direction, width, math.radians(spec.angle))
@@ -364,7 +364,7 @@ def web_on_face(
     if angle is None:
         angle = 90.0 if families == 2 else 60.0
     if mesh is None:
-        mesh = face.tessellate(max_edge_length, deflection)
+        mesh = face.tessellate(max_edge_length, deflection, progress=progress)
     heat = heat or geopat.HeatDistanceSolver(mesh)
     phis = []
     for i in range(families):

@@ -24,4 +24,5 @@ class Told:
         """A callback for a step that reports 0..1 itself, mapped to lo..hi (None without one)."""
         if self.progress is None:
             return None
-        return lambda f: self.progress(lo + (hi - lo) * min(1.0, max(0.0, f)))
+        # (a negative fraction, work that reports none, is passed on: it only asks)
+        return lambda f: self.progress(f if f < 0 else lo + (hi - lo) * min(1.0, f))

@@ -63,7 +63,8 @@ class Surface:
 
     kind = "surface"
 
-    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+    def tessellate(self, max_edge_length=0.0, deflection=0.0, progress=None):
+        """The geopat.SurfaceMesh; ``progress`` (fraction -> bool, asked with -1) can cancel it."""
         raise NotImplementedError
 
     def key(self):
@@ -195,10 +196,13 @@ class FaceSurface(_OnAFace):
         self.face = face
         self.faces = [face]
 
-    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+    def tessellate(self, max_edge_length=0.0, deflection=0.0, progress=None):
         _check_sizes(max_edge_length, deflection)
         return geopat.SurfaceMesh.from_brep(
-            self.face.exportBrepToString(), max_edge_length=float(max_edge_length), deflection=float(deflection)
+            self.face.exportBrepToString(),
+            max_edge_length=float(max_edge_length),
+            deflection=float(deflection),
+            progress=progress,
         )
 
     def key(self):
@@ -298,13 +302,14 @@ class ShellSurface(_OnAFace):
             max(1e-7 * self._diagonal, 2 * max((e.Tolerance for e in f.Edges), default=0.0)) for f in self.faces
         ]
 
-    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+    def tessellate(self, max_edge_length=0.0, deflection=0.0, progress=None):
         _check_sizes(max_edge_length, deflection)
         return geopat.SurfaceMesh.from_brep(
             self.shape.exportBrepToString(),
             max_edge_length=float(max_edge_length),
             deflection=float(deflection),
             faces=list(self.indices),
+            progress=progress,
         )
 
     def key(self):
@@ -394,7 +399,9 @@ class MeshSurface(Surface):
 
     kind = "mesh"
 
-    def __init__(self, mesh):
+    def __init__(self, mesh, validate=True):
+        """validate: build the core's mesh now, so that a bad mesh is refused at once; otherwise at
+        its first use (a feature's tessellation, in the worker thread, where Cancel reaches it)."""
         points, facets = mesh.Topology
         V = numpy.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
         F = numpy.array(facets, dtype=numpy.int64).reshape(-1, 3)
@@ -420,12 +427,19 @@ class MeshSurface(Surface):
         self.axes = (e1, numpy.cross(e3, e1), e3)
         self._key = None
         self._hits = {}  # (u, v) -> the hit: a call checks, places and orients one start point
-        self.mesh = geopat.SurfaceMesh(self.V, self.F)  # validated here: a bad mesh is refused at once
+        self._mesh = geopat.SurfaceMesh(self.V, self.F) if validate else None
 
-    def tessellate(self, max_edge_length=0.0, deflection=0.0):
+    @property
+    def mesh(self):
+        """The core's mesh of the triangles (geopat.SurfaceMesh, which validates them)."""
+        return self.tessellate()
+
+    def tessellate(self, max_edge_length=0.0, deflection=0.0, progress=None):
         # a mesh is used as it is: its triangles are the surface
         _check_sizes(max_edge_length, deflection)
-        return self.mesh
+        if self._mesh is None:
+            self._mesh = geopat.SurfaceMesh(self.V, self.F, progress=progress)
+        return self._mesh
 
     def key(self):
         if self._key is None:

@@ -99,7 +99,7 @@ def linked_surface(link):
     if not hasattr(obj, "Shape"):
         mesh = getattr(obj, "Mesh", None)
         if mesh is not None and hasattr(mesh, "Topology"):
-            return MeshSurface(mesh)
+            return MeshSurface(mesh, validate=False)  # its core mesh made by its tessellation, off the main thread
         raise ValueError("%s has neither a shape nor a mesh: link a Part, PartDesign or Mesh object" % obj.Label)
     shape = obj.Shape
     if not subs:
@@ -173,13 +173,14 @@ class TessellationCache:
         self.size = size
         self.entries = []  # [(key, mesh, solvers)], most recently used last
 
-    def mesh(self, surface, max_edge_length, deflection):
+    def mesh(self, surface, max_edge_length, deflection, progress=None):
+        """The tessellation (made with ``progress``, which can cancel it, when not cached)."""
         key = (surface.key(), float(max_edge_length), float(deflection))
         for i, entry in enumerate(self.entries):
             if entry[0] == key:
                 self.entries.append(self.entries.pop(i))
                 return entry[1]
-        mesh = surface.tessellate(key[1], key[2])
+        mesh = surface.tessellate(key[1], key[2], progress=progress)
         self.entries.append((key, mesh, {}))
         del self.entries[: -self.size]
         return mesh
@@ -244,18 +245,18 @@ class MeshedFaceFeature(Feature):
         """The tessellation of a base (a compute.surfaces object or a Part face) at obj's settings."""
         return self.mesh_at(surface, mesh_settings(obj))
 
-    def mesh_at(self, surface, settings):
+    def mesh_at(self, surface, settings, progress=None):
         """The tessellation of a base at settings (mesh_settings of an object: no object needed, so
-        that it can be called off the main thread)."""
+        that it can be called off the main thread); ``progress`` (a CoreProgress) can cancel it."""
         surface = as_surface(surface)
         max_edge, deflection, coarsening = settings
         if coarsening > 1:  # a task panel's quick preview: coarser by that factor
             if not max_edge:  # the core's own choice (min(diagonal / 50, sqrt(area / 200))), made explicit
-                area = TESSELLATIONS.mesh(surface, 0.0, deflection).total_area()
+                area = TESSELLATIONS.mesh(surface, 0.0, deflection, progress).total_area()
                 max_edge = min(surface.diagonal / 50, (area / 200) ** 0.5)
             max_edge *= coarsening
             deflection *= coarsening**2
-        return TESSELLATIONS.mesh(surface, max_edge, deflection)
+        return TESSELLATIONS.mesh(surface, max_edge, deflection, progress)
 
     def solver(self, kind, mesh):
         return TESSELLATIONS.solver(kind, mesh)

@@ -81,7 +81,7 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
         face, meshing, label = linked_surface(obj.Face), mesh_settings(obj), obj.Face[0].Label
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
-            mesh = self.mesh_at(face, meshing)
+            mesh = self.mesh_at(face, meshing, progress)
             V, F = numpy.asarray(mesh.vertices), numpy.asarray(mesh.faces)
             if len(F) == 0:
                 raise ValueError("the tessellation of %s has no triangles" % label)

@@ -79,7 +79,7 @@ class GeodesicFeature(MeshedFaceFeature):
         start, angle, length, both = uv_property(obj, "Start"), obj.Angle.Value, obj.Length.Value, obj.BothWays
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
-            mesh = self.mesh_at(face, meshing)
+            mesh = self.mesh_at(face, meshing, progress)
             return mesh, geodesics.trace_on_face(face, start, angle, length, mesh=mesh, both_ways=both)
 
         mesh, result = computed("Geodesic", compute)

@@ -204,7 +204,7 @@ class PanelsFeature(MeshedFaceFeature):
         )
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
-            mesh = follow.mesh if follow is not None else self.mesh_at(face, meshing)
+            mesh = follow.mesh if follow is not None else self.mesh_at(face, meshing, progress)
             return panels.panels_on_face(face, width, mesh=mesh, progress=progress, **settings)
 
         res = computed("Panels (%s)" % obj.Method, compute)

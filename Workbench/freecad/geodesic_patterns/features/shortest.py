@@ -43,7 +43,7 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
         start, end = uv_property(obj, "Start"), uv_property(obj, "End")
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
-            mesh = self.mesh_at(face, meshing)
+            mesh = self.mesh_at(face, meshing, progress)
             solver = self.solver(geopat.ShortestPathSolver, mesh)
             return mesh, geodesics.shortest_on_face(face, start, end, mesh=mesh, solver=solver)
 

@@ -98,7 +98,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
         width = obj.Width.Value
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
-            mesh = self.mesh_at(face, meshing)
+            mesh = self.mesh_at(face, meshing, progress)
             heat = self.solver(geopat.HeatDistanceSolver, mesh)
             return mesh, patterns.web_on_face(face, width, mesh=mesh, progress=progress, heat=heat, **settings)
 

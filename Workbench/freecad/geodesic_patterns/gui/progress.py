@@ -43,9 +43,11 @@ class ProgressDialog:
         CURRENT = self
 
     def step(self, fraction):
-        """The core's progress callback: False once Cancel was pressed."""
-        self.calls += 1
-        self.fraction = min(max(float(fraction), 0.0), 1.0)
+        """The core's progress callback: False once Cancel was pressed. A fraction below 0 (-1:
+        work that reports none, such as a tessellation) only asks; the bar stays as it is."""
+        if fraction >= 0:
+            self.calls += 1
+            self.fraction = min(float(fraction), 1.0)
         if threading.current_thread() is threading.main_thread():
             now = time.monotonic()
             if now - self.last >= PAINT_EVERY:
