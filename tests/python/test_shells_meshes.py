@@ -321,3 +321,29 @@ def test_the_source_geodesic_a_panel_previews_crosses_a_plane_face_straight_bord
     assert len(P) > 10 and off_line.max() < 1e-6
     for end in (P[0], P[-1]):  # on the border
         assert min(end[0], 1000.0 - end[0], end[1], 600.0 - end[1]) < 1e-6
+
+
+def test_a_mesh_base_is_read_in_the_worker_and_a_bad_one_fails_the_recompute_naming_it(doc):
+    """A feature's Mesh base is read (its triangles, 0.7 s at 256k) and built into the core's mesh
+    at the feature's tessellation, off the main thread under the GUI; the recompute then fails with
+    what is wrong and the document keeps the object."""
+    from freecad.geodesic_patterns.compute.surfaces import MeshSurface
+    from freecad.geodesic_patterns.features.base import linked_surface
+
+    scan = doc.addObject("Mesh::Feature", "Scan")
+    scan.Mesh = mesh_file("cutty.off")
+    doc.recompute()
+    lazy = linked_surface((scan, []))
+    assert isinstance(lazy, MeshSurface) and not lazy._read and lazy._mesh is None
+    assert lazy.tessellate().n_faces == scan.Mesh.CountFacets and lazy._read
+    pat = api.make_pattern(scan, width=4.0)
+    doc.recompute()
+    assert pat.Curves > 3
+    curves = pat.Curves
+    scan.Mesh = mesh_file("meshes/moebius.obj")
+    scan.touch()  # (assigning a Mesh property does not touch the feature)
+    doc.recompute()
+    assert "Invalid" in pat.State
+    assert doc.getObject(pat.Name) is not None and pat.Curves == curves  # the previous result kept
+    with pytest.raises(ValueError, match="one-sided"):
+        linked_surface((scan, [])).tessellate()

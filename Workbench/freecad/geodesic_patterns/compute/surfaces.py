@@ -400,16 +400,29 @@ class MeshSurface(Surface):
     kind = "mesh"
 
     def __init__(self, mesh, validate=True):
-        """validate: build the core's mesh now, so that a bad mesh is refused at once; otherwise at
-        its first use (a feature's tessellation, in the worker thread, where Cancel reaches it)."""
-        points, facets = mesh.Topology
+        """validate: read the triangles and build the core's mesh now, so that a bad mesh is refused
+        at once; otherwise (a feature's base) at their first use, which is the feature's
+        tessellation in the worker thread, where the window stays alive and Cancel reaches it (at
+        256k triangles reading them takes 0.7 s, building the core's mesh 0.5 s more)."""
+        self._source = mesh if validate else mesh.copy()  # (a copy: the document's may change)
+        self._read = False
+        self._key = None
+        self._hits = {}  # (u, v) -> the hit: a call checks, places and orients one start point
+        self._mesh = None
+        if validate:
+            self._mesh = geopat.SurfaceMesh(self.V, self.F)
+
+    def _read_triangles(self):
+        """V, F, the area-weighted centre and the principal axes, from the FreeCAD mesh."""
+        if self._read:
+            return
+        points, facets = self._source.Topology
         V = numpy.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
         F = numpy.array(facets, dtype=numpy.int64).reshape(-1, 3)
         if len(F) == 0:
             raise ValueError("the mesh has no triangles")
         if F.max() >= len(V) or F.min() < 0:
             raise ValueError("the mesh names points it does not have")
-        self.V, self.F = V, F.astype(numpy.int32)
         a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
         cross = numpy.cross(b - a, c - a)
         area = 0.5 * numpy.linalg.norm(cross, axis=1)
@@ -417,17 +430,37 @@ class MeshSurface(Surface):
             raise ValueError("the mesh has no area")
         centres = (a + b + c) / 3.0
         w = area / area.sum()
-        self.centre = (w[:, None] * centres).sum(axis=0)
-        d = centres - self.centre
+        centre = (w[:, None] * centres).sum(axis=0)
+        d = centres - centre
         cov = (w[:, None, None] * d[:, :, None] * d[:, None, :]).sum(axis=0)
         _vals, vecs = numpy.linalg.eigh(cov)
         e1, e3 = vecs[:, 2], vecs[:, 0]
         if numpy.dot(cross.sum(axis=0), e3) < 0:
             e3 = -e3
-        self.axes = (e1, numpy.cross(e3, e1), e3)
-        self._key = None
-        self._hits = {}  # (u, v) -> the hit: a call checks, places and orients one start point
-        self._mesh = geopat.SurfaceMesh(self.V, self.F) if validate else None
+        self._V, self._F, self._centre = V, F.astype(numpy.int32), centre
+        self._axes = (e1, numpy.cross(e3, e1), e3)
+        self._source, self._read = None, True
+
+    @property
+    def V(self):
+        self._read_triangles()
+        return self._V
+
+    @property
+    def F(self):
+        self._read_triangles()
+        return self._F
+
+    @property
+    def centre(self):
+        self._read_triangles()
+        return self._centre
+
+    @property
+    def axes(self):
+        """e1, e2 (the principal plane: u, v along them) and the normal e3."""
+        self._read_triangles()
+        return self._axes
 
     @property
     def mesh(self):
