@@ -393,6 +393,16 @@ class ShellSurface(_OnAFace):
         return numpy.array([u, v])
 
 
+def _read_at_first_use(name, doc):
+    """A MeshSurface attribute read from its FreeCAD mesh when first asked for."""
+
+    def get(self):
+        self._read_triangles()
+        return getattr(self, name)
+
+    return property(get, doc=doc)
+
+
 class MeshSurface(Surface):
     """A FreeCAD mesh (an imported OBJ, STL, OFF): the core works on its triangles as they are;
     curves come back as polylines on the mesh; (u, v) are principal-plane coordinates (mm)."""
@@ -441,26 +451,10 @@ class MeshSurface(Surface):
         self._axes = (e1, numpy.cross(e3, e1), e3)
         self._source, self._read = None, True
 
-    @property
-    def V(self):
-        self._read_triangles()
-        return self._V
-
-    @property
-    def F(self):
-        self._read_triangles()
-        return self._F
-
-    @property
-    def centre(self):
-        self._read_triangles()
-        return self._centre
-
-    @property
-    def axes(self):
-        """e1, e2 (the principal plane: u, v along them) and the normal e3."""
-        self._read_triangles()
-        return self._axes
+    V = _read_at_first_use("_V", "N x 3 points")
+    F = _read_at_first_use("_F", "M x 3 triangles (int32)")
+    centre = _read_at_first_use("_centre", "the area-weighted centre")
+    axes = _read_at_first_use("_axes", "e1, e2 (the principal plane: u, v along them) and the normal e3")
 
     @property
     def mesh(self):
