@@ -352,7 +352,7 @@ void bindPattern(py::module_& m) {
       [](const SurfaceMesh& mesh, const Eigen::Vector3d& direction, double width, double tolerance,
          double residualTolerance, double lambda, double nu, int maxIterations, const py::object& progress) {
         VectorFieldOptions vo;
-        vo.progress = progressOf(progress);
+        const ProgressCallback cb = progressOf(progress);
         SegmentationOptions so;
         so.width = width;
         so.tolerance = tolerance;
@@ -361,7 +361,7 @@ void bindPattern(py::module_& m) {
         SegmentedLevelSet r;
         {
           py::gil_scoped_release nogil;
-          r = segmentedLevelSet(mesh, direction, vo, so, lo);
+          r = segmentedLevelSet(mesh, direction, vo, so, lo, cb);
         }
         return r;
       },

@@ -433,3 +433,26 @@ def test_a_tessellation_and_a_mesh_s_construction_cancel_within_50_ms_of_being_t
         geopat.SurfaceMesh(m.vertices, m.faces, progress=lambda f: False)
     with pytest.raises(ValueError, match="progress must be a callable"):
         geopat.SurfaceMesh.from_brep(brep, max_edge_length=800.0, progress=3)
+
+
+def test_the_segmented_level_set_reports_both_stages_and_cancels_in_the_patches():
+    """The field to 0.3, then the patches' level sets (before, the patches' stage reported
+    nothing and could not be cancelled)."""
+    m = geopat.make_saddle(1.0, 0.5, 30)
+    told = []
+
+    def go_on(f):
+        told.append(f)
+        return True
+
+    r = geopat.segmented_level_set(m, (1, 0.3, 0), 0.25, max_iterations=30, progress=go_on)
+    assert len(r.patches) >= 1
+    fractions = [f for f in told if f >= 0]
+    assert fractions == sorted(fractions) and 0 <= fractions[0] <= 0.3 and 0.3 in fractions
+    assert any(f > 0.3 for f in fractions)  # the patches' level sets report
+
+    def stop_in_the_patches(f):
+        return f <= 0.3
+
+    with pytest.raises(geopat.Cancelled):
+        geopat.segmented_level_set(m, (1, 0.3, 0), 0.25, max_iterations=30, progress=stop_in_the_patches)

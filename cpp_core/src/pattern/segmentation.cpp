@@ -114,7 +114,15 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
   std::vector<std::vector<int>> faces(segmentation.count);
   for (int f = 0; f < mesh.numFaces(); ++f) faces[segmentation.patch[f]].push_back(f);
   std::vector<PatchPattern> out;
+  double done = 0;  // share of the faces in the patches before p
   for (int p = 0; p < segmentation.count; ++p) {
+    const double share = double(faces[p].size()) / mesh.numFaces(), before = done;
+    done += share;
+    LevelSetOptions patchOptions = options;
+    if (options.progress)
+      patchOptions.progress = [&options, before, share](double f) {
+        return options.progress(f < 0 ? f : before + share * std::min(1.0, std::max(0.0, f)));
+      };
     std::vector<int> vertexMap;
     SurfaceMesh sub = mesh.submesh(faces[p], &vertexMap);
     PatchPattern pp{faces[p], std::move(sub), std::move(vertexMap), {}};
@@ -128,7 +136,7 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
     Eigen::MatrixX3d vec(faces[p].size(), 3);
     for (size_t i = 0; i < faces[p].size(); ++i) vec.row(i) = field.vectors.row(faces[p][i]);
     const Eigen::VectorXd phi0 = integrateField(pp.mesh, vec, options.width);
-    pp.pattern = levelSetPattern(pp.mesh, phi0, options);
+    pp.pattern = levelSetPattern(pp.mesh, phi0, patchOptions);
     out.push_back(std::move(pp));
   }
   return out;
@@ -136,7 +144,7 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
 
 SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector3d& direction,
                                     const VectorFieldOptions& fieldOptions, const SegmentationOptions& segmentOptions,
-                                    const LevelSetOptions& levelSetOptions) {
+                                    const LevelSetOptions& levelSetOptions, const ProgressCallback& progress) {
   checkOptions(segmentOptions);
   if (!direction.allFinite() || !(direction.norm() > 0)) {
     std::ostringstream s;
@@ -146,9 +154,19 @@ SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector
   }
   requireCount(levelSetOptions.maxIterations, 1, 1'000'000, "max_iterations");
   SegmentedLevelSet out;
-  out.field = geodesicVectorField(mesh, projectedDirections(mesh, direction), fieldOptions);
+  VectorFieldOptions fo = fieldOptions;
+  LevelSetOptions lo = levelSetOptions;
+  constexpr double fieldShare = 0.3;
+  if (progress) {
+    fo.progress = [&progress](double f) { return progress(f < 0 ? f : fieldShare * std::min(1.0, std::max(0.0, f))); };
+    lo.progress = [&progress](double f) {
+      return progress(f < 0 ? f : fieldShare + (1 - fieldShare) * std::min(1.0, std::max(0.0, f)));
+    };
+  }
+  out.field = geodesicVectorField(mesh, projectedDirections(mesh, direction), fo);
   out.segmentation = segmentSurface(mesh, out.field, segmentOptions);
-  out.patches = patchPatterns(mesh, out.field, out.segmentation, levelSetOptions);
+  if (progress && !progress(fieldShare)) throw Cancelled("segmented level set cancelled");
+  out.patches = patchPatterns(mesh, out.field, out.segmentation, lo);
   return out;
 }
 

@@ -102,11 +102,14 @@ struct PatchPattern {
 std::vector<std::vector<MeshCurve>> levelsInWholeMesh(const PatchPattern& patch);
 
 /// A level-set pattern on every patch, each started from the field integrated on the patch.
+/// options.progress, when set, reports the whole: each patch its share of the faces.
 std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicVectorField& field,
                                         const Segmentation& segmentation, const LevelSetOptions& options);
 
 /// The segmented level-set method, start to end: the field from `direction` (projected on every
-/// face), the segmentation, and a level-set pattern per patch.
+/// face), the segmentation, and a level-set pattern per patch. `progress`, when set, reports the
+/// whole (the field to 0.3, then the patches by their share of the faces; it replaces the
+/// options' own callbacks) and cancels in either stage.
 struct SegmentedLevelSet {
   GeodesicVectorField field;
   Segmentation segmentation;
@@ -114,6 +117,6 @@ struct SegmentedLevelSet {
 };
 SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector3d& direction,
                                     const VectorFieldOptions& fieldOptions, const SegmentationOptions& segmentOptions,
-                                    const LevelSetOptions& levelSetOptions);
+                                    const LevelSetOptions& levelSetOptions, const ProgressCallback& progress = {});
 
 }  // namespace geopat
