@@ -450,6 +450,8 @@ def test_the_segmented_level_set_reports_both_stages_and_cancels_in_the_patches(
     fractions = [f for f in told if f >= 0]
     assert fractions == sorted(fractions) and 0 <= fractions[0] <= 0.3 and 0.3 in fractions
     assert any(f > 0.3 for f in fractions)  # the patches' level sets report
+    # the field's own fraction moves towards its stop (it was iteration / 200: about 0.03)
+    assert max(f for f in fractions if f < 0.3) > 0.15
 
     def stop_in_the_patches(f):
         return f <= 0.3

@@ -125,6 +125,11 @@ struct FieldSystem {
     }
   }
   double geodesicResidual(const Eigen::VectorXd& r) const { return r.head(edges.size()).squaredNorm(); }
+  double residualsSquared(const Eigen::VectorXd& z) const {
+    Eigen::VectorXd r;
+    residuals(z, r, nullptr);
+    return r.squaredNorm();
+  }
 };
 
 }  // namespace
@@ -170,9 +175,19 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
   lo.maxIterations = options.maxIterations;
   lo.relativeTolerance = options.relativeTolerance;
   lo.absoluteTolerance = 1e-24;
-  lo.iterationDone = [&](int it, double) {
-    if (options.progress && !options.progress(it / double(options.maxIterations)))
-      throw Cancelled("vector-field optimisation cancelled");
+  // The fraction told: how far the relative decrease per iteration has come down from the first
+  // one's towards the stop (on a log scale), or the share of maxIterations if that is more. (The
+  // share alone crawled to 0.1 and jumped: it converges in about 20 of the 200.)
+  double lastF = S.residualsSquared(z), firstDecrease = 0, told = 0;
+  lo.iterationDone = [&](int it, double F) {
+    const double decrease = (lastF - F) / std::max(F, 1e-300);
+    lastF = F;
+    if (it == 1) firstDecrease = decrease;
+    double f = it / double(options.maxIterations);
+    if (firstDecrease > options.relativeTolerance && decrease > 0 && options.relativeTolerance > 0)
+      f = std::max(f, std::log(firstDecrease / decrease) / std::log(firstDecrease / options.relativeTolerance));
+    told = std::max(told, std::min(1.0, f));
+    if (options.progress && !options.progress(told)) throw Cancelled("vector-field optimisation cancelled");
     return true;
   };
   const LeastSquaresReport rep = levenbergMarquardt(
