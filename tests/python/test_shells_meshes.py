@@ -334,8 +334,8 @@ def test_a_mesh_base_is_read_in_the_worker_and_a_bad_one_fails_the_recompute_nam
     scan.Mesh = mesh_file("cutty.off")
     doc.recompute()
     lazy = linked_surface((scan, []))
-    assert isinstance(lazy, MeshSurface) and not lazy._read and lazy._mesh is None
-    assert lazy.tessellate().n_faces == scan.Mesh.CountFacets and lazy._read
+    assert isinstance(lazy, MeshSurface) and lazy._source is not None and lazy._mesh is None  # not read yet
+    assert lazy.tessellate().n_faces == scan.Mesh.CountFacets and lazy._source is None
     pat = api.make_pattern(scan, width=4.0)
     doc.recompute()
     assert pat.Curves > 3

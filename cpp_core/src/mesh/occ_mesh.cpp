@@ -23,7 +23,7 @@ std::vector<int> weld(const Eigen::MatrixX3d& V, const Eigen::VectorXi& weldable
     return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL);
   };
   for (int i = 0; i < n; ++i) {
-    if ((i & 0xffff) == 0) checkCancelled();
+    checkCancelledAt(i);
     rep[i] = i;
     if (!weldable[i]) continue;
     const long long cx = std::llround(std::floor(V(i, 0) / tol)), cy = std::llround(std::floor(V(i, 1) / tol)),
@@ -52,7 +52,7 @@ std::vector<int> weld(const Eigen::MatrixX3d& V, const Eigen::VectorXi& weldable
 std::pair<double, double> foldedArea(const FaceTessellation& t) {
   double folded = 0, total = 0;
   for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
-    if ((f & 0xffff) == 0) checkCancelled();
+    checkCancelledAt(f);
     const Eigen::Vector3d a = t.V.row(t.F(f, 0)), b = t.V.row(t.F(f, 1)), c = t.V.row(t.F(f, 2));
     const Eigen::Vector2d uv = (t.vertexUV.row(t.F(f, 0)) + t.vertexUV.row(t.F(f, 1)) + t.vertexUV.row(t.F(f, 2))) / 3;
     const Eigen::Matrix3d D = t.surface->firstDerivatives(uv[0], uv[1]);
@@ -117,7 +117,7 @@ SurfaceMesh weldAndBuild(const std::vector<FaceTessellation>& ts) {
   for (size_t k = 0; k < ts.size(); ++k) {
     const FaceTessellation& t = ts[k];
     for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
-      if ((f & 0xffff) == 0) checkCancelled();
+      checkCancelledAt(f);
       Eigen::Vector3i c;
       for (int j = 0; j < 3; ++j) c[j] = newId[rep[offset[k] + t.F(f, j)]];
       if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) continue;

@@ -330,7 +330,7 @@ void SurfaceMesh::buildFans() {
   // Walk each fan clockwise to its start (boundary) or around (closed).
   std::vector<char> seenCorner(3 * nf, 0);
   for (int f0 = 0; f0 < nf; ++f0) {
-    if ((f0 & 0xffff) == 0) checkCancelled();
+    checkCancelledAt(f0);
     for (int c0 = 0; c0 < 3; ++c0) {
       if (seenCorner[3 * f0 + c0]) continue;
       const int v = F(f0, c0);
@@ -394,7 +394,7 @@ void SurfaceMesh::buildTopology() {
   for (int v = 0; v < nv; ++v) vh[v] = m.add_vertex(OMMesh::Point(V_(v, 0), V_(v, 1), V_(v, 2)));
   checkCancelled();
   for (int f = 0; f < nf; ++f) {
-    if ((f & 0xffff) == 0) checkCancelled();
+    checkCancelledAt(f);
     auto fh = m.add_face(vh[F_(f, 0)], vh[F_(f, 1)], vh[F_(f, 2)]);
     if (!fh.is_valid()) throw Error("internal: OpenMesh rejected a validated face " + faceStr(F_, f));
   }
@@ -438,7 +438,7 @@ void SurfaceMesh::buildGeometry() {
   cornerAngles_.resize(nf, 3);
   angleSums_ = Eigen::VectorXd::Zero(nv);
   for (int f = 0; f < nf; ++f) {
-    if ((f & 0xffff) == 0) checkCancelled();
+    checkCancelledAt(f);
     const Eigen::Vector3d a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
     const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
     faceNormals_.row(f) = n;
@@ -471,7 +471,7 @@ void SurfaceMesh::buildGeometry() {
   boundingBoxDiagonal_ = nv ? (V_.colwise().maxCoeff() - V_.colwise().minCoeff()).norm() : 0.0;
   checkCancelled();
   for (int f = 0; f < nf; ++f) {
-    if ((f & 0xffff) == 0) checkCancelled();
+    checkCancelledAt(f);
     for (int k = 0; k < 3; ++k) {
       FaceLayout& L = layout_[slot_[f]];
       const int g = adj_[3 * f + k];

@@ -874,7 +874,7 @@ FaceTessellation finishFace(const FaceWork& w) {
   out.vertexUV.resize(nv, 2);
   out.weldable.resize(nv);
   for (int i = 0; i < nv; ++i) {
-    if ((i & 0xfff) == 0) checkCancelled();
+    checkCancelledAt(i);
     out.V.row(i) = surfacePoint(w.S, m.UV[i]).transpose();  // on the surface, whatever the edge tolerance
     out.vertexUV.row(i) = m.UV[i].transpose();
     out.weldable[i] = m.weldable[i];

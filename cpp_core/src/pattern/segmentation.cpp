@@ -119,10 +119,7 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
     const double share = double(faces[p].size()) / mesh.numFaces(), before = done;
     done += share;
     LevelSetOptions patchOptions = options;
-    if (options.progress)
-      patchOptions.progress = [&options, before, share](double f) {
-        return options.progress(f < 0 ? f : before + share * std::min(1.0, std::max(0.0, f)));
-      };
+    patchOptions.progress = progressWithin(options.progress, before, before + share);
     std::vector<int> vertexMap;
     SurfaceMesh sub = mesh.submesh(faces[p], &vertexMap);
     PatchPattern pp{faces[p], std::move(sub), std::move(vertexMap), {}};
@@ -158,10 +155,8 @@ SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector
   LevelSetOptions lo = levelSetOptions;
   constexpr double fieldShare = 0.3;
   if (progress) {
-    fo.progress = [&progress](double f) { return progress(f < 0 ? f : fieldShare * std::min(1.0, std::max(0.0, f))); };
-    lo.progress = [&progress](double f) {
-      return progress(f < 0 ? f : fieldShare + (1 - fieldShare) * std::min(1.0, std::max(0.0, f)));
-    };
+    fo.progress = progressWithin(progress, 0, fieldShare);
+    lo.progress = progressWithin(progress, fieldShare, 1);
   }
   out.field = geodesicVectorField(mesh, projectedDirections(mesh, direction), fo);
   out.segmentation = segmentSurface(mesh, out.field, segmentOptions);

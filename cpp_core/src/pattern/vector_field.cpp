@@ -63,17 +63,18 @@ std::vector<EdgeGeometry> interiorEdges(const SurfaceMesh& mesh) {
 // The spread's damping holds faces whose spread the geodesic terms barely see (on the boundary,
 // where the field runs along the edges to the neighbours) that otherwise drift by tens per step.
 struct FieldSystem {
-  const SurfaceMesh& mesh;
-  const VectorFieldOptions& opt;
   std::vector<EdgeGeometry> edges;
   Eigen::VectorXd theta0;
   Eigen::VectorXd anchorWeight;  // per face: anchor sqrt(area h) / D
   double smoothWeight;           // smoothness D / h
-  Eigen::VectorXd spreadWeight;  // per face: eps sqrt(area h)
-  double jumpScale;
+  Eigen::VectorXd spreadWeight;  // per face: spreadDamping sqrt(area h)
+  double jumpScale;              // of the spread, where Huber's function turns linear
   int nf;
-  FieldSystem(const SurfaceMesh& m, const VectorFieldOptions& o, const Eigen::VectorXd& t0, double scale)
-      : mesh(m), opt(o), edges(interiorEdges(m)), theta0(t0), jumpScale(scale), nf(m.numFaces()) {
+  FieldSystem(const SurfaceMesh& m, const VectorFieldOptions& o, const Eigen::VectorXd& t0)
+      : edges(interiorEdges(m)),
+        theta0(t0),
+        jumpScale(o.spreadJumpScale > 0 ? o.spreadJumpScale : 0.5 / m.boundingBoxDiagonal()),
+        nf(m.numFaces()) {
     anchorWeight = (m.faceAreas() * m.meanEdgeLength()).cwiseSqrt() * (o.anchor / m.boundingBoxDiagonal());
     smoothWeight = o.smoothness * m.boundingBoxDiagonal() / m.meanEdgeLength();
     spreadWeight = (m.faceAreas() * m.meanEdgeLength()).cwiseSqrt() * o.spreadDamping;
@@ -125,11 +126,6 @@ struct FieldSystem {
     }
   }
   double geodesicResidual(const Eigen::VectorXd& r) const { return r.head(edges.size()).squaredNorm(); }
-  double residualsSquared(const Eigen::VectorXd& z) const {
-    Eigen::VectorXd r;
-    residuals(z, r, nullptr);
-    return r.squaredNorm();
-  }
 };
 
 }  // namespace
@@ -163,8 +159,7 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
       throw InvalidInput("an initial direction is normal to its face or zero: give tangent directions");
     theta0[f] = std::atan2(y, x);
   }
-  const double scale = options.spreadJumpScale > 0 ? options.spreadJumpScale : 0.5 / mesh.boundingBoxDiagonal();
-  FieldSystem S(mesh, options, theta0, scale);
+  FieldSystem S(mesh, options, theta0);
   Eigen::VectorXd z(2 * nf);
   z << theta0, Eigen::VectorXd::Zero(nf);
   Eigen::VectorXd r;
@@ -178,7 +173,7 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
   // The fraction told: how far the relative decrease per iteration has come down from the first
   // one's towards the stop (on a log scale), or the share of maxIterations if that is more. (The
   // share alone crawled to 0.1 and jumped: it converges in about 20 of the 200.)
-  double lastF = S.residualsSquared(z), firstDecrease = 0, told = 0;
+  double lastF = r.squaredNorm(), firstDecrease = 0, told = 0;
   lo.iterationDone = [&](int it, double F) {
     const double decrease = (lastF - F) / std::max(F, 1e-300);
     lastF = F;

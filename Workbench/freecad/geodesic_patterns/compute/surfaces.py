@@ -413,9 +413,8 @@ class MeshSurface(Surface):
         """validate: read the triangles and build the core's mesh now, so that a bad mesh is refused
         at once; otherwise (a feature's base) at their first use, which is the feature's
         tessellation in the worker thread, where the window stays alive and Cancel reaches it (at
-        256k triangles reading them takes 0.7 s, building the core's mesh 0.5 s more)."""
-        self._source = mesh if validate else mesh.copy()  # (a copy: the document's may change)
-        self._read = False
+        256k triangles reading them takes 0.7 s, building the core's mesh 0.3 s more)."""
+        self._source = mesh if validate else mesh.copy()  # (a copy: the document's may change); None once read
         self._key = None
         self._hits = {}  # (u, v) -> the hit: a call checks, places and orients one start point
         self._mesh = None
@@ -424,7 +423,7 @@ class MeshSurface(Surface):
 
     def _read_triangles(self):
         """V, F, the area-weighted centre and the principal axes, from the FreeCAD mesh."""
-        if self._read:
+        if self._source is None:
             return
         points, facets = self._source.Topology
         V = numpy.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
@@ -449,7 +448,7 @@ class MeshSurface(Surface):
             e3 = -e3
         self._V, self._F, self._centre = V, F.astype(numpy.int32), centre
         self._axes = (e1, numpy.cross(e3, e1), e3)
-        self._source, self._read = None, True
+        self._source = None
 
     V = _read_at_first_use("_V", "N x 3 points")
     F = _read_at_first_use("_F", "M x 3 triangles (int32)")

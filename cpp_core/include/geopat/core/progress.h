@@ -1,5 +1,6 @@
 // Progress reporting and cancellation for long loops.
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <functional>
 #include <string>
@@ -34,7 +35,21 @@ class CancelScope {
 };
 
 /// Throws Cancelled when the innermost CancelScope of this thread's callback says stop; a clock
-/// read otherwise (call it every few thousand elements of a long loop, or between its phases).
+/// read otherwise (call it between the phases of long work; in its loops, checkCancelledAt).
 void checkCancelled();
+
+/// checkCancelled at every 65,536th element i of a loop (0 included).
+inline void checkCancelledAt(long long i) {
+  if ((i & 0xffff) == 0) checkCancelled();
+}
+
+/// `progress` for a step that reports 0..1 itself, mapped to [lo, hi] of the whole (clamped; a
+/// negative fraction, work that reports none, is passed on as it is); empty when it is empty.
+inline ProgressCallback progressWithin(const ProgressCallback& progress, double lo, double hi) {
+  if (!progress) return {};
+  return [progress, lo, hi](double f) {
+    return progress(f < 0 ? f : lo + (hi - lo) * std::min(f, 1.0));
+  };
+}
 
 }  // namespace geopat

@@ -33,7 +33,7 @@ struct VectorFieldOptions {
   double spreadJumpScale = 0;
   int maxIterations = 200;
   /// Converged when an iteration lowers the objective by less than this fraction of it (within
-  /// 3e-4 of its minimum on the monkey saddles of the bench, from 3,600 to 100,000 vertices).
+  /// 5e-4 of its minimum on the monkey saddles of the bench, from 3,600 to 100,000 vertices).
   double relativeTolerance = 1e-4;
   ProgressCallback progress;
 };
