@@ -94,16 +94,27 @@ void defaultStopTable() {
 // the converged one's (relative tolerance 1e-9), the patches its segmentation cuts at W = 2/15,
 // and growth. The field's deviation from the start is mesh-independent: equal at every size.
 void vectorFieldTable() {
-  std::printf("\n%-16s %7s %8s %5s %11s %11s %9s %10s %8s %7s\n", "vector field", "verts", "seconds", "its",
-              "Q_0", "Q", "F/F_conv", "conv_s", "dev_deg", "patches");
+  std::printf("\n%-16s %7s %8s %5s %6s %8s %8s %5s %9s %9s %10s %8s %7s\n", "vector field", "verts", "seconds", "its",
+              "c_its", "decim_s", "direct_s", "its", "F/F_conv", "Fd/F_conv", "conv_s", "dev_deg", "patches");
   std::vector<double> n, t;
   for (int k : {60, 100, 177, 317}) {
     const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
     const Eigen::MatrixX3d start = projectedDirections(m, Eigen::Vector3d(1, 0.3, 0));
+    // started from the saddle at 4 times the edge length (what the workbench does with a face),
+    // and from the mesh decimated (what the core does without a coarse mesh)
+    const SurfaceMesh coarse = makeMonkeySaddle(1.0, (k - 1) / 4);
     const auto t0 = std::chrono::steady_clock::now();
-    const GeodesicVectorField f = geodesicVectorField(m, start);
+    const GeodesicVectorField f = geodesicVectorField(m, start, {}, &coarse);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    VectorFieldOptions tight;
+    const auto tm = std::chrono::steady_clock::now();
+    const GeodesicVectorField fm = geodesicVectorField(m, start);
+    const double sm = std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
+    VectorFieldOptions direct;  // the baseline: from the given directions at every size
+    direct.coarseStartAbove = 0;
+    const auto td = std::chrono::steady_clock::now();
+    const GeodesicVectorField fd = geodesicVectorField(m, start, direct);
+    const double sd = std::chrono::duration<double>(std::chrono::steady_clock::now() - td).count();
+    VectorFieldOptions tight = direct;  // the converged reference, from the given directions
     tight.relativeTolerance = 1e-9;
     tight.maxIterations = 400;
     const auto t1 = std::chrono::steady_clock::now();
@@ -117,8 +128,9 @@ void vectorFieldTable() {
     SegmentationOptions so;
     so.width = 2.0 / 15;
     const Segmentation seg = segmentSurface(m, f, so);
-    std::printf("%-16s %7d %8.2f %5d %11.3e %11.3e %9.5f %10.2f %8.2f %7d\n", "monkey saddle", m.numVertices(), s,
-                f.iterations, f.initialResidual, f.finalResidual, f.objective / c.objective, sc,
+    std::printf("%-16s %7d %8.2f %5d %6d %8.2f %8.2f %5d %9.5f %9.5f %10.2f %8.2f %7d\n", "monkey saddle",
+                m.numVertices(), s, f.iterations, f.coarseIterations, sm, sd, fd.iterations, f.objective / c.objective,
+                std::max(fm.objective, fd.objective) / c.objective, sc,
                 std::sqrt(dev / m.numFaces()) * 180 / M_PI, seg.count);
     n.push_back(m.numVertices());
     t.push_back(s);
@@ -126,8 +138,11 @@ void vectorFieldTable() {
   const size_t k = n.size() - 1;
   std::printf(
       "vector field: time grows as n^%.2f from %d to %d vertices (was 12.6 / 43.5 / 171 s at 10k / 31k / 100k\n"
-      "before 2026-12-18, the anchor then growing with the resolution). conv_s: the converged reference's time;\n"
-      "dev_deg: RMS angle to the start; patches: segmentSurface at W = 2/15.\n",
+      "before 2026-12-18, the anchor then growing with the resolution). seconds, its: started (above 40,000\n"
+      "faces) from the field on the saddle at 4 times the edge length, c_its its iterations; decim_s: from the mesh\n"
+      "decimated instead; direct_s, its: from the given directions (the baseline); F/F_conv: the objective over the\n"
+      "converged one's (direct, tolerance 1e-9), Fd/F_conv the larger of the other two's; conv_s: the converged\n"
+      "reference's time; dev_deg: RMS angle to the start; patches: segmentSurface at W = 2/15.\n",
       std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
 }
 

@@ -179,27 +179,30 @@ void bindGeodesic(py::module_& m) {
   py::class_<PyHeat>(m, "HeatDistanceSolver",
                      "Geodesic distance by the heat method, factorised once and reused for every query.")
       .def(py::init([](std::shared_ptr<SurfaceMesh> mesh, double timeFactor, bool intrinsicDelaunay,
-                       bool averageBoundaryConditions, int refinements) {
+                       bool averageBoundaryConditions, int refinements, const py::object& progress) {
              requireMesh(mesh, "HeatDistanceSolver");
              HeatDistanceOptions o;
              o.refinements = refinements;
              o.timeFactor = timeFactor;
              o.intrinsicDelaunay = intrinsicDelaunay;
              o.averageBoundaryConditions = averageBoundaryConditions;
-             auto p = new PyHeat{mesh, nullptr};
+             const ProgressCallback cb = progressOf(progress);
+             auto p = std::make_unique<PyHeat>(PyHeat{mesh, nullptr});
              py::gil_scoped_release nogil;
+             CancelScope scope(cb, "the heat method's factorisation");
              p->solver = std::make_unique<HeatDistanceSolver>(*mesh, o);
-             return p;
+             return p.release();
            }),
            py::arg("mesh"), py::arg("time_factor") = heat0.timeFactor,
            py::arg("intrinsic_delaunay") = heat0.intrinsicDelaunay,
            py::arg("average_boundary_conditions") = heat0.averageBoundaryConditions,
-           py::arg("refinements") = heat0.refinements,
+           py::arg("refinements") = heat0.refinements, py::arg("progress") = py::none(),
            "time_factor: t = time_factor * h^2 (h the mean edge length); intrinsic_delaunay: build the\n"
            "operators on the intrinsic Delaunay triangulation; average_boundary_conditions: average the\n"
            "Neumann and Dirichlet heat flows on meshes with boundary; refinements: intrinsic midpoint\n"
            "subdivisions before solving (x4 triangles each, same surface; -1: one below 50,000 triangles,\n"
-           "none above).")
+           "none above); progress: None or a callable asked with -1 (no fraction) about every 50 ms,\n"
+           "factorisations included, whether to go on; returning False raises geopat.Cancelled.")
       .def(
           "from_vertices",
           [](const PyHeat& s, const std::vector<int>& v) {

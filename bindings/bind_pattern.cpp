@@ -152,7 +152,9 @@ void bindPatternResults(py::module_& m) {
       .def_readonly("spread", &GeodesicVectorField::spread, "per face: the field's spread across itself")
       .def_readonly("initial_residual", &GeodesicVectorField::initialResidual)
       .def_readonly("final_residual", &GeodesicVectorField::finalResidual)
-      .def_readonly("iterations", &GeodesicVectorField::iterations);
+      .def_readonly("iterations", &GeodesicVectorField::iterations)
+      .def_readonly("coarse_iterations", &GeodesicVectorField::coarseIterations,
+                    "the iterations of its coarse start (0 without one)");
 
   py::class_<Segmentation> seg(m, "Segmentation", "The surface cut into patches where one family no longer fits.");
   field(seg, "patch", &Segmentation::patch, "per face, its patch");
@@ -347,10 +349,12 @@ void bindPattern(py::module_& m) {
       "A geodesic web: 2 or 3 fields (phi0, one value per vertex each) optimised together with the\n"
       "angle term for crossing angle `angle` (radians). Returns a WebResult.");
 
+  m.attr("COARSE_START_ABOVE") = VectorFieldOptions{}.coarseStartAbove;
   m.def(
       "segmented_level_set",
       [](const SurfaceMesh& mesh, const Eigen::Vector3d& direction, double width, double tolerance,
-         double residualTolerance, double lambda, double nu, int maxIterations, const py::object& progress) {
+         double residualTolerance, double lambda, double nu, int maxIterations, const py::object& progress,
+         const std::shared_ptr<SurfaceMesh>& coarse) {
         VectorFieldOptions vo;
         const ProgressCallback cb = progressOf(progress);
         SegmentationOptions so;
@@ -361,16 +365,19 @@ void bindPattern(py::module_& m) {
         SegmentedLevelSet r;
         {
           py::gil_scoped_release nogil;
-          r = segmentedLevelSet(mesh, direction, vo, so, lo, cb);
+          r = segmentedLevelSet(mesh, direction, vo, so, lo, cb, coarse.get());
         }
         return r;
       },
       py::arg("mesh"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = seg0.tolerance,
       py::arg("residual_tolerance") = seg0.residualTolerance, py::arg("lambda_") = ls0.lambda, py::arg("nu") = ls0.nu,
       py::arg("max_iterations") = ls0.maxIterations, py::arg("progress") = py::none(),
+      py::arg("coarse") = py::none(),
       "Geodesic vector field from `direction` (projected on every face), segmentation where one family\n"
       "no longer fits (spacing drift over one width above tolerance, residual above residual_tolerance\n"
       "radians, singularities), and a level-set pattern per patch started from the integrated field.\n"
+      "Above 40,000 faces the field starts from its solution on `coarse`, a coarser mesh of the same\n"
+      "surface (a tessellation at 4 times the edge length), or without one on the mesh decimated.\n"
       "Returns a SegmentedLevelSet.");
 }
 

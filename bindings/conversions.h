@@ -1,6 +1,7 @@
 // Conversions between the core's types and Python's (numpy arrays, surface points, callbacks) and
 // the helpers that bind the core's result structs as read-only classes, shared by every area.
 #pragma once
+#include <memory>
 #include <pybind11/eigen.h>
 #include <pybind11/eval.h>
 #include <pybind11/functional.h>
@@ -229,9 +230,16 @@ inline ProgressCallback progressOf(const py::object& fn) {
   if (!PyCallable_Check(fn.ptr()))
     throw InvalidInput("progress must be a callable taking the fraction done and returning True (go on) or False "
                        "(cancel), or None; got " + py::repr(fn).cast<std::string>().substr(0, 80));
-  return [fn](double x) {
+  // the callable behind a shared pointer whose deleter takes the GIL: the callback is copied and
+  // dropped by the core on threads without the GIL (a CancelScope, progressWithin), and a
+  // py::object's reference count may only change under it
+  std::shared_ptr<py::object> callable(new py::object(fn), [](py::object* o) {
     py::gil_scoped_acquire gil;
-    const py::object r = fn(x);
+    delete o;
+  });
+  return [callable](double x) {
+    py::gil_scoped_acquire gil;
+    const py::object r = (*callable)(x);
     if (!py::isinstance<py::bool_>(r))
       throw InvalidInput("progress must return True (go on) or False (cancel); it returned " +
                          std::string(py::repr(r)) + ": return True to go on");

@@ -16,6 +16,7 @@ add_library(geopat_core STATIC
   src/mesh/occ_mesh.cpp
   src/mesh/primitives.cpp
   src/mesh/remesh.cpp
+  src/mesh/decimate.cpp
   src/mesh/intrinsic_triangulation.cpp
   src/geodesic/trace.cpp
   src/geodesic/shortest_path.cpp
@@ -47,5 +48,5 @@ add_library(geopat_core STATIC
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)
-target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore NLopt::nlopt_cxx cholmod)
+target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore OpenMeshTools NLopt::nlopt_cxx cholmod)
 target_compile_options(geopat_core PRIVATE -Wall -Wextra)

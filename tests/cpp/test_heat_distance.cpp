@@ -6,6 +6,7 @@
 #include <random>
 
 #include "geopat/core/error.h"
+#include "geopat/core/progress.h"
 #include "helpers.h"
 #include "geopat/geodesic/heat_distance.h"
 #include "geopat/geodesic/shortest_path.h"
@@ -206,4 +207,30 @@ TEST(HeatDistance, NeedleTrianglesGiveTheRightDistances) {
       smallest * 180 / M_PI, def, without);
   EXPECT_LT(smallest * 180 / M_PI, 0.1);
   EXPECT_LT(def, 0.03);
+}
+
+// Its factorisations (CHOLMOD's, which never check for Cancel) run on a thread of their own while
+// the constructor asks the caller's CancelScope every 20 ms: Cancel reaches it inside them, and a
+// cancelled construction leaves nothing behind that harms the next one.
+TEST(HeatDistance, CancelReachesItsFactorisations) {
+  const SurfaceMesh m = makeGrid(300, 300, 1.0, 1.0);  // 180,000 triangles: no refinement
+  int asked = 0;
+  Eigen::VectorXd before;
+  {
+    CancelScope count([&](double) { return ++asked, true; }, "counting", std::chrono::milliseconds(0));
+    before = HeatDistanceSolver(m).fromVertices({0});
+  }
+  // between its steps it asks 9 times (before its factorisations 5, between them 4); the rest
+  // come from inside its three factorisations (55 in all here, 0.9 s)
+  std::printf("building the heat solver on %d triangles asked %d times\n", m.numFaces(), asked);
+  EXPECT_GT(asked, 20);
+  for (int stopAt : {1, asked / 2, asked - 1}) {
+    int n = 0;
+    CancelScope stop([&](double) { return ++n < stopAt; }, "the heat method", std::chrono::milliseconds(0));
+    EXPECT_THROW(HeatDistanceSolver{m}, Cancelled) << stopAt;
+    EXPECT_EQ(n, stopAt);
+  }
+  // (a cancelled factorisation may still be running: the next one waits for it)
+  CancelScope goOn([](double) { return true; }, "after", std::chrono::milliseconds(0));
+  EXPECT_EQ(HeatDistanceSolver(m).fromVertices({0}), before);
 }

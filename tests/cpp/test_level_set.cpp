@@ -392,3 +392,25 @@ TEST(GeodesicWeb, ThreeFamiliesCrossAtSixtyDegreesOnAPlane) {
   // on a plane every pair of straight families crosses in a lattice: count per pair ~ area sin(60)/W^2
   EXPECT_GT(web.nodes.size(), 3u * 60);
 }
+
+// Inside its iterations (a factorisation, a solve) the level set's callback is asked with -1
+// every 50 ms whether to go on, and a no there cancels: without it, Cancel waited for the
+// iteration's end (about 6 s at 1M triangles).
+TEST(LevelSet, CancelReachesItInsideAnIteration) {
+  const SurfaceMesh m = makeMonkeySaddle(1.0, 141);  // 20,164 vertices
+  const double W = 2.0 / 15;
+  LevelSetOptions o;
+  o.width = W;
+  o.maxIterations = 3;
+  int fractions = 0, asks = 0;
+  o.progress = [&](double f) { return (f < 0 ? ++asks : ++fractions), true; };
+  const LevelSetResult res = levelSetPattern(m, planesAcross(m, W), o);
+  std::printf("3 iterations on %d vertices: %d fractions told, asked %d times in between\n", m.numVertices(),
+              fractions, asks);
+  EXPECT_EQ(fractions, res.iterations);
+  EXPECT_GT(asks, 0);
+  int told = 0;
+  o.progress = [&](double f) { return f >= 0 && ++told; };  // no on the first ask with -1
+  EXPECT_THROW(levelSetPattern(m, planesAcross(m, W), o), Cancelled);
+  EXPECT_LT(told, o.maxIterations);
+}

@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <atomic>
+#include <memory>
 #include <thread>
 
 #include "geopat/core/error.h"
 #include "geopat/core/progress.h"
 #include "geopat/mesh/curvature.h"
+#include "geopat/mesh/decimate.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/mesh/surface_mesh.h"
@@ -242,4 +245,89 @@ TEST(CancelScope, AThreadWithoutAScopeIsNeverAsked) {
   });
   other.join();
   EXPECT_FALSE(threw);
+}
+
+// Work that cannot check for Cancel itself (a sparse factorisation) runs on a thread of its own
+// while the caller asks its scope: a Cancel goes on at once, the work runs to its end in the
+// background, and the next such work waits for it.
+TEST(RunCancellably, RunsOnTheCallersThreadWithoutAScope) {
+  std::thread::id ran;
+  runCancellably([&] { ran = std::this_thread::get_id(); });
+  EXPECT_EQ(ran, std::this_thread::get_id());
+  CancelScope quiet({}, "quiet");  // (a scope without a callback cannot cancel)
+  EXPECT_THROW(runCancellably([] { throw InvalidInput("from the work"); }), InvalidInput);
+}
+
+TEST(RunCancellably, ACancelLeavesTheWorkRunningAndTheNextWaitsForIt) {
+  auto release = std::make_shared<std::atomic<bool>>(false);
+  auto finished = std::make_shared<std::atomic<bool>>(false);
+  auto work = [release, finished] {  // ends only when released
+    while (!*release) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    *finished = true;
+  };
+  int asked = 0;
+  double told = 0;
+  std::thread::id ran;
+  {
+    CancelScope stop([&](double f) { return told = f, ++asked < 3; }, "the work", std::chrono::milliseconds(0));
+    try {
+      runCancellably([&ran, work] { ran = std::this_thread::get_id(), work(); });
+      FAIL() << "not cancelled";
+    } catch (const Cancelled& c) {
+      EXPECT_NE(std::string(c.what()).find("the work cancelled"), std::string::npos) << c.what();
+    }
+  }
+  EXPECT_EQ(asked, 3);  // asked while it waited, every 20 ms, with no fraction
+  EXPECT_EQ(told, -1.0);
+  EXPECT_NE(ran, std::this_thread::get_id());
+  EXPECT_FALSE(*finished);  // still running: it is released below
+  // the next work waits for the abandoned one, and can be cancelled while it waits
+  bool started = false;
+  {
+    CancelScope stop([](double) { return false; }, "waiting", std::chrono::milliseconds(0));
+    EXPECT_THROW(runCancellably([&] { started = true; }), Cancelled);
+  }
+  EXPECT_FALSE(started);
+  std::thread releaser([release] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    *release = true;
+  });
+  bool sawFinished = false;
+  {
+    CancelScope goOn([](double) { return true; }, "the next", std::chrono::milliseconds(0));
+    runCancellably([&] { sawFinished = *finished; });
+    // and what the work throws reaches the caller
+    EXPECT_THROW(runCancellably([] { throw InvalidInput("from the work"); }), InvalidInput);
+  }
+  releaser.join();
+  EXPECT_TRUE(sawFinished);
+}
+
+// OpenMesh's decimater behind a coarser mesh of the same surface: the vertex count asked for, the
+// area and the boundary's length kept to a few per cent, fair triangles; Cancel reaches it.
+TEST(Decimate, KeepsTheSurfaceAndCancels) {
+  const SurfaceMesh m = makeMonkeySaddle(1.0, 99);  // 10,000 vertices
+  const SurfaceMesh c = decimated(m, 625);
+  EXPECT_NEAR(c.numVertices(), 625, 5);
+  EXPECT_NEAR(c.totalArea() / m.totalArea(), 1.0, 0.02);
+  auto boundaryLength = [](const SurfaceMesh& s) {
+    double l = 0;
+    for (const auto& loop : s.boundaryLoops())
+      for (size_t i = 0; i < loop.size(); ++i)
+        l += (s.vertices().row(loop[i]) - s.vertices().row(loop[(i + 1) % loop.size()])).norm();
+    return l;
+  };
+  EXPECT_NEAR(boundaryLength(c) / boundaryLength(m), 1.0, 0.02);
+  const Eigen::VectorXd area = c.faceAreas();
+  double worst = 0;  // longest edge squared over twice the area: the aspect ratio's measure
+  for (int f = 0; f < c.numFaces(); ++f) {
+    double longest = 0;
+    for (int k = 0; k < 3; ++k)
+      longest = std::max(longest, (c.vertices().row(c.faces()(f, k)) - c.vertices().row(c.faces()(f, (k + 1) % 3))).squaredNorm());
+    worst = std::max(worst, longest / (2 * area[f]));
+  }
+  EXPECT_LT(worst, 20.0);
+  CancelScope stop([](double) { return false; }, "decimating", std::chrono::milliseconds(0));
+  EXPECT_THROW(decimated(m, 625), Cancelled);
+  EXPECT_THROW(decimated(m, 2), InvalidInput);
 }

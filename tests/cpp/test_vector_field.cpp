@@ -223,3 +223,35 @@ TEST(Segmentation, APatchNarrowerThanTheWidthGetsNoPattern) {
   std::printf("monkey saddle with a hand-cut patch of %zu faces: the rest has %zu levels\n", pats[1].faces.size(),
               pats[0].pattern.levels[0].size());
 }
+
+// The coarse start: the field solved on a coarser mesh of the same surface (given, or the mesh
+// decimated) and interpolated is a start close to the fine minimum, which the fine solve reaches
+// in fewer iterations; the minimum is the same (the weights do not depend on the resolution and
+// the anchor holds to the user's directions, not to the start).
+TEST(GeodesicVectorField, ACoarseStartReachesTheSameMinimumInFewerIterations) {
+  const SurfaceMesh m = makeMonkeySaddle(1.0, 99);  // 10,000 vertices, 19,602 faces
+  const SurfaceMesh given = makeMonkeySaddle(1.0, 49);  // 2,500 vertices
+  const Eigen::MatrixX3d start = projectedDirections(m, Eigen::Vector3d(1, 0.3, 0));
+  VectorFieldOptions o;
+  o.coarseStartAbove = 0;
+  const GeodesicVectorField direct = geodesicVectorField(m, start, o);
+  o.coarseStartAbove = 5'000;
+  const GeodesicVectorField fromGiven = geodesicVectorField(m, start, o, &given);
+  const GeodesicVectorField decimatedStart = geodesicVectorField(m, start, o);
+  std::printf("iterations: direct %d; from the given coarse mesh %d (+%d coarse); from the decimated %d (+%d)\n",
+              direct.iterations, fromGiven.iterations, fromGiven.coarseIterations, decimatedStart.iterations,
+              decimatedStart.coarseIterations);
+  EXPECT_EQ(direct.coarseIterations, 0);
+  // (the decimated mesh has 625 vertices here, too coarse to save iterations: the default
+  // threshold, 40,000 faces, keeps it above 1,250; at 100k vertices it saves half the time,
+  // `make bench`, "vector field" table)
+  EXPECT_LT(fromGiven.iterations, direct.iterations);
+  for (const GeodesicVectorField* f : {&fromGiven, &decimatedStart}) {
+    EXPECT_GT(f->coarseIterations, 0);
+    EXPECT_NEAR(f->objective / direct.objective, 1.0, 1e-3);
+    double worst = 0;  // the fields themselves agree
+    for (int i = 0; i < m.numFaces(); ++i)
+      worst = std::max(worst, std::acos(std::min(1.0, f->vectors.row(i).dot(direct.vectors.row(i)))));
+    EXPECT_LT(worst, 0.05) << "radians";
+  }
+}

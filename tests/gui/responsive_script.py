@@ -116,6 +116,14 @@ def run():
         # fraction: the core asks the dialog about every 50 ms whether to go on
         pat.MaxEdgeLength = 60.0
         result["cancel_tessellation"] = cancelled_recompute(600)
+        # Cancel inside the heat method's factorisations (about 2 s at 100 mm, 256k triangles),
+        # which never check for Cancel themselves: they run on a thread of their own while the
+        # core asks the dialog; the tessellation is made first, so that the press lands in them
+        from freecad.geodesic_patterns.features.base import linked_surface
+
+        pat.MaxEdgeLength = 100.0
+        pat.Proxy.face_mesh(linked_surface(pat.Face), pat)
+        result["cancel_heat"] = cancelled_recompute(700)
         result["ok"] = True
     except Exception:
         result["error"] = traceback.format_exc()

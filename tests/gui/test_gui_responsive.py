@@ -52,16 +52,22 @@ def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured)
     assert "Invalid" in c["state"] and c["edges_kept"]
 
 
-def test_cancel_inside_a_tessellation_stops_it_within_half_a_second(measured):
-    # a tessellation reports no fraction: the core asks the dialog (with -1) about every 50 ms
-    c = measured["cancel_tessellation"]
-    print(
-        "\nCancel 0.6 s into a new 60 mm tessellation: stopped %.3f s after the press (ran %.2f s)"
-        % (c["stopped_after"], c["ran"])
-    )
+def _stopped_within_half_a_second(c, when):
+    print("\nCancel %s: stopped %.3f s after the press (ran %.2f s)" % (when, c["stopped_after"], c["ran"]))
     assert c["dialog_visible"]
     assert c["stopped_after"] is not None and c["stopped_after"] < 0.5
     assert "Invalid" in c["state"] and c["edges_kept"]
+
+
+def test_cancel_inside_a_tessellation_stops_it_within_half_a_second(measured):
+    # a tessellation reports no fraction: the core asks the dialog (with -1) about every 50 ms
+    _stopped_within_half_a_second(measured["cancel_tessellation"], "0.6 s into a new 60 mm tessellation")
+
+
+def test_cancel_inside_the_heat_method_s_factorisations_stops_them_within_half_a_second(measured):
+    # CHOLMOD does not check for Cancel: its factorisations run on a thread of their own while the
+    # core asks the dialog every 50 ms (before, Cancel waited for them: 8 s at 1M triangles)
+    _stopped_within_half_a_second(measured["cancel_heat"], "0.7 s into the heat method's factorisations at 100 mm")
 
 
 def test_nesting_curvature_and_shortest_geodesics_do_not_freeze_the_window(measured):

@@ -379,6 +379,7 @@ case("seg-direction-nan", "g.segmented_level_set(grid, (np.nan, 1, 0), 0.25)", r
 case("seg-progress-raises", "g.segmented_level_set(grid, D, 0.25, max_iterations=3, progress=lambda f: int('x'))", r"invalid literal",
      ValueError)  # fmt: skip
 case("seg-max-iterations", "g.segmented_level_set(grid, D, 0.25, max_iterations=-1)", r"max_iterations")
+case("seg-coarse-not-a-mesh", "g.segmented_level_set(grid, D, 0.25, coarse=3)", r"coarse", TypeError)
 
 # --- panels -------------------------------------------------------------------------------------------------
 for fn in ("binormal_panels", "tangent_developable_panels"):

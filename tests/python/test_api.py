@@ -399,6 +399,30 @@ def test_segmented_level_set_on_the_roof(doc):
     assert "patch" in p.StopReason and p.Curves >= 15
 
 
+def test_segmented_level_set_starts_its_field_from_a_coarser_tessellation_of_the_face(doc, monkeypatch):
+    """Above geopat.COARSE_START_ABOVE triangles, the face is tessellated at COARSE_EDGE_FACTOR
+    times the mesh's edge length for the vector field's coarse start (the core's own decimation
+    takes 6 s at 100k vertices, the tessellation 0.05 s)."""
+    from freecad.geodesic_patterns.compute import patterns, surfaces
+
+    asked = []
+    tessellate = surfaces.FaceSurface.tessellate
+
+    def spy(self, max_edge_length=0.0, deflection=0.0, progress=None):
+        asked.append(max_edge_length)
+        return tessellate(self, max_edge_length, deflection, progress)
+
+    monkeypatch.setattr(surfaces.FaceSurface, "tessellate", spy)
+    monkeypatch.setattr(geopat, "COARSE_START_ABOVE", 100)
+    roof = api.make_example_roof(doc)
+    p = api.make_pattern(roof, "Face1", width=1500.0, method="segmented level set")
+    p.MaxEdgeLength = 800.0
+    doc.recompute()
+    assert "Invalid" not in p.State
+    fine = p.Proxy.result.mesh
+    assert asked[-1] == pytest.approx(patterns.COARSE_EDGE_FACTOR * fine.mean_edge_length())
+
+
 def test_cancelled_optimisation_keeps_the_previous_result(doc, monkeypatch):
     import geopat
     from freecad.geodesic_patterns.features import base

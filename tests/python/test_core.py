@@ -394,6 +394,26 @@ def test_results_scale_with_the_mesh_across_the_range_the_core_accepts():
             )
 
 
+class _StopAfter:
+    """A progress callback that says stop from `seconds` after it was made; late(): how long
+    after that first no the caller got back."""
+
+    def __init__(self, seconds):
+        import time
+
+        self.clock, self.t0, self.seconds, self.said_no = time.perf_counter, time.perf_counter(), seconds, None
+
+    def __call__(self, f):
+        now = self.clock()
+        if now - self.t0 < self.seconds:
+            return True
+        self.said_no = self.said_no or now
+        return False
+
+    def late(self):
+        return self.clock() - self.said_no
+
+
 def test_a_tessellation_and_a_mesh_s_construction_cancel_within_50_ms_of_being_told():
     """They report no fraction: the core asks progress(-1) about every 50 ms (issue 13: Cancel
     within 0.5 s). The roof at 100 mm (about 260k triangles) takes about 0.6 s."""
@@ -411,19 +431,10 @@ def test_a_tessellation_and_a_mesh_s_construction_cancel_within_50_ms_of_being_t
     full = time.perf_counter() - t0
     assert m.n_faces > 200_000 and asked and set(asked) == {-1.0}
     assert len(asked) >= full / 0.05 / 3  # about every 50 ms
-    stop_at = {}
-
-    def stop_after_a_third(f):
-        now = time.perf_counter()
-        if now - t0 < full / 3:
-            return True
-        stop_at.setdefault("t", now)
-        return False
-
-    t0 = time.perf_counter()
+    stop = _StopAfter(full / 3)
     with pytest.raises(geopat.Cancelled, match="tessellation cancelled"):
-        geopat.SurfaceMesh.from_brep(brep, max_edge_length=100.0, progress=stop_after_a_third)
-    late = time.perf_counter() - stop_at["t"]
+        geopat.SurfaceMesh.from_brep(brep, max_edge_length=100.0, progress=stop)
+    late = stop.late()
     print(
         "tessellation of %d triangles %.2f s, asked %d times; cancelled %.3f s after the answer"
         % (m.n_faces, full, len(asked), late)
@@ -433,6 +444,60 @@ def test_a_tessellation_and_a_mesh_s_construction_cancel_within_50_ms_of_being_t
         geopat.SurfaceMesh(m.vertices, m.faces, progress=lambda f: False)
     with pytest.raises(ValueError, match="progress must be a callable"):
         geopat.SurfaceMesh.from_brep(brep, max_edge_length=800.0, progress=3)
+
+
+def _asked_through(make):
+    """make(progress) with a progress that goes on: (seconds, the times of the asks)."""
+    import time
+
+    asked = []
+
+    def go_on(f):
+        assert f == -1.0
+        asked.append(time.perf_counter())
+        return True
+
+    t0 = time.perf_counter()
+    make(go_on)
+    t1 = time.perf_counter()
+    return t1 - t0, [t0] + asked + [t1]
+
+
+def test_the_heat_method_s_factorisations_cancel_within_50_ms_and_leave_a_clean_exit():
+    """CHOLMOD's factorisations never check for Cancel: they run on a thread of their own while
+    the constructor asks progress(-1) every 50 ms (before, none was asked in them: 0.9 s at 260k
+    triangles). A cancelled one runs on in the background; the next solver waits for it, and the
+    interpreter, exiting right after a Cancel, waits for it too and exits cleanly."""
+    import subprocess
+    import sys
+
+    brep = open(os.path.join(RESOURCES, "examples", "roof.brep")).read()
+    m = geopat.SurfaceMesh.from_brep(brep, max_edge_length=100.0)
+    full, times = _asked_through(lambda p: geopat.HeatDistanceSolver(m, progress=p))
+    gaps = np.diff(times)
+    print(
+        "heat solver on %d triangles: %.2f s, asked %d times, largest gap %.3f s"
+        % (m.n_faces, full, len(times) - 2, gaps.max())
+    )
+    assert m.n_faces > 200_000 and gaps.max() < 0.2
+    assert len(times) - 2 >= full / 0.05 / 3
+    stop = _StopAfter(full / 2)
+    with pytest.raises(geopat.Cancelled, match="heat method's factorisation cancelled"):
+        geopat.HeatDistanceSolver(m, progress=stop)
+    assert stop.late() < 0.05
+    d = geopat.HeatDistanceSolver(m, progress=lambda f: True).from_vertices([0])
+    assert np.array_equal(d, geopat.HeatDistanceSolver(m).from_vertices([0]))
+    script = (
+        "import sys; sys.path.insert(0, %r); import geopat\n"
+        "m = geopat.SurfaceMesh.from_brep(open(%r).read(), max_edge_length=100.0)\n"
+        "asks = []\n"
+        "try:\n"
+        "    geopat.HeatDistanceSolver(m, progress=lambda f: asks.append(f) or len(asks) < 8)\n"
+        "except geopat.Cancelled:\n"
+        "    print('cancelled')\n"
+    ) % (os.path.dirname(geopat.__file__), os.path.join(RESOURCES, "examples", "roof.brep"))
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "cancelled", done.stderr
 
 
 def test_the_segmented_level_set_reports_both_stages_and_cancels_in_the_patches():

@@ -4,9 +4,11 @@
 #include <Eigen/Sparse>
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
+#include <memory>
 #include <string>
 
 #include "geopat/core/error.h"
+#include "geopat/core/progress.h"
 
 namespace geopat {
 
@@ -57,14 +59,14 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   LeastSquaresReport rep;
   rep.initial = F;
   rep.evaluations = 1;
-  Factor llt;
+  // shared with the factorisation's thread, which a Cancel leaves running (runCancellably)
+  auto llt = std::make_shared<Factor>();
   Eigen::Index analysed = -1;
   double factoredMu = 0;  // the damping of the matrix llt holds a factor of...
   int factoredIt = -1;    // ...and the iteration whose J^T J it was
   // an earlier iteration's factor as preconditioner: after it fails, not tried again for 1, 2, 4...
   // iterations (on the cyclide it seldom works, on the saddles it saves two factorisations in three)
   int nextStale = 0, backoff = 1;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
   for (int it = 0; it < o.maxIterations; ++it) {
     const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
@@ -72,8 +74,10 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
     const double floor = 1e-9 * std::max(1e-300, diag.maxCoeff());
     bool accepted = false, stalled = false;
     for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
-      Eigen::SparseMatrix<double> A = JtJ;
-      for (int k = 0; k < A.rows(); ++k) A.coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
+      checkCancelled();
+      // shared with the solve's thread (runCancellably)
+      auto A = std::make_shared<Eigen::SparseMatrix<double>>(JtJ);
+      for (int k = 0; k < A->rows(); ++k) A->coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
       Eigen::VectorXd d;
       bool solved = false;
       // an inexact solve by conjugate gradients, preconditioned with the factor of this iteration's
@@ -84,13 +88,28 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       const bool fresh = factoredIt == it && mu <= 16 * factoredMu;
       const bool stale = !fresh && factoredIt >= 0 && it - factoredIt <= o.reuseFactor && it >= nextStale;
       if (fresh || stale) {
-        cg.setMaxIterations(fresh ? 30 : o.reuseIterations);
-        cg.setTolerance(fresh ? 1e-6 : o.reuseTolerance);
-        cg.compute(A);
-        cg.preconditioner().factor = &llt;
-        d = cg.solve(-g);
-        solved = cg.info() == Eigen::Success;
-        rep.cgIterations += static_cast<int>(cg.iterations());
+        struct Inexact {
+          Eigen::VectorXd d;
+          bool converged = false;
+          int iterations = 0;
+        };
+        auto out = std::make_shared<Inexact>();
+        auto rhs = std::make_shared<const Eigen::VectorXd>(-g);
+        const int most = fresh ? 30 : o.reuseIterations;
+        const double tolerance = fresh ? 1e-6 : o.reuseTolerance;
+        runCancellably([out, A, rhs, llt, most, tolerance] {
+          Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
+          cg.setMaxIterations(most);
+          cg.setTolerance(tolerance);
+          cg.compute(*A);
+          cg.preconditioner().factor = llt.get();
+          out->d = cg.solve(*rhs);
+          out->converged = cg.info() == Eigen::Success;
+          out->iterations = static_cast<int>(cg.iterations());
+        });
+        d = std::move(out->d);
+        solved = out->converged;
+        rep.cgIterations += out->iterations;
         if (stale) {  // (a failure is followed by a factorisation right below)
           rep.reusedFactors += solved;
           if (solved) {
@@ -102,20 +121,21 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         }
       }
       if (!solved) {
-        if (A.nonZeros() != analysed) {
-          analyse(llt, A);
-          analysed = A.nonZeros();
-        }
-        llt.factorize(A);
+        const bool analyse_ = A->nonZeros() != analysed;
+        runCancellably([llt, A, analyse_] {  // (a sparse factorisation does not check for Cancel)
+          if (analyse_) analyse(*llt, *A);
+          llt->factorize(*A);
+        });
+        analysed = A->nonZeros();
         ++rep.factorizations;
-        if (llt.info() != Eigen::Success) {
+        if (llt->info() != Eigen::Success) {
           factoredIt = -1;
           mu *= 10;
           continue;
         }
         factoredIt = it;
         factoredMu = mu;
-        d = llt.solve(-g);
+        d = llt->solve(-g);
       }
       // the linear model's decrease of F along d: -(2 g.d + |J d|^2); a larger mu predicts less still
       const double predicted = -(2 * g.dot(d) + (J * d).squaredNorm());
@@ -143,6 +163,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       rep.stop = LeastSquaresStop::Stopped;
       break;
     }
+    checkCancelled();
     residuals(x, r, &J);
     ++rep.evaluations;
   }

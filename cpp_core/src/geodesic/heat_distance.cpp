@@ -9,18 +9,32 @@
 #include <unordered_map>
 
 #include "geopat/core/error.h"
+#include "geopat/core/progress.h"
 #include "geopat/mesh/intrinsic_triangulation.h"
 
 namespace geopat {
+
+namespace {
+
+// CHOLMOD's supernodal Cholesky (SuiteSparse): its solves share a workspace, so one at a time
+using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>;
+
+// A factorisation Cancel can interrupt (runCancellably): the factor and the matrix are shared with
+// its thread, which a Cancel leaves running to its end.
+void factor(const std::shared_ptr<Cholesky>& llt, Eigen::SparseMatrix<double> A) {
+  auto matrix = std::make_shared<const Eigen::SparseMatrix<double>>(std::move(A));
+  runCancellably([llt, matrix] { llt->compute(*matrix); });
+}
+
+}  // namespace
 
 struct HeatDistanceSolver::Impl {
   const SurfaceMesh& mesh;
   IntrinsicTriangulation tr;
   std::vector<Eigen::Vector3d> cot;  // cotangent of the angle at each corner
   std::vector<double> area;
-  // CHOLMOD's supernodal Cholesky (SuiteSparse): its solves share a workspace, so one at a time
-  using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>;
-  Cholesky heatN, heatD, poisson;
+  std::shared_ptr<Cholesky> heatN = std::make_shared<Cholesky>(), heatD = std::make_shared<Cholesky>(),
+                            poisson = std::make_shared<Cholesky>();
   mutable std::mutex solving;
   std::vector<int> interiorIndex;  // vertex -> row of the Dirichlet system, -1 on the boundary
   bool dirichlet = false;
@@ -52,7 +66,10 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   Impl& I = *impl_;
   I.tr = options.intrinsicDelaunay ? intrinsicDelaunay(mesh) : intrinsicTriangulation(mesh);
   I.nv = mesh.numVertices();
-  for (int r = 0; r < refinements; ++r) I.tr = subdivide(I.tr, I.nv);
+  for (int r = 0; r < refinements; ++r) {
+    checkCancelled();
+    I.tr = subdivide(I.tr, I.nv);
+  }
   I.levels = options.intrinsicDelaunay ? 0 : refinements;
   // In units of the mean edge length of the mesh as given (whatever the refinement): the areas,
   // cotangents and heat time are then of order 1 at any scale of the mesh (no under- or overflow
@@ -77,7 +94,9 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   }
   std::vector<Eigen::Triplet<double>> Lt, Mt;
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
+  checkCancelled();
   for (size_t t = 0; t < nt; ++t) {
+    checkCancelledAt(static_cast<long long>(t));
     const Eigen::Vector3d& l = I.tr.l[t];
     const double s = 0.5 * l.sum();
     const double A = std::sqrt(std::max(s * (s - l[0]) * (s - l[1]) * (s - l[2]), 0.0));
@@ -100,17 +119,19 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   for (int v = 0; v < nv; ++v)
     if (!I.used[v]) Lt.emplace_back(v, v, 1.0), mass[v] = 1.0;  // isolated vertices: decoupled
   Eigen::SparseMatrix<double> L(nv, nv), M(nv, nv);
+  checkCancelled();
   L.setFromTriplets(Lt.begin(), Lt.end());
+  std::vector<Eigen::Triplet<double>>().swap(Lt);  // (12 entries a triangle: 135 MB at 700k)
   for (int v = 0; v < nv; ++v) Mt.emplace_back(v, v, mass[v]);
   M.setFromTriplets(Mt.begin(), Mt.end());
   const double t = options.timeFactor;  // times h^2, h = 1 in these units
   const Eigen::SparseMatrix<double> H = M + t * L;
-  I.heatN.compute(H);
-  if (I.heatN.info() != Eigen::Success) throw Error("the heat method could not factor its heat operator");
+  factor(I.heatN, H);
+  if (I.heatN->info() != Eigen::Success) throw Error("the heat method could not factor its heat operator");
   // Poisson: L is singular (constants); a tiny mass term fixes each component's constant.
   const double eps = 1e-10 * L.diagonal().sum() / std::max(M.diagonal().sum(), 1e-300);
-  I.poisson.compute(L + eps * M);
-  if (I.poisson.info() != Eigen::Success) throw Error("the heat method could not factor its Laplacian");
+  factor(I.poisson, L + eps * M);
+  if (I.poisson->info() != Eigen::Success) throw Error("the heat method could not factor its Laplacian");
   bool boundary = false;
   for (int v = 0; v < nv; ++v) boundary |= I.boundary[v] != 0;
   if (boundary && options.averageBoundaryConditions) {
@@ -119,16 +140,19 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
     for (int v = 0; v < nv; ++v)
       if (!I.boundary[v]) I.interiorIndex[v] = n++;
     std::vector<Eigen::Triplet<double>> Ht;
-    for (int k = 0; k < H.outerSize(); ++k)
+    for (int k = 0; k < H.outerSize(); ++k) {
+      checkCancelledAt(k);
       for (Eigen::SparseMatrix<double>::InnerIterator it(H, k); it; ++it) {
         const int r = I.interiorIndex[it.row()], c = I.interiorIndex[it.col()];
         if (r >= 0 && c >= 0) Ht.emplace_back(r, c, it.value());
       }
+    }
+    checkCancelled();
     Eigen::SparseMatrix<double> HD(n, n);
     HD.setFromTriplets(Ht.begin(), Ht.end());
     if (n > 0) {  // CHOLMOD refuses an empty matrix
-      I.heatD.compute(HD);
-      I.dirichlet = I.heatD.info() == Eigen::Success;
+      factor(I.heatD, HD);
+      I.dirichlet = I.heatD->info() == Eigen::Success;
     }
   }
 }
@@ -174,12 +198,12 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
     for (int k = 0; k < 3; ++k) u0[I.tr.T[f][k]] += w[k];
   }
   std::unique_lock<std::mutex> lock(I.solving);
-  Eigen::VectorXd u = I.heatN.solve(u0);
+  Eigen::VectorXd u = I.heatN->solve(u0);
   if (I.dirichlet) {
-    Eigen::VectorXd b(I.heatD.rows());
+    Eigen::VectorXd b(I.heatD->rows());
     for (int v = 0; v < nv; ++v)
       if (I.interiorIndex[v] >= 0) b[I.interiorIndex[v]] = u0[v];
-    const Eigen::VectorXd uD = I.heatD.solve(b);
+    const Eigen::VectorXd uD = I.heatD->solve(b);
     for (int v = 0; v < nv; ++v) u[v] = 0.5 * (u[v] + (I.interiorIndex[v] >= 0 ? uD[I.interiorIndex[v]] : 0.0));
   }
   lock.unlock();
@@ -208,7 +232,7 @@ Eigen::VectorXd HeatDistanceSolver::fromPoints(const std::vector<SurfacePoint>& 
   }
   // L φ = -div (L positive semi-definite)
   lock.lock();
-  Eigen::VectorXd phi = I.poisson.solve(-div);
+  Eigen::VectorXd phi = I.poisson->solve(-div);
   lock.unlock();
   // shift each component so that its sources sit at distance 0
   std::vector<double> shift(m.numComponents(), std::numeric_limits<double>::infinity());

@@ -433,7 +433,13 @@ void SurfaceMesh::buildGeometry() {
     slot_.resize(nf);
     for (int i = 0; i < nf; ++i) slot_[keys[i].second] = i;
   }
-  layout_.resize(nf);
+  // in steps that check for Cancel: the first touch of the records' memory (190 bytes a face) took
+  // 0.6 s at 700k triangles on a virtual machine, and Cancel waited for it
+  layout_.reserve(nf);
+  for (int f = 0; f < nf; f += 1 << 16) {
+    checkCancelled();
+    layout_.resize(std::min(nf, f + (1 << 16)));
+  }
   faceNormals_.resize(nf, 3);
   cornerAngles_.resize(nf, 3);
   angleSums_ = Eigen::VectorXd::Zero(nv);

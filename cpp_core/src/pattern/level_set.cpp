@@ -8,6 +8,7 @@
 
 #include "geopat/core/error.h"
 #include "geopat/core/least_squares.h"
+#include "geopat/core/progress.h"
 
 namespace geopat {
 
@@ -37,6 +38,7 @@ void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOpti
     checkCancel(o, it);
     return !(o.timeLimit > 0 && res.seconds.back() > o.timeLimit);
   };
+  CancelScope scope(o.progress, "level-set optimisation");  // (inside factorisations too)
   const LeastSquaresReport rep = levenbergMarquardt(
       [&E](const Eigen::VectorXd& phi, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J) { E.residuals(phi, r, J); },
       x, lo);

@@ -141,7 +141,8 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
 
 SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector3d& direction,
                                     const VectorFieldOptions& fieldOptions, const SegmentationOptions& segmentOptions,
-                                    const LevelSetOptions& levelSetOptions, const ProgressCallback& progress) {
+                                    const LevelSetOptions& levelSetOptions, const ProgressCallback& progress,
+                                    const SurfaceMesh* coarse) {
   checkOptions(segmentOptions);
   if (!direction.allFinite() || !(direction.norm() > 0)) {
     std::ostringstream s;
@@ -158,7 +159,7 @@ SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector
     fo.progress = progressWithin(progress, 0, fieldShare);
     lo.progress = progressWithin(progress, fieldShare, 1);
   }
-  out.field = geodesicVectorField(mesh, projectedDirections(mesh, direction), fo);
+  out.field = geodesicVectorField(mesh, projectedDirections(mesh, direction), fo, coarse);
   out.segmentation = segmentSurface(mesh, out.field, segmentOptions);
   if (progress && !progress(fieldShare)) throw Cancelled("segmented level set cancelled");
   out.patches = patchPatterns(mesh, out.field, out.segmentation, lo);

@@ -3,9 +3,12 @@
 #include <Eigen/Sparse>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "geopat/core/error.h"
 #include "geopat/core/least_squares.h"
+#include "geopat/core/progress.h"
+#include "geopat/mesh/decimate.h"
 
 namespace geopat {
 
@@ -130,42 +133,114 @@ struct FieldSystem {
 
 }  // namespace
 
-Eigen::MatrixX3d projectedDirections(const SurfaceMesh& mesh, const Eigen::Vector3d& d) {
-  Eigen::MatrixX3d out(mesh.numFaces(), 3);
+namespace {
+
+// Per face, its row of d projected onto the face's plane and normalised (the face's ex where that
+// vanishes).
+Eigen::MatrixX3d tangential(const SurfaceMesh& mesh, Eigen::MatrixX3d d) {
   for (int f = 0; f < mesh.numFaces(); ++f) {
-    const Eigen::Vector3d n = mesh.faceNormals().row(f);
-    Eigen::Vector3d t = d - d.dot(n) * n;
+    const Eigen::Vector3d n = mesh.faceNormals().row(f), v = d.row(f);
+    Eigen::Vector3d t = v - v.dot(n) * n;
     if (!(t.norm() > 1e-12)) t = mesh.layout(f).ex;  // normal to the face: any tangent
-    out.row(f) = t.normalized();
+    d.row(f) = t.normalized();
+  }
+  return d;
+}
+
+}  // namespace
+
+Eigen::MatrixX3d projectedDirections(const SurfaceMesh& mesh, const Eigen::Vector3d& d) {
+  return tangential(mesh, d.transpose().replicate(mesh.numFaces(), 1));
+}
+
+namespace {
+
+// Per face, the angle of a 3D direction in the face's frame (`fallback` where it is normal to the
+// face), or, without a fallback, an InvalidInput.
+Eigen::VectorXd anglesOf(const SurfaceMesh& mesh, const Eigen::MatrixX3d& directions,
+                         const Eigen::VectorXd* fallback = nullptr) {
+  Eigen::VectorXd theta(mesh.numFaces());
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    const FaceLayout& L = mesh.layout(f);
+    const Eigen::Vector3d v = directions.row(f);
+    const double x = v.dot(L.ex), y = v.dot(L.ey);
+    if (std::hypot(x, y) > 1e-12) {
+      theta[f] = std::atan2(y, x);
+    } else if (fallback) {
+      theta[f] = (*fallback)[f];
+    } else {
+      throw InvalidInput("an initial direction is normal to its face or zero: give tangent directions");
+    }
+  }
+  return theta;
+}
+
+// Per face of `to`, row i of `values` of the face of `from` nearest its centroid.
+template <class Matrix>
+Matrix transferred(const SurfaceMesh& from, const Matrix& values, const SurfaceMesh& to) {
+  Matrix out(to.numFaces(), values.cols());
+  const auto& V = to.vertices();
+  const auto& F = to.faces();
+  for (int f = 0; f < to.numFaces(); ++f) {
+    checkCancelledAt(f);
+    const Eigen::Vector3d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0;
+    out.row(f) = values.row(from.closestPoint(c).face);
   }
   return out;
 }
 
-GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& initial,
-                                        const VectorFieldOptions& options) {
-  const int nf = mesh.numFaces();
-  if (initial.rows() != nf) throw InvalidInput("the initial field needs one direction per face");
-  requireNonNegative(options.smoothness, "the vector field's smoothness weight");
-  requireNonNegative(options.anchor, "the vector field's anchor weight");
-  requireNonNegative(options.spreadDamping, "the vector field's spread damping");
-  requireNonNegative(options.relativeTolerance, "the vector field's relative tolerance");
-  requireCount(options.maxIterations, 1, 1'000'000, "the vector field's max_iterations");
-  Eigen::VectorXd theta0(nf);
-  for (int f = 0; f < nf; ++f) {
-    const FaceLayout& L = mesh.layout(f);
-    const Eigen::Vector3d v = initial.row(f);
-    const double x = v.dot(L.ex), y = v.dot(L.ey);
-    if (!(std::hypot(x, y) > 1e-12))
-      throw InvalidInput("an initial direction is normal to its face or zero: give tangent directions");
-    theta0[f] = std::atan2(y, x);
+// The field of `coarse` at the centroids of `fine`'s faces, linear across the coarse faces: the
+// area-weighted means of the vectors and spreads of the faces around each coarse vertex,
+// interpolated at the closest point (a piecewise constant transfer left a step at every coarse
+// edge, which the fine solve took as long to smooth as to solve from the start).
+void interpolated(const SurfaceMesh& coarse, const GeodesicVectorField& field, const SurfaceMesh& fine,
+                  Eigen::MatrixX3d& vectors, Eigen::VectorXd& spread) {
+  const auto& Fc = coarse.faces();
+  const Eigen::VectorXd area = coarse.faceAreas();
+  Eigen::MatrixX3d vv = Eigen::MatrixX3d::Zero(coarse.numVertices(), 3);
+  Eigen::VectorXd sv = Eigen::VectorXd::Zero(coarse.numVertices()), wv = sv;
+  for (int f = 0; f < coarse.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      vv.row(Fc(f, k)) += area[f] * field.vectors.row(f);
+      sv[Fc(f, k)] += area[f] * field.spread[f];
+      wv[Fc(f, k)] += area[f];
+    }
+  const auto& V = fine.vertices();
+  const auto& F = fine.faces();
+  vectors.resize(fine.numFaces(), 3);
+  spread.resize(fine.numFaces());
+  for (int f = 0; f < fine.numFaces(); ++f) {
+    checkCancelledAt(f);
+    const Eigen::Vector3d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0;
+    const SurfacePoint p = coarse.closestPoint(c);
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int u = Fc(p.face, k);
+      v += p.bary[k] * vv.row(u).transpose() / std::max(wv[u], 1e-300);
+      s += p.bary[k] * sv[u] / std::max(wv[u], 1e-300);
+    }
+    // where the vectors around a vertex disagree (near a singularity) the coarse face's own
+    const Eigen::Vector3d own = field.vectors.row(p.face);
+    vectors.row(f) = v.norm() > 0.5 ? v : own;
+    spread[f] = s;
   }
+}
+
+// Levenberg-Marquardt on the field system from z (angles, then spreads), anchored at theta0.
+GeodesicVectorField solveField(const SurfaceMesh& mesh, const Eigen::VectorXd& theta0, Eigen::VectorXd z,
+                               const VectorFieldOptions& options) {
+  const int nf = mesh.numFaces();
   FieldSystem S(mesh, options, theta0);
-  Eigen::VectorXd z(2 * nf);
-  z << theta0, Eigen::VectorXd::Zero(nf);
   Eigen::VectorXd r;
-  S.residuals(z, r, nullptr);
+  {  // Q at the user's start, whatever z starts from
+    Eigen::VectorXd z0(2 * nf);
+    z0 << theta0, Eigen::VectorXd::Zero(nf);
+    S.residuals(z0, r, nullptr);
+  }
   GeodesicVectorField out;
   out.initialResidual = S.geodesicResidual(r);
+  S.residuals(z, r, nullptr);
   LeastSquaresOptions lo;
   lo.maxIterations = options.maxIterations;
   lo.relativeTolerance = options.relativeTolerance;
@@ -185,6 +260,7 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
     if (options.progress && !options.progress(told)) throw Cancelled("vector-field optimisation cancelled");
     return true;
   };
+  CancelScope scope(options.progress, "vector-field optimisation");  // (inside factorisations too)
   const LeastSquaresReport rep = levenbergMarquardt(
       [&S](const Eigen::VectorXd& x, Eigen::VectorXd& res, Eigen::SparseMatrix<double>* J) { S.residuals(x, res, J); },
       z, lo);
@@ -206,6 +282,57 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
     out.edgeFaceB.push_back(S.edges[e].g);
     out.edgeResidual[e] = r[e] / std::sqrt(S.edges[e].length);
   }
+  return out;
+}
+
+}  // namespace
+
+GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& initial,
+                                        const VectorFieldOptions& options, const SurfaceMesh* coarseMesh) {
+  const int nf = mesh.numFaces();
+  if (initial.rows() != nf) throw InvalidInput("the initial field needs one direction per face");
+  requireNonNegative(options.smoothness, "the vector field's smoothness weight");
+  requireNonNegative(options.anchor, "the vector field's anchor weight");
+  requireNonNegative(options.spreadDamping, "the vector field's spread damping");
+  requireNonNegative(options.relativeTolerance, "the vector field's relative tolerance");
+  requireCount(options.maxIterations, 1, 1'000'000, "the vector field's max_iterations");
+  requireCount(options.coarseStartAbove, 0, 2'000'000'000, "the vector field's coarse_start_above");
+  const Eigen::VectorXd theta0 = anglesOf(mesh, initial);
+  Eigen::VectorXd z(2 * nf);
+  z << theta0, Eigen::VectorXd::Zero(nf);
+  VectorFieldOptions fine = options;
+  int coarseIterations = 0;
+  constexpr double coarseShare = 0.2;  // of the progress: the coarse levels' (about a fifth of the time)
+  if (options.coarseStartAbove > 0 && nf > options.coarseStartAbove) {
+    // The start: the field solved on the mesh decimated to a coarseFactor-th of its faces (itself
+    // started coarser still when it is large), carried over face by face. The weights make the
+    // minimiser independent of the resolution, so the fine solve only corrects it.
+    CancelScope scope(options.progress, "vector-field optimisation");
+    std::optional<SurfaceMesh> made;
+    if (coarseMesh && coarseMesh->numFaces() >= nf / 2) coarseMesh = nullptr;  // not coarser: decimate
+    if (!coarseMesh) {
+      try {
+        made.emplace(decimated(mesh, std::max(3, mesh.numVertices() / VectorFieldOptions::coarseFactor)));
+        coarseMesh = &*made;
+      } catch (const InvalidInput&) {  // not a valid mesh at that size: no coarse start
+      }
+    }
+    const SurfaceMesh* coarse = coarseMesh;
+    if (coarse && coarse->numFaces() < nf / 2) {
+      VectorFieldOptions c = options;
+      c.progress = progressWithin(options.progress, 0, coarseShare);
+      const GeodesicVectorField cf =
+          geodesicVectorField(*coarse, tangential(*coarse, transferred(mesh, initial, *coarse)), c);
+      Eigen::MatrixX3d vectors;
+      Eigen::VectorXd spread;
+      interpolated(*coarse, cf, mesh, vectors, spread);
+      z << anglesOf(mesh, vectors, &theta0), spread;
+      coarseIterations = cf.iterations + cf.coarseIterations;
+      fine.progress = progressWithin(options.progress, coarseShare, 1);
+    }
+  }
+  GeodesicVectorField out = solveField(mesh, theta0, z, fine);
+  out.coarseIterations = coarseIterations;
   return out;
 }
 

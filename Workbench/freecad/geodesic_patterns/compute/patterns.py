@@ -20,6 +20,12 @@ LEVEL_SET_STARTS = ("distance", "direction", "random")
 MAX_ROWS = 200
 
 
+# The segmented level set's vector field starts, above geopat.COARSE_START_ABOVE triangles, from
+# its solution on the face tessellated at this many times the mesh's mean edge length (about a
+# sixteenth of the triangles).
+COARSE_EDGE_FACTOR = 4.0
+
+
 # The methods whose curves come in rows (of pieces, or of a level's polylines); the others give
 # one curve per row.
 ROW_METHODS = ("piecewise evolution", "level set", "segmented level set")
@@ -198,7 +204,7 @@ def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
         )
         rows, spacing, coverage, stop = core.rows, core.spacing, core.coverage, core.stop_reason
     elif method == "level set":
-        phi0 = level_set_start_field(mesh, start, direction, width, spec.level_set_start, heat)
+        phi0 = level_set_start_field(mesh, start, direction, width, spec.level_set_start, heat, progress)
         core = geopat.level_set_pattern(
             mesh,
             phi0,
@@ -211,6 +217,11 @@ def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
         )
         rows, spacing, coverage, stop = core.levels[0], core.spacing[0], core.coverage[0], _words(core.stop)
     else:
+        # the vector field's coarse start: the face tessellated at COARSE_EDGE_FACTOR times the
+        # edge length (0.05 s at 16k triangles; the core's own decimation takes 6 s at 100k vertices)
+        coarse = None
+        if mesh.n_faces > geopat.COARSE_START_ABOVE:
+            coarse = face.tessellate(COARSE_EDGE_FACTOR * mesh.mean_edge_length(), 0.0, progress=progress)
         core = geopat.segmented_level_set(
             mesh,
             direction,
@@ -220,6 +231,7 @@ def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
             nu=float(spec.nu),
             max_iterations=int(spec.max_iterations),
             progress=progress,
+            coarse=coarse,
         )
         patches = core.patches
         areas = mesh.face_areas()
@@ -365,7 +377,7 @@ def web_on_face(
         angle = 90.0 if families == 2 else 60.0
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection, progress=progress)
-    heat = heat or geopat.HeatDistanceSolver(mesh)
+    heat = heat or geopat.HeatDistanceSolver(mesh, progress=progress)
     phis = []
     for i in range(families):
         start, direction, source_angle = _source(face, mesh, uv, source_angle, turn=i * float(angle))
@@ -398,12 +410,13 @@ def web_on_face(
     )
 
 
-def level_set_start_field(mesh, start, direction, width, kind="distance", heat=None):
+def level_set_start_field(mesh, start, direction, width, kind="distance", heat=None, progress=None):
     """The level-set method's initial field: "distance" (signed heat-method distance to the source
-    geodesic, / width), "direction" (planes across the direction) or "random" (the thesis' start)."""
+    geodesic, / width), "direction" (planes across the direction) or "random" (the thesis' start).
+    ``progress`` can cancel the heat method's factorisation when ``heat`` is not given."""
     if kind == "distance":
         faces, bary = source_curve(mesh, start, direction)
-        return geopat.distance_field(heat or geopat.HeatDistanceSolver(mesh), faces, bary, width)
+        return geopat.distance_field(heat or geopat.HeatDistanceSolver(mesh, progress=progress), faces, bary, width)
     if kind == "direction":
         return geopat.direction_field(mesh, start, direction, width)
     if kind == "random":

@@ -185,14 +185,20 @@ class TessellationCache:
         del self.entries[: -self.size]
         return mesh
 
-    def solver(self, kind, mesh):
-        """A solver of the core built once per tessellation (for example geopat.ShortestPathSolver)."""
+    def solver(self, kind, mesh, progress=None):
+        """A solver of the core built once per tessellation (for example geopat.ShortestPathSolver);
+        ``progress``, for a kind that takes one (geopat.HeatDistanceSolver), can cancel its
+        construction (its factorisations)."""
+
+        def build():
+            return kind(mesh) if progress is None else kind(mesh, progress=progress)
+
         for _key, m, solvers in self.entries:
             if m is mesh:
                 if kind not in solvers:
-                    solvers[kind] = kind(mesh)
+                    solvers[kind] = build()
                 return solvers[kind]
-        return kind(mesh)  # a mesh no longer cached: build it for this use
+        return build()  # a mesh no longer cached: build it for this use
 
 
 TESSELLATIONS = TessellationCache()
@@ -258,8 +264,8 @@ class MeshedFaceFeature(Feature):
             deflection *= coarsening**2
         return TESSELLATIONS.mesh(surface, max_edge, deflection, progress)
 
-    def solver(self, kind, mesh):
-        return TESSELLATIONS.solver(kind, mesh)
+    def solver(self, kind, mesh, progress=None):
+        return TESSELLATIONS.solver(kind, mesh, progress)
 
 
 def base_surface(base, sub_name):

@@ -178,7 +178,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
             mesh = self.mesh_at(face, meshing, progress)
-            heat = self.solver(geopat.HeatDistanceSolver, mesh) if level_set else None
+            heat = self.solver(geopat.HeatDistanceSolver, mesh, progress) if level_set else None
             return mesh, patterns.pattern_on_face(face, spec=spec, mesh=mesh, progress=progress, heat=heat)
 
         mesh, res = computed("Geodesic pattern (%s)" % obj.Method, compute)

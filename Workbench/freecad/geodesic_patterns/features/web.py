@@ -99,7 +99,7 @@ class GeodesicWebFeature(MeshedFaceFeature):
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
             mesh = self.mesh_at(face, meshing, progress)
-            heat = self.solver(geopat.HeatDistanceSolver, mesh)
+            heat = self.solver(geopat.HeatDistanceSolver, mesh, progress)
             return mesh, patterns.web_on_face(face, width, mesh=mesh, progress=progress, heat=heat, **settings)
 
         mesh, res = computed("Geodesic web", compute)

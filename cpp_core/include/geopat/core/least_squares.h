@@ -52,6 +52,8 @@ struct LeastSquaresReport {
 /// ratio (Nielsen).
 /// Converged when an accepted step lowers F by less than relativeTolerance F, or when even the
 /// linear model predicts less than that. x is updated in place; F never rises.
+/// Inside a CancelScope (geopat/core/progress.h) Cancel reaches it between its steps and during
+/// its factorisations and solves, which run on a thread of their own (runCancellably).
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
                                       const LeastSquaresOptions& options = {});
 

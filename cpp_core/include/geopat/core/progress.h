@@ -27,6 +27,7 @@ class CancelScope {
 
  private:
   friend void checkCancelled();
+  friend bool cancellable();
   ProgressCallback progress_;
   std::string what_;
   std::chrono::steady_clock::duration interval_;
@@ -37,6 +38,18 @@ class CancelScope {
 /// Throws Cancelled when the innermost CancelScope of this thread's callback says stop; a clock
 /// read otherwise (call it between the phases of long work; in its loops, checkCancelledAt).
 void checkCancelled();
+
+/// Whether this thread has a CancelScope with a callback (checkCancelled can throw).
+bool cancellable();
+
+/// Runs `work`, which cannot check for Cancel itself (a sparse factorisation), on a thread of its
+/// own while this thread waits and calls checkCancelled() (every 20 ms). When that throws, the
+/// Cancelled goes on from here at once and `work` runs on to its end in the background: it must
+/// own (or share) everything it touches. What `work` throws is rethrown here. Abandoned work is
+/// waited for (cancellably) before the next runs, so at most one holds memory in the background,
+/// and at exit the process waits for it. Without a CancelScope (cancellable() false), `work` runs
+/// on this thread.
+void runCancellably(std::function<void()> work);
 
 /// checkCancelled at every 65,536th element i of a loop (0 included).
 inline void checkCancelledAt(long long i) {

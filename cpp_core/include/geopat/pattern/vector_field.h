@@ -35,6 +35,13 @@ struct VectorFieldOptions {
   /// Converged when an iteration lowers the objective by less than this fraction of it (within
   /// 5e-4 of its minimum on the monkey saddles of the bench, from 3,600 to 100,000 vertices).
   double relativeTolerance = 1e-4;
+  /// Above this many faces the field starts from its solution on the mesh decimated to a
+  /// coarseFactor-th of its vertices (itself started coarser still when it is large), carried
+  /// over face by face: the weights make the minimiser independent of the resolution, so the fine
+  /// solve only corrects it (`make bench`, "vector field" table). 0: always from the given
+  /// directions.
+  int coarseStartAbove = 40'000;
+  static constexpr int coarseFactor = 16;
   ProgressCallback progress;
 };
 
@@ -51,12 +58,18 @@ struct GeodesicVectorField {
   Eigen::VectorXd edgeResidual;
   double initialResidual = 0, finalResidual = 0;  ///< Q = sum_e length_e r_e^2
   int iterations = 0;
+  int coarseIterations = 0;  ///< the iterations of the coarse start's solves (all levels)
   double objective = 0;  ///< the minimised sum of all the residuals' squares, at the end
 };
 
 /// Optimises a geodesic vector field from initial per-face directions (3D, projected onto each face).
+/// Above options.coarseStartAbove faces it starts from the field on `coarse`, a coarser mesh of
+/// the same surface (a tessellation at a few times the edge length: the caller that has the exact
+/// surface makes one in a fraction of the time), or, when that is null, on the mesh decimated by
+/// OpenMesh (about 6 s at 100k vertices).
 GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& initial,
-                                        const VectorFieldOptions& options = {});
+                                        const VectorFieldOptions& options = {},
+                                        const SurfaceMesh* coarse = nullptr);
 
 /// Per face, the direction d projected onto the face's plane (the user's direction as a start).
 Eigen::MatrixX3d projectedDirections(const SurfaceMesh& mesh, const Eigen::Vector3d& d);
@@ -109,7 +122,7 @@ std::vector<PatchPattern> patchPatterns(const SurfaceMesh& mesh, const GeodesicV
 /// The segmented level-set method, start to end: the field from `direction` (projected on every
 /// face), the segmentation, and a level-set pattern per patch. `progress`, when set, reports the
 /// whole (the field to 0.3, then the patches by their share of the faces; it replaces the
-/// options' own callbacks) and cancels in either stage.
+/// options' own callbacks) and cancels in either stage. `coarse`: see geodesicVectorField.
 struct SegmentedLevelSet {
   GeodesicVectorField field;
   Segmentation segmentation;
@@ -117,6 +130,7 @@ struct SegmentedLevelSet {
 };
 SegmentedLevelSet segmentedLevelSet(const SurfaceMesh& mesh, const Eigen::Vector3d& direction,
                                     const VectorFieldOptions& fieldOptions, const SegmentationOptions& segmentOptions,
-                                    const LevelSetOptions& levelSetOptions, const ProgressCallback& progress = {});
+                                    const LevelSetOptions& levelSetOptions, const ProgressCallback& progress = {},
+                                    const SurfaceMesh* coarse = nullptr);
 
 }  // namespace geopat
