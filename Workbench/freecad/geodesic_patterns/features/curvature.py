@@ -92,16 +92,21 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
             tri = V[F]
             top = float(numpy.max(numpy.abs(K))) or 1.0
             colours = [diverging_colour(0.5 + 0.5 * k / top) for k in K]
-            return mesh_of_triangles(tri), tri, K, colours
+            area = 0.5 * numpy.linalg.norm(numpy.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+            stats = (
+                float(K.min()),
+                float(K.max()),
+                float(numpy.sum(numpy.abs(K) * area) / numpy.sum(area)),
+                float(numpy.sum(area[K < 0]) / numpy.sum(area)),
+            )
+            return mesh_of_triangles(tri), K.tolist(), colours, stats
 
-        shown, tri, K, colours = computed("Curvature analysis", compute)
-        area = 0.5 * numpy.linalg.norm(numpy.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+        # (the main thread only sets the properties: its part stalls the window)
+        shown, K, colours, stats = computed("Curvature analysis", compute)
         obj.Mesh = shown
-        obj.FaceCurvature = K.tolist()
+        obj.FaceCurvature = K
         obj.FaceColors = colours
-        obj.MinCurvature, obj.MaxCurvature = float(K.min()), float(K.max())
-        obj.MeanAbsCurvature = float(numpy.sum(numpy.abs(K) * area) / numpy.sum(area))
-        obj.SaddleFraction = float(numpy.sum(area[K < 0]) / numpy.sum(area))
+        obj.MinCurvature, obj.MaxCurvature, obj.MeanAbsCurvature, obj.SaddleFraction = stats
         obj.MeshTriangles = len(K)
 
 

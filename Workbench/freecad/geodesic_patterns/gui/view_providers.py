@@ -262,10 +262,14 @@ class ViewProviderCurvatureAnalysis(_LegendOnShow, _EditableProxy):
     ICON, PANEL = "CurvatureAnalysis", CurvatureTaskPanel
 
     def updateData(self, obj, prop):
+        # once the colours and the triangle count (set last by the recompute) agree; the lengths
+        # are read from FaceCurvature, one float per facet like the colours: reading FaceColors
+        # and Mesh here at each of the recompute's three properties made 400k-entry Python copies
+        # on the main thread
         vobj = getattr(obj, "ViewObject", None)
-        if vobj is None or prop not in ("Mesh", "FaceCurvature", "FaceColors"):
+        if vobj is None or prop not in ("FaceColors", "MeshTriangles"):
             return
-        if len(getattr(obj, "FaceColors", [])) == obj.Mesh.CountFacets > 0:
+        if len(getattr(obj, "FaceCurvature", [])) == getattr(obj, "MeshTriangles", -1) > 0:
             vobj.Coloring = True  # FreeCAD's mesh view takes the colour list of one per facet
         legend.schedule(obj.Document)
 
