@@ -224,7 +224,9 @@ TEST(HeatDistance, CancelReachesItsFactorisations) {
   // come from inside its three factorisations (55 in all here, 0.9 s)
   std::printf("building the heat solver on %d triangles asked %d times\n", m.numFaces(), asked);
   EXPECT_GT(asked, 20);
-  for (int stopAt : {1, asked / 2, asked - 1}) {
+  // (the asks from inside the factorisations come every 20 ms: their count varies from run to
+  // run, by a third under the sanitizers, so the later stops are well inside the first count)
+  for (int stopAt : {1, asked / 4, asked / 2 - asked / 8}) {
     int n = 0;
     CancelScope stop([&](double) { return ++n < stopAt; }, "the heat method", std::chrono::milliseconds(0));
     EXPECT_THROW(HeatDistanceSolver{m}, Cancelled) << stopAt;
