@@ -220,7 +220,7 @@ TEST(HeatDistance, CancelReachesItsFactorisations) {
     CancelScope count([&](double) { return ++asked, true; }, "counting", std::chrono::milliseconds(0));
     before = HeatDistanceSolver(m).fromVertices({0});
   }
-  // between its steps it asks 9 times (before its factorisations 5, between them 4); the rest
+  // between its steps it asks 8 times (before its factorisations 4, between them 4); the rest
   // come from inside its three factorisations (55 in all here, 0.9 s)
   std::printf("building the heat solver on %d triangles asked %d times\n", m.numFaces(), asked);
   EXPECT_GT(asked, 20);

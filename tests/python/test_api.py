@@ -402,7 +402,7 @@ def test_segmented_level_set_on_the_roof(doc):
 def test_segmented_level_set_starts_its_field_from_a_coarser_tessellation_of_the_face(doc, monkeypatch):
     """Above geopat.COARSE_START_ABOVE triangles, the face is tessellated at COARSE_EDGE_FACTOR
     times the mesh's edge length for the vector field's coarse start (the core's own decimation
-    takes 6 s at 100k vertices, the tessellation 0.05 s)."""
+    takes 6.7 s at 100k vertices, the tessellation 0.044 s on the roof at 446 mm)."""
     from freecad.geodesic_patterns.compute import patterns, surfaces
 
     asked = []

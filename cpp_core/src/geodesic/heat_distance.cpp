@@ -94,7 +94,6 @@ HeatDistanceSolver::HeatDistanceSolver(const SurfaceMesh& mesh, const HeatDistan
   }
   std::vector<Eigen::Triplet<double>> Lt, Mt;
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
-  checkCancelled();
   for (size_t t = 0; t < nt; ++t) {
     checkCancelledAt(static_cast<long long>(t));
     const Eigen::Vector3d& l = I.tr.l[t];

@@ -131,10 +131,6 @@ struct FieldSystem {
   double geodesicResidual(const Eigen::VectorXd& r) const { return r.head(edges.size()).squaredNorm(); }
 };
 
-}  // namespace
-
-namespace {
-
 // Per face, its row of d projected onto the face's plane and normalised (the face's ex where that
 // vanishes).
 Eigen::MatrixX3d tangential(const SurfaceMesh& mesh, Eigen::MatrixX3d d) {
@@ -146,14 +142,6 @@ Eigen::MatrixX3d tangential(const SurfaceMesh& mesh, Eigen::MatrixX3d d) {
   }
   return d;
 }
-
-}  // namespace
-
-Eigen::MatrixX3d projectedDirections(const SurfaceMesh& mesh, const Eigen::Vector3d& d) {
-  return tangential(mesh, d.transpose().replicate(mesh.numFaces(), 1));
-}
-
-namespace {
 
 // Per face, the angle of a 3D direction in the face's frame (`fallback` where it is normal to the
 // face), or, without a fallback, an InvalidInput.
@@ -175,18 +163,24 @@ Eigen::VectorXd anglesOf(const SurfaceMesh& mesh, const Eigen::MatrixX3d& direct
   return theta;
 }
 
-// Per face of `to`, row i of `values` of the face of `from` nearest its centroid.
-template <class Matrix>
-Matrix transferred(const SurfaceMesh& from, const Matrix& values, const SurfaceMesh& to) {
-  Matrix out(to.numFaces(), values.cols());
-  const auto& V = to.vertices();
-  const auto& F = to.faces();
-  for (int f = 0; f < to.numFaces(); ++f) {
+// Per face of `of`, the point of `on` closest to its centroid.
+std::vector<SurfacePoint> closestToCentroids(const SurfaceMesh& on, const SurfaceMesh& of) {
+  std::vector<SurfacePoint> out(of.numFaces());
+  const auto& V = of.vertices();
+  const auto& F = of.faces();
+  for (int f = 0; f < of.numFaces(); ++f) {
     checkCancelledAt(f);
-    const Eigen::Vector3d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0;
-    out.row(f) = values.row(from.closestPoint(c).face);
+    out[f] = on.closestPoint((V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0);
   }
   return out;
+}
+
+// Per face of `to`, the direction of the face of `from` nearest its centroid, made tangent.
+Eigen::MatrixX3d transferred(const SurfaceMesh& from, const Eigen::MatrixX3d& directions, const SurfaceMesh& to) {
+  const std::vector<SurfacePoint> near = closestToCentroids(from, to);
+  Eigen::MatrixX3d out(to.numFaces(), 3);
+  for (int f = 0; f < to.numFaces(); ++f) out.row(f) = directions.row(near[f].face);
+  return tangential(to, out);
 }
 
 // The field of `coarse` at the centroids of `fine`'s faces, linear across the coarse faces: the
@@ -205,14 +199,11 @@ void interpolated(const SurfaceMesh& coarse, const GeodesicVectorField& field, c
       sv[Fc(f, k)] += area[f] * field.spread[f];
       wv[Fc(f, k)] += area[f];
     }
-  const auto& V = fine.vertices();
-  const auto& F = fine.faces();
+  const std::vector<SurfacePoint> near = closestToCentroids(coarse, fine);
   vectors.resize(fine.numFaces(), 3);
   spread.resize(fine.numFaces());
   for (int f = 0; f < fine.numFaces(); ++f) {
-    checkCancelledAt(f);
-    const Eigen::Vector3d c = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))).transpose() / 3.0;
-    const SurfacePoint p = coarse.closestPoint(c);
+    const SurfacePoint& p = near[f];
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     double s = 0;
     for (int k = 0; k < 3; ++k) {
@@ -232,15 +223,12 @@ GeodesicVectorField solveField(const SurfaceMesh& mesh, const Eigen::VectorXd& t
                                const VectorFieldOptions& options) {
   const int nf = mesh.numFaces();
   FieldSystem S(mesh, options, theta0);
-  Eigen::VectorXd r;
-  {  // Q at the user's start, whatever z starts from
-    Eigen::VectorXd z0(2 * nf);
-    z0 << theta0, Eigen::VectorXd::Zero(nf);
-    S.residuals(z0, r, nullptr);
-  }
+  Eigen::VectorXd r, z0(2 * nf);
+  z0 << theta0, Eigen::VectorXd::Zero(nf);
+  S.residuals(z0, r, nullptr);
   GeodesicVectorField out;
-  out.initialResidual = S.geodesicResidual(r);
-  S.residuals(z, r, nullptr);
+  out.initialResidual = S.geodesicResidual(r);  // Q at the user's start, whatever z starts from
+  if (z != z0) S.residuals(z, r, nullptr);
   LeastSquaresOptions lo;
   lo.maxIterations = options.maxIterations;
   lo.relativeTolerance = options.relativeTolerance;
@@ -287,6 +275,10 @@ GeodesicVectorField solveField(const SurfaceMesh& mesh, const Eigen::VectorXd& t
 
 }  // namespace
 
+Eigen::MatrixX3d projectedDirections(const SurfaceMesh& mesh, const Eigen::Vector3d& d) {
+  return tangential(mesh, d.transpose().replicate(mesh.numFaces(), 1));
+}
+
 GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& initial,
                                         const VectorFieldOptions& options, const SurfaceMesh* coarseMesh) {
   const int nf = mesh.numFaces();
@@ -304,28 +296,27 @@ GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::Ma
   int coarseIterations = 0;
   constexpr double coarseShare = 0.2;  // of the progress: the coarse levels' (about a fifth of the time)
   if (options.coarseStartAbove > 0 && nf > options.coarseStartAbove) {
-    // The start: the field solved on the mesh decimated to a coarseFactor-th of its faces (itself
-    // started coarser still when it is large), carried over face by face. The weights make the
-    // minimiser independent of the resolution, so the fine solve only corrects it.
+    // The start: the field solved on a coarser mesh of the same surface (the one given, or the
+    // mesh decimated to a coarseFactor-th of its vertices; itself started coarser still when it
+    // is large), interpolated. The weights make the minimiser independent of the resolution, so
+    // the fine solve only corrects it.
     CancelScope scope(options.progress, "vector-field optimisation");
     std::optional<SurfaceMesh> made;
     if (coarseMesh && coarseMesh->numFaces() >= nf / 2) coarseMesh = nullptr;  // not coarser: decimate
     if (!coarseMesh) {
       try {
         made.emplace(decimated(mesh, std::max(3, mesh.numVertices() / VectorFieldOptions::coarseFactor)));
-        coarseMesh = &*made;
+        if (made->numFaces() < nf / 2) coarseMesh = &*made;
       } catch (const InvalidInput&) {  // not a valid mesh at that size: no coarse start
       }
     }
-    const SurfaceMesh* coarse = coarseMesh;
-    if (coarse && coarse->numFaces() < nf / 2) {
+    if (coarseMesh) {
       VectorFieldOptions c = options;
       c.progress = progressWithin(options.progress, 0, coarseShare);
-      const GeodesicVectorField cf =
-          geodesicVectorField(*coarse, tangential(*coarse, transferred(mesh, initial, *coarse)), c);
+      const GeodesicVectorField cf = geodesicVectorField(*coarseMesh, transferred(mesh, initial, *coarseMesh), c);
       Eigen::MatrixX3d vectors;
       Eigen::VectorXd spread;
-      interpolated(*coarse, cf, mesh, vectors, spread);
+      interpolated(*coarseMesh, cf, mesh, vectors, spread);
       z << anglesOf(mesh, vectors, &theta0), spread;
       coarseIterations = cf.iterations + cf.coarseIterations;
       fine.progress = progressWithin(options.progress, coarseShare, 1);

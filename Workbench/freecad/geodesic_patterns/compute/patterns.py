@@ -218,7 +218,8 @@ def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
         rows, spacing, coverage, stop = core.levels[0], core.spacing[0], core.coverage[0], _words(core.stop)
     else:
         # the vector field's coarse start: the face tessellated at COARSE_EDGE_FACTOR times the
-        # edge length (0.05 s at 16k triangles; the core's own decimation takes 6 s at 100k vertices)
+        # edge length (0.044 s, 13k triangles, on the roof at 100 mm; the core's decimation takes 6.7 s
+        # at 100k vertices)
         coarse = None
         if mesh.n_faces > geopat.COARSE_START_ABOVE:
             coarse = face.tessellate(COARSE_EDGE_FACTOR * mesh.mean_edge_length(), 0.0, progress=progress)

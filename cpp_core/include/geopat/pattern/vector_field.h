@@ -35,11 +35,11 @@ struct VectorFieldOptions {
   /// Converged when an iteration lowers the objective by less than this fraction of it (within
   /// 5e-4 of its minimum on the monkey saddles of the bench, from 3,600 to 100,000 vertices).
   double relativeTolerance = 1e-4;
-  /// Above this many faces the field starts from its solution on the mesh decimated to a
-  /// coarseFactor-th of its vertices (itself started coarser still when it is large), carried
-  /// over face by face: the weights make the minimiser independent of the resolution, so the fine
-  /// solve only corrects it (`make bench`, "vector field" table). 0: always from the given
-  /// directions.
+  /// Above this many faces the field starts from its solution on a coarser mesh (see
+  /// geodesicVectorField; decimated, to a coarseFactor-th of the vertices), interpolated linearly:
+  /// the weights make the minimiser independent of the resolution, so the fine solve only
+  /// corrects it (`make bench`, "vector field" table). It keeps a decimated mesh above 1,250
+  /// vertices (at 625 the coarse start cost iterations). 0: always from the given directions.
   int coarseStartAbove = 40'000;
   static constexpr int coarseFactor = 16;
   ProgressCallback progress;
