@@ -16,6 +16,9 @@ for p in (FREECAD_LIB, MOD):
 os.environ["FREECAD_USER_HOME"] = tempfile.mkdtemp(prefix="geopat-test-home-")
 
 DATA = os.path.join(ROOT, "tests", "data")
+# make test-asan runs some of these files through a Debug module with the sanitizer runtimes
+# preloaded: latencies measured there are the instrumentation's, not the project's
+SANITIZED = "libasan" in os.environ.get("LD_PRELOAD", "")
 RESOURCES = os.path.join(ROOT, "Resources")
 
 
