@@ -20,14 +20,26 @@ RESULT = "Result"
 PER_M2 = 1e6  # 1/mm^2 to 1/m^2
 
 
+def diverging_colours(t):
+    """Blue (0) through white (1/2) to red (1), an (n, 3) array of (r, g, b) for an array t of n
+    values, each clipped to [0, 1]."""
+    t = numpy.clip(numpy.asarray(t, dtype=float), 0.0, 1.0)[:, None]
+    blue = numpy.array([0.15, 0.25, 0.85]) + numpy.array([0.85, 0.75, 0.15]) * (t / 0.5)
+    red = numpy.ones(3) - numpy.array([0.15, 0.8, 0.8]) * ((t - 0.5) / 0.5)
+    return numpy.where(t < 0.5, blue, red)
+
+
+def packed_colours(rgb):
+    """(r, g, b) rows in [0, 1] as the packed 0xRRGGBB00 integers a colour-list property takes
+    (opaque), in a Python list: 400k of them in 0.01 s where tuples took 0.15 s holding the GIL
+    (the window stalls meanwhile)."""
+    c = numpy.rint(numpy.clip(numpy.asarray(rgb, dtype=float), 0.0, 1.0) * 255).astype(numpy.uint32)
+    return ((c[:, 0] << 24) | (c[:, 1] << 16) | (c[:, 2] << 8)).tolist()
+
+
 def diverging_colour(t):
-    """Blue (0) through white (1/2) to red (1), as (r, g, b): t is clipped to [0, 1]."""
-    t = min(max(float(t), 0.0), 1.0)
-    if t < 0.5:
-        a = t / 0.5
-        return (0.15 + 0.85 * a, 0.25 + 0.75 * a, 0.85 + 0.15 * a)
-    a = (t - 0.5) / 0.5
-    return (1.0 - 0.15 * a, 1.0 - 0.8 * a, 1.0 - 0.8 * a)
+    """diverging_colours of one value t, as (r, g, b)."""
+    return tuple(float(c) for c in diverging_colours([t])[0])
 
 
 class CurvatureAnalysisFeature(MeshedFaceFeature):
@@ -89,17 +101,17 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
             K = PER_M2 * numpy.asarray(geopat.gaussian_curvature_at(mesh, numpy.arange(len(F)), centres))
             if not numpy.all(numpy.isfinite(K)):
                 raise ValueError("the Gaussian curvature of %s is not finite at some triangles" % label)
-            tri = V[F]
             top = float(numpy.max(numpy.abs(K))) or 1.0
-            colours = [diverging_colour(0.5 + 0.5 * k / top) for k in K]
-            area = 0.5 * numpy.linalg.norm(numpy.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+            colours = packed_colours(diverging_colours(0.5 + 0.5 * K / top))
+            a, b, c = (V[F[:, k]] for k in range(3))
+            area = 0.5 * numpy.linalg.norm(numpy.cross(b - a, c - a), axis=1)
             stats = (
                 float(K.min()),
                 float(K.max()),
                 float(numpy.sum(numpy.abs(K) * area) / numpy.sum(area)),
                 float(numpy.sum(area[K < 0]) / numpy.sum(area)),
             )
-            return mesh_of_triangles(tri), K.tolist(), colours, stats
+            return indexed_mesh(V, F), K.tolist(), colours, stats
 
         # (the main thread only sets the properties: its part stalls the window)
         shown, K, colours, stats = computed("Curvature analysis", compute)
@@ -110,25 +122,34 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
         obj.MeshTriangles = len(K)
 
 
-def mesh_of_triangles(tri):
-    """A FreeCAD Mesh of triangles (n x 3 x 3, mm), its shared points merged. Read from a binary
-    STL written here: Mesh.Mesh(list) holds the GIL while it parses the list (1.0 s for 250k
-    triangles, the window frozen meanwhile), the STL reader for 0.14 s. The mesh kernel keeps
-    single precision, as the STL does."""
+def indexed_mesh(V, F):
+    """A FreeCAD Mesh of points V (n x 3, mm) and triangles F (m x 3 indices into V), its facets
+    in F's order. Read from a binary PLY written here: Mesh.Mesh(list) holds the GIL while it
+    parses the list (1.0 s for 250k triangles, the window frozen meanwhile), the PLY reader for
+    0.14 s at 400k (a binary STL, whose points must be merged, 0.20 s). The mesh kernel keeps
+    single precision, as the file does."""
     import os
     import tempfile
 
     import Mesh
 
-    tri = numpy.asarray(tri, dtype=float).reshape(-1, 3, 3)
-    record = numpy.zeros(len(tri), dtype=[("normal", "<f4", 3), ("corners", "<f4", (3, 3)), ("attribute", "<u2")])
-    record["corners"] = tri
-    fd, path = tempfile.mkstemp(suffix=".stl", prefix="geopat-")
+    V = numpy.asarray(V, dtype="<f4").reshape(-1, 3)
+    F = numpy.asarray(F).reshape(-1, 3)
+    if len(F) and not (0 <= F.min() and F.max() < len(V)):
+        raise ValueError("a triangle's corner is not one of the %d points" % len(V))
+    faces = numpy.zeros(len(F), dtype=[("count", "u1"), ("corners", "<i4", 3)])
+    faces["count"], faces["corners"] = 3, F
+    header = (
+        "ply\nformat binary_little_endian 1.0\nelement vertex %d\n"
+        "property float x\nproperty float y\nproperty float z\n"
+        "element face %d\nproperty list uchar int vertex_indices\nend_header\n" % (len(V), len(F))
+    )
+    fd, path = tempfile.mkstemp(suffix=".ply", prefix="geopat-")
     try:
         with os.fdopen(fd, "wb") as f:
-            f.write(b"Geodesic Patterns".ljust(80, b" "))
-            f.write(numpy.uint32(len(tri)).tobytes())
-            f.write(record.tobytes())
+            f.write(header.encode("ascii"))
+            f.write(V.tobytes())
+            f.write(faces.tobytes())
         return Mesh.Mesh(path)
     finally:
         os.remove(path)

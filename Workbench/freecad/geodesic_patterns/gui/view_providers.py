@@ -274,10 +274,11 @@ class ViewProviderCurvatureAnalysis(_LegendOnShow, _EditableProxy):
         legend.schedule(obj.Document)
 
     def legend(self, obj):
-        K = list(getattr(obj, "FaceCurvature", []))
-        if not K:
+        # from the recompute's extremes: reading FaceCurvature (400k floats) took 0.07 s of the
+        # main thread
+        if getattr(obj, "MeshTriangles", 0) <= 0 or not hasattr(obj, "MaxCurvature"):
             return None
-        top = max(abs(min(K)), abs(max(K)))
+        top = max(abs(obj.MinCurvature), abs(obj.MaxCurvature))
         return legend.Scale(translate("GeodesicPatterns", "Gaussian curvature"), -top, top, "1/m²", diverging_colour)
 
 
