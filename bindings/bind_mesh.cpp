@@ -87,6 +87,20 @@ void bindMesh(py::module_& m) {
           "Total angle around each vertex (2*pi at a flat interior vertex).")
       .def("total_area", &SurfaceMesh::totalArea, "Surface area.")
       .def("mean_edge_length", &SurfaceMesh::meanEdgeLength, "Mean length of the edges.")
+      .def(
+          "decimated",
+          [](const SurfaceMesh& s, int vertices, const py::object& progress) {
+            const ProgressCallback cb = progressOf(progress);
+            py::gil_scoped_release nogil;
+            CancelScope scope(cb, "the decimation");
+            return std::make_shared<SurfaceMesh>(decimated(s, vertices));
+          },
+          py::arg("vertices"), py::arg("progress") = py::none(),
+          "A coarser mesh of the same surface, of about `vertices` vertices: OpenMesh's quadric\n"
+          "decimater, refusing collapses that turn a face's normal by over 45 degrees or make a\n"
+          "triangle's aspect ratio pass 10 (it may stop above `vertices`). No exact surface or\n"
+          "parameters. About 70 us a collapse (6.7 s from 100k to 6k vertices). progress: None or a\n"
+          "callable asked with -1 about every 1,000 collapses; returning False raises geopat.Cancelled.")
       .def("boundary_loops", &SurfaceMesh::boundaryLoops, "Boundary loops as vertex lists, surface on their left.")
       .def(
           "is_boundary_vertex",

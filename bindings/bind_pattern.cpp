@@ -350,12 +350,14 @@ void bindPattern(py::module_& m) {
       "angle term for crossing angle `angle` (radians). Returns a WebResult.");
 
   m.attr("COARSE_START_ABOVE") = VectorFieldOptions{}.coarseStartAbove;
+  m.attr("COARSE_FACTOR") = VectorFieldOptions::coarseFactor;
   m.def(
       "segmented_level_set",
       [](const SurfaceMesh& mesh, const Eigen::Vector3d& direction, double width, double tolerance,
          double residualTolerance, double lambda, double nu, int maxIterations, const py::object& progress,
-         const std::shared_ptr<SurfaceMesh>& coarse) {
+         const std::shared_ptr<SurfaceMesh>& coarse, int coarseStartAbove) {
         VectorFieldOptions vo;
+        vo.coarseStartAbove = coarseStartAbove;
         const ProgressCallback cb = progressOf(progress);
         SegmentationOptions so;
         so.width = width;
@@ -372,12 +374,13 @@ void bindPattern(py::module_& m) {
       py::arg("mesh"), py::arg("direction"), py::arg("width"), py::arg("tolerance") = seg0.tolerance,
       py::arg("residual_tolerance") = seg0.residualTolerance, py::arg("lambda_") = ls0.lambda, py::arg("nu") = ls0.nu,
       py::arg("max_iterations") = ls0.maxIterations, py::arg("progress") = py::none(),
-      py::arg("coarse") = py::none(),
+      py::arg("coarse") = py::none(), py::arg("coarse_start_above") = VectorFieldOptions{}.coarseStartAbove,
       "Geodesic vector field from `direction` (projected on every face), segmentation where one family\n"
       "no longer fits (spacing drift over one width above tolerance, residual above residual_tolerance\n"
       "radians, singularities), and a level-set pattern per patch started from the integrated field.\n"
-      "Above 40,000 faces the field starts from its solution on `coarse`, a coarser mesh of the same\n"
-      "surface (a tessellation at 4 times the edge length), or without one on the mesh decimated.\n"
+      "Above `coarse_start_above` faces (COARSE_START_ABOVE, 40,000; 0: never) the field starts from\n"
+      "its solution on `coarse`, a coarser mesh of the same surface (a tessellation at 4 times the\n"
+      "edge length), or without one on the mesh decimated to a COARSE_FACTOR-th of its vertices.\n"
       "Returns a SegmentedLevelSet.");
 }
 

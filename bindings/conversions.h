@@ -19,6 +19,7 @@
 #include "geopat/geodesic/trace.h"
 #include "geopat/geodesic/transport.h"
 #include "geopat/mesh/curvature.h"
+#include "geopat/mesh/decimate.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/occ_mesh.h"
 #include "geopat/mesh/primitives.h"

@@ -380,6 +380,9 @@ case("seg-progress-raises", "g.segmented_level_set(grid, D, 0.25, max_iterations
      ValueError)  # fmt: skip
 case("seg-max-iterations", "g.segmented_level_set(grid, D, 0.25, max_iterations=-1)", r"max_iterations")
 case("seg-coarse-not-a-mesh", "g.segmented_level_set(grid, D, 0.25, coarse=3)", r"coarse", TypeError)
+case("decimate-too-few", "grid.decimated(2)", r"decimated mesh.s vertices")
+case("decimate-bad-progress", "grid.decimated(10, progress=3)", r"progress must be a callable")
+case("seg-coarse-start-above-neg", "g.segmented_level_set(grid, D, 0.25, coarse_start_above=-1)", r"coarse_start_above")
 
 # --- panels -------------------------------------------------------------------------------------------------
 for fn in ("binormal_panels", "tangent_developable_panels"):

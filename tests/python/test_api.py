@@ -6,6 +6,7 @@ import os
 import tempfile
 
 import FreeCAD as App
+import Mesh
 import numpy as np
 import Part
 import pytest
@@ -421,6 +422,47 @@ def test_segmented_level_set_starts_its_field_from_a_coarser_tessellation_of_the
     assert "Invalid" not in p.State
     fine = p.Proxy.result.mesh
     assert asked[-1] == pytest.approx(patterns.COARSE_EDGE_FACTOR * fine.mean_edge_length())
+
+
+def test_a_mesh_base_s_coarse_start_is_decimated_once_and_kept_for_the_next_recompute(doc, monkeypatch):
+    """A Mesh object has no surface to tessellate coarser: its coarse start is the mesh decimated
+    (6.7 s at 100k vertices), made once per mesh and kept with its tessellation; the pattern is the
+    one the core makes with its own decimation."""
+    from freecad.geodesic_patterns.compute import patterns
+
+    made = []
+    coarse_start_mesh = patterns.coarse_start_mesh
+
+    def spy(face, mesh, progress=None):
+        out = coarse_start_mesh(face, mesh, progress)
+        made.append(out)
+        return out
+
+    monkeypatch.setattr(patterns, "coarse_start_mesh", spy)
+    monkeypatch.setattr(geopat, "COARSE_START_ABOVE", 500)
+    roof = api.make_example_roof(doc)
+    fine = api.mesh_from_face(roof.Shape.Face1, max_edge_length=800.0)
+    scan = doc.addObject("Mesh::Feature", "Scan")
+    scan.Mesh = Mesh.Mesh(np.asarray(fine.vertices)[np.asarray(fine.faces)].reshape(-1, 3).tolist())
+    p = api.make_pattern(scan, width=1500.0, method="segmented level set")
+    doc.recompute()
+    assert "Invalid" not in p.State and p.Curves >= 10
+    mesh = p.Proxy.result.mesh
+    assert len(made) == 1 and made[0].n_vertices < mesh.n_vertices / 8  # decimated
+    p.Width = 1400.0
+    doc.recompute()
+    assert "Invalid" not in p.State and len(made) == 1  # kept
+    # the same pattern as with the core's own decimation (coarse=None: the core decimates), and
+    # not the one without a coarse start
+    from freecad.geodesic_patterns.features.pattern import pattern_spec
+
+    monkeypatch.setattr(patterns, "coarse_start_mesh", lambda face, mesh, progress=None: None)
+    own = patterns.pattern_on_face(scan, spec=pattern_spec(p), mesh=mesh)
+    assert [e.Length for e in own.edges] == [e.Length for e in p.Proxy.result.edges]
+    assert own.core.field.coarse_iterations > 0
+    monkeypatch.setattr(geopat, "COARSE_START_ABOVE", 0)
+    direct = patterns.pattern_on_face(scan, spec=pattern_spec(p), mesh=mesh)
+    assert direct.core.field.coarse_iterations == 0
 
 
 def test_cancelled_optimisation_keeps_the_previous_result(doc, monkeypatch):

@@ -11,13 +11,6 @@ import pytest
 from freecad.geodesic_patterns import api
 
 
-@pytest.fixture
-def doc():
-    d = App.newDocument("Curvature")
-    yield d
-    App.closeDocument(d.Name)
-
-
 def centroids(obj):
     return np.array([[sum(p[k] for p in f.Points) / 3.0 for k in range(3)] for f in obj.Mesh.Facets])
 

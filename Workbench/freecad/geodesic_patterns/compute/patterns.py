@@ -22,8 +22,22 @@ MAX_ROWS = 200
 
 # The segmented level set's vector field starts, above geopat.COARSE_START_ABOVE triangles, from
 # its solution on the face tessellated at this many times the mesh's mean edge length (about a
-# sixteenth of the triangles).
+# sixteenth of the triangles; a mesh base: decimated to geopat.COARSE_FACTOR times fewer vertices).
 COARSE_EDGE_FACTOR = 4.0
+
+
+def coarse_start_mesh(face, mesh, progress=None):
+    """The coarser mesh of the base that the segmented level set's vector field starts on (its
+    solution there, interpolated, is the fine solve's start), or None where ``mesh`` has no more
+    than geopat.COARSE_START_ABOVE triangles. A face or shell: tessellated at COARSE_EDGE_FACTOR
+    times the mean edge length (0.044 s at 13k triangles on the roof); a mesh base, which has no
+    surface to tessellate: ``mesh`` decimated (6.7 s from 100k vertices), which a caller keeps
+    for the next recompute on the same mesh."""
+    if mesh.n_faces <= geopat.COARSE_START_ABOVE:
+        return None
+    if face.kind == "mesh":
+        return mesh.decimated(max(3, mesh.n_vertices // geopat.COARSE_FACTOR), progress=progress)
+    return face.tessellate(COARSE_EDGE_FACTOR * mesh.mean_edge_length(), 0.0, progress=progress)
 
 
 # The methods whose curves come in rows (of pieces, or of a level's polylines); the others give
@@ -162,24 +176,34 @@ class PatternSpec:
 
 
 def pattern_on_face(
-    face, width=None, mesh=None, max_edge_length=0.0, deflection=0.0, progress=None, heat=None, spec=None, **parameters
+    face,
+    width=None,
+    mesh=None,
+    max_edge_length=0.0,
+    deflection=0.0,
+    progress=None,
+    heat=None,
+    spec=None,
+    coarse=None,
+    **parameters,
 ):
     """A geodesic pattern on a base (a face, a shell or a mesh; see as_surface) at spacing
     ``width`` (mm): ``parameters`` are the fields of PatternSpec (method, uv, source_angle, angle,
     max_curves, tolerance, min_piece_length, alignment, source_edge, level_set_start, lambda_,
     nu, max_iterations, solver), or give a whole ``spec``. ``mesh``: a tessellation of the base
     to use (else made from max_edge_length and deflection); ``heat``: a HeatDistanceSolver on it
-    to reuse; ``progress(fraction)`` returning False cancels (geopat.Cancelled).
+    to reuse; ``coarse``: the segmented level set's coarse_start_mesh to reuse;
+    ``progress(fraction)`` returning False cancels (geopat.Cancelled).
     Returns a PatternResult with one shape on the base per curve or piece (a B-spline edge on a face).
     """
     if spec is None:
         spec = PatternSpec(width=width, **parameters)
     elif width is not None or parameters:
         raise ValueError("give the pattern as spec or as width and parameters, not both")
-    return _pattern(as_surface(face), spec, mesh, max_edge_length, deflection, progress, heat)
+    return _pattern(as_surface(face), spec, mesh, max_edge_length, deflection, progress, heat, coarse)
 
 
-def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
+def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat, coarse):
     method, width = spec.method, float(spec.width)
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection, progress=progress)
@@ -217,12 +241,8 @@ def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
         )
         rows, spacing, coverage, stop = core.levels[0], core.spacing[0], core.coverage[0], _words(core.stop)
     else:
-        # the vector field's coarse start: the face tessellated at COARSE_EDGE_FACTOR times the
-        # edge length (0.044 s, 13k triangles, on the roof at 100 mm; the core's decimation takes 6.7 s
-        # at 100k vertices)
-        coarse = None
-        if mesh.n_faces > geopat.COARSE_START_ABOVE:
-            coarse = face.tessellate(COARSE_EDGE_FACTOR * mesh.mean_edge_length(), 0.0, progress=progress)
+        if coarse is None:
+            coarse = coarse_start_mesh(face, mesh, progress)
         core = geopat.segmented_level_set(
             mesh,
             direction,
@@ -233,6 +253,7 @@ def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat):
             max_iterations=int(spec.max_iterations),
             progress=progress,
             coarse=coarse,
+            coarse_start_above=geopat.COARSE_START_ABOVE,
         )
         patches = core.patches
         areas = mesh.face_areas()

@@ -393,6 +393,20 @@ class ShellSurface(_OnAFace):
         return numpy.array([u, v])
 
 
+def _triangles_of(mesh):
+    """(V, F) of a FreeCAD mesh as its Topology gives them: through a PLY its own writer makes
+    (0.06 s at 400k triangles), or from Topology (0.6 s, a Python list per point) where that
+    writer makes a PLY compute.ply does not read."""
+    from . import ply
+
+    try:
+        return ply.from_freecad(mesh)
+    except (ValueError, OSError):
+        points, facets = mesh.Topology
+        V = numpy.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
+        return V, numpy.array(facets, dtype=numpy.int64).reshape(-1, 3)
+
+
 def _read_at_first_use(name, doc):
     """A MeshSurface attribute read from its FreeCAD mesh when first asked for."""
 
@@ -425,9 +439,7 @@ class MeshSurface(Surface):
         """V, F, the area-weighted centre and the principal axes, from the FreeCAD mesh."""
         if self._source is None:
             return
-        points, facets = self._source.Topology
-        V = numpy.array([(p.x, p.y, p.z) for p in points], dtype=float).reshape(-1, 3)
-        F = numpy.array(facets, dtype=numpy.int64).reshape(-1, 3)
+        V, F = _triangles_of(self._source)
         if len(F) == 0:
             raise ValueError("the mesh has no triangles")
         if F.max() >= len(V) or F.min() < 0:
@@ -441,7 +453,7 @@ class MeshSurface(Surface):
         w = area / area.sum()
         centre = (w[:, None] * centres).sum(axis=0)
         d = centres - centre
-        cov = (w[:, None, None] * d[:, :, None] * d[:, None, :]).sum(axis=0)
+        cov = (w[:, None] * d).T @ d
         _vals, vecs = numpy.linalg.eigh(cov)
         e1, e3 = vecs[:, 2], vecs[:, 0]
         if numpy.dot(cross.sum(axis=0), e3) < 0:

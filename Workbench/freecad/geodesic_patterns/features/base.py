@@ -189,15 +189,16 @@ class TessellationCache:
         """A solver of the core built once per tessellation (for example geopat.ShortestPathSolver);
         ``progress``, for a kind that takes one (geopat.HeatDistanceSolver), can cancel its
         construction (its factorisations)."""
+        return self.derived(kind, mesh, lambda: kind(mesh) if progress is None else kind(mesh, progress=progress))
 
-        def build():
-            return kind(mesh) if progress is None else kind(mesh, progress=progress)
-
+    def derived(self, name, mesh, build):
+        """What ``build()`` makes from a tessellation, made once per tessellation and kept under
+        ``name`` with it (a solver, the coarse mesh of a coarse start)."""
         for _key, m, solvers in self.entries:
             if m is mesh:
-                if kind not in solvers:
-                    solvers[kind] = build()
-                return solvers[kind]
+                if name not in solvers:
+                    solvers[name] = build()
+                return solvers[name]
         return build()  # a mesh no longer cached: build it for this use
 
 
@@ -266,6 +267,9 @@ class MeshedFaceFeature(Feature):
 
     def solver(self, kind, mesh, progress=None):
         return TESSELLATIONS.solver(kind, mesh, progress)
+
+    def derived(self, name, mesh, build):
+        return TESSELLATIONS.derived(name, mesh, build)
 
 
 def base_surface(base, sub_name):

@@ -124,35 +124,13 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
 
 def indexed_mesh(V, F):
     """A FreeCAD Mesh of points V (n x 3, mm) and triangles F (m x 3 indices into V), its facets
-    in F's order. Read from a binary PLY written here: Mesh.Mesh(list) holds the GIL while it
+    in F's order, through a binary PLY (compute.ply): Mesh.Mesh(list) holds the GIL while it
     parses the list (1.0 s for 250k triangles, the window frozen meanwhile), the PLY reader for
     0.14 s at 400k (a binary STL, whose points must be merged, 0.20 s). The mesh kernel keeps
     single precision, as the file does."""
-    import os
-    import tempfile
+    from ..compute import ply
 
-    import Mesh
-
-    V = numpy.asarray(V, dtype="<f4").reshape(-1, 3)
-    F = numpy.asarray(F).reshape(-1, 3)
-    if len(F) and not (0 <= F.min() and F.max() < len(V)):
-        raise ValueError("a triangle's corner is not one of the %d points" % len(V))
-    faces = numpy.zeros(len(F), dtype=[("count", "u1"), ("corners", "<i4", 3)])
-    faces["count"], faces["corners"] = 3, F
-    header = (
-        "ply\nformat binary_little_endian 1.0\nelement vertex %d\n"
-        "property float x\nproperty float y\nproperty float z\n"
-        "element face %d\nproperty list uchar int vertex_indices\nend_header\n" % (len(V), len(F))
-    )
-    fd, path = tempfile.mkstemp(suffix=".ply", prefix="geopat-")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(header.encode("ascii"))
-            f.write(V.tobytes())
-            f.write(faces.tobytes())
-        return Mesh.Mesh(path)
-    finally:
-        os.remove(path)
+    return ply.to_freecad(V, F)
 
 
 def create_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):
