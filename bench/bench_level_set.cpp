@@ -14,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "geopat/core/threads.h"
+#include "geopat/geodesic/heat_distance.h"
+#include "geopat/mesh/decimate.h"
 #include "geopat/mesh/mesh_io.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/pattern/geodesic_web.h"
@@ -94,8 +97,9 @@ void defaultStopTable() {
 // the converged one's (relative tolerance 1e-9), the patches its segmentation cuts at W = 2/15,
 // and growth. The field's deviation from the start is mesh-independent: equal at every size.
 void vectorFieldTable() {
-  std::printf("\n%-16s %7s %8s %5s %6s %8s %8s %5s %9s %9s %10s %8s %7s\n", "vector field", "verts", "seconds", "its",
-              "c_its", "decim_s", "direct_s", "its", "F/F_conv", "Fd/F_conv", "conv_s", "dev_deg", "patches");
+  std::printf("\n%-16s %7s %8s %5s %6s %8s %6s %8s %5s %9s %9s %10s %8s %7s\n", "vector field", "verts", "seconds",
+              "its", "c_its", "decim_s", "dec_s", "direct_s", "its", "F/F_conv", "Fd/F_conv", "conv_s", "dev_deg",
+              "patches");
   std::vector<double> n, t;
   for (int k : {60, 100, 177, 317}) {
     const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
@@ -106,9 +110,16 @@ void vectorFieldTable() {
     const auto t0 = std::chrono::steady_clock::now();
     const GeodesicVectorField f = geodesicVectorField(m, start, {}, &coarse);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // the mesh decimated as the core does without a coarse mesh, timed apart: a Mesh-object base's
+    // decimation is kept by the workbench for the next recompute on the same mesh
     const auto tm = std::chrono::steady_clock::now();
-    const GeodesicVectorField fm = geodesicVectorField(m, start);
-    const double sm = std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
+    const bool coarseStart = m.numFaces() > VectorFieldOptions{}.coarseStartAbove;
+    const SurfaceMesh dec = coarseStart ? decimated(m, m.numVertices() / VectorFieldOptions::coarseFactor) : m;
+    const double sdec = std::chrono::duration<double>(std::chrono::steady_clock::now() - tm).count();
+    const auto tk = std::chrono::steady_clock::now();
+    const GeodesicVectorField fm = geodesicVectorField(m, start, {}, coarseStart ? &dec : nullptr);
+    const double skept = std::chrono::duration<double>(std::chrono::steady_clock::now() - tk).count();
+    const double sm = sdec + skept;
     VectorFieldOptions direct;  // the baseline: from the given directions at every size
     direct.coarseStartAbove = 0;
     const auto td = std::chrono::steady_clock::now();
@@ -128,8 +139,9 @@ void vectorFieldTable() {
     SegmentationOptions so;
     so.width = 2.0 / 15;
     const Segmentation seg = segmentSurface(m, f, so);
-    std::printf("%-16s %7d %8.2f %5d %6d %8.2f %8.2f %5d %9.5f %9.5f %10.2f %8.2f %7d\n", "monkey saddle",
-                m.numVertices(), s, f.iterations, f.coarseIterations, sm, sd, fd.iterations, f.objective / c.objective,
+    std::printf("%-16s %7d %8.2f %5d %6d %8.2f %6.2f %8.2f %5d %9.5f %9.5f %10.2f %8.2f %7d\n", "monkey saddle",
+                m.numVertices(), s, f.iterations, f.coarseIterations, sm, coarseStart ? sdec : 0.0, sd, fd.iterations,
+                f.objective / c.objective,
                 std::max(fm.objective, fd.objective) / c.objective, sc,
                 std::sqrt(dev / m.numFaces()) * 180 / M_PI, seg.count);
     n.push_back(m.numVertices());
@@ -140,10 +152,56 @@ void vectorFieldTable() {
       "vector field: time grows as n^%.2f from %d to %d vertices (was 12.6 / 43.5 / 171 s at 10k / 31k / 100k\n"
       "before 2026-12-18, the anchor then growing with the resolution). seconds, its: started (above 40,000\n"
       "faces) from the field on the saddle at 4 times the edge length, c_its its iterations; decim_s: from the mesh\n"
-      "decimated instead; direct_s, its: from the given directions (the baseline); F/F_conv: the objective over the\n"
+      "decimated instead (as the core does without a coarse mesh), dec_s of it the decimation (kept by the\n"
+      "workbench for a Mesh base's next recompute); direct_s, its: from the given directions (the baseline); F/F_conv: the objective over the\n"
       "converged one's (direct, tolerance 1e-9), Fd/F_conv the larger of the other two's; conv_s: the converged\n"
       "reference's time; dev_deg: RMS angle to the start; patches: segmentSurface at W = 2/15.\n",
       std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
+}
+
+// CHOLMOD's OpenMP teams (Debian's build: 4 threads) beside OpenBLAS's threads, against the
+// core's default that runs them on one thread (SerialOpenMP) around its factorisations: the
+// same work both ways, alternated, best of two each. The factors are the same.
+void threadsTable() {
+  std::printf("\n%-40s %8s %10s %10s %7s\n", "CHOLMOD's OpenMP teams", "size", "teams_s", "serial_s", "ratio");
+  const auto best = [](const auto& work) {
+    double out[2] = {1e30, 1e30};
+    for (int rep = 0; rep < 2; ++rep)
+      for (int serial = 0; serial < 2; ++serial) {
+        setSerialOpenMP(serial == 1);
+        const auto t0 = std::chrono::steady_clock::now();
+        work();
+        out[serial] = std::min(out[serial], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+    setSerialOpenMP(true);
+    return std::make_pair(out[0], out[1]);
+  };
+  for (int k : {100, 177}) {
+    const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
+    const Eigen::MatrixX3d start = projectedDirections(m, Eigen::Vector3d(1, 0.3, 0));
+    const auto [teams, serial] = best([&] { geodesicVectorField(m, start); });
+    std::printf("%-40s %8d %10.2f %10.2f %6.2fx\n", "vector field, monkey saddle (vertices)", m.numVertices(), teams,
+                serial, serial / teams);
+  }
+  {
+    const SurfaceMesh m = makeMonkeySaddle(1.0, 176);
+    const Eigen::Vector3d mid = m.vertices().colwise().mean();
+    const Eigen::VectorXd phi0 = directionField(m, m.closestPoint(mid), Eigen::Vector3d(1, 0.3, 0), 2.0 / 15);
+    LevelSetOptions o;
+    o.width = 2.0 / 15;
+    const auto [teams, serial] = best([&] { levelSetPattern(m, phi0, o); });
+    std::printf("%-40s %8d %10.2f %10.2f %6.2fx\n", "level set, monkey saddle (vertices)", m.numVertices(), teams,
+                serial, serial / teams);
+  }
+  for (int level : {6, 7}) {
+    const SurfaceMesh m = makeIcosphere(1.0, level);
+    HeatDistanceOptions h;
+    h.refinements = 0;
+    const auto [teams, serial] = best([&] { HeatDistanceSolver heat(m, h); });
+    std::printf("%-40s %8d %10.2f %10.2f %6.2fx\n", "heat method's factorisations (triangles)", m.numFaces(), teams,
+                serial, serial / teams);
+  }
+  std::printf("teams_s: CHOLMOD's OpenMP teams on (GEOPAT_CHOLMOD_OPENMP=1); serial_s: the default; ratio: serial / teams.\n");
 }
 
 }  // namespace
@@ -151,6 +209,10 @@ void vectorFieldTable() {
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "vector-field") {  // that table alone
     vectorFieldTable();
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "threads") {  // that table alone
+    threadsTable();
     return 0;
   }
   std::printf("%-22s %7s %-12s %9s %12s %12s %10s %s\n", "mesh", "verts", "solver", "budget_s", "F_reached",
@@ -198,5 +260,6 @@ int main(int argc, char** argv) {
       "never got below the start (BOBYQA spends its first 2n+1 evaluations building its model).\n");
   defaultStopTable();
   vectorFieldTable();
+  threadsTable();
   return 0;
 }

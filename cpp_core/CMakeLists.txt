@@ -10,6 +10,7 @@ target_link_libraries(geopat_occ PUBLIC Eigen3::Eigen
 add_library(geopat_core STATIC
   src/core/least_squares.cpp
   src/core/progress.cpp
+  src/core/threads.cpp
   src/mesh/surface_mesh.cpp
   src/mesh/curvature.cpp
   src/mesh/mesh_io.cpp
@@ -48,5 +49,5 @@ add_library(geopat_core STATIC
 )
 target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)
-target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore OpenMeshTools NLopt::nlopt_cxx cholmod)
+target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore OpenMeshTools NLopt::nlopt_cxx cholmod ${CMAKE_DL_LIBS})
 target_compile_options(geopat_core PRIVATE -Wall -Wextra)

@@ -8,6 +8,8 @@
 
 #include "geopat/core/error.h"
 #include "geopat/core/progress.h"
+#include "geopat/core/threads.h"
+#include "geopat/geodesic/heat_distance.h"
 #include "geopat/mesh/curvature.h"
 #include "geopat/mesh/decimate.h"
 #include "geopat/mesh/mesh_io.h"
@@ -246,6 +248,39 @@ TEST(CancelScope, AThreadWithoutAScopeIsNeverAsked) {
   other.join();
   EXPECT_FALSE(threw);
 }
+
+// The sparse factorisations run CHOLMOD's OpenMP teams on one thread (SerialOpenMP): on the
+// guard's thread while it is alive, nested, and the thread's setting from before comes back;
+// another thread keeps its own.
+TEST(SerialOpenMP, OneThreadOnTheGuardsThreadWhileItIsAliveThenTheSettingFromBefore) {
+  const int before = openMPActiveLevels();
+  ASSERT_GT(before, 0) << "Debian's CHOLMOD loads libgomp: its max-active-levels should be found";
+  {
+    const SerialOpenMP a;
+    EXPECT_EQ(openMPActiveLevels(), 0);
+    {
+      const SerialOpenMP b;
+      EXPECT_EQ(openMPActiveLevels(), 0);
+    }
+    EXPECT_EQ(openMPActiveLevels(), 0);  // (a is still alive)
+    int other = -2;
+    std::thread t([&] { other = openMPActiveLevels(); });
+    t.join();
+    EXPECT_EQ(other, before);
+  }
+  EXPECT_EQ(openMPActiveLevels(), before);
+  setSerialOpenMP(false);  // (GEOPAT_CHOLMOD_OPENMP=1, and the bench's baseline)
+  {
+    const SerialOpenMP a;
+    EXPECT_EQ(openMPActiveLevels(), before);
+  }
+  setSerialOpenMP(true);
+  // around a factorisation, and after it
+  const SurfaceMesh m = makeIcosphere(1.0, 3);
+  HeatDistanceSolver heat(m);
+  EXPECT_EQ(openMPActiveLevels(), before);
+}
+
 
 // Work that cannot check for Cancel itself (a sparse factorisation) runs on a thread of its own
 // while the caller asks its scope: a Cancel goes on at once, the work runs to its end in the

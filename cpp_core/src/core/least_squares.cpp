@@ -9,6 +9,7 @@
 
 #include "geopat/core/error.h"
 #include "geopat/core/progress.h"
+#include "geopat/core/threads.h"
 
 namespace geopat {
 
@@ -123,6 +124,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       if (!solved) {
         const bool analyse_ = A->nonZeros() != analysed;
         runCancellably([llt, A, analyse_] {  // (a sparse factorisation does not check for Cancel)
+          const SerialOpenMP serial;          // (CHOLMOD's OpenMP teams beside OpenBLAS's threads)
           if (analyse_) analyse(*llt, *A);
           llt->factorize(*A);
         });

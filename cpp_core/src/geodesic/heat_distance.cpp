@@ -10,6 +10,7 @@
 
 #include "geopat/core/error.h"
 #include "geopat/core/progress.h"
+#include "geopat/core/threads.h"
 #include "geopat/mesh/intrinsic_triangulation.h"
 
 namespace geopat {
@@ -23,7 +24,10 @@ using Cholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>;
 // its thread, which a Cancel leaves running to its end.
 void factor(const std::shared_ptr<Cholesky>& llt, Eigen::SparseMatrix<double> A) {
   auto matrix = std::make_shared<const Eigen::SparseMatrix<double>>(std::move(A));
-  runCancellably([llt, matrix] { llt->compute(*matrix); });
+  runCancellably([llt, matrix] {
+    const SerialOpenMP serial;  // (CHOLMOD's OpenMP teams beside OpenBLAS's threads)
+    llt->compute(*matrix);
+  });
 }
 
 }  // namespace
