@@ -159,6 +159,50 @@ void vectorFieldTable() {
       std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
 }
 
+// Geodesic webs (two families, 90 degrees) on the monkey saddles, from two direction fields
+// through the middle at W = 2/15: time to the default stop (relative decrease 1e-4), iterations,
+// factorisations, and the energy over the converged one's (1e-9, at most 200 iterations) where
+// that reference is affordable (to 31k vertices; at 100k it would take several minutes).
+void webTable() {
+  std::printf("\n%-16s %7s %8s %5s %5s %12s %10s %10s %9s %7s\n", "web (2 families)", "verts", "seconds", "its",
+              "fact", "F", "conv_s", "F_conv", "F/F_conv", "nodes");
+  std::vector<double> n, t;
+  for (int k : {100, 177, 317}) {
+    const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
+    const double W = 2.0 / 15;
+    const SurfacePoint c = m.closestPoint(m.vertices().colwise().mean());
+    const std::vector<Eigen::VectorXd> phi0 = {directionField(m, c, Eigen::Vector3d(1, 0.3, 0), W),
+                                               directionField(m, c, Eigen::Vector3d(-0.3, 1, 0), W)};
+    WebOptions o;
+    o.levelSet.width = W;
+    const auto t0 = std::chrono::steady_clock::now();
+    const WebResult w = webPattern(m, phi0, o);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double sc = 0, Fc = 0;
+    if (m.numVertices() < 50000) {
+      WebOptions tight = o;
+      tight.levelSet.relativeTolerance = 1e-9;
+      tight.levelSet.maxIterations = 200;
+      const auto t1 = std::chrono::steady_clock::now();
+      Fc = webPattern(m, phi0, tight).fields.final.total;
+      sc = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    }
+    if (Fc > 0)
+      std::printf("%-16s %7d %8.2f %5d %5d %12.5f %10.2f %10.5f %9.5f %7zu\n", "monkey saddle", m.numVertices(), s,
+                  w.fields.iterations, w.fields.factorizations, w.fields.final.total, sc, Fc, w.fields.final.total / Fc,
+                  w.nodes.size());
+    else
+      std::printf("%-16s %7d %8.2f %5d %5d %12.5f %10s %10s %9s %7zu\n", "monkey saddle", m.numVertices(), s,
+                  w.fields.iterations, w.fields.factorizations, w.fields.final.total, "-", "-", "-", w.nodes.size());
+    n.push_back(m.numVertices());
+    t.push_back(s);
+  }
+  const size_t k = n.size() - 1;
+  std::printf("web: time grows as n^%.2f from %d to %d vertices; fact: Cholesky factorisations (the other steps\n"
+              "reuse one by conjugate gradients); conv_s, F_conv: the converged reference (1e-9, at most 200 iterations).\n",
+              std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
+}
+
 // CHOLMOD's OpenMP teams (Debian's build: 4 threads) beside OpenBLAS's threads, against the
 // core's default that runs them on one thread (SerialOpenMP) around its factorisations: the
 // same work both ways, alternated, best of two each. The factors are the same.
@@ -211,6 +255,10 @@ int main(int argc, char** argv) {
     vectorFieldTable();
     return 0;
   }
+  if (argc > 1 && std::string(argv[1]) == "web") {  // that table alone
+    webTable();
+    return 0;
+  }
   if (argc > 1 && std::string(argv[1]) == "threads") {  // that table alone
     threadsTable();
     return 0;
@@ -260,6 +308,7 @@ int main(int argc, char** argv) {
       "never got below the start (BOBYQA spends its first 2n+1 evaluations building its model).\n");
   defaultStopTable();
   vectorFieldTable();
+  webTable();
   threadsTable();
   return 0;
 }

@@ -4,8 +4,10 @@ tessellations up to about a million triangles (`make bench`, "scaling" table).
 Each size runs in a process of its own (this script calls itself with --size), the chain as a
 user runs it: tessellation, 200 straightest geodesics of 20 m, the heat method (factorisation
 and one distance), one shortest path corner to corner, a pattern by parallel transport, by
-evolution, by piecewise evolution and by the level-set method (10 Gauss-Newton iterations: the
-cost of an iteration is what grows; its number does not, see the level-set table), binormal
+evolution, by piecewise evolution, by the level-set method (10 Gauss-Newton iterations: the
+cost of an iteration is what grows; its number does not, see the level-set table) and by the
+segmented level set (the geodesic vector field to its default stop, from its coarse start, its
+segmentation, and 10 iterations of each patch's level set), binormal
 panels trimmed to the border, their developments, nesting and the shop drawings. For each stage:
 the wall time, and how far the process's peak memory rose during it (the high-water mark,
 ru_maxrss: a stage that needs less than an earlier one shows 0). The growth exponent is the
@@ -77,12 +79,16 @@ def one_size(edge):
     stage("heat method (factor + 1 solve)", lambda: geopat.HeatDistanceSolver(mesh).from_vertices([a]))
     stage("shortest path corner to corner", lambda: geopat.ShortestPathSolver(mesh).solve(V[a], V[b]))
     pats = {}
-    for method in ("parallel transport", "evolution", "piecewise evolution", "level set"):
+    for method in ("parallel transport", "evolution", "piecewise evolution", "level set", "segmented level set"):
         p = api.make_pattern(roof, "Face1", width=WIDTH, method=method, name="P_" + method.replace(" ", "_"))
         p.MaxEdgeLength = edge
-        if method == "level set":
+        if method in ("level set", "segmented level set"):
             p.MaxIterations = 10
-        label = "pattern: " + method + (" (10 iterations)" if method == "level set" else "")
+        label = (
+            "pattern: "
+            + method
+            + {"level set": " (10 its)", "segmented level set": " (10 its a patch)"}.get(method, "")
+        )
         stage(label, recomputed(p))
         if "Invalid" in p.State or "Error" in p.State:
             raise RuntimeError("%s failed at %g mm" % (label, edge))
