@@ -132,14 +132,14 @@ def main(edges):
         "scaling on the example roof, W = 1.5 m: seconds (peak memory rise, MB) at "
         + ", ".join("%g mm (%d triangles, %d planks)" % (r["edge"], r["triangles"], r["planks"]) for r in results)
     )
-    head = "%-40s" % "stage" + "".join("%22s" % ("%d tri" % r["triangles"]) for r in results) + "%10s" % "exponent"
+    head = "%-46s" % "stage" + "".join("%22s" % ("%d tri" % r["triangles"]) for r in results) + "%10s" % "exponent"
     print(head)
     n0, n1 = results[0]["triangles"], results[-1]["triangles"]
     for i, (name, _t, _m) in enumerate(results[0]["rows"]):
         cells = "".join("%14.3f (%5.0f)" % (r["rows"][i][1], r["rows"][i][2]) for r in results)
         t0, t1 = results[0]["rows"][i][1], results[-1]["rows"][i][1]
         k = math.log(max(t1, 1e-6) / max(t0, 1e-6)) / math.log(n1 / n0)
-        print("%-40s%s%10.2f" % (name, cells, k))
+        print("%-46s%s%10.2f" % (name, cells, k))
     print("process peak memory: " + ", ".join("%.0f MB" % r["peak_mb"] for r in results))
     print(
         "exponent: log(t_largest / t_smallest) / log(n_largest / n_smallest); about 1 is linear, 1.1 n log n.\n"
