@@ -275,6 +275,40 @@ TEST(LeastSquares, ReusingAnEarlierFactorReachesTheSameMinimumWithFewerFactorisa
   for (size_t i = 1; i < F[1].size(); ++i) EXPECT_LE(F[1][i], F[1][i - 1]);
 }
 
+// A web's two fields as blocks: each factorisation is of the damped system's diagonal blocks
+// (each field's own system), the preconditioner of conjugate gradients on the whole, coupled
+// one. The same minimum as factorising the whole system, with no whole factorisation needed.
+TEST(LeastSquares, AWebsFieldsFactorisedApartReachTheSameMinimum) {
+  const SurfaceMesh m = makeMonkeySaddle(1.0, 39);
+  const double W = 2.0 / 15;
+  const SurfacePoint c = m.closestPoint(m.vertices().colwise().mean());
+  Eigen::VectorXd x0(2 * m.numVertices());
+  x0 << directionField(m, c, Eigen::Vector3d(1, 0.3, 0), W), directionField(m, c, Eigen::Vector3d(-0.3, 1, 0), W);
+  LevelSetOptions lo;
+  lo.width = W;
+  const LevelSetEnergy E(m, lo, 2);
+  const ResidualFunction residuals = [&E](const Eigen::VectorXd& x, Eigen::VectorXd& r,
+                                          Eigen::SparseMatrix<double>* J) { E.residuals(x, r, J); };
+  LeastSquaresReport rep[2];
+  Eigen::VectorXd x[2] = {x0, x0};
+  for (int k = 0; k < 2; ++k) {
+    LeastSquaresOptions o;
+    o.relativeTolerance = 1e-9;
+    o.maxIterations = 200;
+    o.blocks = k == 0 ? 1 : 2;
+    rep[k] = levenbergMarquardt(residuals, x[k], o);
+  }
+  std::printf("web, %d vertices: whole F %.8f, %d iterations, %d factorisations; blocks F %.8f, %d iterations, "
+              "%d factorisations, %d CG iterations (ctest -R AWebsFields -V)\n",
+              m.numVertices(), rep[0].final, rep[0].iterations, rep[0].factorizations, rep[1].final,
+              rep[1].iterations, rep[1].factorizations, rep[1].cgIterations);
+  EXPECT_LT(rep[0].final, 0.3 * rep[0].initial);  // (a real descent)
+  EXPECT_NEAR(rep[1].final, rep[0].final, 1e-6 * rep[0].final);
+  EXPECT_LT((x[1] - x[0]).lpNorm<Eigen::Infinity>(), 1e-2);  // the same levels to 1 % of W (F is flat along some)
+  EXPECT_EQ(rep[0].blockFactorizations, 0);
+  EXPECT_EQ(rep[1].blockFactorizations, rep[1].factorizations);  // (never the whole system)
+}
+
 TEST(LevelSet, DistanceFieldIsTheSignedDistanceToTheSource) {
   const SurfaceMesh m = makeGrid(80, 60, 8.0, 6.0);
   const HeatDistanceSolver heat(m);

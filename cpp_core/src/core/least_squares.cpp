@@ -49,6 +49,14 @@ void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
     throw Error("CHOLMOD could not analyse the least-squares system (status " + std::to_string(c.status) + ")");
 }
 
+// The part of A inside the diagonal blocks of `blocks` equal contiguous ranges of its unknowns.
+Eigen::SparseMatrix<double> blockDiagonal(const Eigen::SparseMatrix<double>& A, int blocks) {
+  const Eigen::Index size = (A.rows() + blocks - 1) / blocks;
+  Eigen::SparseMatrix<double> P = A;
+  P.prune([size](Eigen::Index i, Eigen::Index j, double) { return i / size == j / size; });
+  return P;
+}
+
 }  // namespace
 
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
@@ -61,8 +69,10 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   rep.initial = F;
   rep.evaluations = 1;
   // shared with the factorisation's thread, which a Cancel leaves running (runCancellably)
-  auto llt = std::make_shared<Factor>();
-  Eigen::Index analysed = -1;
+  auto llt = std::make_shared<Factor>(), lltBlocks = std::make_shared<Factor>();
+  std::shared_ptr<Factor> last = llt;  // the factor made last (of the whole matrix or its blocks)
+  Eigen::Index analysed = -1, analysedBlocks = -1;
+  int blockFailures = 0;
   double factoredMu = 0;  // the damping of the matrix llt holds a factor of...
   int factoredIt = -1;    // ...and the iteration whose J^T J it was
   // an earlier iteration's factor as preconditioner: after it fails, not tried again for 1, 2, 4...
@@ -98,7 +108,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         auto rhs = std::make_shared<const Eigen::VectorXd>(-g);
         const int most = fresh ? 30 : o.reuseIterations;
         const double tolerance = fresh ? 1e-6 : o.reuseTolerance;
-        runCancellably([out, A, rhs, llt, most, tolerance] {
+        runCancellably([out, A, rhs, llt = last, most, tolerance] {
           Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
           cg.setMaxIterations(most);
           cg.setTolerance(tolerance);
@@ -121,6 +131,42 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
           }
         }
       }
+      if (!solved && o.blocks > 1 && blockFailures < 2) {
+        auto P = std::make_shared<Eigen::SparseMatrix<double>>(blockDiagonal(*A, o.blocks));
+        const bool analyse_ = P->nonZeros() != analysedBlocks;
+        auto out = std::make_shared<std::pair<Eigen::VectorXd, int>>();
+        auto rhs = std::make_shared<const Eigen::VectorXd>(-g);
+        // the blocks' factor (a web's fields apart: each a level set's system), then conjugate
+        // gradients on the whole system with it (1-4 steps on the saddles' webs)
+        runCancellably([lltBlocks, P, A, analyse_, out, rhs] {
+          {
+            const SerialOpenMP serial;
+            if (analyse_) analyse(*lltBlocks, *P);
+            lltBlocks->factorize(*P);
+          }
+          if (lltBlocks->info() != Eigen::Success) return;
+          Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
+          cg.setMaxIterations(30);
+          cg.setTolerance(1e-6);
+          cg.compute(*A);
+          cg.preconditioner().factor = lltBlocks.get();
+          out->first = cg.solve(*rhs);
+          out->second = cg.info() == Eigen::Success ? static_cast<int>(cg.iterations()) : -1;
+        });
+        analysedBlocks = P->nonZeros();
+        ++rep.factorizations;
+        ++rep.blockFactorizations;
+        if (lltBlocks->info() == Eigen::Success && out->second >= 0) {
+          solved = true;
+          d = std::move(out->first);
+          rep.cgIterations += out->second;
+          last = lltBlocks;
+          factoredIt = it;
+          factoredMu = mu;
+        } else {
+          ++blockFailures;
+        }
+      }
       if (!solved) {
         const bool analyse_ = A->nonZeros() != analysed;
         runCancellably([llt, A, analyse_] {  // (a sparse factorisation does not check for Cancel)
@@ -137,6 +183,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         }
         factoredIt = it;
         factoredMu = mu;
+        last = llt;
         d = llt->solve(-g);
       }
       // the linear model's decrease of F along d: -(2 g.d + |J d|^2); a larger mu predicts less still

@@ -25,6 +25,11 @@ struct LeastSquaresOptions {
   int reuseFactor = 3;
   int reuseIterations = 10;
   double reuseTolerance = 1e-2;
+  /// When above 1, x is this many equal contiguous blocks (a web's fields): a factorisation is of
+  /// the damped system's diagonal blocks, the preconditioner of conjugate gradients on the whole
+  /// system (to 1e-6 in at most 30 steps); the whole system is factorised where they do not
+  /// converge (after two such failures, always).
+  int blocks = 1;
   /// Called after each iteration with its number (from 1) and F; returning false stops the
   /// minimisation (LeastSquaresStop::Stopped); it may throw (Cancelled) to abandon it.
   std::function<bool(int iteration, double F)> iterationDone;
@@ -39,6 +44,7 @@ enum class LeastSquaresStop {
 struct LeastSquaresReport {
   int iterations = 0;
   int factorizations = 0;  ///< Cholesky factorisations of J^T J + damping (one or more per iteration)
+  int blockFactorizations = 0;  ///< of them, of its diagonal blocks only (LeastSquaresOptions::blocks)
   int evaluations = 0;     ///< evaluations of r (with or without J)
   int cgIterations = 0;    ///< conjugate-gradient iterations of inexact solves
   int reusedFactors = 0;   ///< iterations solved on an earlier iteration's factor
