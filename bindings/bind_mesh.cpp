@@ -99,7 +99,7 @@ void bindMesh(py::module_& m) {
           "A coarser mesh of the same surface, of about `vertices` vertices: OpenMesh's quadric\n"
           "decimater, refusing collapses that turn a face's normal by over 45 degrees or make a\n"
           "triangle's aspect ratio pass 10 (it may stop above `vertices`). No exact surface or\n"
-          "parameters. About 70 us a collapse (6.7 s from 100k to 6k vertices). progress: None or a\n"
+          "parameters. About 43 us a collapse (4.0-4.2 s from 100k to 6k vertices). progress: None or a\n"
           "callable asked with -1 about every 1,000 collapses; returning False raises geopat.Cancelled.")
       .def("boundary_loops", &SurfaceMesh::boundaryLoops, "Boundary loops as vertex lists, surface on their left.")
       .def(

@@ -403,7 +403,7 @@ def test_segmented_level_set_on_the_roof(doc):
 def test_segmented_level_set_starts_its_field_from_a_coarser_tessellation_of_the_face(doc, monkeypatch):
     """Above geopat.COARSE_START_ABOVE triangles, the face is tessellated at COARSE_EDGE_FACTOR
     times the mesh's edge length for the vector field's coarse start (the core's own decimation
-    takes 6.7 s at 100k vertices, the tessellation 0.044 s on the roof at 446 mm)."""
+    takes 4.0-4.2 s at 100k vertices, the tessellation 0.044 s on the roof at 446 mm)."""
     from freecad.geodesic_patterns.compute import patterns, surfaces
 
     asked = []
@@ -426,7 +426,7 @@ def test_segmented_level_set_starts_its_field_from_a_coarser_tessellation_of_the
 
 def test_a_mesh_base_s_coarse_start_is_decimated_once_and_kept_for_the_next_recompute(doc, monkeypatch):
     """A Mesh object has no surface to tessellate coarser: its coarse start is the mesh decimated
-    (6.7 s at 100k vertices), made once per mesh and kept with its tessellation; the pattern is the
+    (4.0-4.2 s at 100k vertices), made once per mesh and kept with its tessellation; the pattern is the
     one the core makes with its own decimation."""
     from freecad.geodesic_patterns.compute import patterns
 

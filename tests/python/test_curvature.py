@@ -55,13 +55,13 @@ def test_the_shown_mesh_read_from_a_binary_ply_is_the_triangle_list_mesh(doc):
     # precision
     import Mesh
 
-    from freecad.geodesic_patterns.features.curvature import indexed_mesh
+    from freecad.geodesic_patterns.compute import ply
 
     roof = api.make_example_roof(doc)
     mesh = api.mesh_from_face(roof.Shape.Face1, max_edge_length=500.0)
     V, F = np.asarray(mesh.vertices), np.asarray(mesh.faces)
     tri = V[F]
-    got, want = indexed_mesh(V, F), Mesh.Mesh(tri.reshape(-1, 3).tolist())
+    got, want = ply.to_freecad(V, F), Mesh.Mesh(tri.reshape(-1, 3).tolist())
     assert got.CountFacets == want.CountFacets == len(F) and got.CountPoints == want.CountPoints == len(V)
     a, b = (_rotated_to_lowest([[tuple(p) for p in f.Points] for f in m.Facets]) for m in (got, want))
     single = _rotated_to_lowest(tri.astype(np.float32))  # (the kernel keeps single precision)
@@ -69,7 +69,7 @@ def test_the_shown_mesh_read_from_a_binary_ply_is_the_triangle_list_mesh(doc):
     assert got.Area == pytest.approx(want.Area, rel=1e-12)
     assert got.Topology[1] == [tuple(int(i) for i in f) for f in F]  # its own points, F's order
     with pytest.raises(ValueError, match="not one of the"):
-        indexed_mesh(V, F + len(V))
+        ply.to_freecad(V, F + len(V))
 
 
 def test_the_colours_run_from_blue_through_white_to_red():

@@ -57,6 +57,36 @@ Eigen::SparseMatrix<double> blockDiagonal(const Eigen::SparseMatrix<double>& A, 
   return P;
 }
 
+// An inexact solve of A d = rhs by conjugate gradients preconditioned with a Cholesky factor (of
+// A at a smaller damping, of an earlier iteration's matrix, or of A's diagonal blocks).
+struct Inexact {
+  Eigen::VectorXd d;
+  bool converged = false;
+  int iterations = 0;
+};
+
+Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& rhs, const Factor& factor,
+                           int most, double tolerance) {
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
+  cg.setMaxIterations(most);
+  cg.setTolerance(tolerance);
+  cg.compute(A);
+  cg.preconditioner().factor = &factor;
+  Inexact out;
+  out.d = cg.solve(rhs);
+  out.converged = cg.info() == Eigen::Success;
+  out.iterations = static_cast<int>(cg.iterations());
+  return out;
+}
+
+// The factorisation of A into llt (its symbolic analysis first when the pattern is new), with
+// CHOLMOD's OpenMP teams on one thread beside OpenBLAS's.
+void factorise(Factor& llt, const Eigen::SparseMatrix<double>& A, bool analyseFirst) {
+  const SerialOpenMP serial;
+  if (analyseFirst) analyse(llt, A);
+  llt.factorize(A);
+}
+
 }  // namespace
 
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
@@ -81,6 +111,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   for (int it = 0; it < o.maxIterations; ++it) {
     const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
     const Eigen::VectorXd g = J.transpose() * r;
+    const auto rhs = std::make_shared<const Eigen::VectorXd>(-g);  // (shared with the solves' threads)
     const Eigen::VectorXd diag = JtJ.diagonal();
     const double floor = 1e-9 * std::max(1e-300, diag.maxCoeff());
     bool accepted = false, stalled = false;
@@ -99,24 +130,11 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       const bool fresh = factoredIt == it && mu <= 16 * factoredMu;
       const bool stale = !fresh && factoredIt >= 0 && it - factoredIt <= o.reuseFactor && it >= nextStale;
       if (fresh || stale) {
-        struct Inexact {
-          Eigen::VectorXd d;
-          bool converged = false;
-          int iterations = 0;
-        };
         auto out = std::make_shared<Inexact>();
-        auto rhs = std::make_shared<const Eigen::VectorXd>(-g);
         const int most = fresh ? 30 : o.reuseIterations;
         const double tolerance = fresh ? 1e-6 : o.reuseTolerance;
-        runCancellably([out, A, rhs, llt = last, most, tolerance] {
-          Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
-          cg.setMaxIterations(most);
-          cg.setTolerance(tolerance);
-          cg.compute(*A);
-          cg.preconditioner().factor = llt.get();
-          out->d = cg.solve(*rhs);
-          out->converged = cg.info() == Eigen::Success;
-          out->iterations = static_cast<int>(cg.iterations());
+        runCancellably([out, A, rhs, factor = last, most, tolerance] {
+          *out = conjugateGradients(*A, *rhs, *factor, most, tolerance);
         });
         d = std::move(out->d);
         solved = out->converged;
@@ -134,32 +152,20 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       if (!solved && o.blocks > 1 && blockFailures < 2) {
         auto P = std::make_shared<Eigen::SparseMatrix<double>>(blockDiagonal(*A, o.blocks));
         const bool analyse_ = P->nonZeros() != analysedBlocks;
-        auto out = std::make_shared<std::pair<Eigen::VectorXd, int>>();
-        auto rhs = std::make_shared<const Eigen::VectorXd>(-g);
+        auto out = std::make_shared<Inexact>();
         // the blocks' factor (a web's fields apart: each a level set's system), then conjugate
         // gradients on the whole system with it (1-4 steps on the saddles' webs)
         runCancellably([lltBlocks, P, A, analyse_, out, rhs] {
-          {
-            const SerialOpenMP serial;
-            if (analyse_) analyse(*lltBlocks, *P);
-            lltBlocks->factorize(*P);
-          }
-          if (lltBlocks->info() != Eigen::Success) return;
-          Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
-          cg.setMaxIterations(30);
-          cg.setTolerance(1e-6);
-          cg.compute(*A);
-          cg.preconditioner().factor = lltBlocks.get();
-          out->first = cg.solve(*rhs);
-          out->second = cg.info() == Eigen::Success ? static_cast<int>(cg.iterations()) : -1;
+          factorise(*lltBlocks, *P, analyse_);
+          if (lltBlocks->info() == Eigen::Success) *out = conjugateGradients(*A, *rhs, *lltBlocks, 30, 1e-6);
         });
         analysedBlocks = P->nonZeros();
         ++rep.factorizations;
         ++rep.blockFactorizations;
-        if (lltBlocks->info() == Eigen::Success && out->second >= 0) {
+        if (out->converged) {
           solved = true;
-          d = std::move(out->first);
-          rep.cgIterations += out->second;
+          d = std::move(out->d);
+          rep.cgIterations += out->iterations;
           last = lltBlocks;
           factoredIt = it;
           factoredMu = mu;
@@ -169,11 +175,8 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       }
       if (!solved) {
         const bool analyse_ = A->nonZeros() != analysed;
-        runCancellably([llt, A, analyse_] {  // (a sparse factorisation does not check for Cancel)
-          const SerialOpenMP serial;          // (CHOLMOD's OpenMP teams beside OpenBLAS's threads)
-          if (analyse_) analyse(*llt, *A);
-          llt->factorize(*A);
-        });
+        // (a sparse factorisation does not check for Cancel)
+        runCancellably([llt, A, analyse_] { factorise(*llt, *A, analyse_); });
         analysed = A->nonZeros();
         ++rep.factorizations;
         if (llt->info() != Eigen::Success) {
@@ -184,7 +187,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         factoredIt = it;
         factoredMu = mu;
         last = llt;
-        d = llt->solve(-g);
+        d = llt->solve(*rhs);
       }
       // the linear model's decrease of F along d: -(2 g.d + |J d|^2); a larger mu predicts less still
       const double predicted = -(2 * g.dot(d) + (J * d).squaredNorm());

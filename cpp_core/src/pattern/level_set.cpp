@@ -32,7 +32,7 @@ void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOpti
   lo.maxIterations = o.maxIterations;
   lo.relativeTolerance = o.relativeTolerance;
   lo.absoluteTolerance = 1e-20 * res.initial.total;  // round-off of a zero-residual problem
-  lo.blocks = E.families();  // a web: its fields' blocks factorised apart (0.72x the time at 100k)
+  lo.blocks = E.families();  // a web: its fields' blocks factorised apart (bench 'web' table: 0.67x at 100k)
   lo.iterationDone = [&](int it, double F) {
     res.energy.push_back(F);
     res.seconds.push_back(secondsSince(t0));

@@ -31,7 +31,7 @@ def coarse_start_mesh(face, mesh, progress=None):
     solution there, interpolated, is the fine solve's start), or None where ``mesh`` has no more
     than geopat.COARSE_START_ABOVE triangles. A face or shell: tessellated at COARSE_EDGE_FACTOR
     times the mean edge length (0.044 s at 13k triangles on the roof); a mesh base, which has no
-    surface to tessellate: ``mesh`` decimated (6.7 s from 100k vertices), which a caller keeps
+    surface to tessellate: ``mesh`` decimated (4.0-4.2 s from 100k vertices), which a caller keeps
     for the next recompute on the same mesh."""
     if mesh.n_faces <= geopat.COARSE_START_ABOVE:
         return None

@@ -5,6 +5,7 @@ the GIL for 0.6-1.0 s (the window stalls meanwhile, when the list is made off th
 Only what a triangle mesh needs: little-endian binary, a vertex element with x, y, z among its
 scalar properties, a face element of one list property with three corners each."""
 
+import contextlib
 import os
 import tempfile
 
@@ -93,34 +94,39 @@ def read(path):
     return V, facets["corners"].astype(numpy.int64)
 
 
-def to_freecad(V, F):
-    """A FreeCAD Mesh.Mesh of points V and triangles F, its facets in F's order (single
-    precision, as the kernel keeps)."""
-    import Mesh
-
+@contextlib.contextmanager
+def _temporary_path():
+    """The path of a new empty .ply file, removed afterwards."""
     fd, path = tempfile.mkstemp(suffix=".ply", prefix="geopat-")
     os.close(fd)
     try:
-        write(path, V, F)
-        return Mesh.Mesh(path)
+        yield path
     finally:
         os.remove(path)
+
+
+def to_freecad(V, F):
+    """A FreeCAD Mesh.Mesh of points V (n x 3) and triangles F (m x 3 indices into V), its facets
+    in F's order (single precision, as the kernel keeps): Mesh.Mesh(list) holds the GIL while it
+    parses the list (1.0 s for 250k triangles), its PLY reader 0.14 s at 400k (a binary STL,
+    whose points it must merge, 0.20 s)."""
+    import Mesh
+
+    with _temporary_path() as path:
+        write(path, V, F)
+        return Mesh.Mesh(path)
 
 
 def from_freecad(mesh):
     """(V, F) of a FreeCAD Mesh.Mesh, as its Topology gives them (the points through its
     Placement, in double precision; the kernel keeps single precision), read through a PLY
-    that its own writer makes: 0.06 s at 400k triangles against Topology's 0.6 s."""
+    that its own writer makes: 0.10-0.13 s at 400k triangles against Topology's 0.5-0.65 s."""
     plain = mesh.copy()
     matrix = plain.Placement.toMatrix()
     plain.Placement = type(plain.Placement)()  # (the writer would apply it in single precision)
-    fd, path = tempfile.mkstemp(suffix=".ply", prefix="geopat-")
-    os.close(fd)
-    try:
+    with _temporary_path() as path:
         plain.write(path)
         V, F = read(path)
-    finally:
-        os.remove(path)
     if len(V) != mesh.CountPoints or len(F) != mesh.CountFacets:
         raise ValueError("the PLY has %d points, %d facets, not the mesh's" % (len(V), len(F)))
     A = numpy.array(matrix.A, dtype=float).reshape(4, 4)

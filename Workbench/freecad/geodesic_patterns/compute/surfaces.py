@@ -395,8 +395,8 @@ class ShellSurface(_OnAFace):
 
 def _triangles_of(mesh):
     """(V, F) of a FreeCAD mesh as its Topology gives them: through a PLY its own writer makes
-    (0.06 s at 400k triangles), or from Topology (0.6 s, a Python list per point) where that
-    writer makes a PLY compute.ply does not read."""
+    (ply.from_freecad), or from Topology (0.5-0.65 s at 400k triangles, a Python object per
+    point) where that writer makes a PLY compute.ply does not read."""
     from . import ply
 
     try:

@@ -5,6 +5,7 @@ turn to the tangent; where |K| is large a plank of a given width bends most."""
 
 import numpy
 
+from ..compute import ply
 from .base import (
     MeshedFaceFeature,
     add_mesh_properties,
@@ -111,7 +112,7 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
                 float(numpy.sum(numpy.abs(K) * area) / numpy.sum(area)),
                 float(numpy.sum(area[K < 0]) / numpy.sum(area)),
             )
-            return indexed_mesh(V, F), K.tolist(), colours, stats
+            return ply.to_freecad(V, F), K.tolist(), colours, stats
 
         # (the main thread only sets the properties: its part stalls the window)
         shown, K, colours, stats = computed("Curvature analysis", compute)
@@ -120,17 +121,6 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
         obj.FaceColors = colours
         obj.MinCurvature, obj.MaxCurvature, obj.MeanAbsCurvature, obj.SaddleFraction = stats
         obj.MeshTriangles = len(K)
-
-
-def indexed_mesh(V, F):
-    """A FreeCAD Mesh of points V (n x 3, mm) and triangles F (m x 3 indices into V), its facets
-    in F's order, through a binary PLY (compute.ply): Mesh.Mesh(list) holds the GIL while it
-    parses the list (1.0 s for 250k triangles, the window frozen meanwhile), the PLY reader for
-    0.14 s at 400k (a binary STL, whose points must be merged, 0.20 s). The mesh kernel keeps
-    single precision, as the file does."""
-    from ..compute import ply
-
-    return ply.to_freecad(V, F)
 
 
 def create_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):

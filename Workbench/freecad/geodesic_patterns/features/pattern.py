@@ -180,7 +180,7 @@ class GeodesicPatternFeature(MeshedFaceFeature):
             mesh = self.mesh_at(face, meshing, progress)
             heat = self.solver(geopat.HeatDistanceSolver, mesh, progress) if level_set else None
             coarse = None
-            if spec.method == "segmented level set":  # (a mesh base's is decimated: 6.7 s at 100k, kept)
+            if spec.method == "segmented level set":  # (a mesh base's is decimated: 4 s at 100k, kept)
                 coarse = self.derived("coarse start", mesh, lambda: patterns.coarse_start_mesh(face, mesh, progress))
             return mesh, patterns.pattern_on_face(
                 face, spec=spec, mesh=mesh, progress=progress, heat=heat, coarse=coarse

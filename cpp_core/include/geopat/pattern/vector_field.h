@@ -66,7 +66,7 @@ struct GeodesicVectorField {
 /// Above options.coarseStartAbove faces it starts from the field on `coarse`, a coarser mesh of
 /// the same surface (a tessellation at a few times the edge length: the caller that has the exact
 /// surface makes one in a fraction of the time), or, when that is null, on the mesh decimated by
-/// OpenMesh (about 6 s at 100k vertices).
+/// OpenMesh (4.0-4.2 s at 100k vertices, `geopat_bench_level_set vector-field`, dec_s).
 GeodesicVectorField geodesicVectorField(const SurfaceMesh& mesh, const Eigen::MatrixX3d& initial,
                                         const VectorFieldOptions& options = {},
                                         const SurfaceMesh* coarse = nullptr);
