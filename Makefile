@@ -66,7 +66,7 @@ test-cpp: build
 # tests at fine sizes and the four slowest sanitized tests (a trimmed-face and a sphere-face remesh,
 # a sphere holonomy loop, a two-family web: 17-26 s apiece there, their code paths run by smaller
 # tests) are left out there; the plain run keeps them.
-ASAN_SKIP := Darboux.LatitudeCircleOnTheExactSphere|LevelSet.GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls|Jacobi.PredictsNeighbouringGeodesicsOnASaddleToFirstOrder|HeatDistance.RefinementReducesTheError|HeatDistance.SphereMeanErrorBelowOnePercent|Jacobi.SphereIsCosineAndSine|Tessellation.TrimmedFacesAreRemeshedIsotropically|Tessellation.SphereFaceWeldsSeamAndPoles|Transport.SphereLoopRotatesByEnclosedAreaOverRSquared|GeodesicWeb.TwoFamiliesCrossAtRightAnglesOnACylinder|GeodesicVectorField.ACoarseStartReachesTheSameMinimumInFewerIterations
+ASAN_SKIP := Darboux.LatitudeCircleOnTheExactSphere|LevelSet.ABadlyForeseenStepDoesNotStopTheMinimiser|LevelSet.ExtrapolatingAlongTheCrawlStopsSoonerAndLower|LevelSet.GaussNewtonConvergesOnAFinerCylinderWhereLbfgsStalls|Jacobi.PredictsNeighbouringGeodesicsOnASaddleToFirstOrder|HeatDistance.RefinementReducesTheError|HeatDistance.SphereMeanErrorBelowOnePercent|Jacobi.SphereIsCosineAndSine|Tessellation.TrimmedFacesAreRemeshedIsotropically|Tessellation.SphereFaceWeldsSeamAndPoles|Transport.SphereLoopRotatesByEnclosedAreaOverRSquared|GeodesicWeb.TwoFamiliesCrossAtRightAnglesOnACylinder|GeodesicVectorField.ACoarseStartReachesTheSameMinimumInFewerIterations
 # The Python module is built there too, and the bad-input corpus and the core's Python tests run
 # through it in the system interpreter with the sanitizer runtimes preloaded: any report fails.
 SAN_PRELOAD = $(shell gcc -print-file-name=libasan.so) $(shell gcc -print-file-name=libubsan.so)

@@ -48,8 +48,8 @@ std::string blasInUse() {
 }
 
 void defaultStopTable() {
-  std::printf("\n%-26s %7s %9s %12s %8s %5s %12s %8s %5s %5s %8s\n", "surface (W)", "verts", "F0", "F_converged",
-              "s", "its", "F_default", "s", "its", "fact", "F/F_conv");
+  std::printf("\n%-26s %7s %9s %12s %8s %5s %12s %8s %5s %5s %8s %8s %5s %8s\n", "surface (W)", "verts", "F0",
+              "F_converged", "s", "its", "F_default", "s", "its", "fact", "F/F_conv", "plain_s", "its", "F/F_conv");
   struct Case {
     std::string name;
     SurfaceMesh mesh;
@@ -75,9 +75,15 @@ void defaultStopTable() {
     const auto t0 = std::chrono::steady_clock::now();
     const LevelSetResult def = levelSetPattern(m, phi0, o);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%-26s %7d %9.3f %12.4f %8.2f %5d %12.4f %8.2f %5d %5d %8.4f\n", c.name.c_str(), m.numVertices(),
-                conv.initial.total, conv.final.total, conv.seconds.back(), conv.iterations, def.final.total, s,
-                def.iterations, def.factorizations, def.final.total / conv.final.total);
+    LevelSetOptions plain = o;  // the baseline: without the extrapolation along the crawl
+    plain.extrapolate = false;
+    const auto tp = std::chrono::steady_clock::now();
+    const LevelSetResult pl = levelSetPattern(m, phi0, plain);
+    const double sp = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
+    std::printf("%-26s %7d %9.3f %12.4f %8.2f %5d %12.4f %8.2f %5d %5d %8.4f %8.2f %5d %8.4f\n", c.name.c_str(),
+                m.numVertices(), conv.initial.total, conv.final.total, conv.seconds.back(), conv.iterations,
+                def.final.total, s, def.iterations, def.factorizations, def.final.total / conv.final.total, sp,
+                pl.iterations, pl.final.total / conv.final.total);
     if (c.name.rfind("monkey", 0) == 0) {
       saddleN.push_back(m.numVertices());
       saddleS.push_back(s);
@@ -86,6 +92,7 @@ void defaultStopTable() {
   const size_t k = saddleN.size() - 1;
   std::printf(
       "converged: relative tolerance 1e-9, at most 100 iterations (the defaults until 2026-12-18); default: 1e-4.\n"
+      "plain_s, its, F/F_conv: the default stop without the extrapolation along the crawl (the baseline).\n"
       "fact: Cholesky factorisations (the rest of the damped solves reuse one by conjugate gradients).\n"
       "monkey saddle: time grows as n^%.2f from %d to %d vertices. BLAS: %s\n",
       std::log(saddleS[k] / saddleS[0]) / std::log(saddleN[k] / saddleN[0]), int(saddleN[0]), int(saddleN[k]),
@@ -164,8 +171,8 @@ void vectorFieldTable() {
 // factorisations, and the energy over the converged one's (1e-9, at most 200 iterations) where
 // that reference is affordable (to 31k vertices; at 100k it would take several minutes).
 void webTable() {
-  std::printf("\n%-16s %7s %8s %5s %5s %12s %10s %10s %9s %7s\n", "web (2 families)", "verts", "seconds", "its",
-              "fact", "F", "conv_s", "F_conv", "F/F_conv", "nodes");
+  std::printf("\n%-16s %7s %8s %5s %5s %12s %10s %10s %9s %7s %8s %5s %12s\n", "web (2 families)", "verts", "seconds",
+              "its", "fact", "F", "conv_s", "F_conv", "F/F_conv", "nodes", "plain_s", "its", "F_plain");
   std::vector<double> n, t;
   for (int k : {100, 177, 317}) {
     const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
@@ -178,6 +185,11 @@ void webTable() {
     const auto t0 = std::chrono::steady_clock::now();
     const WebResult w = webPattern(m, phi0, o);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    WebOptions plain = o;  // the baseline: without the extrapolation along the crawl
+    plain.levelSet.extrapolate = false;
+    const auto tp = std::chrono::steady_clock::now();
+    const WebResult wp = webPattern(m, phi0, plain);
+    const double sp = std::chrono::duration<double>(std::chrono::steady_clock::now() - tp).count();
     double sc = 0, Fc = 0;
     if (m.numVertices() < 50000) {
       WebOptions tight = o;
@@ -187,19 +199,18 @@ void webTable() {
       Fc = webPattern(m, phi0, tight).fields.final.total;
       sc = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     }
-    if (Fc > 0)
-      std::printf("%-16s %7d %8.2f %5d %5d %12.5f %10.2f %10.5f %9.5f %7zu\n", "monkey saddle", m.numVertices(), s,
-                  w.fields.iterations, w.fields.factorizations, w.fields.final.total, sc, Fc, w.fields.final.total / Fc,
-                  w.nodes.size());
-    else
-      std::printf("%-16s %7d %8.2f %5d %5d %12.5f %10s %10s %9s %7zu\n", "monkey saddle", m.numVertices(), s,
-                  w.fields.iterations, w.fields.factorizations, w.fields.final.total, "-", "-", "-", w.nodes.size());
+    char conv[64] = "         -          -         -";
+    if (Fc > 0) std::snprintf(conv, sizeof conv, "%10.2f %10.5f %9.5f", sc, Fc, w.fields.final.total / Fc);
+    std::printf("%-16s %7d %8.2f %5d %5d %12.5f %s %7zu %8.2f %5d %12.5f\n", "monkey saddle", m.numVertices(), s,
+                w.fields.iterations, w.fields.factorizations, w.fields.final.total, conv, w.nodes.size(), sp,
+                wp.fields.iterations, wp.fields.final.total);
     n.push_back(m.numVertices());
     t.push_back(s);
   }
   const size_t k = n.size() - 1;
   std::printf("web: time grows as n^%.2f from %d to %d vertices; fact: Cholesky factorisations (the other steps\n"
-              "reuse one by conjugate gradients); conv_s, F_conv: the converged reference (1e-9, at most 200 iterations).\n",
+              "reuse one by conjugate gradients); conv_s, F_conv: the converged reference (1e-9, at most 200 iterations);\n"
+              "plain_s, its, F_plain: the default stop without the extrapolation along the crawl (the baseline).\n",
               std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
 }
 
@@ -253,6 +264,10 @@ void threadsTable() {
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "vector-field") {  // that table alone
     vectorFieldTable();
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "default-stop") {  // that table alone
+    defaultStopTable();
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "web") {  // that table alone

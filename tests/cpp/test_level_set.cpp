@@ -27,6 +27,18 @@ Eigen::VectorXd planesAcross(const SurfaceMesh& m, double W) {
   return directionField(m, m.closestPoint(m.vertices().colwise().mean().transpose()), Eigen::Vector3d(1, 0.3, 0), W);
 }
 
+// The monkey saddle of n x n vertices at the width the bench uses (2/15), and planes across it.
+struct Saddle {
+  SurfaceMesh m;
+  double W = 2.0 / 15;
+  Eigen::VectorXd phi0;
+};
+Saddle saddle(int n) {
+  Saddle s{makeMonkeySaddle(1.0, n - 1)};
+  s.phi0 = planesAcross(s.m, s.W);
+  return s;
+}
+
 // Worst relative error of the analytic gradient against central differences at a few vertices.
 double worstGradientError(const LevelSetEnergy& E, const Eigen::VectorXd& phi, const std::vector<int>& at) {
   Eigen::VectorXd g;
@@ -196,6 +208,48 @@ TEST(LevelSet, DefaultStopLiesWithinAPercentOfTheConvergedEnergy) {
   EXPECT_LT(def.iterations, conv.iterations);
 }
 
+// On the parabolic cyclide at W = 1.5, from planes across (1, 0.3, 0) through its middle, the
+// 12th step lowered F by less than the tolerance of F, and by about a hundredth of what its model
+// foresaw: the stop then (before 2026-12-21) left F at 56.43, 9 % above the minimum the energy
+// still falls to (51.80). A badly foreseen step is no sign of convergence: after the default stop,
+// 40 more iterations at tolerance 1e-9 lower F by less than 1 %.
+TEST(LevelSet, ABadlyForeseenStepDoesNotStopTheMinimiser) {
+  const SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/parabolic_cyclide.off");
+  const double W = 1.5;
+  const Eigen::VectorXd phi0 = planesAcross(m, W);
+  LevelSetOptions o;
+  o.width = W;
+  const LevelSetResult def = levelSetPattern(m, phi0, o);
+  LevelSetOptions more = o;
+  more.relativeTolerance = 1e-9;
+  more.maxIterations = 40;
+  const LevelSetResult again = minimiseLevelSetEnergy(LevelSetEnergy(m, more), def.phi, more);
+  std::printf("parabolic cyclide, W = 1.5: default stop F %.4f after %d iterations; 40 more: F %.4f\n",
+              def.final.total, def.iterations, again.final.total);
+  EXPECT_EQ(def.stop, PatternStop::Converged);
+  EXPECT_GT(again.final.total, 0.99 * def.final.total);
+  EXPECT_LT(def.final.total, 0.95 * 56.43);  // (where it stopped before)
+}
+
+// The monkey saddle's level set (14,400 vertices, W = 2/15) crawls: the levels turn slowly on the
+// surface, each Gauss-Newton step lowering F by about 2e-4 of it. Taking each full step again
+// while F falls (LevelSetOptions::extrapolate) reaches a lower F in fewer iterations (measured:
+// 24 against 38), F never rising.
+TEST(LevelSet, ExtrapolatingAlongTheCrawlStopsSoonerAndLower) {
+  const auto [m, W, phi0] = saddle(120);
+  LevelSetOptions o;
+  o.width = W;
+  LevelSetOptions plain = o;
+  plain.extrapolate = false;
+  const LevelSetResult ex = levelSetPattern(m, phi0, o), pl = levelSetPattern(m, phi0, plain);
+  std::printf("monkey saddle, %d vertices: extrapolating F %.5f after %d iterations, plain F %.5f after %d\n",
+              m.numVertices(), ex.final.total, ex.iterations, pl.final.total, pl.iterations);
+  EXPECT_EQ(ex.stop, PatternStop::Converged);
+  EXPECT_LE(ex.final.total, pl.final.total);
+  EXPECT_LT(ex.iterations, 0.8 * pl.iterations);
+  for (size_t i = 1; i < ex.energy.size(); ++i) EXPECT_LE(ex.energy[i], ex.energy[i - 1]);
+}
+
 // Levenberg-Marquardt on 200 copies of Rosenbrock's function (r = 10 (y - x^2), 1 - x) from its
 // classic start (-1.2, 1), a zero-residual problem whose minimum is (1, 1). From there the
 // Gauss-Newton step and its halvings all raise F, so that mu is raised: those damped systems are
@@ -239,10 +293,7 @@ TEST(LeastSquares, RosenbrockReachesItsMinimumReusingTheFactor) {
 // the same minimum to 1e-4 of F as with a factorisation every iteration, F never rising, and most
 // iterations without a factorisation (28 iterations on 10 factors, measured).
 TEST(LeastSquares, ReusingAnEarlierFactorReachesTheSameMinimumWithFewerFactorisations) {
-  const SurfaceMesh m = makeMonkeySaddle(1.0, 99);
-  const double W = 2.0 / 15;
-  const Eigen::VectorXd phi0 =
-      directionField(m, m.closestPoint(m.vertices().colwise().mean()), Eigen::Vector3d(1, 0.3, 0), W);
+  const auto [m, W, phi0] = saddle(100);
   LevelSetOptions lo;
   lo.width = W;
   const LevelSetEnergy E(m, lo);

@@ -87,6 +87,26 @@ void factorise(Factor& llt, const Eigen::SparseMatrix<double>& A, bool analyseFi
   llt.factorize(A);
 }
 
+// After a full step d that lowered F by little, along d again: x + t d for t = 1, 2, 4, ... 64 while
+// F falls, the lowest kept. Where the minimiser crawls along a curved valley (a pattern turning
+// slowly on the surface), each step runs along the valley's tangent and the next Gauss-Newton
+// step returns to its floor.
+void extrapolate(const ResidualFunction& residuals, Eigen::VectorXd& x, const Eigen::VectorXd& d, double& F,
+                 Eigen::VectorXd& r, LeastSquaresReport& rep) {
+  double best = F, tBest = 0;
+  for (double t = 1; t <= 64; t *= 2) {
+    residuals(x + t * d, r, nullptr);
+    ++rep.evaluations;
+    const double Ft = r.squaredNorm();
+    if (!(Ft < best)) break;
+    best = Ft, tBest = t;
+  }
+  if (tBest == 0) return;
+  x += tBest * d;
+  F = best;
+  ++rep.extrapolations;
+}
+
 }  // namespace
 
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
@@ -190,18 +210,23 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         d = llt->solve(*rhs);
       }
       // the linear model's decrease of F along d: -(2 g.d + |J d|^2); a larger mu predicts less still
-      const double predicted = -(2 * g.dot(d) + (J * d).squaredNorm());
+      const double gd = g.dot(d), jd2 = (J * d).squaredNorm(), predicted = -(2 * gd + jd2);
       if (!(predicted > o.relativeTolerance * F)) break;
+      const double Fk = F;
       for (double step = 1; step > 0.1 && !accepted; step *= 0.5) {
         residuals(x + step * d, rNew, nullptr);
         ++rep.evaluations;
         const double FNew = rNew.squaredNorm();
         if (!(FNew < F)) continue;
         accepted = true;
-        stalled = F - FNew < o.relativeTolerance * FNew || FNew <= o.absoluteTolerance;
-        mu = std::max(mu / 3, 1e-12);
+        // the decrease over the model's at this step length: a step the model foresaw badly is no
+        // sign of convergence, even when F hardly fell (mu is raised instead of lowered)
+        const bool trusted = F - FNew >= -0.25 * (2 * step * gd + step * step * jd2);
+        mu = trusted ? std::max(mu / 3, 1e-12) : 2 * mu;
         x += step * d;
         F = FNew;
+        if (o.extrapolate && step == 1 && Fk - F < o.extrapolateBelow * F) extrapolate(residuals, x, d, F, rNew, rep);
+        stalled = (trusted && Fk - F < o.relativeTolerance * F) || F <= o.absoluteTolerance;
       }
       if (!accepted) mu *= 4;
     }

@@ -32,6 +32,7 @@ void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOpti
   lo.maxIterations = o.maxIterations;
   lo.relativeTolerance = o.relativeTolerance;
   lo.absoluteTolerance = 1e-20 * res.initial.total;  // round-off of a zero-residual problem
+  lo.extrapolate = o.extrapolate;  // (the crawl of a pattern turning on the surface)
   lo.blocks = E.families();  // a web: its fields' blocks factorised apart (bench 'web' table: 0.67x at 100k)
   lo.iterationDone = [&](int it, double F) {
     res.energy.push_back(F);

@@ -13,8 +13,9 @@ using ResidualFunction =
 
 struct LeastSquaresOptions {
   int maxIterations = 100;
-  /// Converged when an iteration lowers F (or the linear model predicts it would) by less than
-  /// this fraction of F...
+  /// Converged when an iteration lowers F by less than this fraction of F on a step that lowered
+  /// it by at least a quarter of what the linear model predicted (or when the model predicts less
+  /// than that)...
   double relativeTolerance = 1e-9;
   /// ...or F falls to this value (a zero-residual problem at round-off).
   double absoluteTolerance = 0;
@@ -30,6 +31,12 @@ struct LeastSquaresOptions {
   /// system (to 1e-6 in at most 30 steps); the whole system is factorised where they do not
   /// converge (after two such failures, always).
   int blocks = 1;
+  /// After a full step that lowered F by less than extrapolateBelow F, the same step is tried
+  /// again 1, 2, 4... 64 times over while F falls (a predictor along the valley the minimiser
+  /// crawls in; the next step corrects). Not before the crawl: at 100k vertices of the monkey
+  /// saddle, extrapolating from the start led to a minimum 1.7 % higher.
+  bool extrapolate = false;
+  double extrapolateBelow = 1e-2;
   /// Called after each iteration with its number (from 1) and F; returning false stops the
   /// minimisation (LeastSquaresStop::Stopped); it may throw (Cancelled) to abandon it.
   std::function<bool(int iteration, double F)> iterationDone;
@@ -48,6 +55,7 @@ struct LeastSquaresReport {
   int evaluations = 0;     ///< evaluations of r (with or without J)
   int cgIterations = 0;    ///< conjugate-gradient iterations of inexact solves
   int reusedFactors = 0;   ///< iterations solved on an earlier iteration's factor
+  int extrapolations = 0;  ///< steps taken again (LeastSquaresOptions::extrapolate)
   double initial = 0, final = 0;  ///< F at the start and at the end
   LeastSquaresStop stop = LeastSquaresStop::IterationLimit;
 };
@@ -55,9 +63,10 @@ struct LeastSquaresReport {
 /// Levenberg-Marquardt: (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal Cholesky
 /// factorisation (CHOLMOD; the ordering, METIS's, is computed once; see reuseFactor), up to three
 /// shortened steps along d (parabolic interpolation) before mu is raised, mu adapted to the gain
-/// ratio (Nielsen).
-/// Converged when an accepted step lowers F by less than relativeTolerance F, or when even the
-/// linear model predicts less than that. x is updated in place; F never rises.
+/// ratio: lowered after a step that gave at least a quarter of the model's decrease, raised
+/// after one that gave less (or none).
+/// Converged when an accepted step the model foresaw (see above) lowers F by less than
+/// relativeTolerance F, or when even the linear model predicts less than that. x is updated in place; F never rises.
 /// Inside a CancelScope (geopat/core/progress.h) Cancel reaches it between its steps and during
 /// its factorisations and solves, which run on a thread of their own (runCancellably).
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,

@@ -28,6 +28,11 @@ struct LevelSetOptions {
   /// level curves' geodesic curvature and spacing terms no longer change to 0.01 % an iteration;
   /// on unseen surfaces F then lies within 0.01 % of F at 1e-12 (make bench, level-set table).
   double relativeTolerance = 1e-4;
+  /// Gauss-Newton: once the minimiser crawls (an iteration lowers F by less than 1 %), each full
+  /// step is taken again 1, 2, 4... 64 times over while F falls (LeastSquaresOptions::extrapolate):
+  /// the 31k-vertex monkey saddle's level set then stops after 42 iterations instead of 75, lower
+  /// (make bench, level-set table).
+  bool extrapolate = true;
   /// Wall-clock limit in seconds (0: none); the best point so far is kept.
   double timeLimit = 0;
   /// Called after each iteration with iteration / maxIterations; returning false cancels (Cancelled).
