@@ -97,6 +97,34 @@ TEST(LevelSet, AnalyticGradientMatchesFiniteDifferences) {
   EXPECT_NEAR(t.total, t.curvature + o.lambda * t.regularity + o.nu * t.width, 1e-12 * t.total);
 }
 
+// After its first evaluation the energy scatters the Jacobian's values into the pattern it made
+// then: at another phi that Jacobian is the one a fresh energy sorts its triplets into, for a
+// level set and for a web of three families.
+TEST(LevelSet, TheJacobiansKeptPatternGivesTheSortedTriplets) {
+  const SurfaceMesh m = cutty();
+  LevelSetOptions o;
+  o.width = 2.0;
+  for (int families : {1, 3}) {
+    const LevelSetEnergy kept(m, o, families, M_PI / 3), fresh(m, o, families, M_PI / 3);
+    Eigen::VectorXd a(families * m.numVertices()), b(a.size());
+    for (int i = 0; i < families; ++i) {
+      const Eigen::Vector3d dir(std::cos(i), std::sin(i), 0.2);
+      a.segment(i * m.numVertices(), m.numVertices()) = noisyPlanes(m, dir, o.width, 1 + i);
+      b.segment(i * m.numVertices(), m.numVertices()) = noisyPlanes(m, dir, o.width, 7 + i);
+    }
+    Eigen::VectorXd r, rFresh;
+    Eigen::SparseMatrix<double> J, JFresh;
+    kept.residuals(a, r, &J);
+    kept.residuals(b, r, &J);
+    fresh.residuals(b, rFresh, &JFresh);
+    ASSERT_EQ(J.nonZeros(), JFresh.nonZeros());
+    EXPECT_EQ((r - rFresh).norm(), 0.0);
+    const Eigen::SparseMatrix<double> D = J - JFresh;
+    EXPECT_LE(D.norm(), 1e-14 * JFresh.norm()) << families << " families";
+    EXPECT_GT(J.nonZeros(), 0);
+  }
+}
+
 TEST(LevelSet, WebGradientWithTheAngleTermMatchesFiniteDifferences) {
   const SurfaceMesh m = cutty();
   LevelSetOptions o;

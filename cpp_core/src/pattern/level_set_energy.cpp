@@ -3,6 +3,8 @@
 #include <Eigen/Sparse>
 #include <cmath>
 #include <limits>
+#include <mutex>
+#include <algorithm>
 
 #include "geopat/core/error.h"
 #include "geopat/pattern/pattern.h"
@@ -26,6 +28,73 @@ struct LevelSetEnergy::Impl {
   // rows of one family: [curvature | regularity | width], then the angle rows per pair
   int rowsPerFamily() const { return 2 * numInterior + mesh.numFaces(); }
   Impl(const SurfaceMesh& me, const LevelSetOptions& o) : mesh(me), opt(o) {}
+  // The Jacobian's pattern, the same at every phi (its entries come in the same order): the first
+  // evaluation sorts its triplets into it and finds each entry's slot among its values; later
+  // ones add their values into those slots, without triplets (at 31k vertices a web's were 2.7M,
+  // 43 MB a Jacobian).
+  mutable std::mutex patternMutex;
+  mutable Eigen::SparseMatrix<double> pattern;
+  mutable std::vector<Eigen::Index> slot;  // empty until the first evaluation with a Jacobian
+  class JacobianWriter;
+};
+
+// Where residuals() puts the Jacobian's entries: triplets the first time, slots afterwards.
+class LevelSetEnergy::Impl::JacobianWriter {
+ public:
+  JacobianWriter(const Impl& I, Eigen::SparseMatrix<double>* J, Eigen::Index rows, Eigen::Index cols,
+                 size_t expected)
+      : I_(I), J_(J), rows_(rows), cols_(cols) {
+    if (!J) return;
+    {
+      const std::lock_guard<std::mutex> lock(I.patternMutex);
+      first_ = I.slot.empty();
+    }
+    if (first_) {
+      T_.reserve(expected);
+      return;
+    }
+    const auto& P = I.pattern;
+    const bool same = J->rows() == P.rows() && J->cols() == P.cols() && J->isCompressed() &&
+                      J->nonZeros() == P.nonZeros() &&
+                      std::equal(P.outerIndexPtr(), P.outerIndexPtr() + P.cols() + 1, J->outerIndexPtr()) &&
+                      std::equal(P.innerIndexPtr(), P.innerIndexPtr() + P.nonZeros(), J->innerIndexPtr());
+    if (!same) *J = P;  // (else the caller's Jacobian of the last evaluation is reused)
+    values_ = J->valuePtr();
+    std::fill(values_, values_ + J->nonZeros(), 0.0);
+  }
+  void operator()(int row, int col, double value) {
+    if (values_)
+      values_[I_.slot[k_++]] += value;
+    else
+      T_.emplace_back(row, col, value);
+  }
+  void finish() {
+    if (!J_) return;
+    if (values_) {
+      if (k_ != I_.slot.size()) throw Error("the level-set Jacobian's pattern changed between evaluations");
+      return;
+    }
+    J_->resize(rows_, cols_);
+    J_->setFromTriplets(T_.begin(), T_.end());
+    const std::lock_guard<std::mutex> lock(I_.patternMutex);
+    if (!I_.slot.empty()) return;  // (another evaluation made it meanwhile)
+    std::vector<Eigen::Index> slot(T_.size());
+    const int* outer = J_->outerIndexPtr();
+    const int* inner = J_->innerIndexPtr();
+    for (size_t t = 0; t < T_.size(); ++t)
+      slot[t] = std::lower_bound(inner + outer[T_[t].col()], inner + outer[T_[t].col() + 1], T_[t].row()) - inner;
+    I_.pattern = *J_;
+    I_.slot = std::move(slot);
+  }
+
+ private:
+  const Impl& I_;
+  Eigen::SparseMatrix<double>* J_;
+  Eigen::Index rows_, cols_;
+  bool first_ = true;
+  std::vector<Eigen::Triplet<double>> T_;
+  double* values_ = nullptr;
+  size_t k_ = 0;
 };
 
 LevelSetEnergy::LevelSetEnergy(const SurfaceMesh& mesh, const LevelSetOptions& options, int families, double angle,
@@ -101,8 +170,8 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
   const int rpf = I.rowsPerFamily();
   const int angleRows = static_cast<int>(I.pairs.size()) * nf;
   r.setZero(m * rpf + angleRows);
-  std::vector<Eigen::Triplet<double>> T;
-  if (J) T.reserve(static_cast<size_t>(m) * (12 * nf + I.L.nonZeros()) + 6 * angleRows);
+  Impl::JacobianWriter T(I, J, m * rpf + angleRows, m * nv,
+                   static_cast<size_t>(m) * (12 * nf + I.L.nonZeros()) + 6 * angleRows);
   const double sqrtLambda = std::sqrt(I.opt.lambda * I.totalArea), sqrtNu = std::sqrt(I.opt.nu);
   std::vector<Eigen::Vector3d> X(static_cast<size_t>(m) * nf, Eigen::Vector3d::Zero());
   std::vector<double> gnorm(static_cast<size_t>(m) * nf, 0.0);
@@ -123,7 +192,7 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         if (row >= 0) r[r0 + row] += I.divC[3 * f + a].dot(x) / std::sqrt(I.vertexArea[F(f, a)]);
       }
       if (!J) continue;
-      for (int b = 0; b < 3; ++b) T.emplace_back(rW + f, i * nv + F(f, b), sw * x.dot(I.gradB[3 * f + b]));
+      for (int b = 0; b < 3; ++b) T(rW + f, i * nv + F(f, b), sw * x.dot(I.gradB[3 * f + b]));
       // (the Jacobian's pattern stays the same at every phi, so that its ordering is reused)
       for (int b = 0; b < 3; ++b) {
         // d x / d phi_b = (I - x x^T) gradB_b / |g|
@@ -133,7 +202,7 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         for (int a = 0; a < 3; ++a) {
           const int row = I.interiorRow[F(f, a)];
           if (row >= 0)
-            T.emplace_back(r0 + row, i * nv + F(f, b), I.divC[3 * f + a].dot(dx) / std::sqrt(I.vertexArea[F(f, a)]));
+            T(r0 + row, i * nv + F(f, b), I.divC[3 * f + a].dot(dx) / std::sqrt(I.vertexArea[F(f, a)]));
         }
       }
     }
@@ -146,7 +215,7 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         r[rReg + row] = s * Lphi[v];
         if (J)
           for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(I.L, v); it; ++it)
-            T.emplace_back(rReg + row, i * nv + static_cast<int>(it.col()), s * it.value());
+            T(rReg + row, i * nv + static_cast<int>(it.col()), s * it.value());
       }
     }
   }
@@ -166,15 +235,12 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         const Eigen::Vector3d& gb = I.gradB[3 * f + c];
         const double da = defined ? (Rxb.dot(gb) - xa.dot(gb) * Rxb.dot(xa)) / gnorm[a * nf + f] : 0.0;
         const double db = defined ? (RTxa.dot(gb) - xb.dot(gb) * RTxa.dot(xb)) / gnorm[b * nf + f] : 0.0;
-        T.emplace_back(r0 + f, a * nv + F(f, c), s * da);
-        T.emplace_back(r0 + f, b * nv + F(f, c), s * db);
+        T(r0 + f, a * nv + F(f, c), s * da);
+        T(r0 + f, b * nv + F(f, c), s * db);
       }
     }
   }
-  if (J) {
-    J->resize(r.size(), m * nv);
-    J->setFromTriplets(T.begin(), T.end());
-  }
+  T.finish();
 }
 
 LevelSetEnergy::Terms LevelSetEnergy::evaluate(const Eigen::VectorXd& phi, Eigen::VectorXd* grad) const {
