@@ -170,18 +170,28 @@ void vectorFieldTable() {
 // through the middle at W = 2/15: time to the default stop (relative decrease 1e-4), iterations,
 // factorisations, and the energy over the converged one's (1e-9, at most 200 iterations) where
 // that reference is affordable (to 31k vertices; at 100k it would take several minutes).
+// The webs' case: the monkey saddle of k x k vertices, two direction fields through its middle
+// at 90 degrees, W = 2/15.
+struct WebCase {
+  SurfaceMesh m;
+  std::vector<Eigen::VectorXd> phi0;
+  WebOptions o;
+};
+WebCase webCase(int k) {
+  WebCase w{makeMonkeySaddle(1.0, k - 1), {}, {}};
+  const double W = 2.0 / 15;
+  const SurfacePoint c = w.m.closestPoint(w.m.vertices().colwise().mean());
+  w.phi0 = {directionField(w.m, c, Eigen::Vector3d(1, 0.3, 0), W), directionField(w.m, c, Eigen::Vector3d(-0.3, 1, 0), W)};
+  w.o.levelSet.width = W;
+  return w;
+}
+
 void webTable() {
   std::printf("\n%-16s %7s %8s %5s %5s %12s %10s %10s %9s %7s %8s %5s %12s\n", "web (2 families)", "verts", "seconds",
               "its", "fact", "F", "conv_s", "F_conv", "F/F_conv", "nodes", "plain_s", "its", "F_plain");
   std::vector<double> n, t;
   for (int k : {100, 177, 317}) {
-    const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
-    const double W = 2.0 / 15;
-    const SurfacePoint c = m.closestPoint(m.vertices().colwise().mean());
-    const std::vector<Eigen::VectorXd> phi0 = {directionField(m, c, Eigen::Vector3d(1, 0.3, 0), W),
-                                               directionField(m, c, Eigen::Vector3d(-0.3, 1, 0), W)};
-    WebOptions o;
-    o.levelSet.width = W;
+    const auto [m, phi0, o] = webCase(k);
     const auto t0 = std::chrono::steady_clock::now();
     const WebResult w = webPattern(m, phi0, o);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -259,9 +269,38 @@ void threadsTable() {
   std::printf("teams_s: CHOLMOD's OpenMP teams on (GEOPAT_CHOLMOD_OPENMP=1); serial_s: the default; ratio: serial / teams.\n");
 }
 
+// A web's two fields' factorisations and solves side by side on two threads (OpenBLAS on one
+// thread each) against one after the other (OpenBLAS on its own threads): the same webs as the
+// web table, to the default stop, alternated, best of two (one each at 100k).
+void sideBySideTable() {
+  std::printf("\n%-40s %8s %10s %10s %7s %6s\n", "web's blocks side by side", "verts", "serial_s", "side_s", "ratio",
+              "its");
+  for (int k : {100, 177, 317}) {
+    const auto [m, phi0, o] = webCase(k);
+    double out[2] = {1e30, 1e30};
+    int its[2] = {0, 0};
+    for (int rep = 0; rep < (k > 200 ? 1 : 2); ++rep)
+      for (int side = 0; side < 2; ++side) {
+        setSideBySide(side == 1);
+        const auto t0 = std::chrono::steady_clock::now();
+        its[side] = webPattern(m, phi0, o).fields.iterations;
+        out[side] = std::min(out[side], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+    setSideBySide(true);
+    std::printf("%-40s %8d %10.2f %10.2f %6.2fx %3d/%d\n", "web, monkey saddle", m.numVertices(), out[0], out[1],
+                out[1] / out[0], its[0], its[1]);
+  }
+  std::printf("serial_s: the blocks one after the other; side_s: side by side (the default); ratio: side / serial;\n"
+              "its: iterations each way (the solves' round-off differs).\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "side-by-side") {  // that table alone
+    sideBySideTable();
+    return 0;
+  }
   if (argc > 1 && std::string(argv[1]) == "vector-field") {  // that table alone
     vectorFieldTable();
     return 0;
@@ -325,5 +364,6 @@ int main(int argc, char** argv) {
   vectorFieldTable();
   webTable();
   threadsTable();
+  sideBySideTable();
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include "geopat/core/error.h"
 #include "geopat/core/progress.h"
@@ -281,6 +282,44 @@ TEST(SerialOpenMP, OneThreadOnTheGuardsThreadWhileItIsAliveThenTheSettingFromBef
   EXPECT_EQ(openMPActiveLevels(), before);
 }
 
+// OpenBLAS on one thread while a SerialBlas lives, nested or on another thread; its count from
+// before restored after the last; runSideBySide running every item once, on more than one thread
+// where the machine has the cores, OpenBLAS then on one thread, and rethrowing what an item threw.
+TEST(SerialBlas, OneThreadWhileAnyGuardLivesAndSideBySideWorkRunsEachItemOnce) {
+  const int before = blasThreads();
+  ASSERT_GE(before, 1) << "Debian's CHOLMOD loads OpenBLAS: its thread count should be found";
+  {
+    const SerialBlas a;
+    EXPECT_EQ(blasThreads(), 1);
+    std::thread t([] {
+      const SerialBlas b;
+      EXPECT_EQ(blasThreads(), 1);
+    });
+    t.join();
+    EXPECT_EQ(blasThreads(), 1);  // (a is still alive)
+  }
+  EXPECT_EQ(blasThreads(), before);
+  std::vector<std::atomic<int>> ran(7);
+  std::vector<int> blasIn(7, -1);
+  std::vector<std::thread::id> on(7);
+  runSideBySide(7, [&](int i) {
+    ++ran[i];
+    blasIn[i] = blasThreads();
+    on[i] = std::this_thread::get_id();
+  });
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(ran[i], 1) << i;
+  EXPECT_EQ(on[0], std::this_thread::get_id());
+  if (std::thread::hardware_concurrency() > 1) {
+    EXPECT_NE(on[1], std::this_thread::get_id());
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(blasIn[i], 1) << i;
+  }
+  EXPECT_EQ(blasThreads(), before);
+  EXPECT_THROW(runSideBySide(3, [](int i) {
+                 if (i == 1) throw InvalidInput("item 1");
+               }),
+               InvalidInput);
+  EXPECT_EQ(blasThreads(), before);
+}
 
 // Work that cannot check for Cancel itself (a sparse factorisation) runs on a thread of its own
 // while the caller asks its scope: a Cancel goes on at once, the work runs to its end in the

@@ -5,6 +5,8 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <memory>
+#include <mutex>
+#include <vector>
 #include <string>
 
 #include "geopat/core/error.h"
@@ -17,9 +19,15 @@ namespace {
 
 using Factor = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>;
 
-// A Cholesky factor of a nearby matrix as the preconditioner of Eigen's conjugate gradients.
+// A solver of the damped system or of a matrix near it, from Cholesky factors.
+struct Solver {
+  virtual ~Solver() = default;
+  virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
+};
+
+// A Solver as the preconditioner of Eigen's conjugate gradients.
 struct FactorPreconditioner {
-  const Factor* factor = nullptr;
+  const Solver* factor = nullptr;
   FactorPreconditioner() = default;
   template <typename M>
   explicit FactorPreconditioner(const M&) {}
@@ -49,14 +57,6 @@ void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
     throw Error("CHOLMOD could not analyse the least-squares system (status " + std::to_string(c.status) + ")");
 }
 
-// The part of A inside the diagonal blocks of `blocks` equal contiguous ranges of its unknowns.
-Eigen::SparseMatrix<double> blockDiagonal(const Eigen::SparseMatrix<double>& A, int blocks) {
-  const Eigen::Index size = (A.rows() + blocks - 1) / blocks;
-  Eigen::SparseMatrix<double> P = A;
-  P.prune([size](Eigen::Index i, Eigen::Index j, double) { return i / size == j / size; });
-  return P;
-}
-
 // An inexact solve of A d = rhs by conjugate gradients preconditioned with a Cholesky factor (of
 // A at a smaller damping, of an earlier iteration's matrix, or of A's diagonal blocks).
 struct Inexact {
@@ -65,7 +65,7 @@ struct Inexact {
   int iterations = 0;
 };
 
-Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& rhs, const Factor& factor,
+Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& rhs, const Solver& factor,
                            int most, double tolerance) {
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
   cg.setMaxIterations(most);
@@ -81,9 +81,13 @@ Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::Ve
 
 // The factorisation of A into llt (its symbolic analysis first when the pattern is new), with
 // CHOLMOD's OpenMP teams on one thread beside OpenBLAS's.
-void factorise(Factor& llt, const Eigen::SparseMatrix<double>& A, bool analyseFirst) {
+void factorInto(Factor& llt, const Eigen::SparseMatrix<double>& A, bool analyseFirst) {
   const SerialOpenMP serial;
-  if (analyseFirst) analyse(llt, A);
+  if (analyseFirst) {  // (one at a time: METIS's orderings, of a web's blocks side by side)
+    static std::mutex analysing;
+    const std::lock_guard<std::mutex> lock(analysing);
+    analyse(llt, A);
+  }
   llt.factorize(A);
 }
 
@@ -107,6 +111,52 @@ void extrapolate(const ResidualFunction& residuals, Eigen::VectorXd& x, const Ei
   ++rep.extrapolations;
 }
 
+// The factor of the whole matrix.
+struct WholeFactor : Solver {
+  Factor llt;
+  Eigen::Index analysed = -1;  // the pattern's entries at the symbolic analysis
+  bool factorise(const Eigen::SparseMatrix<double>& A) {
+    const bool again = A.nonZeros() != analysed;
+    factorInto(llt, A, again);
+    analysed = A.nonZeros();
+    return llt.info() == Eigen::Success;
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const override { return llt.solve(b); }
+};
+
+// The factors of the matrix's diagonal blocks (equal contiguous ranges of the unknowns: a web's
+// fields), each of its own block, factorised and solved side by side (runSideBySide).
+struct BlockFactors : Solver {
+  std::vector<std::unique_ptr<Factor>> llt;
+  std::vector<Eigen::Index> analysed;
+  Eigen::Index size = 0;
+  explicit BlockFactors(int blocks) : analysed(blocks, -1) {
+    for (int i = 0; i < blocks; ++i) llt.push_back(std::make_unique<Factor>());
+  }
+  Eigen::Index length(int i, Eigen::Index n) const { return std::min(size, n - i * size); }
+  bool factorise(const Eigen::SparseMatrix<double>& A) {
+    const int blocks = static_cast<int>(llt.size());
+    size = (A.rows() + blocks - 1) / blocks;
+    std::vector<char> ok(blocks, 0);
+    runSideBySide(blocks, [&](int i) {
+      const Eigen::SparseMatrix<double> P = A.block(i * size, i * size, length(i, A.rows()), length(i, A.rows()));
+      const bool again = P.nonZeros() != analysed[i];
+      factorInto(*llt[i], P, again);
+      analysed[i] = P.nonZeros();
+      ok[i] = llt[i]->info() == Eigen::Success;
+    });
+    return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const override {
+    Eigen::VectorXd x(b.size());
+    runSideBySide(static_cast<int>(llt.size()), [&](int i) {
+      const Eigen::Index n = length(i, b.size());
+      x.segment(i * size, n) = llt[i]->solve(b.segment(i * size, n));
+    });
+    return x;
+  }
+};
+
 }  // namespace
 
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
@@ -119,9 +169,9 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   rep.initial = F;
   rep.evaluations = 1;
   // shared with the factorisation's thread, which a Cancel leaves running (runCancellably)
-  auto llt = std::make_shared<Factor>(), lltBlocks = std::make_shared<Factor>();
-  std::shared_ptr<Factor> last = llt;  // the factor made last (of the whole matrix or its blocks)
-  Eigen::Index analysed = -1, analysedBlocks = -1;
+  auto llt = std::make_shared<WholeFactor>();
+  auto lltBlocks = std::make_shared<BlockFactors>(std::max(1, o.blocks));
+  std::shared_ptr<const Solver> last = llt;  // the factor made last (of the whole matrix or its blocks)
   int blockFailures = 0;
   double factoredMu = 0;  // the damping of the matrix llt holds a factor of...
   int factoredIt = -1;    // ...and the iteration whose J^T J it was
@@ -170,16 +220,12 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         }
       }
       if (!solved && o.blocks > 1 && blockFailures < 2) {
-        auto P = std::make_shared<Eigen::SparseMatrix<double>>(blockDiagonal(*A, o.blocks));
-        const bool analyse_ = P->nonZeros() != analysedBlocks;
         auto out = std::make_shared<Inexact>();
-        // the blocks' factor (a web's fields apart: each a level set's system), then conjugate
-        // gradients on the whole system with it (1-4 steps on the saddles' webs)
-        runCancellably([lltBlocks, P, A, analyse_, out, rhs] {
-          factorise(*lltBlocks, *P, analyse_);
-          if (lltBlocks->info() == Eigen::Success) *out = conjugateGradients(*A, *rhs, *lltBlocks, 30, 1e-6);
+        // the blocks' factors (a web's fields apart: each a level set's system), then conjugate
+        // gradients on the whole system with them (1-4 steps on the saddles' webs)
+        runCancellably([lltBlocks, A, out, rhs] {
+          if (lltBlocks->factorise(*A)) *out = conjugateGradients(*A, *rhs, *lltBlocks, 30, 1e-6);
         });
-        analysedBlocks = P->nonZeros();
         ++rep.factorizations;
         ++rep.blockFactorizations;
         if (out->converged) {
@@ -194,12 +240,11 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         }
       }
       if (!solved) {
-        const bool analyse_ = A->nonZeros() != analysed;
         // (a sparse factorisation does not check for Cancel)
-        runCancellably([llt, A, analyse_] { factorise(*llt, *A, analyse_); });
-        analysed = A->nonZeros();
+        auto ok = std::make_shared<bool>(false);
+        runCancellably([llt, A, ok] { *ok = llt->factorise(*A); });
         ++rep.factorizations;
-        if (llt->info() != Eigen::Success) {
+        if (!*ok) {
           factoredIt = -1;
           mu *= 10;
           continue;

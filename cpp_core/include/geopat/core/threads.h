@@ -1,5 +1,6 @@
 // How the core's sparse factorisations share the machine's cores.
 #pragma once
+#include <functional>
 
 namespace geopat {
 
@@ -29,5 +30,34 @@ void setSerialOpenMP(bool on);
 
 /// The calling thread's OpenMP max-active-levels (-1 where no OpenMP runtime is loaded).
 int openMPActiveLevels();
+
+/// While one of these is alive, OpenBLAS runs each call on the thread that makes it (its thread
+/// count 1, a process-wide setting), then the count from before is restored when the last of
+/// them (nested or on other threads) ends. The core opens one where it runs factorisations side
+/// by side on threads of its own (a web's fields): OpenBLAS's pool serves one parallel call at a
+/// time, and two CHOLMOD factorisations side by side took 2.5-3.5x as long as one after the
+/// other; with OpenBLAS on one thread, 0.40-0.75x (level-set systems of 31k and 100k vertices,
+/// 2 cores). A no-op where OpenBLAS is not loaded (the reference BLAS has no threads).
+class SerialBlas {
+ public:
+  SerialBlas();
+  ~SerialBlas();
+  SerialBlas(const SerialBlas&) = delete;
+  SerialBlas& operator=(const SerialBlas&) = delete;
+};
+
+/// OpenBLAS's thread count (-1 where OpenBLAS is not loaded).
+int blasThreads();
+
+/// Runs work(0) ... work(n - 1), side by side on up to the machine's cores (the first on the
+/// calling thread), each thread's OpenMP teams on one thread (SerialOpenMP) and, when more than
+/// one runs at once, OpenBLAS's too (SerialBlas). The first exception thrown is rethrown after
+/// all have ended.
+void runSideBySide(int n, const std::function<void(int)>& work);
+
+/// Whether runSideBySide uses more than the calling thread (yes by default; `make bench` turns
+/// it off for its baseline: the same items one after the other, OpenBLAS on its own threads).
+bool sideBySide();
+void setSideBySide(bool on);
 
 }  // namespace geopat
