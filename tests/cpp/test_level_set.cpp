@@ -316,6 +316,41 @@ TEST(LeastSquares, RosenbrockReachesItsMinimumReusingTheFactor) {
   EXPECT_LT(rep.factorizations, rep.iterations + 4);  // ...not refactorised
 }
 
+// A linear least-squares problem whose Jacobian's pattern changes between evaluations (an
+// explicit zero added at every other one): J^T J is made again for each new pattern, and the
+// minimiser reaches the normal equations' solution (a dense QR's) to round-off.
+TEST(LeastSquares, AJacobianWhosePatternChangesStillGivesTheLeastSquaresSolution) {
+  const int rows = 60, n = 20;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(rows, n);
+  for (int i = 0; i < rows; ++i)
+    for (int k = 0; k < 3; ++k) A(i, (i + 7 * k) % n) = U(rng);
+  Eigen::VectorXd b(rows);
+  for (int i = 0; i < rows; ++i) b[i] = U(rng);
+  int calls = 0;
+  const ResidualFunction linear = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::SparseMatrix<double>* J) {
+    r = A * x - b;
+    if (!J) return;
+    std::vector<Eigen::Triplet<double>> T;
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < n; ++j)
+        if (A(i, j) != 0) T.emplace_back(i, j, A(i, j));
+    if (calls++ % 2 == 1) T.emplace_back(calls % rows, (calls * 3 + 1) % n, 0.0);  // (a structural zero)
+    J->resize(rows, n);
+    J->setFromTriplets(T.begin(), T.end());
+  };
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  LeastSquaresOptions o;
+  o.relativeTolerance = 1e-15;
+  o.maxIterations = 20;
+  o.reuseFactor = 0;
+  const LeastSquaresReport rep = levenbergMarquardt(linear, x, o);
+  const Eigen::VectorXd exact = A.colPivHouseholderQr().solve(b);
+  EXPECT_GE(calls, 3);
+  EXPECT_LT((x - exact).norm(), 1e-8 * exact.norm()) << rep.iterations << " iterations";
+}
+
 // An earlier iteration's factor as the preconditioner of conjugate gradients (reuseFactor) on
 // the level-set energy of a 10k-vertex monkey saddle at W = 2/15, from planes across a direction:
 // the same minimum to 1e-4 of F as with a factorisation every iteration, F never rising, and most

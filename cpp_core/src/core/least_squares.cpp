@@ -157,6 +157,92 @@ struct BlockFactors : Solver {
   }
 };
 
+// J^T J (both triangles) on J's pattern: for an unchanged pattern (the residual functions' Jacobians
+// keep theirs) J's rows and J^T J's pattern are found once, then each product is a numeric pass,
+// its columns shared between the cores (runSideBySide); a new pattern is found again.
+class NormalMatrix {
+ public:
+  const Eigen::SparseMatrix<double>& of(const Eigen::SparseMatrix<double>& J) {
+    if (!samePattern(J)) analyse(J);
+    for (size_t k = 0; k < fromColumn_.size(); ++k) rowValue_[k] = J.valuePtr()[fromColumn_[k]];
+    const Eigen::Index n = J.cols();
+    const int parts = 2;
+    runSideBySide(parts, [&](int part) {
+      std::vector<double> w(n, 0.0);
+      const int* outer = JtJ_.outerIndexPtr();
+      const int* inner = JtJ_.innerIndexPtr();
+      double* out = JtJ_.valuePtr();
+      for (Eigen::Index b = part * n / parts; b < (part + 1) * n / parts; ++b) {
+        for (int e = J.outerIndexPtr()[b]; e < J.outerIndexPtr()[b + 1]; ++e) {
+          const int r = J.innerIndexPtr()[e];
+          const double v = J.valuePtr()[e];
+          for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) w[rowColumn_[k]] += v * rowValue_[k];
+        }
+        for (int k = outer[b]; k < outer[b + 1]; ++k) {
+          out[k] = w[inner[k]];
+          w[inner[k]] = 0;
+        }
+      }
+    });
+    return JtJ_;
+  }
+
+ private:
+  bool samePattern(const Eigen::SparseMatrix<double>& J) const {
+    return J.isCompressed() && J.rows() == rows_ && J.cols() == static_cast<Eigen::Index>(outer_.size()) - 1 &&
+           J.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
+           std::equal(outer_.begin(), outer_.end(), J.outerIndexPtr()) &&
+           std::equal(inner_.begin(), inner_.end(), J.innerIndexPtr());
+  }
+  void analyse(const Eigen::SparseMatrix<double>& J0) {
+    Eigen::SparseMatrix<double> J = J0;
+    J.makeCompressed();
+    rows_ = J.rows();
+    const Eigen::Index n = J.cols();
+    outer_.assign(J.outerIndexPtr(), J.outerIndexPtr() + n + 1);
+    inner_.assign(J.innerIndexPtr(), J.innerIndexPtr() + J.nonZeros());
+    // J's rows: for each entry of row r its column and the index of its value in J
+    rowStart_.assign(rows_ + 1, 0);
+    for (int e : inner_) ++rowStart_[e + 1];
+    for (Eigen::Index r = 0; r < rows_; ++r) rowStart_[r + 1] += rowStart_[r];
+    rowColumn_.resize(inner_.size());
+    fromColumn_.resize(inner_.size());
+    rowValue_.resize(inner_.size());
+    std::vector<int> next(rowStart_.begin(), rowStart_.end() - 1);
+    for (Eigen::Index b = 0; b < n; ++b)
+      for (int e = outer_[b]; e < outer_[b + 1]; ++e) {
+        const int k = next[inner_[e]]++;
+        rowColumn_[k] = static_cast<int>(b);
+        fromColumn_[k] = e;
+      }
+    // J^T J's pattern: column b holds every column that shares a row with b
+    std::vector<int> mark(n, -1), outer(n + 1, 0), inner;
+    for (Eigen::Index b = 0; b < n; ++b) {
+      const size_t start = inner.size();
+      for (int e = outer_[b]; e < outer_[b + 1]; ++e) {
+        const int r = inner_[e];
+        for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k)
+          if (mark[rowColumn_[k]] != b) {
+            mark[rowColumn_[k]] = static_cast<int>(b);
+            inner.push_back(rowColumn_[k]);
+          }
+      }
+      std::sort(inner.begin() + start, inner.end());
+      outer[b + 1] = static_cast<int>(inner.size());
+    }
+    JtJ_ = Eigen::SparseMatrix<double>(n, n);
+    JtJ_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), JtJ_.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), JtJ_.innerIndexPtr());
+  }
+
+  Eigen::Index rows_ = -1;
+  std::vector<int> outer_, inner_;                          // J's pattern
+  std::vector<int> rowStart_, rowColumn_, fromColumn_;      // J's rows
+  std::vector<double> rowValue_;
+  Eigen::SparseMatrix<double> JtJ_;
+};
+
 }  // namespace
 
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
@@ -178,8 +264,9 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
   // an earlier iteration's factor as preconditioner: after it fails, not tried again for 1, 2, 4...
   // iterations (on the cyclide it seldom works, on the saddles it saves two factorisations in three)
   int nextStale = 0, backoff = 1;
+  NormalMatrix normal;
   for (int it = 0; it < o.maxIterations; ++it) {
-    const Eigen::SparseMatrix<double> JtJ = J.transpose() * J;
+    const Eigen::SparseMatrix<double>& JtJ = normal.of(J);
     const Eigen::VectorXd g = J.transpose() * r;
     const auto rhs = std::make_shared<const Eigen::VectorXd>(-g);  // (shared with the solves' threads)
     const Eigen::VectorXd diag = JtJ.diagonal();
