@@ -166,10 +166,6 @@ void vectorFieldTable() {
       std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
 }
 
-// Geodesic webs (two families, 90 degrees) on the monkey saddles, from two direction fields
-// through the middle at W = 2/15: time to the default stop (relative decrease 1e-4), iterations,
-// factorisations, and the energy over the converged one's (1e-9, at most 200 iterations) where
-// that reference is affordable (to 31k vertices; at 100k it would take several minutes).
 // The webs' case: the monkey saddle of k x k vertices, two direction fields through its middle
 // at 90 degrees, W = 2/15.
 struct WebCase {
@@ -186,6 +182,10 @@ WebCase webCase(int k) {
   return w;
 }
 
+// Geodesic webs (two families, 90 degrees) on the monkey saddles, from two direction fields
+// through the middle at W = 2/15: time to the default stop (relative decrease 1e-4), iterations,
+// factorisations, and the energy over the converged one's (1e-9, at most 200 iterations) where
+// that reference is affordable (to 31k vertices; at 100k it would take several minutes).
 void webTable() {
   std::printf("\n%-16s %7s %8s %5s %5s %12s %10s %10s %9s %7s %8s %5s %12s\n", "web (2 families)", "verts", "seconds",
               "its", "fact", "F", "conv_s", "F_conv", "F/F_conv", "nodes", "plain_s", "its", "F_plain");
@@ -227,20 +227,25 @@ void webTable() {
 // CHOLMOD's OpenMP teams (Debian's build: 4 threads) beside OpenBLAS's threads, against the
 // core's default that runs them on one thread (SerialOpenMP) around its factorisations: the
 // same work both ways, alternated, best of two each. The factors are the same.
+// The same work with a switch off and on (set(false), set(true)), alternated, the best of `reps`
+// runs each way; the switch is left on (the core's default).
+template <typename Set, typename Work>
+std::pair<double, double> alternated(Set set, Work work, int reps = 2) {
+  double out[2] = {1e30, 1e30};
+  for (int rep = 0; rep < reps; ++rep)
+    for (int on = 0; on < 2; ++on) {
+      set(on == 1);
+      const auto t0 = std::chrono::steady_clock::now();
+      work(on);
+      out[on] = std::min(out[on], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  set(true);
+  return {out[0], out[1]};
+}
+
 void threadsTable() {
   std::printf("\n%-40s %8s %10s %10s %7s\n", "CHOLMOD's OpenMP teams", "size", "teams_s", "serial_s", "ratio");
-  const auto best = [](const auto& work) {
-    double out[2] = {1e30, 1e30};
-    for (int rep = 0; rep < 2; ++rep)
-      for (int serial = 0; serial < 2; ++serial) {
-        setSerialOpenMP(serial == 1);
-        const auto t0 = std::chrono::steady_clock::now();
-        work();
-        out[serial] = std::min(out[serial], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
-    setSerialOpenMP(true);
-    return std::make_pair(out[0], out[1]);
-  };
+  const auto best = [](const auto& work) { return alternated(setSerialOpenMP, [&](int) { work(); }); };
   for (int k : {100, 177}) {
     const SurfaceMesh m = makeMonkeySaddle(1.0, k - 1);
     const Eigen::MatrixX3d start = projectedDirections(m, Eigen::Vector3d(1, 0.3, 0));
@@ -276,19 +281,12 @@ void sideBySideTable() {
   std::printf("\n%-40s %8s %10s %10s %7s %6s\n", "web's blocks side by side", "verts", "serial_s", "side_s", "ratio",
               "its");
   for (int k : {100, 177, 317}) {
-    const auto [m, phi0, o] = webCase(k);
-    double out[2] = {1e30, 1e30};
+    const WebCase w = webCase(k);
     int its[2] = {0, 0};
-    for (int rep = 0; rep < (k > 200 ? 1 : 2); ++rep)
-      for (int side = 0; side < 2; ++side) {
-        setSideBySide(side == 1);
-        const auto t0 = std::chrono::steady_clock::now();
-        its[side] = webPattern(m, phi0, o).fields.iterations;
-        out[side] = std::min(out[side], std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      }
-    setSideBySide(true);
-    std::printf("%-40s %8d %10.2f %10.2f %6.2fx %3d/%d\n", "web, monkey saddle", m.numVertices(), out[0], out[1],
-                out[1] / out[0], its[0], its[1]);
+    const auto [serial, side] = alternated(
+        setSideBySide, [&](int on) { its[on] = webPattern(w.m, w.phi0, w.o).fields.iterations; }, k > 200 ? 1 : 2);
+    std::printf("%-40s %8d %10.2f %10.2f %6.2fx %3d/%d\n", "web, monkey saddle", w.m.numVertices(), serial, side,
+                side / serial, its[0], its[1]);
   }
   std::printf("serial_s: the blocks one after the other; side_s: side by side (the default); ratio: side / serial;\n"
               "its: iterations each way (the solves' round-off differs).\n");
@@ -297,26 +295,17 @@ void sideBySideTable() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string(argv[1]) == "side-by-side") {  // that table alone
-    sideBySideTable();
-    return 0;
-  }
-  if (argc > 1 && std::string(argv[1]) == "vector-field") {  // that table alone
-    vectorFieldTable();
-    return 0;
-  }
-  if (argc > 1 && std::string(argv[1]) == "default-stop") {  // that table alone
-    defaultStopTable();
-    return 0;
-  }
-  if (argc > 1 && std::string(argv[1]) == "web") {  // that table alone
-    webTable();
-    return 0;
-  }
-  if (argc > 1 && std::string(argv[1]) == "threads") {  // that table alone
-    threadsTable();
-    return 0;
-  }
+  // one table alone: geopat_bench_level_set <name>
+  const std::pair<const char*, void (*)()> alone[] = {{"default-stop", defaultStopTable},
+                                                      {"vector-field", vectorFieldTable},
+                                                      {"web", webTable},
+                                                      {"threads", threadsTable},
+                                                      {"side-by-side", sideBySideTable}};
+  for (const auto& [name, table] : alone)
+    if (argc > 1 && std::string(argv[1]) == name) {
+      table();
+      return 0;
+    }
   std::printf("%-22s %7s %-12s %9s %12s %12s %10s %s\n", "mesh", "verts", "solver", "budget_s", "F_reached",
               "GN_s_to_it", "ratio", "note");
   struct Case {

@@ -237,11 +237,13 @@ TEST(LevelSet, DefaultStopLiesWithinAPercentOfTheConvergedEnergy) {
 }
 
 // On the parabolic cyclide at W = 1.5, from planes across (1, 0.3, 0) through its middle, the
-// 12th step lowered F by less than the tolerance of F, and by about a hundredth of what its model
-// foresaw: the stop then (before 2026-12-21) left F at 56.43, 9 % above the minimum the energy
-// still falls to (51.80). A badly foreseen step is no sign of convergence: after the default stop,
-// 40 more iterations at tolerance 1e-9 lower F by less than 1 %.
-TEST(LevelSet, ABadlyForeseenStepDoesNotStopTheMinimiser) {
+// damping was lowered 3 times after every accepted step, however badly the model had foreseen
+// it, down to 6e-12 at the 12th iteration; its 12 tries, each damping 4 times the last, then
+// found no lower F, which counted as converged: F = 56.43 (before 2026-12-21), 9 % above the
+// minimum the energy still falls to (51.80). The damping now follows the gain ratio (raised after
+// a step with less than a quarter of the model's decrease): after the default stop, 40 more
+// iterations at tolerance 1e-9 lower F by less than 1 %.
+TEST(LevelSet, TheDampingFollowsTheGainSoTheMinimiserDoesNotStopEarly) {
   const SurfaceMesh m = readMesh(std::string(GEOPAT_TEST_DATA) + "/parabolic_cyclide.off");
   const double W = 1.5;
   const Eigen::VectorXd phi0 = planesAcross(m, W);

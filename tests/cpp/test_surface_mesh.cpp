@@ -288,6 +288,7 @@ TEST(SerialOpenMP, OneThreadOnTheGuardsThreadWhileItIsAliveThenTheSettingFromBef
 TEST(SerialBlas, OneThreadWhileAnyGuardLivesAndSideBySideWorkRunsEachItemOnce) {
   const int before = blasThreads();
   ASSERT_GE(before, 1) << "Debian's CHOLMOD loads OpenBLAS: its thread count should be found";
+  if (before == 1) GTEST_SKIP() << "OpenBLAS runs on one thread already (OPENBLAS_NUM_THREADS=1?): nothing to see";
   {
     const SerialBlas a;
     EXPECT_EQ(blasThreads(), 1);

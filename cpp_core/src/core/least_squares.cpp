@@ -11,6 +11,7 @@
 
 #include "geopat/core/error.h"
 #include "geopat/core/progress.h"
+#include "geopat/core/sparse_pattern.h"
 #include "geopat/core/threads.h"
 
 namespace geopat {
@@ -162,8 +163,14 @@ struct BlockFactors : Solver {
 // its columns shared between the cores (runSideBySide); a new pattern is found again.
 class NormalMatrix {
  public:
-  const Eigen::SparseMatrix<double>& of(const Eigen::SparseMatrix<double>& J) {
-    if (!samePattern(J)) analyse(J);
+  const Eigen::SparseMatrix<double>& of(const Eigen::SparseMatrix<double>& J0) {
+    Eigen::SparseMatrix<double> compressed;  // (the passes below read J's compressed arrays)
+    if (!J0.isCompressed()) {
+      compressed = J0;
+      compressed.makeCompressed();
+    }
+    const Eigen::SparseMatrix<double>& J = J0.isCompressed() ? J0 : compressed;
+    if (!hasPattern(J, rows_, static_cast<Eigen::Index>(outer_.size()) - 1, outer_.data(), inner_.data())) analyse(J);
     for (size_t k = 0; k < fromColumn_.size(); ++k) rowValue_[k] = J.valuePtr()[fromColumn_[k]];
     const Eigen::Index n = J.cols();
     const int parts = 2;
@@ -188,15 +195,7 @@ class NormalMatrix {
   }
 
  private:
-  bool samePattern(const Eigen::SparseMatrix<double>& J) const {
-    return J.isCompressed() && J.rows() == rows_ && J.cols() == static_cast<Eigen::Index>(outer_.size()) - 1 &&
-           J.nonZeros() == static_cast<Eigen::Index>(inner_.size()) &&
-           std::equal(outer_.begin(), outer_.end(), J.outerIndexPtr()) &&
-           std::equal(inner_.begin(), inner_.end(), J.innerIndexPtr());
-  }
-  void analyse(const Eigen::SparseMatrix<double>& J0) {
-    Eigen::SparseMatrix<double> J = J0;
-    J.makeCompressed();
+  void analyse(const Eigen::SparseMatrix<double>& J) {  // (compressed)
     rows_ = J.rows();
     const Eigen::Index n = J.cols();
     outer_.assign(J.outerIndexPtr(), J.outerIndexPtr() + n + 1);
@@ -237,8 +236,8 @@ class NormalMatrix {
   }
 
   Eigen::Index rows_ = -1;
-  std::vector<int> outer_, inner_;                          // J's pattern
-  std::vector<int> rowStart_, rowColumn_, fromColumn_;      // J's rows
+  std::vector<int> outer_{0}, inner_;                  // J's pattern (none yet: no columns)
+  std::vector<int> rowStart_, rowColumn_, fromColumn_;  // J's rows
   std::vector<double> rowValue_;
   Eigen::SparseMatrix<double> JtJ_;
 };

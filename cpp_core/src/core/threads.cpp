@@ -38,6 +38,7 @@ struct SetGet {
     }
   }
 };
+
 const SetGet& openMP() {
   static const SetGet o({"libgomp.so.1"}, "omp_set_max_active_levels", "omp_get_max_active_levels");
   return o;
@@ -60,6 +61,8 @@ const SetGet& openBlas() {
 // the SerialBlas guards alive, and OpenBLAS's count before the first of them
 std::mutex blasMutex;
 int blasGuards = 0, blasSaved = -1;
+
+std::atomic<bool> sideBySideOn{true};
 
 }  // namespace
 
@@ -84,10 +87,6 @@ int blasThreads() {
   const SetGet& o = openBlas();
   return o.get ? o.get() : -1;
 }
-
-namespace {
-std::atomic<bool> sideBySideOn{true};
-}  // namespace
 
 bool sideBySide() { return sideBySideOn.load(); }
 

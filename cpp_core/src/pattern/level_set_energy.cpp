@@ -2,11 +2,12 @@
 
 #include <Eigen/Sparse>
 #include <cmath>
+#include <algorithm>
 #include <limits>
 #include <mutex>
-#include <algorithm>
 
 #include "geopat/core/error.h"
+#include "geopat/core/sparse_pattern.h"
 #include "geopat/pattern/pattern.h"
 
 namespace geopat {
@@ -30,8 +31,8 @@ struct LevelSetEnergy::Impl {
   Impl(const SurfaceMesh& me, const LevelSetOptions& o) : mesh(me), opt(o) {}
   // The Jacobian's pattern, the same at every phi (its entries come in the same order): the first
   // evaluation sorts its triplets into it and finds each entry's slot among its values; later
-  // ones add their values into those slots, without triplets (at 31k vertices a web's were 2.7M,
-  // 43 MB a Jacobian).
+  // ones add their values into those slots, without triplets (a web at 31k vertices: 2.27M
+  // triplets, 36 MB, for the Jacobian's 1.6M entries).
   mutable std::mutex patternMutex;
   mutable Eigen::SparseMatrix<double> pattern;
   mutable std::vector<Eigen::Index> slot;  // empty until the first evaluation with a Jacobian
@@ -45,28 +46,28 @@ class LevelSetEnergy::Impl::JacobianWriter {
                  size_t expected)
       : I_(I), J_(J), rows_(rows), cols_(cols) {
     if (!J) return;
+    bool first;
     {
       const std::lock_guard<std::mutex> lock(I.patternMutex);
-      first_ = I.slot.empty();
+      first = I.slot.empty();
     }
-    if (first_) {
+    if (first) {
       T_.reserve(expected);
       return;
     }
     const auto& P = I.pattern;
-    const bool same = J->rows() == P.rows() && J->cols() == P.cols() && J->isCompressed() &&
-                      J->nonZeros() == P.nonZeros() &&
-                      std::equal(P.outerIndexPtr(), P.outerIndexPtr() + P.cols() + 1, J->outerIndexPtr()) &&
-                      std::equal(P.innerIndexPtr(), P.innerIndexPtr() + P.nonZeros(), J->innerIndexPtr());
-    if (!same) *J = P;  // (else the caller's Jacobian of the last evaluation is reused)
+    // (the caller's Jacobian of the last evaluation is reused where it has the pattern)
+    if (!hasPattern(*J, P.rows(), P.cols(), P.outerIndexPtr(), P.innerIndexPtr())) *J = P;
     values_ = J->valuePtr();
     std::fill(values_, values_ + J->nonZeros(), 0.0);
   }
   void operator()(int row, int col, double value) {
-    if (values_)
+    if (values_) {
+      if (k_ == I_.slot.size()) throw Error("the level-set Jacobian's pattern changed between evaluations");
       values_[I_.slot[k_++]] += value;
-    else
+    } else {
       T_.emplace_back(row, col, value);
+    }
   }
   void finish() {
     if (!J_) return;
@@ -91,7 +92,6 @@ class LevelSetEnergy::Impl::JacobianWriter {
   const Impl& I_;
   Eigen::SparseMatrix<double>* J_;
   Eigen::Index rows_, cols_;
-  bool first_ = true;
   std::vector<Eigen::Triplet<double>> T_;
   double* values_ = nullptr;
   size_t k_ = 0;

@@ -62,11 +62,12 @@ struct LeastSquaresReport {
 
 /// Levenberg-Marquardt: (J^T J + mu diag(J^T J)) d = -J^T r with a supernodal Cholesky
 /// factorisation (CHOLMOD; the ordering, METIS's, is computed once; see reuseFactor), up to three
-/// shortened steps along d (parabolic interpolation) before mu is raised, mu adapted to the gain
-/// ratio: lowered after a step that gave at least a quarter of the model's decrease, raised
-/// after one that gave less (or none).
+/// halvings of the step along d before mu is raised, mu adapted to the gain ratio: lowered after
+/// a step that gave at least a quarter of the model's decrease, raised after one that gave less
+/// (or none).
 /// Converged when an accepted step the model foresaw (see above) lowers F by less than
-/// relativeTolerance F, or when even the linear model predicts less than that. x is updated in place; F never rises.
+/// relativeTolerance F, when even the linear model predicts less than that, or when 12 dampings
+/// in a row (each 4 times the last) give no lower F. x is updated in place; F never rises.
 /// Inside a CancelScope (geopat/core/progress.h) Cancel reaches it between its steps and during
 /// its factorisations and solves, which run on a thread of their own (runCancellably).
 LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::VectorXd& x,
