@@ -423,6 +423,10 @@ TEST(LeastSquares, AWebsFieldsFactorisedApartReachTheSameMinimum) {
   EXPECT_LT((x[1] - x[0]).lpNorm<Eigen::Infinity>(), 1e-2);  // the same levels to 1 % of W (F is flat along some)
   EXPECT_EQ(rep[0].blockFactorizations, 0);
   EXPECT_EQ(rep[1].blockFactorizations, rep[1].factorizations);  // (never the whole system)
+  // the second field's block has the first's pattern: its analysis (METIS's ordering) a copy,
+  // whose factors still precondition the whole system so well that it never needs factorising
+  EXPECT_EQ(rep[0].sharedAnalyses, 0);
+  EXPECT_EQ(rep[1].sharedAnalyses, 1);
 }
 
 TEST(LevelSet, DistanceFieldIsTheSignedDistanceToTheSource) {

@@ -18,7 +18,20 @@ namespace geopat {
 
 namespace {
 
-using Factor = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>>;
+// CHOLMOD's supernodal Cholesky factor, whose symbolic analysis can be copied from another's (a
+// web's fields' blocks share one pattern: METIS's ordering, about 1 s at 100k vertices, once).
+class Factor : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> {
+ public:
+  void copyAnalysis(const Factor& from) {
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    m_cholmodFactor = cholmod_copy_factor(from.m_cholmodFactor, &cholmod());
+    if (!m_cholmodFactor) throw Error("CHOLMOD could not copy a factor (out of memory?)");
+    m_isInitialized = true;
+    m_info = Eigen::Success;
+    m_analysisIsOk = true;
+    m_factorizationIsOk = false;
+  }
+};
 
 // A solver of the damped system or of a matrix near it, from Cholesky factors.
 struct Solver {
@@ -46,6 +59,8 @@ struct FactorPreconditioner {
 // CHOLMOD's default choice (AMD): at 100k vertices of the level-set energy 13.1M entries in L and
 // 4.6 GFlop a factorisation, against 15.5M and 6.6; CHOLMOD's default where METIS is not built in.
 void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
+  static std::mutex analysing;  // (one at a time: METIS's orderings, not known to be reentrant)
+  const std::lock_guard<std::mutex> lock(analysing);
   cholmod_common& c = llt.cholmod();
   c.nmethods = 1;
   c.method[0].ordering = CHOLMOD_METIS;
@@ -84,11 +99,7 @@ Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::Ve
 // CHOLMOD's OpenMP teams on one thread beside OpenBLAS's.
 void factorInto(Factor& llt, const Eigen::SparseMatrix<double>& A, bool analyseFirst) {
   const SerialOpenMP serial;
-  if (analyseFirst) {  // (one at a time: METIS's orderings, of a web's blocks side by side)
-    static std::mutex analysing;
-    const std::lock_guard<std::mutex> lock(analysing);
-    analyse(llt, A);
-  }
+  if (analyseFirst) analyse(llt, A);
   llt.factorize(A);
 }
 
@@ -131,6 +142,7 @@ struct BlockFactors : Solver {
   std::vector<std::unique_ptr<Factor>> llt;
   std::vector<Eigen::Index> analysed;
   Eigen::Index size = 0;
+  int copies = 0;  // analyses copied from another block's
   explicit BlockFactors(int blocks) : analysed(blocks, -1) {
     for (int i = 0; i < blocks; ++i) llt.push_back(std::make_unique<Factor>());
   }
@@ -138,12 +150,30 @@ struct BlockFactors : Solver {
   bool factorise(const Eigen::SparseMatrix<double>& A) {
     const int blocks = static_cast<int>(llt.size());
     size = (A.rows() + blocks - 1) / blocks;
+    std::vector<Eigen::SparseMatrix<double>> P(blocks);
+    runSideBySide(blocks, [&](int i) {
+      P[i] = A.block(i * size, i * size, length(i, A.rows()), length(i, A.rows()));
+    });
+    // a new pattern analysed one block at a time (METIS's orderings), each block of the same
+    // pattern as an analysed one (a web's fields on one mesh) taking a copy of its analysis
+    for (int i = 0; i < blocks; ++i) {
+      if (P[i].nonZeros() == analysed[i]) continue;
+      int same = 0;
+      while (same < i && !hasPattern(P[i], P[same].rows(), P[same].cols(), P[same].outerIndexPtr(),
+                                     P[same].innerIndexPtr()))
+        ++same;
+      if (same < i) {
+        llt[i]->copyAnalysis(*llt[same]);
+        ++copies;
+      } else {
+        const SerialOpenMP serial;
+        analyse(*llt[i], P[i]);
+      }
+      analysed[i] = P[i].nonZeros();
+    }
     std::vector<char> ok(blocks, 0);
     runSideBySide(blocks, [&](int i) {
-      const Eigen::SparseMatrix<double> P = A.block(i * size, i * size, length(i, A.rows()), length(i, A.rows()));
-      const bool again = P.nonZeros() != analysed[i];
-      factorInto(*llt[i], P, again);
-      analysed[i] = P.nonZeros();
+      factorInto(*llt[i], P[i], false);
       ok[i] = llt[i]->info() == Eigen::Success;
     });
     return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
@@ -376,6 +406,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
     ++rep.evaluations;
   }
   rep.final = F;
+  rep.sharedAnalyses = lltBlocks->copies;
   return rep;
 }
 

@@ -52,6 +52,7 @@ struct LeastSquaresReport {
   int iterations = 0;
   int factorizations = 0;  ///< Cholesky factorisations of J^T J + damping (one or more per iteration)
   int blockFactorizations = 0;  ///< of them, of its diagonal blocks only (LeastSquaresOptions::blocks)
+  int sharedAnalyses = 0;  ///< blocks whose symbolic analysis was a copy of an earlier block's (same pattern)
   int evaluations = 0;     ///< evaluations of r (with or without J)
   int cgIterations = 0;    ///< conjugate-gradient iterations of inexact solves
   int reusedFactors = 0;   ///< iterations solved on an earlier iteration's factor
