@@ -2,7 +2,6 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <memory>
 #include <mutex>
@@ -39,22 +38,6 @@ struct Solver {
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b) const = 0;
 };
 
-// A Solver as the preconditioner of Eigen's conjugate gradients.
-struct FactorPreconditioner {
-  const Solver* factor = nullptr;
-  FactorPreconditioner() = default;
-  template <typename M>
-  explicit FactorPreconditioner(const M&) {}
-  template <typename M>
-  FactorPreconditioner& analyzePattern(const M&) { return *this; }
-  template <typename M>
-  FactorPreconditioner& factorize(const M&) { return *this; }
-  template <typename M>
-  FactorPreconditioner& compute(const M&) { return *this; }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return factor->solve(b); }
-  Eigen::ComputationInfo info() const { return Eigen::Success; }
-};
-
 // The symbolic analysis: METIS's nested dissection, which on surface meshes leaves less fill than
 // CHOLMOD's default choice (AMD): at 100k vertices of the level-set energy 13.1M entries in L and
 // 4.6 GFlop a factorisation, against 15.5M and 6.6; CHOLMOD's default where METIS is not built in.
@@ -81,17 +64,41 @@ struct Inexact {
   int iterations = 0;
 };
 
+// Preconditioned conjugate gradients from d = 0 (Eigen's ConjugateGradient, which has no way to
+// give up early): converged when |A d - rhs| < tolerance |rhs|. With giveUp, it gives up when
+// after 3 steps the residual is still no smaller than rhs: a stale factor far from A, whose
+// attempts went on to fail their 10 steps (100k web: 5 of 6 such attempts; each step costs about
+// a twelfth of the blocks' factorisation).
 Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& rhs, const Solver& factor,
-                           int most, double tolerance) {
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, FactorPreconditioner> cg;
-  cg.setMaxIterations(most);
-  cg.setTolerance(tolerance);
-  cg.compute(A);
-  cg.preconditioner().factor = &factor;
+                           int most, double tolerance, bool giveUp = false) {
   Inexact out;
-  out.d = cg.solve(rhs);
-  out.converged = cg.info() == Eigen::Success;
-  out.iterations = static_cast<int>(cg.iterations());
+  out.d = Eigen::VectorXd::Zero(rhs.size());
+  const double bound = tolerance * rhs.norm();
+  if (!(rhs.norm() > 0)) {
+    out.converged = rhs.norm() == 0;
+    return out;
+  }
+  Eigen::VectorXd r = rhs, z = factor.solve(r), p = z, q;
+  double rz = r.dot(z);
+  for (int i = 1; i <= most; ++i) {
+    q.noalias() = A * p;
+    const double pq = p.dot(q);
+    if (!(pq > 0)) break;  // (A or the preconditioner not positive definite)
+    const double alpha = rz / pq;
+    out.d += alpha * p;
+    r -= alpha * q;
+    out.iterations = i;
+    const double rn = r.norm();
+    if (rn < bound) {
+      out.converged = true;
+      break;
+    }
+    if (giveUp && i == 3 && !(rn < rhs.norm())) break;
+    z = factor.solve(r);
+    const double rzNew = r.dot(z);
+    p = z + (rzNew / rz) * p;
+    rz = rzNew;
+  }
   return out;
 }
 
@@ -319,8 +326,8 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         auto out = std::make_shared<Inexact>();
         const int most = fresh ? 30 : o.reuseIterations;
         const double tolerance = fresh ? 1e-6 : o.reuseTolerance;
-        runCancellably([out, A, rhs, factor = last, most, tolerance] {
-          *out = conjugateGradients(*A, *rhs, *factor, most, tolerance);
+        runCancellably([out, A, rhs, factor = last, most, tolerance, stale] {
+          *out = conjugateGradients(*A, *rhs, *factor, most, tolerance, stale);
         });
         d = std::move(out->d);
         solved = out->converged;
