@@ -118,7 +118,12 @@ TEST(LevelSet, TheJacobiansKeptPatternGivesTheSortedTriplets) {
     kept.residuals(b, r, &J);
     fresh.residuals(b, rFresh, &JFresh);
     ASSERT_EQ(J.nonZeros(), JFresh.nonZeros());
+    // (the kept pattern's evaluations, and those without J, compute the families' and pairs'
+    // parts side by side; the first, gathering triplets, one after the other)
     EXPECT_EQ((r - rFresh).norm(), 0.0);
+    Eigen::VectorXd rAlone;
+    kept.residuals(b, rAlone, nullptr);
+    EXPECT_EQ((rAlone - rFresh).norm(), 0.0);
     const Eigen::SparseMatrix<double> D = J - JFresh;
     EXPECT_LE(D.norm(), 1e-14 * JFresh.norm()) << families << " families";
     EXPECT_GT(J.nonZeros(), 0);

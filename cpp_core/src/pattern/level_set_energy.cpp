@@ -8,6 +8,7 @@
 
 #include "geopat/core/error.h"
 #include "geopat/core/sparse_pattern.h"
+#include "geopat/core/threads.h"
 #include "geopat/pattern/pattern.h"
 
 namespace geopat {
@@ -32,19 +33,47 @@ struct LevelSetEnergy::Impl {
   // The Jacobian's pattern, the same at every phi (its entries come in the same order): the first
   // evaluation sorts its triplets into it and finds each entry's slot among its values; later
   // ones add their values into those slots, without triplets (a web at 31k vertices: 2.27M
-  // triplets, 36 MB, for the Jacobian's 1.6M entries).
+  // triplets, 36 MB, for the Jacobian's 1.6M entries). The entries come in parts (each family's,
+  // then each pair's angle rows), whose columns or rows no other part writes: later evaluations
+  // compute the parts side by side, each from its own first slot.
   mutable std::mutex patternMutex;
   mutable Eigen::SparseMatrix<double> pattern;
   mutable std::vector<Eigen::Index> slot;  // empty until the first evaluation with a Jacobian
+  mutable std::vector<size_t> partStart;   // each part's first entry among the slots, and their count
   class JacobianWriter;
 };
 
-// Where residuals() puts the Jacobian's entries: triplets the first time, slots afterwards.
+// Where residuals() puts the Jacobian's entries: triplets the first time (its parts one after the
+// other), slots afterwards (parts side by side).
 class LevelSetEnergy::Impl::JacobianWriter {
  public:
+  // The entries of one part.
+  class Part {
+   public:
+    void operator()(int row, int col, double value) {
+      if (values_) {
+        if (k_ == end_) throw Error("the level-set Jacobian's pattern changed between evaluations");
+        values_[(*slot_)[k_++]] += value;
+      } else if (T_) {
+        T_->emplace_back(row, col, value);
+      }
+    }
+    // (slots: every entry of the part written)
+    void finish() const {
+      if (values_ && k_ != end_) throw Error("the level-set Jacobian's pattern changed between evaluations");
+    }
+
+   private:
+    friend class JacobianWriter;
+    std::vector<Eigen::Triplet<double>>* T_ = nullptr;
+    double* values_ = nullptr;
+    const std::vector<Eigen::Index>* slot_ = nullptr;
+    size_t k_ = 0, end_ = 0;
+  };
+
   JacobianWriter(const Impl& I, Eigen::SparseMatrix<double>* J, Eigen::Index rows, Eigen::Index cols,
-                 size_t expected)
-      : I_(I), J_(J), rows_(rows), cols_(cols) {
+                 size_t expected, int parts)
+      : I_(I), J_(J), rows_(rows), cols_(cols), parts_(parts) {
     if (!J) return;
     bool first;
     {
@@ -55,26 +84,34 @@ class LevelSetEnergy::Impl::JacobianWriter {
       T_.reserve(expected);
       return;
     }
+    if (I.partStart.size() != static_cast<size_t>(parts) + 1)
+      throw Error("the level-set Jacobian's pattern changed between evaluations");
     const auto& P = I.pattern;
     // (the caller's Jacobian of the last evaluation is reused where it has the pattern)
     if (!hasPattern(*J, P.rows(), P.cols(), P.outerIndexPtr(), P.innerIndexPtr())) *J = P;
     values_ = J->valuePtr();
     std::fill(values_, values_ + J->nonZeros(), 0.0);
   }
-  void operator()(int row, int col, double value) {
+  // Whether the parts may be computed side by side (the slots known).
+  bool parallel() const { return values_ != nullptr; }
+  // Part i's writer (in triplets: parts in order, each begun after the last one's entries).
+  Part part(int i) {
+    Part w;
     if (values_) {
-      if (k_ == I_.slot.size()) throw Error("the level-set Jacobian's pattern changed between evaluations");
-      values_[I_.slot[k_++]] += value;
-    } else {
-      T_.emplace_back(row, col, value);
+      w.values_ = values_;
+      w.slot_ = &I_.slot;
+      w.k_ = I_.partStart[i];
+      w.end_ = I_.partStart[i + 1];
+    } else if (J_) {
+      starts_.push_back(T_.size());
+      w.T_ = &T_;
     }
+    return w;
   }
   void finish() {
-    if (!J_) return;
-    if (values_) {
-      if (k_ != I_.slot.size()) throw Error("the level-set Jacobian's pattern changed between evaluations");
-      return;
-    }
+    if (!J_ || values_) return;
+    starts_.push_back(T_.size());
+    if (starts_.size() != static_cast<size_t>(parts_) + 1) throw Error("the level-set Jacobian's parts were not all written");
     J_->resize(rows_, cols_);
     J_->setFromTriplets(T_.begin(), T_.end());
     const std::lock_guard<std::mutex> lock(I_.patternMutex);
@@ -85,6 +122,7 @@ class LevelSetEnergy::Impl::JacobianWriter {
     for (size_t t = 0; t < T_.size(); ++t)
       slot[t] = std::lower_bound(inner + outer[T_[t].col()], inner + outer[T_[t].col() + 1], T_[t].row()) - inner;
     I_.pattern = *J_;
+    I_.partStart = starts_;
     I_.slot = std::move(slot);
   }
 
@@ -92,9 +130,10 @@ class LevelSetEnergy::Impl::JacobianWriter {
   const Impl& I_;
   Eigen::SparseMatrix<double>* J_;
   Eigen::Index rows_, cols_;
+  int parts_;
   std::vector<Eigen::Triplet<double>> T_;
+  std::vector<size_t> starts_;
   double* values_ = nullptr;
-  size_t k_ = 0;
 };
 
 LevelSetEnergy::LevelSetEnergy(const SurfaceMesh& mesh, const LevelSetOptions& options, int families, double angle,
@@ -168,14 +207,16 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
   const auto& N = me.faceNormals();
   const double target = 1.0 / I.opt.width;
   const int rpf = I.rowsPerFamily();
-  const int angleRows = static_cast<int>(I.pairs.size()) * nf;
+  const int pairs = static_cast<int>(I.pairs.size());
+  const int angleRows = pairs * nf;
   r.setZero(m * rpf + angleRows);
   Impl::JacobianWriter T(I, J, m * rpf + angleRows, m * nv,
-                   static_cast<size_t>(m) * (12 * nf + I.L.nonZeros()) + 6 * angleRows);
+                         static_cast<size_t>(m) * (12 * nf + I.L.nonZeros()) + 6 * angleRows, m + pairs);
   const double sqrtLambda = std::sqrt(I.opt.lambda * I.totalArea), sqrtNu = std::sqrt(I.opt.nu);
   std::vector<Eigen::Vector3d> X(static_cast<size_t>(m) * nf, Eigen::Vector3d::Zero());
   std::vector<double> gnorm(static_cast<size_t>(m) * nf, 0.0);
-  for (int i = 0; i < m; ++i) {
+  // family i's rows and their entries, all in its own columns
+  auto family = [&](int i, Impl::JacobianWriter::Part W) {
     const auto ph = phi.segment(i * nv, nv);
     const int r0 = i * rpf, rReg = r0 + I.numInterior, rW = r0 + 2 * I.numInterior;
     for (int f = 0; f < nf; ++f) {
@@ -192,7 +233,7 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         if (row >= 0) r[r0 + row] += I.divC[3 * f + a].dot(x) / std::sqrt(I.vertexArea[F(f, a)]);
       }
       if (!J) continue;
-      for (int b = 0; b < 3; ++b) T(rW + f, i * nv + F(f, b), sw * x.dot(I.gradB[3 * f + b]));
+      for (int b = 0; b < 3; ++b) W(rW + f, i * nv + F(f, b), sw * x.dot(I.gradB[3 * f + b]));
       // (the Jacobian's pattern stays the same at every phi, so that its ordering is reused)
       for (int b = 0; b < 3; ++b) {
         // d x / d phi_b = (I - x x^T) gradB_b / |g|
@@ -202,7 +243,7 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         for (int a = 0; a < 3; ++a) {
           const int row = I.interiorRow[F(f, a)];
           if (row >= 0)
-            T(r0 + row, i * nv + F(f, b), I.divC[3 * f + a].dot(dx) / std::sqrt(I.vertexArea[F(f, a)]));
+            W(r0 + row, i * nv + F(f, b), I.divC[3 * f + a].dot(dx) / std::sqrt(I.vertexArea[F(f, a)]));
         }
       }
     }
@@ -215,13 +256,15 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         r[rReg + row] = s * Lphi[v];
         if (J)
           for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(I.L, v); it; ++it)
-            T(rReg + row, i * nv + static_cast<int>(it.col()), s * it.value());
+            W(rReg + row, i * nv + static_cast<int>(it.col()), s * it.value());
       }
     }
-  }
-  for (size_t p = 0; p < I.pairs.size(); ++p) {
+    W.finish();
+  };
+  // pair p's angle rows (its two families' X and gnorm computed)
+  auto pair = [&](int p, Impl::JacobianWriter::Part W) {
     const int a = I.pairs[p].first, b = I.pairs[p].second;
-    const int r0 = m * rpf + static_cast<int>(p) * nf;
+    const int r0 = m * rpf + p * nf;
     for (int f = 0; f < nf; ++f) {
       const Eigen::Vector3d n = N.row(f);
       const Eigen::Vector3d xa = X[a * nf + f], xb = X[b * nf + f];
@@ -235,10 +278,20 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
         const Eigen::Vector3d& gb = I.gradB[3 * f + c];
         const double da = defined ? (Rxb.dot(gb) - xa.dot(gb) * Rxb.dot(xa)) / gnorm[a * nf + f] : 0.0;
         const double db = defined ? (RTxa.dot(gb) - xb.dot(gb) * RTxa.dot(xb)) / gnorm[b * nf + f] : 0.0;
-        T(r0 + f, a * nv + F(f, c), s * da);
-        T(r0 + f, b * nv + F(f, c), s * db);
+        W(r0 + f, a * nv + F(f, c), s * da);
+        W(r0 + f, b * nv + F(f, c), s * db);
       }
     }
+    W.finish();
+  };
+  // The parts side by side where the slots are known or no Jacobian is wanted (the families' rows
+  // and columns are their own; the pairs' rows too), in order while the triplets are gathered.
+  if (m > 1 && (T.parallel() || !J)) {
+    runSideBySide(m, [&](int i) { family(i, T.part(i)); });
+    runSideBySide(pairs, [&](int p) { pair(p, T.part(m + p)); });
+  } else {
+    for (int i = 0; i < m; ++i) family(i, T.part(i));
+    for (int p = 0; p < pairs; ++p) pair(p, T.part(m + p));
   }
   T.finish();
 }
