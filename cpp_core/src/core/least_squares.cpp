@@ -349,9 +349,10 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       if (!solved && o.blocks > 1 && blockFailures < 2) {
         auto out = std::make_shared<Inexact>();
         // the blocks' factors (a web's fields apart: each a level set's system), then conjugate
-        // gradients on the whole system with them (1-4 steps on the saddles' webs)
+        // gradients on the whole system with them, to 1e-4 (1-2 steps on the saddles' webs; to
+        // 1e-6 they took 2-3, and the 100k web 18 factorisations instead of 16 for the same F)
         runCancellably([lltBlocks, A, out, rhs] {
-          if (lltBlocks->factorise(*A)) *out = conjugateGradients(*A, *rhs, *lltBlocks, 30, 1e-6);
+          if (lltBlocks->factorise(*A)) *out = conjugateGradients(*A, *rhs, *lltBlocks, 30, 1e-4);
         });
         ++rep.factorizations;
         ++rep.blockFactorizations;
