@@ -214,7 +214,6 @@ class NormalMatrix {
     if (!hasPattern(J, rows_, static_cast<Eigen::Index>(outer_.size()) - 1, outer_.data(), inner_.data())) analyse(J);
     for (size_t k = 0; k < fromColumn_.size(); ++k) rowValue_[k] = J.valuePtr()[fromColumn_[k]];
     const Eigen::Index n = J.cols();
-    const int parts = 2;
     runSideBySide(parts, [&](int part) {
       std::vector<double> w(n, 0.0);
       const int* outer = JtJ_.outerIndexPtr();
@@ -255,27 +254,36 @@ class NormalMatrix {
         rowColumn_[k] = static_cast<int>(b);
         fromColumn_[k] = e;
       }
-    // J^T J's pattern: column b holds every column that shares a row with b
-    std::vector<int> mark(n, -1), outer(n + 1, 0), inner;
-    for (Eigen::Index b = 0; b < n; ++b) {
-      const size_t start = inner.size();
-      for (int e = outer_[b]; e < outer_[b + 1]; ++e) {
-        const int r = inner_[e];
-        for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k)
-          if (mark[rowColumn_[k]] != b) {
-            mark[rowColumn_[k]] = static_cast<int>(b);
-            inner.push_back(rowColumn_[k]);
-          }
+    // J^T J's pattern: column b holds every column that shares a row with b (the columns shared
+    // between the cores, as in the numeric passes)
+    std::vector<std::vector<int>> innerOf(parts);
+    std::vector<int> outer(n + 1, 0);
+    runSideBySide(parts, [&](int part) {
+      std::vector<int> mark(n, -1);
+      std::vector<int>& inner = innerOf[part];
+      for (Eigen::Index b = part * n / parts; b < (part + 1) * n / parts; ++b) {
+        const size_t start = inner.size();
+        for (int e = outer_[b]; e < outer_[b + 1]; ++e) {
+          const int r = inner_[e];
+          for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k)
+            if (mark[rowColumn_[k]] != b) {
+              mark[rowColumn_[k]] = static_cast<int>(b);
+              inner.push_back(rowColumn_[k]);
+            }
+        }
+        std::sort(inner.begin() + start, inner.end());
+        outer[b + 1] = static_cast<int>(inner.size() - start);
       }
-      std::sort(inner.begin() + start, inner.end());
-      outer[b + 1] = static_cast<int>(inner.size());
-    }
+    });
+    for (Eigen::Index b = 0; b < n; ++b) outer[b + 1] += outer[b];
     JtJ_ = Eigen::SparseMatrix<double>(n, n);
-    JtJ_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    JtJ_.resizeNonZeros(outer[n]);
     std::copy(outer.begin(), outer.end(), JtJ_.outerIndexPtr());
-    std::copy(inner.begin(), inner.end(), JtJ_.innerIndexPtr());
+    int* to = JtJ_.innerIndexPtr();
+    for (const std::vector<int>& inner : innerOf) to = std::copy(inner.begin(), inner.end(), to);
   }
 
+  static constexpr int parts = 2;  // (of the columns, for the cores)
   Eigen::Index rows_ = -1;
   std::vector<int> outer_{0}, inner_;                  // J's pattern (none yet: no columns)
   std::vector<int> rowStart_, rowColumn_, fromColumn_;  // J's rows
