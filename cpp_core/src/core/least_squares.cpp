@@ -68,11 +68,11 @@ struct Inexact {
   int iterations = 0;
 };
 
-// Preconditioned conjugate gradients from d = 0 (Eigen's ConjugateGradient, which has no way to
-// give up early): converged when |A d - rhs| < tolerance |rhs|. With giveUp, it gives up when
-// after 3 steps the residual is still no smaller than rhs: a stale factor far from A, whose
-// attempts went on to fail their 10 steps (100k web: 5 of 6 such attempts; each step costs about
-// a twelfth of the blocks' factorisation).
+// Preconditioned conjugate gradients from d = 0 on A (symmetric, its lower triangle stored;
+// Eigen's ConjugateGradient has no way to give up early): converged when |A d - rhs| < tolerance
+// |rhs|. With giveUp, it gives up when after 3 steps the residual is still no smaller than rhs: a
+// stale factor far from A, whose attempts went on to fail their 10 steps (100k web: 5 of 6 such
+// attempts; each step costs about a twelfth of the blocks' factorisation).
 Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& rhs, const Solver& factor,
                            int most, double tolerance, bool giveUp = false) {
   Inexact out;
@@ -85,7 +85,7 @@ Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::Ve
   Eigen::VectorXd r = rhs, z = factor.solve(r), p = z, q;
   double rz = r.dot(z);
   for (int i = 1; i <= most; ++i) {
-    q.noalias() = A * p;
+    q.noalias() = A.selfadjointView<Eigen::Lower>() * p;
     const double pq = p.dot(q);
     if (!(pq > 0)) break;  // (A or the preconditioner not positive definite)
     const double alpha = rz / pq;
@@ -199,9 +199,10 @@ struct BlockFactors : Solver {
   }
 };
 
-// J^T J (both triangles) on J's pattern: for an unchanged pattern (the residual functions' Jacobians
-// keep theirs) J's rows and J^T J's pattern are found once, then each product is a numeric pass,
-// its columns shared between the cores (runSideBySide); a new pattern is found again.
+// J^T J's lower triangle (all that CHOLMOD and the conjugate gradients read of it) on J's pattern:
+// for an unchanged pattern (the residual functions' Jacobians keep theirs) J's rows and the
+// pattern are found once, then each product is a numeric pass, its columns shared between the
+// cores (runSideBySide); a new pattern is found again.
 class NormalMatrix {
  public:
   const Eigen::SparseMatrix<double>& of(const Eigen::SparseMatrix<double>& J0) {
@@ -223,7 +224,8 @@ class NormalMatrix {
         for (int e = J.outerIndexPtr()[b]; e < J.outerIndexPtr()[b + 1]; ++e) {
           const int r = J.innerIndexPtr()[e];
           const double v = J.valuePtr()[e];
-          for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k) w[rowColumn_[k]] += v * rowValue_[k];
+          // (row r's entries from column b on: its columns ascend)
+          for (int k = rowPosition_[e]; k < rowStart_[r + 1]; ++k) w[rowColumn_[k]] += v * rowValue_[k];
         }
         for (int k = outer[b]; k < outer[b + 1]; ++k) {
           out[k] = w[inner[k]];
@@ -246,16 +248,18 @@ class NormalMatrix {
     for (Eigen::Index r = 0; r < rows_; ++r) rowStart_[r + 1] += rowStart_[r];
     rowColumn_.resize(inner_.size());
     fromColumn_.resize(inner_.size());
+    rowPosition_.resize(inner_.size());
     rowValue_.resize(inner_.size());
     std::vector<int> next(rowStart_.begin(), rowStart_.end() - 1);
-    for (Eigen::Index b = 0; b < n; ++b)
+    for (Eigen::Index b = 0; b < n; ++b)  // (each row's columns ascending)
       for (int e = outer_[b]; e < outer_[b + 1]; ++e) {
         const int k = next[inner_[e]]++;
         rowColumn_[k] = static_cast<int>(b);
         fromColumn_[k] = e;
+        rowPosition_[e] = k;
       }
-    // J^T J's pattern: column b holds every column that shares a row with b (the columns shared
-    // between the cores, as in the numeric passes)
+    // the lower triangle's pattern: column b holds every column from b on that shares a row with
+    // b (the columns shared between the cores, as in the numeric passes)
     std::vector<std::vector<int>> innerOf(parts);
     std::vector<int> outer(n + 1, 0);
     runSideBySide(parts, [&](int part) {
@@ -265,7 +269,7 @@ class NormalMatrix {
         const size_t start = inner.size();
         for (int e = outer_[b]; e < outer_[b + 1]; ++e) {
           const int r = inner_[e];
-          for (int k = rowStart_[r]; k < rowStart_[r + 1]; ++k)
+          for (int k = rowPosition_[e]; k < rowStart_[r + 1]; ++k)
             if (mark[rowColumn_[k]] != b) {
               mark[rowColumn_[k]] = static_cast<int>(b);
               inner.push_back(rowColumn_[k]);
@@ -287,6 +291,7 @@ class NormalMatrix {
   Eigen::Index rows_ = -1;
   std::vector<int> outer_{0}, inner_;                  // J's pattern (none yet: no columns)
   std::vector<int> rowStart_, rowColumn_, fromColumn_;  // J's rows
+  std::vector<int> rowPosition_;                        // each entry of J's place among its row's
   std::vector<double> rowValue_;
   Eigen::SparseMatrix<double> JtJ_;
 };
