@@ -213,7 +213,11 @@ class NormalMatrix {
     }
     const Eigen::SparseMatrix<double>& J = J0.isCompressed() ? J0 : compressed;
     if (!hasPattern(J, rows_, static_cast<Eigen::Index>(outer_.size()) - 1, outer_.data(), inner_.data())) analyse(J);
-    for (size_t k = 0; k < fromColumn_.size(); ++k) rowValue_[k] = J.valuePtr()[fromColumn_[k]];
+    const size_t entries = fromColumn_.size();
+    runSideBySide(parts, [&](int part) {
+      for (size_t k = part * entries / parts; k < (part + 1) * entries / parts; ++k)
+        rowValue_[k] = J.valuePtr()[fromColumn_[k]];
+    });
     const Eigen::Index n = J.cols();
     runSideBySide(parts, [&](int part) {
       std::vector<double> w(n, 0.0);
