@@ -21,15 +21,15 @@ struct LeastSquaresOptions {
   double absoluteTolerance = 0;
   /// Up to this many iterations after a factorisation, the damped system is first solved by
   /// conjugate gradients preconditioned with that factor, in at most reuseIterations (0: a
-  /// factorisation every iteration), to a residual of reuseTolerance, or until step i gains
-  /// less than reuseModel / i of the quadratic model's decrease so far (Nash and Sofer's
-  /// truncated-Newton test: the step has nearly all the decrease the model offers), or given up
-  /// after 3 steps that left the residual above the right-hand side. After a failure, not tried
-  /// again for 1, 2, 4... iterations.
+  /// factorisation every iteration), to a residual of reuseTolerance, or (reuseModel > 0) until
+  /// step i gains less than reuseModel / i of the quadratic model's decrease so far (Nash and
+  /// Sofer's truncated-Newton test: the step has nearly all the decrease the model offers), or
+  /// given up after 3 steps that left the residual above the right-hand side. After a failure,
+  /// not tried again for 1, 2, 4... iterations.
   int reuseFactor = 3;
   int reuseIterations = 10;
   double reuseTolerance = 1e-2;
-  double reuseModel = 0.02;
+  double reuseModel = 0;
   /// When above 1, x is this many equal contiguous blocks (a web's fields): a factorisation is of
   /// the damped system's diagonal blocks, the preconditioner of conjugate gradients on the whole
   /// system (to 1e-4 in at most 30 steps); the whole system is factorised where they do not
