@@ -369,16 +369,14 @@ TEST(LeastSquares, ReusingAnEarlierFactorReachesTheSameMinimumWithFewerFactorisa
   const LevelSetEnergy E(m, lo);
   const ResidualFunction residuals = [&E](const Eigen::VectorXd& x, Eigen::VectorXd& r,
                                           Eigen::SparseMatrix<double>* J) { E.residuals(x, r, J); };
-  // (k = 2: the earlier factor's steps also truncated by the model's test, reuseModel)
-  LeastSquaresReport rep[3];
-  Eigen::VectorXd x[3] = {phi0, phi0, phi0};
-  std::vector<double> F[3];
-  for (int k = 0; k < 3; ++k) {
+  LeastSquaresReport rep[2];
+  Eigen::VectorXd x[2] = {phi0, phi0};
+  std::vector<double> F[2];
+  for (int k = 0; k < 2; ++k) {
     LeastSquaresOptions o;
     o.relativeTolerance = lo.relativeTolerance;
     o.maxIterations = lo.maxIterations;
     o.reuseFactor = k == 0 ? 0 : 3;
-    o.reuseModel = k == 2 ? 0.02 : 0;
     o.iterationDone = [&F, k](int, double f) {
       F[k].push_back(f);
       return true;
@@ -396,11 +394,6 @@ TEST(LeastSquares, ReusingAnEarlierFactorReachesTheSameMinimumWithFewerFactorisa
   EXPECT_GT(rep[1].reusedFactors, rep[1].iterations / 2);
   EXPECT_LT(rep[1].factorizations, rep[1].iterations / 2);
   for (size_t i = 1; i < F[1].size(); ++i) EXPECT_LE(F[1][i], F[1][i - 1]);
-  std::printf("truncated by the model's test: F %.6f, %d iterations, %d factorisations, %d CG iterations\n",
-              rep[2].final, rep[2].iterations, rep[2].factorizations, rep[2].cgIterations);
-  EXPECT_NEAR(rep[2].final, rep[0].final, 1e-3 * rep[0].final);
-  EXPECT_LT(rep[2].cgIterations, rep[1].cgIterations);
-  EXPECT_LE(rep[2].factorizations, rep[1].factorizations);
 }
 
 // A web's two fields as blocks: each factorisation is of the damped system's diagonal blocks

@@ -69,15 +69,12 @@ struct Inexact {
 };
 
 // Preconditioned conjugate gradients from d = 0 on A (symmetric, its lower triangle stored;
-// Eigen's ConjugateGradient has no way to stop early): converged when |A d - rhs| < tolerance
-// |rhs|, or, with model > 0, when step i lowers the quadratic model d.A d / 2 - rhs.d by less
-// than model / i of its decrease so far (Nash and Sofer's test for truncated Newton steps; the
-// residual of a stale factor's solves often stalls above 1e-2 while the model's decrease is
-// 99 % there). With giveUp, it gives up when after 3 steps the residual is still no smaller than
-// rhs: a stale factor far from A, whose attempts went on to fail their 10 steps (100k web: 5 of
-// 6 such attempts; each step costs about a twelfth of the blocks' factorisation).
+// Eigen's ConjugateGradient has no way to give up early): converged when |A d - rhs| < tolerance
+// |rhs|. With giveUp, it gives up when after 3 steps the residual is still no smaller than rhs: a
+// stale factor far from A, whose attempts went on to fail their 10 steps (100k web: 5 of 6 such
+// attempts; each step costs about a twelfth of the blocks' factorisation).
 Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& rhs, const Solver& factor,
-                           int most, double tolerance, bool giveUp = false, double model = 0) {
+                           int most, double tolerance, bool giveUp = false) {
   Inexact out;
   out.d = Eigen::VectorXd::Zero(rhs.size());
   const double bound = tolerance * rhs.norm();
@@ -86,18 +83,17 @@ Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::Ve
     return out;
   }
   Eigen::VectorXd r = rhs, z = factor.solve(r), p = z, q;
-  double rz = r.dot(z), decrease = 0;
+  double rz = r.dot(z);
   for (int i = 1; i <= most; ++i) {
     q.noalias() = A.selfadjointView<Eigen::Lower>() * p;
     const double pq = p.dot(q);
     if (!(pq > 0)) break;  // (A or the preconditioner not positive definite)
-    const double alpha = rz / pq, gain = 0.5 * rz * alpha;  // (the model's decrease by this step)
-    decrease += gain;
+    const double alpha = rz / pq;
     out.d += alpha * p;
     r -= alpha * q;
     out.iterations = i;
     const double rn = r.norm();
-    if (rn < bound || i * gain < model * decrease) {
+    if (rn < bound) {
       out.converged = true;
       break;
     }
@@ -351,9 +347,8 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
         auto out = std::make_shared<Inexact>();
         const int most = fresh ? 30 : o.reuseIterations;
         const double tolerance = fresh ? 1e-6 : o.reuseTolerance;
-        const double model = stale ? o.reuseModel : 0;
-        runCancellably([out, A, rhs, factor = last, most, tolerance, stale, model] {
-          *out = conjugateGradients(*A, *rhs, *factor, most, tolerance, stale, model);
+        runCancellably([out, A, rhs, factor = last, most, tolerance, stale] {
+          *out = conjugateGradients(*A, *rhs, *factor, most, tolerance, stale);
         });
         d = std::move(out->d);
         solved = out->converged;

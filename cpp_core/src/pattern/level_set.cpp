@@ -33,11 +33,6 @@ void gaussNewton(const LevelSetEnergy& E, Eigen::VectorXd& x, const LevelSetOpti
   lo.relativeTolerance = o.relativeTolerance;
   lo.absoluteTolerance = 1e-20 * res.initial.total;  // round-off of a zero-residual problem
   lo.extrapolate = o.extrapolate;  // (the crawl of a pattern turning on the surface)
-  // an earlier factor's steps truncated once they have nearly all the model's decrease: on the
-  // saddles' level sets and webs 39 conjugate-gradient steps instead of 70 (100k level set), 73
-  // instead of 96 (100k web), 11 factorisations instead of 15 (31k web), energies within 0.05 %;
-  // on the geodesic vector field it cost iterations (10k: 21 against 16), so it is not the default
-  lo.reuseModel = 0.02;
   lo.blocks = E.families();  // a web: its fields' blocks factorised apart (bench 'web' table: 0.67x at 100k)
   lo.iterationDone = [&](int it, double F) {
     res.energy.push_back(F);

@@ -20,19 +20,15 @@ struct LeastSquaresOptions {
   /// ...or F falls to this value (a zero-residual problem at round-off).
   double absoluteTolerance = 0;
   /// Up to this many iterations after a factorisation, the damped system is first solved by
-  /// conjugate gradients preconditioned with that factor, in at most reuseIterations (0: a
-  /// factorisation every iteration), to a residual of reuseTolerance, or (reuseModel > 0) until
-  /// step i gains less than reuseModel / i of the quadratic model's decrease so far (Nash and
-  /// Sofer's truncated-Newton test: the step has nearly all the decrease the model offers), or
-  /// given up after 3 steps that left the residual above the right-hand side. After a failure,
-  /// not tried again for 1, 2, 4... iterations.
+  /// conjugate gradients preconditioned with that factor, to reuseTolerance in at most
+  /// reuseIterations (0: a factorisation every iteration). After it fails to converge, not tried
+  /// again for 1, 2, 4... iterations.
   int reuseFactor = 3;
   int reuseIterations = 10;
   double reuseTolerance = 1e-2;
-  double reuseModel = 0;
   /// When above 1, x is this many equal contiguous blocks (a web's fields): a factorisation is of
   /// the damped system's diagonal blocks, the preconditioner of conjugate gradients on the whole
-  /// system (to 1e-4 in at most 30 steps); the whole system is factorised where they do not
+  /// system (to 1e-6 in at most 30 steps); the whole system is factorised where they do not
   /// converge (after two such failures, always).
   int blocks = 1;
   /// After a full step that lowered F by less than extrapolateBelow F, the same step is tried
