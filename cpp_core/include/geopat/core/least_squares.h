@@ -28,7 +28,7 @@ struct LeastSquaresOptions {
   double reuseTolerance = 1e-2;
   /// When above 1, x is this many equal contiguous blocks (a web's fields): a factorisation is of
   /// the damped system's diagonal blocks, the preconditioner of conjugate gradients on the whole
-  /// system (to 1e-6 in at most 30 steps); the whole system is factorised where they do not
+  /// system (to 1e-4 in at most 30 steps); the whole system is factorised where they do not
   /// converge (after two such failures, always).
   int blocks = 1;
   /// After a full step that lowered F by less than extrapolateBelow F, the same step is tried
