@@ -51,7 +51,7 @@ void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
   // supernodes amalgamated twice as far as CHOLMOD's default (nrelax 4, 16, 48): larger dense
   // blocks for BLAS, a few more explicit zeros (one field's system at 100k vertices: 0.264 s a
   // factorisation on one thread against 0.298, best of 5; 31k: 0.060 against 0.066)
-  for (int k = 0; k < 3; ++k) c.nrelax[k] = 2 * c.nrelax[k];
+  c.nrelax[0] = 8, c.nrelax[1] = 32, c.nrelax[2] = 96;
   llt.analyzePattern(A);
   if (c.status >= CHOLMOD_OK) return;
   c.nmethods = 0;  // (METIS missing: CHOLMOD_NOT_INSTALLED)
