@@ -224,9 +224,6 @@ void webTable() {
               std::log(t[k] / t[0]) / std::log(n[k] / n[0]), int(n[0]), int(n[k]));
 }
 
-// CHOLMOD's OpenMP teams (Debian's build: 4 threads) beside OpenBLAS's threads, against the
-// core's default that runs them on one thread (SerialOpenMP) around its factorisations: the
-// same work both ways, alternated, best of two each. The factors are the same.
 // The same work with a switch off and on (set(false), set(true)), alternated, the best of `reps`
 // runs each way; the switch is left on (the core's default).
 template <typename Set, typename Work>
@@ -243,6 +240,9 @@ std::pair<double, double> alternated(Set set, Work work, int reps = 2) {
   return {out[0], out[1]};
 }
 
+// CHOLMOD's OpenMP teams (Debian's build: 4 threads) beside OpenBLAS's threads, against the
+// core's default that runs them on one thread (SerialOpenMP) around its factorisations: the
+// same work both ways, alternated, best of two each. The factors are the same.
 void threadsTable() {
   std::printf("\n%-40s %8s %10s %10s %7s\n", "CHOLMOD's OpenMP teams", "size", "teams_s", "serial_s", "ratio");
   const auto best = [](const auto& work) { return alternated(setSerialOpenMP, [&](int) { work(); }); };

@@ -17,10 +17,16 @@ namespace geopat {
 
 namespace {
 
-// CHOLMOD's supernodal Cholesky factor, whose symbolic analysis can be copied from another's (a
-// web's fields' blocks share one pattern: METIS's ordering, about 1 s at 100k vertices, once).
+// CHOLMOD's supernodal Cholesky factor, which keeps the pattern it was analysed for and whose
+// symbolic analysis can be copied from another's (a web's fields' blocks share one pattern:
+// METIS's ordering, about 1 s at 100k vertices, once).
 class Factor : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> {
  public:
+  // Whether A (compressed) has the pattern of the last analysis.
+  bool analysedFor(const Eigen::SparseMatrix<double>& A) const {
+    return !outer_.empty() && hasPattern(A, n_, n_, outer_.data(), inner_.data());
+  }
+  void analyse(const Eigen::SparseMatrix<double>& A);
   void copyAnalysis(const Factor& from) {
     if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
     m_cholmodFactor = cholmod_copy_factor(from.m_cholmodFactor, &cholmod());
@@ -29,7 +35,12 @@ class Factor : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> {
     m_info = Eigen::Success;
     m_analysisIsOk = true;
     m_factorizationIsOk = false;
+    n_ = from.n_, outer_ = from.outer_, inner_ = from.inner_;
   }
+
+ private:
+  Eigen::Index n_ = 0;
+  std::vector<int> outer_, inner_;  // the analysed pattern (none yet)
 };
 
 // A solver of the damped system or of a matrix near it, from Cholesky factors.
@@ -41,10 +52,14 @@ struct Solver {
 // The symbolic analysis: METIS's nested dissection, which on surface meshes leaves less fill than
 // CHOLMOD's default choice (AMD): at 100k vertices of the level-set energy 13.1M entries in L and
 // 4.6 GFlop a factorisation, against 15.5M and 6.6; CHOLMOD's default where METIS is not built in.
-void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
+void Factor::analyse(const Eigen::SparseMatrix<double>& A) {
   static std::mutex analysing;  // (one at a time: METIS's orderings, not known to be reentrant)
   const std::lock_guard<std::mutex> lock(analysing);
-  cholmod_common& c = llt.cholmod();
+  n_ = A.rows();
+  outer_.assign(A.outerIndexPtr(), A.outerIndexPtr() + A.cols() + 1);
+  inner_.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
+  if (!A.isCompressed()) outer_.clear();  // (its arrays are not its pattern: analysed again next time)
+  cholmod_common& c = cholmod();
   c.nmethods = 1;
   c.method[0].ordering = CHOLMOD_METIS;
   c.postorder = 1;
@@ -52,10 +67,10 @@ void analyse(Factor& llt, const Eigen::SparseMatrix<double>& A) {
   // blocks for BLAS, a few more explicit zeros (one field's system at 100k vertices: 0.264 s a
   // factorisation on one thread against 0.298, best of 5; 31k: 0.060 against 0.066)
   c.nrelax[0] = 8, c.nrelax[1] = 32, c.nrelax[2] = 96;
-  llt.analyzePattern(A);
+  analyzePattern(A);
   if (c.status >= CHOLMOD_OK) return;
   c.nmethods = 0;  // (METIS missing: CHOLMOD_NOT_INSTALLED)
-  llt.analyzePattern(A);
+  analyzePattern(A);
   if (c.status < CHOLMOD_OK)
     throw Error("CHOLMOD could not analyse the least-squares system (status " + std::to_string(c.status) + ")");
 }
@@ -77,9 +92,9 @@ Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::Ve
                            int most, double tolerance, bool giveUp = false) {
   Inexact out;
   out.d = Eigen::VectorXd::Zero(rhs.size());
-  const double bound = tolerance * rhs.norm();
-  if (!(rhs.norm() > 0)) {
-    out.converged = rhs.norm() == 0;
+  const double rhsNorm = rhs.norm(), bound = tolerance * rhsNorm;
+  if (!(rhsNorm > 0)) {
+    out.converged = rhsNorm == 0;
     return out;
   }
   Eigen::VectorXd r = rhs, z = factor.solve(r), p = z, q;
@@ -97,7 +112,7 @@ Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::Ve
       out.converged = true;
       break;
     }
-    if (giveUp && i == 3 && !(rn < rhs.norm())) break;
+    if (giveUp && i == 3 && !(rn < rhsNorm)) break;
     z = factor.solve(r);
     const double rzNew = r.dot(z);
     p = z + (rzNew / rz) * p;
@@ -108,9 +123,9 @@ Inexact conjugateGradients(const Eigen::SparseMatrix<double>& A, const Eigen::Ve
 
 // The factorisation of A into llt (its symbolic analysis first when the pattern is new), with
 // CHOLMOD's OpenMP teams on one thread beside OpenBLAS's.
-void factorInto(Factor& llt, const Eigen::SparseMatrix<double>& A, bool analyseFirst) {
+void factorInto(Factor& llt, const Eigen::SparseMatrix<double>& A) {
   const SerialOpenMP serial;
-  if (analyseFirst) analyse(llt, A);
+  if (!llt.analysedFor(A)) llt.analyse(A);
   llt.factorize(A);
 }
 
@@ -137,11 +152,8 @@ void extrapolate(const ResidualFunction& residuals, Eigen::VectorXd& x, const Ei
 // The factor of the whole matrix.
 struct WholeFactor : Solver {
   Factor llt;
-  Eigen::Index analysed = -1;  // the pattern's entries at the symbolic analysis
   bool factorise(const Eigen::SparseMatrix<double>& A) {
-    const bool again = A.nonZeros() != analysed;
-    factorInto(llt, A, again);
-    analysed = A.nonZeros();
+    factorInto(llt, A);
     return llt.info() == Eigen::Success;
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const override { return llt.solve(b); }
@@ -151,10 +163,9 @@ struct WholeFactor : Solver {
 // fields), each of its own block, factorised and solved side by side (runSideBySide).
 struct BlockFactors : Solver {
   std::vector<std::unique_ptr<Factor>> llt;
-  std::vector<Eigen::Index> analysed;
   Eigen::Index size = 0;
   int copies = 0;  // analyses copied from another block's
-  explicit BlockFactors(int blocks) : analysed(blocks, -1) {
+  explicit BlockFactors(int blocks) {
     for (int i = 0; i < blocks; ++i) llt.push_back(std::make_unique<Factor>());
   }
   Eigen::Index length(int i, Eigen::Index n) const { return std::min(size, n - i * size); }
@@ -168,23 +179,20 @@ struct BlockFactors : Solver {
     // a new pattern analysed one block at a time (METIS's orderings), each block of the same
     // pattern as an analysed one (a web's fields on one mesh) taking a copy of its analysis
     for (int i = 0; i < blocks; ++i) {
-      if (P[i].nonZeros() == analysed[i]) continue;
+      if (llt[i]->analysedFor(P[i])) continue;
       int same = 0;
-      while (same < i && !hasPattern(P[i], P[same].rows(), P[same].cols(), P[same].outerIndexPtr(),
-                                     P[same].innerIndexPtr()))
-        ++same;
+      while (same < i && !llt[same]->analysedFor(P[i])) ++same;
       if (same < i) {
         llt[i]->copyAnalysis(*llt[same]);
         ++copies;
       } else {
         const SerialOpenMP serial;
-        analyse(*llt[i], P[i]);
+        llt[i]->analyse(P[i]);
       }
-      analysed[i] = P[i].nonZeros();
     }
     std::vector<char> ok(blocks, 0);
     runSideBySide(blocks, [&](int i) {
-      factorInto(*llt[i], P[i], false);
+      factorInto(*llt[i], P[i]);
       ok[i] = llt[i]->info() == Eigen::Success;
     });
     return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
@@ -334,6 +342,7 @@ LeastSquaresReport levenbergMarquardt(const ResidualFunction& residuals, Eigen::
       // shared with the solve's thread (runCancellably)
       auto A = std::make_shared<Eigen::SparseMatrix<double>>(JtJ);
       for (int k = 0; k < A->rows(); ++k) A->coeffRef(k, k) += mu * std::max(diag[k], floor) + floor;
+      A->makeCompressed();  // (a diagonal entry J^T J lacked was inserted; the factors compare patterns)
       Eigen::VectorXd d;
       bool solved = false;
       // an inexact solve by conjugate gradients, preconditioned with the factor of this iteration's

@@ -286,7 +286,7 @@ void LevelSetEnergy::residuals(const Eigen::VectorXd& phi, Eigen::VectorXd& r, E
   };
   // The parts side by side where the slots are known or no Jacobian is wanted (the families' rows
   // and columns are their own; the pairs' rows too), in order while the triplets are gathered.
-  if (m > 1 && (T.parallel() || !J)) {
+  if (T.parallel() || !J) {
     runSideBySide(m, [&](int i) { family(i, T.part(i)); });
     runSideBySide(pairs, [&](int p) { pair(p, T.part(m + p)); });
   } else {
