@@ -40,12 +40,17 @@ install: build
 demo: install
 	@rm -rf $(OUT)/demo && mkdir -p $(OUT)/demo
 	@date +%s > $(OUT)/demo/.start
-	@freecadcmd scripts/demo.py 2>&1 | sed -E 's/.*\(100 %\)[[:space:]]*//' \
-		| grep -v -E "^(FreeCAD|\(c\)|  #|$$)|QCoreApplication|^Recompute|%\)" ; test -f $(OUT)/demo/demo.FCStd
+	@set -o pipefail; freecadcmd scripts/demo.py 2>&1 | sed -E 's/.*\(100 %\)[[:space:]]*//' \
+		| { grep -v -E "^(FreeCAD|\(c\)|  #|$$)|QCoreApplication|^Recompute|%\)" || true; } \
+		|| { echo "make demo: the headless stages failed (above)"; exit 1; }
+	@test -f $(OUT)/demo/demo.FCStd
 	@rm -f $(OUT)/demo/gui_stage.log
 	@QTWEBENGINE_DISABLE_SANDBOX=1 QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox timeout 600 \
-		xvfb-run -a freecad scripts/demo_gui.py > $(OUT)/demo/gui_stage.out 2>&1 || true
-	@cat $(OUT)/demo/gui_stage.log
+		xvfb-run -a freecad scripts/demo_gui.py > $(OUT)/demo/gui_stage.out 2>&1; rc=$$?; \
+		cat $(OUT)/demo/gui_stage.log 2>/dev/null; \
+		if [ $$rc -ne 0 ] || ! grep -q "^GUI stage: done" $(OUT)/demo/gui_stage.log 2>/dev/null; then \
+		  echo "make demo: the GUI stage failed (exit $$rc; FreeCAD's output: $(OUT)/demo/gui_stage.out)"; \
+		  tail -20 $(OUT)/demo/gui_stage.out; exit 1; fi
 	@test -f $(OUT)/demo/report.html && test -f $(OUT)/demo/sheets.pdf
 	@echo "demo: $$(( $$(date +%s) - $$(cat $(OUT)/demo/.start) )) s in all; out/demo/report.html"
 

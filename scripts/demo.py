@@ -323,4 +323,23 @@ def main():
         json.dump(report, f, indent=1)
 
 
-main()
+def run():
+    """Runs main() once and ends the process: with status 0 when every stage passed, else with the
+    failed stage's traceback on stderr and status 1. freecadcmd runs a script that raises on
+    import a second time, as __main__, and reports only that run's error (which would then be
+    another one, such as a file left by the first run): the process ends before it can."""
+    import sys
+    import traceback
+
+    try:
+        main()
+    except BaseException:
+        sys.stdout.flush()
+        sys.stderr.write("demo failed:\n" + traceback.format_exc())
+        sys.stderr.flush()
+        os._exit(1)
+    sys.stdout.flush()
+    os._exit(0)
+
+
+run()

@@ -193,8 +193,10 @@ def run():
             rep, ["demo.FCStd", "panels.dxf", "sheets.pdf", "schedule.csv", "report.txt", "panels.png", "flat.png"]
         )
         log("[gui 3/3] report.html (%.1f s for the GUI stage)" % (time.perf_counter() - t0))
-    except Exception:
+    except BaseException:
         log("GUI stage failed:\n" + traceback.format_exc())
+        os._exit(1)
+    log("GUI stage: done")
     os._exit(0)
 
 

@@ -120,12 +120,28 @@ def select(*items):
     settle()
 
 
+def task_docks():
+    """The dock that holds the task panels: 0.20's "Combo View", or 1.0's "Tasks" (1.0 splits
+    the combo view into "Model" and "Tasks" docks)."""
+    docks = {d.objectName(): d for d in mw().findChildren(QtGui.QDockWidget)}
+    return [docks[n] for n in ("Combo View", "Tasks") if n in docks][:1]
+
+
+def metre_schema():
+    """The index of a unit schema that shows lengths in metres: 1.0's "Meter decimal", or MKS on
+    0.20, which shows metres from 1 m on (1.0's MKS switches to metres only from 10 m)."""
+    for i, name in enumerate(App.Units.listSchemas()):
+        if "meter decimal" in name.lower():
+            return i
+    return 1
+
+
 def shot(name, view=False, only=None):
     """The combo view with the open panel (and with ``view`` the 3D view, showing the objects
     ``only`` when given), for the guide."""
     os.makedirs(SHOTS, exist_ok=True)
     path = os.path.join(SHOTS, name + ".png")
-    combo = [d for d in mw().findChildren(QtGui.QDockWidget) if d.objectName() == "Combo View"]
+    combo = task_docks()
     (combo[0] if combo else mw()).grab().save(path)
     if view:
         shown = {o.Name: o.ViewObject.Visibility for o in state["doc"].Objects if o.ViewObject is not None}
@@ -179,7 +195,7 @@ def _():
     new = new_objects(doc, before)
     state["pattern"] = new[0]
     form = panel_form()
-    combo = [d for d in mw().findChildren(QtGui.QDockWidget) if d.objectName() == "Combo View"]
+    combo = task_docks()
     return {
         "dialog": bool(Gui.Control.activeDialog()),
         "form": form.objectName(),
@@ -362,7 +378,7 @@ def _():
 @step("the MKS unit schema")
 def _():
     obj = state["pattern"]
-    App.Units.setSchema(1)  # MKS: lengths in metres
+    App.Units.setSchema(metre_schema())  # lengths in metres
     try:
         Gui.ActiveDocument.setEdit(obj.Name, 0)
         settle()
@@ -763,7 +779,7 @@ def _():
     Gui.ActiveDocument.setEdit(obj.Name, 0)
     settle()
     form = panel_form()
-    combo = [d for d in mw().findChildren(QtGui.QDockWidget) if d.objectName() == "Combo View"]
+    combo = task_docks()
     buttons = [b for box in mw().findChildren(QtGui.QDialogButtonBox) for b in box.buttons() if b.isVisible()]
     out = {
         "form_min_width": form.minimumSizeHint().width(),

@@ -898,3 +898,22 @@ def test_a_standoff_bound_no_plank_meets_is_refused_naming_it():
         ValueError, match=r"every plank stands off the surface more than the largest standoff of 0.01 mm"
     ):
         panels.panels_on_face(sphere, 400.0, mesh=mesh, max_standoff=0.01)
+
+
+def test_face_names_as_freecad_hands_them(doc):
+    """Selections and links hand faces as "Face3", behind a subobject path, or (FreeCAD 1.0 on) as
+    mapped names of the topological naming, with or without their plain name."""
+    from freecad.geodesic_patterns.features.base import face_name
+
+    assert face_name("Face3") == "Face3"
+    assert face_name("Body.Pad.Face3") == "Face3"
+    assert face_name(";#7:1;:G0;XTR;:H11a:8,F.Face3") == "Face3"
+    for bad in ("Edge2", "Face", "Face3x", "Vertex1", ""):
+        assert face_name(bad) is None, bad
+    box = doc.addObject("Part::Box", "Box")
+    doc.recompute()
+    mapped = [(k, v) for k, v in getattr(box.Shape, "ElementMap", {}).items() if v.startswith("Face")]
+    if not mapped:
+        pytest.skip("FreeCAD %s maps no element names (topological naming came with 1.0)" % App.Version()[0:2])
+    for name, plain in mapped:
+        assert face_name(";" + name, box.Shape) == plain, name

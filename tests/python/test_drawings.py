@@ -12,7 +12,7 @@ import FreeCAD as App
 import numpy as np
 import Part
 import pytest
-from conftest import end_cut_setbacks
+from conftest import RESOURCES, ROOT, end_cut_setbacks
 
 from freecad.geodesic_patterns import api
 from freecad.geodesic_patterns.compute import sheets
@@ -81,13 +81,13 @@ def assert_drawings_show_the_model(sd, pan, material=None):
     # the title blocks
     for k, page in enumerate(pages):
         texts = page.Template.EditableTexts
-        assert texts["FC-SH"] == "%d / %d" % (k + 1, len(pages))
-        assert texts["SI-2"] == "Panels: %d" % n
-        assert texts["FC-SC"] == ("-" if k == len(pages) - 1 else "1:%d" % scale)
+        assert texts["sheet"] == "%d / %d" % (k + 1, len(pages))
+        assert texts["count"] == "Panels: %d" % n
+        assert texts["scale"] == ("-" if k == len(pages) - 1 else "1:%d" % scale)
         if material is not None:
-            assert texts["SI-1"] == "Material: %s" % material
+            assert texts["material"] == material
     first = [ids[i] for i in range(n) if i // rows == 0]
-    assert pages[0].Template.EditableTexts["DRAWING_TITLE"] == "Planks %s to %s" % (first[0], first[-1])
+    assert pages[0].Template.EditableTexts["title"] == "Planks %s to %s" % (first[0], first[-1])
     # the schedule: one row a plank, nothing left over from an earlier recompute
     sheet = sd.ScheduleSheet
     assert sheet.get("A1") == "Panel"
@@ -119,8 +119,8 @@ def test_shop_drawings_follow_width_material_and_method(doc, tmp_path):
     sd = api.make_shop_drawings(flat, project="Test roof", nesting=nest, admissibility=adm)
     doc.recompute()
     assert_drawings_show_the_model(sd, pan, material="Timber 24 mm")
-    assert sd.Pages[0].Template.EditableTexts["FreeCAD_DRAWING"] == "Test roof"
-    assert sd.Pages[0].Template.Template.endswith("A3_Landscape_ISO7200TD.svg")
+    assert sd.Pages[0].Template.EditableTexts["project"] == "Test roof"
+    assert sd.Pages[0].Template.Template.endswith("A3_Landscape_GeodesicPatterns.svg")
     n_before = pan.Panels
     # the nesting's boards and the admissibility's utilisation are in the schedule
     sheet = sd.ScheduleSheet
@@ -128,8 +128,8 @@ def test_shop_drawings_follow_width_material_and_method(doc, tmp_path):
     assert all(float(sheet.get("H%d" % (i + 2))) > 0 for i in range(n_before))  # utilisation
     assert all(sheet.get("J%d" % (i + 2)).startswith("B") for i in range(n_before))  # boards
     texts = sd.Pages[0].Template.EditableTexts
-    assert texts["SI-4"] == "Boards: %d, yield %.1f %%" % (nest.Boards, 100 * nest.Yield)
-    assert texts["SI-5"] == "Utilisation max %.2f" % adm.MaxUtilisation
+    assert texts["boards"] == "%d, yield %.1f %%" % (nest.Boards, 100 * nest.Yield)
+    assert texts["utilisation"] == "max %.2f" % adm.MaxUtilisation
     # wider planks: fewer of them, other lengths; views, dimensions and sheets follow
     pat.Width = 2000.0
     doc.recompute()
@@ -153,8 +153,8 @@ def test_shop_drawings_follow_width_material_and_method(doc, tmp_path):
     # a bigger sheet: new templates, another scale
     sd.SheetSize = "A1"
     doc.recompute()
-    assert sd.Pages[0].Template.Template.endswith("A1_Landscape_ISO7200TD.svg")
-    assert sd.Pages[0].Template.EditableTexts["FC-SI"] == "A1"
+    assert sd.Pages[0].Template.Template.endswith("A1_Landscape_GeodesicPatterns.svg")
+    assert sd.Pages[0].Template.EditableTexts["size"] == "A1"
     with pytest.raises(RuntimeError, match="GUI"):
         api.export_pages(sd, str(tmp_path))
 
@@ -232,6 +232,43 @@ def test_shop_drawings_refuse_bad_links_with_a_message(doc):
     doc.recompute()
     assert "Invalid" in sd.State or "Error" in sd.State
     assert pat.Curves > 0 and "Invalid" not in pan.State
+
+
+def test_the_templates_are_the_workbenchs_own_and_every_field_is_filled(doc):
+    """The sheets use the templates in Resources/templates (FreeCAD 1.0 no longer ships the ISO 7200
+    ones 0.20 had), which are what scripts/make_templates.py writes, and the drawings fill every
+    field of their title block; a template without those fields is refused, not left half blank."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("make_templates", os.path.join(ROOT, "scripts", "make_templates.py"))
+    maker = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(maker)
+    for size, (name, _w, _h) in sheets.SHEETS.items():
+        with open(os.path.join(RESOURCES, "templates", name)) as f:
+            assert f.read() == maker.template(size), "run python3 scripts/make_templates.py"
+    roof, pat, pan, flat, nest, adm = _roof_chain(doc, width=2000.0)
+    sd = api.make_shop_drawings(flat, project="Fields", nesting=nest, admissibility=adm)
+    doc.recompute()
+    for page in sd.Pages:
+        assert page.Template.Template.startswith(os.path.join(os.path.dirname(api.__file__), "Resources", "templates"))
+        texts = page.Template.EditableTexts
+        assert sorted(texts) == sorted(sheets.TITLE_FIELDS)
+        assert all(v.strip() for v in texts.values()), texts
+    assert sd.Pages[0].Template.EditableTexts["project"] == "Fields"
+    # a template of someone else's, without the fields: refused with its name
+    from freecad.geodesic_patterns.features import drawings
+
+    foreign = doc.addObject("TechDraw::DrawSVGTemplate", "Foreign")
+    path = os.path.join(str(doc.TransientDir), "foreign.svg")
+    with open(path, "w") as f:
+        f.write(
+            '<svg xmlns="http://www.w3.org/2000/svg" xmlns:freecad="http://www.freecad.org/wiki/index.php?'
+            'title=Svg_Namespace" width="420mm" height="297mm" viewBox="0 0 420 297">'
+            '<text freecad:editable="title" x="10" y="10"><tspan>T</tspan></text></svg>'
+        )
+    foreign.Template = path
+    with pytest.raises(ValueError, match="no field .*project"):
+        drawings._fill_template(foreign, {k: "x" for k in sheets.TITLE_FIELDS})
 
 
 def test_sheet_layout_arithmetic():

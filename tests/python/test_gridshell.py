@@ -149,7 +149,7 @@ def test_shop_drawings_of_the_laths(roof_laths):
     sheet = sd.ScheduleSheet
     assert sheet.get("A1") == "Lath" and [sheet.get("A%d" % (i + 2)) for i in range(laths.Laths)] == list(laths.LathIDs)
     texts = sd.Pages[0].Template.EditableTexts
-    assert texts["SI-2"] == "Laths: %d" % laths.Laths and texts["DRAWING_TITLE"].startswith("Laths A")
+    assert texts["count"] == "Laths: %d" % laths.Laths and texts["title"].startswith("Laths A")
     assert list(sd.PlankLabels[0].Text) == [shell.laths[0].id, "%d nodes" % len(shell.laths[0].nodes)]
     # the laths follow the web
     web.Width = 3000.0

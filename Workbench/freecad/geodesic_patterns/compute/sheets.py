@@ -5,8 +5,27 @@ draw it are in features/drawings.py."""
 import math
 from dataclasses import dataclass
 
-# ISO 7200 landscape sheets of FreeCAD's TechDraw templates: file, width and height in mm
-SHEETS = {"A3": ("A3_Landscape_ISO7200TD.svg", 420.0, 297.0), "A1": ("A1_Landscape_ISO7200TD.svg", 841.0, 594.0)}
+# the landscape sheets of the workbench's own TechDraw templates (Resources/templates, written by
+# scripts/make_templates.py): file, width and height in mm
+SHEETS = {
+    "A3": ("A3_Landscape_GeodesicPatterns.svg", 420.0, 297.0),
+    "A1": ("A1_Landscape_GeodesicPatterns.svg", 841.0, 594.0),
+}
+# the fields of their title block (freecad:editable names), every one filled on every sheet
+TITLE_FIELDS = (
+    "project",
+    "drawing_number",
+    "title",
+    "material",
+    "size",
+    "sheet",
+    "scale",
+    "count",
+    "date",
+    "boards",
+    "utilisation",
+    "author",
+)
 STANDARD_SCALES = (1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000)
 MARGIN, TITLE_BLOCK_HEIGHT, ROW_EXTRA = 20.0, 62.0, 16.0
 # left of each plank: room for its ID; right of it: its width's dimension

@@ -85,6 +85,26 @@ def sub_names(sub_name):
     return [str(s) for s in sub_name]
 
 
+def face_name(sub, shape=None):
+    """The plain name ("Face3") of a sub-element name as a selection or a link may hand it: plain
+    ("Face3"), behind a subobject path ("Body.Pad.Face3"), or, from FreeCAD 1.0 on, a mapped
+    (topological) name with or without its plain one (";#7:1;:G0;XTR;:H11a:8,F.Face3"); a mapped
+    name alone is looked up in ``shape``. None when it names no face."""
+    import re
+
+    last = sub.rsplit(".", 1)[-1] if "." in sub else sub
+    if re.fullmatch(r"Face[0-9]+", last):
+        return last
+    if sub.startswith(";") and shape is not None and hasattr(shape, "getElementName"):
+        try:
+            plain = shape.getElementName(sub.rsplit(".", 1)[0] if "." in sub else sub)
+        except Exception:
+            return None
+        if isinstance(plain, str) and re.fullmatch(r"Face[0-9]+", plain):
+            return plain
+    return None
+
+
 def linked_surface(link):
     """The surface (compute.surfaces) named by a Face link, an App::PropertyLinkSub value
     (object, [sub-elements]): one face, several faces of the object's shape (a shell, joined
@@ -106,10 +126,11 @@ def linked_surface(link):
         return as_surface(shape)
     faces = []
     for sub in subs:
-        if not sub.startswith("Face"):
+        name = face_name(sub, shape)
+        if name is None:
             raise ValueError("'%s' is not a face: link faces such as Face1 of %s" % (sub, obj.Label))
         try:
-            faces.append(shape.getElement(sub))
+            faces.append(shape.getElement(name))
         except Exception:
             raise ValueError("%s has no %s any more: relink the Face property" % (obj.Label, sub))
     if len(faces) == 1:

@@ -1,7 +1,7 @@
 """TechDraw shop drawings as one parametric object. A ShopDrawings object owns its sheets: each flat
 plank drawn at one scale with its ID, its overall length and width dimensioned, its ruling marks
-and centreline, on FreeCAD's ISO 7200 templates (A3 or A1, title block filled in: project,
-material, sheet n of m, scale), and a schedule sheet. On every recompute it lays the planks out
+and centreline, on the workbench's own templates (Resources/templates, A3 or A1, title block filled
+in: project, material, sheet n of m, scale), and a schedule sheet. On every recompute it lays the planks out
 again, adds and removes views, dimensions and sheets as planks appear and vanish, re-measures
 every dimension from the current planks (and refuses to finish when a dimension reads other than
 the model), and refills the title blocks and the schedule. PDF and SVG need the GUI
@@ -19,11 +19,12 @@ from dataclasses import dataclass
 
 import FreeCAD as App
 
+from .. import RESOURCES, __version__
 from ..compute import export, gridshell, panels, sheets
 from .base import Feature, add_enum, add_property
 from .gridshell import lath_shape
 
-TEMPLATE_DIR = os.path.join(App.getResourceDir(), "Mod", "TechDraw", "Templates")
+TEMPLATE_DIR = os.path.join(RESOURCES, "templates")
 TEMPLATES = sheets.SHEETS  # the sheet sizes offered
 PX_PER_MM = 96 / 25.4  # spreadsheet cell sizes are in pixels at 96 dpi on a TechDraw page
 GROUP, RESULT, OWNED = "Drawings", "Result", "Owned"
@@ -203,6 +204,39 @@ def _measure(d, view, kind, a, b, label, want, scale):
     return got
 
 
+def projects_on_a_thread():
+    """True where TechDraw projects a view's exact hidden lines on a thread of its own (FreeCAD 0.21
+    on): right after recompute() such a view still shows its last projection, or none (and headless
+    1.0.0 never delivers it), so the plank views use the polygon algorithm there, which projects
+    inside recompute(). A flat plank is straight segments, so both are exact. FreeCAD 0.20 projects
+    the exact lines inside recompute(), and its polygon algorithm (OCCT 7.6) projects no edge that
+    bounds no face, so there the views keep the exact one."""
+    return tuple(int(x) for x in App.Version()[:2]) >= (0, 21)
+
+
+def _check_projection(pts, shape, length, width, pid):
+    """Refuses a view whose vertices ``pts`` are not those of ``shape``, the plank it must show now
+    (a projection of an earlier plank, or one not done): every vertex of the shape, about the centre
+    of its bounding box, must be a vertex of the view."""
+    import numpy as np
+
+    want = np.array([(q.X - 0.5 * length, q.Y - 0.5 * width) for q in shape.Vertexes])
+    have = np.array([(q.x, q.y) for q in pts]) if pts else np.zeros((0, 2))
+    tol = 1e-6 * length + 1e-3
+    if len(have) == 0 or len(want) == 0:
+        raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
+    far = 0
+    for k in range(0, len(want), 256):
+        d = np.linalg.norm(want[k : k + 256, None, :] - have[None, :, :], axis=2).min(axis=1)
+        far += int((d > tol).sum())
+    if far:
+        raise ValueError(
+            "ShopDrawings: the view of plank %s does not show the current plank (%d of its %d points are not on "
+            "it): TechDraw's projection is not done or is of an earlier plank; recompute the drawings again"
+            % (pid, far, len(want))
+        )
+
+
 def _nearest_vertex(pts, corner, length, width, pid):
     """The index of the view vertex at a corner of the drawn shape (shape coordinates; a view's
     vertices are about the centre of the shape's bounding box, in model mm)."""
@@ -227,10 +261,17 @@ def _extreme_vertices(pts):
 
 
 def _fill_template(tpl, texts):
+    """Fills every field of a sheet's title block; a template that lacks one of them is not the
+    workbench's (a sheet would go out with a blank where the workshop reads its number)."""
     et = tpl.EditableTexts
+    missing = sorted(set(sheets.TITLE_FIELDS) - set(et))
+    if missing or set(texts) != set(sheets.TITLE_FIELDS):
+        raise ValueError(
+            "ShopDrawings: the template %s has no field %s: it is not the workbench's own template"
+            % (tpl.Template, ", ".join(missing) or "(the drawings fill other fields)")
+        )
     for k, v in texts.items():
-        if k in et:
-            et[k] = v
+        et[k] = v or " "  # an empty text would leave the template's own
     tpl.EditableTexts = et
 
 
@@ -434,6 +475,9 @@ class ShopDrawingsFeature(Feature):
             if list(v.Source) != [s]:
                 v.Source = [s]
             v.Direction, v.XDirection = App.Vector(0, 0, 1), App.Vector(1, 0, 0)
+            coarse = projects_on_a_thread()
+            if bool(v.CoarseView) != coarse:
+                v.CoarseView = coarse
             v.ScaleType = "Custom"
             v.Scale = 1.0 / lay.scale
             v.X, v.Y = place.x, place.y
@@ -444,6 +488,7 @@ class ShopDrawingsFeature(Feature):
         for i, ((_, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             view = views[i]
             pts = _view_vertices(view)
+            _check_projection(pts, drawn[i][0], length, width, pid)
             ends = _extreme_vertices(pts)
             if ends is None:
                 raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
@@ -473,15 +518,14 @@ class ShopDrawingsFeature(Feature):
         shop = what.shop
         # the title blocks
         common = {
-            "AUTHOR_NAME": "Geodesic Patterns",
-            "FreeCAD_DRAWING": obj.Project or doc.Label,
-            "PN": obj.Project or doc.Label,
-            "FC-DATE": datetime.date.today().strftime("%d/%m/%Y"),
-            "SI-1": ("Material: %s" % shop.material_text) if shop.material_text else "",
-            "SI-2": "%s: %d" % (what.count_noun, n),
-            "SI-4": "Boards: %d, yield %.1f %%" % (len(shop.boards), 100 * shop.board_yield) if shop.boards else "",
-            "SI-5": "Utilisation max %.2f" % max(shop.utilisation) if shop.utilisation else "",
-            "FC-SI": lay.size,
+            "author": "Geodesic Patterns %s" % __version__,
+            "project": obj.Project or doc.Label,
+            "date": datetime.date.today().isoformat(),
+            "material": shop.material_text or "-",
+            "count": "%s: %d" % (what.count_noun, n),
+            "boards": "%d, yield %.1f %%" % (len(shop.boards), 100 * shop.board_yield) if shop.boards else "-",
+            "utilisation": "max %.2f" % max(shop.utilisation) if shop.utilisation else "-",
+            "size": lay.size,
         }
         for k, page in enumerate(pages):
             chunk = [pid for pid, p in zip(ids, lay.places) if p.sheet == k]
@@ -490,14 +534,12 @@ class ShopDrawingsFeature(Feature):
                 page.Template,
                 dict(
                     common,
-                    DRAWING_TITLE="Schedule of %s" % what.plural.lower()
+                    title="Schedule of %s" % what.plural.lower()
                     if last
                     else "%s %s to %s" % (what.plural, chunk[0], chunk[-1]),
-                    **{
-                        "FC-SH": "%d / %d" % (k + 1, len(pages)),
-                        "FC-SC": "-" if last else "1:%d" % lay.scale,
-                        "DN": "GP-%02d" % (k + 1),
-                    },
+                    sheet="%d / %d" % (k + 1, len(pages)),
+                    scale="-" if last else "1:%d" % lay.scale,
+                    drawing_number="GP-%02d" % (k + 1),
                 ),
             )
             page.Label = "Schedule" if last else "Sheet %d" % (k + 1)

@@ -7,7 +7,7 @@ import FreeCAD as App
 import FreeCADGui as Gui
 
 from .. import icon
-from ..features.base import linked_surface
+from ..features.base import face_name, linked_surface
 from . import QT_TRANSLATE_NOOP, translate
 from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel
 from .geodesic_panel import CurvatureTaskPanel
@@ -28,9 +28,11 @@ def _selected_face():
     for sel in Gui.Selection.getSelectionEx():
         names = list(sel.SubElementNames)
         pts = sel.PickedPoints
-        faces = [s for s in names if s.startswith("Face")]
-        if faces and hasattr(sel.Object, "Shape"):
-            i = names.index(faces[0])
+        shape = getattr(sel.Object, "Shape", None)
+        plain = [face_name(s, shape) for s in names]
+        faces = [p for p in plain if p is not None]
+        if faces and shape is not None:
+            i = plain.index(faces[0])
             return sel.Object, faces, (pts[i] if i < len(pts) else None)
         if sel.Object.isDerivedFrom("Mesh::Feature"):
             return sel.Object, [], (pts[0] if pts else None)
