@@ -35,7 +35,11 @@ if(GEOPAT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Eigen 3.3 or later: its config accepts only the major version asked for, and Debian testing has 5
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.3)
+  message(FATAL_ERROR "Eigen ${Eigen3_VERSION} found; Geodesic Patterns needs Eigen 3.3 or later")
+endif()
 find_package(OpenMesh REQUIRED)
 find_package(OpenCASCADE REQUIRED)
 find_package(Threads REQUIRED)

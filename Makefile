@@ -7,16 +7,22 @@ BUILD_FUZZ ?= build-fuzz
 FUZZ_SECONDS ?= 10
 JOBS ?= $(shell nproc)
 PYTHON := /usr/bin/python3
-FREECAD_MOD ?= $(HOME)/.local/share/FreeCAD/Mod
+# FreeCAD's user Mod folder, as FreeCAD itself names it (1.1 keeps one per version: .../FreeCAD/v1-1/Mod);
+# asked only when the install runs, after install-deps.sh has installed FreeCAD
+FREECAD_MOD ?= $(shell $(PYTHON) -c "import sys; sys.path.append('/usr/lib/freecad-python3/lib'); import FreeCAD; \
+	print(FreeCAD.getUserAppDataDir().rstrip('/') + '/Mod')" 2>/dev/null | tail -n 1)
 MODDIR := $(BUILD)/Mod/GeodesicPatterns
 OUT ?= out
 export GEOPAT_MOD := $(CURDIR)/$(MODDIR)
+export GEOPAT_DEMO_OUT := $(CURDIR)/$(OUT)/demo
+export GEOPAT_TEST_OUT := $(CURDIR)/$(OUT)/test
 # ccache hits across clones in other folders (CI builds a fresh clone): paths relative to the
 # clone, and the build folder not hashed into debug builds
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: all deps configure build install demo test test-cpp test-asan test-fuzz test-python test-gui bench clean ts
+.PHONY: all deps configure build install demo test test-cpp test-asan test-fuzz test-python test-gui test-release \
+	test-platforms bench clean ts
 
 all: build
 
@@ -32,6 +38,7 @@ build: configure
 
 # Copies the ready workbench folder into FreeCAD's user Mod directory.
 install: build
+	@test -n "$(FREECAD_MOD)" || { echo "install: FreeCAD's user folder not found (is FreeCAD installed?)"; exit 1; }
 	@mkdir -p $(FREECAD_MOD)
 	@rm -rf $(FREECAD_MOD)/GeodesicPatterns
 	@cp -r $(MODDIR) $(FREECAD_MOD)/GeodesicPatterns
@@ -118,6 +125,26 @@ test: install
 	@$(MAKE) --no-print-directory test-cpp test-asan test-fuzz
 	@mkdir -p $(OUT)/test
 	@$(PYTHON) -m pytest -q tests/python tests/gui
+
+# The release build's suite (ctest, pytest, the GUI tests under Xvfb), without the sanitizer and
+# fuzzer builds of `make test`: what runs on the other Debian releases.
+test-release: install
+	@$(MAKE) --no-print-directory test-cpp
+	@mkdir -p $(OUT)/test
+	@$(PYTHON) -m pytest -q tests/python tests/gui
+
+# The FreeCAD versions users run besides this machine's: each in a Debian root made from Debian's
+# packages by scripts/debian-root.sh (kept between runs, made again when absent), with its own
+# build and output folders: the release build and its suite, then the demo with its outputs.
+PLATFORMS ?= trixie testing
+test-platforms:
+	@for r in $(PLATFORMS); do \
+	  echo "== Debian $$r root: build, ctest, pytest, GUI tests, demo =="; \
+	  start=$$(date +%s); \
+	  bash scripts/debian-root.sh $$r make --no-print-directory BUILD=build-$$r OUT=out-$$r test-release demo \
+	    || { echo "test-platforms: failed in the Debian $$r root"; exit 1; }; \
+	  echo "== Debian $$r root: passed in $$(( $$(date +%s) - start )) s =="; \
+	done
 
 bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target geopat_bench geopat_bench_level_set geopat_bench_tessellate

@@ -11,7 +11,7 @@ PYBIND11_MODULE(geopat, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const Cancelled& e) {
-      cancelled(e.what());
+      PyErr_SetString(cancelled.ptr(), e.what());  // (py::exception::operator() is deprecated in 2.12+)
     } catch (const InvalidInput& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const Error& e) {

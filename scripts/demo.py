@@ -16,10 +16,9 @@ import math
 import os
 import time
 
-import FreeCAD as App
-import Part
-
-from freecad.geodesic_patterns import api
+# FreeCAD, Part and the workbench's api are imported by run(), where a failure to import them is
+# reported as any stage's is
+App = Part = api = None
 
 OUT = os.environ.get("GEOPAT_DEMO_OUT", os.path.join(os.getcwd(), "out", "demo"))
 EDGE = 400.0  # mm, mesh edge length on the 40 m roof
@@ -295,6 +294,16 @@ def main():
         % (len(pages), sd.Scale, 4 * sd.Planks, time.perf_counter() - t1)
     )
     report["pages"] = [p.Name for p in pages]
+    # what each plank's dimensions read (the GUI stage finds them again in sheets.pdf)
+    report["drawn"] = [
+        {
+            "id": d.split(" ", 1)[0],
+            "page": next(k for k, p in enumerate(pages) if sd.PlankViews[i] in p.Views),
+            "length": sd.LengthDimensions[i].getRawValue(),
+            "width": sd.WidthDimensions[i].getRawValue(),
+        }
+        for i, d in enumerate(sd.Dimensions)
+    ]
     path = os.path.join(OUT, "demo.FCStd")
     bad = [o.Name for o in doc.Objects if "Invalid" in o.State or "Error" in o.State]
     if bad:
@@ -331,7 +340,13 @@ def run():
     import sys
     import traceback
 
+    global App, Part, api
     try:
+        import FreeCAD as App
+        import Part
+
+        from freecad.geodesic_patterns import api
+
         main()
     except BaseException:
         sys.stdout.flush()

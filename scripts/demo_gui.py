@@ -146,6 +146,31 @@ border:1px solid #ddd}pre{background:#f6f6f6;padding:1em;font-size:12px;overflow
         f.write(body)
 
 
+def check_sheets(pdf, drawn):
+    """Reads sheets.pdf back (pdftotext, page by page) and refuses it unless each plank's page shows
+    its ID, its overall length and its width as the model's dimensions read them (whole mm)."""
+    import subprocess
+
+    texts = {}
+    wrong = []
+    for d in drawn:
+        k = d["page"]
+        if k not in texts:
+            texts[k] = subprocess.run(
+                ["pdftotext", "-layout", "-f", str(k + 1), "-l", str(k + 1), pdf, "-"],
+                check=True,
+                capture_output=True,
+                text=True,
+            ).stdout
+        words = texts[k].split()
+        for what, value in (("id", d["id"]), ("length", "%.0f" % d["length"]), ("width", "%.0f" % d["width"])):
+            if value not in words:
+                wrong.append("%s: its %s %s is not on page %d" % (d["id"], what, value, k + 1))
+    if wrong:
+        raise RuntimeError("sheets.pdf does not show the model's dimensions:\n  " + "\n  ".join(wrong))
+    return len(drawn)
+
+
 def run():
     import FreeCAD as App
     import FreeCADGui as Gui
@@ -180,12 +205,15 @@ def run():
         files = api.export_pages(pages, os.path.join(OUT, "sheets"))
         pdf = os.path.join(OUT, "sheets.pdf")
         os.replace(os.path.join(OUT, "sheets", "sheets.pdf"), pdf)
+        checked = check_sheets(pdf, rep["drawn"])
         log(
-            "[gui 2/3] shop drawings: %s (%d pages, %.0f kB) and %d SVG pages in sheets/"
+            "[gui 2/3] shop drawings: %s (%d pages, %.0f kB; every one of its %d planks shows its ID, length and "
+            "width as the model's dimensions read them) and %d SVG pages in sheets/"
             % (
                 os.path.basename(pdf),
                 len(pages),
                 os.path.getsize(pdf) / 1024,
+                checked,
                 len([f for f in files if f.endswith(".svg")]),
             )
         )

@@ -28,11 +28,11 @@ COMMON=(
   freecad fonts-dejavu-core poppler-utils xvfb xauth
 )
 # what differs: clang's sanitizer and libFuzzer runtimes (the version of the release's clang) and
-# the translation tools (pylupdate of the Qt FreeCAD is built with)
+# the translation template tool (pylupdate5 everywhere, so that every release writes the same file)
 case "$codename" in
   bookworm) RELEASE_PKGS=(libclang-rt-14-dev pyqt5-dev-tools) ;;
   trixie) RELEASE_PKGS=(libclang-rt-19-dev pyqt5-dev-tools) ;;
-  forky) RELEASE_PKGS=(libclang-rt-dev pyqt6-dev-tools) ;;
+  forky) RELEASE_PKGS=(libclang-rt-dev pyqt5-dev-tools) ;;
   *) RELEASE_PKGS=() ;;
 esac
 

@@ -910,10 +910,14 @@ def test_face_names_as_freecad_hands_them(doc):
     assert face_name(";#7:1;:G0;XTR;:H11a:8,F.Face3") == "Face3"
     for bad in ("Edge2", "Face", "Face3x", "Vertex1", ""):
         assert face_name(bad) is None, bad
-    box = doc.addObject("Part::Box", "Box")
+    a, b = doc.addObject("Part::Box", "A"), doc.addObject("Part::Box", "B")
+    b.Placement.Base = App.Vector(5, 5, 5)
+    fused = doc.addObject("Part::Fuse", "Fused")
+    fused.Base, fused.Tool = a, b
     doc.recompute()
-    mapped = [(k, v) for k, v in getattr(box.Shape, "ElementMap", {}).items() if v.startswith("Face")]
+    mapped = [(k, v) for k, v in getattr(fused.Shape, "ElementMap", {}).items() if v.startswith("Face")]
     if not mapped:
-        pytest.skip("FreeCAD %s maps no element names (topological naming came with 1.0)" % App.Version()[0:2])
+        pytest.skip("FreeCAD %s maps no element names (topological naming came with 1.0)" % ".".join(App.Version()[:2]))
     for name, plain in mapped:
-        assert face_name(";" + name, box.Shape) == plain, name
+        assert face_name(";" + name, fused.Shape) == plain, name
+        assert face_name("Fused.;" + name + "." + plain) == plain, name

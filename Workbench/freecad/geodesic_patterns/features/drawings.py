@@ -215,25 +215,28 @@ def projects_on_a_thread():
 
 
 def _check_projection(pts, shape, length, width, pid):
-    """Refuses a view whose vertices ``pts`` are not those of ``shape``, the plank it must show now
-    (a projection of an earlier plank, or one not done): every vertex of the shape, about the centre
-    of its bounding box, must be a vertex of the view."""
+    """Refuses a view whose vertices ``pts`` are not the plank's it must show now, ``shape`` (the
+    projection of an earlier plank, or none): every vertex of the view, about the centre of the
+    shape's bounding box, must be a vertex of the shape. (Not the converse: TechDraw's hidden-line
+    removal, exact or polygonal, leaves out some vertices of a plank's overlapping lines: 54 and
+    55 of 60 on a 5.4 m wide plank, FreeCAD 1.0. The vertices a dimension is measured between are
+    found, and the dimension checked against the model, where it is measured.)"""
     import numpy as np
 
     want = np.array([(q.X - 0.5 * length, q.Y - 0.5 * width) for q in shape.Vertexes])
     have = np.array([(q.x, q.y) for q in pts]) if pts else np.zeros((0, 2))
-    tol = 1e-6 * length + 1e-3
-    if len(have) == 0 or len(want) == 0:
+    if len(have) < 3 or len(want) == 0:
         raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
+    tol = 1e-6 * length + 1e-3
     far = 0
-    for k in range(0, len(want), 256):
-        d = np.linalg.norm(want[k : k + 256, None, :] - have[None, :, :], axis=2).min(axis=1)
+    for k in range(0, len(have), 256):
+        d = np.linalg.norm(have[k : k + 256, None, :] - want[None, :, :], axis=2).min(axis=1)
         far += int((d > tol).sum())
     if far:
         raise ValueError(
             "ShopDrawings: the view of plank %s does not show the current plank (%d of its %d points are not on "
             "it): TechDraw's projection is not done or is of an earlier plank; recompute the drawings again"
-            % (pid, far, len(want))
+            % (pid, far, len(have))
         )
 
 
