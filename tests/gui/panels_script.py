@@ -85,10 +85,12 @@ def type_into(widget, text):
 
 
 def key(widget, code):
-    import shiboken2
+    from freecad.geodesic_patterns.gui import shiboken
+
+    sb = shiboken()
 
     for t in (QtCore.QEvent.KeyPress, QtCore.QEvent.KeyRelease):
-        if shiboken2.isValid(widget):  # (Enter and Esc close the panel on the press)
+        if sb.isValid(widget):  # (Enter and Esc close the panel on the press)
             QtGui.QApplication.sendEvent(widget, QtGui.QKeyEvent(t, code, QtCore.Qt.NoModifier))
 
 

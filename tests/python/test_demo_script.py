@@ -14,8 +14,11 @@ from conftest import MOD, ROOT
 def test_a_failed_stage_ends_the_demo_with_its_own_error(tmp_path):
     blocker = tmp_path / "not-a-folder"
     blocker.write_text("a file where the demo's output folder should be")
-    # the workbench of this build (freecadcmd puts PYTHONPATH's folders on sys.path)
-    env = dict(os.environ, GEOPAT_DEMO_OUT=str(blocker / "demo"), PYTHONPATH=MOD)
+    # the workbench of this build in a user folder of the test's own, where FreeCAD looks for it
+    home = tmp_path / "home"
+    (home / "Mod").mkdir(parents=True)
+    os.symlink(MOD, str(home / "Mod" / "GeodesicPatterns"))
+    env = dict(os.environ, GEOPAT_DEMO_OUT=str(blocker / "demo"), FREECAD_USER_HOME=str(home))
     run = subprocess.run(
         ["freecadcmd", os.path.join(ROOT, "scripts", "demo.py")],
         env=env,

@@ -11,6 +11,8 @@ from typing import Callable
 import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
+from . import shiboken
+
 
 @dataclass(frozen=True)
 class Scale:
@@ -73,13 +75,13 @@ def view_widget(doc):
     when Qt deletes one, so the view's own wrapper may be one of a deleted widget."""
     import re
 
-    import shiboken2
+    sb = shiboken()
 
     mdi = Gui.getMainWindow().findChild(QtGui.QMdiArea)
     if mdi is None:
         return None
     for sub in mdi.subWindowList():
-        if not shiboken2.isValid(sub):
+        if not sb.isValid(sub):
             continue
         m = re.match(r"^(.*) : (\d+)(\[\*\])?\*?$", sub.windowTitle())  # "Roof : 1[*]"
         if m and m.group(1) in (doc.Label, doc.Name):
@@ -89,9 +91,9 @@ def view_widget(doc):
 
 def view_key(view):
     """A view's key in LEGENDS: its C++ address (its Python wrapper may be made anew)."""
-    import shiboken2
+    sb = shiboken()
 
-    return shiboken2.getCppPointer(view)[0]
+    return sb.getCppPointer(view)[0]
 
 
 def refresh(doc):

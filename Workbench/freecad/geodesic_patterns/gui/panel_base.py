@@ -24,7 +24,7 @@ import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
 from ..features.base import base_label, preview_coarsening
-from . import translate
+from . import shiboken, translate
 
 # quantity properties: the unit the panel echoes in (the property's internal unit)
 QUANTITY_UNITS = {
@@ -308,11 +308,11 @@ def freecad_widget(loader, class_name):
     all) is handed out again for a new widget Qt makes at the same address, dead ("Internal C++
     object already deleted"). Such a widget is left to Qt, hidden and without a parent, and
     another one made."""
-    import shiboken2
+    sb = shiboken()
 
     for _ in range(16):
         w = loader.createWidget(class_name)
-        if shiboken2.isValid(w):
+        if sb.isValid(w):
             return w
     raise RuntimeError("FreeCAD made no usable %s widget: reopen the panel" % class_name)
 
