@@ -51,3 +51,12 @@ target_include_directories(geopat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_definitions(geopat_core PRIVATE _USE_MATH_DEFINES)
 target_link_libraries(geopat_core PUBLIC Eigen3::Eigen geopat_occ Threads::Threads PRIVATE OpenMeshCore OpenMeshTools NLopt::nlopt_cxx cholmod ${CMAKE_DL_LIBS})
 target_compile_options(geopat_core PRIVATE -Wall -Wextra)
+
+# GCC 12 (Debian 12) reports -Wmaybe-uninitialized inside OpenMesh 9's property vectors
+# (PropertyT::push_back of a default VectorT) and an Eigen 2-vector, as inlined into the three
+# sources that hold OpenMesh meshes; GCC 14 (Debian 13) and 16 (testing) with OpenMesh 11 report
+# nothing there. Quiet on those files for GCC 12 and older only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(src/mesh/surface_mesh.cpp src/mesh/decimate.cpp src/mesh/remesh.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()

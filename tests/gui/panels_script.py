@@ -133,7 +133,7 @@ def metre_schema():
     """The index of a unit schema that shows lengths in metres: 1.0's "Meter decimal", or MKS on
     0.20, which shows metres from 1 m on (1.0's MKS switches to metres only from 10 m)."""
     for i, name in enumerate(App.Units.listSchemas()):
-        if "meter decimal" in name.lower():
+        if name.lower().replace(" ", "").startswith("meterdecimal"):  # 1.0: "Meter decimal (m/m²/m³)"; 1.1: "MeterDecimal"
             return i
     return 1
 

@@ -214,29 +214,23 @@ def projects_on_a_thread():
     return tuple(int(x) for x in App.Version()[:2]) >= (0, 21)
 
 
-def _check_projection(pts, shape, length, width, pid):
-    """Refuses a view whose vertices ``pts`` are not the plank's it must show now, ``shape`` (the
-    projection of an earlier plank, or none): every vertex of the view, about the centre of the
-    shape's bounding box, must be a vertex of the shape. (Not the converse: TechDraw's hidden-line
-    removal, exact or polygonal, leaves out some vertices of a plank's overlapping lines: 54 and
-    55 of 60 on a 5.4 m wide plank, FreeCAD 1.0. The vertices a dimension is measured between are
-    found, and the dimension checked against the model, where it is measured.)"""
-    import numpy as np
-
-    want = np.array([(q.X - 0.5 * length, q.Y - 0.5 * width) for q in shape.Vertexes])
-    have = np.array([(q.x, q.y) for q in pts]) if pts else np.zeros((0, 2))
-    if len(have) < 3 or len(want) == 0:
+def _check_projection(pts, length, width, pid):
+    """Refuses a view whose vertices ``pts`` do not span the plank it must show now, ``length`` by
+    ``width`` (mm): the projection of an earlier plank, or none. Its vertex set is no test:
+    TechDraw's hidden-line removal, exact or polygonal, leaves out vertices of overlapping lines
+    (54 and 55 of 60 on a 5.4 m wide plank, FreeCAD 1.0) and adds some where lines cross (1.1).
+    The end cuts' corners are looked for, and every dimension checked against the model, where it
+    is measured."""
+    if len(pts) < 3:
         raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
-    tol = 1e-6 * length + 1e-3
-    far = 0
-    for k in range(0, len(have), 256):
-        d = np.linalg.norm(have[k : k + 256, None, :] - want[None, :, :], axis=2).min(axis=1)
-        far += int((d > tol).sum())
-    if far:
+    xs, ys = [q.x for q in pts], [q.y for q in pts]
+    span = (max(xs) - min(xs), max(ys) - min(ys))
+    tol = DIMENSION_TOLERANCE * length + 1e-3
+    if abs(span[0] - length) > tol or abs(span[1] - width) > tol:
         raise ValueError(
-            "ShopDrawings: the view of plank %s does not show the current plank (%d of its %d points are not on "
-            "it): TechDraw's projection is not done or is of an earlier plank; recompute the drawings again"
-            % (pid, far, len(have))
+            "ShopDrawings: the view of plank %s spans %.1f x %.1f mm, the plank %.1f x %.1f mm: TechDraw's "
+            "projection is not done or is of an earlier plank; recompute the drawings again"
+            % (pid, span[0], span[1], length, width)
         )
 
 
@@ -491,7 +485,7 @@ class ShopDrawingsFeature(Feature):
         for i, ((_, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             view = views[i]
             pts = _view_vertices(view)
-            _check_projection(pts, drawn[i][0], length, width, pid)
+            _check_projection(pts, length, width, pid)
             ends = _extreme_vertices(pts)
             if ends is None:
                 raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)

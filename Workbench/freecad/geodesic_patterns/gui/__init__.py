@@ -18,3 +18,12 @@ def shiboken():
     from PySide import QtCore
 
     return importlib.import_module("shiboken6" if QtCore.qVersion().startswith("6.") else "shiboken2")
+
+
+def ok_cancel():
+    """The task panels' OK and Cancel buttons as the whole number FreeCAD's task dialog takes from
+    getStandardButtons (PySide6's flags are no ints; PySide2's are)."""
+    from PySide import QtGui
+
+    both = QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel
+    return int(getattr(both, "value", both))

@@ -8,7 +8,7 @@ import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtGui
 
-from . import QT_TRANSLATE_NOOP, translate
+from . import QT_TRANSLATE_NOOP, ok_cancel, translate
 from .panel_base import OPEN, EditPanel, Row
 from .preferences import length
 
@@ -182,7 +182,7 @@ class ExportTaskPanel:
         return True
 
     def getStandardButtons(self):
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        return ok_cancel()
 
 
 def default_export_folder(obj):

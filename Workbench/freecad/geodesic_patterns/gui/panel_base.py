@@ -24,7 +24,7 @@ import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
 from ..features.base import base_label, preview_coarsening
-from . import shiboken, translate
+from . import ok_cancel, shiboken, translate
 
 # quantity properties: the unit the panel echoes in (the property's internal unit)
 QUANTITY_UNITS = {
@@ -307,12 +307,27 @@ def freecad_widget(loader, class_name):
     a deleted widget that something still holds (a findChildren of the main window keeps them
     all) is handed out again for a new widget Qt makes at the same address, dead ("Internal C++
     object already deleted"). Such a widget is left to Qt, hidden and without a parent, and
-    another one made."""
+    another one made. Under PySide6 (FreeCAD 1.1) such a wrapper can pass Shiboken's check and
+    still refuse its signals ("Signal source has been deleted"): a signal is connected once to
+    tell."""
     sb = shiboken()
+
+    def noop(*_):
+        pass
+
+    def usable(w):
+        if not sb.isValid(w):
+            return False
+        try:
+            w.objectNameChanged.connect(noop)
+            w.objectNameChanged.disconnect(noop)
+        except RuntimeError:
+            return False
+        return True
 
     for _ in range(16):
         w = loader.createWidget(class_name)
-        if sb.isValid(w):
+        if usable(w):
             return w
     raise RuntimeError("FreeCAD made no usable %s widget: reopen the panel" % class_name)
 
@@ -693,4 +708,4 @@ class EditPanel:
         pass
 
     def getStandardButtons(self):
-        return int(QtGui.QDialogButtonBox.Ok | QtGui.QDialogButtonBox.Cancel)
+        return ok_cancel()
