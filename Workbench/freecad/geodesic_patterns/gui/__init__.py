@@ -13,11 +13,13 @@ QT_TRANSLATE_NOOP = Qt.QT_TRANSLATE_NOOP
 def shiboken():
     """Shiboken, the module that goes with the Qt binding FreeCAD's PySide shim stands for:
     shiboken6 under Qt 6 (FreeCAD 1.1), shiboken2 under Qt 5 (0.20 and 1.0)."""
-    import importlib
-
     from PySide import QtCore
 
-    return importlib.import_module("shiboken6" if QtCore.qVersion().startswith("6.") else "shiboken2")
+    if QtCore.qVersion().startswith("6."):
+        import shiboken6 as module
+    else:
+        import shiboken2 as module
+    return module
 
 
 def ok_cancel():
