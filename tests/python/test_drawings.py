@@ -54,7 +54,9 @@ def assert_drawings_show_the_model(sd, pan, material=None):
     scale = getattr(sd, "DrawingScale", 0) or sheets.choose_scale(
         max(lengths), 420.0 - 2 * 20.0 - 15.0, max(widths), 297.0 - 82.0
     )
-    rows = int((297.0 - 82.0) // (max(widths) / scale + 16.0))
+    # a row: the widest plank at the scale, or its label's lines (5 mm, 1.2 apart) where taller
+    label_height = 1.2 * 5.0 * max(len(lab.Text) for lab in sd.PlankLabels)
+    rows = int((297.0 - 82.0) // (max(max(widths) / scale, label_height) + 16.0))
     assert sd.Scale == scale
     pages = list(sd.Pages)
     assert len(pages) == math.ceil(n / rows) + 1
@@ -291,6 +293,10 @@ def test_sheet_layout_arithmetic():
     assert lay.scale == 200 and lay.places[0].x == pytest.approx(20.0 + 5.0 + 75.0)
     with pytest.raises(ValueError, match="at 1:50 the longest plank .* use 1:100 or more"):
         sheets.layout([30000.0], [1500.0], "A3", scale=50)
+    # laths 60 mm wide: 0.6 mm on the sheet at 1:100, their two-line labels 12 mm tall make the rows
+    lay = sheets.layout([30000.0] * 20, [60.0] * 20, "A3", label_height=12.0)
+    assert lay.scale == 100 and lay.rows_per_sheet == int(215.0 // (12.0 + 16.0)) == 7 and lay.sheets == 3
+    assert sheets.layout([30000.0] * 20, [60.0] * 20, "A3").rows_per_sheet == int(215.0 // 16.6)
 
 
 def test_shop_drawings_at_a_scale_of_the_users(doc):

@@ -75,10 +75,12 @@ class SheetLayout:
         return SHEETS[self.size][0]
 
 
-def layout(lengths, widths, size="A3", scale=0):
+def layout(lengths, widths, size="A3", scale=0, label_height=0.0):
     """The sheets for planks of overall ``lengths`` and ``widths`` (mm, in order): one scale for
     all (``scale``, the denominator, or 0: the smallest standard one at which the longest plank
-    fits the sheet's width), as many rows a sheet as fit above the title block."""
+    fits the sheet's width), as many rows a sheet as fit above the title block. A row is as tall
+    as the widest plank at that scale, or as its label (``label_height``, page mm) where that is
+    taller, and the dimensions' room above and below."""
     if size not in SHEETS:
         raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(SHEETS)))
     lengths, widths = [float(v) for v in lengths], [float(v) for v in widths]
@@ -100,7 +102,7 @@ def layout(lengths, widths, size="A3", scale=0):
             "0 (automatic) or a larger sheet size" % (scale, max(lengths), size, usable, fits)
         )
     scale = scale or fits
-    row = max(widths) / scale + ROW_EXTRA
+    row = max(max(widths) / scale, float(label_height)) + ROW_EXTRA
     rows = int(room // row)
     places = tuple(
         PlankPlace(i // rows, MARGIN + LEFT_ROOM + 0.5 * length / scale, h - MARGIN - (i % rows + 0.5) * row)

@@ -30,6 +30,8 @@ PX_PER_MM = 96 / 25.4  # spreadsheet cell sizes are in pixels at 96 dpi on a Tec
 GROUP, RESULT, OWNED = "Drawings", "Result", "Owned"
 # a dimension may differ from the model by round-off of the projection only
 DIMENSION_TOLERANCE = 1e-6  # relative; and at least 1e-3 mm
+LABEL_SIZE = 5.0  # mm on the sheet: the planks' ID and joints
+LABEL_LINE = 1.2  # a label's lines apart, in its text size
 
 
 def _alive(o):
@@ -448,7 +450,10 @@ class ShopDrawingsFeature(Feature):
 
         what = drawn_items(obj)
         ids, drawn, n = what.ids, what.shapes, len(what.ids)
-        lay = sheets.layout([d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize, obj.DrawingScale)
+        label_height = LABEL_LINE * LABEL_SIZE * max(len(t) for t in what.labels)
+        lay = sheets.layout(
+            [d[1] for d in drawn], [d[2] for d in drawn], obj.SheetSize, obj.DrawingScale, label_height=label_height
+        )
         doc = obj.Document
         pages = self._pages(obj, doc, lay.sheets + 1, lay.template)
         shapes = self._slots(obj, doc, "PlankShapes", n, "Part::Feature", "PlankShape")
@@ -492,19 +497,22 @@ class ShopDrawingsFeature(Feature):
             a, b, bottom, top = ends
             read.append(_measure(lengths[i], view, "DistanceX", a, b, "Length %s" % pid, length, length))
             read.append(_measure(widths[i], view, "DistanceY", bottom, top, "Width %s" % pid, width, width))
+            # the label's lines stand about its middle: on a plank narrower on the sheet than they
+            # are tall the dimensions go above and below them, not over them
+            clear = max(0.5 * width / lay.scale, 0.5 * LABEL_LINE * LABEL_SIZE * len(what.labels[i]))
             # the end cuts: how far each is set back across the plank, between its two corners
             for d, (p, q), side, label in zip(
                 (starts[i], finishes[i]), what.ends[i], (-1.0, 1.0), ("Start cut %s" % pid, "End cut %s" % pid)
             ):
                 a, b = (_nearest_vertex(pts, c, length, width, pid) for c in (p, q))
                 read_cuts.append(_measure(d, view, "DistanceX", a, b, label, abs(p[0] - q[0]), length))
-                d.X, d.Y = side * (0.5 * length / lay.scale - 12.0), 0.5 * width / lay.scale + 4.0
+                d.X, d.Y = side * (0.5 * length / lay.scale - 12.0), clear + 4.0
             # the length's text below the plank, the width's beyond its right end (page mm, from the view's centre)
-            lengths[i].X, lengths[i].Y = 0.0, -(0.5 * width / lay.scale + 5.0)
+            lengths[i].X, lengths[i].Y = 0.0, -(clear + 5.0)
             widths[i].X, widths[i].Y = 0.5 * length / lay.scale + 8.0, 0.0
             lab = labels[i]
             lab.Text = list(what.labels[i])
-            lab.TextSize = 5.0
+            lab.TextSize = LABEL_SIZE
             lab.Label = "ID %s" % pid
             # inside its start: an annotation is placed by its middle, its text about 0.6 of its size a character wide
             half = 0.5 * 0.6 * lab.TextSize.Value * max(len(t) for t in lab.Text)
