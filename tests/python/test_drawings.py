@@ -69,6 +69,9 @@ def assert_drawings_show_the_model(sd, pan, material=None):
         assert dl.getRawValue() == pytest.approx(lengths[i], rel=1e-6, abs=1e-3), pid
         assert dw.getRawValue() == pytest.approx(widths[i], rel=1e-6, abs=1e-3), pid
         assert dl.References2D[0][0] == view and dw.References2D[0][0] == view
+        # the sheet shows whole mm whatever the unit schema (1.1's would give 30352 mm as "30")
+        for d in (dl, dw, sd.StartCutDimensions[i], sd.EndCutDimensions[i]):
+            assert d.Arbitrary and d.FormatSpec == "%.0f" % d.getRawValue(), (pid, d.FormatSpec)
         # the end cuts: how far each is set back across the plank
         assert sd.StartCutDimensions[i].getRawValue() == pytest.approx(cuts[i][0], abs=1e-3), pid
         assert sd.EndCutDimensions[i].getRawValue() == pytest.approx(cuts[i][1], abs=1e-3), pid

@@ -190,10 +190,15 @@ def _view_vertices(view):
 def _measure(d, view, kind, a, b, label, want, scale):
     """Makes ``d`` the ``kind`` dimension between vertices a and b of ``view`` and returns what it
     reads; ValueError when that differs from ``want`` (mm, the model's) by more than the
-    projection's round-off (DIMENSION_TOLERANCE of ``scale``, at least 1e-3 mm)."""
+    projection's round-off (DIMENSION_TOLERANCE of ``scale``, at least 1e-3 mm). The sheet shows
+    what it reads in whole millimetres, written by the workbench (an arbitrary text): TechDraw
+    formats a dimension in the user's unit schema, and 1.1's Internal schema gives 30352 mm as
+    "30.352 m", which the "%.0f" the drawings ask for turned into "30" (measured in the demo's
+    sheets.pdf); a workshop must never read that."""
     d.Type = kind
     d.MeasureType = "Projected"
     d.References2D = [(view, "Vertex%d" % a), (view, "Vertex%d" % b)]
+    d.Arbitrary = False
     d.FormatSpec = "%.0f"
     d.Label = label
     d.recompute()
@@ -203,6 +208,9 @@ def _measure(d, view, kind, a, b, label, want, scale):
             "ShopDrawings: the %s reads %.3f mm on the drawing but is %.3f mm in the model: the drawing is not "
             "written" % (label.lower(), got, want)
         )
+    d.Arbitrary = True
+    d.FormatSpec = "%.0f" % got
+    d.recompute()
     return got
 
 
