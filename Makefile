@@ -52,8 +52,14 @@ demo: install
 		|| { echo "make demo: the headless stages failed (above)"; exit 1; }
 	@test -f $(OUT)/demo/demo.FCStd
 	@rm -f $(OUT)/demo/gui_stage.log
-	@QTWEBENGINE_DISABLE_SANDBOX=1 QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox timeout 600 \
+	@# (a FreeCAD that aborts before the stage logs anything is started once more: FreeCAD 1.1.3 under
+	@# Xvfb was seen to abort at start-up; see tests/gui/gui_runner.py)
+	@for attempt in 1 2; do \
+		QTWEBENGINE_DISABLE_SANDBOX=1 QTWEBENGINE_CHROMIUM_FLAGS=--no-sandbox timeout 600 \
 		xvfb-run -a freecad scripts/demo_gui.py > $(OUT)/demo/gui_stage.out 2>&1; rc=$$?; \
+		if [ $$attempt -eq 1 ] && { [ $$rc -eq 134 ] || [ $$rc -eq 139 ]; } && [ ! -s $(OUT)/demo/gui_stage.log ]; then \
+		  echo "make demo: FreeCAD aborted (exit $$rc) before the GUI stage began; starting it once more"; continue; fi; \
+		break; done; \
 		cat $(OUT)/demo/gui_stage.log 2>/dev/null; \
 		if [ $$rc -ne 0 ] || ! grep -q "^GUI stage: done" $(OUT)/demo/gui_stage.log 2>/dev/null; then \
 		  echo "make demo: the GUI stage failed (exit $$rc; FreeCAD's output: $(OUT)/demo/gui_stage.out)"; \

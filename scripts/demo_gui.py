@@ -177,6 +177,9 @@ def run():
 
     t0 = time.perf_counter()
     try:
+        # FreeCAD 1.1 animates a change of view: a picture taken right after shows the camera on its way
+        # (the setting is the user's, but the stage ends by os._exit, which does not save it)
+        App.ParamGet("User parameter:BaseApp/Preferences/View").SetBool("UseNavigationAnimations", False)
         from freecad.geodesic_patterns import api
 
         with open(os.path.join(OUT, "report.json")) as f:

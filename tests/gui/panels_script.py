@@ -798,6 +798,8 @@ def _():
 def run():
     os.makedirs(OUT, exist_ok=True)
     try:
+        # FreeCAD 1.1 animates a change of view: a picture taken right after shows the camera on its way
+        App.ParamGet("User parameter:BaseApp/Preferences/View").SetBool("UseNavigationAnimations", False)
         Gui.activateWorkbench("GeodesicPatternsWorkbench")
         for name, fn in STEPS:
             try:

@@ -39,6 +39,8 @@ def click_ok(mw):
 def run():
     try:
         os.makedirs(OUT, exist_ok=True)
+        # FreeCAD 1.1 animates a change of view: a picture taken right after shows the camera on its way
+        App.ParamGet("User parameter:BaseApp/Preferences/View").SetBool("UseNavigationAnimations", False)
         Gui.activateWorkbench("GeodesicPatternsWorkbench")
         result["workbench"] = Gui.activeWorkbench().name()
         result["steps"].append("workbench activated")
