@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "geopat/core/error.h"
@@ -214,11 +215,16 @@ TEST(HeatDistance, NeedleTrianglesGiveTheRightDistances) {
 // cancelled construction leaves nothing behind that harms the next one.
 TEST(HeatDistance, CancelReachesItsFactorisations) {
   const SurfaceMesh m = makeGrid(300, 300, 1.0, 1.0);  // 180,000 triangles: no refinement
-  int asked = 0;
+  // counted twice, the smaller kept: a first build on a busy machine was seen to ask 601 times
+  // against 73-85 in the builds after it (Debian testing root), and the stops below must come
+  // before a build's end
+  int asked = std::numeric_limits<int>::max();
   Eigen::VectorXd before;
-  {
-    CancelScope count([&](double) { return ++asked, true; }, "counting", std::chrono::milliseconds(0));
+  for (int k = 0; k < 2; ++k) {
+    int count = 0;
+    CancelScope counting([&](double) { return ++count, true; }, "counting", std::chrono::milliseconds(0));
     before = HeatDistanceSolver(m).fromVertices({0});
+    asked = std::min(asked, count);
   }
   // between its steps it asks 8 times (before its factorisations 4, between them 4); the rest
   // come from inside its three factorisations (55 in all here, 0.9 s)
