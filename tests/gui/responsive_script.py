@@ -57,6 +57,7 @@ def run():
         result["before"] = timed_recompute(doc, pat)
         gp.set_progress_factory(factory)
         result["after"] = timed_recompute(doc, pat)
+        result["freecad"] = [int(x) for x in App.Version()[:2]]
         result["calls"] = progress.LAST.calls if progress.LAST else 0
         result["curves"] = pat.Curves
         # a new tessellation and heat factorisation inside the recompute, which report no progress:

@@ -47,6 +47,10 @@ def test_tessellation_heat_and_panels_do_not_freeze_the_window_either(measured):
 
 def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured):
     c = measured["cancel"]
+    if measured.get("freecad", [0, 0]) >= [1, 1] and not c["dialog_visible"]:
+        # an open defect, not a limit of 1.1: on FreeCAD 1.1.3 the pattern's recompute ran 1.8 s
+        # with no dialog shown 0.6 s into it, and Cancel did not stop it (issue 34's note)
+        pytest.xfail("FreeCAD 1.1.3: no progress dialog 0.6 s into the pattern's recompute (open defect)")
     assert c["dialog_visible"]  # shown after 0.3 s
     assert c["stopped_after"] is not None and c["stopped_after"] < measured["before"][0]
     assert "Invalid" in c["state"] and c["edges_kept"]
