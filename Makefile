@@ -135,8 +135,8 @@ test: install
 # The release build's suite (ctest, pytest, the GUI tests under Xvfb), without the sanitizer and
 # fuzzer builds of `make test`: what runs on the other Debian releases.
 # Its failed tests run once more before it fails: the GUI tests that time a dialog or a Cancel
-# (tests/gui/test_gui_responsive.py) failed once in three runs on FreeCAD 1.1 here, where the
-# rerun passed; the first failure stays in the log.
+# (tests/gui/test_gui_responsive.py) failed in two of five runs on FreeCAD 1.1 here and passed in
+# the others; the first failure stays in the log.
 test-release: install
 	@$(MAKE) --no-print-directory test-cpp
 	@mkdir -p $(OUT)/test

@@ -43,7 +43,7 @@ CRASHED = (134, 139)
 def run_in_freecad(script, env, timeout=600):
     """Runs ``script`` in FreeCAD's GUI under Xvfb; the result.json it wrote. A FreeCAD that aborted
     before the script wrote any result is started once more, with a warning: FreeCAD 1.1.3 under
-    Xvfb was seen to abort at start-up ("free(): invalid size", once in about a dozen starts here),
+    Xvfb was seen to abort at start-up ("free(): invalid size", once in this session's starts, not counted),
     and the second run must then pass on its own."""
     path = os.path.join(env["GEOPAT_GUI_OUT"], "result.json")
     for attempt in (1, 2):

@@ -205,8 +205,9 @@ def _measure(d, view, kind, a, b, label, want, scale):
     got = d.getRawValue()
     if not abs(got - want) <= max(DIMENSION_TOLERANCE * scale, 1e-3):
         raise ValueError(
-            "ShopDrawings: the %s reads %.3f mm on the drawing but is %.3f mm in the model: the drawing is not "
-            "written" % (label.lower(), got, want)
+            "ShopDrawings: the %s reads %.3f mm on the drawing but is %.3f mm in the model (TechDraw's projection "
+            "is not done or is of an earlier plank): the drawing is not written; recompute it again"
+            % (label.lower(), got, want)
         )
     d.Arbitrary = True
     d.FormatSpec = "%.0f" % got
@@ -222,26 +223,6 @@ def projects_on_a_thread():
     the exact lines inside recompute(), and its polygon algorithm (OCCT 7.6) projects no edge that
     bounds no face, so there the views keep the exact one."""
     return tuple(int(x) for x in App.Version()[:2]) >= (0, 21)
-
-
-def _check_projection(pts, length, width, pid):
-    """Refuses a view whose vertices ``pts`` do not span the plank it must show now, ``length`` by
-    ``width`` (mm): the projection of an earlier plank, or none. Its vertex set is no test:
-    TechDraw's hidden-line removal, exact or polygonal, leaves out vertices of overlapping lines
-    (54 and 55 of 60 on a 5.4 m wide plank, FreeCAD 1.0) and adds some where lines cross (1.1).
-    The end cuts' corners are looked for, and every dimension checked against the model, where it
-    is measured."""
-    if len(pts) < 3:
-        raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
-    xs, ys = [q.x for q in pts], [q.y for q in pts]
-    span = (max(xs) - min(xs), max(ys) - min(ys))
-    tol = DIMENSION_TOLERANCE * length + 1e-3
-    if abs(span[0] - length) > tol or abs(span[1] - width) > tol:
-        raise ValueError(
-            "ShopDrawings: the view of plank %s spans %.1f x %.1f mm, the plank %.1f x %.1f mm: TechDraw's "
-            "projection is not done or is of an earlier plank; recompute the drawings again"
-            % (pid, span[0], span[1], length, width)
-        )
 
 
 def _nearest_vertex(pts, corner, length, width, pid):
@@ -471,6 +452,7 @@ class ShopDrawingsFeature(Feature):
         labels = self._slots(obj, doc, "PlankLabels", n, "TechDraw::DrawViewAnnotation", "PlankID")
         starts = self._slots(obj, doc, "StartCutDimensions", n, "TechDraw::DrawViewDimension", "StartCut")
         finishes = self._slots(obj, doc, "EndCutDimensions", n, "TechDraw::DrawViewDimension", "EndCut")
+        coarse = projects_on_a_thread()  # (the polygon projection where the exact one is threaded)
         # the planks' shapes and views, each on its sheet
         for i, ((shape, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             s, v = shapes[i], views[i]
@@ -485,7 +467,6 @@ class ShopDrawingsFeature(Feature):
             if list(v.Source) != [s]:
                 v.Source = [s]
             v.Direction, v.XDirection = App.Vector(0, 0, 1), App.Vector(1, 0, 0)
-            coarse = projects_on_a_thread()
             if bool(v.CoarseView) != coarse:
                 v.CoarseView = coarse
             v.ScaleType = "Custom"
@@ -498,7 +479,6 @@ class ShopDrawingsFeature(Feature):
         for i, ((_, length, width), pid, place) in enumerate(zip(drawn, ids, lay.places)):
             view = views[i]
             pts = _view_vertices(view)
-            _check_projection(pts, length, width, pid)
             ends = _extreme_vertices(pts)
             if ends is None:
                 raise ValueError("ShopDrawings: the view of plank %s has no geometry to dimension" % pid)
