@@ -3,9 +3,9 @@
 FreeCAD's own progress indicator (as before), then with the workbench's progress dialog (the
 computation in a worker thread), then with a new tessellation, then panels along it, their
 nesting, a curvature analysis and a shortest geodesic on fine new tessellations, and records
-the longest time the window went without processing events in each; then presses the dialog's
-Cancel one second into a recompute. Writes $GEOPAT_GUI_OUT/result.json. Launched by
-test_gui_responsive.py."""
+the longest time the window went without processing events in each; then presses the pattern's
+dialog's Cancel inside an iteration, a tessellation and a factorisation. Writes
+$GEOPAT_GUI_OUT/result.json. Launched by test_gui_responsive.py."""
 
 import json
 import os
@@ -86,20 +86,30 @@ def run():
         doc.recompute()
         edges = len(pat.Shape.Edges)
 
-        def cancelled_recompute(after_ms):
-            """The pattern recomputed with the dialog's Cancel pressed after_ms into it."""
+        def cancelled_recompute(after):
+            """The pattern recomputed with its dialog's Cancel pressed ``after`` seconds into the
+            dialog's life. The press waits for the pattern's own dialog (a timer started with the
+            recompute once fired in a dependent's recompute, after the pattern's dialog had closed)."""
             pressed = {}
 
             def press_cancel():
                 d = progress.CURRENT
-                pressed["visible"] = bool(d and d.dialog.isVisible())
+                if "at" in pressed or d is None or not d.title.startswith("Geodesic pattern"):
+                    return
+                if time.monotonic() - d.started < after:
+                    return
+                pressed["visible"] = d.dialog.isVisible()
                 pressed["at"] = time.monotonic()
-                if d is not None:
-                    d.dialog.cancel()
+                d.dialog.cancel()
 
-            QtCore.QTimer.singleShot(after_ms, press_cancel)
+            poll = QtCore.QTimer()
+            poll.timeout.connect(press_cancel)
+            poll.start(10)
             t0 = time.monotonic()
-            doc.recompute()
+            try:
+                doc.recompute([pat])
+            finally:
+                poll.stop()
             t1 = time.monotonic()
             return {
                 "dialog_visible": pressed.get("visible"),
@@ -109,14 +119,15 @@ def run():
                 "edges_kept": len(pat.Shape.Edges) == edges,
             }
 
-        # Cancel one second into a recompute
+        # Cancel 0.6 s into a recompute (of 200 iterations, about three times the 60 measured above)
         pat.Nu = 1.01  # a change, so that it computes again
+        pat.MaxIterations = 200
         pat.touch()
-        result["cancel"] = cancelled_recompute(1000)
+        result["cancel"] = cancelled_recompute(0.6)
         # Cancel inside a new fine tessellation (about 700k triangles, 1.8 s), which reports no
         # fraction: the core asks the dialog about every 50 ms whether to go on
         pat.MaxEdgeLength = 60.0
-        result["cancel_tessellation"] = cancelled_recompute(600)
+        result["cancel_tessellation"] = cancelled_recompute(0.6)
         # Cancel inside the heat method's factorisations (about 2 s at 100 mm, 256k triangles),
         # which never check for Cancel themselves: they run on a thread of their own while the
         # core asks the dialog; the tessellation is made first, so that the press lands in them
@@ -124,7 +135,7 @@ def run():
 
         pat.MaxEdgeLength = 100.0
         pat.Proxy.face_mesh(linked_surface(pat.Face), pat)
-        result["cancel_heat"] = cancelled_recompute(700)
+        result["cancel_heat"] = cancelled_recompute(0.7)
         result["ok"] = True
     except Exception:
         result["error"] = traceback.format_exc()

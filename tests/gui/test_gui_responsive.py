@@ -17,7 +17,7 @@ def measured():
     (t0, gap0), (t1, gap1) = got["before"], got["after"]
     print(
         "\nlevel set on the roof, 250 mm mesh: recompute %.2f s with FreeCAD's indicator (window stalled %.2f s), "
-        "%.2f s with the dialog (stalled %.2f s at most; %d progress calls); Cancel stopped it %.3f s after the press"
+        "%.2f s with the dialog (stalled %.2f s at most; %d progress calls); Cancel 0.6 s into 200 iterations stopped them %.3f s after the press"
         % (t0, gap0, t1, gap1, got["calls"], got["cancel"]["stopped_after"])
     )
     print(
@@ -47,10 +47,6 @@ def test_tessellation_heat_and_panels_do_not_freeze_the_window_either(measured):
 
 def test_cancel_in_the_dialog_stops_the_recompute_and_keeps_the_shapes(measured):
     c = measured["cancel"]
-    if measured.get("freecad", [0, 0]) >= [1, 1] and not c["dialog_visible"]:
-        # an open defect, not a limit of 1.1: on FreeCAD 1.1.3 the pattern's recompute ran 1.8 s
-        # with no dialog shown 0.6 s into it, and Cancel did not stop it (issue 34's note)
-        pytest.xfail("FreeCAD 1.1.3: no progress dialog 0.6 s into the pattern's recompute (open defect)")
     assert c["dialog_visible"]  # shown after 0.3 s
     assert c["stopped_after"] is not None and c["stopped_after"] < measured["before"][0]
     assert "Invalid" in c["state"] and c["edges_kept"]

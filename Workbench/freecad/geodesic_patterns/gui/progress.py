@@ -23,6 +23,7 @@ class ProgressDialog:
     def __init__(self, title):
         import FreeCADGui as Gui
 
+        self.title = title
         self.started = time.monotonic()
         self.last = 0.0
         self.cancelled = False
@@ -61,6 +62,14 @@ class ProgressDialog:
         elif self.dialog.maximum() != 1000:
             self.dialog.setMaximum(1000)
         self.dialog.setValue(int(1000 * self.fraction))
+        if (
+            not self.dialog.isVisible()
+            and not self.dialog.wasCanceled()
+            and time.monotonic() - self.started >= SHOW_AFTER
+        ):
+            # shown by the clock, not by QProgressDialog's own guess of the time left, which waits
+            # for a change of the value and never shows while a phase reports none
+            self.dialog.show()
         QtGui.QApplication.processEvents()
         if self.dialog.wasCanceled():
             self.cancelled = True
