@@ -1,4 +1,4 @@
-"""Runs the README's Python API example inside a real FreeCAD window (under Xvfb: its
+"""Runs the Python API's example (docs/api.md) inside a real FreeCAD window (under Xvfb: its
 export_pages needs the GUI), in a scratch folder with the repository's tests/ beside it, and
 writes whether it ran (or its traceback) and what it made to $GEOPAT_GUI_OUT/result.json.
 Launched by test_readme_examples.py."""
@@ -22,7 +22,7 @@ def run():
             code = f.read()
         scope = {"__name__": "__readme__"}
         t0 = time.time()
-        exec(compile(code, "README.md (Python API)", "exec"), scope)
+        exec(compile(code, "docs/api.md", "exec"), scope)
         result["seconds"] = time.time() - t0
         result["ok"] = True
         result["invalid"] = [o.Name for d in App.listDocuments().values() for o in d.Objects if "Invalid" in o.State]

@@ -1,5 +1,6 @@
-"""The README's Python API example runs as printed (in FreeCAD's GUI under Xvfb, since it exports
-the drawings' pages), and the figures its comments quote are the ones it gets."""
+"""The Python API's example (docs/api.md) runs as printed, in FreeCAD's GUI under Xvfb since it
+exports the drawings' pages, and the figures its comments quote are the ones it gets. (The
+README's short taste is run by tests/python/test_readme.py.)"""
 
 import os
 import re
@@ -9,10 +10,9 @@ from gui_runner import HERE, OUT, ROOT, gui_environment, run_in_freecad
 
 
 def api_example():
-    """The first python block of the README's "Python API" section."""
-    text = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
-    section = text[text.index("## Python API") :]
-    return re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    """The first python block of docs/api.md."""
+    text = open(os.path.join(ROOT, "docs", "api.md"), encoding="utf-8").read()
+    return re.search(r"```python\n(.*?)```", text, re.S).group(1)
 
 
 @pytest.fixture(scope="module")
