@@ -921,3 +921,26 @@ def test_face_names_as_freecad_hands_them(doc):
     for name, plain in mapped:
         assert face_name(";" + name, fused.Shape) == plain, name
         assert face_name("Fused.;" + name + "." + plain) == plain, name
+
+
+def test_objects_are_recognised_by_their_kind_not_by_a_property_they_have(doc):
+    """A look-alike with a pattern's and a flat plank set's properties is refused, naming what it
+    is; the real objects are taken (features.kinds)."""
+    from freecad.geodesic_patterns.features import kinds
+
+    fake = doc.addObject("App::FeaturePython", "LooksLikeAPattern")
+    for prop in ("Width", "Method", "SpacingCV", "LabelPositions", "PanelIDs", "FitTolerance"):
+        fake.addProperty("App::PropertyFloat", prop)
+    got = r"\(got 'LooksLikeAPattern', a App::FeaturePython\)"
+    with pytest.raises(ValueError, match=r"pattern must be a GeodesicPattern object " + got):
+        api.make_panels(fake)
+    with pytest.raises(ValueError, match=r"panels must be a Panels object \(got 'LooksLikeAPattern'"):
+        api.make_flat_panels(fake)
+    with pytest.raises(ValueError, match=r"flat panels must be a FlatPanels object \(got nothing\)"):
+        api.make_nesting(None)
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=3000, method="parallel transport")
+    pan = api.make_panels(pat)
+    assert kinds.kind(pat) == kinds.PATTERN and kinds.is_a(pan, kinds.PANELS) and not kinds.is_a(fake, kinds.PATTERN)
+    with pytest.raises(ValueError, match=r"a Panels object \(got 'GeodesicPattern', a GeodesicPattern\)"):
+        api.make_admissibility(pat)

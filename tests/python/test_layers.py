@@ -147,3 +147,56 @@ def test_the_version_is_written_once():
         version = re.search(r"<version>([0-9.]+)</version>", f.read()).group(1)
     assert geopat.__version__ == version
     assert package.__version__ == version
+
+
+# properties whose presence is asked of an object already known (a document saved before the
+# property existed), not to decide what the object is
+OPTIONAL_PROPERTIES = {"Coverage", "MaxCurvature"}
+
+
+def identity_by_property_name(path):
+    """(line, property) of every hasattr(x, "Name") with a capitalised name: FreeCAD property
+    names are capitalised; asking for one is asking what an object is."""
+    found = []
+    for node in ast.walk(ast.parse(open(path).read())):
+        if (
+            isinstance(node, ast.Call)
+            and getattr(node.func, "id", None) == "hasattr"
+            and len(node.args) == 2
+            and isinstance(node.args[1], ast.Constant)
+            and isinstance(node.args[1].value, str)
+            and node.args[1].value[:1].isupper()
+            and node.args[1].value not in OPTIONAL_PROPERTIES
+        ):
+            found.append((node.lineno, node.args[1].value))
+    return found
+
+
+# FreeCAD's own objects asked for their kernel attributes (a base is a Part or a Mesh object)
+KERNEL_ATTRIBUTES = {"Shape", "Mesh", "Topology", "CountFacets", "Faces", "Label", "ViewObject", "Face"}
+
+
+def test_objects_are_recognised_by_their_proxy_s_type_only():
+    found = {}
+    for name, path in modules().items():
+        hits = [(n, p) for n, p in identity_by_property_name(path) if p not in KERNEL_ATTRIBUTES]
+        if hits:
+            found[name] = hits
+    assert found == {}, "recognise workbench objects with features.kinds (their proxy's TYPE): %s" % found
+
+
+def test_the_identity_test_can_fail(tmp_path):
+    bad = tmp_path / "bad.py"
+    bad.write_text('def f(o):\n    return hasattr(o, "SpacingCV")\n')
+    assert identity_by_property_name(str(bad)) == [(2, "SpacingCV")]
+
+
+def test_every_proxy_s_type_is_a_kind():
+    import re
+
+    from freecad.geodesic_patterns.features import kinds
+
+    types = set()
+    for _name, path in modules().items():
+        types |= set(re.findall(r"^\s+TYPE = kinds\.(\w+)$", open(path).read(), re.M))
+    assert {getattr(kinds, t) for t in types} == set(kinds.NAMES)

@@ -43,6 +43,7 @@ from .compute.patterns import (
     web_on_face,
 )
 from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
+from .features import kinds
 from .features.admissibility import create_admissibility
 from .features.admissibility import make_admissible as run_make_admissible
 from .features.curvature import create_curvature_analysis
@@ -336,7 +337,7 @@ def export_pages(pages, folder, stem="sheets", overwrite=False):
         )
     from .gui import sheets
 
-    if hasattr(pages, "Pages"):  # a ShopDrawings object: its sheets, in order
+    if kinds.is_a(pages, kinds.SHOP_DRAWINGS):  # its sheets, in order
         pages = list(pages.Pages)
     return sheets.export_pages(pages, folder, stem, overwrite=overwrite)
 

@@ -2,6 +2,7 @@
 (the thesis' Tab. 2 with the stresses) in a Spreadsheet, and "Make admissible"."""
 
 from ..compute import fabrication
+from . import kinds
 from .base import Feature, add_enum, add_property, length_argument
 
 GROUP = "Admissibility"
@@ -9,7 +10,7 @@ RESULT = "Result"
 
 
 class AdmissibilityFeature(Feature):
-    TYPE = "GeodesicPatterns::Admissibility"
+    TYPE = kinds.ADMISSIBILITY
     RESULTS_IN_MEMORY = "result"
 
     @staticmethod
@@ -49,8 +50,7 @@ class AdmissibilityFeature(Feature):
 
     def execute(self, obj):
         pan = obj.Panels
-        if pan is None or not hasattr(pan, "PanelIDs"):
-            raise ValueError("Admissibility: link a Panels object in the Panels property")
+        kinds.require(pan, kinds.PANELS, "Admissibility: link a Panels object in the Panels property")
         materials = fabrication.load_materials(obj.MaterialsFile or None)
         res = pan.Proxy.panels_result(pan)
         mesh = pan.Proxy.panels_mesh(pan)
@@ -87,8 +87,7 @@ def _is_number(text):
 
 def create_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, name="Admissibility"):
     """See api.make_admissibility."""
-    if panels_obj is None or not hasattr(panels_obj, "FitTolerance"):
-        raise ValueError("panels must be a Panels object")
+    kinds.require(panels_obj, kinds.PANELS, "panels must be a Panels object")
     materials = fabrication.load_materials()
     if material not in materials:
         raise ValueError("unknown material %r: use one of %s" % (material, ", ".join(sorted(materials))))

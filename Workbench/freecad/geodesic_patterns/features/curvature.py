@@ -6,6 +6,7 @@ turn to the tangent; where |K| is large a plank of a given width bends most."""
 import numpy
 
 from ..compute import ply
+from . import kinds
 from .base import (
     MeshedFaceFeature,
     add_mesh_properties,
@@ -44,7 +45,7 @@ def diverging_colour(t):
 
 
 class CurvatureAnalysisFeature(MeshedFaceFeature):
-    TYPE = "GeodesicPatterns::CurvatureAnalysis"
+    TYPE = kinds.CURVATURE_ANALYSIS
     UV_PREFIXES = ()
 
     @staticmethod

@@ -21,6 +21,7 @@ import FreeCAD as App
 
 from .. import RESOURCES, __version__
 from ..compute import export, gridshell, panels, sheets
+from . import kinds
 from .base import Feature, add_enum, add_property
 from .gridshell import lath_shape
 
@@ -87,7 +88,7 @@ class FlatPanelPiece(Feature):
     """One flat plank of a FlatPanels object, at the origin along +X: the source of its view in
     the shop drawings of documents saved before the ShopDrawings object (kept so that they open)."""
 
-    TYPE = "GeodesicPatterns::FlatPanelPiece"
+    TYPE = kinds.FLAT_PANEL_PIECE
 
     @staticmethod
     def setup(obj):
@@ -130,7 +131,7 @@ def drawn_items(obj):
     (with its Nesting's joints and boards, its Admissibility's material), or the laths of a
     GridshellLaths object (their nodes marked)."""
     src = obj.Source
-    if src is not None and hasattr(src, "LathWidth"):
+    if kinds.is_a(src, kinds.GRIDSHELL_LATHS):
         if obj.Nesting is not None or obj.Admissibility is not None:
             raise ValueError(
                 "ShopDrawings: gridshell laths are not nested nor checked here: unlink Nesting and Admissibility"
@@ -153,8 +154,9 @@ def drawn_items(obj):
             plural="Laths",
             count_noun="Laths",
         )
-    if src is None or not hasattr(src, "LabelPositions"):
-        raise ValueError("ShopDrawings: link a FlatPanels or a GridshellLaths object in the Source property")
+    kinds.require(
+        src, kinds.FLAT_PANELS, "ShopDrawings: link a FlatPanels or a GridshellLaths object in the Source property"
+    )
     res = src.Source.Proxy.panels_result(src.Source)
     if not res.flats:
         raise ValueError("ShopDrawings: %s has no planks to draw" % src.Label)
@@ -346,7 +348,7 @@ REMOVE_AFTER_RECOMPUTE = _RemovalAfterRecompute()
 class ShopDrawingsFeature(Feature):
     """The shop drawings of a FlatPanels object (see the module's docstring)."""
 
-    TYPE = "GeodesicPatterns::ShopDrawings"
+    TYPE = kinds.SHOP_DRAWINGS
 
     @staticmethod
     def setup(obj):
@@ -640,12 +642,15 @@ def create_shop_drawings(
     """See api.make_shop_drawings."""
     if size not in TEMPLATES:
         raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(TEMPLATES)))
-    if flat_obj is None or not (hasattr(flat_obj, "LabelPositions") or hasattr(flat_obj, "LathWidth")):
-        raise ValueError("shop drawings need a FlatPanels or a GridshellLaths object")
-    if nesting is not None and not hasattr(nesting, "Yield"):
-        raise ValueError("nesting must be a Nesting object (or None)")
-    if admissibility is not None and not hasattr(admissibility, "Admissible"):
-        raise ValueError("admissibility must be an Admissibility object (or None)")
+    kinds.require(
+        flat_obj,
+        (kinds.FLAT_PANELS, kinds.GRIDSHELL_LATHS),
+        "shop drawings need a FlatPanels or a GridshellLaths object",
+    )
+    if nesting is not None:
+        kinds.require(nesting, kinds.NESTING, "nesting must be a Nesting object (or None)")
+    if admissibility is not None:
+        kinds.require(admissibility, kinds.ADMISSIBILITY, "admissibility must be an Admissibility object (or None)")
     obj = (doc or flat_obj.Document).addObject("App::FeaturePython", name)
     ShopDrawingsFeature(obj)
     obj.Source = flat_obj

@@ -1,6 +1,7 @@
 """The parametric Geodesic object: a straightest geodesic on a face, as a B-spline edge."""
 
 from ..compute import geodesics
+from . import kinds
 from .base import (
     MeshedFaceFeature,
     add_mesh_properties,
@@ -24,7 +25,7 @@ RESULT = "Result"
 class GeodesicFeature(MeshedFaceFeature):
     """Traces a straightest geodesic on the linked face; the shape is the edge on the surface."""
 
-    TYPE = "GeodesicPatterns::Geodesic"
+    TYPE = kinds.GEODESIC
 
     @staticmethod
     def setup(obj):

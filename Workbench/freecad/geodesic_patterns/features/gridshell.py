@@ -4,6 +4,7 @@ with their nodes marked (compute/gridshell.py), laid out side by side in the XY 
 import FreeCAD as App
 
 from ..compute import gridshell
+from . import kinds
 from .base import Feature, add_property, length_argument, saved_view_providers
 
 GROUP = "Laths"
@@ -23,7 +24,7 @@ def lath_shape(lath, width):
 
 
 class GridshellLathsFeature(Feature):
-    TYPE = "GeodesicPatterns::GridshellLaths"
+    TYPE = kinds.GRIDSHELL_LATHS
     RESULTS_IN_MEMORY = "shell"
 
     @staticmethod
@@ -56,8 +57,7 @@ class GridshellLathsFeature(Feature):
         import Part
 
         web = obj.Source
-        if web is None or not hasattr(web, "Families"):
-            raise ValueError("GridshellLaths: link a GeodesicWeb object in the Source property")
+        kinds.require(web, kinds.WEB, "GridshellLaths: link a GeodesicWeb object in the Source property")
         shell = gridshell.gridshell(web.Proxy.web_result(web), obj.LathWidth.Value)
         self.shell = shell
         shapes = []
@@ -86,8 +86,7 @@ class GridshellLathsFeature(Feature):
 
 def create_gridshell_laths(web, lath_width=60.0, doc=None, name="GridshellLaths"):
     """See api.make_gridshell_laths."""
-    if web is None or not hasattr(web, "Families"):
-        raise ValueError("the laths need a GeodesicWeb object")
+    kinds.require(web, kinds.WEB, "the laths need a GeodesicWeb object")
     checked = length_argument(lath_width, "lath_width")
     obj = (doc or web.Document).addObject("Part::FeaturePython", name)
     GridshellLathsFeature(obj)

@@ -4,6 +4,7 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 import FreeCAD as App
 
 from ..compute import export
+from . import kinds
 from .base import Feature, add_enum, add_property, computed, length_argument, saved_view_providers
 
 GROUP = "Nesting"
@@ -12,7 +13,7 @@ RESULT = "Result"
 
 
 class NestingFeature(Feature):
-    TYPE = "GeodesicPatterns::Nesting"
+    TYPE = kinds.NESTING
     RESULTS_IN_MEMORY = "result"
 
     @staticmethod
@@ -113,8 +114,7 @@ class NestingFeature(Feature):
         import Part
 
         src = obj.Source
-        if src is None or not hasattr(src, "LabelPositions"):
-            raise ValueError("Nesting: link a FlatPanels object in the Source property")
+        kinds.require(src, kinds.FLAT_PANELS, "Nesting: link a FlatPanels object in the Source property")
         res = src.Source.Proxy.panels_result(src.Source)
         if obj.Board == "custom":
             choices = [export.StockBoard("custom", obj.BoardLength.Value, obj.BoardWidth.Value)]
@@ -178,8 +178,7 @@ def create_nesting(
     name="Nesting",
 ):
     """See api.make_nesting."""
-    if flat_obj is None or not hasattr(flat_obj, "LabelPositions"):
-        raise ValueError("flat panels must be a FlatPanels object")
+    kinds.require(flat_obj, kinds.FLAT_PANELS, "flat panels must be a FlatPanels object")
     custom = board_length is not None or board_width is not None  # (the other is then 6000 or 2000)
     checked_boardlength = length_argument(6000.0 if board_length is None else board_length, "board_length")
     checked_boardwidth = length_argument(2000.0 if board_width is None else board_width, "board_width")

@@ -5,6 +5,7 @@ side by side in the XY plane, with centrelines and ruling marks)."""
 import FreeCAD as App
 
 from ..compute import panels
+from . import kinds
 from .base import (
     Feature,
     MeshedFaceFeature,
@@ -25,7 +26,7 @@ RESULT = "Result"
 
 
 class PanelsFeature(MeshedFaceFeature):
-    TYPE = "GeodesicPatterns::Panels"
+    TYPE = kinds.PANELS
     RESULTS_IN_MEMORY = "result"
 
     @staticmethod
@@ -184,8 +185,7 @@ class PanelsFeature(MeshedFaceFeature):
         import Part
 
         pat = obj.Pattern
-        if pat is None or not hasattr(pat, "Width"):
-            raise ValueError("Panels: link a GeodesicPattern object in the Pattern property")
+        kinds.require(pat, kinds.PATTERN, "Panels: link a GeodesicPattern object in the Pattern property")
         face = linked_surface(pat.Face)
         # the binormal method follows the pattern's own curves; the tangent-developable method
         # needs the pattern at half its width, made here from the pattern's specification
@@ -270,7 +270,7 @@ class PanelsFeature(MeshedFaceFeature):
 
 
 class FlatPanelsFeature(Feature):
-    TYPE = "GeodesicPatterns::FlatPanels"
+    TYPE = kinds.FLAT_PANELS
 
     @staticmethod
     def setup(obj):
@@ -311,8 +311,7 @@ class FlatPanelsFeature(Feature):
         import Part
 
         src = obj.Source
-        if src is None or not hasattr(src, "PanelIDs"):
-            raise ValueError("FlatPanels: link a Panels object in the Source property")
+        kinds.require(src, kinds.PANELS, "FlatPanels: link a Panels object in the Source property")
         res = src.Proxy.panels_result(src)
         widest = max((f.max_width for f in res.flats), default=0.0)
         spacing = obj.Spacing.Value or 0.25 * widest
@@ -331,8 +330,7 @@ def create_panels(
     pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None, name="Panels"
 ):
     """See api.make_panels."""
-    if pattern is None or not hasattr(pattern, "Width") or not hasattr(pattern, "Method"):
-        raise ValueError("pattern must be a GeodesicPattern object")
+    kinds.require(pattern, kinds.PATTERN, "pattern must be a GeodesicPattern object")
     if method not in panels.PANEL_METHODS:
         raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(panels.PANEL_METHODS)))
     checked_panelwidth = length_argument(panel_width or 0.0, "panel_width", "the pattern's width")
@@ -349,8 +347,7 @@ def create_panels(
 
 def create_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
     """See api.make_flat_panels."""
-    if panels_obj is None or not hasattr(panels_obj, "PanelIDs"):
-        raise ValueError("panels must be a Panels object")
+    kinds.require(panels_obj, kinds.PANELS, "panels must be a Panels object")
     checked_spacing = length_argument(spacing or 0.0, "the spacing of the flat panels", "a quarter of the widest")
     obj = (doc or panels_obj.Document).addObject("Part::FeaturePython", name)
     FlatPanelsFeature(obj)

@@ -2,6 +2,7 @@
 face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 from ..compute import patterns
+from . import kinds
 from .base import (
     MeshedFaceFeature,
     add_enum,
@@ -25,7 +26,7 @@ RESULT = "Result"
 
 
 class GeodesicPatternFeature(MeshedFaceFeature):
-    TYPE = "GeodesicPatterns::GeodesicPattern"
+    TYPE = kinds.PATTERN
     RESULTS_IN_MEMORY = "result"
 
     @staticmethod

@@ -2,6 +2,7 @@
 face, as a B-spline edge on the exact surface."""
 
 from ..compute import geodesics
+from . import kinds
 from .base import (
     MeshedFaceFeature,
     add_mesh_properties,
@@ -21,7 +22,7 @@ RESULT = "Result"
 
 
 class ShortestGeodesicFeature(MeshedFaceFeature):
-    TYPE = "GeodesicPatterns::ShortestGeodesic"
+    TYPE = kinds.SHORTEST_GEODESIC
 
     @staticmethod
     def setup(obj):

@@ -2,6 +2,7 @@
 angle (a gridshell's beams), each family in its own colour, and the nodes where they cross."""
 
 from ..compute import patterns
+from . import kinds
 from .base import (
     MeshedFaceFeature,
     add_mesh_properties,
@@ -22,7 +23,7 @@ RESULT = "Result"
 
 
 class GeodesicWebFeature(MeshedFaceFeature):
-    TYPE = "GeodesicPatterns::GeodesicWeb"
+    TYPE = kinds.WEB
     RESULTS_IN_MEMORY = "result"
 
     def web_result(self, obj):

@@ -7,6 +7,7 @@ import FreeCAD as App
 import FreeCADGui as Gui
 
 from .. import icon
+from ..features import kinds
 from ..features.base import face_name, linked_surface
 from . import QT_TRANSLATE_NOOP, translate
 from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel
@@ -267,17 +268,17 @@ class GeodesicWebCommand(_FaceFeatureCommand):
     PANEL = WebTaskPanel
 
 
-def _selected_object(has):
-    """The first selected object that has the property `has`, or None."""
+def _selected_object(*of_kinds):
+    """The first selected workbench object of one of ``of_kinds`` (features.kinds), or None."""
     for sel in Gui.Selection.getSelectionEx():
-        if hasattr(sel.Object, has):
+        if kinds.is_a(sel.Object, *of_kinds):
             return sel.Object
     return None
 
 
 class _DerivedFeatureCommand(_PanelCommand):
-    """A command that makes a feature from a selected object (found by its property NEEDS) and
-    opens its task panel."""
+    """A command that makes a feature from a selected object (of the kind NEEDS) and opens its
+    task panel."""
 
     NEEDS = SELECT = None
 
@@ -303,7 +304,7 @@ class PanelsCommand(_DerivedFeatureCommand):
         QT_TRANSLATE_NOOP("GeodesicPatterns_Panels", "Panels"),
         "Panels",
         "make_panels",
-        "SpacingCV",
+        kinds.PATTERN,
         "Geodesic pattern",
     )
     TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Panels", "Developable planks along a geodesic pattern, as B-spline ruled faces coloured by their offset from the surface: select a geodesic pattern")  # fmt: skip
@@ -315,15 +316,10 @@ class UnrollCommand(_DerivedFeatureCommand):
         QT_TRANSLATE_NOOP("GeodesicPatterns_Unroll", "Unroll"),
         "FlatPanels",
         "make_flat_panels",
-        "PanelIDs",
+        kinds.PANELS,
         "Panels",
     )
     TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Unroll", "The exact developments of the panels, side by side in the XY plane: select a Panels object")  # fmt: skip
-
-    def IsActive(self):  # Panels objects, not their developments
-        obj = _selected_object(self.NEEDS)
-        return idle() and App.ActiveDocument is not None and obj is not None and hasattr(obj, "FitTolerance")
-
     PANEL = UnrollTaskPanel
 
 
@@ -351,7 +347,7 @@ class AdmissibilityCommand(_DerivedFeatureCommand):
         QT_TRANSLATE_NOOP("GeodesicPatterns_Admissibility", "Admissibility"),
         "Admissibility",
         "make_admissibility",
-        "FitTolerance",
+        kinds.PANELS,
         "Panels",
     )
     TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Admissibility", "Checks every panel against a material (strain, width limit, bending, shear): select a Panels object, then choose the material and thickness; the thesis' Tab. 2 goes to a spreadsheet")  # fmt: skip
@@ -371,10 +367,10 @@ class MakeAdmissibleCommand:
         }
 
     def IsActive(self):
-        return idle() and App.ActiveDocument is not None and _selected_object("MaxUtilisation") is not None
+        return idle() and App.ActiveDocument is not None and _selected_object(kinds.ADMISSIBILITY) is not None
 
     def Activated(self):
-        adm = _selected_object("MaxUtilisation")
+        adm = _selected_object(kinds.ADMISSIBILITY)
         doc = adm.Document
         _run_in_transaction(
             doc,
@@ -393,7 +389,7 @@ class NestCommand(_DerivedFeatureCommand):
         QT_TRANSLATE_NOOP("GeodesicPatterns_Nest", "Nest on boards"),
         "Nesting",
         "make_nesting",
-        "LabelPositions",
+        kinds.FLAT_PANELS,
         "FlatPanels",
     )
     TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_Nest", "Cuts the flat planks into stock-length pieces, joints staggered between neighbours, and places them onto boards or sheets of the stock catalogue (the one with the best yield unless you choose): select a FlatPanels object, then set the board, kerf, stock length and stagger")  # fmt: skip
@@ -407,7 +403,7 @@ class GridshellLathsCommand(_DerivedFeatureCommand):
         QT_TRANSLATE_NOOP("GeodesicPatterns_GridshellLaths", "Gridshell laths"),
         "GeodesicWeb",
         "make_gridshell_laths",
-        "Families",
+        kinds.WEB,
         "GeodesicWeb",
     )
     TOOLTIP = QT_TRANSLATE_NOOP("GeodesicPatterns_GridshellLaths", "The laths of a geodesic web, flat with their nodes marked, their lengths between nodes, node IDs and crossing angles (export them with Export for the workshop): select a GeodesicWeb object")  # fmt: skip
@@ -430,11 +426,11 @@ class ShopDrawingsCommand:
         return (
             idle()
             and App.ActiveDocument is not None
-            and (_selected_object("LabelPositions") is not None or _selected_object("LathWidth") is not None)
+            and _selected_object(kinds.FLAT_PANELS, kinds.GRIDSHELL_LATHS) is not None
         )
 
     def Activated(self):
-        flat = _selected_object("LabelPositions") or _selected_object("LathWidth")
+        flat = _selected_object(kinds.FLAT_PANELS, kinds.GRIDSHELL_LATHS)
         doc = flat.Document
         mine = _shop_drawings_of(flat)
         if mine is not None:  # one set of drawings per flat planks: they follow the planks, there is no second
@@ -446,10 +442,11 @@ class ShopDrawingsCommand:
             Gui.Selection.addSelection(mine)
             return
         # the fabrication objects of the same planks, when there are: boards, material, utilisation
-        nest = next((o for o in flat.InList if hasattr(o, "Yield") and o.Source == flat), None)
-        adm = next((o for o in flat.Source.InList if hasattr(o, "Admissible") and o.Panels == flat.Source), None)
-        if hasattr(flat, "LathWidth"):  # gridshell laths: neither nested nor checked
+        if kinds.is_a(flat, kinds.GRIDSHELL_LATHS):  # gridshell laths: neither nested nor checked
             nest = adm = None
+        else:
+            nest = next((o for o in flat.InList if kinds.is_a(o, kinds.NESTING) and o.Source == flat), None)
+            adm = _admissibility_of(flat.Source)
         from .fabrication_panels import ShopDrawingsTaskPanel
 
         _create_and_edit(
@@ -469,10 +466,12 @@ class ShopDrawingsCommand:
 
 def _shop_drawings_of(flat):
     """The ShopDrawings object of a FlatPanels object, or None."""
-    return next(
-        (o for o in flat.InList if getattr(getattr(o, "Proxy", None), "TYPE", "") == "GeodesicPatterns::ShopDrawings"),
-        None,
-    )
+    return next((o for o in flat.InList if kinds.is_a(o, kinds.SHOP_DRAWINGS) and o.Source == flat), None)
+
+
+def _admissibility_of(panels):
+    """An Admissibility object of a Panels object, or None."""
+    return next((o for o in panels.InList if kinds.is_a(o, kinds.ADMISSIBILITY) and o.Panels == panels), None)
 
 
 class ExportCommand:
@@ -493,13 +492,13 @@ class ExportCommand:
         return (
             idle()
             and App.ActiveDocument is not None
-            and (_selected_object("Yield") is not None or _selected_object("LathWidth") is not None)
+            and _selected_object(kinds.NESTING, kinds.GRIDSHELL_LATHS) is not None
         )
 
     def Activated(self):
         from .fabrication_panels import ExportTaskPanel
 
-        laths = _selected_object("LathWidth")
+        laths = _selected_object(kinds.GRIDSHELL_LATHS)
         if laths is not None:
             from ..compute.gridshell import lath_files
 
@@ -509,7 +508,7 @@ class ExportCommand:
         else:
             from ..features.drawings import workshop_files
 
-            nest = _selected_object("Yield")
+            nest = _selected_object(kinds.NESTING)
             panel = ExportTaskPanel(
                 nest,
                 lambda folder, ask: self.export(nest, folder, ask=ask),
@@ -526,7 +525,7 @@ class ExportCommand:
         sd = _shop_drawings_of(nest.Source)
         adm = sd.Admissibility if sd is not None else None
         if adm is None:
-            adm = next((o for o in nest.Source.Source.InList if hasattr(o, "Admissible")), None)
+            adm = _admissibility_of(nest.Source.Source)
         call = "api.export_workshop(%s, %r, drawings=%s, admissibility=%s, overwrite=%%r)" % (
             _ref(nest),
             folder,
