@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 
 using namespace geopat;
 

@@ -10,7 +10,7 @@
 #include "geopat/geodesic/heat_distance.h"
 #include "geopat/geodesic/shortest_path.h"
 #include "geopat/geodesic/trace.h"
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/pattern/evolution.h"
 #include "geopat/pattern/fit_geodesic.h"

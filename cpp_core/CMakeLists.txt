@@ -14,7 +14,7 @@ add_library(geopat_core STATIC
   src/mesh/surface_mesh.cpp
   src/mesh/curvature.cpp
   src/mesh/mesh_io.cpp
-  src/mesh/occ_mesh.cpp
+  src/occ/occ_mesh.cpp
   src/mesh/primitives.cpp
   src/mesh/remesh.cpp
   src/mesh/decimate.cpp

@@ -11,7 +11,7 @@
 #include "helpers_occ.h"
 #include "geopat/geodesic/darboux.h"
 #include "geopat/geodesic/trace.h"
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 
 using namespace geopat;

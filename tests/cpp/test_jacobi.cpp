@@ -16,7 +16,7 @@
 #include "geopat/geodesic/jacobi.h"
 #include "geopat/geodesic/trace.h"
 #include "geopat/geodesic/transport.h"
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 
 using namespace geopat;

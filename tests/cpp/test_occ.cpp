@@ -21,7 +21,7 @@
 #include "geopat/geodesic/trace.h"
 #include "helpers.h"
 #include "helpers_occ.h"
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 
 using namespace geopat;
 using geopat::test::readFile;

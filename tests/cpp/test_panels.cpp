@@ -7,7 +7,7 @@
 
 #include "geopat/core/error.h"
 #include "geopat/mesh/mesh_io.h"
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 #include "geopat/mesh/primitives.h"
 #include "geopat/panel/panels.h"
 #include "geopat/pattern/border_rows.h"

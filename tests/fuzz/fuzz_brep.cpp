@@ -1,7 +1,7 @@
 // BREP strings: OpenCASCADE's reader and the tessellation on any text, with a small vertex budget
 // so that each input stays cheap. A mesh made must be valid and finite.
 #include "fuzz_input.h"
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace geopat;

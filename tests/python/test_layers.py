@@ -200,3 +200,52 @@ def test_every_proxy_s_type_is_a_kind():
     for _name, path in modules().items():
         types |= set(re.findall(r"^\s+TYPE = kinds\.(\w+)$", open(path).read(), re.M))
     assert {getattr(kinds, t) for t in types} == set(kinds.NAMES)
+
+
+# the C++ core's floors: an area includes its own headers and those of the areas below it only.
+# OpenCASCADE's side (occ: tessellation, a face's exact surface, BREP input) sits on mesh/,
+# beside the geodesics; mesh/ never includes occ/ (ExactSurface and MeshCurve are mesh/'s).
+CPP_FLOORS = {
+    "core": {"core"},
+    "mesh": {"core", "mesh"},
+    "occ": {"core", "mesh", "occ"},
+    "geodesic": {"core", "mesh", "geodesic"},
+    "pattern": {"core", "mesh", "geodesic", "pattern"},
+    "panel": {"core", "mesh", "geodesic", "pattern", "panel"},
+}
+
+
+def cpp_includes(root):
+    """{area: {(included area, file, line)}} of the core's headers and sources under root."""
+    import re
+
+    found = {}
+    for top in ("include/geopat", "src"):
+        for area in sorted(os.listdir(os.path.join(root, top))):
+            folder = os.path.join(root, top, area)
+            for dirpath, _dirs, files in os.walk(folder):
+                for f in files:
+                    path = os.path.join(dirpath, f)
+                    for n, line in enumerate(open(path, encoding="utf-8"), 1):
+                        m = re.match(r'\s*#\s*include\s+["<]geopat/(\w+)/', line)
+                        if m:
+                            found.setdefault(area, set()).add((m.group(1), os.path.relpath(path, root), n))
+    return found
+
+
+def test_the_cpp_floors_include_one_way():
+    from conftest import ROOT
+
+    found = cpp_includes(os.path.join(ROOT, "cpp_core"))
+    assert set(found) <= set(CPP_FLOORS), set(found) - set(CPP_FLOORS)
+    wrong = sorted((f, n, area, inc) for area, incs in found.items() for inc, f, n in incs if inc not in CPP_FLOORS[area])
+    assert wrong == [], "includes against the floors (file, line, area, included area): %s" % wrong
+    assert any(inc == "mesh" for inc, _f, _n in found["occ"])  # (the test reads what it should)
+
+
+def test_the_cpp_floors_test_can_fail(tmp_path):
+    (tmp_path / "include" / "geopat" / "mesh").mkdir(parents=True)
+    (tmp_path / "src").mkdir()
+    (tmp_path / "include" / "geopat" / "mesh" / "bad.h").write_text('#include "geopat/occ/tessellate.h"\n')
+    found = cpp_includes(str(tmp_path))
+    assert found == {"mesh": {("occ", "include/geopat/mesh/bad.h", 1)}}

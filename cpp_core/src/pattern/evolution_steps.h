@@ -6,7 +6,7 @@
 #include <functional>
 #include <vector>
 
-#include "geopat/pattern/mesh_curve.h"
+#include "geopat/mesh/mesh_curve.h"
 
 namespace geopat {
 struct EvolutionOptions;

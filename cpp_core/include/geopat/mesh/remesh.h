@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 
 #include "geopat/mesh/edge_sizing.h"
-#include "geopat/occ/exact_surface.h"
+#include "geopat/mesh/exact_surface.h"
 
 namespace geopat {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "geopat/core/huge_page_allocator.h"
-#include "geopat/occ/exact_surface.h"
+#include "geopat/mesh/exact_surface.h"
 
 namespace geopat {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "geopat/mesh/edge_sizing.h"
-#include "geopat/occ/exact_surface.h"
+#include "geopat/mesh/exact_surface.h"
 
 namespace geopat {
 

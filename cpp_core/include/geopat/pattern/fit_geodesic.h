@@ -4,7 +4,7 @@
 #include <limits>
 #include <vector>
 
-#include "geopat/pattern/mesh_curve.h"
+#include "geopat/mesh/mesh_curve.h"
 
 namespace geopat {
 

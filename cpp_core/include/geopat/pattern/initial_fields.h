@@ -3,7 +3,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "geopat/pattern/mesh_curve.h"
+#include "geopat/mesh/mesh_curve.h"
 
 namespace geopat {
 

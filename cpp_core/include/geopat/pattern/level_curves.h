@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "geopat/pattern/mesh_curve.h"
+#include "geopat/mesh/mesh_curve.h"
 
 namespace geopat {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "geopat/pattern/mesh_curve.h"
+#include "geopat/mesh/mesh_curve.h"
 #include "geopat/pattern/spacing.h"
 
 namespace geopat {

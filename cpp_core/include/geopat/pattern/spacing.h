@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "geopat/mesh/surface_mesh.h"
-#include "geopat/pattern/mesh_curve.h"
+#include "geopat/mesh/mesh_curve.h"
 
 namespace geopat {
 

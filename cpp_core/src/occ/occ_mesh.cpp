@@ -1,4 +1,4 @@
-#include "geopat/mesh/occ_mesh.h"
+#include "geopat/occ/occ_mesh.h"
 
 #include <algorithm>
 #include <cmath>
