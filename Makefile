@@ -21,7 +21,7 @@ export GEOPAT_TEST_OUT := $(CURDIR)/$(OUT)/test
 export CCACHE_BASEDIR := $(CURDIR)
 export CCACHE_NOHASHDIR := 1
 
-.PHONY: all deps configure build install demo test test-cpp test-asan test-fuzz test-python test-gui test-release \
+.PHONY: all deps configure build install demo stubs test test-cpp test-asan test-fuzz test-python test-gui test-release \
 	test-platforms bench clean ts
 
 all: build
@@ -76,6 +76,11 @@ ts: deps
 	@$(PYTHON) scripts/property_docs.py $(BUILD)/ts/property_docs.py
 	@LC_ALL=C.UTF-8 pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) $(BUILD)/ts/property_docs.py -ts $(TS)
 	@echo "$(TS): $$(grep -c '<message>' $(TS)) strings"
+
+stubs: build
+	@$(PYTHON) scripts/make_stubs.py $(BUILD)/Mod/GeodesicPatterns bindings/geopat.pyi
+	@cmake --build $(BUILD) --target workbench >/dev/null
+	@echo "bindings/geopat.pyi: $$(grep -c '^def \|    def ' bindings/geopat.pyi) functions and methods"
 
 test-cpp: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

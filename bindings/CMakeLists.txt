@@ -20,5 +20,7 @@ add_custom_target(workbench ALL
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/Resources
           ${GEOPAT_MOD_DIR}/freecad/geodesic_patterns/Resources
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_SOURCE_DIR}/LICENSE ${GEOPAT_MOD_DIR}/LICENSE
+  # the module's type stubs beside it (scripts/make_stubs.py; `make stubs` writes them again)
+  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/geopat.pyi ${GEOPAT_MOD_DIR}/geopat.pyi
   COMMENT "Assembling the workbench folder Mod/GeodesicPatterns"
   VERBATIM)

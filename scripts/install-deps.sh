@@ -24,7 +24,7 @@ COMMON=(
   python3-dev python3-numpy
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
   libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev libtbb-dev
-  libgtest-dev python3-pytest python3-ezdxf clang
+  libgtest-dev python3-pytest python3-ezdxf python3-mypy clang
   freecad fonts-dejavu-core poppler-utils xvfb xauth
 )
 # what differs: clang's sanitizer and libFuzzer runtimes (the version of the release's clang) and
