@@ -12,7 +12,8 @@ import FreeCAD as App
 import numpy as np
 import Part
 
-from freecad.geodesic_patterns import api, export
+from freecad.geodesic_patterns import api
+from freecad.geodesic_patterns.compute import nesting, outlines
 from freecad.geodesic_patterns.compute import panels
 
 
@@ -41,10 +42,10 @@ def neighbour_joint_offsets(pan, nest):
     a joint of the other (3D points on the centrelines, measured along the tangent)."""
     res = pan.Proxy.panels_result(pan)
     pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
-    joints = dict(export.joints_of(pieces, res.ids))
+    joints = dict(nesting.joints_of(pieces, res.ids))
     pts = []
     for f, panel, pid in zip(res.flats, res.panels, res.ids):
-        lo, fx, c = export.flat_outline(f)[:, 0].min(), f.centre[:, 0], np.asarray(panel.centre)
+        lo, fx, c = outlines.flat_outline(f)[:, 0].min(), f.centre[:, 0], np.asarray(panel.centre)
         here = []
         for x in joints[pid]:
             k = int(np.clip(np.searchsorted(fx, lo + x) - 1, 0, len(fx) - 2))
@@ -80,7 +81,7 @@ def main():
                 "%.1f x %.2f m" % (np.ptp(o[:, 0]) / 1000, np.ptp(o[:, 1]) / 1000)
                 for p, f in zip(res.panels, res.flats)
                 if p.curve < 0 or p.curve >= len(res.pattern.curves)
-                for o in [export.flat_outline(f)]
+                for o in [outlines.flat_outline(f)]
             ]
             inside = max(d.max for d in res.deviation)
             print(

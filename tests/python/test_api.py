@@ -13,7 +13,7 @@ import pytest
 
 import geopat
 from freecad.geodesic_patterns import api
-from freecad.geodesic_patterns.compute import export, panels
+from freecad.geodesic_patterns.compute import outlines, panels
 
 
 def sample(edge, n=40):
@@ -169,7 +169,7 @@ def test_both_ways_joins_two_halves(doc):
 
 @pytest.mark.parametrize("angle", [0.0, 20.0, 45.0, 70.0, 110.0, 160.0, 250.0, 330.0])
 def test_edge_follows_the_traced_polyline(angle):
-    from freecad.geodesic_patterns import examples
+    from freecad.geodesic_patterns.compute import examples
 
     face = examples.roof_face()
     res = api.trace_on_face(face, (0.5, 0.5), angle, 100000.0, max_edge_length=800.0)
@@ -573,7 +573,7 @@ def test_panels_trimmed_at_the_border_stay_on_the_face(doc):
     res = pan.Proxy.panels_result(pan)
     assert all(f.isValid() for f in pan.Shape.Faces)
     for f, fl in zip(pan.Shape.Faces, res.flats):
-        assert f.Area == pytest.approx(export.polygon_area(export.flat_outline(fl)), rel=1e-3)
+        assert f.Area == pytest.approx(outlines.polygon_area(outlines.flat_outline(fl)), rel=1e-3)
     assert sum(f.Area for f in pan.Shape.Faces) < sum(full_faces)
     assert "Invalid" not in pan.State and "Invalid" not in flat.State
     assert flat.FlatArea.Value < overhanging_area and pan.MaxTwist < 1e-9 and flat.LengthError < 1e-9
@@ -641,7 +641,7 @@ def test_panels_bad_input(doc):
     pat = api.make_pattern(roof, "Face1", width=1500.0)
     with pytest.raises(ValueError, match="unknown panel method"):
         api.make_panels(pat, method="origami")
-    from freecad.geodesic_patterns import panels
+    from freecad.geodesic_patterns.compute import panels
 
     with pytest.raises(ValueError, match="ruling angle"):
         panels.panels_on_face(roof.Shape.Face1, 1500.0, min_ruling_angle=95.0)
@@ -714,7 +714,7 @@ def test_border_rows_reach_the_border_where_the_pattern_stops_short():
     kw = dict(trim=True, uv=(5.0, 3.5), source_angle=0.0)
     without = panels.panels_on_face(plane, 3.0, **kw)
     res = panels.panels_on_face(plane, 3.0, border_rows=True, **kw)
-    area = [sum(export.polygon_area(export.flat_outline(f)) for f in r.flats) for r in (without, res)]
+    area = [sum(outlines.polygon_area(outlines.flat_outline(f)) for f in r.flats) for r in (without, res)]
     print(
         "plane: %d planks cover %.9f m2, with the border rows %d cover %.9f of %.1f"
         % (len(without.panels), area[0], len(res.panels), area[1], plane.Area)

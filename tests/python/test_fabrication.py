@@ -12,7 +12,8 @@ import pytest
 from conftest import end_cut_setbacks
 
 import geopat
-from freecad.geodesic_patterns import api, export, fabrication
+from freecad.geodesic_patterns import api
+from freecad.geodesic_patterns.compute import fabrication, nesting, outlines
 
 
 def test_material_constants_of_the_thesis():
@@ -131,12 +132,12 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
     assert nest.Pieces == len(pieces) > pan.Panels  # the 30 m planks need several 6 m pieces
     # the pieces make up the planks (their outlines simplified to the workshop's tolerance): areas
     # add up, and differ from the exact outlines' by at most that tolerance times their perimeters
-    shop = [export.flat_outline(f, export.OUTLINE_TOLERANCE) for f in res.flats]
-    assert sum(p.area for p in pieces) == pytest.approx(sum(map(export.polygon_area, shop)), rel=1e-9)
-    exact = [export.flat_outline(f) for f in res.flats]
+    shop = [outlines.flat_outline(f, outlines.OUTLINE_TOLERANCE) for f in res.flats]
+    assert sum(p.area for p in pieces) == pytest.approx(sum(map(outlines.polygon_area, shop)), rel=1e-9)
+    exact = [outlines.flat_outline(f) for f in res.flats]
     perimeter = sum(np.linalg.norm(np.diff(np.vstack([o, o[:1]]), axis=0), axis=1).sum() for o in exact)
-    difference = abs(sum(map(export.polygon_area, shop)) - sum(map(export.polygon_area, exact)))
-    assert 0 < difference <= export.OUTLINE_TOLERANCE * perimeter
+    difference = abs(sum(map(outlines.polygon_area, shop)) - sum(map(outlines.polygon_area, exact)))
+    assert 0 < difference <= outlines.OUTLINE_TOLERANCE * perimeter
     assert max(p.length for p in pieces) <= 6000.0 - 10.0 + 1e-6
     # inside their boards, kerf apart, never overlapping: measured by OpenCASCADE on the outlines
     # wherever two bounding boxes come within a kerf (pieces slide past each other's slanted ends)
@@ -160,15 +161,15 @@ def test_planks_are_cut_to_stock_length_and_nested_without_overlap(doc):
                 assert _face(q).distToShape(_face(other))[0] >= 5.0 - 1e-6, p.label
             placed.append((q, (lo, hi)))
     assert close > 0  # (some pieces do slide into each other's bounding boxes)
-    assert nest.Boards >= math.ceil(sum(map(export.polygon_area, exact)) / (6000.0 * 2000.0))
-    assert 0 < nest.Yield <= 1 and nest.Yield == pytest.approx(export.material_yield(boards))
+    assert nest.Boards >= math.ceil(sum(map(outlines.polygon_area, exact)) / (6000.0 * 2000.0))
+    assert 0 < nest.Yield <= 1 and nest.Yield == pytest.approx(nesting.material_yield(boards))
 
 
 def test_nesting_rejects_pieces_that_do_not_fit(doc):
     pan, flat, nest = _nested_roof(doc)
-    pieces = export.plank_pieces(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, 6000.0)
+    pieces = nesting.plank_pieces(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, 6000.0)
     with pytest.raises(ValueError, match="does not fit"):
-        export.nest(pieces, board_length=6000.0, board_width=1000.0)
+        nesting.nest(pieces, board_length=6000.0, board_width=1000.0)
 
 
 def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
@@ -203,7 +204,7 @@ def test_dxf_has_only_lines_polylines_and_text_on_its_layers(doc):
         assert t.split(" pieces ")[1].split() == [p.label for p in b.pieces]
         assert "6000 x 2000 mm" in t and "yield" in t
     # the cut outlines keep the pieces' areas
-    areas = sorted(export.polygon_area(np.array([(x, y) for x, y, *_ in e.get_points()])) for e in cut)
+    areas = sorted(outlines.polygon_area(np.array([(x, y) for x, y, *_ in e.get_points()])) for e in cut)
     pieces = sorted(p.area for b in nest.Proxy.nested_boards(nest) for p in b.pieces)
     assert areas == pytest.approx(pieces, rel=1e-9)
     # one file per board
@@ -290,7 +291,7 @@ def test_the_whole_chain_on_a_roof_with_a_hole(doc, method):
 
 def _joint_points(flat, panel, joints):
     """3D points of a plank's joints on its centreline, with the plank's unit tangent there."""
-    lo = export.flat_outline(flat)[:, 0].min()
+    lo = outlines.flat_outline(flat)[:, 0].min()
     out = []
     for x in joints:
         X = lo + x
@@ -309,7 +310,7 @@ def _in_line(pan, nest):
     the smallest per neighbouring pair of planks, and how many joints there are."""
     res = pan.Proxy.panels_result(pan)
     pieces = [p for b in nest.Proxy.nested_boards(nest) for p in b.pieces]
-    joints = dict(export.joints_of(pieces, res.ids))
+    joints = dict(nesting.joints_of(pieces, res.ids))
     pts = [_joint_points(f, p, joints[pid]) for f, p, pid in zip(res.flats, res.panels, res.ids)]
     offsets = []
     for i, j in res.pairs:
@@ -346,12 +347,12 @@ def test_joints_are_staggered_between_neighbouring_planks(doc):
     doc.recompute()
     assert "Invalid" in nest.State or "Error" in nest.State
     with pytest.raises(ValueError, match="joint stagger"):
-        export.staggered_joints([], [], [], 6000.0, 3500.0)
+        nesting.staggered_joints([], [], [], 6000.0, 3500.0)
 
 
 def _parallelogram(label, length=2000.0, slant=1000.0, width=1000.0):
     outline = np.array([(0.0, 0.0), (length - slant, 0.0), (length, width), (slant, width)])
-    return export.Piece(label, outline, [], [], 0.0)
+    return nesting.Piece(label, outline, [], [], 0.0)
 
 
 def test_nesting_on_outlines_slides_slanted_ends_past_each_other():
@@ -360,20 +361,20 @@ def test_nesting_on_outlines_slides_slanted_ends_past_each_other():
     base and twice the 5 mm kerf: a kerf in x within a kerf of height keeps them 5 mm apart), so
     3 fit, and OpenCASCADE measures at least the kerf between them."""
     pieces = [_parallelogram("S%d" % i) for i in range(6)]
-    boxed = export.nest(pieces, 5000.0, 1010.0, 5.0, slide=False)
+    boxed = nesting.nest(pieces, 5000.0, 1010.0, 5.0, slide=False)
     assert [len(b.pieces) for b in boxed] == [2, 2, 2]
     pieces = [_parallelogram("S%d" % i) for i in range(6)]
-    slid = export.nest(pieces, 5000.0, 1010.0, 5.0)
+    slid = nesting.nest(pieces, 5000.0, 1010.0, 5.0)
     assert [len(b.pieces) for b in slid] == [3, 3]
     xs = sorted(p.placed(p.outline)[:, 0].min() for p in slid[0].pieces)
     assert np.diff(xs) == pytest.approx([1010.0, 1010.0], abs=1e-9)
     faces = [_face(p.placed(p.outline)) for p in slid[0].pieces]
     assert min(faces[i].distToShape(faces[j])[0] for i in range(3) for j in range(i)) >= 5.0 - 1e-9
-    assert export.material_yield(slid) == pytest.approx(1.5 * export.material_yield(boxed))
+    assert nesting.material_yield(slid) == pytest.approx(1.5 * nesting.material_yield(boxed))
 
 
 def test_the_board_catalogue_and_the_best_board(doc, tmp_path):
-    catalogue = export.load_boards()
+    catalogue = nesting.load_boards()
     assert "Large-format panel 6000 x 3100" in catalogue and len(catalogue) >= 8
     roof = api.make_example_roof(doc)
     pat = api.make_pattern(roof, "Face1", width=1500.0, method="parallel transport", source_angle=0.0)
@@ -383,13 +384,13 @@ def test_the_board_catalogue_and_the_best_board(doc, tmp_path):
     doc.recompute()
     assert nest.Board == "auto" and "Invalid" not in nest.State
     result = nest.Proxy.result
-    widest = max(float(np.ptp(export.flat_outline(f)[:, 1])) for f in pan.Proxy.panels_result(pan).flats)
+    widest = max(float(np.ptp(outlines.flat_outline(f)[:, 1])) for f in pan.Proxy.panels_result(pan).flats)
     assert result.board.width >= widest + 2 * nest.Kerf.Value
     assert nest.BoardUsed.startswith(result.board.name)
     narrow = [name for name, why in result.tried if why == "narrower than the widest plank"]
     assert sorted(narrow) == sorted(n for n, b in catalogue.items() if b.width < widest + 10.0)
     nested = [y for _, y in result.tried if not isinstance(y, str)]
-    assert len(nested) == export.NESTED_CANDIDATES
+    assert len(nested) == nesting.NESTED_CANDIDATES
     assert nest.Yield >= max(nested) - 1e-12  # the best of those nested (then on its outlines)
     assert nest.BoardsLowerBound <= nest.Boards and nest.Yield <= nest.MaxYield <= 1.0
     # a board of the user's own catalogue, chosen by name
@@ -403,13 +404,13 @@ def test_the_board_catalogue_and_the_best_board(doc, tmp_path):
     assert max(p.length for p in nest.Proxy.result.pieces) <= 7000.0 - 10.0 + 1e-6
     # a board narrower than the planks: a message that says what to do
     with pytest.raises(ValueError, match="no board takes the widest plank"):
-        export.nest_planks(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, [catalogue["Plywood 2500 x 1250"]])
+        nesting.nest_planks(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, [catalogue["Plywood 2500 x 1250"]])
     with pytest.raises(ValueError, match="unknown board"):
         api.make_nesting(flat, board="Gold leaf")
     bad = tmp_path / "bad.json"
     bad.write_text('{"boards": {"X": {"length": -1, "width": 3}}}')
     with pytest.raises(ValueError, match="positive"):
-        export.load_boards(str(bad))
+        nesting.load_boards(str(bad))
 
 
 def test_nesting_turns_a_piece_end_for_end_to_pair_slanted_ends():
@@ -419,16 +420,16 @@ def test_nesting_turns_a_piece_end_for_end_to_pair_slanted_ends():
 
     def trapezoid(label):
         outline = np.array([(0.0, 0.0), (2000.0, 0.0), (1000.0, 1000.0), (0.0, 1000.0)])
-        return export.Piece(label, outline, [], [], 0.0)
+        return nesting.Piece(label, outline, [], [], 0.0)
 
-    assert len(export.nest([trapezoid("A"), trapezoid("B")], 3100.0, 1010.0, 5.0, turn=False)) == 2
-    (board,) = export.nest([trapezoid("A"), trapezoid("B")], 3100.0, 1010.0, 5.0)
+    assert len(nesting.nest([trapezoid("A"), trapezoid("B")], 3100.0, 1010.0, 5.0, turn=False)) == 2
+    (board,) = nesting.nest([trapezoid("A"), trapezoid("B")], 3100.0, 1010.0, 5.0)
     a, b = board.pieces
     assert not a.turned and b.turned
     assert b.placed(b.outline)[:, 0].max() == pytest.approx(5.0 + 3010.0, abs=1e-9)  # (5: the kerf at the edge)
     assert _face(a.placed(a.outline)).distToShape(_face(b.placed(b.outline)))[0] >= 5.0 - 1e-9
     # the turned piece's marks and labels turn with it: the same rigid motion
-    assert export.polygon_area(b.placed(b.outline)) == pytest.approx(1.5e6)
+    assert outlines.polygon_area(b.placed(b.outline)) == pytest.approx(1.5e6)
 
 
 def test_the_admissibility_table_reads_small_values_in_their_units(doc):
@@ -450,11 +451,11 @@ def test_a_centreline_is_clipped_to_its_plank_outline():
     # from x = 0 to where the slanted end crosses y = 0.5, exactly; a zig-zag outline leaves two parts
     trapezoid = np.array([[0.0, 0.0], [4.0, 0.0], [3.0, 1.0], [0.0, 1.0]])
     line = np.array([[-1.0, 0.5], [1.0, 0.5], [5.0, 0.5]])
-    parts = export.clip_to_outline(line, trapezoid)
+    parts = outlines.clip_to_outline(line, trapezoid)
     assert len(parts) == 2  # one per segment of the polyline inside
     assert parts[0][0] == pytest.approx([0.0, 0.5]) and parts[-1][1] == pytest.approx([3.5, 0.5])
     notch = np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [2.5, 1.0], [2.0, 0.2], [1.5, 1.0], [0.0, 1.0]])
-    parts = export.clip_to_outline(np.array([[-1.0, 0.5], [5.0, 0.5]]), notch)
+    parts = outlines.clip_to_outline(np.array([[-1.0, 0.5], [5.0, 0.5]]), notch)
     xs = sorted((round(float(a[0]), 9), round(float(b[0]), 9)) for a, b in parts)
     assert xs == [(0.0, 1.8125), (2.1875, 4.0)]
 
@@ -474,14 +475,14 @@ def test_simplified_keeps_every_point_within_the_tolerance_and_no_more_than_the_
     R, t = 1.0e6, 0.01
     s = np.arange(0.0, 30000.0, 1.0)
     arc = np.column_stack([R * np.sin(s / R), R * (1 - np.cos(s / R))])
-    kept = export.simplified(arc, t, keep=[12345])
+    kept = outlines.simplified(arc, t, keep=[12345])
     assert kept[0] == 0 and kept[-1] == len(arc) - 1 and 12345 in kept
     assert _distance_to_ring(arc, np.vstack([arc[kept], arc[kept][::-1]])).max() <= t
     needed = s[-1] / math.sqrt(8 * R * t)
     assert needed <= len(kept) - 1 <= 2 * needed + 2
     # a line that turns back on itself keeps its turning point
     line = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [1.5, 0.0]])
-    assert list(export.simplified(line, 1e-3)) == [0, 2, 3]
+    assert list(outlines.simplified(line, 1e-3)) == [0, 2, 3]
 
 
 def test_shop_outlines_do_not_grow_with_the_mesh_and_keep_the_planks_measures(doc):
@@ -496,19 +497,19 @@ def test_shop_outlines_do_not_grow_with_the_mesh_and_keep_the_planks_measures(do
         pan = api.make_panels(pat)
         doc.recompute()
         flats = pan.Proxy.panels_result(pan).flats
-        exact = [export.flat_outline(f) for f in flats]
-        shop = [export.flat_outline(f, export.OUTLINE_TOLERANCE) for f in flats]
+        exact = [outlines.flat_outline(f) for f in flats]
+        shop = [outlines.flat_outline(f, outlines.OUTLINE_TOLERANCE) for f in flats]
         for f, e, o in zip(flats, exact, shop):
-            assert _distance_to_ring(e, o).max() <= export.OUTLINE_TOLERANCE
+            assert _distance_to_ring(e, o).max() <= outlines.OUTLINE_TOLERANCE
             np.testing.assert_array_equal(o.min(axis=0), e.min(axis=0))
             np.testing.assert_array_equal(o.max(axis=0), e.max(axis=0))
             (sl, sr), (el, er) = f.end_corners
             for corner in (f.left[sl], f.right[sr], f.left[el], f.right[er]):
                 assert np.min(np.linalg.norm(o - corner, axis=1)) <= 1e-9 * np.abs(e).max()
-        rulings = sum(len(export.drawn_rulings(f)) for f in flats)
+        rulings = sum(len(outlines.drawn_rulings(f)) for f in flats)
         counts[edge] = (sum(map(len, exact)), sum(map(len, shop)), rulings, sum(len(f.left) for f in flats))
         print("MaxEdgeLength %g mm: outline points %d exact, %d at %g mm; rulings drawn %d of %d"
-              % ((edge,) + counts[edge][:2] + (export.OUTLINE_TOLERANCE,) + counts[edge][2:]))  # fmt: skip
+              % ((edge,) + counts[edge][:2] + (outlines.OUTLINE_TOLERANCE,) + counts[edge][2:]))  # fmt: skip
     (e1, s1, r1, n1), (e2, s2, r2, n2) = counts[400.0], counts[200.0]
     assert n2 > 1.6 * n1 and e2 > 1.2 * e1  # the planks' stations and exact outlines grow with the mesh
     assert s2 / s1 - 1 < 0.3 * (n2 / n1 - 1) and r2 / r1 - 1 < 0.3 * (n2 / n1 - 1)  # what is drawn hardly does
@@ -521,11 +522,11 @@ def test_nesting_reports_progress_and_cancels_between_boards(doc):
     roof = api.make_example_roof(doc)
     face = roof.Shape.Face1
     res = panels.panels_on_face(face, 1500.0, mesh=api.mesh_from_face(face, max_edge_length=1000.0))
-    choices = list(export.load_boards().values())
+    choices = list(nesting.load_boards().values())
     told = []
-    export.nest_planks(res.flats, res.ids, choices, progress=lambda f: told.append(f) or True)
+    nesting.nest_planks(res.flats, res.ids, choices, progress=lambda f: told.append(f) or True)
     assert len(told) > len(choices) and told == sorted(told) and told[-1] <= 1.0
     calls = []
     with pytest.raises(geopat.Cancelled, match="nesting cancelled"):
-        export.nest_planks(res.flats, res.ids, choices, progress=lambda f: calls.append(f) or len(calls) < 2)
+        nesting.nest_planks(res.flats, res.ids, choices, progress=lambda f: calls.append(f) or len(calls) < 2)
     assert len(calls) == 2

@@ -17,10 +17,11 @@ SHIMS = {
     "export": "compute.export",
     "examples": "compute.examples",
     "drawings": "features.drawings",
+    "compute.export": "compute.workshop",  # (the three modules it was split into, merged)
 }
 # the one way down-to-up: FreeCAD restoring a GUI document saved by 0.1.0 asks features.<module>
-# for its view providers, which features.base hands over from gui.view_providers
-COMPAT_EDGE = ("features.base", "gui.view_providers")
+# for its view providers, which legacy hands over from gui.view_providers
+COMPAT_EDGE = ("legacy", "gui.view_providers")
 
 
 def modules():
@@ -132,7 +133,7 @@ def test_the_floors_test_can_fail():
     in a function, as features -> api -> features was, would be found)."""
     found = imports_of("features.geodesic", os.path.join(PACKAGE, "features", "geodesic.py"))
     assert any(t == "compute.geodesics" for t, _ in found)
-    found = imports_of("features.base", os.path.join(PACKAGE, "features", "base.py"))
+    found = imports_of("legacy", os.path.join(PACKAGE, "legacy.py"))
     assert any(t == "gui.view_providers" for t, _ in found)  # the compat edge, inside a function
 
 
@@ -249,3 +250,24 @@ def test_the_cpp_floors_test_can_fail(tmp_path):
     (tmp_path / "include" / "geopat" / "mesh" / "bad.h").write_text('#include "geopat/occ/tessellate.h"\n')
     found = cpp_includes(str(tmp_path))
     assert found == {"mesh": {("occ", "include/geopat/mesh/bad.h", 1)}}
+
+
+def test_only_the_old_paths_and_the_gui_s_start_import_legacy():
+    importers = sorted(
+        name for name, path in modules().items() if any(t == "legacy" for t, _l in imports_of(name, path))
+    )
+    assert importers == sorted(["init_gui"] + list(SHIMS)), importers
+
+
+def test_the_old_paths_are_the_modules_that_replaced_them():
+    import importlib
+
+    from freecad.geodesic_patterns.compute import nesting, outlines, workshop
+
+    for old, new in SHIMS.items():
+        module = importlib.import_module("freecad.geodesic_patterns." + old)
+        if old.endswith("export"):
+            assert module.flat_outline is outlines.flat_outline and module.nest is nesting.nest
+            assert module.write_dxf is workshop.write_dxf and module._row_extents is outlines.row_extents
+        else:
+            assert module is importlib.import_module("freecad.geodesic_patterns." + new)

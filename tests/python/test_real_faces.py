@@ -14,7 +14,8 @@ import pytest
 from conftest import DATA
 
 import geopat
-from freecad.geodesic_patterns import api, panels
+from freecad.geodesic_patterns import api
+from freecad.geodesic_patterns.compute import panels
 
 FACES = sorted(glob.glob(os.path.join(DATA, "faces", "*.brep")))
 

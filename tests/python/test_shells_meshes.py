@@ -13,7 +13,8 @@ import Part
 import pytest
 from conftest import DATA
 
-from freecad.geodesic_patterns import api, examples, panels
+from freecad.geodesic_patterns import api
+from freecad.geodesic_patterns.compute import examples, panels
 
 MESHES = os.path.join(DATA, "meshes")
 

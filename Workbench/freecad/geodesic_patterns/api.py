@@ -19,7 +19,7 @@ import os
 
 import FreeCAD as App
 
-from .compute import examples, export
+from .compute import examples, workshop
 from .compute.geodesics import (
     GeodesicResult,
     ShortestResult,
@@ -254,7 +254,7 @@ def export_laths(laths, folder, overwrite=False):
 
     shell = laths.Proxy.gridshell(laths)
     dxf, csv_path = gridshell.lath_files(folder)
-    export.refuse_overwrite([dxf, csv_path], overwrite)
+    workshop.refuse_overwrite([dxf, csv_path], overwrite)
     return gridshell.write_lath_dxf(dxf, shell, overwrite=True) + gridshell.write_lath_schedule(
         csv_path, shell, overwrite=True
     )
@@ -307,7 +307,7 @@ def export_dxf(nesting, path, per_board=False, admissibility=None, material="", 
     yield and the pieces on it; one file per board with ``per_board``. Existing files are refused
     (FileExistsError) unless ``overwrite``. Returns the paths written."""
     shop = _workshop(nesting, admissibility, material)
-    return export.write_dxf(
+    return workshop.write_dxf(
         path,
         nesting.Proxy.nested_boards(nesting),
         per_board=per_board,
@@ -322,7 +322,7 @@ def export_schedule(nesting, path, admissibility=None, material="", overwrite=Fa
     ``overwrite``. Returns the path."""
     res = nesting.Source.Source.Proxy.panels_result(nesting.Source.Source)
     shop = _workshop(nesting, admissibility, material)
-    return export.write_schedule_csv(path, shop.schedule_rows(res.ids, res.flats), overwrite=overwrite)
+    return workshop.write_schedule_csv(path, shop.schedule_rows(res.ids, res.flats), overwrite=overwrite)
 
 
 def export_pages(pages, folder, stem="sheets", overwrite=False):
@@ -357,7 +357,7 @@ def export_workshop(nesting, folder, drawings=None, admissibility=None, per_boar
         )
     if drawings is not None and not App.GuiUp:
         raise RuntimeError("the drawings' PDF and SVG need FreeCAD's GUI: export without drawings, or under the GUI")
-    export.refuse_overwrite(workshop_files(nesting, folder, drawings, per_board), overwrite)
+    workshop.refuse_overwrite(workshop_files(nesting, folder, drawings, per_board), overwrite)
     files = export_dxf(nesting, os.path.join(folder, "panels.dxf"), per_board, admissibility, overwrite=True)
     files.append(export_schedule(nesting, os.path.join(folder, "schedule.csv"), admissibility, overwrite=True))
     if drawings is not None:

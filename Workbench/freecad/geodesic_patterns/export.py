@@ -1,8 +1,5 @@
-"""Old path of the workshop files: the module now lives in compute/export.py (kept so that
-scripts and saved documents that name this path keep working; it is the same module)."""
+"""Old path of export: see legacy.py."""
 
-import sys
+from .legacy import alias
 
-from .compute import export as _module
-
-sys.modules[__name__] = _module
+alias(__name__)

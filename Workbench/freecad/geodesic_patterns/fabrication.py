@@ -1,8 +1,5 @@
-"""Old path of materials and admissibility: the module now lives in compute/fabrication.py (kept so that
-scripts and saved documents that name this path keep working; it is the same module)."""
+"""Old path of fabrication: see legacy.py."""
 
-import sys
+from .legacy import alias
 
-from .compute import fabrication as _module
-
-sys.modules[__name__] = _module
+alias(__name__)

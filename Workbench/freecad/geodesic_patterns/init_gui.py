@@ -4,7 +4,7 @@ import os
 
 import FreeCADGui as Gui
 
-from freecad.geodesic_patterns import RESOURCES, icon, set_progress_factory, set_view_provider_restorer
+from freecad.geodesic_patterns import RESOURCES, icon, legacy, set_progress_factory, set_view_provider_restorer
 
 # the workbench's translations (Resources/translations/GeodesicPatterns_<language>.qm, made from
 # the template GeodesicPatterns.ts by `make ts` and lrelease)
@@ -20,6 +20,9 @@ def _give_view_provider(obj):
 
 
 set_view_provider_restorer(_give_view_provider)
+
+# documents saved by 0.1.0 name their view providers under features.<module>
+legacy.hand_over_view_providers()
 
 
 def _progress_dialog(title):

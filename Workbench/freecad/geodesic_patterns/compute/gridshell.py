@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .export import nearest_along, new_dxf, refuse_overwrite
+from .outlines import nearest_along
+from .workshop import new_dxf, refuse_overwrite
 
 FAMILY_LETTERS = "ABC"
 

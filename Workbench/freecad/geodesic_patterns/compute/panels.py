@@ -3,7 +3,8 @@ developments, and their quality (gaps and overlaps between neighbours, distance 
 
 Used by the parametric Panels and FlatPanels objects; callable headless:
 
-    from freecad.geodesic_patterns import api, panels
+    from freecad.geodesic_patterns import api
+    from freecad.geodesic_patterns.compute import panels
     res = panels.panels_on_face(face, 1500.0, method="binormal")
     res.faces, res.flats, res.gaps, res.max_gap, res.max_deviation
     layout = panels.flat_layout(res.flats, res.ids, spacing=300.0)
@@ -16,7 +17,7 @@ import numpy as np
 
 import geopat
 
-from .export import OUTLINE_TOLERANCE, clip_to_outline, drawn_rulings, flat_outline, polygon_area, shop_centreline
+from .outlines import OUTLINE_TOLERANCE, clip_to_outline, drawn_rulings, flat_outline, polygon_area, shop_centreline
 from .patterns import PatternSpec, pattern_on_face
 from .progress import Told
 from .surfaces import as_surface

@@ -467,18 +467,3 @@ def add_mesh_properties(obj):
     add_property(
         obj, "App::PropertyInteger", "MeshTriangles", "Result", "Triangles of the tessellation", read_only=True
     )
-
-
-def saved_view_providers(module, names):
-    """A module __getattr__ that hands FreeCAD the view providers which documents saved before the
-    package had a gui floor name under this (features) module; they live in gui/view_providers.py.
-    Only a GUI restoring such a document asks for them."""
-
-    def __getattr__(name):
-        if name in names:
-            from ..gui import view_providers
-
-            return getattr(view_providers, name)
-        raise AttributeError("module %r has no attribute %r" % (module, name))
-
-    return __getattr__

@@ -20,7 +20,10 @@ from dataclasses import dataclass
 import FreeCAD as App
 
 from .. import RESOURCES, __version__
-from ..compute import export, gridshell, panels, sheets
+from ..compute import gridshell, panels, sheets
+from ..compute.nesting import joints_of, joints_text
+from ..compute.outlines import OUTLINE_TOLERANCE, cut_across, flat_outline
+from ..compute.workshop import SCHEDULE_HEADER, Workshop, dxf_paths, page_files
 from . import kinds
 from .base import Feature, add_enum, add_property
 from .gridshell import lath_shape
@@ -52,10 +55,10 @@ def plank_shape(flat, pid, joints=()):
 
     outlines, centres, rulings, _, _ = panels.flat_layout([flat], [pid], 0.0, texts=False)
     bb = outlines[0].BoundBox
-    outline = export.flat_outline(flat, export.OUTLINE_TOLERANCE)
+    outline = flat_outline(flat, OUTLINE_TOLERANCE)
     cuts = []
     for x in joints:
-        ends = export.cut_across(outline, outline[:, 0].min() + x)
+        ends = cut_across(outline, outline[:, 0].min() + x)
         if ends is not None:
             X = float(outline[:, 0].min() + x)
             cuts.append(
@@ -74,7 +77,7 @@ def plank_end_corners(flat):
     coordinates of plank_shape: ((left start, right start), (left end, right end)), (x, y) each.
     An end cut square to the plank has its two corners at one x; one along an oblique border is
     set back by their difference in x."""
-    outline = export.flat_outline(flat, export.OUTLINE_TOLERANCE)
+    outline = flat_outline(flat, OUTLINE_TOLERANCE)
     x0, y0 = float(outline[:, 0].min()), float(outline[:, 1].min())
 
     def at(p):
@@ -111,7 +114,7 @@ class FlatPanelPiece(Feature):
 @dataclass(frozen=True)
 class DrawnItems:
     """What a ShopDrawings object draws: the IDs, (shape, overall length, overall width) and
-    label lines of each item, the schedule (header, rows), the workshop data (export.Workshop)
+    label lines of each item, the schedule (header, rows), the workshop data (Workshop)
     and the words for them ("Plank", "Planks", "Panels")."""
 
     ids: tuple
@@ -149,7 +152,7 @@ def drawn_items(obj):
             labels=tuple((lath.id, "%d nodes" % len(lath.nodes)) for lath in shell.laths),
             header=tuple(gridshell.LATH_HEADER),
             rows=tuple(shell.schedule_rows()),
-            shop=export.Workshop(obj.Material),
+            shop=Workshop(obj.Material),
             noun="Lath",
             plural="Laths",
             count_noun="Laths",
@@ -162,15 +165,15 @@ def drawn_items(obj):
         raise ValueError("ShopDrawings: %s has no planks to draw" % src.Label)
     n = len(res.flats)
     shop = workshop_data(n, src, obj.Nesting, obj.Admissibility, obj.Material, "ShopDrawings")
-    joints = dict(export.joints_of(shop.pieces or [], res.ids))
+    joints = dict(joints_of(shop.pieces or [], res.ids))
     return DrawnItems(
         ids=tuple(res.ids),
         shapes=tuple(plank_shape(f, pid, joints[pid]) for f, pid in zip(res.flats, res.ids)),
         ends=tuple(plank_end_corners(f) for f in res.flats),
         labels=tuple(
-            (pid,) + (("joints " + export.joints_text(joints[pid]),) if joints[pid] else ()) for pid in res.ids
+            (pid,) + (("joints " + joints_text(joints[pid]),) if joints[pid] else ()) for pid in res.ids
         ),
-        header=tuple(export.SCHEDULE_HEADER),
+        header=tuple(SCHEDULE_HEADER),
         rows=tuple(shop.schedule_rows(res.ids, res.flats)),
         shop=shop,
         noun="Plank",
@@ -266,7 +269,7 @@ def _fill_template(tpl, texts):
 
 
 def workshop_data(n, flat, nesting=None, admissibility=None, material="", who="export"):
-    """The export.Workshop of ``n`` flat planks of the FlatPanels ``flat``: material, thickness
+    """The Workshop of ``n`` flat planks of the FlatPanels ``flat``: material, thickness
     and utilisation from an Admissibility object of the same planks (else ``material``, a text),
     the boards of a Nesting object of them. Links to other planks are refused with a message
     naming them (``who``: what is asking)."""
@@ -295,16 +298,16 @@ def workshop_data(n, flat, nesting=None, admissibility=None, material="", who="e
                 % (who, nesting.Label, nesting.Source.Label if nesting.Source else "nothing", flat.Label)
             )
         boards = tuple(nesting.Proxy.nested_boards(nesting))
-    return export.Workshop(material, thickness, util, boards)
+    return Workshop(material, thickness, util, boards)
 
 
 def workshop_files(nesting, folder, drawings=None, per_board=False):
     """The files export_workshop writes into ``folder`` (to ask before overwriting them)."""
     boards = nesting.Proxy.nested_boards(nesting)
-    files = export.dxf_paths(os.path.join(folder, "panels.dxf"), boards, per_board)
+    files = dxf_paths(os.path.join(folder, "panels.dxf"), boards, per_board)
     files.append(os.path.join(folder, "schedule.csv"))
     if drawings is not None:
-        files += export.page_files(len(drawings.Pages), os.path.join(folder, "sheets"), "sheets")
+        files += page_files(len(drawings.Pages), os.path.join(folder, "sheets"), "sheets")
     return files
 
 

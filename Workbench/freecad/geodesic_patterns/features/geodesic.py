@@ -12,7 +12,6 @@ from .base import (
     length_argument,
     linked_surface,
     mesh_settings,
-    saved_view_providers,
     set_uv_property,
     start_uv,
     uv_property,
@@ -110,5 +109,3 @@ def create_geodesic(
     obj.BothWays = bool(both_ways)
     return obj
 
-
-__getattr__ = saved_view_providers(__name__, ("ViewProviderEdgeFeature", "ViewProviderGeodesic"))

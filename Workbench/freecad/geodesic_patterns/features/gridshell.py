@@ -5,7 +5,7 @@ import FreeCAD as App
 
 from ..compute import gridshell
 from . import kinds
-from .base import Feature, add_property, length_argument, saved_view_providers
+from .base import Feature, add_property, length_argument
 
 GROUP = "Laths"
 RESULT = "Result"
@@ -94,5 +94,3 @@ def create_gridshell_laths(web, lath_width=60.0, doc=None, name="GridshellLaths"
     obj.LathWidth = checked
     return obj
 
-
-__getattr__ = saved_view_providers(__name__, ())

@@ -3,9 +3,9 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 
 import FreeCAD as App
 
-from ..compute import export
+from ..compute.nesting import NestingResult, StockBoard, board_choices, joints_of, joints_text, load_boards, nest_planks
 from . import kinds
-from .base import Feature, add_enum, add_property, computed, length_argument, saved_view_providers
+from .base import Feature, add_enum, add_property, computed, length_argument
 
 GROUP = "Nesting"
 JOINT_STAGGER = 1000.0  # mm: a new Nesting's least offset between neighbouring joints
@@ -33,7 +33,7 @@ class NestingFeature(Feature):
             GROUP,
             "The stock board: auto (the catalogue's board with the best yield), custom (BoardLength x BoardWidth), "
             "or one of the catalogue",
-            export.board_choices(obj.BoardsFile or None),
+            board_choices(obj.BoardsFile or None),
         )
         add_property(
             obj,
@@ -117,9 +117,9 @@ class NestingFeature(Feature):
         kinds.require(src, kinds.FLAT_PANELS, "Nesting: link a FlatPanels object in the Source property")
         res = src.Source.Proxy.panels_result(src.Source)
         if obj.Board == "custom":
-            choices = [export.StockBoard("custom", obj.BoardLength.Value, obj.BoardWidth.Value)]
+            choices = [StockBoard("custom", obj.BoardLength.Value, obj.BoardWidth.Value)]
         else:
-            catalogue = export.load_boards(obj.BoardsFile or None)
+            catalogue = load_boards(obj.BoardsFile or None)
             if obj.Board != "auto" and obj.Board not in catalogue:
                 raise ValueError("Nesting: board %r is not in the catalogue any more: choose another Board" % obj.Board)
             choices = list(catalogue.values()) if obj.Board == "auto" else [catalogue[obj.Board]]
@@ -131,12 +131,12 @@ class NestingFeature(Feature):
         )
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
-            return export.nest_planks(
+            return nest_planks(
                 res.flats, res.ids, choices, kerf, stock, stagger, res.panels, res.pairs, outlines, progress
             )
 
         result = computed("Nesting", compute)
-        self.result = result  # the export.NestingResult: the board, the pieces, the boards
+        self.result = result  # the NestingResult: the board, the pieces, the boards
         pieces, boards = result.pieces, result.boards
         # boards side by side in Y, below the flat panels (negative Y)
         shapes = []
@@ -159,7 +159,7 @@ class NestingFeature(Feature):
         obj.BoardsLowerBound = result.lower_bound
         obj.MaxYield = result.max_yield
         obj.PieceLabels = [p.label for b in boards for p in b.pieces]
-        obj.Joints = ["%s: %s" % (pid, export.joints_text(xs)) for pid, xs in export.joints_of(pieces, res.ids)]
+        obj.Joints = ["%s: %s" % (pid, joints_text(xs)) for pid, xs in joints_of(pieces, res.ids)]
 
     def nested_boards(self, obj):
         """The boards of the last recompute."""
@@ -186,7 +186,7 @@ def create_nesting(
         board = "custom" if custom else "auto"
     elif custom and board != "custom":
         raise ValueError("board=%r and a board size exclude each other: give one of them" % (board,))
-    offered = export.board_choices()
+    offered = board_choices()
     if board not in offered:
         raise ValueError("unknown board %r: use one of %s" % (board, ", ".join(offered)))
     checked_kerf = length_argument(kerf, "kerf", "no kerf")
@@ -205,5 +205,3 @@ def create_nesting(
     obj.Board = board
     return obj
 
-
-__getattr__ = saved_view_providers(__name__, ("ViewProviderNesting",))

@@ -15,7 +15,6 @@ from .base import (
     length_argument,
     linked_surface,
     mesh_settings,
-    saved_view_providers,
 )
 from .pattern import pattern_spec
 
@@ -355,5 +354,3 @@ def create_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
     obj.Spacing = checked_spacing
     return obj
 
-
-__getattr__ = saved_view_providers(__name__, ("ViewProviderPanels", "ViewProviderFlatPanels"))

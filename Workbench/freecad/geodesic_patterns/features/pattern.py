@@ -14,7 +14,6 @@ from .base import (
     linked_surface,
     mesh_settings,
     new_face_feature,
-    saved_view_providers,
     set_uv_property,
     uv_property,
 )
@@ -270,5 +269,3 @@ def create_pattern(
     obj.Tolerance = float(tolerance)
     return obj
 
-
-__getattr__ = saved_view_providers(__name__, ("ViewProviderGeodesicPattern",))

@@ -12,7 +12,6 @@ from .base import (
     computed,
     linked_surface,
     mesh_settings,
-    saved_view_providers,
     set_uv_property,
     uv_property,
 )
@@ -80,5 +79,3 @@ def create_shortest_geodesic(
     set_uv_property(obj, "End", b)
     return obj
 
-
-__getattr__ = saved_view_providers(__name__, ("ViewProviderShortestGeodesic",))

@@ -13,7 +13,6 @@ from .base import (
     linked_surface,
     mesh_settings,
     new_face_feature,
-    saved_view_providers,
     set_uv_property,
     uv_property,
 )
@@ -145,5 +144,3 @@ def create_web(
     obj.SourceAngle = float(source_angle or 0.0)
     return obj
 
-
-__getattr__ = saved_view_providers(__name__, ("ViewProviderGeodesicWeb",))

@@ -58,9 +58,9 @@ def choices(kind):
 
         return sorted(load_materials())
     if kind == "board":
-        from ..compute import export
+        from ..compute import nesting
 
-        return export.board_choices(value("BoardsFile") or None)
+        return nesting.board_choices(value("BoardsFile") or None)
     if kind == "sheet":
         from ..compute import sheets
 

@@ -5,7 +5,7 @@ import os
 import shutil
 import subprocess
 
-from ..compute.export import page_files, refuse_overwrite
+from ..compute.workshop import page_files, refuse_overwrite
 
 
 def export_pages(pages, folder, stem="sheets", overwrite=False):
