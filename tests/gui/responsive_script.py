@@ -131,7 +131,7 @@ def run():
         # Cancel inside the heat method's factorisations (about 2 s at 100 mm, 256k triangles),
         # which never check for Cancel themselves: they run on a thread of their own while the
         # core asks the dialog; the tessellation is made first, so that the press lands in them
-        from freecad.geodesic_patterns.features.base import linked_surface
+        from freecad.geodesic_patterns.features.links import linked_surface
 
         pat.MaxEdgeLength = 100.0
         pat.Proxy.face_mesh(linked_surface(pat.Face), pat)

@@ -467,7 +467,7 @@ def test_a_mesh_base_s_coarse_start_is_decimated_once_and_kept_for_the_next_reco
 
 def test_cancelled_optimisation_keeps_the_previous_result(doc, monkeypatch):
     import geopat
-    from freecad.geodesic_patterns.features import base
+    from freecad.geodesic_patterns.features import progress as base
 
     roof = api.make_example_roof(doc)
     with pytest.raises(geopat.Cancelled):
@@ -903,7 +903,7 @@ def test_a_standoff_bound_no_plank_meets_is_refused_naming_it():
 def test_face_names_as_freecad_hands_them(doc):
     """Selections and links hand faces as "Face3", behind a subobject path, or (FreeCAD 1.0 on) as
     mapped names of the topological naming, with or without their plain name."""
-    from freecad.geodesic_patterns.features.base import face_name
+    from freecad.geodesic_patterns.features.links import face_name
 
     assert face_name("Face3") == "Face3"
     assert face_name("Body.Pad.Face3") == "Face3"

@@ -329,7 +329,7 @@ def test_a_mesh_base_is_read_in_the_worker_and_a_bad_one_fails_the_recompute_nam
     at the feature's tessellation, off the main thread under the GUI; the recompute then fails with
     what is wrong and the document keeps the object."""
     from freecad.geodesic_patterns.compute.surfaces import MeshSurface
-    from freecad.geodesic_patterns.features.base import linked_surface
+    from freecad.geodesic_patterns.features.links import linked_surface
 
     scan = doc.addObject("Mesh::Feature", "Scan")
     scan.Mesh = mesh_file("cutty.off")

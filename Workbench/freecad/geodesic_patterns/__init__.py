@@ -36,7 +36,7 @@ _view_provider_restorer = None
 
 # Set by the gui floor when FreeCAD's GUI starts: given a title, a progress object for a long
 # computation of the core, step(fraction) -> bool (False: cancel) and close(); a dialog that keeps
-# the window alive. None without the GUI (features/base.py's CoreProgress then uses FreeCAD's
+# the window alive. None without the GUI (features/progress.py's CoreProgress then uses FreeCAD's
 # sequencer, which reports nothing inside a recompute).
 _progress_factory = None
 

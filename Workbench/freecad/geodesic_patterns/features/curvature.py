@@ -7,15 +7,10 @@ import numpy
 
 from ..compute import ply
 from . import kinds
-from .base import (
-    MeshedFaceFeature,
-    add_mesh_properties,
-    add_property,
-    base_surface,
-    computed,
-    linked_surface,
-    mesh_settings,
-)
+from .base import add_property
+from .links import base_surface, linked_surface
+from .progress import computed
+from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
 GROUP = "Curvature"
 RESULT = "Result"

@@ -2,20 +2,10 @@
 
 from ..compute import geodesics
 from . import kinds
-from .base import (
-    MeshedFaceFeature,
-    add_mesh_properties,
-    add_property,
-    add_uv_properties,
-    base_surface,
-    computed,
-    length_argument,
-    linked_surface,
-    mesh_settings,
-    set_uv_property,
-    start_uv,
-    uv_property,
-)
+from .base import add_property, length_argument
+from .links import add_uv_properties, base_surface, linked_surface, set_uv_property, start_uv, uv_property
+from .progress import computed
+from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
 GROUP = "Geodesic"
 RESULT = "Result"

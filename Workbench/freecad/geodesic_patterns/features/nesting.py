@@ -5,7 +5,8 @@ import FreeCAD as App
 
 from ..compute.nesting import NestingResult, StockBoard, board_choices, joints_of, joints_text, load_boards, nest_planks
 from . import kinds
-from .base import Feature, add_enum, add_property, computed, length_argument
+from .base import Feature, add_enum, add_property, length_argument
+from .progress import computed
 
 GROUP = "Nesting"
 JOINT_STAGGER = 1000.0  # mm: a new Nesting's least offset between neighbouring joints

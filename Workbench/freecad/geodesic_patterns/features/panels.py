@@ -6,16 +6,10 @@ import FreeCAD as App
 
 from ..compute import panels
 from . import kinds
-from .base import (
-    Feature,
-    MeshedFaceFeature,
-    add_enum,
-    add_property,
-    computed,
-    length_argument,
-    linked_surface,
-    mesh_settings,
-)
+from .base import Feature, add_enum, add_property, length_argument
+from .links import linked_surface
+from .progress import computed
+from .tessellations import MeshedFaceFeature, mesh_settings
 from .pattern import pattern_spec
 
 COVERAGE_WARNING = 0.9  # planks covering less of the surface are reported on the console

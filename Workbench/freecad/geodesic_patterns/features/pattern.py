@@ -3,20 +3,10 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 from ..compute import patterns
 from . import kinds
-from .base import (
-    MeshedFaceFeature,
-    add_enum,
-    add_mesh_properties,
-    add_property,
-    add_uv_properties,
-    computed,
-    length_argument,
-    linked_surface,
-    mesh_settings,
-    new_face_feature,
-    set_uv_property,
-    uv_property,
-)
+from .base import add_enum, add_property, length_argument
+from .links import add_uv_properties, linked_surface, new_face_feature, set_uv_property, uv_property
+from .progress import computed
+from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
 # the properties' defaults: PatternSpec's (one source for them)
 DEFAULTS = patterns.PatternSpec(width=1000.0)

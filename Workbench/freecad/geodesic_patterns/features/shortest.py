@@ -3,18 +3,10 @@ face, as a B-spline edge on the exact surface."""
 
 from ..compute import geodesics
 from . import kinds
-from .base import (
-    MeshedFaceFeature,
-    add_mesh_properties,
-    add_property,
-    add_uv_properties,
-    base_surface,
-    computed,
-    linked_surface,
-    mesh_settings,
-    set_uv_property,
-    uv_property,
-)
+from .base import add_property
+from .links import add_uv_properties, base_surface, linked_surface, set_uv_property, uv_property
+from .progress import computed
+from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
 GROUP = "Shortest geodesic"
 RESULT = "Result"

@@ -3,19 +3,10 @@ angle (a gridshell's beams), each family in its own colour, and the nodes where 
 
 from ..compute import patterns
 from . import kinds
-from .base import (
-    MeshedFaceFeature,
-    add_mesh_properties,
-    add_property,
-    add_uv_properties,
-    computed,
-    length_argument,
-    linked_surface,
-    mesh_settings,
-    new_face_feature,
-    set_uv_property,
-    uv_property,
-)
+from .base import add_property, length_argument
+from .links import add_uv_properties, linked_surface, new_face_feature, set_uv_property, uv_property
+from .progress import computed
+from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
 GROUP = "Web"
 RESULT = "Result"

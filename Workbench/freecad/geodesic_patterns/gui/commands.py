@@ -8,7 +8,7 @@ import FreeCADGui as Gui
 
 from .. import icon
 from ..features import kinds
-from ..features.base import face_name, linked_surface
+from ..features.links import face_name, linked_surface
 from . import QT_TRANSLATE_NOOP, translate
 from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel
 from .geodesic_panel import CurvatureTaskPanel

@@ -23,7 +23,8 @@ import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
-from ..features.base import base_label, preview_coarsening
+from ..features.links import base_label
+from ..features.tessellations import preview_coarsening
 from . import ok_cancel, shiboken, translate
 
 # quantity properties: the unit the panel echoes in (the property's internal unit)
@@ -625,7 +626,7 @@ class EditPanel:
                 % (translate(CONTEXT, self.TITLE), translate("GeodesicPatterns", "click on"), base_label(self.obj.Face))
             )
             return
-        from ..features.base import linked_surface
+        from ..features.links import linked_surface
 
         try:
             point.take(linked_surface(self.obj.Face), pnt, self)
