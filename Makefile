@@ -74,7 +74,7 @@ TS := Resources/translations/GeodesicPatterns.ts
 ts: deps
 	@mkdir -p $(dir $(TS)) $(BUILD)/ts
 	@$(PYTHON) scripts/property_docs.py $(BUILD)/ts/property_docs.py
-	@LC_ALL=C.UTF-8 pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) $(BUILD)/ts/property_docs.py -ts $(TS)
+	@LC_ALL=C.UTF-8 pylupdate5 -noobsolete $(sort $(wildcard Workbench/freecad/geodesic_patterns/gui/*.py Workbench/freecad/geodesic_patterns/gui/task_panels/*.py) Workbench/freecad/geodesic_patterns/init_gui.py) $(BUILD)/ts/property_docs.py -ts $(TS)
 	@echo "$(TS): $$(grep -c '<message>' $(TS)) strings"
 
 stubs: build

@@ -15,7 +15,9 @@ target_compile_definitions(geopat PRIVATE GEOPAT_VERSION="${PROJECT_VERSION}")
 set_target_properties(geopat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GEOPAT_MOD_DIR})
 
 # The ready workbench folder: the same content the install copies.
+# (the package is copied anew: a module moved or removed leaves no stale copy behind)
 add_custom_target(workbench ALL
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${GEOPAT_MOD_DIR}/freecad
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/Workbench ${GEOPAT_MOD_DIR}
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/Resources
           ${GEOPAT_MOD_DIR}/freecad/geodesic_patterns/Resources

@@ -49,7 +49,7 @@ def settle(seconds=0.0):
 
 def panel():
     """The open task panel (the workbench's EditPanel or ExportTaskPanel), or None."""
-    from freecad.geodesic_patterns.gui.panel_base import OPEN
+    from freecad.geodesic_patterns.gui.task_panels.base import OPEN
 
     return OPEN[-1] if OPEN and Gui.Control.activeDialog() else None
 
@@ -453,7 +453,7 @@ def _():
 
 @step("the preview: the edited object only, a coarse mesh first")
 def _():
-    from freecad.geodesic_patterns.gui import panel_base
+    from freecad.geodesic_patterns.gui.task_panels import base as panel_base
 
     doc, pat, pan = state["doc"], state["pattern"], state["panels"]
     width = pat.Width.Value

@@ -26,7 +26,8 @@ def test_the_template_is_current(tmp_path):
         pytest.fail("pylupdate5 is needed: run scripts/install-deps.sh")
     docs = tmp_path / "property_docs.py"
     subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "property_docs.py"), str(docs)], check=True)
-    sources = sorted(glob.glob(os.path.join(GUI, "gui", "*.py"))) + [os.path.join(GUI, "init_gui.py"), str(docs)]
+    gui = glob.glob(os.path.join(GUI, "gui", "*.py")) + glob.glob(os.path.join(GUI, "gui", "task_panels", "*.py"))
+    sources = sorted(gui) + [os.path.join(GUI, "init_gui.py"), str(docs)]
     fresh = tmp_path / "fresh.ts"
     env = dict(os.environ, LC_ALL="C.UTF-8", LANG="C.UTF-8")  # (it fails on the encoding of the C locale)
     run = subprocess.run(
@@ -44,17 +45,18 @@ def test_panel_labels_are_marked():
     import ast
 
     have = {s for _c, s in messages(TS)}
-    missing = []
-    for path in glob.glob(os.path.join(GUI, "gui", "*_panel*.py")):
+    missing, rows = [], 0
+    for path in glob.glob(os.path.join(GUI, "gui", "task_panels", "*.py")):
         tree = ast.parse(open(path).read())
         for node in ast.walk(tree):
             if isinstance(node, ast.Call) and getattr(node.func, "id", "") in ("Row", "PointRow"):
+                rows += 1
                 label = node.args[1] if len(node.args) > 1 else None
                 if not (isinstance(label, ast.Call) and getattr(label.func, "id", "") == "QT_TRANSLATE_NOOP"):
                     missing.append((os.path.basename(path), ast.dump(node.args[0])))
                 elif label.args[1].value not in have:
                     missing.append((os.path.basename(path), label.args[1].value))
-    assert missing == []
+    assert missing == [] and rows > 30  # (the rows were found where the panels are)
 
 
 def test_every_commands_menu_text_and_tooltip_are_marked():

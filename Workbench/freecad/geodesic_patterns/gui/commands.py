@@ -10,11 +10,11 @@ from .. import icon
 from ..features import kinds
 from ..features.links import face_name, linked_surface
 from . import QT_TRANSLATE_NOOP, translate
-from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel
-from .geodesic_panel import CurvatureTaskPanel
-from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
-from .pattern_panel import PatternTaskPanel
-from .web_panel import WebTaskPanel
+from .task_panels.fabrication import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel
+from .task_panels.geodesic import CurvatureTaskPanel
+from .task_panels.planks import PanelsTaskPanel, UnrollTaskPanel
+from .task_panels.pattern import PatternTaskPanel
+from .task_panels.web import WebTaskPanel
 
 CONTEXT = "GeodesicPatterns"
 
@@ -130,7 +130,7 @@ class GeodesicCommand:
         obj, subs, point = picked
         length = _surface(obj, subs).diagonal
         start = "" if point is None else ", point=(%r, %r, %r)" % (point.x, point.y, point.z)
-        from .geodesic_panel import GeodesicTaskPanel
+        from .task_panels.geodesic import GeodesicTaskPanel
 
         _create_and_edit(
             obj.Document,
@@ -169,7 +169,7 @@ class ShortestGeodesicCommand:
         pick_end = end is None
         if end is None:  # a provisional end, to be picked in the task panel
             end = _provisional_end(surface, start)
-        from .shortest_panel import ShortestTaskPanel
+        from .task_panels.shortest import ShortestTaskPanel
 
         _create_and_edit(
             obj.Document,
@@ -447,7 +447,7 @@ class ShopDrawingsCommand:
         else:
             nest = next((o for o in flat.InList if kinds.is_a(o, kinds.NESTING) and o.Source == flat), None)
             adm = _admissibility_of(flat.Source)
-        from .fabrication_panels import ShopDrawingsTaskPanel
+        from .task_panels.fabrication import ShopDrawingsTaskPanel
 
         _create_and_edit(
             doc,
@@ -496,7 +496,7 @@ class ExportCommand:
         )
 
     def Activated(self):
-        from .fabrication_panels import ExportTaskPanel
+        from .task_panels.fabrication import ExportTaskPanel
 
         laths = _selected_object(kinds.GRIDSHELL_LATHS)
         if laths is not None:

@@ -84,7 +84,7 @@ def length(mm, digits=1):
 def defaults_for(obj):
     """[(property, Python literal)] a command gives the new object ``obj``: the preferences that
     differ from what it has (its own defaults are the API's)."""
-    from .panel_base import python_literal
+    from .task_panels.base import python_literal
 
     out = []
     for name, kind, _label, _default in SETTINGS:
@@ -116,7 +116,7 @@ class PreferencesPage:
         self.form.setWindowTitle(translate(CONTEXT, GROUP))
         lay = QtGui.QFormLayout(self.form)
         loader = Gui.UiLoader()
-        from .panel_base import freecad_widget
+        from .task_panels.base import freecad_widget
 
         self.widgets = {}
         for name, kind, label, _default in SETTINGS:

@@ -10,12 +10,12 @@ from .. import icon
 from ..features.base import PersistentProxy
 from ..features.curvature import diverging_colour
 from . import legend, translate
-from .fabrication_panels import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel, ShopDrawingsTaskPanel
-from .geodesic_panel import CurvatureTaskPanel, GeodesicTaskPanel
-from .panels_panel import PanelsTaskPanel, UnrollTaskPanel
-from .pattern_panel import PatternTaskPanel
-from .shortest_panel import ShortestTaskPanel
-from .web_panel import WebTaskPanel
+from .task_panels.fabrication import AdmissibilityTaskPanel, LathsTaskPanel, NestingTaskPanel, ShopDrawingsTaskPanel
+from .task_panels.geodesic import CurvatureTaskPanel, GeodesicTaskPanel
+from .task_panels.planks import PanelsTaskPanel, UnrollTaskPanel
+from .task_panels.pattern import PatternTaskPanel
+from .task_panels.shortest import ShortestTaskPanel
+from .task_panels.web import WebTaskPanel
 
 # the web's families and its nodes
 FAMILY_COLOURS = ((0.10, 0.35, 0.85), (0.85, 0.30, 0.10), (0.10, 0.60, 0.25))

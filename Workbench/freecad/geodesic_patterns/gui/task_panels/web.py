@@ -1,7 +1,7 @@
 """Task panel of the GeodesicWeb object: families, crossing angle, width, source, with a live preview."""
 
-from . import QT_TRANSLATE_NOOP
-from .panel_base import EditPanel, PointRow, Row
+from .. import QT_TRANSLATE_NOOP
+from .base import EditPanel, PointRow, Row
 from .source_preview import SourcePreview
 
 

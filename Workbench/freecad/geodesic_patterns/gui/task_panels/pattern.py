@@ -1,9 +1,9 @@
 """Task panel of the GeodesicPattern object: method, width, source, with a live preview; only the
 rows of the chosen method are shown."""
 
-from . import QT_TRANSLATE_NOOP
-from .panel_base import EditPanel, PointRow, Row
-from .preferences import length
+from .. import QT_TRANSLATE_NOOP
+from .base import EditPanel, PointRow, Row
+from ..preferences import length
 from .source_preview import SourcePreview
 
 C = "GeodesicPatterns"

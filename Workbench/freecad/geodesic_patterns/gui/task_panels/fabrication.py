@@ -8,9 +8,9 @@ import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtGui
 
-from . import QT_TRANSLATE_NOOP, ok_cancel, translate
-from .panel_base import OPEN, EditPanel, Row
-from .preferences import length
+from .. import QT_TRANSLATE_NOOP, ok_cancel, translate
+from .base import OPEN, EditPanel, Row
+from ..preferences import length
 
 
 class AdmissibilityTaskPanel(EditPanel):
@@ -116,7 +116,7 @@ class ExportTaskPanel:
         self.form = QtGui.QWidget()
         self.form.setObjectName("ExportTaskPanel")
         self.form.setWindowTitle(translate("GeodesicPatterns", "Export for the workshop"))
-        from .. import icon
+        from ... import icon
 
         self.form.setWindowIcon(QtGui.QIcon(icon("Export")))
         lay = QtGui.QFormLayout(self.form)

@@ -23,9 +23,9 @@ import FreeCAD as App
 import FreeCADGui as Gui
 from PySide import QtCore, QtGui
 
-from ..features.links import base_label
-from ..features.tessellations import preview_coarsening
-from . import ok_cancel, shiboken, translate
+from ...features.links import base_label
+from ...features.tessellations import preview_coarsening
+from .. import ok_cancel, shiboken, translate
 
 # quantity properties: the unit the panel echoes in (the property's internal unit)
 QUANTITY_UNITS = {
@@ -421,7 +421,7 @@ class EditPanel:
         form.setObjectName(type(self).__name__)
         form.setWindowTitle(translate(CONTEXT, self.TITLE))
         if self.ICON:
-            from .. import icon
+            from ... import icon
 
             form.setWindowIcon(QtGui.QIcon(icon(self.ICON)))
         lay = QtGui.QFormLayout(form)
@@ -626,7 +626,7 @@ class EditPanel:
                 % (translate(CONTEXT, self.TITLE), translate("GeodesicPatterns", "click on"), base_label(self.obj.Face))
             )
             return
-        from ..features.links import linked_surface
+        from ...features.links import linked_surface
 
         try:
             point.take(linked_surface(self.obj.Face), pnt, self)

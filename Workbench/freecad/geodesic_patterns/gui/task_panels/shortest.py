@@ -1,8 +1,8 @@
 """Task panel of the ShortestGeodesic object: start and end on the face, typed or picked."""
 
-from . import QT_TRANSLATE_NOOP
-from .panel_base import EditPanel, PointRow, Row
-from .preferences import length
+from .. import QT_TRANSLATE_NOOP
+from .base import EditPanel, PointRow, Row
+from ..preferences import length
 
 
 class ShortestTaskPanel(EditPanel):

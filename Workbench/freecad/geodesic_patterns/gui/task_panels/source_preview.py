@@ -5,9 +5,9 @@ view's scene graph only: never a document object, gone when the panel closes."""
 
 import FreeCADGui as Gui
 
-from ..compute import patterns
-from ..features.links import base_key, linked_surface, uv_property
-from ..features.tessellations import TESSELLATIONS
+from ...compute import patterns
+from ...features.links import base_key, linked_surface, uv_property
+from ...features.tessellations import TESSELLATIONS
 
 COLOUR, WIDTH = (1.0, 0.85, 0.0), 5.0
 

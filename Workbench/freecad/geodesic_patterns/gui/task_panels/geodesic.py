@@ -1,8 +1,8 @@
 """Task panel of the Geodesic object: edits its parameters with a live preview."""
 
-from . import QT_TRANSLATE_NOOP
-from .panel_base import EditPanel, PointRow, Row
-from .preferences import length
+from .. import QT_TRANSLATE_NOOP
+from .base import EditPanel, PointRow, Row
+from ..preferences import length
 
 
 class GeodesicTaskPanel(EditPanel):

@@ -1,9 +1,9 @@
 """Task panels of the Panels object (method, width, ruling limit, fitting tolerance, trimming) and
 of the FlatPanels object (spacing), with a live preview."""
 
-from . import QT_TRANSLATE_NOOP
-from .panel_base import EditPanel, Row
-from .preferences import length
+from .. import QT_TRANSLATE_NOOP
+from .base import EditPanel, Row
+from ..preferences import length
 
 
 class PanelsTaskPanel(EditPanel):
