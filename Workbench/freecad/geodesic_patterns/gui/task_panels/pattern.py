@@ -2,15 +2,15 @@
 rows of the chosen method are shown."""
 
 from .. import QT_TRANSLATE_NOOP
-from .base import EditPanel, PointRow, Row
+from .base import PointRow, Row
 from ..preferences import length
-from .source_preview import SourcePreview
+from .source_preview import SourcePreviewPanel
 
 C = "GeodesicPatterns"
 LEVEL_SETS = ("level set", "segmented level set")
 
 
-class PatternTaskPanel(EditPanel):
+class PatternTaskPanel(SourcePreviewPanel):
     TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Geodesic pattern")
     ICON = "GeodesicPattern"
     ROWS = (
@@ -71,11 +71,6 @@ class PatternTaskPanel(EditPanel):
         ),
         Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
     )
-
-    def __init__(self, obj, created):
-        super().__init__(obj, created)
-        self.preview = SourcePreview(obj)  # the source geodesic, drawn while the panel is open
-        self.preview.update()
 
     def result_text(self, o):
         text = "%d rows of %d pieces, spacing %s to %s (mean %s, variation %.1f %%), coverage %.0f %%." % (

@@ -8,6 +8,7 @@ import FreeCADGui as Gui
 from ...compute import patterns
 from ...features.links import base_key, linked_surface, uv_property
 from ...features.tessellations import TESSELLATIONS
+from .base import EditPanel
 
 COLOUR, WIDTH = (1.0, 0.85, 0.0), 5.0
 
@@ -94,3 +95,13 @@ class SourcePreview:
         if self.node is None:
             return False
         return self.view.getSceneGraph().findChild(self.node) >= 0
+
+
+class SourcePreviewPanel(EditPanel):
+    """A task panel that draws its object's source geodesic in the 3D view while it is open (the
+    base panel updates it after each edit and removes it on close)."""
+
+    def __init__(self, obj, created):
+        super().__init__(obj, created)
+        self.preview = SourcePreview(obj)
+        self.preview.update()

@@ -1,11 +1,11 @@
 """Task panel of the GeodesicWeb object: families, crossing angle, width, source, with a live preview."""
 
 from .. import QT_TRANSLATE_NOOP
-from .base import EditPanel, PointRow, Row
-from .source_preview import SourcePreview
+from .base import PointRow, Row
+from .source_preview import SourcePreviewPanel
 
 
-class WebTaskPanel(EditPanel):
+class WebTaskPanel(SourcePreviewPanel):
     TITLE = QT_TRANSLATE_NOOP("GeodesicPatterns", "Geodesic web")
     ICON = "GeodesicWeb"
     ROWS = (
@@ -23,11 +23,6 @@ class WebTaskPanel(EditPanel):
         Row("MaxIterations", QT_TRANSLATE_NOOP("GeodesicPatterns", "Iterations"), minimum=1, maximum=100000),
         Row("MaxEdgeLength", QT_TRANSLATE_NOOP("GeodesicPatterns", "Mesh edge length (0: automatic)")),
     )
-
-    def __init__(self, obj, created):
-        super().__init__(obj, created)
-        self.preview = SourcePreview(obj)  # the source geodesic, drawn while the panel is open
-        self.preview.update()
 
     def result_text(self, o):
         return "%s curves, %d nodes, crossing angle %.1f° (%.1f° to %.1f°), energy %.3g." % (
