@@ -944,3 +944,17 @@ def test_objects_are_recognised_by_their_kind_not_by_a_property_they_have(doc):
     assert kinds.kind(pat) == kinds.PATTERN and kinds.is_a(pan, kinds.PANELS) and not kinds.is_a(fake, kinds.PATTERN)
     with pytest.raises(ValueError, match=r"a Panels object \(got 'GeodesicPattern', a GeodesicPattern\)"):
         api.make_admissibility(pat)
+
+
+def test_flat_panels_hand_on_what_they_laid_out(doc):
+    roof = api.make_example_roof(doc)
+    pat = api.make_pattern(roof, "Face1", width=3000, method="parallel transport")
+    pan = api.make_panels(pat)
+    flat = api.make_flat_panels(pan)
+    doc.recompute()
+    laid = flat.Proxy.flat_result(flat)
+    assert laid is pan.Proxy.panels_result(pan) and list(laid.ids) == list(flat.PanelIDs)
+    flat.Proxy.laid_out = None  # as in a document just opened: not computed yet
+    with pytest.raises(ValueError, match="has not been computed since the document was opened"):
+        flat.Proxy.flat_result(flat)
+    assert flat.Proxy.mustExecute(flat)

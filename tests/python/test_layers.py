@@ -271,3 +271,14 @@ def test_the_old_paths_are_the_modules_that_replaced_them():
             assert module.write_dxf is workshop.write_dxf and module._row_extents is outlines.row_extents
         else:
             assert module is importlib.import_module("freecad.geodesic_patterns." + new)
+
+
+def test_results_are_read_one_link_away():
+    """Each feature hands on its own result (FlatPanels what it laid out): nothing reaches two links
+    upstream for a proxy's result."""
+    import re
+
+    found = {
+        name: re.findall(r"\w+(?:\.Source){2,}\.Proxy\.\w+", open(path).read()) for name, path in modules().items()
+    }
+    assert {n: f for n, f in found.items() if f} == {}

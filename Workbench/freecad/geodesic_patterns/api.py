@@ -297,7 +297,7 @@ def make_shop_drawings(
 
 def _workshop(nesting, admissibility, material=""):
     flat = nesting.Source
-    return workshop_data(flat.Source.Panels, flat, nesting, admissibility, material, "export")
+    return workshop_data(flat.Panels, flat, nesting, admissibility, material, "export")
 
 
 def export_dxf(nesting, path, per_board=False, admissibility=None, material="", overwrite=False):
@@ -320,7 +320,7 @@ def export_schedule(nesting, path, admissibility=None, material="", overwrite=Fa
     """Writes the CSV schedule of a Nesting object's panels (ID, length, widths, area, material,
     thickness, utilisation, pieces, boards). An existing file is refused (FileExistsError) unless
     ``overwrite``. Returns the path."""
-    res = nesting.Source.Source.Proxy.panels_result(nesting.Source.Source)
+    res = nesting.Source.Proxy.flat_result(nesting.Source)
     shop = _workshop(nesting, admissibility, material)
     return workshop.write_schedule_csv(path, shop.schedule_rows(res.ids, res.flats), overwrite=overwrite)
 

@@ -103,7 +103,7 @@ class FlatPanelPiece(Feature):
 
     def execute(self, obj):
         src = obj.Source
-        res = src.Source.Proxy.panels_result(src.Source)
+        res = src.Proxy.flat_result(src)
         if not 0 <= obj.Index < len(res.flats):
             raise ValueError("plank %d does not exist any more: make the shop drawings again" % obj.Index)
         obj.Shape, length, width = plank_shape(res.flats[obj.Index], res.ids[obj.Index])
@@ -160,7 +160,7 @@ def drawn_items(obj):
     kinds.require(
         src, kinds.FLAT_PANELS, "ShopDrawings: link a FlatPanels or a GridshellLaths object in the Source property"
     )
-    res = src.Source.Proxy.panels_result(src.Source)
+    res = src.Proxy.flat_result(src)
     if not res.flats:
         raise ValueError("ShopDrawings: %s has no planks to draw" % src.Label)
     n = len(res.flats)

@@ -116,7 +116,7 @@ class NestingFeature(Feature):
 
         src = obj.Source
         kinds.require(src, kinds.FLAT_PANELS, "Nesting: link a FlatPanels object in the Source property")
-        res = src.Source.Proxy.panels_result(src.Source)
+        res = src.Proxy.flat_result(src)
         if obj.Board == "custom":
             choices = [StockBoard("custom", obj.BoardLength.Value, obj.BoardWidth.Value)]
         else:

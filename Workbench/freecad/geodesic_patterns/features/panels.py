@@ -264,6 +264,12 @@ class PanelsFeature(MeshedFaceFeature):
 
 class FlatPanelsFeature(Feature):
     TYPE = kinds.FLAT_PANELS
+    RESULTS_IN_MEMORY = "laid_out"
+
+    def flat_result(self, obj):
+        """The PanelsResult whose developments it laid out (its ids and flats in layout order): what
+        the nesting, the drawings and the exports read, one link away."""
+        return self.in_memory(obj, "laid_out")
 
     @staticmethod
     def setup(obj):
@@ -317,6 +323,7 @@ class FlatPanelsFeature(Feature):
         obj.FlatArea = sum(Part.Face(w).Area for w in outlines)
         obj.LengthError = res.length_error
         obj.Straightness = res.straightness
+        self.laid_out = res
 
 
 def create_panels(
