@@ -1,11 +1,18 @@
 # The OpenCASCADE part is its own library so that no OCC header meets OpenMesh or pybind11.
 add_library(geopat_occ STATIC
+  src/occ/brep_input.cpp
+  src/occ/occ_surface.cpp
+  src/occ/face_sizing.cpp
+  src/occ/parameter_grid.cpp
+  src/occ/brep_seed.cpp
+  src/occ/shared_edges.cpp
   src/occ/tessellate.cpp
 )
 target_include_directories(geopat_occ PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(geopat_occ SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(geopat_occ PUBLIC Eigen3::Eigen
   PRIVATE TKernel TKMath TKG2d TKG3d TKGeomBase TKGeomAlgo TKBRep TKTopAlgo TKMesh)
+target_compile_options(geopat_occ PRIVATE -Wall -Wextra)
 
 add_library(geopat_core STATIC
   src/core/least_squares.cpp
