@@ -51,6 +51,7 @@ add_library(geopat_core STATIC
   src/panel/binormal.cpp
   src/panel/tangent_developable.cpp
   src/panel/panel.cpp
+  src/panel/trim.cpp
   src/panel/development.cpp
   src/panel/panel_quality.cpp
 )
