@@ -879,7 +879,7 @@ _NAN = float("nan")
         (lambda m: api.pattern_on_face(_PLANE, 100, method="magic", mesh=m), r"unknown pattern method 'magic'"),
         (lambda m: api.shortest_on_face(_PLANE, (0.1, 0.2), (_NAN, 0.7), mesh=m), r"parameters \(nan, 0.7\)"),
         (lambda m: api.mesh_from_face(_PLANE, max_edge_length=_NAN), r"max_edge_length .*got nan"),
-        (lambda m: api.web_on_face(_PLANE, _NAN, mesh=m), r"width must be positive \(got nan\)"),
+        (lambda m: api.web_on_face(_PLANE, _NAN, mesh=m), r"web width must be positive, in mm \(got nan\)"),
         (lambda m: api.web_on_face(_PLANE, 200, families=5, mesh=m), r"2 or 3 families \(got 5\)"),
         (lambda m: panels.panels_on_face(_PLANE, 200, max_standoff=-5, mesh=m), r"largest standoff .*\(got -5\)"),
         (lambda m: panels.panels_on_face(_PLANE, 200, max_standoff=_NAN, mesh=m), r"largest standoff .*\(got nan\)"),
@@ -958,3 +958,25 @@ def test_flat_panels_hand_on_what_they_laid_out(doc):
     with pytest.raises(ValueError, match="has not been computed since the document was opened"):
         flat.Proxy.flat_result(flat)
     assert flat.Proxy.mustExecute(flat)
+
+
+def test_a_web_s_defaults_have_one_source_its_spec(doc):
+    """WebSpec holds the web's defaults: the object's properties, api.make_web's and web_on_face's
+    come from it; the spec an object says round-trips."""
+    import dataclasses
+    import inspect
+
+    from freecad.geodesic_patterns.compute.patterns import WebSpec
+    from freecad.geodesic_patterns.features.web import web_spec
+
+    d = WebSpec(width=1000.0)
+    make = inspect.signature(api.make_web).parameters
+    assert (make["width"].default, make["families"].default, make["angle"].default) == (d.width, d.families, d.angle)
+    web = api.make_web(api.make_example_roof(doc), "Face1")
+    got = web_spec(web)
+    assert dataclasses.replace(got, uv=None, source_angle=None) == d and got.crossing_angle == 90.0
+    assert (web.AngleWeight, web.Lambda, web.Nu) == (d.angle_weight, d.lambda_, d.nu)
+    assert web.MaxIterations == d.max_iterations
+    with pytest.raises(ValueError, match=r"2 or 3 families \(got 4\)"):
+        api.make_web(doc.getObject("Roof"), "Face1", families=4)
+    assert len(doc.Objects) == 2  # (the refused web was never added)

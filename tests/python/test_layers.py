@@ -239,7 +239,9 @@ def test_the_cpp_floors_include_one_way():
 
     found = cpp_includes(os.path.join(ROOT, "cpp_core"))
     assert set(found) <= set(CPP_FLOORS), set(found) - set(CPP_FLOORS)
-    wrong = sorted((f, n, area, inc) for area, incs in found.items() for inc, f, n in incs if inc not in CPP_FLOORS[area])
+    wrong = sorted(
+        (f, n, area, inc) for area, incs in found.items() for inc, f, n in incs if inc not in CPP_FLOORS[area]
+    )
     assert wrong == [], "includes against the floors (file, line, area, included area): %s" % wrong
     assert any(inc == "mesh" for inc, _f, _n in found["occ"])  # (the test reads what it should)
 
@@ -282,3 +284,15 @@ def test_results_are_read_one_link_away():
         name: re.findall(r"\w+(?:\.Source){2,}\.Proxy\.\w+", open(path).read()) for name, path in modules().items()
     }
     assert {n: f for n, f in found.items() if f} == {}
+
+
+def test_the_api_s_make_functions_are_the_creators():
+    """One place validates, adds the object and sets its proxy and view provider: api.make_*; no
+    create_* forwards to them."""
+    found = {
+        name: [n.name for n in ast.parse(open(path).read()).body if isinstance(n, ast.FunctionDef)]
+        for name, path in modules().items()
+    }
+    forwards = {n: [f for f in fs if f.startswith("create_")] for n, fs in found.items()}
+    assert {n: fs for n, fs in forwards.items() if fs} == {}
+    assert sum(f.startswith("make_") for f in found["api"]) >= 12

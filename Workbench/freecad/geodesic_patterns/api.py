@@ -43,19 +43,24 @@ from .compute.patterns import (
     web_on_face,
 )
 from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
+from .compute import fabrication, panels, patterns
+from .compute.nesting import board_choices
 from .features import kinds
-from .features.admissibility import create_admissibility
+from .features.admissibility import AdmissibilityFeature
 from .features.admissibility import make_admissible as run_make_admissible
-from .features.curvature import create_curvature_analysis
-from .features.drawings import create_shop_drawings, workshop_data, workshop_files
-from .features.geodesic import create_geodesic
-from .features.gridshell import create_gridshell_laths
-from .features.nesting import create_nesting
-from .features.panels import create_flat_panels, create_panels
+from .features.base import length_argument
+from .features.curvature import CurvatureAnalysisFeature
+from .features.drawings import TEMPLATES, ShopDrawingsFeature, workshop_data, workshop_files
+from .features.geodesic import GeodesicFeature
+from .features.gridshell import GridshellLathsFeature
+from .features.links import base_surface, new_face_feature, set_uv_property, start_uv
+from .features.nesting import JOINT_STAGGER, NestingFeature
+from .features.panels import FlatPanelsFeature, PanelsFeature
 from .features.pattern import DEFAULTS as PATTERN_DEFAULTS
-from .features.pattern import create_pattern
-from .features.shortest import create_shortest_geodesic
-from .features.web import create_web
+from .features.pattern import GeodesicPatternFeature
+from .features.shortest import ShortestGeodesicFeature
+from .features.web import DEFAULTS as WEB_DEFAULTS
+from .features.web import GeodesicWebFeature
 
 __all__ = [
     "as_surface",
@@ -103,6 +108,27 @@ __all__ = [
 ]
 
 
+
+def _given_uv(surface, uv, point, what):
+    if point is not None and uv is not None:
+        raise ValueError("give the %s as uv or as point, not both" % what)
+    if point is not None:
+        return tuple(surface.uv_of_point(point))
+    if uv is None:
+        raise ValueError("give the %s point (uv or point)" % what)
+    return tuple(float(x) for x in uv)
+
+
+def _added(doc, type_id, feature_class, name, **properties):
+    """A new object of ``type_id`` in ``doc`` with ``feature_class`` as its proxy, its
+    ``properties`` set in the order given, and its view provider under the GUI."""
+    obj = doc.addObject(type_id, name)
+    feature_class(obj)
+    for prop, value in properties.items():
+        setattr(obj, prop, value)
+    return _shown(obj)
+
+
 def _shown(obj):
     """The new object with its view provider (gui/view_providers.py) when the GUI is up: the
     make_* functions are where the floors meet, as in FreeCAD's Draft workbench."""
@@ -120,19 +146,24 @@ def make_shortest_geodesic(
     points, each given as parameters (uv_a, uv_b) or as 3D points on the base (point_a,
     point_b, projected onto it); the base as for make_geodesic. Returns the object; call
     doc.recompute() to compute it."""
-    return _shown(
-        create_shortest_geodesic(
-            base, sub_name, uv_a=uv_a, uv_b=uv_b, point_a=point_a, point_b=point_b, doc=doc, name=name
-        )
-    )
+    surface, link = base_surface(base, sub_name)
+    a = _given_uv(surface, uv_a, point_a, "start")
+    b = _given_uv(surface, uv_b, point_b, "end")
+    doc = doc or base.Document
+    obj = doc.addObject("Part::FeaturePython", name)
+    ShortestGeodesicFeature(obj)
+    obj.Face = link
+    set_uv_property(obj, "Start", a)
+    set_uv_property(obj, "End", b)
+    return _shown(obj)
 
 
 def make_web(
     base,
     sub_name="Face1",
-    width=1000.0,
-    families=2,
-    angle=None,
+    width=WEB_DEFAULTS.width,
+    families=WEB_DEFAULTS.families,
+    angle=WEB_DEFAULTS.angle,
     uv=None,
     source_angle=0.0,
     point=None,
@@ -142,20 +173,15 @@ def make_web(
     """Creates a parametric GeodesicWeb object on face ``sub_name`` of ``base``; see web_on_face.
     The first source passes through ``uv`` or the 3D ``point`` on the base (the base as for
     make_geodesic). Returns the object; call doc.recompute()."""
-    return _shown(
-        create_web(
-            base,
-            sub_name,
-            width=width,
-            families=families,
-            angle=angle,
-            uv=uv,
-            source_angle=source_angle,
-            point=point,
-            doc=doc,
-            name=name,
-        )
-    )
+    checked_width = length_argument(width, "the web width")
+    patterns.WebSpec(width=checked_width, families=families, angle=angle)  # refuses what the web cannot be
+    obj, uv = new_face_feature(GeodesicWebFeature, base, sub_name, uv, doc, name, point)
+    obj.Width = checked_width
+    obj.Families = int(families)
+    obj.CrossingAngle = float(angle or 0.0)
+    set_uv_property(obj, "Source", uv)
+    obj.SourceAngle = float(source_angle or 0.0)
+    return _shown(obj)
 
 
 def make_panels(
@@ -165,23 +191,37 @@ def make_panels(
     developables, ``panel_width`` wide, 0: the pattern's width) or "tangent developable" (thesis
     Algorithm 5). One B-spline ruled face per panel within ``tolerance``; gaps, overlaps and
     offsets from the surface as results. Returns the object; call doc.recompute()."""
-    return _shown(
-        create_panels(
-            pattern,
-            method=method,
-            panel_width=panel_width,
-            min_ruling_angle=min_ruling_angle,
-            tolerance=tolerance,
-            doc=doc,
-            name=name,
-        )
+    kinds.require(pattern, kinds.PATTERN, "pattern must be a GeodesicPattern object")
+    if method not in panels.PANEL_METHODS:
+        raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(panels.PANEL_METHODS)))
+    checked_panelwidth = length_argument(panel_width or 0.0, "panel_width", "the pattern's width")
+    checked_fittolerance = length_argument(tolerance, "the fitting tolerance")
+    return _added(
+        doc or pattern.Document,
+        "Part::FeaturePython",
+        PanelsFeature,
+        name,
+        Pattern=pattern,
+        Method=method,
+        PanelWidth=checked_panelwidth,
+        MinRulingAngle=float(min_ruling_angle),
+        FitTolerance=checked_fittolerance,
     )
 
 
 def make_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
     """Creates a parametric FlatPanels object: the exact developments of a Panels object side by
     side in the XY plane (outline, centreline and ruling marks, labels at LabelPositions)."""
-    return _shown(create_flat_panels(panels_obj, spacing=spacing, doc=doc, name=name))
+    kinds.require(panels_obj, kinds.PANELS, "panels must be a Panels object")
+    checked_spacing = length_argument(spacing or 0.0, "the spacing of the flat panels", "a quarter of the widest")
+    return _added(
+        doc or panels_obj.Document,
+        "Part::FeaturePython",
+        FlatPanelsFeature,
+        name,
+        Source=panels_obj,
+        Spacing=checked_spacing,
+    )
 
 
 def make_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, name="Admissibility"):
@@ -189,7 +229,24 @@ def make_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, n
     a material (Resources/materials/materials.json, a user file, or MaterialsFile): |K|max,
     rho_min, edge strain, d_max = 2 rho_min C, bending, shear, utilisation. The table (the
     thesis' Tab. 2 with the stresses) goes to a Spreadsheet object (its Table property)."""
-    return _shown(create_admissibility(panels_obj, material=material, thickness=thickness, doc=doc, name=name))
+    kinds.require(panels_obj, kinds.PANELS, "panels must be a Panels object")
+    materials = fabrication.load_materials()
+    if material not in materials:
+        raise ValueError("unknown material %r: use one of %s" % (material, ", ".join(sorted(materials))))
+    doc = doc or panels_obj.Document
+    checked_thickness = length_argument(
+        thickness or 0.0, "the plank thickness", "the material's first typical thickness"
+    )
+    return _added(
+        doc,
+        "App::FeaturePython",
+        AdmissibilityFeature,
+        name,
+        Panels=panels_obj,
+        Material=material,
+        Thickness=checked_thickness,
+        Table=doc.addObject("Spreadsheet::Sheet", name + "Table"),
+    )
 
 
 def make_admissible(admissibility_obj):
@@ -219,18 +276,34 @@ def make_nesting(
     (Resources/stock/boards.json and the user's own), or "auto" (the default: the catalogue's
     board with the best yield). Results: Boards, BoardUsed, Pieces, Yield, BoardsLowerBound,
     MaxYield, PieceLabels, Joints."""
-    return _shown(
-        create_nesting(
-            flat_panels,
-            board_length=board_length,
-            board_width=board_width,
-            kerf=kerf,
-            stock_length=stock_length,
-            joint_stagger=joint_stagger,
-            board=board,
-            doc=doc,
-            name=name,
-        )
+    kinds.require(flat_panels, kinds.FLAT_PANELS, "flat panels must be a FlatPanels object")
+    custom = board_length is not None or board_width is not None  # (the other is then 6000 or 2000)
+    checked_boardlength = length_argument(6000.0 if board_length is None else board_length, "board_length")
+    checked_boardwidth = length_argument(2000.0 if board_width is None else board_width, "board_width")
+    if board is None:
+        board = "custom" if custom else "auto"
+    elif custom and board != "custom":
+        raise ValueError("board=%r and a board size exclude each other: give one of them" % (board,))
+    offered = board_choices()
+    if board not in offered:
+        raise ValueError("unknown board %r: use one of %s" % (board, ", ".join(offered)))
+    checked_kerf = length_argument(kerf, "kerf", "no kerf")
+    checked_stocklength = length_argument(stock_length or 0.0, "stock_length", "the board length less two kerfs")
+    if joint_stagger is None:  # 1 m, or a quarter of a custom board's length on small boards
+        joint_stagger = min(JOINT_STAGGER, 0.25 * checked_boardlength) if custom else JOINT_STAGGER
+    checked_stagger = length_argument(joint_stagger, "joint_stagger", "joints where they fall")
+    return _added(
+        doc or flat_panels.Document,
+        "Part::FeaturePython",
+        NestingFeature,
+        name,
+        Source=flat_panels,
+        BoardLength=checked_boardlength,
+        BoardWidth=checked_boardwidth,
+        Kerf=checked_kerf,
+        StockLength=checked_stocklength,
+        JointStagger=checked_stagger,
+        Board=board,
     )
 
 
@@ -241,7 +314,16 @@ def make_gridshell_laths(web, lath_width=60.0, doc=None, name="GridshellLaths"):
     LathIDs, Nodes, TotalLength, LongestLath, MaxBow (the largest bow of a lath's development:
     the lateral bending it would need, 0 along a geodesic). Returns the object; call
     doc.recompute()."""
-    return _shown(create_gridshell_laths(web, lath_width=lath_width, doc=doc, name=name))
+    kinds.require(web, kinds.WEB, "the laths need a GeodesicWeb object")
+    checked = length_argument(lath_width, "lath_width")
+    return _added(
+        doc or web.Document,
+        "Part::FeaturePython",
+        GridshellLathsFeature,
+        name,
+        Source=web,
+        LathWidth=checked,
+    )
 
 
 def export_laths(laths, folder, overwrite=False):
@@ -281,17 +363,28 @@ def make_shop_drawings(
     appear and vanish, every dimension is measured again and checked against the model, and the
     title blocks and schedule are filled again. Results: Planks, Scale, Dimensions, Pages.
     Returns the object; call doc.recompute()."""
-    return _shown(
-        create_shop_drawings(
-            flat_panels,
-            project=project,
-            size=size,
-            material=material,
-            nesting=nesting,
-            admissibility=admissibility,
-            doc=doc,
-            name=name,
-        )
+    if size not in TEMPLATES:
+        raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(TEMPLATES)))
+    kinds.require(
+        flat_panels,
+        (kinds.FLAT_PANELS, kinds.GRIDSHELL_LATHS),
+        "shop drawings need a FlatPanels or a GridshellLaths object",
+    )
+    if nesting is not None:
+        kinds.require(nesting, kinds.NESTING, "nesting must be a Nesting object (or None)")
+    if admissibility is not None:
+        kinds.require(admissibility, kinds.ADMISSIBILITY, "admissibility must be an Admissibility object (or None)")
+    return _added(
+        doc or flat_panels.Document,
+        "App::FeaturePython",
+        ShopDrawingsFeature,
+        name,
+        Source=flat_panels,
+        Nesting=nesting,
+        Admissibility=admissibility,
+        Project=project,
+        Material=material,
+        SheetSize=size,
     )
 
 
@@ -383,19 +476,19 @@ def make_pattern(
     object starts along the face's u direction (source_angle 0); None sets AutoSource, the
     longest extent, which is PatternSpec's default. The source passes through ``uv`` or the 3D ``point`` on
     the base (the base as for make_geodesic). Returns the object; call doc.recompute()."""
-    obj = create_pattern(
-        base,
-        sub_name,
-        width=width,
-        method=method,
-        uv=uv,
-        source_angle=source_angle,
-        angle=angle,
-        tolerance=tolerance,
-        point=point,
-        doc=doc,
-        name=name,
-    )
+    if method not in patterns.PATTERN_METHODS:
+        raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(patterns.PATTERN_METHODS)))
+    checked_width = length_argument(width, "the pattern width")
+    obj, uv = new_face_feature(GeodesicPatternFeature, base, sub_name, uv, doc, name, point)
+    obj.Method = method
+    obj.Width = checked_width
+    obj.Angle = float(angle)
+    set_uv_property(obj, "Source", uv)
+    if source_angle is None:
+        obj.AutoSource = True
+    else:
+        obj.SourceAngle = float(source_angle)
+    obj.Tolerance = float(tolerance)
     return _shown(obj)
 
 
@@ -414,11 +507,20 @@ def make_geodesic(
     degrees from the face's u direction, ``length`` in mm (default: the face's diagonal);
     ``both_ways`` traces backwards too. Returns the new object; call doc.recompute().
     """
-    return _shown(
-        create_geodesic(
-            base, sub_name, uv=uv, angle=angle, length=length, point=point, both_ways=both_ways, doc=doc, name=name
-        )
-    )
+    surface, link = base_surface(base, sub_name)
+    uv = start_uv(surface, uv, point)
+    if length is None:
+        length = surface.diagonal
+    doc = doc or base.Document
+    checked_length = length_argument(length, "length")
+    obj = doc.addObject("Part::FeaturePython", name)
+    GeodesicFeature(obj)
+    obj.Face = link
+    set_uv_property(obj, "Start", uv)
+    obj.Angle = float(angle)
+    obj.Length = checked_length
+    obj.BothWays = bool(both_ways)
+    return _shown(obj)
 
 
 def make_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):
@@ -428,7 +530,15 @@ def make_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=Non
     MeanAbsCurvature, SaddleFraction: the part of the area where K < 0). The GUI colours it from
     blue (the most negative K, a saddle) through white (0) to red (the most positive), with a
     colour bar. Returns the object; call doc.recompute()."""
-    return _shown(create_curvature_analysis(base, sub_name, max_edge_length=max_edge_length, doc=doc, name=name))
+    _surface, link = base_surface(base, sub_name)
+    return _added(
+        doc or base.Document,
+        "Mesh::FeaturePython",
+        CurvatureAnalysisFeature,
+        name,
+        Face=link,
+        MaxEdgeLength=float(max_edge_length),
+    )
 
 
 def make_example_roof(doc, name="Roof"):

@@ -114,6 +114,17 @@ class PatternResult:
         )
 
 
+def _positive_width(value, what):
+    """A spec's width as a float, or ValueError naming it and what it got."""
+    try:
+        width = float(value)
+    except (TypeError, ValueError):
+        width = float("nan")
+    if not (math.isfinite(width) and width > 0):
+        raise ValueError("the %s width must be positive, in mm (got %r)" % (what, value))
+    return width
+
+
 @dataclass(frozen=True)
 class PatternSpec:
     """Everything that defines a geodesic pattern on a base, with its defaults: the one source of
@@ -158,13 +169,7 @@ class PatternSpec:
     def __post_init__(self):
         if self.method not in PATTERN_METHODS:
             raise ValueError("unknown pattern method %r: use one of %s" % (self.method, ", ".join(PATTERN_METHODS)))
-        try:
-            width = float(self.width)
-        except (TypeError, ValueError):
-            width = float("nan")
-        if not (math.isfinite(width) and width > 0):
-            raise ValueError("the pattern width must be positive, in mm (got %r)" % (self.width,))
-        object.__setattr__(self, "width", width)
+        object.__setattr__(self, "width", _positive_width(self.width, "pattern"))
         if self.level_set_start not in LEVEL_SET_STARTS:
             raise ValueError(
                 "unknown level-set start %r: use one of %s" % (self.level_set_start, ", ".join(LEVEL_SET_STARTS))
@@ -368,51 +373,75 @@ class WebResult:
         )
 
 
+@dataclass(frozen=True)
+class WebSpec:
+    """Everything that defines a geodesic web on a base, with its defaults: the one source of them
+    for web_on_face, the GeodesicWeb object's properties and api.make_web (lengths in mm, angles in
+    degrees). ``families`` (2 or 3) level-set families at spacing ``width`` optimised together so
+    that they cross at ``angle`` (None: 90 for two families, 60 for three). Family i starts from
+    the signed distance to the geodesic through ``uv`` (None: the base's middle) at
+    ``source_angle`` + i * angle from u (None: along the longest extent). F = F_k + lambda_ F_Delta
+    + nu F_w + angle_weight F_angle, at most ``max_iterations`` Gauss-Newton iterations."""
+
+    width: float
+    families: int = 2
+    angle: float = None
+    uv: tuple = None
+    source_angle: float = None
+    angle_weight: float = 1.0
+    lambda_: float = 0.01
+    nu: float = 1.0
+    max_iterations: int = 100
+
+    def __post_init__(self):
+        if self.families not in (2, 3):
+            raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (self.families,))
+        object.__setattr__(self, "width", _positive_width(self.width, "web"))
+
+    @property
+    def crossing_angle(self):
+        """The angle the families cross at: ``angle``, or 90 for two families and 60 for three."""
+        return float(self.angle) if self.angle else (90.0 if self.families == 2 else 60.0)
+
+
 def web_on_face(
     face,
-    width,
-    families=2,
-    angle=None,
-    uv=None,
-    source_angle=None,
+    width=None,
     mesh=None,
-    angle_weight=1.0,
-    lambda_=0.01,
-    nu=1.0,
-    max_iterations=100,
     max_edge_length=0.0,
     deflection=0.0,
     progress=None,
     heat=None,
+    spec=None,
+    **parameters,
 ):
-    """A geodesic web on a face: ``families`` (2 or 3) level-set families at spacing ``width`` (mm)
-    optimised together so that they cross at ``angle`` degrees (default 90 for two families, 60
-    for three). Family i starts from the signed distance to the geodesic through ``uv`` at
-    ``source_angle`` + i * angle degrees from u (None: along the longest extent). The nodes are
-    the crossings of curves of different families: the joints of a gridshell. Returns a WebResult."""
+    """A geodesic web on a base (a face, a shell or a mesh) at spacing ``width`` (mm):
+    ``parameters`` are the fields of WebSpec (families, angle, uv, source_angle, angle_weight,
+    lambda_, nu, max_iterations), or give a whole ``spec``. ``mesh``, ``heat``, ``progress`` as
+    for pattern_on_face. The nodes are the crossings of curves of different families: the joints
+    of a gridshell. Returns a WebResult."""
+    if spec is None:
+        spec = WebSpec(width=width, **parameters)
+    elif width is not None or parameters:
+        raise ValueError("give the web as spec or as width and parameters, not both")
     face = as_surface(face)
-    if families not in (2, 3):
-        raise ValueError("a geodesic web has 2 or 3 families (got %r)" % (families,))
-    if not width > 0:
-        raise ValueError("the web width must be positive (got %r)" % (width,))
-    if angle is None:
-        angle = 90.0 if families == 2 else 60.0
+    width, angle, source_angle = spec.width, spec.crossing_angle, spec.source_angle
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection, progress=progress)
     heat = heat or geopat.HeatDistanceSolver(mesh, progress=progress)
     phis = []
-    for i in range(families):
-        start, direction, source_angle = _source(face, mesh, uv, source_angle, turn=i * float(angle))
+    for i in range(spec.families):
+        start, direction, source_angle = _source(face, mesh, spec.uv, source_angle, turn=i * angle)
         phis.append(level_set_start_field(mesh, start, direction, float(width), "distance", heat))
     core = geopat.geodesic_web(
         mesh,
         phis,
         float(width),
         angle=math.radians(angle),
-        angle_weight=float(angle_weight),
-        lambda_=float(lambda_),
-        nu=float(nu),
-        max_iterations=int(max_iterations),
+        angle_weight=float(spec.angle_weight),
+        lambda_=float(spec.lambda_),
+        nu=float(spec.nu),
+        max_iterations=int(spec.max_iterations),
         progress=progress,
     )
     family_edges = tuple(tuple(_edges_on_face(face, mesh, levels)[0]) for levels in core.fields.levels)

@@ -3,7 +3,7 @@
 
 from ..compute import fabrication
 from . import kinds
-from .base import Feature, add_enum, add_property, length_argument
+from .base import Feature, add_enum, add_property
 
 GROUP = "Admissibility"
 RESULT = "Result"
@@ -83,25 +83,6 @@ def _is_number(text):
         return True
     except ValueError:
         return False
-
-
-def create_admissibility(panels_obj, material="Timber", thickness=0.0, doc=None, name="Admissibility"):
-    """See api.make_admissibility."""
-    kinds.require(panels_obj, kinds.PANELS, "panels must be a Panels object")
-    materials = fabrication.load_materials()
-    if material not in materials:
-        raise ValueError("unknown material %r: use one of %s" % (material, ", ".join(sorted(materials))))
-    doc = doc or panels_obj.Document
-    checked_thickness = length_argument(
-        thickness or 0.0, "the plank thickness", "the material's first typical thickness"
-    )
-    obj = doc.addObject("App::FeaturePython", name)
-    AdmissibilityFeature(obj)
-    obj.Panels = panels_obj
-    obj.Material = material
-    obj.Thickness = checked_thickness
-    obj.Table = doc.addObject("Spreadsheet::Sheet", name + "Table")
-    return obj
 
 
 def make_admissible(adm, max_rounds=8, shrink=0.97):

@@ -8,7 +8,7 @@ import numpy
 from ..compute import ply
 from . import kinds
 from .base import add_property
-from .links import base_surface, linked_surface
+from .links import linked_surface
 from .progress import computed
 from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
@@ -117,13 +117,3 @@ class CurvatureAnalysisFeature(MeshedFaceFeature):
         obj.FaceColors = colours
         obj.MinCurvature, obj.MaxCurvature, obj.MeanAbsCurvature, obj.SaddleFraction = stats
         obj.MeshTriangles = len(K)
-
-
-def create_curvature_analysis(base, sub_name="Face1", max_edge_length=0.0, doc=None, name="CurvatureAnalysis"):
-    """See api.make_curvature_analysis."""
-    _surface, link = base_surface(base, sub_name)
-    obj = (doc or base.Document).addObject("Mesh::FeaturePython", name)
-    CurvatureAnalysisFeature(obj)
-    obj.Face = link
-    obj.MaxEdgeLength = float(max_edge_length)
-    return obj

@@ -637,29 +637,3 @@ def _put_on(view, page, pages):
             other.removeView(view)
     if view not in page.Views:
         page.addView(view)
-
-
-def create_shop_drawings(
-    flat_obj, project="", size="A3", material="", nesting=None, admissibility=None, doc=None, name="ShopDrawings"
-):
-    """See api.make_shop_drawings."""
-    if size not in TEMPLATES:
-        raise ValueError("unknown sheet size %r: use one of %s" % (size, ", ".join(TEMPLATES)))
-    kinds.require(
-        flat_obj,
-        (kinds.FLAT_PANELS, kinds.GRIDSHELL_LATHS),
-        "shop drawings need a FlatPanels or a GridshellLaths object",
-    )
-    if nesting is not None:
-        kinds.require(nesting, kinds.NESTING, "nesting must be a Nesting object (or None)")
-    if admissibility is not None:
-        kinds.require(admissibility, kinds.ADMISSIBILITY, "admissibility must be an Admissibility object (or None)")
-    obj = (doc or flat_obj.Document).addObject("App::FeaturePython", name)
-    ShopDrawingsFeature(obj)
-    obj.Source = flat_obj
-    obj.Nesting = nesting
-    obj.Admissibility = admissibility
-    obj.Project = project
-    obj.Material = material
-    obj.SheetSize = size
-    return obj

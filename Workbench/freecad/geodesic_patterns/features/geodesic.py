@@ -2,8 +2,8 @@
 
 from ..compute import geodesics
 from . import kinds
-from .base import add_property, length_argument
-from .links import add_uv_properties, base_surface, linked_surface, set_uv_property, start_uv, uv_property
+from .base import add_property
+from .links import add_uv_properties, linked_surface, uv_property
 from .progress import computed
 from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
@@ -78,24 +78,3 @@ class GeodesicFeature(MeshedFaceFeature):
         obj.StopReason = result.stop
         obj.Crossings = int(result.crossings)
         obj.MeshTriangles = mesh.n_faces
-
-
-def create_geodesic(
-    base, sub_name="Face1", uv=None, angle=0.0, length=None, point=None, both_ways=False, doc=None, name="Geodesic"
-):
-    """See api.make_geodesic."""
-    surface, link = base_surface(base, sub_name)
-    uv = start_uv(surface, uv, point)
-    if length is None:
-        length = surface.diagonal
-    doc = doc or base.Document
-    checked_length = length_argument(length, "length")
-    obj = doc.addObject("Part::FeaturePython", name)
-    GeodesicFeature(obj)
-    obj.Face = link
-    set_uv_property(obj, "Start", uv)
-    obj.Angle = float(angle)
-    obj.Length = checked_length
-    obj.BothWays = bool(both_ways)
-    return obj
-

@@ -5,7 +5,7 @@ import FreeCAD as App
 
 from ..compute import gridshell
 from . import kinds
-from .base import Feature, add_property, length_argument
+from .base import Feature, add_property
 
 GROUP = "Laths"
 RESULT = "Result"
@@ -82,15 +82,3 @@ class GridshellLathsFeature(Feature):
     def gridshell(self, obj):
         """The compute.gridshell.Gridshell of the last recompute."""
         return self.in_memory(obj, "shell")
-
-
-def create_gridshell_laths(web, lath_width=60.0, doc=None, name="GridshellLaths"):
-    """See api.make_gridshell_laths."""
-    kinds.require(web, kinds.WEB, "the laths need a GeodesicWeb object")
-    checked = length_argument(lath_width, "lath_width")
-    obj = (doc or web.Document).addObject("Part::FeaturePython", name)
-    GridshellLathsFeature(obj)
-    obj.Source = web
-    obj.LathWidth = checked
-    return obj
-

@@ -3,9 +3,9 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 
 import FreeCAD as App
 
-from ..compute.nesting import NestingResult, StockBoard, board_choices, joints_of, joints_text, load_boards, nest_planks
+from ..compute.nesting import StockBoard, board_choices, joints_of, joints_text, load_boards, nest_planks
 from . import kinds
-from .base import Feature, add_enum, add_property, length_argument
+from .base import Feature, add_enum, add_property
 from .progress import computed
 
 GROUP = "Nesting"
@@ -165,44 +165,3 @@ class NestingFeature(Feature):
     def nested_boards(self, obj):
         """The boards of the last recompute."""
         return list(self.in_memory(obj, "result").boards)
-
-
-def create_nesting(
-    flat_obj,
-    board_length=None,
-    board_width=None,
-    kerf=5.0,
-    stock_length=0.0,
-    joint_stagger=None,
-    board=None,
-    doc=None,
-    name="Nesting",
-):
-    """See api.make_nesting."""
-    kinds.require(flat_obj, kinds.FLAT_PANELS, "flat panels must be a FlatPanels object")
-    custom = board_length is not None or board_width is not None  # (the other is then 6000 or 2000)
-    checked_boardlength = length_argument(6000.0 if board_length is None else board_length, "board_length")
-    checked_boardwidth = length_argument(2000.0 if board_width is None else board_width, "board_width")
-    if board is None:
-        board = "custom" if custom else "auto"
-    elif custom and board != "custom":
-        raise ValueError("board=%r and a board size exclude each other: give one of them" % (board,))
-    offered = board_choices()
-    if board not in offered:
-        raise ValueError("unknown board %r: use one of %s" % (board, ", ".join(offered)))
-    checked_kerf = length_argument(kerf, "kerf", "no kerf")
-    checked_stocklength = length_argument(stock_length or 0.0, "stock_length", "the board length less two kerfs")
-    if joint_stagger is None:  # 1 m, or a quarter of a custom board's length on small boards
-        joint_stagger = min(JOINT_STAGGER, 0.25 * checked_boardlength) if custom else JOINT_STAGGER
-    checked_stagger = length_argument(joint_stagger, "joint_stagger", "joints where they fall")
-    obj = (doc or flat_obj.Document).addObject("Part::FeaturePython", name)
-    NestingFeature(obj)
-    obj.Source = flat_obj
-    obj.BoardLength = checked_boardlength
-    obj.BoardWidth = checked_boardwidth
-    obj.Kerf = checked_kerf
-    obj.StockLength = checked_stocklength
-    obj.JointStagger = checked_stagger
-    obj.Board = board
-    return obj
-

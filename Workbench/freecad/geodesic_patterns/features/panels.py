@@ -6,7 +6,7 @@ import FreeCAD as App
 
 from ..compute import panels
 from . import kinds
-from .base import Feature, add_enum, add_property, length_argument
+from .base import Feature, add_enum, add_property
 from .links import linked_surface
 from .progress import computed
 from .tessellations import MeshedFaceFeature, mesh_settings
@@ -324,34 +324,3 @@ class FlatPanelsFeature(Feature):
         obj.LengthError = res.length_error
         obj.Straightness = res.straightness
         self.laid_out = res
-
-
-def create_panels(
-    pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None, name="Panels"
-):
-    """See api.make_panels."""
-    kinds.require(pattern, kinds.PATTERN, "pattern must be a GeodesicPattern object")
-    if method not in panels.PANEL_METHODS:
-        raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(panels.PANEL_METHODS)))
-    checked_panelwidth = length_argument(panel_width or 0.0, "panel_width", "the pattern's width")
-    checked_fittolerance = length_argument(tolerance, "the fitting tolerance")
-    obj = (doc or pattern.Document).addObject("Part::FeaturePython", name)
-    PanelsFeature(obj)
-    obj.Pattern = pattern
-    obj.Method = method
-    obj.PanelWidth = checked_panelwidth
-    obj.MinRulingAngle = float(min_ruling_angle)
-    obj.FitTolerance = checked_fittolerance
-    return obj
-
-
-def create_flat_panels(panels_obj, spacing=0.0, doc=None, name="FlatPanels"):
-    """See api.make_flat_panels."""
-    kinds.require(panels_obj, kinds.PANELS, "panels must be a Panels object")
-    checked_spacing = length_argument(spacing or 0.0, "the spacing of the flat panels", "a quarter of the widest")
-    obj = (doc or panels_obj.Document).addObject("Part::FeaturePython", name)
-    FlatPanelsFeature(obj)
-    obj.Source = panels_obj
-    obj.Spacing = checked_spacing
-    return obj
-

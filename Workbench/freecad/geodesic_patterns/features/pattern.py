@@ -3,8 +3,8 @@ face, as B-spline edges on the exact surface, with its spacing statistics."""
 
 from ..compute import patterns
 from . import kinds
-from .base import add_enum, add_property, length_argument
-from .links import add_uv_properties, linked_surface, new_face_feature, set_uv_property, uv_property
+from .base import add_enum, add_property
+from .links import add_uv_properties, linked_surface, uv_property
 from .progress import computed
 from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
@@ -228,34 +228,3 @@ def source_edge(obj):
     if not sub.startswith("Edge"):
         raise ValueError("SourceEdge must name an edge (got %r)" % sub)
     return link[0].Shape.getElement(sub)
-
-
-def create_pattern(
-    base,
-    sub_name="Face1",
-    width=DEFAULTS.width,
-    method=DEFAULTS.method,
-    uv=None,
-    source_angle=0.0,
-    angle=DEFAULTS.angle,
-    tolerance=DEFAULTS.tolerance,
-    point=None,
-    doc=None,
-    name="GeodesicPattern",
-):
-    """See api.make_pattern."""
-    if method not in patterns.PATTERN_METHODS:
-        raise ValueError("unknown pattern method %r: use one of %s" % (method, ", ".join(patterns.PATTERN_METHODS)))
-    checked_width = length_argument(width, "the pattern width")
-    obj, uv = new_face_feature(GeodesicPatternFeature, base, sub_name, uv, doc, name, point)
-    obj.Method = method
-    obj.Width = checked_width
-    obj.Angle = float(angle)
-    set_uv_property(obj, "Source", uv)
-    if source_angle is None:
-        obj.AutoSource = True
-    else:
-        obj.SourceAngle = float(source_angle)
-    obj.Tolerance = float(tolerance)
-    return obj
-

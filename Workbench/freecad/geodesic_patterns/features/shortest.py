@@ -4,7 +4,7 @@ face, as a B-spline edge on the exact surface."""
 from ..compute import geodesics
 from . import kinds
 from .base import add_property
-from .links import add_uv_properties, base_surface, linked_surface, set_uv_property, uv_property
+from .links import add_uv_properties, linked_surface, uv_property
 from .progress import computed
 from .tessellations import MeshedFaceFeature, add_mesh_properties, mesh_settings
 
@@ -44,30 +44,3 @@ class ShortestGeodesicFeature(MeshedFaceFeature):
         obj.GeodesicLength = res.length
         obj.Iterations = int(res.iterations)
         obj.MeshTriangles = mesh.n_faces
-
-
-def _uv(surface, uv, point, what):
-    if point is not None and uv is not None:
-        raise ValueError("give the %s as uv or as point, not both" % what)
-    if point is not None:
-        return tuple(surface.uv_of_point(point))
-    if uv is None:
-        raise ValueError("give the %s point (uv or point)" % what)
-    return tuple(float(x) for x in uv)
-
-
-def create_shortest_geodesic(
-    base, sub_name="Face1", uv_a=None, uv_b=None, point_a=None, point_b=None, doc=None, name="ShortestGeodesic"
-):
-    """See api.make_shortest_geodesic."""
-    surface, link = base_surface(base, sub_name)
-    a = _uv(surface, uv_a, point_a, "start")
-    b = _uv(surface, uv_b, point_b, "end")
-    doc = doc or base.Document
-    obj = doc.addObject("Part::FeaturePython", name)
-    ShortestGeodesicFeature(obj)
-    obj.Face = link
-    set_uv_property(obj, "Start", a)
-    set_uv_property(obj, "End", b)
-    return obj
-
