@@ -980,3 +980,32 @@ def test_a_web_s_defaults_have_one_source_its_spec(doc):
     with pytest.raises(ValueError, match=r"2 or 3 families \(got 4\)"):
         api.make_web(doc.getObject("Roof"), "Face1", families=4)
     assert len(doc.Objects) == 2  # (the refused web was never added)
+
+
+def test_the_planks_defaults_have_one_source_their_spec(doc):
+    """PanelsSpec holds the planks' defaults: panels_on_face's, api.make_panels' and the Panels
+    object's (which also cuts at the border and adds border rows); an object's spec round-trips,
+    and a spec and keywords together are refused."""
+    import dataclasses
+    import inspect
+
+    from freecad.geodesic_patterns.compute.panels import PanelsSpec
+    from freecad.geodesic_patterns.features import kinds
+    from freecad.geodesic_patterns.features.panels import panels_spec
+
+    d = PanelsSpec()
+    for fn in (panels.panels_on_face, api.make_panels):
+        ps = inspect.signature(fn).parameters
+        assert (ps["method"].default, ps["min_ruling_angle"].default, ps["tolerance"].default) == (
+            d.method,
+            d.min_ruling_angle,
+            d.tolerance,
+        )
+    roof = api.make_example_roof(doc)
+    pan = api.make_panels(api.make_pattern(roof, "Face1", width=3000, method="parallel transport"))
+    assert panels_spec(pan) == dataclasses.replace(d, trim=True, border_rows=True)
+    with pytest.raises(ValueError, match=r"smallest ruling angle must be between 0 and 90 degrees \(got 95"):
+        api.make_panels(pan.Pattern, min_ruling_angle=95)
+    assert len([o for o in doc.Objects if kinds.is_a(o, kinds.PANELS)]) == 1
+    with pytest.raises(ValueError, match="as spec or as keywords"):
+        panels.panels_on_face(roof.Shape.Face1, 3000, method="tangent developable", spec=d)

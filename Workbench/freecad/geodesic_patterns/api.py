@@ -55,6 +55,7 @@ from .features.geodesic import GeodesicFeature
 from .features.gridshell import GridshellLathsFeature
 from .features.links import base_surface, new_face_feature, set_uv_property, start_uv
 from .features.nesting import JOINT_STAGGER, NestingFeature
+from .features.panels import DEFAULTS as PANELS_DEFAULTS
 from .features.panels import FlatPanelsFeature, PanelsFeature
 from .features.pattern import DEFAULTS as PATTERN_DEFAULTS
 from .features.pattern import GeodesicPatternFeature
@@ -185,17 +186,23 @@ def make_web(
 
 
 def make_panels(
-    pattern, method="binormal", panel_width=0.0, min_ruling_angle=20.0, tolerance=0.1, doc=None, name="Panels"
+    pattern,
+    method=PANELS_DEFAULTS.method,
+    panel_width=0.0,
+    min_ruling_angle=PANELS_DEFAULTS.min_ruling_angle,
+    tolerance=PANELS_DEFAULTS.tolerance,
+    doc=None,
+    name="Panels",
 ):
     """Creates a parametric Panels object along a GeodesicPattern object: "binormal" (rectifying
     developables, ``panel_width`` wide, 0: the pattern's width) or "tangent developable" (thesis
     Algorithm 5). One B-spline ruled face per panel within ``tolerance``; gaps, overlaps and
     offsets from the surface as results. Returns the object; call doc.recompute()."""
     kinds.require(pattern, kinds.PATTERN, "pattern must be a GeodesicPattern object")
-    if method not in panels.PANEL_METHODS:
-        raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(panels.PANEL_METHODS)))
     checked_panelwidth = length_argument(panel_width or 0.0, "panel_width", "the pattern's width")
     checked_fittolerance = length_argument(tolerance, "the fitting tolerance")
+    # refuses what the planks cannot be, before anything is added
+    panels.PanelsSpec(method=method, min_ruling_angle=float(min_ruling_angle), tolerance=checked_fittolerance)
     return _added(
         doc or pattern.Document,
         "Part::FeaturePython",

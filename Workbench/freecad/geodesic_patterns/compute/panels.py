@@ -11,7 +11,7 @@ Used by the parametric Panels and FlatPanels objects; callable headless:
 """
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -23,6 +23,47 @@ from .progress import Told
 from .surfaces import as_surface
 
 PANEL_METHODS = ("binormal", "tangent developable")
+
+
+@dataclass(frozen=True)
+class PanelsSpec:
+    """How the planks along a pattern are built, with the defaults: the one source of them for
+    panels_on_face, the Panels object's properties (which cut at the border and add border rows:
+    features.panels.DEFAULTS) and api.make_panels. Lengths in mm, angles in degrees.
+
+    method "binormal": along each curve the rectifying developable, ``panel_width`` wide (None:
+    the pattern's width), unrolling to a rectangle; rulings within ``min_ruling_angle`` of the
+    tangent are capped. "tangent developable" (thesis Algorithm 5): the pattern traced at width /
+    2, the even curves carry the panels, trimmed at the odd ones. ``tolerance``: of the B-spline
+    faces fitted through the rulings. ``trim``: cut where the planks leave the face over its
+    border; ``border_rows``: rows of planks beyond the outermost curves; ``max_standoff``: rulings
+    standing off the surface more are cut away (0: STANDOFF_FACTOR times the planks' median)."""
+
+    method: str = "binormal"
+    panel_width: float = None
+    min_ruling_angle: float = 20.0
+    tolerance: float = 0.1
+    trim: bool = False
+    border_rows: bool = False
+    max_standoff: float = 0.0
+
+    def __post_init__(self):
+        if self.method not in PANEL_METHODS:
+            raise ValueError("unknown panel method %r: use one of %s" % (self.method, ", ".join(PANEL_METHODS)))
+        if not 0 < self.min_ruling_angle < 90:
+            raise ValueError(
+                "the smallest ruling angle must be between 0 and 90 degrees (got %r)" % (self.min_ruling_angle,)
+            )
+        if not self.tolerance > 0:
+            raise ValueError("the fitting tolerance must be positive (got %r)" % (self.tolerance,))
+        if not self.max_standoff >= 0:
+            raise ValueError(
+                "the largest standoff must be a length >= 0 (got %r): 0 bounds it by %g times the planks' median"
+                % (self.max_standoff, STANDOFF_FACTOR)
+            )
+
+
+PANELS_DEFAULTS = PanelsSpec()
 
 
 @dataclass(frozen=True)
@@ -253,20 +294,21 @@ def border_offsets(face, points):
 def panels_on_face(
     face,
     width,
-    method="binormal",
+    method=PANELS_DEFAULTS.method,
     pattern_method="parallel transport",
-    panel_width=None,
-    min_ruling_angle=20.0,
-    tolerance=0.1,
+    panel_width=PANELS_DEFAULTS.panel_width,
+    min_ruling_angle=PANELS_DEFAULTS.min_ruling_angle,
+    tolerance=PANELS_DEFAULTS.tolerance,
     mesh=None,
     max_edge_length=0.0,
     deflection=0.0,
-    trim=False,
+    trim=PANELS_DEFAULTS.trim,
     pattern=None,
     pattern_spec=None,
-    border_rows=False,
-    max_standoff=0.0,
+    border_rows=PANELS_DEFAULTS.border_rows,
+    max_standoff=PANELS_DEFAULTS.max_standoff,
     progress=None,
+    spec=None,
     **pattern_kwargs,
 ):
     """Panels along a geodesic pattern of spacing ``width`` on a face.
@@ -292,22 +334,28 @@ def panels_on_face(
     tolerance: it cuts the ends that run near an asymptotic direction, where a strip of width W
     stands off about W^2/8 |K|/|kn|, unbounded as kn -> 0); ``result.standoff`` says what it cut.
     ``progress(fraction)`` (or None) is told after the pattern and after each plank's distance,
-    face and development; returning False cancels (geopat.Cancelled).
+    face and development; returning False cancels (geopat.Cancelled). ``spec``: a PanelsSpec
+    instead of the planks' keywords (method, panel_width, min_ruling_angle, tolerance, trim,
+    border_rows, max_standoff).
     """
     face = as_surface(face)
-    if method not in PANEL_METHODS:
-        raise ValueError("unknown panel method %r: use one of %s" % (method, ", ".join(PANEL_METHODS)))
+    given = dict(
+        method=method,
+        panel_width=panel_width,
+        min_ruling_angle=min_ruling_angle,
+        tolerance=tolerance,
+        trim=trim,
+        border_rows=border_rows,
+        max_standoff=max_standoff,
+    )
+    if spec is None:
+        spec = PanelsSpec(**given)
+    elif any(given[f.name] != getattr(PANELS_DEFAULTS, f.name) for f in fields(PanelsSpec)):
+        raise ValueError("give the planks as spec or as keywords (method, panel_width, ...), not both")
+    method, panel_width, min_ruling_angle = spec.method, spec.panel_width, spec.min_ruling_angle
+    tolerance, trim, border_rows, max_standoff = spec.tolerance, spec.trim, spec.border_rows, spec.max_standoff
     if not width > 0:
         raise ValueError("the panel width must be positive (got %r)" % (width,))
-    if not 0 < min_ruling_angle < 90:
-        raise ValueError("the smallest ruling angle must be between 0 and 90 degrees (got %r)" % (min_ruling_angle,))
-    if not tolerance > 0:
-        raise ValueError("the fitting tolerance must be positive (got %r)" % (tolerance,))
-    if not max_standoff >= 0:
-        raise ValueError(
-            "the largest standoff must be a length >= 0 (got %r): 0 bounds it by %g times the planks' median"
-            % (max_standoff, STANDOFF_FACTOR)
-        )
     told = Told(progress, "panels")
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection, progress=progress)

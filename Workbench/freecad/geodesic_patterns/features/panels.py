@@ -2,6 +2,8 @@
 faces, coloured by their distance to the surface) and FlatPanels (their developments laid out
 side by side in the XY plane, with centrelines and ruling marks)."""
 
+from dataclasses import replace
+
 import FreeCAD as App
 
 from ..compute import panels
@@ -12,6 +14,9 @@ from .progress import computed
 from .tessellations import MeshedFaceFeature, mesh_settings
 from .pattern import pattern_spec
 
+# the properties' defaults: PanelsSpec's, a Panels object cutting its planks at the border and
+# adding border rows (the headless panels_on_face does neither unless asked)
+DEFAULTS = replace(panels.PanelsSpec(), trim=True, border_rows=True)
 COVERAGE_WARNING = 0.9  # planks covering less of the surface are reported on the console
 
 GROUP = "Panels"
@@ -32,7 +37,7 @@ class PanelsFeature(MeshedFaceFeature):
             "PanelWidth",
             GROUP,
             "Binormal method: the plank width (0: the pattern's width)",
-            0.0,
+            DEFAULTS.panel_width or 0.0,
         )
         add_property(
             obj,
@@ -41,7 +46,7 @@ class PanelsFeature(MeshedFaceFeature):
             GROUP,
             "Rulings closer than this to the curve's tangent split the panel (binormal) or are dropped "
             "(tangent developable)",
-            20.0,
+            DEFAULTS.min_ruling_angle,
         )
         add_property(
             obj,
@@ -49,7 +54,7 @@ class PanelsFeature(MeshedFaceFeature):
             "FitTolerance",
             GROUP,
             "Tolerance of the B-spline faces fitted through the rulings",
-            0.1,
+            DEFAULTS.tolerance,
         )
         add_property(
             obj,
@@ -57,7 +62,7 @@ class PanelsFeature(MeshedFaceFeature):
             "TrimToBoundary",
             GROUP,
             "Cut the planks where they leave the face over its border",
-            True,
+            DEFAULTS.trim,
         )
         add_property(
             obj,
@@ -67,7 +72,7 @@ class PanelsFeature(MeshedFaceFeature):
             "Binormal method, planks cut at the border: rows of planks beyond the pattern's outermost curves where "
             "the face reaches further than half a width past them (kept where they fit the surface as well as the "
             "rows inside)",
-            True,
+            DEFAULTS.border_rows,
         )
         add_property(
             obj,
@@ -77,7 +82,7 @@ class PanelsFeature(MeshedFaceFeature):
             "Planks are cut where a ruling stands off the surface more than this (0: %g times the median of the "
             "planks' largest standoffs, which cuts the ends running near an asymptotic direction)"
             % panels.STANDOFF_FACTOR,
-            0.0,
+            DEFAULTS.max_standoff,
         )
         add_property(obj, "App::PropertyInteger", "Panels", RESULT, "Number of panels", read_only=True)
         add_property(
@@ -184,17 +189,7 @@ class PanelsFeature(MeshedFaceFeature):
         # needs the pattern at half its width, made here from the pattern's specification
         follow = pat.Proxy.in_memory(pat, "result") if obj.Method == "binormal" else None
         meshing, width = mesh_settings(pat), pat.Width.Value
-        settings = dict(
-            method=obj.Method,
-            panel_width=obj.PanelWidth.Value or None,
-            min_ruling_angle=obj.MinRulingAngle.Value,
-            tolerance=obj.FitTolerance.Value,
-            trim=obj.TrimToBoundary,
-            border_rows=obj.BorderRows,
-            max_standoff=obj.MaxStandoff.Value,
-            pattern=follow,
-            pattern_spec=pattern_spec(pat),
-        )
+        settings = dict(spec=panels_spec(obj), pattern=follow, pattern_spec=pattern_spec(pat))
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
             mesh = follow.mesh if follow is not None else self.mesh_at(face, meshing, progress)
@@ -260,6 +255,19 @@ class PanelsFeature(MeshedFaceFeature):
     def panels_result(self, obj):
         """The last computed PanelsResult."""
         return self.in_memory(obj, "result")
+
+
+def panels_spec(obj):
+    """The PanelsSpec a Panels object's properties say (the one place they are read)."""
+    return panels.PanelsSpec(
+        method=obj.Method,
+        panel_width=obj.PanelWidth.Value or None,
+        min_ruling_angle=obj.MinRulingAngle.Value,
+        tolerance=obj.FitTolerance.Value,
+        trim=obj.TrimToBoundary,
+        border_rows=obj.BorderRows,
+        max_standoff=obj.MaxStandoff.Value,
+    )
 
 
 class FlatPanelsFeature(Feature):
