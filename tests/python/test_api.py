@@ -1009,3 +1009,21 @@ def test_the_planks_defaults_have_one_source_their_spec(doc):
     assert len([o for o in doc.Objects if kinds.is_a(o, kinds.PANELS)]) == 1
     with pytest.raises(ValueError, match="as spec or as keywords"):
         panels.panels_on_face(roof.Shape.Face1, 3000, method="tangent developable", spec=d)
+
+
+def test_the_nesting_s_defaults_have_one_source_its_spec(doc):
+    """NestingSpec holds the nesting's defaults: api.make_nesting's and the Nesting object's; a new
+    object's spec is the default one, a custom board's stagger a quarter of a small board."""
+    import inspect
+
+    from freecad.geodesic_patterns.compute.nesting import NestingSpec
+    from freecad.geodesic_patterns.features.nesting import nesting_spec
+
+    d = NestingSpec()
+    ps = inspect.signature(api.make_nesting).parameters
+    assert (ps["kerf"].default, ps["stock_length"].default) == (d.kerf, d.stock_length)
+    roof = api.make_example_roof(doc)
+    flat = api.make_flat_panels(api.make_panels(api.make_pattern(roof, "Face1", width=3000)))
+    assert nesting_spec(api.make_nesting(flat)) == d
+    small = nesting_spec(api.make_nesting(flat, board_length=2400, board_width=1200))
+    assert (small.board, small.board_length, small.joint_stagger) == ("custom", 2400.0, 600.0)

@@ -44,7 +44,7 @@ from .compute.patterns import (
 )
 from .compute.surfaces import FaceSurface, MeshSurface, ShellSurface, Surface, as_surface, edge_on_face
 from .compute import fabrication, panels, patterns
-from .compute.nesting import board_choices
+from .compute.nesting import NESTING_DEFAULTS, board_choices
 from .features import kinds
 from .features.admissibility import AdmissibilityFeature
 from .features.admissibility import make_admissible as run_make_admissible
@@ -54,7 +54,7 @@ from .features.drawings import TEMPLATES, ShopDrawingsFeature, workshop_data, wo
 from .features.geodesic import GeodesicFeature
 from .features.gridshell import GridshellLathsFeature
 from .features.links import base_surface, new_face_feature, set_uv_property, start_uv
-from .features.nesting import JOINT_STAGGER, NestingFeature
+from .features.nesting import NestingFeature
 from .features.panels import DEFAULTS as PANELS_DEFAULTS
 from .features.panels import FlatPanelsFeature, PanelsFeature
 from .features.pattern import DEFAULTS as PATTERN_DEFAULTS
@@ -266,8 +266,8 @@ def make_nesting(
     flat_panels,
     board_length=None,
     board_width=None,
-    kerf=5.0,
-    stock_length=0.0,
+    kerf=NESTING_DEFAULTS.kerf,
+    stock_length=NESTING_DEFAULTS.stock_length,
     joint_stagger=None,
     board=None,
     doc=None,
@@ -284,11 +284,15 @@ def make_nesting(
     board with the best yield). Results: Boards, BoardUsed, Pieces, Yield, BoardsLowerBound,
     MaxYield, PieceLabels, Joints."""
     kinds.require(flat_panels, kinds.FLAT_PANELS, "flat panels must be a FlatPanels object")
-    custom = board_length is not None or board_width is not None  # (the other is then 6000 or 2000)
-    checked_boardlength = length_argument(6000.0 if board_length is None else board_length, "board_length")
-    checked_boardwidth = length_argument(2000.0 if board_width is None else board_width, "board_width")
+    custom = board_length is not None or board_width is not None  # (the other is then the default's)
+    checked_boardlength = length_argument(
+        NESTING_DEFAULTS.board_length if board_length is None else board_length, "board_length"
+    )
+    checked_boardwidth = length_argument(
+        NESTING_DEFAULTS.board_width if board_width is None else board_width, "board_width"
+    )
     if board is None:
-        board = "custom" if custom else "auto"
+        board = "custom" if custom else NESTING_DEFAULTS.board
     elif custom and board != "custom":
         raise ValueError("board=%r and a board size exclude each other: give one of them" % (board,))
     offered = board_choices()
@@ -297,7 +301,8 @@ def make_nesting(
     checked_kerf = length_argument(kerf, "kerf", "no kerf")
     checked_stocklength = length_argument(stock_length or 0.0, "stock_length", "the board length less two kerfs")
     if joint_stagger is None:  # 1 m, or a quarter of a custom board's length on small boards
-        joint_stagger = min(JOINT_STAGGER, 0.25 * checked_boardlength) if custom else JOINT_STAGGER
+        d = NESTING_DEFAULTS
+        joint_stagger = d.stagger_for_custom(checked_boardlength) if custom else d.joint_stagger
     checked_stagger = length_argument(joint_stagger, "joint_stagger", "joints where they fall")
     return _added(
         doc or flat_panels.Document,

@@ -364,6 +364,33 @@ def load_boards(path=None):
 BOARD_CHOICES = ("auto", "custom")  # before the catalogue's boards: the best of it, or a size given
 
 
+@dataclass(frozen=True)
+class NestingSpec:
+    """How flat planks are cut and nested, with the defaults: the one source of them for the
+    Nesting object's properties and api.make_nesting (lengths in mm). ``board``: "auto" (the
+    catalogue's board with the best yield), "custom" (``board_length`` x ``board_width``) or a
+    name of the catalogue; ``kerf`` between pieces and from the edges; pieces at most
+    ``stock_length`` long (0: the board's length less two kerfs); each joint at least
+    ``joint_stagger`` along the plank from its neighbours' (0: joints where they fall); pieces
+    nested on their ``outlines`` (slid and turned end for end), else on their bounding boxes."""
+
+    board: str = "auto"
+    board_length: float = 6000.0
+    board_width: float = 2000.0
+    kerf: float = 5.0
+    stock_length: float = 0.0
+    joint_stagger: float = 1000.0
+    outlines: bool = True
+
+    def stagger_for_custom(self, board_length):
+        """A new custom board's stagger: joint_stagger, or a quarter of the board's length when
+        that is less (small boards)."""
+        return min(self.joint_stagger, 0.25 * board_length)
+
+
+NESTING_DEFAULTS = NestingSpec()
+
+
 def board_choices(path=None):
     """What a Board choice offers: auto, custom and the catalogue's boards (with ``path``'s; the
     bundled catalogue alone when that file is unreadable, the recompute then saying why)."""

@@ -3,13 +3,23 @@ boards or sheets (first-fit decreasing on shelves), with the material yield."""
 
 import FreeCAD as App
 
-from ..compute.nesting import StockBoard, board_choices, joints_of, joints_text, load_boards, nest_planks
+from ..compute.nesting import (
+    NESTING_DEFAULTS,
+    NestingSpec,
+    StockBoard,
+    board_choices,
+    joints_of,
+    joints_text,
+    load_boards,
+    nest_planks,
+)
 from . import kinds
 from .base import Feature, add_enum, add_property
 from .progress import computed
 
 GROUP = "Nesting"
-JOINT_STAGGER = 1000.0  # mm: a new Nesting's least offset between neighbouring joints
+# the properties' defaults: NestingSpec's
+DEFAULTS = NESTING_DEFAULTS
 RESULT = "Result"
 
 
@@ -42,7 +52,7 @@ class NestingFeature(Feature):
             "NestOnOutlines",
             GROUP,
             "Pieces slide along their outlines and turn end for end (else they stand at their bounding boxes)",
-            True,
+            DEFAULTS.outlines,
         )
         if saved_before_catalogue:  # a document saved before the catalogue keeps its boards and its nesting
             obj.Board = "custom"
@@ -53,19 +63,26 @@ class NestingFeature(Feature):
             "BoardLength",
             GROUP,
             "Length of a stock board or sheet (Board = custom)",
-            6000.0,
+            DEFAULTS.board_length,
         )
         add_property(
-            obj, "App::PropertyLength", "BoardWidth", GROUP, "Width of a stock board or sheet (Board = custom)", 2000.0
+            obj,
+            "App::PropertyLength",
+            "BoardWidth",
+            GROUP,
+            "Width of a stock board or sheet (Board = custom)",
+            DEFAULTS.board_width,
         )
-        add_property(obj, "App::PropertyLength", "Kerf", GROUP, "Space between pieces and from the edges", 5.0)
+        add_property(
+            obj, "App::PropertyLength", "Kerf", GROUP, "Space between pieces and from the edges", DEFAULTS.kerf
+        )
         add_property(
             obj,
             "App::PropertyLength",
             "StockLength",
             GROUP,
             "Longest piece a plank is cut into (0: the board length less two kerfs)",
-            0.0,
+            DEFAULTS.stock_length,
         )
         add_property(
             obj,
@@ -73,7 +90,7 @@ class NestingFeature(Feature):
             "JointStagger",
             GROUP,
             "Least distance along a plank between its joints and its neighbours' (0: joints where they fall)",
-            0.0,  # (documents saved before it keep their pieces; new objects get create_nesting's default)
+            0.0,  # (documents saved before it keep their pieces; new objects get DEFAULTS.joint_stagger)
         )
         add_property(obj, "App::PropertyInteger", "Boards", RESULT, "Boards used", read_only=True)
         add_property(
@@ -117,23 +134,29 @@ class NestingFeature(Feature):
         src = obj.Source
         kinds.require(src, kinds.FLAT_PANELS, "Nesting: link a FlatPanels object in the Source property")
         res = src.Proxy.flat_result(src)
-        if obj.Board == "custom":
-            choices = [StockBoard("custom", obj.BoardLength.Value, obj.BoardWidth.Value)]
+        spec = nesting_spec(obj)
+        if spec.board == "custom":
+            choices = [StockBoard("custom", spec.board_length, spec.board_width)]
         else:
             catalogue = load_boards(obj.BoardsFile or None)
-            if obj.Board != "auto" and obj.Board not in catalogue:
-                raise ValueError("Nesting: board %r is not in the catalogue any more: choose another Board" % obj.Board)
-            choices = list(catalogue.values()) if obj.Board == "auto" else [catalogue[obj.Board]]
-        kerf, stock, stagger, outlines = (
-            obj.Kerf.Value,
-            obj.StockLength.Value,
-            obj.JointStagger.Value,
-            obj.NestOnOutlines,
-        )
+            if spec.board != "auto" and spec.board not in catalogue:
+                raise ValueError(
+                    "Nesting: board %r is not in the catalogue any more: choose another Board" % spec.board
+                )
+            choices = list(catalogue.values()) if spec.board == "auto" else [catalogue[spec.board]]
 
         def compute(progress):  # off the main thread under the GUI: no document objects in here
             return nest_planks(
-                res.flats, res.ids, choices, kerf, stock, stagger, res.panels, res.pairs, outlines, progress
+                res.flats,
+                res.ids,
+                choices,
+                spec.kerf,
+                spec.stock_length,
+                spec.joint_stagger,
+                res.panels,
+                res.pairs,
+                spec.outlines,
+                progress,
             )
 
         result = computed("Nesting", compute)
@@ -165,3 +188,16 @@ class NestingFeature(Feature):
     def nested_boards(self, obj):
         """The boards of the last recompute."""
         return list(self.in_memory(obj, "result").boards)
+
+
+def nesting_spec(obj):
+    """The NestingSpec a Nesting object's properties say (the one place they are read)."""
+    return NestingSpec(
+        board=obj.Board,
+        board_length=obj.BoardLength.Value,
+        board_width=obj.BoardWidth.Value,
+        kerf=obj.Kerf.Value,
+        stock_length=obj.StockLength.Value,
+        joint_stagger=obj.JointStagger.Value,
+        outlines=obj.NestOnOutlines,
+    )
