@@ -139,9 +139,9 @@ test: install
 
 # The release build's suite (ctest, pytest, the GUI tests under Xvfb), without the sanitizer and
 # fuzzer builds of `make test`: what runs on the other Debian releases.
-# Its failed tests run once more before it fails: the GUI tests that time a dialog or a Cancel
-# (tests/gui/test_gui_responsive.py) failed in two of five runs on FreeCAD 1.1 here and passed in
-# the others; the first failure stays in the log.
+# Its failed tests run once more before it fails (the first failure stays in the log): a guard
+# for the GUI tests in a root beside other work. (The Cancel test's "missing dialog" on 1.1 that
+# it was added for was the test's own: it pressed in a dependent's recompute; fixed since.)
 test-release: install
 	@$(MAKE) --no-print-directory test-cpp
 	@mkdir -p $(OUT)/test
