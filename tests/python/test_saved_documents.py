@@ -114,3 +114,35 @@ def test_a_face_inside_a_partdesign_body_links_without_scope_warnings(tmp_path):
     assert "CURVES" in out, out[-2000:]
     assert "allowed scope" not in out, out[-2000:]
     assert "Invalid" not in out.split("CURVES")[1]
+
+
+NEWER = os.path.join(DATA, "documents", "saved_by_freecad_1.0.FCStd")
+
+
+def test_a_document_saved_by_freecad_1_0_opens_and_recomputes_to_the_numbers_saved():
+    """Saved by FreeCAD 1.0.0 in the Debian 13 root (make_saved_document.py beside it); opened on
+    every version (on 0.20.2: a document of a newer FreeCAD, where FreeCAD allows it), each object
+    recomputes, and the results are those saved: curves, planks and their lengths, boards."""
+    from freecad.geodesic_patterns.features import kinds
+
+    d = App.openDocument(NEWER)
+    try:
+        names = ("TracedLength", "GeodesicLength", "Curves", "Nodes", "Panels", "TotalLength", "Boards", "Admissible")
+        before = {o.Name: {n: getattr(o, n) for n in names if hasattr(o, n)} for o in d.Objects}
+        saved_ids = {o.Name: list(o.PanelIDs) for o in d.Objects if kinds.is_a(o, kinds.FLAT_PANELS)}
+        assert sum(1 for o in d.Objects if kinds.kind(o)) == 8
+        for o in d.Objects:
+            if kinds.kind(o):
+                o.touch()
+        d.recompute()
+        assert [o.Label for o in d.Objects if "Invalid" in o.State or "Error" in o.State] == []
+        for o in d.Objects:
+            for n, was in before[o.Name].items():
+                now = getattr(o, n)
+                if hasattr(was, "Value"):
+                    assert abs(now.Value - was.Value) <= 1e-6 * max(1.0, abs(was.Value)), (o.Name, n, was, now)
+                else:
+                    assert now == was, (o.Name, n, was, now)
+        assert {n: list(d.getObject(n).PanelIDs) for n in saved_ids} == saved_ids
+    finally:
+        App.closeDocument(d.Name)
