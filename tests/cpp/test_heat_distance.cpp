@@ -227,12 +227,15 @@ TEST(HeatDistance, CancelReachesItsFactorisations) {
     asked = std::min(asked, count);
   }
   // between its steps it asks 8 times (before its factorisations 4, between them 4); the rest
-  // come from inside its three factorisations (55 in all here, 0.9 s)
+  // come from inside its three factorisations (28 in all here on a quiet machine, 2.5 s)
   std::printf("building the heat solver on %d triangles asked %d times\n", m.numFaces(), asked);
-  EXPECT_GT(asked, 20);
-  // (the asks from inside the factorisations come every 20 ms: their count varies from run to
-  // run, by a third under the sanitizers, so the later stops are well inside the first count)
-  for (int stopAt : {1, asked / 4, asked / 2 - asked / 8}) {
+  EXPECT_GT(asked, 12);  // more than the 8 between its steps: it asks from inside them (28 here, quiet)
+  // The asks from inside the factorisations come every 20 ms, so how many there are depends on
+  // the machine's load: a build on a loaded machine asked 259 times, the next on a quieter one
+  // ended after 95 (Debian 13 root, make test). The stops are counted from the start instead:
+  // the first four asks come before the first factorisation, and that one (about 0.3 s here, 15
+  // asks) asks from inside it from the fifth on, loaded or not: 6 and 9 stop inside it.
+  for (int stopAt : {1, 6, 9}) {
     int n = 0;
     CancelScope stop([&](double) { return ++n < stopAt; }, "the heat method", std::chrono::milliseconds(0));
     EXPECT_THROW(HeatDistanceSolver{m}, Cancelled) << stopAt;
