@@ -163,16 +163,20 @@ test-platforms:
 
 bench: build
 	@cmake --build $(BUILD) -j $(JOBS) --target geopat_bench geopat_bench_level_set geopat_bench_tessellate
-	@echo "== core tracer (C++) =="
-	@$(BUILD)/bench/geopat_bench
-	@echo "== tessellation of OpenCASCADE faces against BRepMesh (C++) =="
-	@$(BUILD)/bench/geopat_bench_tessellate
-	@echo "== against geometry-central (potpourri3d) and exact distances (pygeodesic), same run =="
-	@bash bench/compare.sh
-	@echo "== level-set method: Gauss-Newton against L-BFGS and BOBYQA, and to convergence at 10k-100k vertices (C++) =="
-	@$(BUILD)/bench/geopat_bench_level_set
-	@echo "== scaling: every stage on the example roof at three sizes to about a million triangles =="
-	@GEOPAT_MOD=$(abspath $(BUILD))/Mod/GeodesicPatterns $(PYTHON) bench/scaling.py
+	@mkdir -p $(OUT)/bench
+	@set -eo pipefail; { \
+	  echo "== core tracer (C++) =="; \
+	  $(BUILD)/bench/geopat_bench; \
+	  echo "== tessellation of OpenCASCADE faces against BRepMesh (C++) =="; \
+	  $(BUILD)/bench/geopat_bench_tessellate; \
+	  echo "== against geometry-central (potpourri3d) and exact distances (pygeodesic), same run =="; \
+	  bash bench/compare.sh; \
+	  echo "== level-set method: Gauss-Newton against L-BFGS and BOBYQA, and to convergence at 10k-100k vertices (C++) =="; \
+	  $(BUILD)/bench/geopat_bench_level_set; \
+	  echo "== scaling: every stage on the example roof at three sizes to about a million triangles =="; \
+	  GEOPAT_MOD=$(abspath $(BUILD))/Mod/GeodesicPatterns $(PYTHON) bench/scaling.py; \
+	} 2>&1 | tee $(OUT)/bench/bench.txt
+	@$(PYTHON) scripts/bench_figures.py $(OUT)/bench/bench.txt docs/figures.md
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ) $(BUILD).configure.log $(BUILD_ASAN).configure.log $(BUILD_FUZZ).configure.log $(OUT)
