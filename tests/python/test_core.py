@@ -394,20 +394,21 @@ def test_results_scale_with_the_mesh_across_the_range_the_core_accepts():
             )
 
 
-class _StopAfter:
-    """A progress callback that says stop from `seconds` after it was made; late(): how long
-    after that first no the caller got back."""
+class _StopAt:
+    """A progress callback that says stop from its n-th ask on; late(): how long after that first
+    no the caller got back. (Counted in asks, not seconds: a stop placed at a fraction of a build
+    timed earlier came after the end of a later, quicker build when the machine's load fell.)"""
 
-    def __init__(self, seconds):
+    def __init__(self, n):
         import time
 
-        self.clock, self.t0, self.seconds, self.said_no = time.perf_counter, time.perf_counter(), seconds, None
+        self.clock, self.n, self.asks, self.said_no = time.perf_counter, max(1, n), 0, None
 
     def __call__(self, f):
-        now = self.clock()
-        if now - self.t0 < self.seconds:
+        self.asks += 1
+        if self.asks < self.n:
             return True
-        self.said_no = self.said_no or now
+        self.said_no = self.said_no or self.clock()
         return False
 
     def late(self):
@@ -431,7 +432,7 @@ def test_a_tessellation_and_a_mesh_s_construction_cancel_within_50_ms_of_being_t
     full = time.perf_counter() - t0
     assert m.n_faces > 200_000 and asked and set(asked) == {-1.0}
     assert len(asked) >= full / 0.05 / 3  # about every 50 ms
-    stop = _StopAfter(full / 3)
+    stop = _StopAt(min(3, len(asked) // 2))  # (asked about every 50 ms: a third of the way or sooner)
     with pytest.raises(geopat.Cancelled, match="tessellation cancelled"):
         geopat.SurfaceMesh.from_brep(brep, max_edge_length=100.0, progress=stop)
     late = stop.late()
@@ -482,7 +483,9 @@ def test_the_heat_method_s_factorisations_cancel_within_50_ms_and_leave_a_clean_
     assert m.n_faces > 200_000 and len(times) > 2
     if not SANITIZED:  # (there the Debug build's assembly loops alone took 0.47 s between asks)
         assert gaps.max() < 0.2 and len(times) - 2 >= full / 0.05 / 3
-    stop = _StopAfter(full / 2)
+    # the first four asks come before the first factorisation; from the fifth on it asks from inside
+    # it (about 0.4 s at 256k triangles: 8 asks): the sixth stops inside a factorisation
+    stop = _StopAt(min(6, (len(times) - 2) // 2))
     with pytest.raises(geopat.Cancelled, match="heat method's factorisation cancelled"):
         geopat.HeatDistanceSolver(m, progress=stop)
     assert stop.late() < 0.05 or SANITIZED
