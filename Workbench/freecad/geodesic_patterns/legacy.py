@@ -16,16 +16,6 @@ import types
 
 PACKAGE = __name__.rsplit(".", 1)[0]
 
-# old module path (relative to the package) -> the module(s) it now is
-OLD_PATHS = {
-    "panels": ("compute.panels",),
-    "fabrication": ("compute.fabrication",),
-    "examples": ("compute.examples",),
-    "drawings": ("features.drawings",),
-    "export": ("compute.outlines", "compute.nesting", "compute.workshop"),
-    "compute.export": ("compute.outlines", "compute.nesting", "compute.workshop"),
-}
-
 # the names the split gave a public spelling (old name in export -> new name)
 RENAMED = {
     "_clip": "clip",
@@ -75,11 +65,10 @@ def alias(old_name):
     """Makes the module ``old_name`` (a full name, the old path's __name__) what it now is."""
     rel = old_name[len(PACKAGE) + 1 :]
     targets = _modules(rel)
-    assert [m.__name__ for m in targets] == ["%s.%s" % (PACKAGE, t) for t in OLD_PATHS[rel]]
     if len(targets) == 1:
         sys.modules[old_name] = targets[0]
         return targets[0]
-    merged = types.ModuleType(old_name, "Old path: the modules %s, merged." % ", ".join(OLD_PATHS[rel]))
+    merged = types.ModuleType(old_name, "Old path: the modules %s, merged." % ", ".join(m.__name__ for m in targets))
     for module in targets:
         merged.__dict__.update({k: v for k, v in vars(module).items() if not k.startswith("__")})
     for old, new in RENAMED.items():

@@ -62,14 +62,6 @@ class ProgressDialog:
         elif self.dialog.maximum() != 1000:
             self.dialog.setMaximum(1000)
         self.dialog.setValue(int(1000 * self.fraction))
-        if (
-            not self.dialog.isVisible()
-            and not self.dialog.wasCanceled()
-            and time.monotonic() - self.started >= SHOW_AFTER
-        ):
-            # shown by the clock, not by QProgressDialog's own guess of the time left, which waits
-            # for a change of the value and never shows while a phase reports none
-            self.dialog.show()
         QtGui.QApplication.processEvents()
         if self.dialog.wasCanceled():
             self.cancelled = True
