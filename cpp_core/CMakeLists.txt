@@ -1,6 +1,7 @@
 # The OpenCASCADE part is its own library so that no OCC header meets OpenMesh or pybind11.
 add_library(geopat_occ STATIC
   src/occ/brep_input.cpp
+  src/occ/brep_check.cpp
   src/occ/occ_surface.cpp
   src/occ/face_sizing.cpp
   src/occ/parameter_grid.cpp

@@ -34,6 +34,7 @@ TopoDS_Shape readBrep(const std::string& brep) {
   // malformed string (a token that is no number) the failed stream leaves the number as it was and
   // the loop never ends (found by fuzz_brep). With exceptions on, the first failed read ends it.
   in.exceptions(std::ios::failbit | std::ios::badbit);
+  checkBrepGeometry(brep);
   try {
     BRepTools::Read(shape, in, builder);
   } catch (const Standard_Failure& e) {

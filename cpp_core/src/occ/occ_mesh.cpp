@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <unordered_map>
 #include <vector>
@@ -222,6 +223,16 @@ SurfaceMesh meshFromBrepFaces(const std::string& brep, const std::vector<int>& f
   double folded = 0;
   for (int attempt = 0; attempt < 3; ++attempt) {
     Meshed m = meshOnce(brep, faces, o, name);
+    // the budget was checked on an estimate before meshing; the remeshing may add to it
+    if (m.mesh.numVertices() > options.maxVertices) {
+      std::ostringstream s;
+      s << "meshing " << (faces.size() > 1 ? "these faces" : "this face") << " made " << m.mesh.numVertices()
+        << " vertices, more than max_vertices = " << options.maxVertices << " (its edges came out "
+        << std::setprecision(3) << m.mesh.meanEdgeLength()
+        << " long on average): raise max_vertices to at least " << m.mesh.numVertices()
+        << ", or give a larger max_edge_length";
+      throw InvalidInput(s.str());
+    }
     if (m.folded <= 5e-3) return std::move(m.mesh);
     folded = m.folded;
     o.maxEdgeLength = 0.5 * (o.maxEdgeLength > 0 ? o.maxEdgeLength : m.mesh.meanEdgeLength());

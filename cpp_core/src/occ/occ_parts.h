@@ -33,6 +33,9 @@ inline Eigen::Vector3d surfacePoint(const Handle(Geom_Surface) & S, const Eigen:
 
 // ---- BREP input (brep_input.cpp)
 TopoDS_Shape readBrep(const std::string& brep);
+// Refuses (InvalidInput) a BREP string whose curve and surface tables would crash OpenCASCADE's
+// reader or make it allocate past the text (brep_check.cpp); readBrep calls it first.
+void checkBrepGeometry(const std::string& brep);
 int countFaces(const TopoDS_Shape& shape);
 TopoDS_Face pickFace(const TopoDS_Shape& shape, int index, const char* name);
 
