@@ -219,11 +219,12 @@ def test_the_fuzz_finding_is_a_regression_input_now():
 
 def test_a_mesh_keeps_to_max_vertices_when_remeshing_adds_to_the_estimate():
     """fuzz_brep found a cone face whose estimate kept to max_vertices = 5000 and whose remeshed
-    tessellation had 6,296 vertices: the bound is held on the mesh made, too."""
+    tessellation had 6,296 vertices: the remeshing stops at the bound (and the mesh made is held
+    to it as well)."""
     path = os.path.join(HERE, "..", "fuzz", "regressions", "brep", "remeshed_past_max_vertices")
     with open(path, "rb") as f:
         text = f.read()[1:].decode(errors="replace")
-    with pytest.raises(ValueError, match=r"made (\d+) vertices, more than max_vertices = 5000 .*raise max_vertices"):
+    with pytest.raises(ValueError, match=r"remeshing this face passed max_vertices = 5000 vertices: raise max_vertices"):
         geopat.SurfaceMesh.from_brep(text, max_vertices=5000)
     mesh = geopat.SurfaceMesh.from_brep(text, max_vertices=100000)
     assert 5000 < mesh.n_vertices <= 100000

@@ -38,8 +38,10 @@ class Remesher {
     }
   }
 
-  void run(int iterations) {
+  void run(int iterations, int maxVertices) {
     removeDegenerate();
+    maxVertices_ = maxVertices;
+    live_ = static_cast<long long>(m_.n_vertices());
     for (int it = 0; it < iterations; ++it) {
       checkCancelled();
       splitLong();
@@ -113,6 +115,9 @@ class Remesher {
       const HH h = m_.halfedge_handle(e, 0);
       const VH a = m_.from_vertex_handle(h), b = m_.to_vertex_handle(h);
       const Eigen::Vector2d mid = 0.5 * (UV(a) + UV(b));
+      if (maxVertices_ > 0 && ++live_ > maxVertices_)
+        throw InvalidInput("remeshing this face passed max_vertices = " + std::to_string(maxVertices_) +
+                           " vertices: raise max_vertices, or give a larger max_edge_length");
       const VH v = m_.add_vertex(OMMesh::Point(0, 0, 0));
       m_.property(tag_, v) = 0;
       place(v, mid);
@@ -178,6 +183,7 @@ class Remesher {
         UV(from) = keep;
         if (!ok) continue;
         m_.collapse(h);
+        --live_;
         break;
       }
     }
@@ -246,6 +252,8 @@ class Remesher {
   OpenMesh::VPropHandleT<double> target_;
   const ExactSurface& S_;
   EdgeSizing sizing_;
+  int maxVertices_ = 0;  // 0: no bound
+  long long live_ = 0;   // vertices not collapsed away
 };
 
 }  // namespace
@@ -256,7 +264,7 @@ ParameterisedMesh remeshOnSurface(const ParameterisedMesh& mesh, const ExactSurf
     throw InvalidInput("remeshing needs a positive target edge length");
   if (mesh.UV.rows() != mesh.V.rows()) throw InvalidInput("remeshing needs (u, v) for every vertex");
   Remesher r(mesh, surface, options.sizing);
-  r.run(options.iterations);
+  r.run(options.iterations, options.maxVertices);
   return r.result();
 }
 

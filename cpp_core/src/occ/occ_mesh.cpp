@@ -174,13 +174,14 @@ struct Meshed {
   double folded;
 };
 
-FaceTessellation remeshed(const FaceTessellation& raw) {
+FaceTessellation remeshed(const FaceTessellation& raw, int maxVertices) {
   // BRepMesh honours the trimming curves but makes long, thin triangles and ignores the edge
   // length; a grid with a pole has needles around it. Remesh isotropically on the exact
   // surface in the parameter domain cut open along its seams (the boundary stays).
   FaceTessellation t = raw;
   RemeshOptions ro;
   ro.sizing = t.sizing;
+  ro.maxVertices = maxVertices;
   const ParameterisedMesh pm = remeshOnSurface(ParameterisedMesh{t.V, t.F, t.vertexUV, t.weldable}, *t.surface, ro);
   t.V = pm.V;
   t.F = pm.F;
@@ -195,7 +196,7 @@ Meshed meshOnce(const std::string& brep, const std::vector<int>& faces, const Te
   std::vector<FaceTessellation> ts;
   bool any = false;
   for (const auto& t : raw) {
-    ts.push_back(t.remesh ? remeshed(t) : t);
+    ts.push_back(t.remesh ? remeshed(t, options.maxVertices) : t);
     any |= t.remesh;
   }
   if (!any) return {weldAndBuild(raw), foldedShare(raw)};

@@ -13,6 +13,8 @@ struct RemeshOptions {
   /// ends up within [4/5 L, 4/3 L] of the smaller of its two ends' targets.
   EdgeSizing sizing;
   int iterations = 8;  ///< split / collapse / flip / relax rounds
+  /// Refuse (InvalidInput) as soon as the mesh would have more vertices than this; 0: no bound.
+  int maxVertices = 0;
 };
 
 struct ParameterisedMesh {
