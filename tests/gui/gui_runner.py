@@ -6,7 +6,6 @@ import os
 import shutil
 import subprocess
 import tempfile
-import warnings
 
 import pytest
 
@@ -36,30 +35,19 @@ def gui_environment(out):
     )
 
 
-# FreeCAD's exit statuses when it aborts or faults (SIGABRT, SIGSEGV, as xvfb-run passes them on)
-CRASHED = (134, 139)
-
-
 def run_in_freecad(script, env, timeout=600):
-    """Runs ``script`` in FreeCAD's GUI under Xvfb; the result.json it wrote. A FreeCAD that aborted
-    before the script wrote any result is started once more, with a warning: FreeCAD 1.1.3 under
-    Xvfb was seen to abort at start-up ("free(): invalid size", once in this session's starts, not counted),
-    and the second run must then pass on its own."""
+    """Runs ``script`` in FreeCAD's GUI under Xvfb; the result.json it wrote. FreeCAD is started
+    once: a crash fails the test. (Until 2026-12-22 an abort was run once more, taken for one of
+    FreeCAD 1.1.3's at start-up; it was the workbench's task panels at OK under Python 3.14, see
+    task_panels.base.retire.)"""
     path = os.path.join(env["GEOPAT_GUI_OUT"], "result.json")
-    for attempt in (1, 2):
-        proc = subprocess.run(
-            ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", script],
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=timeout,
-        )
-        if os.path.exists(path) or proc.returncode not in CRASHED or attempt == 2:
-            break
-        warnings.warn(
-            "FreeCAD aborted (exit %d) before %s wrote a result; running it once more:\n%s"
-            % (proc.returncode, os.path.basename(script), proc.stderr[-500:])
-        )
+    proc = subprocess.run(
+        ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24", "freecad", script],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
     assert os.path.exists(path), "FreeCAD wrote no result (exit %s):\n%s\n%s" % (
         proc.returncode,
         proc.stdout[-3000:],

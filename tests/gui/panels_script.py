@@ -753,6 +753,36 @@ def _():
     return {"opened": opened}
 
 
+@step("a closed panel keeps its widgets until Qt has deleted its form")
+def _():
+    """OK lets go of the panel's widgets only once Qt has deleted them (base.retire): FreeCAD 1.1
+    under Python 3.14 aborted at OK when it was the other way round."""
+    from freecad.geodesic_patterns.gui import shiboken
+    from freecad.geodesic_patterns.gui.task_panels.base import QUANTITY_UNITS as QUANTITY
+    from freecad.geodesic_patterns.gui.task_panels.base import RETIRED
+
+    sb = shiboken()
+    obj = state["pattern"]
+    Gui.ActiveDocument.setEdit(obj.Name, 0)
+    settle()
+    first = panel()
+    ok()
+    out = {
+        "kept_after_ok": first in RETIRED,
+        "python_widgets_kept": first is not None
+        and all(f.widget is not None for f in first.fields if f.kind not in QUANTITY),
+        "freecad_widgets_let_go": first is not None
+        and all(f.widget is None for f in first.fields if f.kind in QUANTITY),
+        "form_deleted_by_qt": first is not None and not sb.isValid(first.kept_form),
+    }
+    Gui.ActiveDocument.setEdit(obj.Name, 0)
+    settle()
+    out["let_go_at_the_next_panel"] = first not in RETIRED
+    out["retired"] = len(RETIRED)
+    cancel()
+    return out
+
+
 @step("save and reopen")
 def _():
     doc = state["doc"]

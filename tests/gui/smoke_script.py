@@ -63,12 +63,17 @@ def run():
         result["geodesics"] = len(geos)
         geo = geos[0]
         # edit the angle in the task panel, as a user would, then press OK
-        spin = [w for w in mw.findChildren(QtGui.QAbstractSpinBox) if w.objectName() == "Angle"]
+        # found in the panel's form, not the main window's (whose findChildren would keep a wrapper
+        # of every spin box Qt deletes later), and let go of before OK
+        from freecad.geodesic_patterns.gui.task_panels.base import OPEN
+
+        spin = OPEN[-1].form.findChildren(QtGui.QAbstractSpinBox, "Angle")
         result["angle_widget"] = bool(spin)
         result["angle_keyboard_tracking"] = spin[0].keyboardTracking() if spin else None
         spin[0].setProperty("rawValue", 15.0)
         Gui.updateGui()
         result["angle_after_edit"] = geo.Angle.Value
+        del spin
         result["ok_button"] = click_ok(mw)
         Gui.updateGui()
         result["dialog_open_after_ok"] = bool(Gui.Control.activeDialog())

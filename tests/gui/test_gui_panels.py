@@ -208,6 +208,13 @@ def test_double_click_opens_each_objects_panel(steps):
     }
 
 
+def test_a_closed_panel_keeps_its_widgets_until_qt_has_deleted_its_form(steps):
+    got = step(steps, "a closed panel keeps its widgets until Qt has deleted its form")
+    assert got["kept_after_ok"] and got["python_widgets_kept"] and got["freecad_widgets_let_go"]
+    assert got["form_deleted_by_qt"], "Qt did not delete the closed panel's form"
+    assert got["let_go_at_the_next_panel"] and got["retired"] <= 2, got
+
+
 def test_a_saved_document_reopens_in_its_panel(steps):
     got = step(steps, "save and reopen")
     assert got["panel"] == "PatternTaskPanel" and got["width"] == 1500.0 and got["width_after"] == 1500.0

@@ -301,6 +301,32 @@ class PointField:
 # The task panel that is open, if one is (for scripts and the GUI tests): OPEN[-1].
 OPEN = []
 
+# Panels that closed, kept with the widgets Python made for them until Qt has deleted their form
+# (see retire()).
+RETIRED = []
+
+
+def retire(panel):
+    """Keeps a closing panel, its form and every widget Python made for it, until Qt has deleted
+    the form; the panels retired before that are let go of now if their forms are gone.
+
+    FreeCAD's task dialog lets go of the form by setting the panel's ``form`` to None, and Python
+    then deletes the widgets in the middle of that call. Under PySide6 with Python 3.14 (FreeCAD
+    1.1 on Debian testing) a widget whose Python side was let go of while Qt was still deleting it
+    made Shiboken free it twice: FreeCAD aborted ("double free or corruption", "free(): invalid
+    size") at OK of the pattern's panel in about one run of the GUI smoke test in two. Kept, every
+    Python side still exists when Qt deletes its widget and is merely told so. The next panel to
+    open or close lets go of it."""
+    let_go_of_retired()
+    panel.kept_form = panel.form
+    RETIRED.append(panel)
+
+
+def let_go_of_retired():
+    """Lets go of the retired panels whose forms Qt has deleted (at every panel's open and close)."""
+    sb = shiboken()
+    RETIRED[:] = [p for p in RETIRED if sb.isValid(p.kept_form)]
+
 
 def freecad_widget(loader, class_name):
     """A new widget of one of FreeCAD's classes (Gui::QuantitySpinBox), through its UiLoader.
@@ -386,6 +412,7 @@ class EditPanel:
     SWITCH = "Method"  # the property whose value says which rows (Row.methods) are shown
 
     def __init__(self, obj, created):
+        let_go_of_retired()
         self.obj = obj
         self.doc = obj.Document
         self.created = created
@@ -692,16 +719,24 @@ class EditPanel:
             self.preview.remove()
         self.cleanup()
         self._release()
+        retire(self)
         Gui.Control.closeDialog()
         if not self.created and Gui.ActiveDocument is not None:
             Gui.ActiveDocument.resetEdit()
         return True
 
     def _release(self):
-        """Drops the panel's references to its widgets, which Qt deletes with the form."""
+        """Drops the panel's references to the widgets FreeCAD made (its QuantitySpinBox): their
+        Python side is not told when Qt deletes them, and one held after that is handed out again,
+        dead, for a new widget at the same address (see freecad_widget). The widgets Python made
+        are kept with the panel (retire)."""
         for f in self.fields:
-            f.widget = f.signal = f.binding = None
-        self.fields, self.points, self.rows, self.aims, self.pickers = [], [], [], [], []
+            f.signal = f.binding = None
+            if f.kind in QUANTITY_UNITS:
+                f.widget = None
+        for p in self.points:
+            if p.lengths:
+                p.u = p.v = p.signals = None
         if OPEN and OPEN[-1] is self:
             OPEN.pop()
 

@@ -9,7 +9,7 @@ import FreeCADGui as Gui
 from PySide import QtGui
 
 from .. import QT_TRANSLATE_NOOP, ok_cancel, translate
-from .base import OPEN, EditPanel, Row
+from .base import OPEN, EditPanel, Row, let_go_of_retired, retire
 from ..preferences import length
 
 
@@ -112,6 +112,7 @@ class ExportTaskPanel:
 
     def __init__(self, obj, export, files):
         """``export(folder, ask)`` writes the files; ``files(folder)``: those it will write."""
+        let_go_of_retired()
         self.obj, self.export, self.files = obj, export, files
         self.form = QtGui.QWidget()
         self.form.setObjectName("ExportTaskPanel")
@@ -178,6 +179,7 @@ class ExportTaskPanel:
     def reject(self):
         if OPEN and OPEN[-1] is self:
             OPEN.pop()
+        retire(self)
         Gui.Control.closeDialog()
         return True
 
