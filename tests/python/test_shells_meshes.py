@@ -84,6 +84,37 @@ def test_start_parameters_name_a_face_of_the_shell():
         api.trace_on_face(shape, (5000.0, 10.0, 5), 0.0, 100.0, max_edge_length=50.0)
 
 
+def test_the_face_of_a_shell_start_is_kept_from_uv_and_from_a_point(doc):
+    """uv=(u, v, k) and a 3D point on face k of a shell give StartFace k, and the geodesic starts
+    there (it started on face 0 before, 678 mm away on this box); k that names no face is refused."""
+    b = doc.addObject("Part::Box", "Box")
+    b.Length, b.Width, b.Height = 1000.0, 600.0, 400.0
+    doc.recompute()
+    face3 = b.Shape.Face3
+    u, v = face3.Surface.parameter(face3.CenterOfMass)
+    by_uv = api.make_geodesic(b, ["Face6", "Face3"], uv=(u, v, 1), angle=0.0, length=300.0)
+    by_point = api.make_geodesic(b, ["Face6", "Face3"], point=tuple(face3.CenterOfMass), angle=0.0, length=300.0)
+    on_a_hole = api.make_pattern(b, None, width=150.0, point=tuple(face3.CenterOfMass))
+    ends = api.make_shortest_geodesic(
+        b, ["Face6", "Face3"], uv_a=(500.0, 300.0, 0), point_b=tuple(face3.CenterOfMass + App.Vector(0, 0, 100))
+    )
+    doc.recompute()
+    for o in (by_uv, by_point, on_a_hole, ends):
+        assert "Invalid" not in o.State, (o.Name, o.State)
+    assert by_uv.StartFace == by_point.StartFace == 1 and ends.EndFace == 1
+    assert on_a_hole.SourceFace == 2  # Face3 of the whole box
+    for g in (by_uv, by_point):
+        start = g.Shape.Vertexes[0].Point
+        assert (start - face3.CenterOfMass).Length < 1e-6
+    for bad in (5, -1, 0.5, True):
+        with pytest.raises(ValueError, match=r"uv, the start: face k = %s of the selection does not exist" % bad):
+            api.make_geodesic(b, ["Face6", "Face3"], uv=(u, v, bad))
+    with pytest.raises(ValueError, match=r"uv_b, the end: face k = 2 .*from 0 to 1"):
+        api.make_shortest_geodesic(b, ["Face6", "Face3"], uv_a=(1.0, 1.0), uv_b=(1.0, 1.0, 2))
+    with pytest.raises(ValueError, match=r"uv, the start, must be \(u, v\) \(got"):
+        api.make_geodesic(b, "Face6", uv=(u, v, 1))
+
+
 def test_filleted_box_shell_keeps_its_area_and_a_geodesic_over_a_fillet_its_length():
     shape = filleted_box()
     assert len(shape.Faces) == 26  # planes, cylinders and spheres, all trimmed

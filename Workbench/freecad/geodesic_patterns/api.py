@@ -110,16 +110,6 @@ __all__ = [
 
 
 
-def _given_uv(surface, uv, point, what):
-    if point is not None and uv is not None:
-        raise ValueError("give the %s as uv or as point, not both" % what)
-    if point is not None:
-        return tuple(surface.uv_of_point(point))
-    if uv is None:
-        raise ValueError("give the %s point (uv or point)" % what)
-    return tuple(float(x) for x in uv)
-
-
 def _added(doc, type_id, feature_class, name, **properties):
     """A new object of ``type_id`` in ``doc`` with ``feature_class`` as its proxy, its
     ``properties`` set in the order given, and its view provider under the GUI."""
@@ -148,8 +138,8 @@ def make_shortest_geodesic(
     point_b, projected onto it); the base as for make_geodesic. Returns the object; call
     doc.recompute() to compute it."""
     surface, link = base_surface(base, sub_name)
-    a = _given_uv(surface, uv_a, point_a, "start")
-    b = _given_uv(surface, uv_b, point_b, "end")
+    a = start_uv(surface, uv_a, point_a, "start", default=False, name="uv_a")
+    b = start_uv(surface, uv_b, point_b, "end", default=False, name="uv_b")
     doc = doc or base.Document
     obj = doc.addObject("Part::FeaturePython", name)
     ShortestGeodesicFeature(obj)

@@ -78,15 +78,33 @@ def base_surface(base, sub_name):
     return linked_surface(link), link
 
 
-def start_uv(surface, uv, point, what="start"):
-    """Start parameters from uv, or from a 3D point on the base; by default the base's own."""
+def start_uv(surface, uv, point, what="start", default=True, name="uv"):
+    """Start parameters from uv, or from a 3D point on the base; without either the base's own
+    (``default``) or a refusal: (u, v) on one face or a mesh, (u, v, k) on face k of a shell
+    (k = 0 when uv gives two)."""
     if point is not None and uv is not None:
         raise ValueError("give the %s as uv or as point, not both" % what)
     if point is not None:
         uv = surface.uv_of_point(point)
     if uv is None:
+        if not default:
+            raise ValueError("give the %s point (uv or point)" % what)
         uv = surface.default_uv()
-    return float(uv[0]), float(uv[1])
+    uv = tuple(uv)
+    faces = len(getattr(surface, "faces", ())) or 1
+    if len(uv) not in (2, 3) or (len(uv) == 3 and faces == 1 and uv[2] != 0):
+        raise ValueError(
+            "%s, the %s, must be (u, v)%s (got %r)"
+            % (name, what, " or (u, v, k) on face k of the %d selected faces" % faces if faces > 1 else "", uv)
+        )
+    k = uv[2] if len(uv) == 3 else 0
+    if isinstance(k, bool) or not float(k).is_integer() or not 0 <= k < faces:
+        raise ValueError(
+            "%s, the %s: face k = %r of the selection does not exist: give a whole number from 0 to %d "
+            "(the %d selected faces, in the order given)" % (name, what, k, faces - 1, faces)
+        )
+    u, v = float(uv[0]), float(uv[1])
+    return (u, v) if faces == 1 else (u, v, int(k))
 
 
 def add_uv_properties(obj, prefix, group, what):
