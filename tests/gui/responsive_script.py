@@ -26,14 +26,20 @@ def beat():
 
 
 def timed_recompute(doc, obj):
-    """Recomputes obj; (seconds, the longest gap between two beats in it)."""
+    """Recomputes obj; (seconds, the longest gap between two beats in it, the beats in it: the
+    times the window processed its events, the thread the computation ran in)."""
+    from freecad.geodesic_patterns.gui import progress
+
     obj.touch()
     beats.clear()
+    progress.LAST = None
     t0 = time.monotonic()
     doc.recompute()
     t1 = time.monotonic()
-    marks = [t0] + [b for b in beats if t0 <= b <= t1] + [t1]
-    return t1 - t0, max(b - a for a, b in zip(marks, marks[1:]))
+    inside = [b for b in beats if t0 <= b <= t1]
+    marks = [t0] + inside + [t1]
+    thread = progress.LAST.computed_in if progress.LAST else None
+    return t1 - t0, max(b - a for a, b in zip(marks, marks[1:])), len(inside), thread
 
 
 def run():
@@ -100,6 +106,7 @@ def run():
                     return
                 pressed["visible"] = d.dialog.isVisible()
                 pressed["at"] = time.monotonic()
+                pressed["dialog"] = d
                 d.dialog.cancel()
 
             poll = QtCore.QTimer()
@@ -114,6 +121,8 @@ def run():
             return {
                 "dialog_visible": pressed.get("visible"),
                 "stopped_after": t1 - pressed["at"] if "at" in pressed else None,
+                "refusals": pressed["dialog"].refusals if "dialog" in pressed else None,
+                "computed_in": pressed["dialog"].computed_in if "dialog" in pressed else None,
                 "ran": t1 - t0,
                 "state": list(pat.State),
                 "edges_kept": len(pat.Shape.Edges) == edges,

@@ -38,6 +38,9 @@ class ProgressDialog:
         self.dialog.setAutoReset(False)
         self.dialog.setValue(0)
         self.calls = 0  # the core's progress calls (for the GUI tests)
+        self.asks = 0  # all its calls, those that only ask (-1) included
+        self.refusals = 0  # the calls answered "stop" (Cancel was pressed): the core stops at the first
+        self.computed_in = None  # the name of the thread the computation ran in
         self.fraction = 0.0
         self.worker = None
         global CURRENT
@@ -46,6 +49,7 @@ class ProgressDialog:
     def step(self, fraction):
         """The core's progress callback: False once Cancel was pressed. A fraction below 0 (-1:
         work that reports none, such as a tessellation) only asks; the bar stays as it is."""
+        self.asks += 1
         if fraction >= 0:
             self.calls += 1
             self.fraction = min(float(fraction), 1.0)
@@ -54,6 +58,8 @@ class ProgressDialog:
             if now - self.last >= PAINT_EVERY:
                 self.last = now
                 self._paint()
+        if self.cancelled:
+            self.refusals += 1
         return not self.cancelled
 
     def _paint(self):
@@ -72,6 +78,7 @@ class ProgressDialog:
         box = {}
 
         def work():
+            self.computed_in = threading.current_thread().name
             try:
                 box["value"] = fn()
             except BaseException as e:  # noqa: BLE001 - handed to the main thread as it is
