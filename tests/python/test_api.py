@@ -13,7 +13,7 @@ import pytest
 
 import geopat
 from freecad.geodesic_patterns import api
-from freecad.geodesic_patterns.compute import outlines, panels
+from freecad.geodesic_patterns.compute import outlines, panels, patterns
 
 
 def sample(edge, n=40):
@@ -889,6 +889,15 @@ def test_the_headless_api_refuses_bad_values_naming_them(call, match):
     mesh = api.mesh_from_face(_PLANE, max_edge_length=100)
     with pytest.raises(ValueError, match=match):
         call(mesh)
+
+
+@pytest.mark.parametrize("method", patterns.PATTERN_METHODS)
+def test_a_width_no_method_can_resolve_is_refused_by_every_method(method):
+    """1e-12 mm gave one curve by the evolution and 401 rows by the piecewise evolution, silently
+    (issue 38): every method now refuses it, before it runs, saying the least width it takes."""
+    mesh = api.mesh_from_face(_PLANE, max_edge_length=100)
+    with pytest.raises(ValueError, match=r"width 1e-12 mm is too small .*give a width of at least 0.\d+ mm"):
+        patterns.pattern_on_face(_PLANE, width=1e-12, method=method, mesh=mesh)
 
 
 def test_a_standoff_bound_no_plank_meets_is_refused_naming_it():

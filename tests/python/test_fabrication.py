@@ -411,6 +411,12 @@ def test_the_board_catalogue_and_the_best_board(doc, tmp_path):
     bad.write_text('{"boards": {"X": {"length": -1, "width": 3}}}')
     with pytest.raises(ValueError, match="positive"):
         nesting.load_boards(str(bad))
+    # a catalogue without its "boards" table, or with a list there, is refused, not ignored
+    for text, found in (('{"board": {}}', "no 'boards' table"), ('{"boards": []}', "a 'boards' that is a list"),
+                        ("[]", "no 'boards' table")):  # fmt: skip
+        bad.write_text(text)
+        with pytest.raises(ValueError, match=r"board catalogue .*bad.json' has %s: write it as" % found):
+            nesting.load_boards(str(bad))
 
 
 def test_nesting_turns_a_piece_end_for_end_to_pair_slanted_ends():

@@ -208,10 +208,28 @@ def pattern_on_face(
     return _pattern(as_surface(face), spec, mesh, max_edge_length, deflection, progress, heat, coarse)
 
 
+MOST_CURVES = 100000  # the level set's bound on its levels, and the evolution's on its curves
+
+
+def _resolvable(mesh, width):
+    """Refuses a width at which the base would need more than MOST_CURVES curves (its diagonal over
+    the width), before any method runs: a width of 1e-12 mm gave one curve by the evolution and 401
+    rows after 7.5 s by the piecewise evolution, with no word."""
+    v = numpy.asarray(mesh.vertices)
+    diagonal = float(numpy.linalg.norm(v.max(axis=0) - v.min(axis=0)))
+    if diagonal / width > MOST_CURVES:
+        raise ValueError(
+            "the pattern width %g mm is too small for this base: across its %.0f mm it would need about "
+            "%.3g curves (at most %d): give a width of at least %.3g mm"
+            % (width, diagonal, diagonal / width, MOST_CURVES, diagonal / MOST_CURVES)
+        )
+
+
 def _pattern(face, spec, mesh, max_edge_length, deflection, progress, heat, coarse):
     method, width = spec.method, float(spec.width)
     if mesh is None:
         mesh = face.tessellate(max_edge_length, deflection, progress=progress)
+    _resolvable(mesh, width)
     start, direction, source_angle = _source(face, mesh, spec.uv, spec.source_angle, spec.source_edge)
     if method == "parallel transport":
         core = geopat.parallel_transport_pattern(mesh, start, direction, width, math.radians(spec.angle))

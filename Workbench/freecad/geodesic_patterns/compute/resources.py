@@ -29,5 +29,11 @@ def layered_entries(bundled, user, given, key, what):
                 data = json.load(f)
             except ValueError as e:
                 raise ValueError("%s %r is not valid JSON: %s" % (what, p, e))
-        for name, entry in data.get(key, {}).items():
+        table = data.get(key) if isinstance(data, dict) else None
+        if not isinstance(table, dict):
+            found = "no %r table" % key if table is None else "a %r that is a %s" % (key, type(table).__name__)
+            raise ValueError(
+                '%s %r has %s: write it as {"%s": {"a name": {...}, ...}}, an entry per name' % (what, p, found, key)
+            )
+        for name, entry in table.items():
             yield p, name, entry
