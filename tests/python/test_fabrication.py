@@ -407,6 +407,12 @@ def test_the_board_catalogue_and_the_best_board(doc, tmp_path):
         nesting.nest_planks(pan.Proxy.panels_result(pan).flats, pan.PanelIDs, [catalogue["Plywood 2500 x 1250"]])
     with pytest.raises(ValueError, match="unknown board"):
         api.make_nesting(flat, board="Gold leaf")
+    # a stock length that would cut the planks into dust: refused before the cutting, saying so
+    # (1 mm ran for minutes, and then blamed the widest plank)
+    flats = pan.Proxy.panels_result(pan).flats
+    for choices in (list(catalogue.values()), [nesting.StockBoard("wide", 6000.0, 2000.0)]):
+        with pytest.raises(ValueError, match=r"the stock length 1 mm would cut the \d+ planks .* give a stock length of at least \d+ mm"):
+            nesting.nest_planks(flats, pan.PanelIDs, choices, stock_length=1.0)
     bad = tmp_path / "bad.json"
     bad.write_text('{"boards": {"X": {"length": -1, "width": 3}}}')
     with pytest.raises(ValueError, match="positive"):

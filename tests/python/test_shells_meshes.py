@@ -239,6 +239,15 @@ def test_bad_meshes_are_refused_with_what_is_wrong(name, message):
         api.as_surface(mesh_file(name))
 
 
+def test_a_mesh_with_a_point_that_is_no_number_is_refused_saying_so():
+    m = mesh_file("sphere_r10.off")
+    points = [tuple(p.Vector) for p in m.Points]
+    points[7] = (float("nan"), 0.0, 0.0)
+    bad = Mesh.Mesh([tuple(points[i] for i in f.PointIndices) for f in m.Facets])
+    with pytest.raises(ValueError, match=r"\d+ point\(s\) whose coordinates are not finite numbers"):
+        api.as_surface(bad)
+
+
 def test_mesh_start_coordinates_round_trip_and_are_refused_beside_the_mesh():
     m = mesh_file("cutty.off")
     surface = api.as_surface(m)

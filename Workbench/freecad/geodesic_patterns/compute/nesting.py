@@ -116,6 +116,9 @@ def staggered_joints(flats, panels, pairs, max_length, stagger, ids=None):
     return joints
 
 
+MAX_PIECES = 20000  # pieces the planks may be cut into: bounded before the cutting starts
+
+
 def plank_pieces(flats, ids, max_length, equal=False, joints=None):
     """Every flat plank (geopat.FlatPanel, centreline along +X from the origin) cut square to
     its centreline into the fewest pieces no longer than ``max_length``: full stock lengths and
@@ -123,9 +126,18 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
     abscissae of its cuts, as staggered_joints gives them), labelled ID-1, ID-2, ..."""
     if not max_length > 0:
         raise ValueError("the stock length must be positive (got %r)" % (max_length,))
+    outlines = [flat_outline(f, OUTLINE_TOLERANCE) for f in flats]
+    spans = [float(o[:, 0].max() - o[:, 0].min()) for o in outlines]
+    count = sum(max(1, math.ceil(s / max_length - 1e-9)) for s in spans) if joints is None else 0
+    if count > MAX_PIECES:  # bounded before any piece is cut: 1 mm cut the demo's 827 m into 827,000
+        raise ValueError(
+            "the stock length %.0f mm would cut the %d planks (%.0f m) into %d pieces, more than %d: give a "
+            "stock length of at least %.0f mm (0: each board's length)"
+            % (max_length, len(flats), sum(spans) / 1000, count, MAX_PIECES, math.ceil(sum(spans) / MAX_PIECES) + 1)
+        )
     pieces = []
     for i, (f, pid) in enumerate(zip(flats, ids)):
-        outline, centre = flat_outline(f, OUTLINE_TOLERANCE), shop_centreline(f)
+        outline, centre = outlines[i], shop_centreline(f)
         left, right = np.asarray(f.left), np.asarray(f.right)  # (each read converts the whole array)
         rulings = [(left[r], right[r]) for r in drawn_rulings(f)]
         lo, hi = outline[:, 0].min(), outline[:, 0].max()
@@ -503,6 +515,9 @@ def nest_planks(
     for estimate, board, _ in ranked[NESTED_CANDIDATES:]:
         tried.append((board.name, "not nested: about %.0f %% by the shelves it would fill" % (100 * estimate)))
     if best is None:
+        others = sorted({why for _name, why in tried if isinstance(why, str) and why != "narrower than the widest plank"})
+        if others:  # a board wide enough refused for another reason (a stock length it cannot take)
+            raise ValueError("no board takes these planks: " + "; ".join(others))
         raise ValueError(
             "no board takes the widest plank (%.0f mm, %.0f mm with the kerfs): the widest of %d is %.0f mm; add a "
             "wider board to the catalogue (Resources/stock/boards.json, or a file of your own) or give the board's "

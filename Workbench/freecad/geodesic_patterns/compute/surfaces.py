@@ -444,6 +444,12 @@ class MeshSurface(Surface):
             raise ValueError("the mesh has no triangles")
         if F.max() >= len(V) or F.min() < 0:
             raise ValueError("the mesh names points it does not have")
+        bad = numpy.flatnonzero(~numpy.isfinite(V).all(axis=1))
+        if len(bad):  # (a NaN point made "the mesh has no area")
+            raise ValueError(
+                "the mesh has %d point(s) whose coordinates are not finite numbers (the first: point %d): "
+                "repair the mesh (Mesh > Analyze > Evaluate and repair)" % (len(bad), bad[0])
+            )
         a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
         cross = numpy.cross(b - a, c - a)
         area = 0.5 * numpy.linalg.norm(cross, axis=1)
