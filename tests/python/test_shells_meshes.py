@@ -248,6 +248,17 @@ def test_a_mesh_with_a_point_that_is_no_number_is_refused_saying_so():
         api.as_surface(bad)
 
 
+def test_a_one_triangle_mesh_has_its_default_start_on_it():
+    """One triangle's centre has no spread: its principal axes were any, and its default start
+    was "beside the mesh". The axes are now its plane's, u along its longest edge."""
+    m = Mesh.Mesh([((0.0, 0.0, 0.0), (1000.0, 0.0, 0.0), (0.0, 800.0, 0.0))])
+    surface = api.as_surface(m)
+    e1, e2, e3 = surface.axes
+    assert np.allclose(np.abs(e3), [0, 0, 1]) and abs(np.dot(e1, e3)) < 1e-12
+    r = api.trace_on_face(m, surface.default_uv(), 30.0, 100.0)
+    assert len(r.points) >= 2 and abs(r.points[0][2]) < 1e-9
+
+
 def test_mesh_start_coordinates_round_trip_and_are_refused_beside_the_mesh():
     m = mesh_file("cutty.off")
     surface = api.as_surface(m)

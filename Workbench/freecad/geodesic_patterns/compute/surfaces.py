@@ -460,9 +460,20 @@ class MeshSurface(Surface):
         centre = (w[:, None] * centres).sum(axis=0)
         d = centres - centre
         cov = (w[:, None] * d).T @ d
-        _vals, vecs = numpy.linalg.eigh(cov)
+        vals, vecs = numpy.linalg.eigh(cov)
         e1, e3 = vecs[:, 2], vecs[:, 0]
-        if numpy.dot(cross.sum(axis=0), e3) < 0:
+        normal = cross.sum(axis=0)
+        if not vals[1] > 1e-9 * max(vals[2], 0.0) or vals[2] <= 0:
+            # the triangles' centres span no plane (one triangle, or a row of them): the normal is
+            # theirs, u along the largest spread or, with none, the first triangle's longest edge
+            # (the eigenvectors of a covariance of rank < 2 point anywhere in its null space: the
+            # default start of a one-triangle mesh was "beside the mesh")
+            e3 = normal / numpy.linalg.norm(normal)
+            edges = [b[0] - a[0], c[0] - b[0], a[0] - c[0]]
+            along = e1 if vals[2] > 0 else max(edges, key=numpy.linalg.norm)
+            along = along - numpy.dot(along, e3) * e3
+            e1 = along / numpy.linalg.norm(along)
+        if numpy.dot(normal, e3) < 0:
             e3 = -e3
         self._V, self._F, self._centre = V, F.astype(numpy.int32), centre
         self._axes = (e1, numpy.cross(e3, e1), e3)
