@@ -123,6 +123,7 @@ def run():
                 "stopped_after": t1 - pressed["at"] if "at" in pressed else None,
                 "refusals": pressed["dialog"].refusals if "dialog" in pressed else None,
                 "computed_in": pressed["dialog"].computed_in if "dialog" in pressed else None,
+                "dropped": pressed["dialog"].dropped if "dialog" in pressed else None,
                 "ran": t1 - t0,
                 "state": list(pat.State),
                 "edges_kept": len(pat.Shape.Edges) == edges,

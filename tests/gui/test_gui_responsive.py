@@ -58,11 +58,13 @@ def test_tessellation_heat_and_panels_do_not_freeze_the_window_either(measured):
 
 
 def _cancelled(c):
-    """Cancel was pressed in the pattern's visible dialog, the core stopped at its first "stop"
+    """Cancel was pressed in the pattern's visible dialog; the core stopped at its first "stop"
     (one or two answers: an inner loop and the one around it may each ask once on the way out),
-    and the pattern kept its shapes, marked Invalid."""
+    or it ended before it asked again and its result was dropped (seen on 1.1.3, where the level
+    set converged 0.41 s after the press); the pattern kept its shapes, marked Invalid."""
     assert c["dialog_visible"] and c["stopped_after"] is not None, c
-    assert c["computed_in"] == WORKER and 1 <= c["refusals"] <= 2, c
+    assert c["computed_in"] == WORKER, c
+    assert 1 <= c["refusals"] <= 2 or (c["refusals"] == 0 and c["dropped"]), c
     assert "Invalid" in c["state"] and c["edges_kept"], c
 
 

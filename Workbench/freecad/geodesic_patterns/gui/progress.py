@@ -41,6 +41,7 @@ class ProgressDialog:
         self.asks = 0  # all its calls, those that only ask (-1) included
         self.refusals = 0  # the calls answered "stop" (Cancel was pressed): the core stops at the first
         self.computed_in = None  # the name of the thread the computation ran in
+        self.dropped = False  # Cancel came as it ended, with no ask after it: its result was dropped
         self.fraction = 0.0
         self.worker = None
         global CURRENT
@@ -96,6 +97,8 @@ class ProgressDialog:
             raise box["error"]
         if self.cancelled:  # pressed while a computation without progress calls ran: drop its result
             import geopat
+
+            self.dropped = "error" not in box
 
             raise geopat.Cancelled("cancelled")
         return box["value"]
