@@ -38,7 +38,6 @@ class ProgressDialog:
         self.dialog.setAutoReset(False)
         self.dialog.setValue(0)
         self.calls = 0  # the core's progress calls (for the GUI tests)
-        self.asks = 0  # all its calls, those that only ask (-1) included
         self.refusals = 0  # the calls answered "stop" (Cancel was pressed): the core stops at the first
         self.computed_in = None  # the name of the thread the computation ran in
         self.dropped = False  # Cancel came as it ended, with no ask after it: its result was dropped
@@ -50,7 +49,6 @@ class ProgressDialog:
     def step(self, fraction):
         """The core's progress callback: False once Cancel was pressed. A fraction below 0 (-1:
         work that reports none, such as a tessellation) only asks; the bar stays as it is."""
-        self.asks += 1
         if fraction >= 0:
             self.calls += 1
             self.fraction = min(float(fraction), 1.0)
