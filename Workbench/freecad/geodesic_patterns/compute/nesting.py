@@ -129,7 +129,7 @@ def plank_pieces(flats, ids, max_length, equal=False, joints=None):
     outlines = [flat_outline(f, OUTLINE_TOLERANCE) for f in flats]
     spans = [float(o[:, 0].max() - o[:, 0].min()) for o in outlines]
     count = sum(max(1, math.ceil(s / max_length - 1e-9)) for s in spans) if joints is None else 0
-    if count > MAX_PIECES:  # bounded before any piece is cut: 1 mm cut the demo's 827 m into 827,000
+    if count > MAX_PIECES:  # bounded before any piece is cut: 1 mm would cut the demo's 879 m into 879,003
         raise ValueError(
             "the stock length %.0f mm would cut the %d planks (%.0f m) into %d pieces, more than %d: give a "
             "stock length of at least %.0f mm (0: each board's length)"
